@@ -1,0 +1,134 @@
+//! Typed errors of the runtime: each names the field or flag at fault and what is allowed.
+
+use thiserror::Error;
+
+/// A parameter set that is not physical.
+///
+/// Axles are reported 1-based, as in the paper and in every report.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum ParamError {
+    /// A value outside its physical range.
+    #[error("{}{} = {value}: allowed range is {allowed}", field, axle.map(|i| format!("[{}]", i + 1)).unwrap_or_default())]
+    OutOfRange {
+        /// Field name (`mb`, `iy`, `kb`, `cb`, `kw`, `mw`).
+        field: &'static str,
+        /// 0-based axle, for per-axle fields.
+        axle: Option<usize>,
+        /// The offending value.
+        value: f64,
+        /// The allowed range, with its unit.
+        allowed: String,
+    },
+    /// A per-axle list whose length is not the number of axles.
+    #[error("{field} has {found} values: allowed is exactly one per axle ({expected})")]
+    Length {
+        /// Field name.
+        field: &'static str,
+        /// Number of axles.
+        expected: usize,
+        /// Length found.
+        found: usize,
+    },
+}
+
+/// An axle layout that does not define a half-car.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum LayoutError {
+    /// Fewer than two axles: the pitch of the hull would be unrestrained.
+    #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::MAX_AXLES)]
+    Count {
+        /// Number of axles given.
+        found: usize,
+    },
+    /// A position that is NaN or infinite.
+    #[error("axles[{}] = {value}: allowed is a finite distance from the centre of gravity in m", index + 1)]
+    NonFinite {
+        /// 0-based index.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// Two axles at one position.
+    #[error("axles[{}] = {value} m repeats axles[{}]: allowed is distinct positions", index + 1, index)]
+    Duplicate {
+        /// 0-based index of the second of the pair.
+        index: usize,
+        /// The position.
+        value: f64,
+    },
+    /// Positions not listed front to rear.
+    #[error("axles[{}] = {value} m is ahead of axles[{}] = {previous} m: allowed is strictly decreasing positions, front (+) to rear (-)", index + 1, index)]
+    Unsorted {
+        /// 0-based index.
+        index: usize,
+        /// The position.
+        value: f64,
+        /// The position before it.
+        previous: f64,
+    },
+    /// Per-axle parameters for another number of axles.
+    #[error("parameters are for {params} axles but the layout has {axles}")]
+    ParamsMismatch {
+        /// Axles in the layout.
+        axles: usize,
+        /// Axles in the parameters.
+        params: usize,
+    },
+    /// The parameters themselves are not physical.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+/// Why a simulation could not run, or stopped.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum SimError {
+    /// An option outside its range.
+    #[error("{field} = {value}: allowed range is {allowed}")]
+    InvalidOption {
+        /// Option name, as the CLI flag names it (`speed`, `dt`, `t-end`, ...).
+        field: &'static str,
+        /// The value.
+        value: f64,
+        /// The allowed range with its unit.
+        allowed: String,
+    },
+    /// An RK4 step past the stability limit of the model: the numbers would grow without bound.
+    #[error(
+        "dt = {dt} s is above the RK4 stability limit of this model, {limit:.4e} s (from its fastest eigenvalue): allowed is dt <= {limit:.4e} s"
+    )]
+    StepAboveStabilityLimit {
+        /// The step asked for, s.
+        dt: f64,
+        /// The largest stable step, s.
+        limit: f64,
+    },
+    /// The exact method needs a road that is linear between breakpoints.
+    #[error(
+        "method exact needs a piecewise-linear road (step, ramp, sampled); road `{road}` is not: use rk4 or dopri5"
+    )]
+    NotPiecewiseLinear {
+        /// The road's name.
+        road: String,
+    },
+    /// The adaptive integrator could not meet its tolerance.
+    #[error("dopri5 step size fell to {h:e} s at t = {t} s: the tolerance cannot be met")]
+    StepSizeUnderflow {
+        /// Time reached, s.
+        t: f64,
+        /// Step size, s.
+        h: f64,
+    },
+    /// The state stopped being finite.
+    #[error("state {component} became {value} at t = {t} s")]
+    NonFinite {
+        /// Time, s.
+        t: f64,
+        /// State component name (`bounce`, `zw2`, ...).
+        component: String,
+        /// The value.
+        value: f64,
+    },
+    /// The model's parameters are not physical.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}

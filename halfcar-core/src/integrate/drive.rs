@@ -1,0 +1,119 @@
+//! What every integrator shares: the output grid, the breakpoints it must not step across, the
+//! road under each wheel, and the hand-over of samples to the observer.
+
+use crate::error::SimError;
+use crate::integrate::SimOptions;
+use crate::model::{Model, state_names};
+use crate::response::{Observer, Sample};
+use crate::road::{Excitation, Road};
+
+pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
+    pub model: &'a M,
+    pub opts: &'a SimOptions,
+    exc: Excitation<'a, R>,
+    pieces: M::Wheels<usize>,
+    pub road: M::Wheels<f64>,
+    breakpoints: Vec<f64>,
+    cursor: usize,
+    /// Breakpoints closer than this to a step's end are taken as on it.
+    tol: f64,
+}
+
+impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
+    pub fn new(model: &'a M, road: &'a R, opts: &'a SimOptions) -> Self {
+        let exc = Excitation::new(road, opts.speed, model.positions());
+        let t_last = opts.steps() as f64 * opts.dt;
+        Drive {
+            breakpoints: exc.breakpoint_times(0.0, t_last + opts.dt),
+            exc,
+            pieces: model.zero_wheels(),
+            road: model.zero_wheels(),
+            model,
+            opts,
+            cursor: 0,
+            tol: 1e-9 * opts.dt,
+        }
+    }
+
+    /// Output time `k`: computed, never accumulated.
+    #[inline]
+    pub fn time(&self, k: usize) -> f64 {
+        k as f64 * self.opts.dt
+    }
+
+    /// The end of the smooth stretch that starts at `s`, no later than `b`: the first breakpoint
+    /// clearly inside `(s, b)`, else `b`. Calls must come with `s` non-decreasing.
+    #[inline]
+    pub fn stretch_end(&mut self, s: f64, b: f64) -> f64 {
+        while self.cursor < self.breakpoints.len() && self.breakpoints[self.cursor] <= s + self.tol
+        {
+            self.cursor += 1;
+        }
+        match self.breakpoints.get(self.cursor) {
+            Some(&t) if t < b - self.tol => t,
+            _ => b,
+        }
+    }
+
+    /// Fixes the road piece of every wheel for a step from `a` to `b` that crosses no breakpoint.
+    #[inline]
+    pub fn enter(&mut self, a: f64, b: f64) {
+        self.exc.pieces(a, b, self.pieces.as_mut());
+    }
+
+    /// Road heights at `t` on the current pieces, into `self.road`.
+    #[inline]
+    pub fn road_at(&mut self, t: f64) {
+        self.exc
+            .heights(t, self.pieces.as_ref(), self.road.as_mut());
+    }
+
+    /// `ẋ` at `t` on the current pieces.
+    #[inline]
+    pub fn eval(&mut self, t: f64, x: &M::State, dx: &mut M::State) {
+        self.road_at(t);
+        self.model.derivative(x, &self.road, dx);
+    }
+
+    /// Hands a sample to the observer after checking the state is finite. `self.road` must hold
+    /// the heights at `t` that `rate` was computed with.
+    pub fn emit<O: Observer>(
+        &self,
+        t: f64,
+        x: &M::State,
+        rate: &M::State,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
+        let state = x.as_ref();
+        if let Some(j) = state.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite {
+                t,
+                component: state_names(self.model.axles())[j].clone(),
+                value: state[j],
+            });
+        }
+        observer.observe(&Sample {
+            t,
+            state,
+            rate: rate.as_ref(),
+            road: self.road.as_ref(),
+            positions: self.model.positions(),
+            tyre_stiffness: self.model.tyre_stiffness(),
+        });
+        Ok(())
+    }
+
+    /// Emits the sample at output time `t` with the road just after `t`.
+    pub fn emit_at<O: Observer>(
+        &mut self,
+        t: f64,
+        x: &M::State,
+        rate: &mut M::State,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
+        let e = self.stretch_end(t, t + self.opts.dt);
+        self.enter(t, e);
+        self.eval(t, x, rate);
+        self.emit(t, x, rate, observer)
+    }
+}

@@ -1,0 +1,172 @@
+//! Time integration of a model over a road: classic RK4 (the paper's method), adaptive
+//! Dormand-Prince 5(4), and the exact matrix-exponential solution. All three step from one
+//! breakpoint-aware driver and hand their samples to one [`Observer`].
+
+mod dopri5;
+mod drive;
+mod exact;
+mod rk4;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::SimError;
+use crate::model::Model;
+use crate::response::{Observer, Response};
+use crate::road::Road;
+use drive::Drive;
+
+/// How to integrate the equations of motion.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Classic fourth-order Runge-Kutta at the fixed step `dt`, split at every wheel's breakpoint.
+    #[default]
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4) with error control (`rtol`, `atol`) and dense output at `dt`.
+    Dopri5,
+    /// Matrix-exponential discretisation with a first-order hold on the road: exact to rounding
+    /// for roads linear between breakpoints.
+    Exact,
+}
+
+impl Method {
+    /// The method's name as the CLI spells it.
+    ///
+    /// ```
+    /// assert_eq!(halfcar_core::Method::Dopri5.name(), "dopri5");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+            Method::Exact => "exact",
+        }
+    }
+}
+
+/// What to simulate: speed, duration, output step and method. SI units.
+///
+/// ```
+/// let o = halfcar_core::SimOptions::default();
+/// assert_eq!((o.t_end, o.dt), (10.0, 1e-3));
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SimOptions {
+    /// Vehicle speed, m/s (> 0).
+    pub speed: f64,
+    /// End time, s; the run starts at 0 from equilibrium.
+    pub t_end: f64,
+    /// Output step (and RK4 step), s.
+    pub dt: f64,
+    /// Integration method.
+    pub method: Method,
+    /// Relative tolerance of `dopri5`.
+    pub rtol: f64,
+    /// Absolute tolerance of `dopri5` (m, rad and their rates).
+    pub atol: f64,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        SimOptions {
+            speed: 40.0 / 3.6,
+            t_end: 10.0,
+            dt: 1e-3,
+            method: Method::Rk4,
+            rtol: 1e-9,
+            atol: 1e-12,
+        }
+    }
+}
+
+impl SimOptions {
+    /// Number of output intervals: samples are at `k dt` for `k = 0 ..= steps()`.
+    pub fn steps(&self) -> usize {
+        (self.t_end / self.dt + 1e-9).floor() as usize
+    }
+
+    /// Checks the options against `model`: speed, dt and t-end positive and finite, dt <= t-end,
+    /// tolerances positive, and for RK4 dt within the model's stability limit.
+    pub fn validate<M: Model>(&self, model: &M) -> Result<(), SimError> {
+        let bad = |field, value, allowed: &str| SimError::InvalidOption {
+            field,
+            value,
+            allowed: allowed.into(),
+        };
+        if !(self.speed.is_finite() && self.speed > 0.0) {
+            return Err(bad("speed", self.speed, "finite and > 0 m/s"));
+        }
+        if !(self.t_end.is_finite() && self.t_end > 0.0) {
+            return Err(bad("t-end", self.t_end, "finite and > 0 s"));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(bad("dt", self.dt, "finite and > 0 s"));
+        }
+        if self.dt > self.t_end {
+            return Err(bad("dt", self.dt, &format!("<= t-end = {} s", self.t_end)));
+        }
+        if self.method == Method::Dopri5 {
+            if !(self.rtol.is_finite() && self.rtol > 0.0) {
+                return Err(bad("rtol", self.rtol, "finite and > 0"));
+            }
+            if !(self.atol.is_finite() && self.atol > 0.0) {
+                return Err(bad("atol", self.atol, "finite and > 0"));
+            }
+        }
+        if self.method == Method::Rk4 {
+            let limit = model.matrices().rk4_stability_limit();
+            if self.dt > limit {
+                return Err(SimError::StepAboveStabilityLimit { dt: self.dt, limit });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Simulates `model` from equilibrium over `road` and hands each output sample, at `t = k dt`, to
+/// `observer`.
+///
+/// ```
+/// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
+/// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
+/// let mut peaks = Metrics::default();
+/// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
+/// assert!(peaks.get("bounce").unwrap().max > 0.1);
+/// ```
+pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
+    model: &M,
+    road: &R,
+    opts: &SimOptions,
+    observer: &mut O,
+) -> Result<(), SimError> {
+    opts.validate(model)?;
+    if opts.method == Method::Exact && !road.is_piecewise_linear() {
+        return Err(SimError::NotPiecewiseLinear { road: road.name() });
+    }
+    let mut drive = Drive::new(model, road, opts);
+    match opts.method {
+        Method::Rk4 => rk4::run(&mut drive, observer)?,
+        Method::Dopri5 => dopri5::run(&mut drive, observer)?,
+        Method::Exact => exact::run(&mut drive, observer)?,
+    }
+    observer.finish();
+    Ok(())
+}
+
+/// Simulates and keeps every sample: [`simulate`] into a [`Response`].
+///
+/// ```
+/// use halfcar_core::{record, RuntimeModel, SimOptions, road::Step};
+/// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+/// let r = record(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, t_end: 1.0, ..Default::default() }).unwrap();
+/// assert_eq!(r.len(), 1001);
+/// ```
+pub fn record<M: Model, R: Road + ?Sized>(
+    model: &M,
+    road: &R,
+    opts: &SimOptions,
+) -> Result<Response, SimError> {
+    let mut response = Response::new(model.axles());
+    simulate(model, road, opts, &mut response)?;
+    Ok(response)
+}

@@ -1,0 +1,174 @@
+//! The linear system behind every model: `M q̈ + C q̇ + K q = B z_r`, and its state-space form.
+
+use nalgebra::{Complex, DMatrix};
+
+use crate::params::Params;
+
+/// Mass, damping, stiffness and road-input matrices of an N-axle half-car, over the degrees of
+/// freedom `q = [Zb, θ, Zw_1 .. Zw_N]` (m, rad, m).
+///
+/// `mass`, `damping` and `stiffness` are `(N+2) x (N+2)` and symmetric; `road` is `(N+2) x N` and
+/// maps the road heights under the wheels (m) to generalised forces (N): `road[(2+i, i)] = Kw_i`.
+///
+/// ```
+/// use halfcar_core::{Params, SystemMatrices};
+/// let m = SystemMatrices::assemble(&[2.38, -2.38], &Params::paper(2));
+/// assert_eq!(m.mass[(0, 0)], 11_000.0);
+/// assert_eq!(m.stiffness[(0, 0)], 400_000.0); // two suspension springs in parallel
+/// assert_eq!(m.stiffness[(1, 1)], 2.0 * 200_000.0 * 2.38 * 2.38);
+/// assert_eq!(m.road[(2, 0)], 1_250_000.0);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct SystemMatrices {
+    /// Mass matrix, diagonal: `mb`, `iy`, `mw_i` (kg, kg·m², kg).
+    pub mass: DMatrix<f64>,
+    /// Damping matrix (N·s/m and its rotational forms).
+    pub damping: DMatrix<f64>,
+    /// Stiffness matrix (N/m and its rotational forms).
+    pub stiffness: DMatrix<f64>,
+    /// Road-input matrix, N/m.
+    pub road: DMatrix<f64>,
+}
+
+impl SystemMatrices {
+    /// Assembles the matrices of the layout `positions` (m) with parameters `p`.
+    #[track_caller]
+    pub fn assemble(positions: &[f64], p: &Params) -> Self {
+        let n = positions.len();
+        assert_eq!(n, p.axles(), "one parameter set per axle");
+        let dof = n + 2;
+        let mut mass = DMatrix::zeros(dof, dof);
+        let mut damping = DMatrix::zeros(dof, dof);
+        let mut stiffness = DMatrix::zeros(dof, dof);
+        let mut road = DMatrix::zeros(dof, n);
+        mass[(0, 0)] = p.mb;
+        mass[(1, 1)] = p.iy;
+        for (i, &l) in positions.iter().enumerate() {
+            let w = 2 + i;
+            mass[(w, w)] = p.mw[i];
+            // The suspension acts on the deflection g·q = Zb + l θ - Zw_i.
+            let g = [(0, 1.0), (1, l), (w, -1.0)];
+            for &(r, gr) in &g {
+                for &(c, gc) in &g {
+                    stiffness[(r, c)] += p.kb[i] * gr * gc;
+                    damping[(r, c)] += p.cb[i] * gr * gc;
+                }
+            }
+            stiffness[(w, w)] += p.kw[i];
+            road[(w, i)] = p.kw[i];
+        }
+        SystemMatrices {
+            mass,
+            damping,
+            stiffness,
+            road,
+        }
+    }
+
+    /// Number of degrees of freedom, N + 2.
+    pub fn dofs(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// State-space form `ẋ = A x + B z_r` over `x = [q, q̇]`: returns `(A, B)`.
+    ///
+    /// ```
+    /// use halfcar_core::{Params, SystemMatrices};
+    /// let (a, b) = SystemMatrices::assemble(&[1.0, -1.0], &Params::paper(2)).state_space();
+    /// assert_eq!((a.nrows(), b.ncols()), (8, 2));
+    /// assert_eq!(a[(0, 4)], 1.0);
+    /// ```
+    pub fn state_space(&self) -> (DMatrix<f64>, DMatrix<f64>) {
+        let n = self.dofs();
+        let axles = self.road.ncols();
+        let inv_m = DMatrix::from_diagonal(&self.mass.diagonal().map(|m| 1.0 / m));
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        a.view_mut((0, n), (n, n)).fill_with_identity();
+        a.view_mut((n, 0), (n, n))
+            .copy_from(&(-&inv_m * &self.stiffness));
+        a.view_mut((n, n), (n, n))
+            .copy_from(&(-&inv_m * &self.damping));
+        let mut b = DMatrix::zeros(2 * n, axles);
+        b.view_mut((n, 0), (n, axles))
+            .copy_from(&(&inv_m * &self.road));
+        (a, b)
+    }
+
+    /// Eigenvalues of the state matrix `A` (1/s), in no particular order.
+    pub fn eigenvalues(&self) -> Vec<Complex<f64>> {
+        let (a, _) = self.state_space();
+        a.complex_eigenvalues().iter().copied().collect()
+    }
+
+    /// The largest step (s) for which classic RK4 is stable on this system: the smallest, over the
+    /// eigenvalues λ of `A`, of the distance along the ray of λ to the edge of RK4's stability
+    /// region `|1 + z + z²/2 + z³/6 + z⁴/24| <= 1`.
+    ///
+    /// ```
+    /// use halfcar_core::{Params, SystemMatrices};
+    /// let limit = SystemMatrices::assemble(&[2.38, -2.38], &Params::paper(2)).rk4_stability_limit();
+    /// assert!(limit > 1e-3 && limit < 0.05);
+    /// ```
+    pub fn rk4_stability_limit(&self) -> f64 {
+        self.eigenvalues()
+            .into_iter()
+            .filter(|l| l.norm() > 0.0)
+            .map(|l| rk4_ray_limit(l / l.norm()) / l.norm())
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Distance r along the unit direction `d` at which `|R(r d)|` first exceeds 1 for RK4's
+/// amplification factor R; infinite never happens for a left-half-plane or imaginary direction.
+fn rk4_ray_limit(d: Complex<f64>) -> f64 {
+    let amp = |r: f64| {
+        let z = d * r;
+        (Complex::new(1.0, 0.0) + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0).norm()
+    };
+    // Near the imaginary axis |R| dips below 1 at once; scan for the first exit, then bisect.
+    let step = 1e-3;
+    let mut r = step;
+    while r < 4.0 {
+        if amp(r) > 1.0 + 1e-15 {
+            let (mut lo, mut hi) = (r - step, r);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if amp(mid) > 1.0 + 1e-15 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            return lo;
+        }
+        r += step;
+    }
+    // A right-half-plane direction is unstable at any step: report the smallest step scanned.
+    0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rk4_limits_on_the_axes_match_the_textbook() {
+        // Real axis: 2.7853; imaginary axis: 2 sqrt 2.
+        assert!((rk4_ray_limit(Complex::new(-1.0, 0.0)) - 2.785_293_563).abs() < 1e-6);
+        assert!((rk4_ray_limit(Complex::new(0.0, 1.0)) - 8f64.sqrt()).abs() < 2e-3);
+    }
+
+    #[test]
+    fn matrices_are_symmetric_and_statics_balance() {
+        let p = Params::paper(3);
+        let m = SystemMatrices::assemble(&[2.0, 0.5, -1.5], &p);
+        assert_eq!(m.stiffness, m.stiffness.transpose());
+        assert_eq!(m.damping, m.damping.transpose());
+        // Lifting everything by h is balanced by the road lifted by h: K·1 = B·1.
+        let ones_q = nalgebra::DVector::from_element(5, 1.0);
+        let ones_r = nalgebra::DVector::from_element(3, 1.0);
+        let mut lift = ones_q.clone();
+        lift[1] = 0.0;
+        assert!((&m.stiffness * &lift - &m.road * &ones_r).norm() < 1e-6);
+    }
+}

@@ -1,0 +1,165 @@
+//! The one trait that generated and runtime models share, and the layout of their state vector.
+//!
+//! State vector of an N-axle model, `2 (N + 2)` entries, SI units:
+//!
+//! | index | quantity | unit |
+//! |---|---|---|
+//! | 0 | hull bounce `Zb`, up positive | m |
+//! | 1 | hull pitch `θ`, nose up positive | rad |
+//! | 2 .. 2+N | wheel displacement `Zw_i`, up positive | m |
+//! | N+2 | bounce velocity | m/s |
+//! | N+3 | pitch rate | rad/s |
+//! | N+4 .. 2N+4 | wheel velocities | m/s |
+//!
+//! Displacements are measured from static equilibrium (gravity excluded), so the zero state is the
+//! paper's initial condition.
+
+use core::fmt::Debug;
+
+use crate::error::{LayoutError, ParamError};
+use crate::matrices::SystemMatrices;
+use crate::params::Params;
+
+/// The largest number of axles a layout may have.
+pub const MAX_AXLES: usize = 64;
+
+/// Number of mechanical degrees of freedom of an N-axle half-car: bounce, pitch and N wheels.
+///
+/// ```
+/// assert_eq!(halfcar_core::dofs(4), 6);
+/// ```
+pub const fn dofs(axles: usize) -> usize {
+    axles + 2
+}
+
+/// Length of the state vector of an N-axle half-car: positions, then velocities.
+///
+/// ```
+/// assert_eq!(halfcar_core::states(4), 12);
+/// ```
+pub const fn states(axles: usize) -> usize {
+    2 * dofs(axles)
+}
+
+/// A half-car model: its axle layout, parameters and equations of motion `ẋ = f(x, z_r)`.
+///
+/// Implemented by the types that [`halfcar!`](crate::halfcar) generates (fixed arrays, unrolled
+/// equations) and by [`RuntimeModel`](crate::RuntimeModel) (any N, loops). Integrators, roads and
+/// outputs are written once against this trait.
+///
+/// ```
+/// use halfcar_core::{Model, RuntimeModel};
+/// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+/// let x = car.zero_state();
+/// let mut dx = car.zero_state();
+/// let road = car.zero_wheels::<f64>();
+/// car.derivative(&x, &road, &mut dx);
+/// assert!(dx.iter().all(|&d| d == 0.0)); // equilibrium
+/// ```
+pub trait Model: Clone + Debug + Send + Sync {
+    /// State vector storage: `[f64; 2(N+2)]` for generated models, `Vec<f64>` for the runtime one.
+    type State: AsRef<[f64]> + AsMut<[f64]> + Clone + Debug + Send + Sync;
+    /// One value per wheel: `[T; N]` or `Vec<T>`.
+    type Wheels<T: Copy + Default + Debug + Send + Sync + 'static>: AsRef<[T]>
+        + AsMut<[T]>
+        + Clone
+        + Debug
+        + Send
+        + Sync;
+
+    /// Axle positions, m from the centre of gravity, front positive, strictly decreasing.
+    fn positions(&self) -> &[f64];
+
+    /// Number of axles.
+    fn axles(&self) -> usize {
+        self.positions().len()
+    }
+
+    /// A copy of the parameters.
+    fn params(&self) -> Params;
+
+    /// Replaces the parameters after checking them (and their number of axles).
+    fn set_params(&mut self, params: &Params) -> Result<(), LayoutError>;
+
+    /// Replaces the damping coefficients, N·s/m, one per axle.
+    fn set_damping(&mut self, cb: &[f64]) -> Result<(), LayoutError> {
+        let mut p = self.params();
+        if cb.len() != p.axles() {
+            return Err(ParamError::Length {
+                field: "cb",
+                expected: p.axles(),
+                found: cb.len(),
+            }
+            .into());
+        }
+        p.cb.copy_from_slice(cb);
+        self.set_params(&p)
+    }
+
+    /// Tyre stiffness per axle, N/m (for the tyre-force outputs).
+    fn tyre_stiffness(&self) -> &[f64];
+
+    /// A zero state: static equilibrium.
+    fn zero_state(&self) -> Self::State;
+
+    /// A per-wheel buffer of `T::default()`.
+    fn zero_wheels<T: Copy + Default + Debug + Send + Sync + 'static>(&self) -> Self::Wheels<T>;
+
+    /// The equations of motion: writes `ẋ` for state `x` and road heights `road` (m, one per
+    /// wheel, under that wheel now).
+    fn derivative(&self, x: &Self::State, road: &Self::Wheels<f64>, dx: &mut Self::State);
+
+    /// Mass, damping, stiffness and road-input matrices of `M q̈ + C q̇ + K q = B z_r`.
+    fn matrices(&self) -> SystemMatrices {
+        SystemMatrices::assemble(self.positions(), &self.params())
+    }
+}
+
+/// Checks an axle layout: 2 to [`MAX_AXLES`] finite, distinct positions, strictly decreasing.
+///
+/// ```
+/// use halfcar_core::{check_layout, LayoutError};
+/// assert!(check_layout(&[2.38, 0.0, -2.38]).is_ok());
+/// assert!(matches!(check_layout(&[1.0, 1.0]), Err(LayoutError::Duplicate { index: 1, .. })));
+/// ```
+pub fn check_layout(positions: &[f64]) -> Result<(), LayoutError> {
+    if !(2..=MAX_AXLES).contains(&positions.len()) {
+        return Err(LayoutError::Count {
+            found: positions.len(),
+        });
+    }
+    for (index, &value) in positions.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(LayoutError::NonFinite { index, value });
+        }
+    }
+    for index in 1..positions.len() {
+        let (previous, value) = (positions[index - 1], positions[index]);
+        if value == previous {
+            return Err(LayoutError::Duplicate { index, value });
+        }
+        if value > previous {
+            return Err(LayoutError::Unsorted {
+                index,
+                value,
+                previous,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Names of the state components in state-vector order: `bounce`, `pitch`, `zw1..`, `bounce_rate`,
+/// `pitch_rate`, `vw1..`.
+///
+/// ```
+/// assert_eq!(halfcar_core::state_names(2), ["bounce", "pitch", "zw1", "zw2", "bounce_rate", "pitch_rate", "vw1", "vw2"]);
+/// ```
+pub fn state_names(axles: usize) -> Vec<String> {
+    let mut names = vec!["bounce".to_string(), "pitch".to_string()];
+    names.extend((1..=axles).map(|i| format!("zw{i}")));
+    names.push("bounce_rate".into());
+    names.push("pitch_rate".into());
+    names.extend((1..=axles).map(|i| format!("vw{i}")));
+    names
+}

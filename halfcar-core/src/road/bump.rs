@@ -1,0 +1,51 @@
+use super::{Road, RoadError, finite, positive};
+
+/// A half-sine bump of `height` m and `length` m starting at `x0` m: `h sin(π (x - x0) / L)`.
+///
+/// ```
+/// use halfcar_core::road::{HalfSineBump, Road};
+/// let b = HalfSineBump::new(0.1, 2.0, 5.0).unwrap();
+/// assert!((b.height(6.0) - 0.1).abs() < 1e-15);
+/// assert_eq!(b.height(8.0), 0.0);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct HalfSineBump {
+    height: f64,
+    length: f64,
+    at: [f64; 2],
+}
+
+impl HalfSineBump {
+    /// A bump of `height` m (negative: a dip) and `length` m (> 0) starting at `x0` m.
+    pub fn new(height: f64, length: f64, x0: f64) -> Result<Self, RoadError> {
+        let x0 = finite("x", x0, "m")?;
+        let length = positive("length", length, "m")?;
+        Ok(HalfSineBump {
+            height: finite("height", height, "m")?,
+            length,
+            at: [x0, x0 + length],
+        })
+    }
+}
+
+impl Road for HalfSineBump {
+    fn name(&self) -> String {
+        format!(
+            "bump(h={} m, length={} m, x={} m)",
+            self.height, self.length, self.at[0]
+        )
+    }
+    fn breakpoints(&self) -> &[f64] {
+        &self.at
+    }
+    fn piece_height(&self, piece: usize, x: f64) -> f64 {
+        if piece == 1 {
+            self.height * (core::f64::consts::PI * (x - self.at[0]) / self.length).sin()
+        } else {
+            0.0
+        }
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        false
+    }
+}

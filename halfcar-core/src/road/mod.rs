@@ -1,0 +1,126 @@
+//! Road profiles in space, z(x), and how each wheel meets them.
+//!
+//! A road is a height profile `z(x)` (m) over the distance `x` (m) that the front wheel has
+//! travelled from its start. At speed `v` wheel `i` is at `x = v t - (l_1 - l_i)`, so it meets
+//! every feature `(l_1 - l_i) / v` after the front wheel (the paper's τ_i, with the sign its
+//! eq. 6 misprints).
+//!
+//! A road is smooth between its *breakpoints* (where the height or its slope jumps). Integrators
+//! never step across one: they ask for the smooth *piece* a step lies in and evaluate that piece's
+//! formula, so a step at `x = 4.76` that rounding puts at `4.759999999` still sees the right side.
+
+mod bump;
+mod excitation;
+mod ramp;
+mod sampled;
+mod step;
+
+pub use bump::HalfSineBump;
+pub use excitation::Excitation;
+pub use ramp::Ramp;
+pub use sampled::Sampled;
+pub use step::Step;
+
+/// A road height profile z(x), m, over the front wheel's travel x, m.
+///
+/// Piece `j` is the stretch between `breakpoints()[j-1]` and `breakpoints()[j]` (piece 0 before
+/// the first breakpoint, the last piece after the last one).
+///
+/// ```
+/// use halfcar_core::road::{Road, Step};
+/// let step = Step::new(0.1, 10.0).unwrap();
+/// assert_eq!(step.breakpoints(), &[10.0]);
+/// assert_eq!(step.height(9.99), 0.0);
+/// assert_eq!(step.height(10.0), 0.1); // right-continuous
+/// assert_eq!(step.piece_height(0, 10.0), 0.0); // the left limit, from the piece before
+/// ```
+pub trait Road: Send + Sync + core::fmt::Debug {
+    /// A short name for messages and reports, e.g. `step(h=0.1 m, x=11.1 m)`.
+    fn name(&self) -> String;
+
+    /// Positions (m) where the profile is not smooth, strictly increasing.
+    fn breakpoints(&self) -> &[f64];
+
+    /// Height (m) at `x` (m) by the formula of piece `piece`, which holds on that piece's closed
+    /// stretch; used a little outside it, it extends that formula.
+    fn piece_height(&self, piece: usize, x: f64) -> f64;
+
+    /// Whether the profile is linear between breakpoints (what the exact integrator needs).
+    fn is_piecewise_linear(&self) -> bool;
+
+    /// The piece that holds `x`, taking a breakpoint itself with the piece after it.
+    fn piece_at(&self, x: f64) -> usize {
+        self.breakpoints().partition_point(|&b| b <= x)
+    }
+
+    /// Height at `x` (m), right-continuous at breakpoints.
+    fn height(&self, x: f64) -> f64 {
+        self.piece_height(self.piece_at(x), x)
+    }
+}
+
+impl<R: Road + ?Sized> Road for &R {
+    fn name(&self) -> String {
+        (**self).name()
+    }
+    fn breakpoints(&self) -> &[f64] {
+        (**self).breakpoints()
+    }
+    fn piece_height(&self, piece: usize, x: f64) -> f64 {
+        (**self).piece_height(piece, x)
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        (**self).is_piecewise_linear()
+    }
+}
+
+impl<R: Road + ?Sized> Road for Box<R> {
+    fn name(&self) -> String {
+        (**self).name()
+    }
+    fn breakpoints(&self) -> &[f64] {
+        (**self).breakpoints()
+    }
+    fn piece_height(&self, piece: usize, x: f64) -> f64 {
+        (**self).piece_height(piece, x)
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        (**self).is_piecewise_linear()
+    }
+}
+
+/// A road parameter outside its range.
+#[derive(Clone, Debug, thiserror::Error, PartialEq)]
+#[error("road {field} = {value}: allowed range is {allowed}")]
+pub struct RoadError {
+    /// Parameter name.
+    pub field: String,
+    /// The value.
+    pub value: f64,
+    /// The allowed range, with unit.
+    pub allowed: String,
+}
+
+pub(crate) fn finite(field: &str, value: f64, unit: &str) -> Result<f64, RoadError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(RoadError {
+            field: field.into(),
+            value,
+            allowed: format!("finite, in {unit}"),
+        })
+    }
+}
+
+pub(crate) fn positive(field: &str, value: f64, unit: &str) -> Result<f64, RoadError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(RoadError {
+            field: field.into(),
+            value,
+            allowed: format!("finite and > 0 {unit}"),
+        })
+    }
+}

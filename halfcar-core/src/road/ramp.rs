@@ -1,0 +1,51 @@
+use super::{Road, RoadError, finite, positive};
+
+/// A ramp rising (or falling) by `height` m over `length` m from `x0` m, flat after.
+///
+/// ```
+/// use halfcar_core::road::{Ramp, Road};
+/// let r = Ramp::new(0.2, 4.0, 10.0).unwrap();
+/// assert_eq!(r.height(12.0), 0.1);
+/// assert_eq!(r.height(20.0), 0.2);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ramp {
+    height: f64,
+    length: f64,
+    at: [f64; 2],
+}
+
+impl Ramp {
+    /// A ramp of `height` m over `length` m (> 0) starting at `x0` m.
+    pub fn new(height: f64, length: f64, x0: f64) -> Result<Self, RoadError> {
+        let x0 = finite("x", x0, "m")?;
+        let length = positive("length", length, "m")?;
+        Ok(Ramp {
+            height: finite("height", height, "m")?,
+            length,
+            at: [x0, x0 + length],
+        })
+    }
+}
+
+impl Road for Ramp {
+    fn name(&self) -> String {
+        format!(
+            "ramp(h={} m, length={} m, x={} m)",
+            self.height, self.length, self.at[0]
+        )
+    }
+    fn breakpoints(&self) -> &[f64] {
+        &self.at
+    }
+    fn piece_height(&self, piece: usize, x: f64) -> f64 {
+        match piece {
+            0 => 0.0,
+            1 => self.height * (x - self.at[0]) / self.length,
+            _ => self.height,
+        }
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        true
+    }
+}

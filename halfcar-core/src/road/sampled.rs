@@ -1,0 +1,90 @@
+use super::{Road, RoadError};
+
+/// A measured profile: heights at strictly increasing positions, linear between them, held flat
+/// at the first height before the first point and at the last height after the last.
+///
+/// ```
+/// use halfcar_core::road::{Road, Sampled};
+/// let r = Sampled::new(vec![0.0, 1.0, 3.0], vec![0.0, 0.02, -0.02]).unwrap();
+/// assert_eq!(r.height(2.0), 0.0);
+/// assert_eq!(r.height(10.0), -0.02);
+/// assert!(Sampled::new(vec![0.0, 0.0], vec![0.0, 1.0]).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sampled {
+    x: Vec<f64>,
+    z: Vec<f64>,
+}
+
+impl Sampled {
+    /// A profile through the points `(x[k], z[k])` (m): at least two, finite, x strictly increasing.
+    pub fn new(x: Vec<f64>, z: Vec<f64>) -> Result<Self, RoadError> {
+        let bad = |field: String, value: f64, allowed: &str| RoadError {
+            field,
+            value,
+            allowed: allowed.into(),
+        };
+        if x.len() != z.len() || x.len() < 2 {
+            return Err(bad(
+                "points".into(),
+                x.len().min(z.len()) as f64,
+                "at least 2 (x, z) pairs",
+            ));
+        }
+        for k in 0..x.len() {
+            if !x[k].is_finite() {
+                return Err(bad(format!("x[{}]", k + 1), x[k], "finite, in m"));
+            }
+            if !z[k].is_finite() {
+                return Err(bad(format!("z[{}]", k + 1), z[k], "finite, in m"));
+            }
+            if k > 0 && x[k] <= x[k - 1] {
+                return Err(bad(
+                    format!("x[{}]", k + 1),
+                    x[k],
+                    &format!("strictly greater than x[{}] = {} m", k, x[k - 1]),
+                ));
+            }
+        }
+        Ok(Sampled { x, z })
+    }
+
+    /// Positions of the points, m.
+    pub fn positions(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Heights of the points, m.
+    pub fn heights(&self) -> &[f64] {
+        &self.z
+    }
+}
+
+impl Road for Sampled {
+    fn name(&self) -> String {
+        format!(
+            "sampled({} points, x={}..{} m)",
+            self.x.len(),
+            self.x[0],
+            self.x[self.x.len() - 1]
+        )
+    }
+    fn breakpoints(&self) -> &[f64] {
+        &self.x
+    }
+    fn piece_height(&self, piece: usize, x: f64) -> f64 {
+        let n = self.x.len();
+        if piece == 0 {
+            self.z[0]
+        } else if piece >= n {
+            self.z[n - 1]
+        } else {
+            let (x0, x1) = (self.x[piece - 1], self.x[piece]);
+            let (z0, z1) = (self.z[piece - 1], self.z[piece]);
+            z0 + (z1 - z0) * (x - x0) / (x1 - x0)
+        }
+    }
+    fn is_piecewise_linear(&self) -> bool {
+        true
+    }
+}
