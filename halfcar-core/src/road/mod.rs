@@ -13,12 +13,14 @@ mod bump;
 mod excitation;
 mod ramp;
 mod sampled;
+mod spec;
 mod step;
 
 pub use bump::HalfSineBump;
 pub use excitation::Excitation;
 pub use ramp::Ramp;
 pub use sampled::Sampled;
+pub use spec::{ROAD_KINDS, RoadSpec};
 pub use step::Step;
 
 /// A road height profile z(x), m, over the front wheel's travel x, m.
