@@ -34,6 +34,7 @@ mod params;
 pub mod response;
 pub mod road;
 mod runtime;
+pub mod sensitivity;
 
 pub use error::{LayoutError, ParamError, SimError};
 pub use fixed::FixedParams;
