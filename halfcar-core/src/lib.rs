@@ -25,6 +25,7 @@
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
 //! ```
 
+pub mod cases;
 pub mod error;
 mod fixed;
 pub mod integrate;
