@@ -1,1 +1,24 @@
+//! # halfcar-modal
+//!
+//! Modal analysis and frequency response of halfcar models, with faer doing the linear algebra.
+//! Everything is written once against [`halfcar_core::Model`] and reads the model's
+//! `M q̈ + C q̇ + K q = B z_r` from [`Model::matrices`](halfcar_core::Model::matrices).
+//!
+//! - [`undamped_modes`]: natural frequencies (Hz, ascending), mass-normalised shapes and their kind
+//!   (bounce, pitch, wheel-hop, coupled) from `K φ = ω² M φ`.
+//!
+//! ```
+//! use halfcar_core::RuntimeModel;
+//! let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+//! let modes = halfcar_modal::undamped_modes(&car).unwrap();
+//! assert_eq!(modes[0].kind.to_string(), "bounce"); // 0.89 Hz, just below pitch at 0.93 Hz
+//! ```
 
+mod cluster;
+pub mod error;
+pub mod kind;
+pub mod modes;
+
+pub use error::ModalError;
+pub use kind::{DOMINANT_SHARE, EnergyFractions, ModeKind, WHEEL_SHARE, WheelPhase, axle_list};
+pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};

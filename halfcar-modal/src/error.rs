@@ -1,0 +1,57 @@
+//! Typed errors of modal analysis and frequency response.
+
+use thiserror::Error;
+
+/// Why a modal analysis or a frequency response could not be computed.
+///
+/// ```
+/// use halfcar_modal::ModalError;
+/// let e = ModalError::InvalidOption { field: "speed", value: -1.0, allowed: "finite and > 0 m/s".into() };
+/// assert_eq!(e.to_string(), "speed = -1: allowed range is finite and > 0 m/s");
+/// ```
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum ModalError {
+    /// An eigensolver reached its iteration limit.
+    #[error("the {problem} eigensolver did not converge")]
+    NoConvergence {
+        /// Which problem: `undamped (symmetric)` or `damped (state matrix)`.
+        problem: &'static str,
+    },
+    /// A mass-matrix diagonal entry that is not finite and positive: `M^-1/2` does not exist.
+    #[error("mass[{index}] = {value}: allowed range is finite and > 0 (kg or kg·m²)")]
+    NonPositiveMass {
+        /// 0-based degree of freedom (0 bounce, 1 pitch, 2.. wheels).
+        index: usize,
+        /// The diagonal entry.
+        value: f64,
+    },
+    /// A mass matrix with an off-diagonal entry: the reduction to a standard problem assumes a
+    /// diagonal `M`.
+    #[error("mass[({row}, {col})] = {value}: allowed is a diagonal mass matrix")]
+    MassNotDiagonal {
+        /// Row.
+        row: usize,
+        /// Column.
+        col: usize,
+        /// The entry.
+        value: f64,
+    },
+    /// An option outside its range; `field` is spelled as the CLI flag.
+    #[error("{field} = {value}: allowed range is {allowed}")]
+    InvalidOption {
+        /// Option name (`speed`, `f-min`, `f-max`, `points`).
+        field: &'static str,
+        /// The value.
+        value: f64,
+        /// The allowed range, with its unit.
+        allowed: String,
+    },
+    /// The dynamic stiffness `K - ω²M + iωC` was singular (undamped resonance hit exactly).
+    #[error(
+        "the dynamic stiffness is singular at f = {f_hz} Hz (an undamped resonance on the grid): move the grid or add damping"
+    )]
+    Singular {
+        /// Frequency, Hz.
+        f_hz: f64,
+    },
+}
