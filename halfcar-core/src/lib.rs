@@ -25,6 +25,10 @@
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
 //! ```
 
+// The code `halfcar!` generates names `::halfcar_core::__private`; this makes that path resolve
+// inside this crate too (for the presets).
+extern crate self as halfcar_core;
+
 pub mod cases;
 pub mod error;
 mod fixed;
@@ -32,6 +36,7 @@ pub mod integrate;
 mod matrices;
 pub mod model;
 mod params;
+pub mod presets;
 pub mod response;
 pub mod road;
 mod runtime;
@@ -44,6 +49,7 @@ pub use integrate::{Method, SimOptions, record, simulate};
 pub use matrices::SystemMatrices;
 pub use model::{MAX_AXLES, Model, check_layout, dofs, state_names, states};
 pub use params::{AxleParams, Params};
+pub use presets::{Paper4x4, Paper6x6, Paper8x8, Vehicle};
 pub use response::{Channel, ChannelMetrics, Metrics, Observer, Response, Sample, channels};
 pub use runtime::RuntimeModel;
 

@@ -1,0 +1,193 @@
+//! The three layouts of Table 1 of the paper as generated models, and [`Vehicle`], which holds any
+//! of them or a [`RuntimeModel`] so that a layout chosen at run time (a CLI flag, a file) can still
+//! run the unrolled code.
+//!
+//! Generic code written against [`Model`] runs on a [`Vehicle`] through
+//! [`with_vehicle!`](crate::with_vehicle):
+//!
+//! ```
+//! use halfcar_core::{Model, Vehicle, with_vehicle};
+//! fn tyre_total<M: Model>(m: &M) -> f64 {
+//!     m.tyre_stiffness().iter().sum()
+//! }
+//! let v = Vehicle::preset("6x6").unwrap();
+//! assert_eq!(with_vehicle!(v, m => tyre_total(m)), 3.0 * 1_250_000.0);
+//! ```
+
+use crate::error::LayoutError;
+use crate::model::Model;
+use crate::runtime::RuntimeModel;
+
+halfcar_macros::halfcar! {
+    /// The paper's 4x4: two axles, at 2.38 m ahead of and 2.38 m behind the centre of gravity,
+    /// with the parameters of Table 1.
+    ///
+    /// ```
+    /// use halfcar_core::{Model, Paper4x4};
+    /// let car = Paper4x4::paper();
+    /// assert_eq!(car.positions(), &[2.38, -2.38]);
+    /// assert_eq!((Paper4x4::AXLES, Paper4x4::STATES), (2, 8));
+    /// ```
+    pub struct Paper4x4 { axles: [2.38, -2.38] }
+}
+
+halfcar_macros::halfcar! {
+    /// The paper's 6x6: the 4x4's axles and a third one at the centre of gravity (which therefore
+    /// exerts no pitch moment), with the parameters of Table 1.
+    ///
+    /// ```
+    /// use halfcar_core::{Model, Paper6x6};
+    /// let car = Paper6x6::paper();
+    /// assert_eq!(car.positions(), &[2.38, 0.0, -2.38]);
+    /// assert!(Paper6x6::equations().contains("F2 = Kb2·(Zb − Zw2)"));
+    /// ```
+    pub struct Paper6x6 { axles: [2.38, 0, -2.38] }
+}
+
+halfcar_macros::halfcar! {
+    /// The paper's 8x8: axles at 2.38, 0.79, -0.79 and -2.38 m (l_1 .. l_4 of Table 1), with the
+    /// parameters of Table 1.
+    ///
+    /// ```
+    /// use halfcar_core::{Model, Paper8x8};
+    /// let car = Paper8x8::default();
+    /// assert_eq!(car.positions(), &[2.38, 0.79, -0.79, -2.38]);
+    /// assert_eq!(car.mass_matrix()[(1, 1)], 57_499.2);
+    /// ```
+    pub struct Paper8x8 { axles: [2.38, 0.79, -0.79, -2.38] }
+}
+
+/// A model whose layout is picked at run time: one of the generated presets (unrolled equations)
+/// or a [`RuntimeModel`] (any layout, loops).
+///
+/// ```
+/// use halfcar_core::Vehicle;
+/// let v = Vehicle::preset("8x8").unwrap();
+/// assert!(matches!(v, Vehicle::Paper8x8(_)));
+/// assert_eq!(v.axles(), 4);
+/// assert!(Vehicle::preset("10x10").is_none());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub enum Vehicle {
+    /// The generated 4x4 of Table 1.
+    Paper4x4(Paper4x4),
+    /// The generated 6x6 of Table 1.
+    Paper6x6(Paper6x6),
+    /// The generated 8x8 of Table 1.
+    Paper8x8(Paper8x8),
+    /// Any layout, evaluated with loops.
+    Runtime(RuntimeModel),
+}
+
+impl Vehicle {
+    /// The names [`Vehicle::preset`] and [`Vehicle::runtime_preset`] accept.
+    ///
+    /// ```
+    /// use halfcar_core::Vehicle;
+    /// assert!(Vehicle::PRESETS.iter().all(|name| Vehicle::preset(name).is_some()));
+    /// ```
+    pub const PRESETS: [&'static str; 3] = ["4x4", "6x6", "8x8"];
+
+    /// The generated model of the Table 1 layout `name` (`"4x4"`, `"6x6"` or `"8x8"`), with the
+    /// parameters of Table 1; `None` for any other name.
+    ///
+    /// ```
+    /// use halfcar_core::Vehicle;
+    /// assert_eq!(Vehicle::preset("6x6").unwrap().positions(), &[2.38, 0.0, -2.38]);
+    /// ```
+    pub fn preset(name: &str) -> Option<Vehicle> {
+        match name {
+            "4x4" => Some(Vehicle::Paper4x4(Paper4x4::paper())),
+            "6x6" => Some(Vehicle::Paper6x6(Paper6x6::paper())),
+            "8x8" => Some(Vehicle::Paper8x8(Paper8x8::paper())),
+            _ => None,
+        }
+    }
+
+    /// The same layouts and parameters as [`Vehicle::preset`], as a [`RuntimeModel`].
+    ///
+    /// ```
+    /// use halfcar_core::Vehicle;
+    /// let runtime = Vehicle::runtime_preset("4x4").unwrap();
+    /// assert!(matches!(runtime, Vehicle::Runtime(_)));
+    /// assert_eq!(runtime.positions(), Vehicle::preset("4x4").unwrap().positions());
+    /// ```
+    pub fn runtime_preset(name: &str) -> Option<Vehicle> {
+        let positions = match name {
+            "4x4" => &Paper4x4::POSITIONS[..],
+            "6x6" => &Paper6x6::POSITIONS[..],
+            "8x8" => &Paper8x8::POSITIONS[..],
+            _ => return None,
+        };
+        let model: Result<RuntimeModel, LayoutError> = RuntimeModel::paper(positions);
+        Some(Vehicle::Runtime(
+            model.expect("the Table 1 layouts are valid"),
+        ))
+    }
+
+    /// Number of axles.
+    ///
+    /// ```
+    /// assert_eq!(halfcar_core::Vehicle::preset("4x4").unwrap().axles(), 2);
+    /// ```
+    pub fn axles(&self) -> usize {
+        self.positions().len()
+    }
+
+    /// Axle positions, m from the centre of gravity, front positive, strictly decreasing.
+    ///
+    /// ```
+    /// assert_eq!(halfcar_core::Vehicle::preset("8x8").unwrap().positions()[1], 0.79);
+    /// ```
+    pub fn positions(&self) -> &[f64] {
+        crate::with_vehicle!(self, m => m.positions())
+    }
+}
+
+/// Runs `body` with `m` bound to a reference to the concrete model inside a [`Vehicle`], so that
+/// generic code (`fn f<M: Model>(m: &M)`) runs on whichever model the vehicle holds, monomorphised
+/// for each.
+///
+/// `vehicle` may be a `Vehicle` or a reference to one; it is matched by reference, so it is not
+/// moved.
+///
+/// ```
+/// use halfcar_core::{Model, Vehicle, with_vehicle};
+/// fn states<M: Model>(m: &M) -> usize {
+///     m.zero_state().as_ref().len()
+/// }
+/// let generated = Vehicle::preset("8x8").unwrap();
+/// let runtime = Vehicle::runtime_preset("8x8").unwrap();
+/// assert_eq!(with_vehicle!(&generated, m => states(m)), 12);
+/// assert_eq!(with_vehicle!(runtime, m => states(m)), 12);
+/// assert_eq!(generated.axles(), 4); // not moved
+/// ```
+#[macro_export]
+macro_rules! with_vehicle {
+    ($vehicle:expr, $m:ident => $body:expr) => {
+        match &$vehicle {
+            $crate::presets::Vehicle::Paper4x4($m) => $body,
+            $crate::presets::Vehicle::Paper6x6($m) => $body,
+            $crate::presets::Vehicle::Paper8x8($m) => $body,
+            $crate::presets::Vehicle::Runtime($m) => $body,
+        }
+    };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn generated_and_runtime_presets_hold_the_same_layout_and_parameters() {
+        for name in Vehicle::PRESETS {
+            let generated = Vehicle::preset(name).unwrap();
+            let runtime = Vehicle::runtime_preset(name).unwrap();
+            assert_eq!(generated.positions(), runtime.positions(), "{name}");
+            let params = |v: &Vehicle| with_vehicle!(v, m => m.params());
+            assert_eq!(params(&generated), params(&runtime), "{name}");
+            assert_eq!(params(&generated), crate::Params::paper(generated.axles()));
+        }
+        assert!(Vehicle::runtime_preset("2x2").is_none());
+    }
+}
