@@ -1,0 +1,48 @@
+//! One module per subcommand; shared flags live here.
+
+pub mod simulate;
+
+use crate::error::{CliError, CliResult};
+
+/// Parses a speed in km/h: finite and > 0.
+pub fn speed_kmh(text: &str) -> Result<f64, String> {
+    let v: f64 = text.trim().parse().map_err(|_| {
+        format!("`{text}` is not a number; allowed is a speed in km/h, finite and > 0")
+    })?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a speed in km/h, finite and > 0"))
+    }
+}
+
+/// Parses a positive, finite number of seconds.
+pub fn seconds(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number; allowed is a time in s, finite and > 0"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a time in s, finite and > 0"))
+    }
+}
+
+/// Parses a road spec (see `halfcar_core::road::RoadSpec`).
+pub fn road(text: &str) -> Result<halfcar_core::road::RoadSpec, String> {
+    text.parse()
+        .map_err(|e: halfcar_core::road::RoadError| e.to_string())
+}
+
+/// The extension of a plot path: `svg` or `png`.
+pub fn plot_format(path: &std::path::Path) -> CliResult<&'static str> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => Ok("svg"),
+        Some("png") => Ok("png"),
+        _ => Err(CliError::input(format!(
+            "--plot {}: allowed is a file name ending in .svg or .png",
+            path.display()
+        ))),
+    }
+}

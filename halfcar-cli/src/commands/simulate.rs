@@ -1,0 +1,305 @@
+//! `halfcar simulate`: one vehicle over one road at one speed, as CSV, JSON, a summary or a plot.
+
+use std::io::{self, Write};
+use std::path::PathBuf;
+
+use halfcar_core::road::{Road, RoadSpec};
+use halfcar_core::{
+    Method, Metrics, Model, Observer, Response, Sample, SimOptions, channels, kmh, simulate,
+    with_vehicle,
+};
+
+use super::{plot_format, road, seconds, speed_kmh};
+use crate::error::{CliError, CliResult};
+use crate::output::{emit, write_file};
+use crate::plot::{Panel, Series, svg};
+use crate::progress::{Counting, bar};
+use crate::vehicle::VehicleArgs;
+
+/// Simulate a vehicle crossing a road at constant speed, from static equilibrium.
+///
+/// CSV columns (one row per output time t = k·dt): t (s), bounce (m, hull at the CG, up +),
+/// pitch (rad, nose up +), zw1..zwN (m, wheels), defl1..deflN (m, suspension deflection
+/// Zb + l·θ - Zw, extension +), ftyre1..ftyreN (N, tyre force change Kw·(zr - Zw), more load +),
+/// zr1..zrN (m, road under each wheel), bounce_accel (m/s^2), pitch_accel (rad/s^2).
+/// Axles are numbered front to rear from 1.
+///
+/// Examples:
+///   halfcar simulate --vehicle 8x8 --speed 40 > run.csv
+///   halfcar simulate --vehicle 4x4 --speed 10 --format summary
+///   halfcar simulate --axles=2.4,0.8,-0.8,-2.4 --road bump:h=0.08,length=1.5,t=1 --plot run.svg
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Speed in km/h (> 0).
+    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh)]
+    pub speed: f64,
+    /// Road, as a kind with optional parameters: step (the paper's 0.1 m step met by the front
+    /// wheel at t = 1 s), step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1.
+    /// Positions: x= in m of front-wheel travel, or t= in s.
+    #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road)]
+    pub road: RoadSpec,
+    /// End time in s.
+    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds)]
+    pub t_end: f64,
+    /// Output step in s (and the step of rk4; must be below the model's RK4 stability limit).
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds)]
+    pub dt: f64,
+    /// Integrator: rk4 (classic Runge-Kutta, the paper's), dopri5 (adaptive 5(4)), exact
+    /// (matrix exponential; roads linear between breakpoints).
+    #[arg(long, value_enum, default_value_t = MethodArg::Rk4)]
+    pub method: MethodArg,
+    /// Relative tolerance of dopri5.
+    #[arg(long, default_value = "1e-9")]
+    pub rtol: f64,
+    /// Absolute tolerance of dopri5.
+    #[arg(long, default_value = "1e-12")]
+    pub atol: f64,
+    /// What to print: csv (every sample), json (metrics and every sample), summary (the
+    /// metrics table only: peaks, their times, RMS, final values).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to this file (atomically) instead of stdout.
+    #[arg(long, short, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Also draw bounce and pitch against time into this SVG (or PNG) file.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Integrator, as a flag.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MethodArg {
+    /// Classic fourth-order Runge-Kutta at the fixed step dt.
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4), output at dt.
+    Dopri5,
+    /// Exact matrix-exponential solution.
+    Exact,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Method {
+        match m {
+            MethodArg::Rk4 => Method::Rk4,
+            MethodArg::Dopri5 => Method::Dopri5,
+            MethodArg::Exact => Method::Exact,
+        }
+    }
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// One row per sample.
+    Csv,
+    /// Metrics and every sample, column by column.
+    Json,
+    /// The metrics table.
+    Summary,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    if let Some(p) = &args.plot {
+        plot_format(p)?;
+    }
+    let opts = SimOptions {
+        speed: kmh(args.speed),
+        t_end: args.t_end,
+        dt: args.dt,
+        method: args.method.into(),
+        rtol: args.rtol,
+        atol: args.atol,
+    };
+    let road = args.road.build(opts.speed)?;
+    with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &opts, &args))
+}
+
+fn run_model<M: Model>(
+    model: &M,
+    label: &str,
+    road: &dyn Road,
+    opts: &SimOptions,
+    args: &Args,
+) -> CliResult {
+    opts.validate(model)?;
+    let steps = opts.steps() as u64 + 1;
+    let progress = bar(steps, "simulate");
+    let mut metrics = Metrics::default();
+    let keep = args.format == Format::Json || args.plot.is_some();
+    let mut response = keep.then(|| Response::new(model.axles()));
+    let header = || {
+        format!(
+            "{label}, {} km/h, {}, {} dt = {} s, t = 0..{} s",
+            args.speed,
+            road.name(),
+            opts.method.name(),
+            opts.dt,
+            opts.t_end
+        )
+    };
+    match args.format {
+        Format::Csv => {
+            // A failed run must not leave a file: the writer gets an error, so nothing is renamed
+            // into place, and the run's own error is what the user sees.
+            let mut failed = None;
+            let written = emit(args.output.as_deref(), |w| {
+                let mut csv = CsvRows::new(w, model.axles())?;
+                let result = match &mut response {
+                    Some(r) => simulate(
+                        model,
+                        road,
+                        opts,
+                        &mut Counting::new((&mut csv, r), &progress),
+                    ),
+                    None => simulate(model, road, opts, &mut Counting::new(&mut csv, &progress)),
+                };
+                if let Err(e) = result {
+                    failed = Some(e);
+                    return Err(io::Error::other("simulation failed"));
+                }
+                csv.done()
+            });
+            if let Some(e) = failed {
+                return Err(e.into());
+            }
+            written?;
+        }
+        Format::Summary | Format::Json => {
+            match &mut response {
+                Some(r) => simulate(
+                    model,
+                    road,
+                    opts,
+                    &mut Counting::new((&mut metrics, r), &progress),
+                )?,
+                None => simulate(
+                    model,
+                    road,
+                    opts,
+                    &mut Counting::new(&mut metrics, &progress),
+                )?,
+            }
+            if args.format == Format::Summary {
+                let text = summary(&header(), &metrics);
+                emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))?;
+            } else {
+                let json = json(model, label, args, opts, road, &metrics, response.as_ref());
+                emit(args.output.as_deref(), |w| {
+                    serde_json::to_writer_pretty(&mut *w, &json)?;
+                    writeln!(w)
+                })?;
+            }
+        }
+    }
+    if let (Some(path), Some(r)) = (&args.plot, &response) {
+        let t = r.column("t").unwrap_or_default();
+        let panels =
+            [
+                Panel::new(format!("Bounce: {}", header()), "t (s)", "bounce Zb (m)").with(
+                    Series::new("bounce", &t, &r.column("bounce").unwrap_or_default()),
+                ),
+                Panel::new(format!("Pitch: {}", header()), "t (s)", "pitch θ (rad)").with(
+                    Series::new("pitch", &t, &r.column("pitch").unwrap_or_default()),
+                ),
+            ];
+        let doc =
+            svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+        write_file(path, doc.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Streams samples as CSV rows.
+struct CsvRows<'w> {
+    out: csv::Writer<&'w mut dyn Write>,
+    row: Vec<f64>,
+    error: Option<io::Error>,
+}
+
+impl<'w> CsvRows<'w> {
+    fn new(w: &'w mut dyn Write, axles: usize) -> io::Result<Self> {
+        let mut out = csv::Writer::from_writer(w);
+        let names: Vec<String> = channels(axles).into_iter().map(|c| c.name).collect();
+        out.write_record(&names).map_err(io::Error::other)?;
+        Ok(CsvRows {
+            out,
+            row: vec![0.0; names.len()],
+            error: None,
+        })
+    }
+
+    fn done(mut self) -> io::Result<()> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        self.out.flush()
+    }
+}
+
+impl Observer for CsvRows<'_> {
+    fn observe(&mut self, s: &Sample<'_>) {
+        if self.error.is_some() {
+            return;
+        }
+        s.write_row(&mut self.row);
+        for v in &mut self.row {
+            *v += 0.0; // -0.0 reads as a sign where there is none
+        }
+        if let Err(e) = self.out.serialize(&self.row[..]) {
+            self.error = Some(match e.into_kind() {
+                csv::ErrorKind::Io(io) => io,
+                other => io::Error::other(format!("{other:?}")),
+            });
+        }
+    }
+}
+
+fn summary(header: &str, m: &Metrics) -> String {
+    let mut s = format!("{header} ({} samples)\n", m.samples);
+    s.push_str(&format!(
+        "{:<14} {:<8} {:>13} {:>9} {:>13} {:>9} {:>13} {:>13}\n",
+        "channel", "unit", "max", "t_max (s)", "min", "t_min (s)", "rms", "final"
+    ));
+    for c in &m.channels {
+        s.push_str(&format!(
+            "{:<14} {:<8} {:>13.6e} {:>9.4} {:>13.6e} {:>9.4} {:>13.6e} {:>13.6e}\n",
+            c.name, c.unit, c.max, c.t_max, c.min, c.t_min, c.rms, c.last
+        ));
+    }
+    s
+}
+
+fn json<M: Model>(
+    model: &M,
+    label: &str,
+    args: &Args,
+    opts: &SimOptions,
+    road: &dyn Road,
+    metrics: &Metrics,
+    response: Option<&Response>,
+) -> serde_json::Value {
+    let mut samples = serde_json::Map::new();
+    if let Some(r) = response {
+        for name in r.names() {
+            samples.insert(name.clone(), r.column(name).unwrap_or_default().into());
+        }
+    }
+    serde_json::json!({
+        "vehicle": label,
+        "axles": model.positions(),
+        "params": model.params(),
+        "speed_kmh": args.speed,
+        "road": road.name(),
+        "method": opts.method.name(),
+        "dt": opts.dt,
+        "t_end": opts.t_end,
+        "channels": channels(model.axles()),
+        "metrics": metrics.channels,
+        "samples": samples,
+    })
+}

@@ -1,0 +1,58 @@
+//! Progress bars for long runs: on stderr, and silent when stderr is not a terminal (CI, pipes).
+
+use std::io::IsTerminal;
+
+use halfcar_core::{Observer, Sample};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// A bar of `len` units with a message, hidden when stderr is not a terminal.
+pub fn bar(len: u64, message: &str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(message.to_string());
+    bar
+}
+
+/// Passes samples on to `inner`, advancing `bar` every `chunk` samples.
+pub struct Counting<'a, O> {
+    /// The observer that does the work.
+    pub inner: O,
+    /// The bar, in samples.
+    pub bar: &'a ProgressBar,
+    /// Samples between updates (updates are not free).
+    pub chunk: u64,
+    seen: u64,
+}
+
+impl<'a, O> Counting<'a, O> {
+    /// Wraps `inner`.
+    pub fn new(inner: O, bar: &'a ProgressBar) -> Self {
+        Counting {
+            inner,
+            bar,
+            chunk: 65_536,
+            seen: 0,
+        }
+    }
+}
+
+impl<O: Observer> Observer for Counting<'_, O> {
+    fn observe(&mut self, s: &Sample<'_>) {
+        self.inner.observe(s);
+        self.seen += 1;
+        if self.seen % self.chunk == 0 {
+            self.bar.inc(self.chunk);
+        }
+    }
+    fn finish(&mut self) {
+        self.inner.finish();
+        self.bar.finish_and_clear();
+    }
+}

@@ -1,0 +1,205 @@
+//! Which vehicle a command runs: a Table 1 preset (`4x4`, `6x6`, `8x8`), a TOML vehicle file, or
+//! a bare list of axle positions with Table 1 values.
+
+use std::path::Path;
+
+use halfcar_core::{Params, RuntimeModel, Vehicle};
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::error::{CliError, CliResult};
+
+/// Which implementation of a preset runs: the macro-generated one or the runtime loop one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModelKind {
+    /// The `halfcar!`-generated, unrolled model (presets only).
+    #[default]
+    Generated,
+    /// The runtime model, loops over the axles.
+    Runtime,
+}
+
+/// A vehicle, with a name for reports.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// E.g. `8x8` or the file's `name`.
+    pub label: String,
+    /// The model.
+    pub vehicle: Vehicle,
+}
+
+/// The vehicle from `--vehicle` (preset name or TOML file) or `--axles` (positions, m).
+pub fn load(vehicle: Option<&str>, axles: Option<&str>, kind: ModelKind) -> CliResult<Loaded> {
+    match (vehicle, axles) {
+        (Some(_), Some(_)) => Err(CliError::input(
+            "--vehicle and --axles: allowed is one of them, not both",
+        )),
+        (None, Some(list)) => {
+            let positions = parse_list("--axles", list)?;
+            let label = format!("{}-axle [{list}]", positions.len());
+            let model = RuntimeModel::paper(&positions)
+                .map_err(|e| CliError::input(format!("--axles: {e}")))?;
+            Ok(Loaded {
+                label,
+                vehicle: Vehicle::Runtime(model),
+            })
+        }
+        (v, None) => {
+            let name = v.unwrap_or("8x8");
+            let preset = match kind {
+                ModelKind::Generated => Vehicle::preset(name),
+                ModelKind::Runtime => Vehicle::runtime_preset(name),
+            };
+            if let Some(vehicle) = preset {
+                return Ok(Loaded {
+                    label: name.to_string(),
+                    vehicle,
+                });
+            }
+            // Files always give runtime models: their layout is not known at compile time.
+            if name.ends_with(".toml") || Path::new(name).exists() {
+                return load_file(Path::new(name));
+            }
+            Err(CliError::input(format!(
+                "--vehicle `{name}`: allowed is 4x4, 6x6, 8x8 or a path to a .toml vehicle file"
+            )))
+        }
+    }
+}
+
+/// A comma-separated list of numbers, e.g. `2.38,-2.38`.
+pub fn parse_list(flag: &str, text: &str) -> CliResult<Vec<f64>> {
+    text.split(',')
+        .map(|s| {
+            let s = s.trim();
+            s.parse::<f64>()
+                .map_err(|_| CliError::input(format!("{flag}: `{s}` is not a number; allowed is a comma-separated list of numbers")))
+                .and_then(|v| {
+                    if v.is_finite() {
+                        Ok(v)
+                    } else {
+                        Err(CliError::input(format!("{flag}: {v}: allowed is finite numbers")))
+                    }
+                })
+        })
+        .collect()
+}
+
+/// A vehicle file. Per-axle values (`kb`, `cb`, `kw`, `mw`) are one number for every axle or a
+/// list with one number per axle.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VehicleFile {
+    name: Option<String>,
+    axles: Spanned<Vec<f64>>,
+    mb: Spanned<f64>,
+    iy: Spanned<f64>,
+    kb: Spanned<PerAxle>,
+    cb: Spanned<PerAxle>,
+    kw: Spanned<PerAxle>,
+    mw: Spanned<PerAxle>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged, expecting = "a number, or a list of one number per axle")]
+enum PerAxle {
+    One(f64),
+    Each(Vec<f64>),
+}
+
+/// Reads and checks a vehicle file; errors name the file, line and field.
+pub fn load_file(path: &Path) -> CliResult<Loaded> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::input(format!("--vehicle {}: cannot read: {e}", path.display())))?;
+    let at = |span: std::ops::Range<usize>| {
+        let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+        format!("{}:{line}", path.display())
+    };
+    let file: VehicleFile = toml::from_str(&text).map_err(|e| {
+        let place = e
+            .span()
+            .map(&at)
+            .unwrap_or_else(|| path.display().to_string());
+        CliError::input(format!("--vehicle {place}: {}", e.message().trim()))
+    })?;
+    let positions = file.axles.get_ref().clone();
+    let n = positions.len();
+    let per_axle = |field: &str, v: &Spanned<PerAxle>| -> CliResult<Vec<f64>> {
+        match v.get_ref() {
+            PerAxle::One(x) => Ok(vec![*x; n]),
+            PerAxle::Each(list) if list.len() == n => Ok(list.clone()),
+            PerAxle::Each(list) => Err(CliError::input(format!(
+                "--vehicle {}: {field} has {} values: allowed is one number or one per axle ({n})",
+                at(v.span()),
+                list.len()
+            ))),
+        }
+    };
+    let params = Params {
+        mb: *file.mb.get_ref(),
+        iy: *file.iy.get_ref(),
+        kb: per_axle("kb", &file.kb)?,
+        cb: per_axle("cb", &file.cb)?,
+        kw: per_axle("kw", &file.kw)?,
+        mw: per_axle("mw", &file.mw)?,
+    };
+    let span_of = |field: &str| match field {
+        "mb" => file.mb.span(),
+        "iy" => file.iy.span(),
+        "kb" => file.kb.span(),
+        "cb" => file.cb.span(),
+        "kw" => file.kw.span(),
+        "mw" => file.mw.span(),
+        _ => file.axles.span(),
+    };
+    let model = RuntimeModel::new(positions, params).map_err(|e| {
+        let field = match &e {
+            halfcar_core::LayoutError::Param(halfcar_core::ParamError::OutOfRange {
+                field,
+                ..
+            })
+            | halfcar_core::LayoutError::Param(halfcar_core::ParamError::Length {
+                field, ..
+            }) => field,
+            _ => "axles",
+        };
+        CliError::input(format!("--vehicle {}: {e}", at(span_of(field))))
+    })?;
+    Ok(Loaded {
+        label: file.name.unwrap_or_else(|| {
+            path.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        }),
+        vehicle: Vehicle::Runtime(model),
+    })
+}
+
+/// The flags that choose a vehicle, shared by every command.
+#[derive(Clone, Debug, clap::Args)]
+pub struct VehicleArgs {
+    /// Vehicle: a Table 1 preset (4x4: axles at 2.38, -2.38 m; 6x6: 2.38, 0, -2.38 m;
+    /// 8x8: 2.38, 0.79, -0.79, -2.38 m) or a TOML vehicle file (see vehicles/8x8.toml).
+    #[arg(long, value_name = "PRESET|FILE.toml")]
+    pub vehicle: Option<String>,
+    /// Axle positions in m from the centre of gravity, front positive, front to rear, with
+    /// Table 1 parameters on every axle (a runtime model of any N), e.g. `--axles=2.38,-2.38`.
+    #[arg(
+        long,
+        value_name = "M,M,..",
+        allow_hyphen_values = true,
+        conflicts_with = "vehicle"
+    )]
+    pub axles: Option<String>,
+    /// For presets: run the macro-generated model or the runtime (loop) model of the same
+    /// layout, to compare the two.
+    #[arg(long, value_enum, default_value_t = ModelKind::Generated)]
+    pub model: ModelKind,
+}
+
+impl VehicleArgs {
+    /// Loads the vehicle these flags name (the 8x8 if none).
+    pub fn load(&self) -> CliResult<Loaded> {
+        load(self.vehicle.as_deref(), self.axles.as_deref(), self.model)
+    }
+}
