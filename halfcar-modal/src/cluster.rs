@@ -64,6 +64,15 @@ impl Mirror {
         symmetric.then_some(mirror)
     }
 
+    /// The even or odd part of `y`, whichever is larger: for a mirror-symmetric system every
+    /// mode is one or the other, so this removes the rounding that mixes them.
+    pub(crate) fn purify(&self, y: &DVector<Complex<f64>>) -> DVector<Complex<f64>> {
+        let ry = DVector::from_fn(y.len(), |r, _| y[self.perm[r]] * self.sign[r]);
+        let half = Complex::from(0.5);
+        let (even, odd) = ((y + &ry) * half, (y - &ry) * half);
+        if even.norm() >= odd.norm() { even } else { odd }
+    }
+
     /// `(e_j + s R e_j)` normalised, or `None` when it vanishes.
     fn axis(&self, j: usize, s: f64) -> Option<DVector<Complex<f64>>> {
         let mut v = DVector::from_element(self.perm.len(), Complex::from(0.0));

@@ -79,7 +79,7 @@ pub enum WheelPhase {
 /// };
 /// assert_eq!(hop.to_string(), "wheel-hop (axles 1-4, out of phase: 1, 4 against 2-3)");
 /// let c = ModeKind::Coupled { bounce: 0.5, pitch: 0.4, wheels: 0.1 };
-/// assert_eq!(c.to_string(), "coupled (bounce 50%, pitch 40%, wheels 10%)");
+/// assert_eq!(c.to_string(), "coupled (bounce 50.0%, pitch 40.0%, wheels 10.0%)");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum ModeKind {
@@ -175,7 +175,7 @@ impl fmt::Display for ModeKind {
                 wheels,
             } => write!(
                 f,
-                "coupled (bounce {:.0}%, pitch {:.0}%, wheels {:.0}%)",
+                "coupled (bounce {:.1}%, pitch {:.1}%, wheels {:.1}%)",
                 100.0 * bounce,
                 100.0 * pitch,
                 100.0 * wheels

@@ -6,6 +6,8 @@
 //!
 //! - [`undamped_modes`]: natural frequencies (Hz, ascending), mass-normalised shapes and their kind
 //!   (bounce, pitch, wheel-hop, coupled) from `K φ = ω² M φ`.
+//! - [`damped_modes`]: natural and damped frequencies, damping ratios and complex shapes from the
+//!   eigenvalues of the state matrix; real (overdamped) eigenvalues apart.
 //!
 //! ```
 //! use halfcar_core::RuntimeModel;
@@ -15,10 +17,14 @@
 //! ```
 
 mod cluster;
+pub mod damped;
 pub mod error;
 pub mod kind;
 pub mod modes;
 
+pub use damped::{
+    ComplexShape, DampedMode, DampedModes, REAL_TOLERANCE, RealMode, damped_modes, damped_modes_of,
+};
 pub use error::ModalError;
 pub use kind::{DOMINANT_SHARE, EnergyFractions, ModeKind, WHEEL_SHARE, WheelPhase, axle_list};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};

@@ -124,6 +124,12 @@ pub fn undamped_modes_of(matrices: &SystemMatrices) -> Result<Vec<UndampedMode>,
             }
         }
     }
+    if let Some(mirror) = &mirror {
+        for c in 0..n {
+            let pure = mirror.purify(&y.column(c).into_owned());
+            y.set_column(c, &pure);
+        }
+    }
     let (k_norm, m_norm) = (k.norm(), matrices.mass.norm());
     let modes = (0..n)
         .map(|c| {
@@ -173,13 +179,13 @@ pub(crate) fn diagonal_mass(mass: &DMatrix<f64>) -> Result<Vec<f64>, ModalError>
     Ok(diag)
 }
 
-/// Index of the largest value; the first of values equal to it within 1e-9 relative, so that
+/// Index of the largest value; the first of values equal to it within 1e-8 relative, so that
 /// rounding does not decide between the two ends of a symmetric vehicle.
 pub(crate) fn argmax(values: &[f64]) -> usize {
     let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     values
         .iter()
-        .position(|&v| v >= best - 1e-9 * best.abs())
+        .position(|&v| v >= best - 1e-8 * best.abs())
         .unwrap_or(0)
 }
 
