@@ -98,14 +98,14 @@ impl Term {
     }
 }
 
-/// `sign` and magnitude of the lever `l`, or `None` for `l = 0` (the term vanishes).
-fn lever(l: f64) -> Option<(Sign, f64)> {
-    if l == 0.0 {
-        None
-    } else if l < 0.0 {
-        Some((Sign::Minus, -l))
-    } else {
-        Some((Sign::Plus, l))
+/// The lever `l` as a signed coefficient: `None` for `l = 0` (the term vanishes), and a magnitude
+/// of `None` for `|l| = 1` (multiplying by 1 is exact, so it is dropped).
+fn lever(l: f64) -> Option<(Sign, Option<f64>)> {
+    let sign = if l < 0.0 { Sign::Minus } else { Sign::Plus };
+    match l.abs() {
+        0.0 => None,
+        1.0 => Some((sign, None)),
+        magnitude => Some((sign, Some(magnitude))),
     }
 }
 
@@ -113,7 +113,7 @@ fn lever(l: f64) -> Option<(Sign, f64)> {
 fn deflection(l: f64, hull: Var, pitch: Var, wheel: Var) -> Sum {
     let mut terms = vec![Term::new(Sign::Plus, None, hull)];
     if let Some((sign, magnitude)) = lever(l) {
-        terms.push(Term::new(sign, Some(magnitude), pitch));
+        terms.push(Term::new(sign, magnitude, pitch));
     }
     terms.push(Term::new(Sign::Minus, None, wheel));
     Sum(terms)
@@ -133,7 +133,7 @@ impl System {
         let forces = (0..positions.len()).map(|i| Term::new(Sign::Plus, None, Var::Force(i)));
         equations.push(Equation::Bounce(Sum(forces.collect())));
         let moments = positions.iter().enumerate().filter_map(|(i, &l)| {
-            lever(l).map(|(sign, magnitude)| Term::new(sign, Some(magnitude), Var::Force(i)))
+            lever(l).map(|(sign, magnitude)| Term::new(sign, magnitude, Var::Force(i)))
         });
         equations.push(Equation::Pitch(Sum(moments.collect())));
         equations.extend((0..positions.len()).map(|axle| Equation::Wheel { axle }));
@@ -230,8 +230,10 @@ impl System {
     }
 }
 
-/// The identifiers the generated body uses. Locals are `mixed_site`, so a user's constant named
-/// like one of them cannot turn a `let` into a pattern match.
+/// The identifiers the generated body binds. A binding pattern that names a constant in scope is a
+/// constant pattern, and `mixed_site` hygiene does not hide the user's items, so the names are
+/// prefixed with `__` (as serde does) as well as `mixed_site`: a user's `const x` cannot turn a
+/// `let` or an argument into a pattern match.
 pub struct Names {
     /// The state argument.
     pub x: Ident,
@@ -250,7 +252,7 @@ pub struct Names {
 impl Names {
     /// Hygienic names; `params` is the expression the parameters are read from.
     pub fn new(params: TokenStream) -> Self {
-        let local = |name: &str| Ident::new(name, Span::mixed_site());
+        let local = |name: &str| Ident::new(&format!("__{name}"), Span::mixed_site());
         Names {
             x: local("x"),
             zr: local("zr"),
@@ -264,7 +266,7 @@ impl Names {
     }
 
     fn force(&self, axle: usize) -> Ident {
-        format_ident!("f{}", axle + 1, span = Span::mixed_site())
+        format_ident!("__f{}", axle + 1, span = Span::mixed_site())
     }
 }
 
@@ -381,14 +383,17 @@ mod tests {
         assert!(
             System::new(&[-1.0, -2.0])
                 .text()
-                .contains("Iy·θ'' = −(−1·F1 − 2·F2)")
+                .contains("Iy·θ'' = −(−F1 − 2·F2)")
         );
     }
 
     #[test]
     fn tokens_fold_positions_and_index_by_constants() {
         let names = Names::new(quote!(p));
-        let code = System::new(&[2.0, 0.0, -1.5]).tokens(&names).to_string();
+        let code = System::new(&[2.0, 0.0, -1.5])
+            .tokens(&names)
+            .to_string()
+            .replace("__", "");
         assert!(
             code.contains("let f1 = kb [0] * (x [0] + 2f64 * x [1] - x [2])"),
             "{code}"

@@ -125,7 +125,8 @@ fn definition(
             params: #fixed,
         }
 
-        #[allow(dead_code)]
+        // The positions are the user's data: a 3.14 m lever is not an approximation of π.
+        #[allow(dead_code, clippy::approx_constant)]
         impl #ident {
             /// Number of axles.
             pub const AXLES: #usize_ = #axles;
@@ -191,6 +192,7 @@ fn definition(
         }
 
         #[automatically_derived]
+        #[allow(clippy::approx_constant)]
         impl #private::Model for #ident {
             type State = [#f64_; #states];
             type Wheels<T: #bounds> = [T; #axles];
