@@ -1,1 +1,51 @@
+//! Shared helpers of the end-to-end tests: the `halfcar` binary, built on first use.
 
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// Path to the `halfcar` binary of this build profile, building it first if needed (the tests
+/// crate cannot name another package's binary, so it asks cargo for it, once per test process).
+pub fn halfcar_bin() -> &'static Path {
+    static BIN: OnceLock<PathBuf> = OnceLock::new();
+    BIN.get_or_init(|| {
+        let exe = std::env::current_exe().expect("test executable path");
+        // target/<profile>/deps/<test> -> target/<profile>
+        let profile_dir = exe
+            .parent()
+            .and_then(Path::parent)
+            .expect("test executable lives in target/<profile>/deps")
+            .to_path_buf();
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut build = Command::new(cargo);
+        build.args(["build", "--quiet", "-p", "halfcar-cli", "--bin", "halfcar"]);
+        if profile_dir.file_name().is_some_and(|n| n == "release") {
+            build.arg("--release");
+        }
+        let status = build
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "building the halfcar binary failed");
+        let bin = profile_dir.join(format!("halfcar{}", std::env::consts::EXE_SUFFIX));
+        assert!(bin.exists(), "{} was not built", bin.display());
+        bin
+    })
+}
+
+/// The output of `halfcar args...`.
+pub fn halfcar(args: &[&str]) -> std::process::Output {
+    Command::new(halfcar_bin())
+        .args(args)
+        .current_dir(workspace_root())
+        .output()
+        .expect("halfcar runs")
+}
+
+/// The workspace root (where `vehicles/` is).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ sits in the workspace")
+        .to_path_buf()
+}

@@ -34,7 +34,7 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
-    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh)]
+    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_negative_numbers = true)]
     pub speed: f64,
     /// Road, as a kind with optional parameters: step (the paper's 0.1 m step met by the front
     /// wheel at t = 1 s), step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1.
@@ -42,20 +42,20 @@ pub struct Args {
     #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road)]
     pub road: RoadSpec,
     /// End time in s.
-    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds)]
+    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_negative_numbers = true)]
     pub t_end: f64,
     /// Output step in s (and the step of rk4; must be below the model's RK4 stability limit).
-    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds)]
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_negative_numbers = true)]
     pub dt: f64,
     /// Integrator: rk4 (classic Runge-Kutta, the paper's), dopri5 (adaptive 5(4)), exact
     /// (matrix exponential; roads linear between breakpoints).
     #[arg(long, value_enum, default_value_t = MethodArg::Rk4)]
     pub method: MethodArg,
     /// Relative tolerance of dopri5.
-    #[arg(long, default_value = "1e-9")]
+    #[arg(long, default_value = "1e-9", allow_negative_numbers = true)]
     pub rtol: f64,
     /// Absolute tolerance of dopri5.
-    #[arg(long, default_value = "1e-12")]
+    #[arg(long, default_value = "1e-12", allow_negative_numbers = true)]
     pub atol: f64,
     /// What to print: csv (every sample), json (metrics and every sample), summary (the
     /// metrics table only: peaks, their times, RMS, final values).

@@ -1,0 +1,81 @@
+//! The `halfcar` command line as a library: every subcommand, the shared flags, output and
+//! plotting helpers. The binary (`main.rs`) only calls [`main`]; tests drive the same code.
+
+pub mod commands;
+pub mod error;
+pub mod output;
+pub mod plot;
+pub mod progress;
+pub mod vehicle;
+
+use clap::{Parser, Subcommand};
+
+pub use error::{CliError, CliResult};
+
+/// Ride dynamics of multi-axle wheeled vehicles (4x4, 6x6, 8x8, any N) on a longitudinal
+/// half-car model: hull bounce and pitch on N passive suspensions and tyres.
+///
+/// Units are SI everywhere (m, rad, s, N, N/m, N·s/m) except speeds, which are km/h as in the
+/// paper this model comes from (de Carvalho et al., CNMAC 2017).
+#[derive(Parser)]
+#[command(
+    name = "halfcar",
+    version,
+    propagate_version = true,
+    max_term_width = 100
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    Simulate(commands::simulate::Args),
+}
+
+/// Runs the command line `args` (the first item is the program name).
+pub fn run<I, T>(args: I) -> CliResult
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                let _ = e.print();
+                return if e.use_stderr() {
+                    Err(CliError::input("a subcommand is needed (see --help)"))
+                } else {
+                    Ok(())
+                };
+            }
+            // One line: clap's own text, without its usage block.
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("invalid arguments");
+            return Err(CliError::input(format!(
+                "{} (see --help)",
+                first.trim_start_matches("error: ")
+            )));
+        }
+    };
+    match cli.command {
+        Command::Simulate(args) => commands::simulate::run(args),
+    }
+}
+
+/// The binary's entry point: runs the process's arguments, reports a failure in one line on
+/// stderr and exits with its code (2: bad input, 1: failed).
+pub fn main() {
+    if let Err(e) = run(std::env::args_os()) {
+        eprintln!("halfcar: {e}");
+        std::process::exit(e.exit_code());
+    }
+}
