@@ -18,9 +18,9 @@ pub const PAPER_SPEEDS_KMH: [f64; 3] = [10.0, 40.0, 60.0];
 /// ```
 pub fn layout(name: &str) -> Option<&'static [f64]> {
     match name {
-        "4x4" => Some(&[2.38, -2.38]),
-        "6x6" => Some(&[2.38, 0.0, -2.38]),
-        "8x8" => Some(&[2.38, 0.79, -0.79, -2.38]),
+        "4x4" => Some(&crate::Paper4x4::POSITIONS),
+        "6x6" => Some(&crate::Paper6x6::POSITIONS),
+        "8x8" => Some(&crate::Paper8x8::POSITIONS),
         _ => None,
     }
 }
@@ -81,10 +81,9 @@ pub fn paper_cases() -> Vec<Case> {
     PAPER_LAYOUTS
         .iter()
         .flat_map(|&vehicle| {
-            PAPER_SPEEDS_KMH.iter().map(move |&speed_kmh| Case {
-                vehicle,
-                speed_kmh,
-            })
+            PAPER_SPEEDS_KMH
+                .iter()
+                .map(move |&speed_kmh| Case { vehicle, speed_kmh })
         })
         .collect()
 }
