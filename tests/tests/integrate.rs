@@ -2,7 +2,9 @@
 
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
-use halfcar_core::{Method, Model, Response, RuntimeModel, SimOptions, record};
+use halfcar_core::{
+    Method, Model, Response, RuntimeModel, SimOptions, Vehicle, record, with_vehicle,
+};
 
 fn runtime(case: &Case) -> RuntimeModel {
     RuntimeModel::paper(case.positions()).unwrap()
@@ -11,21 +13,34 @@ fn runtime(case: &Case) -> RuntimeModel {
 fn max_diff(a: &Response, b: &Response, column: &str) -> f64 {
     let (x, y) = (a.column(column).unwrap(), b.column(column).unwrap());
     assert_eq!(x.len(), y.len());
-    x.iter().zip(&y).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max)
+    x.iter()
+        .zip(&y)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]
 fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
     for case in paper_cases() {
-        let car = runtime(&case);
-        let rk4 = record(&car, &case.road(), &case.options(Method::Rk4, 1e-3)).unwrap();
-        let exact = record(&car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap();
-        let db = max_diff(&rk4, &exact, "bounce");
-        let dp = max_diff(&rk4, &exact, "pitch");
-        assert!(db < 1e-8 && dp < 1e-8, "{case:?}: bounce {db:e} m, pitch {dp:e} rad");
-        for i in 1..=car.axles() {
-            let dw = max_diff(&rk4, &exact, &format!("zw{i}"));
-            assert!(dw < 1e-7, "{case:?}: wheel {i} {dw:e} m");
+        // Both implementations of each layout: the macro-generated preset and the runtime model.
+        for vehicle in [
+            Vehicle::preset(case.vehicle).unwrap(),
+            Vehicle::runtime_preset(case.vehicle).unwrap(),
+        ] {
+            let (rk4, exact) = with_vehicle!(&vehicle, car => (
+                record(car, &case.road(), &case.options(Method::Rk4, 1e-3)).unwrap(),
+                record(car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap(),
+            ));
+            let db = max_diff(&rk4, &exact, "bounce");
+            let dp = max_diff(&rk4, &exact, "pitch");
+            assert!(
+                db < 1e-8 && dp < 1e-8,
+                "{case:?}: bounce {db:e} m, pitch {dp:e} rad"
+            );
+            for i in 1..=vehicle.axles() {
+                let dw = max_diff(&rk4, &exact, &format!("zw{i}"));
+                assert!(dw < 1e-7, "{case:?}: wheel {i} {dw:e} m");
+            }
         }
     }
 }
@@ -45,7 +60,10 @@ fn rk4_error_falls_sixteenfold_when_the_step_halves() {
         opts.method = Method::Exact;
         let exact = record(&car, &case.road(), &opts).unwrap();
         let stride = (8e-3 / dt).round() as usize;
-        let (a, b) = (rk4.column("bounce").unwrap(), exact.column("bounce").unwrap());
+        let (a, b) = (
+            rk4.column("bounce").unwrap(),
+            exact.column("bounce").unwrap(),
+        );
         a.iter()
             .zip(&b)
             .step_by(stride)
@@ -53,11 +71,23 @@ fn rk4_error_falls_sixteenfold_when_the_step_halves() {
             .fold(0.0, f64::max)
     };
     let (e1, e2, e3, e4) = (err(8e-3), err(4e-3), err(2e-3), err(1e-3));
-    eprintln!("{e1:e} {e2:e} {e3:e} {e4:e}: ratios {} {} {}", e1 / e2, e2 / e3, e3 / e4);
+    eprintln!(
+        "{e1:e} {e2:e} {e3:e} {e4:e}: ratios {} {} {}",
+        e1 / e2,
+        e2 / e3,
+        e3 / e4
+    );
     // The observed order tends to 4 from above as the step shrinks (21.8x, 18.8x, 17.4x here).
     let order = |coarse: f64, fine: f64| (coarse / fine).log2();
-    assert!(order(e2, e3) > order(e3, e4), "the ratio should approach 16");
-    assert!((3.8..4.2).contains(&order(e3, e4)), "order {}", order(e3, e4));
+    assert!(
+        order(e2, e3) > order(e3, e4),
+        "the ratio should approach 16"
+    );
+    assert!(
+        (3.8..4.2).contains(&order(e3, e4)),
+        "order {}",
+        order(e3, e4)
+    );
 }
 
 #[test]
@@ -68,7 +98,10 @@ fn dopri5_matches_the_exact_solution() {
         let exact = record(&car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap();
         let db = max_diff(&d, &exact, "bounce");
         let dp = max_diff(&d, &exact, "pitch");
-        assert!(db < 1e-8 && dp < 1e-8, "{case:?}: bounce {db:e}, pitch {dp:e}");
+        assert!(
+            db < 1e-8 && dp < 1e-8,
+            "{case:?}: bounce {db:e}, pitch {dp:e}"
+        );
     }
 }
 
@@ -152,13 +185,22 @@ fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
         vehicle: "8x8",
         speed_kmh: 10.0,
     };
-    let r = record(&runtime(&case), &case.road(), &case.options(Method::Rk4, 1e-3)).unwrap();
+    let r = record(
+        &runtime(&case),
+        &case.road(),
+        &case.options(Method::Rk4, 1e-3),
+    )
+    .unwrap();
     let t = r.column("t").unwrap();
     for (i, l) in case.positions().iter().enumerate() {
         let zr = r.column(&format!("zr{}", i + 1)).unwrap();
         let first = t[zr.iter().position(|&z| z > 0.05).unwrap()];
         let tau = (2.38 - l) / case.speed();
-        assert!(first >= 1.0 + tau - 1e-12 && first < 1.0 + tau + 1e-3, "wheel {}", i + 1);
+        assert!(
+            first >= 1.0 + tau - 1e-12 && first < 1.0 + tau + 1e-3,
+            "wheel {}",
+            i + 1
+        );
     }
 }
 
@@ -171,20 +213,50 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
         ..SimOptions::default()
     };
     let ramp = Ramp::new(0.08, 3.0, 5.0).unwrap();
-    let sampled = Sampled::new(vec![3.0, 4.0, 4.5, 6.0, 9.0], vec![0.0, 0.03, -0.02, 0.01, 0.0]).unwrap();
+    let sampled = Sampled::new(
+        vec![3.0, 4.0, 4.5, 6.0, 9.0],
+        vec![0.0, 0.03, -0.02, 0.01, 0.0],
+    )
+    .unwrap();
     let roads: [&dyn Road; 2] = [&ramp, &sampled];
     for road in roads {
         let a = record(&car, road, &opts).unwrap();
-        let b = record(&car, road, &SimOptions { method: Method::Exact, ..opts.clone() }).unwrap();
+        let b = record(
+            &car,
+            road,
+            &SimOptions {
+                method: Method::Exact,
+                ..opts.clone()
+            },
+        )
+        .unwrap();
         assert!(max_diff(&a, &b, "bounce") < 1e-9, "{}", road.name());
         assert!(max_diff(&a, &b, "pitch") < 1e-9, "{}", road.name());
     }
     // A smooth bump: RK4 and DOPRI5 (independent methods) agree.
     let bump = HalfSineBump::new(0.05, 1.2, 6.0).unwrap();
     let a = record(&car, &bump, &opts).unwrap();
-    let b = record(&car, &bump, &SimOptions { method: Method::Dopri5, ..opts.clone() }).unwrap();
+    let b = record(
+        &car,
+        &bump,
+        &SimOptions {
+            method: Method::Dopri5,
+            ..opts.clone()
+        },
+    )
+    .unwrap();
     assert!(max_diff(&a, &b, "bounce") < 1e-8);
-    assert!(record(&car, &bump, &SimOptions { method: Method::Exact, ..opts }).is_err());
+    assert!(
+        record(
+            &car,
+            &bump,
+            &SimOptions {
+                method: Method::Exact,
+                ..opts
+            }
+        )
+        .is_err()
+    );
 }
 
 #[test]
@@ -195,14 +267,35 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         dt: limit * 1.01,
         ..SimOptions::default()
     };
-    let e = record(&car, &Case { vehicle: "4x4", speed_kmh: 40.0 }.road(), &opts).unwrap_err();
-    assert!(matches!(e, halfcar_core::SimError::StepAboveStabilityLimit { .. }), "{e}");
+    let e = record(
+        &car,
+        &Case {
+            vehicle: "4x4",
+            speed_kmh: 40.0,
+        }
+        .road(),
+        &opts,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, halfcar_core::SimError::StepAboveStabilityLimit { .. }),
+        "{e}"
+    );
     // Just below the limit RK4 is stable: the response stays bounded by the step's scale.
     let opts = SimOptions {
         dt: limit * 0.98,
         t_end: 20.0,
         ..SimOptions::default()
     };
-    let r = record(&car, &Case { vehicle: "4x4", speed_kmh: 40.0 }.road(), &opts).unwrap();
+    let r = record(
+        &car,
+        &Case {
+            vehicle: "4x4",
+            speed_kmh: 40.0,
+        }
+        .road(),
+        &opts,
+    )
+    .unwrap();
     assert!(r.column("bounce").unwrap().iter().all(|b| b.abs() < 1.0));
 }
