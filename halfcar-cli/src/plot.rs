@@ -1,5 +1,8 @@
-//! Line charts as SVG: one or more panels stacked, each with labelled axes (units), a legend and
-//! optional vertical markers. Shared by every command that draws.
+//! Line charts as SVG or PNG: one or more panels stacked, each with labelled axes (units), a legend
+//! and optional vertical markers. Shared by every command that draws.
+//!
+//! PNGs are the SVG rasterised by `resvg` with a font compiled into the binary (DejaVu Sans, from
+//! the `dejavu` crate), so a PNG looks like its SVG and needs no font installed on the machine.
 
 use plotters::prelude::*;
 
@@ -107,9 +110,19 @@ fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// Renders `panels` stacked vertically into an SVG document `width` pixels wide.
+/// Height of one panel in [`svg`] and [`png`], px.
+pub const PANEL_HEIGHT: u32 = 360;
+
+/// Renders `panels` stacked vertically into an SVG document `width` pixels wide, each panel
+/// [`PANEL_HEIGHT`] pixels high.
 pub fn svg(panels: &[Panel], width: u32) -> Result<String, String> {
-    let height = 360 * panels.len().max(1) as u32;
+    svg_sized(panels, width, PANEL_HEIGHT)
+}
+
+/// Renders `panels` stacked vertically into an SVG document `width` pixels wide, each panel
+/// `panel_height` pixels high.
+pub fn svg_sized(panels: &[Panel], width: u32, panel_height: u32) -> Result<String, String> {
+    let height = panel_height * panels.len().max(1) as u32;
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
@@ -121,6 +134,66 @@ pub fn svg(panels: &[Panel], width: u32) -> Result<String, String> {
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
+}
+
+/// Renders `panels` as [`svg`] does and rasterises the drawing to PNG bytes, `scale` device pixels
+/// per SVG pixel (2.0 for a sharp image on high-density screens).
+pub fn png(panels: &[Panel], width: u32, scale: f32) -> Result<Vec<u8>, String> {
+    svg_to_png(&svg(panels, width)?, scale)
+}
+
+/// Rasterises an SVG document (as [`svg`] writes them) to PNG bytes, `scale` device pixels per SVG
+/// pixel, on a white background. Text is set in the bundled DejaVu Sans whatever family the
+/// document names; no system font is read.
+pub fn svg_to_png(doc: &str, scale: f32) -> Result<Vec<u8>, String> {
+    use resvg::{tiny_skia, usvg};
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(format!("scale {scale}: allowed is finite and > 0"));
+    }
+    let options = usvg::Options {
+        fontdb: fonts(),
+        font_family: BUNDLED_FAMILY.to_string(),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(doc, &options).map_err(|e| format!("cannot read SVG: {e}"))?;
+    let size = tree.size();
+    let (w, h) = (
+        (size.width() * scale).ceil() as u32,
+        (size.height() * scale).ceil() as u32,
+    );
+    let mut pixmap = tiny_skia::Pixmap::new(w.max(1), h.max(1))
+        .ok_or_else(|| format!("cannot allocate a {w}x{h} image"))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::from_scale(scale, scale),
+        &mut pixmap.as_mut(),
+    );
+    pixmap
+        .encode_png()
+        .map_err(|e| format!("cannot encode PNG: {e}"))
+}
+
+/// The family name of the bundled font.
+const BUNDLED_FAMILY: &str = "DejaVu Sans";
+
+/// The font database of [`svg_to_png`]: DejaVu Sans for every generic family, loaded once.
+fn fonts() -> std::sync::Arc<resvg::usvg::fontdb::Database> {
+    use std::sync::{Arc, OnceLock};
+    static DB: OnceLock<Arc<resvg::usvg::fontdb::Database>> = OnceLock::new();
+    DB.get_or_init(|| {
+        let mut db = resvg::usvg::fontdb::Database::new();
+        db.load_font_source(resvg::usvg::fontdb::Source::Binary(Arc::new(
+            dejavu::sans::regular(),
+        )));
+        db.set_sans_serif_family(BUNDLED_FAMILY);
+        db.set_serif_family(BUNDLED_FAMILY);
+        db.set_monospace_family(BUNDLED_FAMILY);
+        db.set_cursive_family(BUNDLED_FAMILY);
+        db.set_fantasy_family(BUNDLED_FAMILY);
+        Arc::new(db)
+    })
+    .clone()
 }
 
 fn draw<DB: DrawingBackend>(
@@ -195,4 +268,32 @@ fn draw<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn png_is_a_png_of_the_svg_size_times_scale() {
+        let panel = Panel::new("Bounce θ", "t (s)", "bounce (m)").with(Series::new(
+            "a",
+            &[0.0, 1.0],
+            &[0.0, 1.0],
+        ));
+        let bytes = png(&[panel], 300, 2.0).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        // IHDR: width and height, big-endian, at bytes 16..24.
+        let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
+        let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
+        assert_eq!((w, h), (600, 2 * PANEL_HEIGHT));
+        assert!(svg_to_png("<svg", 1.0).is_err());
+        assert!(
+            svg_to_png(
+                "<svg xmlns='http://www.w3.org/2000/svg' width='2' height='2'/>",
+                0.0
+            )
+            .is_err()
+        );
+    }
 }
