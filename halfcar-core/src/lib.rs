@@ -38,6 +38,7 @@ pub mod model;
 mod params;
 pub mod presets;
 pub mod response;
+pub mod ride;
 pub mod road;
 mod runtime;
 pub mod sensitivity;

@@ -10,14 +10,20 @@
 //! formula, so a step at `x = 4.76` that rounding puts at `4.759999999` still sees the right side.
 
 mod bump;
+mod csv_profile;
 mod excitation;
+mod iso8608;
+mod obstacles;
 mod ramp;
 mod sampled;
 mod spec;
 mod step;
 
 pub use bump::HalfSineBump;
+pub use csv_profile::{parse_csv, read_csv};
 pub use excitation::Excitation;
+pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
+pub use obstacles::{CosineBump, Pothole};
 pub use ramp::Ramp;
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};

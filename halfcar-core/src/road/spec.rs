@@ -1,14 +1,28 @@
 //! Roads named in text, as the CLI and vehicle files give them: `step`, `step:h=0.05,t=2`,
-//! `ramp:h=0.1,length=5,x=20`, `bump:h=0.08,length=1.5,t=1`.
+//! `ramp:h=0.1,length=5,x=20`, `bump:h=0.08,length=1.5,t=1`, `cosine:h=0.1,length=2,x=30`,
+//! `pothole:depth=0.1,length=0.8,edge=0.05,t=1`, `iso8608:C`, `iso8608:gd=256e-6,w=2,seed=3`,
+//! `iso8608:rms=0.02`, `csv:profile.csv`.
 
-use super::{HalfSineBump, Ramp, Road, RoadError, Step};
+use std::path::PathBuf;
+
+use super::{
+    CosineBump, HalfSineBump, Iso8608Road, Pothole, ProfileOptions, Ramp, Road, RoadClass,
+    RoadError, RoadPsd, Sampled, Step, read_csv,
+};
 
 /// A road described by a kind and `key=value` parameters (SI units: m, s).
 ///
-/// Every kind takes its position as `x=` (m of front-wheel travel) or `t=` (s: where the front
+/// Every obstacle takes its position as `x=` (m of front-wheel travel) or `t=` (s: where the front
 /// wheel is at that time, so the paper's "met at t = 1 s" holds at any speed); the default is
-/// `t=1`. `step` takes `h` (m, default 0.1: the paper's); `ramp` and `bump` take `h` and
-/// `length` (m).
+/// `t=1`. `step` takes `h` (m, default 0.1: the paper's); `ramp`, `bump` (half-sine) and `cosine`
+/// take `h` and `length` (m); `pothole` takes `depth`, `length` and `edge` (m, wall slope length).
+///
+/// `iso8608` is an ISO 8608 random road: a class letter `A`..`H` (the class's geometric mean
+/// `Gd(n0)`), or `gd=` (m³) with `w=` (default 2), or `rms=` (m, RMS height over the band); with
+/// `seed=` (integer, default 1), `length=` (m, default 2000), `dx=` (m, default 0.02), `nmin=`,
+/// `nmax=` (cycle/m, default 0.011 and 10) and `lead=` (m of fade-in, default 10).
+///
+/// `csv:PATH` reads a measured profile (`x_m,z_m` rows) when the spec is parsed.
 ///
 /// ```
 /// use halfcar_core::road::{Road, RoadSpec};
@@ -18,20 +32,29 @@ use super::{HalfSineBump, Ramp, Road, RoadError, Step};
 /// let bump: RoadSpec = "bump:h=0.05,length=2,x=30".parse().unwrap();
 /// assert_eq!(bump.build(10.0).unwrap().breakpoints(), &[30.0, 32.0]);
 /// assert!("step:height=1".parse::<RoadSpec>().is_err());
+/// let c: RoadSpec = "iso8608:C,length=100".parse().unwrap();
+/// assert_eq!(c.psd().unwrap().gd_n0, 256e-6);
+/// assert!("iso8608:Z".parse::<RoadSpec>().is_err());
+/// assert!("iso8608:C,seed=x".parse::<RoadSpec>().is_err());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadSpec {
     kind: Kind,
     h: f64,
     length: f64,
+    edge: f64,
     at: At,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 enum Kind {
     Step,
     Ramp,
     Bump,
+    Cosine,
+    Pothole,
+    Iso8608(RoadPsd, ProfileOptions),
+    Csv(PathBuf, Sampled),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,7 +64,31 @@ enum At {
 }
 
 /// The kinds [`RoadSpec`] knows, for help texts and messages.
-pub const ROAD_KINDS: &str = "step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M]";
+pub const ROAD_KINDS: &str = "step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH";
+
+fn bad(field: impl Into<String>, value: f64, allowed: impl Into<String>) -> RoadError {
+    RoadError {
+        field: field.into(),
+        value,
+        allowed: allowed.into(),
+    }
+}
+
+fn number(key: &str, text: &str) -> Result<f64, RoadError> {
+    text.trim()
+        .parse()
+        .map_err(|_| bad(key, f64::NAN, format!("a number (got `{}`)", text.trim())))
+}
+
+fn seed(text: &str) -> Result<u64, RoadError> {
+    text.trim().parse().map_err(|_| {
+        bad(
+            "seed",
+            f64::NAN,
+            format!("an integer 0 to 2^64-1 (got `{}`)", text.trim()),
+        )
+    })
+}
 
 impl core::str::FromStr for RoadSpec {
     type Err = RoadError;
@@ -52,48 +99,162 @@ impl core::str::FromStr for RoadSpec {
             "step" => Kind::Step,
             "ramp" => Kind::Ramp,
             "bump" | "half-sine" => Kind::Bump,
-            other => {
-                return Err(RoadError {
-                    field: format!("kind `{other}`"),
-                    value: f64::NAN,
-                    allowed: format!("one of {ROAD_KINDS}"),
+            "cosine" => Kind::Cosine,
+            "pothole" => Kind::Pothole,
+            "iso8608" => return parse_iso8608(rest),
+            "csv" => {
+                let path = PathBuf::from(rest.trim());
+                if rest.trim().is_empty() {
+                    return Err(bad(
+                        "csv path",
+                        f64::NAN,
+                        "csv:PATH to a file of x_m,z_m rows",
+                    ));
+                }
+                let profile = read_csv(&path)?;
+                return Ok(RoadSpec {
+                    kind: Kind::Csv(path, profile),
+                    h: 0.0,
+                    length: 0.0,
+                    edge: 0.0,
+                    at: At::Distance(0.0),
                 });
+            }
+            other => {
+                return Err(bad(
+                    format!("kind `{other}`"),
+                    f64::NAN,
+                    format!("one of {ROAD_KINDS}"),
+                ));
             }
         };
         let mut spec = RoadSpec {
-            kind,
             h: 0.1,
-            length: if kind == Kind::Ramp { 1.0 } else { 0.5 },
+            length: match kind {
+                Kind::Ramp => 1.0,
+                _ => 0.5,
+            },
+            edge: 0.0,
             at: At::Time(1.0),
+            kind,
         };
         for pair in rest.split(',').filter(|p| !p.trim().is_empty()) {
-            let (key, value) = pair.split_once('=').ok_or_else(|| RoadError {
-                field: format!("parameter `{pair}`"),
-                value: f64::NAN,
-                allowed: "key=value".into(),
-            })?;
+            let (key, value) = pair
+                .split_once('=')
+                .ok_or_else(|| bad(format!("parameter `{pair}`"), f64::NAN, "key=value"))?;
             let key = key.trim();
-            let v: f64 = value.trim().parse().map_err(|_| RoadError {
-                field: key.into(),
-                value: f64::NAN,
-                allowed: format!("a number (got `{}`)", value.trim()),
-            })?;
+            let v = number(key, value)?;
+            let is_pothole = spec.kind == Kind::Pothole;
             match key {
-                "h" => spec.h = super::finite("h", v, "m")?,
-                "length" if kind != Kind::Step => spec.length = super::positive("length", v, "m")?,
+                "h" if !is_pothole => spec.h = super::finite("h", v, "m")?,
+                "depth" if is_pothole => spec.h = super::positive("depth", v, "m")?,
+                "length" if spec.kind != Kind::Step => {
+                    spec.length = super::positive("length", v, "m")?
+                }
+                "edge" if is_pothole => spec.edge = super::finite("edge", v, "m")?,
                 "x" => spec.at = At::Distance(super::finite("x", v, "m")?),
                 "t" => spec.at = At::Time(super::finite("t", v, "s")?),
                 other => {
-                    return Err(RoadError {
-                        field: format!("parameter `{other}` of {kind_text}"),
-                        value: v,
-                        allowed: format!("one of {ROAD_KINDS}"),
-                    });
+                    return Err(bad(
+                        format!("parameter `{other}` of {kind_text}"),
+                        v,
+                        format!("one of {ROAD_KINDS}"),
+                    ));
                 }
             }
         }
+        if spec.kind == Kind::Pothole {
+            // Checked now, so that a bad pothole is refused where it is typed.
+            Pothole::new(spec.h, spec.length, spec.edge, 0.0)?;
+        }
         Ok(spec)
     }
+}
+
+fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
+    let (n_min, n_max) = super::iso8608::DEFAULT_BAND;
+    let mut class: Option<RoadClass> = None;
+    let (mut gd, mut rms, mut w) = (None, None, 2.0);
+    let (mut nmin, mut nmax) = (n_min, n_max);
+    let mut opts = ProfileOptions::default();
+    for (index, pair) in rest.split(',').map(str::trim).enumerate() {
+        if pair.is_empty() {
+            continue;
+        }
+        let Some((key, value)) = pair.split_once('=') else {
+            if index == 0 {
+                class = Some(RoadClass::from_letter(pair).ok_or_else(|| {
+                    bad(
+                        format!("iso8608 class `{pair}`"),
+                        f64::NAN,
+                        "a class letter A to H, or gd=M3,w=W, or rms=M",
+                    )
+                })?);
+                continue;
+            }
+            return Err(bad(format!("parameter `{pair}`"), f64::NAN, "key=value"));
+        };
+        let key = key.trim();
+        match key {
+            "seed" => opts.seed = seed(value)?,
+            "gd" => gd = Some(super::positive("gd", number(key, value)?, "m^3")?),
+            "rms" => rms = Some(super::positive("rms", number(key, value)?, "m")?),
+            "w" => w = super::positive("w", number(key, value)?, "")?,
+            "length" => opts.length = super::positive("length", number(key, value)?, "m")?,
+            "dx" => opts.dx = super::positive("dx", number(key, value)?, "m")?,
+            "nmin" => nmin = super::positive("nmin", number(key, value)?, "cycle/m")?,
+            "nmax" => nmax = super::positive("nmax", number(key, value)?, "cycle/m")?,
+            "lead" => {
+                let v = number(key, value)?;
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(bad("lead", v, "finite and >= 0 m"));
+                }
+                opts.lead_in = v;
+            }
+            other => {
+                return Err(bad(
+                    format!("parameter `{other}` of iso8608"),
+                    f64::NAN,
+                    "one of seed, gd, w, rms, length, dx, nmin, nmax, lead",
+                ));
+            }
+        }
+    }
+    let given = [class.is_some(), gd.is_some(), rms.is_some()]
+        .iter()
+        .filter(|g| **g)
+        .count();
+    if given != 1 {
+        return Err(bad(
+            "iso8608 roughness",
+            given as f64,
+            "exactly one of a class letter A to H, gd=M3 or rms=M",
+        ));
+    }
+    let psd = match (class, gd, rms) {
+        (Some(c), _, _) => RoadPsd {
+            w,
+            n_min: nmin,
+            n_max: nmax,
+            ..RoadPsd::class(c)
+        },
+        (_, Some(g), _) => RoadPsd {
+            gd_n0: g,
+            w,
+            n_min: nmin,
+            n_max: nmax,
+        },
+        (_, _, Some(r)) => RoadPsd::with_rms(r, w, nmin, nmax)?,
+        _ => unreachable!("exactly one roughness is given"),
+    }
+    .validated()?;
+    Ok(RoadSpec {
+        kind: Kind::Iso8608(psd, opts),
+        h: 0.0,
+        length: opts.length,
+        edge: 0.0,
+        at: At::Distance(0.0),
+    })
 }
 
 impl RoadSpec {
@@ -103,8 +264,54 @@ impl RoadSpec {
             kind: Kind::Step,
             h: 0.1,
             length: 0.5,
+            edge: 0.0,
             at: At::Time(1.0),
         }
+    }
+
+    /// An ISO 8608 random road of `psd` laid out by `options`.
+    pub fn iso8608(psd: RoadPsd, options: ProfileOptions) -> Self {
+        RoadSpec {
+            kind: Kind::Iso8608(psd, options),
+            h: 0.0,
+            length: options.length,
+            edge: 0.0,
+            at: At::Distance(0.0),
+        }
+    }
+
+    /// The displacement PSD of a random road, `None` for the other kinds.
+    pub fn psd(&self) -> Option<RoadPsd> {
+        match &self.kind {
+            Kind::Iso8608(psd, _) => Some(*psd),
+            _ => None,
+        }
+    }
+
+    /// The layout of a random road, `None` for the other kinds.
+    pub fn profile_options(&self) -> Option<ProfileOptions> {
+        match &self.kind {
+            Kind::Iso8608(_, o) => Some(*o),
+            _ => None,
+        }
+    }
+
+    /// The same random road with another seed (other kinds are returned unchanged).
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        if let Kind::Iso8608(_, o) = &mut self.kind {
+            o.seed = seed;
+        }
+        self
+    }
+
+    /// The same random road generated over `length` m (> 0; other kinds are returned unchanged).
+    pub fn with_length(mut self, length: f64) -> Result<Self, RoadError> {
+        let length = super::positive("length", length, "m")?;
+        if let Kind::Iso8608(_, o) = &mut self.kind {
+            o.length = length;
+            self.length = length;
+        }
+        Ok(self)
     }
 
     /// The road for a vehicle at `speed` m/s (which places features given by `t=`).
@@ -113,10 +320,14 @@ impl RoadSpec {
             At::Distance(x) => x,
             At::Time(t) => speed * t,
         };
-        Ok(match self.kind {
+        Ok(match &self.kind {
             Kind::Step => Box::new(Step::new(self.h, x0)?),
             Kind::Ramp => Box::new(Ramp::new(self.h, self.length, x0)?),
             Kind::Bump => Box::new(HalfSineBump::new(self.h, self.length, x0)?),
+            Kind::Cosine => Box::new(CosineBump::new(self.h, self.length, x0)?),
+            Kind::Pothole => Box::new(Pothole::new(self.h, self.length, self.edge, x0)?),
+            Kind::Iso8608(psd, o) => Box::new(Iso8608Road::generate(*psd, *o)?),
+            Kind::Csv(_, profile) => Box::new(profile.clone()),
         })
     }
 }

@@ -1,0 +1,95 @@
+//! A measured profile read from CSV: one `x_m,z_m` pair per line (an optional header line with
+//! those names, blank lines and `#` comments allowed), x strictly increasing, linear between
+//! points. Every bad row is an error that names its line.
+
+use std::path::Path;
+
+use super::{RoadError, Sampled};
+
+/// Reads the profile in the CSV file `path` (see [`parse_csv`]).
+pub fn read_csv(path: &Path) -> Result<Sampled, RoadError> {
+    let text = std::fs::read_to_string(path).map_err(|e| RoadError {
+        field: format!("csv `{}`", path.display()),
+        value: f64::NAN,
+        allowed: format!("a readable file ({e})"),
+    })?;
+    parse_csv(&text, &path.display().to_string())
+}
+
+/// Parses CSV text `text` (from `source`, named in errors) into a profile.
+///
+/// ```
+/// use halfcar_core::road::{parse_csv, Road};
+/// let r = parse_csv("x_m,z_m\n0,0\n1,0.02\n# a comment\n2,0\n", "p.csv").unwrap();
+/// assert!((r.height(1.5) - 0.01).abs() < 1e-15);
+/// let e = parse_csv("x_m,z_m\n0,0\n1,NaN\n", "p.csv").unwrap_err();
+/// assert_eq!(e.to_string(), "road csv `p.csv` line 3: z_m = NaN: allowed range is a finite height in m");
+/// ```
+pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
+    let at = |line: usize, what: &str| format!("csv `{source}` line {line}: {what}");
+    let (mut x, mut z) = (Vec::new(), Vec::new());
+    let mut seen_data = false;
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let row = raw.trim();
+        if row.is_empty() || row.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+        if !seen_data
+            && x.is_empty()
+            && fields.len() == 2
+            && fields[0].eq_ignore_ascii_case("x_m")
+            && fields[1].eq_ignore_ascii_case("z_m")
+        {
+            seen_data = true;
+            continue;
+        }
+        seen_data = true;
+        if fields.len() != 2 {
+            return Err(RoadError {
+                field: at(line, "row"),
+                value: fields.len() as f64,
+                allowed: "exactly 2 fields, x_m,z_m".into(),
+            });
+        }
+        let mut values = [0.0; 2];
+        for (k, (name, unit)) in [("x_m", "position"), ("z_m", "height")]
+            .into_iter()
+            .enumerate()
+        {
+            let v: f64 = fields[k].parse().map_err(|_| RoadError {
+                field: at(line, name),
+                value: f64::NAN,
+                allowed: format!("a number (got `{}`)", fields[k]),
+            })?;
+            if !v.is_finite() {
+                return Err(RoadError {
+                    field: at(line, name),
+                    value: v,
+                    allowed: format!("a finite {unit} in m"),
+                });
+            }
+            values[k] = v;
+        }
+        if let Some(&prev) = x.last()
+            && values[0] <= prev
+        {
+            return Err(RoadError {
+                field: at(line, "x_m"),
+                value: values[0],
+                allowed: format!("strictly greater than the previous row's x_m = {prev} m"),
+            });
+        }
+        x.push(values[0]);
+        z.push(values[1]);
+    }
+    if x.len() < 2 {
+        return Err(RoadError {
+            field: format!("csv `{source}`"),
+            value: x.len() as f64,
+            allowed: "at least 2 rows of x_m,z_m".into(),
+        });
+    }
+    Sampled::new(x, z)
+}
