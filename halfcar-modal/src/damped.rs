@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::cluster::{Mirror, canonical_basis, clusters};
 use crate::error::ModalError;
 use crate::kind::{EnergyFractions, ModeKind};
-use crate::modes::{argmax, diagonal_mass};
+use crate::modes::{ROUNDING_ZERO, argmax, diagonal_mass};
 
 /// An eigenvalue whose imaginary part is at most this share of its magnitude is real.
 pub const REAL_TOLERANCE: f64 = 1e-12;
@@ -157,7 +157,16 @@ pub fn damped_modes_of(matrices: &SystemMatrices) -> Result<DampedModes, ModalEr
         let dominant = argmax(&weights);
         // Unit mass-weighted norm, dominant component real positive.
         let turn = y[dominant].conj() / (y[dominant].norm() * y.norm());
-        let phi: Vec<Complex<f64>> = (0..n).map(|r| y[r] * turn / sqrt_m[r]).collect();
+        let phi: Vec<Complex<f64>> = (0..n)
+            .map(|r| {
+                let z = y[r] * turn;
+                if z.norm() <= ROUNDING_ZERO {
+                    Complex::from(0.0)
+                } else {
+                    z / sqrt_m[r]
+                }
+            })
+            .collect();
         let mut v = DVector::from_element(2 * n, Complex::from(0.0));
         for r in 0..n {
             v[r] = phi[r];

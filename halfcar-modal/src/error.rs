@@ -54,4 +54,10 @@ pub enum ModalError {
         /// Frequency, Hz.
         f_hz: f64,
     },
+    /// A picture could not be drawn.
+    #[error("cannot draw the picture: {reason}")]
+    Plot {
+        /// The drawing backend's message.
+        reason: String,
+    },
 }

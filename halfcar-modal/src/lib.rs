@@ -8,6 +8,11 @@
 //!   (bounce, pitch, wheel-hop, coupled) from `K φ = ω² M φ`.
 //! - [`damped_modes`]: natural and damped frequencies, damping ratios and complex shapes from the
 //!   eigenvalues of the state matrix; real (overdamped) eigenvalues apart.
+//! - [`frequency_response`]: road-to-response transfer functions at a speed, each wheel's input
+//!   delayed by `(l_1 - l_i)/v`.
+//! - [`ModalAnalysis`] and [`ModalReport`]: both eigenproblems, residual warnings and notes, as
+//!   JSON (the keys of the issue's contract) or markdown.
+//! - [`mode_shape_svg`]: a mode drawn as the hull beam over its deformed springs and wheels.
 //!
 //! ```
 //! use halfcar_core::RuntimeModel;
@@ -16,15 +21,25 @@
 //! assert_eq!(modes[0].kind.to_string(), "bounce"); // 0.89 Hz, just below pitch at 0.93 Hz
 //! ```
 
+pub mod analysis;
 mod cluster;
 pub mod damped;
 pub mod error;
+pub mod frf;
 pub mod kind;
 pub mod modes;
+pub mod random;
+pub mod report;
+pub mod shape_plot;
 
+pub use analysis::{ModalAnalysis, RESIDUAL_WARNING, STILL_WHEEL};
 pub use damped::{
     ComplexShape, DampedMode, DampedModes, REAL_TOLERANCE, RealMode, damped_modes, damped_modes_of,
 };
 pub use error::ModalError;
+pub use frf::{Frf, FrfChannel, FrfOptions, frequency_response, frequency_response_at, phase_deg};
 pub use kind::{DOMINANT_SHARE, EnergyFractions, ModeKind, WHEEL_SHARE, WheelPhase, axle_list};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
+pub use random::{RandomOptions, RandomResponse, RandomRms, random_response};
+pub use report::{DampedEntry, ModalReport, UndampedEntry, equations_text};
+pub use shape_plot::{ShapePlotOptions, mode_shape_svg};

@@ -80,6 +80,10 @@ pub struct UndampedMode {
     pub residual: f64,
 }
 
+/// A mass-weighted component `|φ_j| √m_j` of a unit shape at or below this is rounding of an
+/// exact zero (a symmetric layout's even and odd modes) and is reported as 0.
+pub(crate) const ROUNDING_ZERO: f64 = 1e-13;
+
 /// The undamped modes of `model`, ascending in frequency.
 ///
 /// ```
@@ -141,7 +145,13 @@ pub fn undamped_modes_of(matrices: &SystemMatrices) -> Result<Vec<UndampedMode>,
                 phi.iter_mut().for_each(|p| *p = -*p);
             }
             let total: f64 = weights.iter().sum();
-            phi.iter_mut().for_each(|p| *p /= total.sqrt());
+            for (p, m) in phi.iter_mut().zip(&mass) {
+                *p /= total.sqrt();
+                // Rounding-level components (and -0) of an exact zero print as 0.
+                if p.abs() * m.sqrt() <= ROUNDING_ZERO {
+                    *p = 0.0;
+                }
+            }
             let energy = EnergyFractions::from_weights(&weights);
             let kind = ModeKind::classify(&energy, &phi[2..]);
             let v = DVector::from_column_slice(&phi);

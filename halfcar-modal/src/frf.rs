@@ -1,0 +1,356 @@
+//! Road-to-response frequency response at a given speed.
+//!
+//! A unit harmonic road `z_r1 = e^{iωt}` (m) under the front wheel reaches wheel `i` with the
+//! delay `τ_i = (l_1 - l_i)/v`, so `z_ri = e^{-iωτ_i} e^{iωt}` and the response `q = X e^{iωt}`
+//! solves `(K - ω²M + iωC) X = B d(ω)` with `d_i = e^{-iωτ_i}`. The delays are what make a
+//! multi-axle vehicle filter its own input (wheelbase filtering): at some frequencies the wheels
+//! cancel in bounce or in pitch.
+
+use core::f64::consts::PI;
+
+use faer::Mat;
+use faer::prelude::Solve;
+use halfcar_core::{Model, SystemMatrices};
+use nalgebra::Complex;
+use serde::Serialize;
+
+use crate::error::ModalError;
+
+/// Grid and speed of a frequency response.
+///
+/// ```
+/// let o = halfcar_modal::FrfOptions::default();
+/// assert_eq!((o.f_min_hz, o.f_max_hz, o.points), (0.1, 50.0, 400));
+/// let grid = o.grid().unwrap();
+/// assert!((grid[399] - 50.0).abs() < 1e-12 && (grid[0] - 0.1).abs() < 1e-15);
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FrfOptions {
+    /// Vehicle speed, m/s (finite, > 0).
+    pub speed: f64,
+    /// Lowest frequency of the log-spaced grid, Hz (> 0).
+    pub f_min_hz: f64,
+    /// Highest frequency, Hz (> `f_min_hz`).
+    pub f_max_hz: f64,
+    /// Number of grid points (2 to 100 000).
+    pub points: usize,
+}
+
+impl Default for FrfOptions {
+    /// 40 km/h, 0.1 to 50 Hz, 400 points.
+    fn default() -> Self {
+        FrfOptions {
+            speed: 40.0 / 3.6,
+            f_min_hz: 0.1,
+            f_max_hz: 50.0,
+            points: 400,
+        }
+    }
+}
+
+impl FrfOptions {
+    /// Checks every option; the error names the CLI flag and its allowed range.
+    ///
+    /// ```
+    /// let o = halfcar_modal::FrfOptions { f_max_hz: 0.05, ..Default::default() };
+    /// assert_eq!(o.validate().unwrap_err().to_string(), "f-max = 0.05: allowed range is finite and > f-min (0.1 Hz)");
+    /// ```
+    pub fn validate(&self) -> Result<(), ModalError> {
+        let bad = |field, value, allowed: String| {
+            Err(ModalError::InvalidOption {
+                field,
+                value,
+                allowed,
+            })
+        };
+        if !(self.speed.is_finite() && self.speed > 0.0) {
+            return bad("speed", self.speed, "finite and > 0 m/s".into());
+        }
+        if !(self.f_min_hz.is_finite() && self.f_min_hz > 0.0) {
+            return bad("f-min", self.f_min_hz, "finite and > 0 Hz".into());
+        }
+        if !(self.f_max_hz.is_finite() && self.f_max_hz > self.f_min_hz) {
+            let allowed = format!("finite and > f-min ({} Hz)", self.f_min_hz);
+            return bad("f-max", self.f_max_hz, allowed);
+        }
+        if !(2..=100_000).contains(&self.points) {
+            return bad("points", self.points as f64, "2 to 100000".into());
+        }
+        Ok(())
+    }
+
+    /// The log-spaced grid, Hz, both ends included.
+    pub fn grid(&self) -> Result<Vec<f64>, ModalError> {
+        self.validate()?;
+        let (a, b) = (self.f_min_hz.ln(), self.f_max_hz.ln());
+        let last = (self.points - 1) as f64;
+        Ok((0..self.points)
+            .map(|k| match k {
+                0 => self.f_min_hz,
+                k if k + 1 == self.points => self.f_max_hz,
+                k => (a + (b - a) * k as f64 / last).exp(),
+            })
+            .collect())
+    }
+}
+
+/// Complex responses to a unit road under the front wheel, one value per frequency.
+///
+/// ```
+/// use halfcar_core::RuntimeModel;
+/// use halfcar_modal::{frequency_response, FrfOptions};
+/// let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+/// let frf = frequency_response(&car, &FrfOptions::default()).unwrap();
+/// assert_eq!(frf.f_hz.len(), 400);
+/// assert!((frf.bounce[0].norm() - 1.0).abs() < 0.05); // quasi-static: the hull follows the road
+/// assert_eq!(&frf.header()[..5], ["f_hz", "bounce_mag", "bounce_phase", "pitch_mag", "pitch_phase"]);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frf {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Frequencies, Hz.
+    pub f_hz: Vec<f64>,
+    /// Hull bounce, m per m of road.
+    pub bounce: Vec<Complex<f64>>,
+    /// Hull pitch (nose up positive), rad per m of road.
+    pub pitch: Vec<Complex<f64>>,
+    /// Hull vertical acceleration at the centre of gravity, `-ω² Zb`, (m/s²) per m of road.
+    pub acceleration: Vec<Complex<f64>>,
+    /// Suspension deflection `Zb + l_i θ - Zw_i` per axle (outer index) and frequency, m per m.
+    pub deflection: Vec<Vec<Complex<f64>>>,
+    /// Dynamic tyre force `Kw_i (z_ri - Zw_i)` (compression positive) per axle, N per m of road.
+    pub tyre_force: Vec<Vec<Complex<f64>>>,
+}
+
+/// One output of a [`Frf`], with its name (as in CSV headers) and unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrfChannel<'a> {
+    /// `bounce`, `pitch`, `hull_accel`, `defl_<i>` or `tyre_force_<i>` (axles 1-based).
+    pub name: String,
+    /// Unit of the magnitude: `m/m`, `rad/m`, `(m/s^2)/m` or `N/m`.
+    pub unit: &'static str,
+    /// The complex values.
+    pub values: &'a [Complex<f64>],
+}
+
+impl Frf {
+    /// Every output, bounce and pitch first, then acceleration, deflections and tyre forces.
+    pub fn channels(&self) -> Vec<FrfChannel<'_>> {
+        let mut out = vec![
+            FrfChannel {
+                name: "bounce".into(),
+                unit: "m/m",
+                values: &self.bounce,
+            },
+            FrfChannel {
+                name: "pitch".into(),
+                unit: "rad/m",
+                values: &self.pitch,
+            },
+            FrfChannel {
+                name: "hull_accel".into(),
+                unit: "(m/s^2)/m",
+                values: &self.acceleration,
+            },
+        ];
+        for (i, d) in self.deflection.iter().enumerate() {
+            out.push(FrfChannel {
+                name: format!("defl_{}", i + 1),
+                unit: "m/m",
+                values: d,
+            });
+        }
+        for (i, f) in self.tyre_force.iter().enumerate() {
+            out.push(FrfChannel {
+                name: format!("tyre_force_{}", i + 1),
+                unit: "N/m",
+                values: f,
+            });
+        }
+        out
+    }
+
+    /// CSV header: `f_hz`, then `<channel>_mag`, `<channel>_phase` for each channel.
+    pub fn header(&self) -> Vec<String> {
+        let mut h = vec!["f_hz".to_string()];
+        for c in self.channels() {
+            h.push(format!("{}_mag", c.name));
+            h.push(format!("{}_phase", c.name));
+        }
+        h
+    }
+
+    /// One row per frequency matching [`Frf::header`]: Hz, then magnitude and phase (degrees,
+    /// wrapped to (-180, 180]) of each channel.
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        let channels = self.channels();
+        (0..self.f_hz.len())
+            .map(|k| {
+                let mut row = vec![self.f_hz[k]];
+                for c in &channels {
+                    row.push(c.values[k].norm());
+                    row.push(phase_deg(c.values[k]));
+                }
+                row
+            })
+            .collect()
+    }
+
+    /// Index of the largest magnitude of `values` (a channel's values).
+    ///
+    /// ```
+    /// # use halfcar_core::RuntimeModel;
+    /// # use halfcar_modal::{frequency_response, FrfOptions};
+    /// # let frf = frequency_response(&RuntimeModel::paper(&[2.38, -2.38]).unwrap(), &FrfOptions::default()).unwrap();
+    /// let k = frf.peak(&frf.pitch);
+    /// assert!(frf.f_hz[k] > 0.5 && frf.f_hz[k] < 2.0);
+    /// ```
+    pub fn peak(&self, values: &[Complex<f64>]) -> usize {
+        crate::modes::argmax(&values.iter().map(|z| z.norm()).collect::<Vec<_>>())
+    }
+}
+
+/// Phase of `z` in degrees, (-180, 180].
+///
+/// ```
+/// assert_eq!(halfcar_modal::phase_deg(nalgebra::Complex::new(0.0, -1.0)), -90.0);
+/// ```
+pub fn phase_deg(z: Complex<f64>) -> f64 {
+    let p = z.arg().to_degrees();
+    if p <= -180.0 { p + 360.0 } else { p }
+}
+
+/// The frequency response of `model` on the grid and at the speed of `options`.
+pub fn frequency_response(model: &impl Model, options: &FrfOptions) -> Result<Frf, ModalError> {
+    let grid = options.grid()?;
+    frequency_response_at(&model.matrices(), model.positions(), options.speed, &grid)
+}
+
+/// The frequency response of the system `matrices` with axles at `positions` (m, front first) at
+/// `speed` (m/s) for each frequency of `f_hz` (Hz, >= 0; 0 gives the static response).
+#[track_caller]
+pub fn frequency_response_at(
+    matrices: &SystemMatrices,
+    positions: &[f64],
+    speed: f64,
+    f_hz: &[f64],
+) -> Result<Frf, ModalError> {
+    let n = matrices.dofs();
+    let axles = positions.len();
+    assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(ModalError::InvalidOption {
+            field: "speed",
+            value: speed,
+            allowed: "finite and > 0 m/s".into(),
+        });
+    }
+    let (m, c, k, b) = (
+        &matrices.mass,
+        &matrices.damping,
+        &matrices.stiffness,
+        &matrices.road,
+    );
+    let delay: Vec<f64> = positions
+        .iter()
+        .map(|l| (positions[0] - l) / speed)
+        .collect();
+    let kw: Vec<f64> = (0..axles).map(|i| b[(2 + i, i)]).collect();
+    let mut frf = Frf {
+        speed,
+        f_hz: f_hz.to_vec(),
+        bounce: Vec::with_capacity(f_hz.len()),
+        pitch: Vec::with_capacity(f_hz.len()),
+        acceleration: Vec::with_capacity(f_hz.len()),
+        deflection: vec![Vec::with_capacity(f_hz.len()); axles],
+        tyre_force: vec![Vec::with_capacity(f_hz.len()); axles],
+    };
+    for &f in f_hz {
+        let w = 2.0 * PI * f;
+        let z = Mat::<Complex<f64>>::from_fn(n, n, |r, s| {
+            Complex::new(k[(r, s)] - w * w * m[(r, s)], w * c[(r, s)])
+        });
+        let d: Vec<Complex<f64>> = delay
+            .iter()
+            .map(|t| Complex::from_polar(1.0, -w * t))
+            .collect();
+        let rhs =
+            Mat::<Complex<f64>>::from_fn(n, 1, |r, _| (0..axles).map(|i| d[i] * b[(r, i)]).sum());
+        let x = z.partial_piv_lu().solve(&rhs);
+        let x: Vec<Complex<f64>> = (0..n).map(|r| x[(r, 0)]).collect();
+        if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+            return Err(ModalError::Singular { f_hz: f });
+        }
+        frf.bounce.push(x[0]);
+        frf.pitch.push(x[1]);
+        frf.acceleration.push(x[0] * (-w * w));
+        for (i, &l) in positions.iter().enumerate() {
+            frf.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
+            frf.tyre_force[i].push((d[i] - x[2 + i]) * kw[i]);
+        }
+    }
+    Ok(frf)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use halfcar_core::RuntimeModel;
+
+    #[test]
+    fn the_static_response_lifts_everything_by_the_road() {
+        let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
+        let frf = frequency_response_at(&car.matrices(), car.positions(), 10.0, &[0.0]).unwrap();
+        assert!((frf.bounce[0] - Complex::from(1.0)).norm() < 1e-12);
+        assert!(frf.pitch[0].norm() < 1e-12);
+        for i in 0..3 {
+            assert!(frf.deflection[i][0].norm() < 1e-12 && frf.tyre_force[i][0].norm() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn options_are_checked_by_flag_name() {
+        let bad = [
+            (
+                FrfOptions {
+                    speed: 0.0,
+                    ..Default::default()
+                },
+                "speed",
+            ),
+            (
+                FrfOptions {
+                    f_min_hz: -1.0,
+                    ..Default::default()
+                },
+                "f-min",
+            ),
+            (
+                FrfOptions {
+                    f_max_hz: f64::NAN,
+                    ..Default::default()
+                },
+                "f-max",
+            ),
+            (
+                FrfOptions {
+                    points: 1,
+                    ..Default::default()
+                },
+                "points",
+            ),
+        ];
+        for (o, flag) in bad {
+            let msg = o.validate().unwrap_err().to_string();
+            assert!(msg.starts_with(flag), "{msg}");
+        }
+    }
+
+    #[test]
+    fn the_grid_is_geometric() {
+        let g = FrfOptions::default().grid().unwrap();
+        let ratio = g[1] / g[0];
+        assert!(g.windows(2).all(|w| (w[1] / w[0] - ratio).abs() < 1e-12));
+    }
+}
