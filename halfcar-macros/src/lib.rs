@@ -24,12 +24,37 @@ mod validate;
 
 use proc_macro::TokenStream;
 
-/// Generates a half-car model for one axle layout; see the `halfcar_core` documentation.
+/// Generates a half-car model for one axle layout, with its equations of motion unrolled.
 ///
-/// Expression form, `halfcar!(axles: [2.38, -2.38])`: a value of a hidden struct with the
-/// parameters of Table 1. Item form, `halfcar! { #[attrs] pub struct Name { axles: [..] } }`: a
-/// struct named `Name`. Positions are m from the centre of gravity, front positive, listed front
-/// to rear.
+/// Positions are in m from the hull's centre of gravity, front positive, listed front to rear
+/// (strictly decreasing), 2 to 64 of them; each is a float or integer literal with an optional
+/// `-` (`2.38`, `-0.79`, `0`), and a trailing comma is allowed.
+///
+/// **Expression form**, a value of a hidden struct with the parameters of Table 1:
+///
+/// ```text
+/// let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
+/// ```
+///
+/// **Item form**, a struct you can name; outer attributes (doc comments, extra derives) and the
+/// visibility are passed through, and `Clone`, `Debug` and `PartialEq` are always derived:
+///
+/// ```text
+/// halfcar! {
+///     /// An 8x8 carrier.
+///     #[derive(Copy)]
+///     pub struct Apc8x8 { axles: [2.38, 0.79, -0.79, -2.38] }
+/// }
+/// ```
+///
+/// The struct gets `AXLES`, `POSITIONS`, `STATES` and `DOFS` constants; `paper()`, `new()`,
+/// `with_params(&Params)`, `fixed_params()`, `mass_matrix()`, `damping_matrix()`,
+/// `stiffness_matrix()`, `road_matrix()` (fixed-size copies of `Model::matrices`) and
+/// `equations()` (the text of the generated equations); `Default`; and `halfcar_core::Model`, with
+/// `State = [f64; 2(N+2)]`, `Wheels<T> = [T; N]` and a straight-line `derivative`.
+///
+/// A mistake in the invocation is a compile error at the offending token; next to it the macro
+/// still emits a model of the same number of axles, so code that uses it shows no further errors.
 #[proc_macro]
 pub fn halfcar(input: TokenStream) -> TokenStream {
     let input = syn::parse_macro_input!(input as parse::Input);

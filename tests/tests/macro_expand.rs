@@ -356,3 +356,16 @@ mod hygiene {
         assert!(out.iter().any(|&v| v != 0.0));
     }
 }
+
+/// Positions passed through `macro_rules!` fragments arrive in invisible groups.
+macro_rules! wrapped {
+    ($($l:expr),*) => {
+        halfcar!(axles: [$($l),*])
+    };
+}
+
+#[test]
+fn positions_from_macro_rules_fragments_are_read() {
+    let car = wrapped!(1.5, 0, -1.5);
+    assert_eq!(car.positions(), &[1.5, 0.0, -1.5]);
+}
