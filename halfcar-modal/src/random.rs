@@ -1,0 +1,262 @@
+//! Random response in the frequency domain: a vehicle at a constant speed on a random road of
+//! known PSD.
+//!
+//! At speed `v` the road PSD in space `Gd(n)` (m³) reaches the front wheel as the PSD in time
+//! `G(f) = Gd(f/v)/v` (m²/Hz), and wheel `i` meets the same profile `(l_1 - l_i)/v` later (fully
+//! correlated: a half-car's wheels run in one track). With `H(f)` the response to a unit road under
+//! the front wheel, each wheel's delay included ([`frequency_response_at`]), a response's PSD is
+//! `|H(f)|² G(f)` and its mean square the integral of that over the road's band. Weighted
+//! accelerations multiply by `|W(f)|²` ([`halfcar_core::ride::WK`], [`halfcar_core::ride::WE`]),
+//! absorbed power by its gain ([`absorbed_power_gain`]).
+
+use core::f64::consts::PI;
+
+use halfcar_core::Model;
+use halfcar_core::ride::{GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_gain, static_loads};
+use halfcar_core::road::RoadPsd;
+use serde::Serialize;
+
+use crate::error::ModalError;
+use crate::frf::frequency_response_at;
+
+/// What to compute a random response for.
+///
+/// ```
+/// let o = halfcar_modal::RandomOptions::default();
+/// assert_eq!((o.seat, o.points), (0.0, 4000));
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RandomOptions {
+    /// Speed, m/s (finite, > 0).
+    pub speed: f64,
+    /// Seat position, m ahead of the centre of gravity.
+    pub seat: f64,
+    /// Points of the log-spaced frequency grid over the road's band (16 to 100 000).
+    pub points: usize,
+}
+
+impl Default for RandomOptions {
+    /// 60 km/h, seat at the centre of gravity, 4000 points.
+    fn default() -> Self {
+        RandomOptions {
+            speed: 60.0 / 3.6,
+            seat: 0.0,
+            points: 4000,
+        }
+    }
+}
+
+/// RMS values of a random response (SI units; accelerations m/s², pitch ones rad/s²).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RandomRms {
+    /// Hull bounce, m.
+    pub bounce: f64,
+    /// Hull pitch, rad.
+    pub pitch: f64,
+    /// Vertical acceleration at the centre of gravity.
+    pub accel_cg: f64,
+    /// Vertical acceleration at the seat.
+    pub accel_seat: f64,
+    /// Pitch acceleration.
+    pub pitch_accel: f64,
+    /// Wk-weighted vertical acceleration at the centre of gravity (a_w).
+    pub accel_cg_wk: f64,
+    /// Wk-weighted vertical acceleration at the seat (a_w).
+    pub accel_seat_wk: f64,
+    /// We-weighted pitch acceleration.
+    pub pitch_accel_we: f64,
+    /// Vibration total value at the seat, `√(a_wz² + (0.4 a_w,ry)²)`.
+    pub seat_total: f64,
+    /// Absorbed power at the seat, W.
+    pub absorbed_power_seat: f64,
+    /// Absorbed power at the centre of gravity, W.
+    pub absorbed_power_cg: f64,
+    /// Suspension deflection per axle, m.
+    pub deflection: Vec<f64>,
+    /// Tyre force change per axle, N.
+    pub tyre_force: Vec<f64>,
+    /// Tyre force change over the static load per axle (the dynamic load coefficient).
+    pub tyre_load_ratio: Vec<f64>,
+}
+
+/// The PSDs of a random response on a log-spaced grid, and their RMS values.
+///
+/// ```
+/// use halfcar_core::{RuntimeModel, road::{RoadClass, RoadPsd}};
+/// use halfcar_modal::{random_response, RandomOptions};
+/// let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+/// let r = random_response(&car, &RoadPsd::class(RoadClass::C), &RandomOptions::default()).unwrap();
+/// assert!(r.rms.accel_seat_wk > 0.1 && r.rms.accel_seat_wk < 2.0);
+/// assert!(r.rms.tyre_load_ratio.iter().all(|&q| q < 1.0)); // class C at 60 km/h: wheels stay down
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RandomResponse {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Seat position, m ahead of the centre of gravity.
+    pub seat: f64,
+    /// The road.
+    pub road_psd: RoadPsd,
+    /// Frequencies, Hz.
+    pub f_hz: Vec<f64>,
+    /// Road PSD in time under the front wheel, m²/Hz.
+    pub road: Vec<f64>,
+    /// Bounce PSD, m²/Hz.
+    pub bounce: Vec<f64>,
+    /// Pitch PSD, rad²/Hz.
+    pub pitch: Vec<f64>,
+    /// Vertical acceleration PSD at the centre of gravity, (m/s²)²/Hz.
+    pub accel_cg: Vec<f64>,
+    /// Vertical acceleration PSD at the seat, (m/s²)²/Hz.
+    pub accel_seat: Vec<f64>,
+    /// Pitch acceleration PSD, (rad/s²)²/Hz.
+    pub pitch_accel: Vec<f64>,
+    /// Suspension deflection PSD per axle, m²/Hz.
+    pub deflection: Vec<Vec<f64>>,
+    /// Tyre force PSD per axle, N²/Hz.
+    pub tyre_force: Vec<Vec<f64>>,
+    /// Static tyre load per axle, N.
+    pub static_load: Vec<f64>,
+    /// The RMS values.
+    pub rms: RandomRms,
+}
+
+/// `∫ y df` by the trapezoidal rule on the grid `x`.
+fn integral(x: &[f64], y: &[f64]) -> f64 {
+    x.windows(2)
+        .zip(y.windows(2))
+        .map(|(x, y)| 0.5 * (x[1] - x[0]) * (y[0] + y[1]))
+        .sum()
+}
+
+impl RandomResponse {
+    /// Mean square of a PSD on this response's grid.
+    pub fn mean_square(&self, psd: &[f64]) -> f64 {
+        integral(&self.f_hz, psd)
+    }
+
+    /// The relative standard deviation of the RMS of a record `duration` s long of a Gaussian
+    /// process with one-sided PSD `psd` (on this grid): the mean square estimated from a record of
+    /// length T has variance `(1/T) ∫ G(f)² df`, and the RMS half its relative spread. A sum of
+    /// harmonics with fixed amplitudes (the generated roads) scatters less.
+    ///
+    /// ```
+    /// # use halfcar_core::{RuntimeModel, road::{RoadClass, RoadPsd}};
+    /// # use halfcar_modal::{random_response, RandomOptions};
+    /// # let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+    /// let r = random_response(&car, &RoadPsd::class(RoadClass::C), &RandomOptions::default()).unwrap();
+    /// let short = r.rms_spread(&r.accel_seat, 10.0);
+    /// assert!((r.rms_spread(&r.accel_seat, 40.0) - short / 2.0).abs() < 1e-12);
+    /// ```
+    pub fn rms_spread(&self, psd: &[f64], duration: f64) -> f64 {
+        let ms = self.mean_square(psd);
+        let sq: Vec<f64> = psd.iter().map(|g| g * g).collect();
+        0.5 * (integral(&self.f_hz, &sq) / duration).sqrt() / ms
+    }
+}
+
+/// The random response of `model` on a road of PSD `road` at `options.speed`.
+pub fn random_response(
+    model: &impl Model,
+    road: &RoadPsd,
+    options: &RandomOptions,
+) -> Result<RandomResponse, ModalError> {
+    let bad = |field, value, allowed: &str| ModalError::InvalidOption {
+        field,
+        value,
+        allowed: allowed.into(),
+    };
+    let v = options.speed;
+    if !(v.is_finite() && v > 0.0) {
+        return Err(bad("speed", v, "finite and > 0 m/s"));
+    }
+    if !options.seat.is_finite() {
+        return Err(bad(
+            "seat",
+            options.seat,
+            "finite, m ahead of the centre of gravity",
+        ));
+    }
+    if !(16..=100_000).contains(&options.points) {
+        return Err(bad("points", options.points as f64, "16 to 100000"));
+    }
+    let road = road.validated().map_err(|e| ModalError::InvalidOption {
+        field: "road",
+        value: e.value,
+        allowed: e.to_string(),
+    })?;
+    let (lo, hi) = (road.n_min * v, road.n_max * v);
+    let last = (options.points - 1) as f64;
+    let f_hz: Vec<f64> = (0..options.points)
+        .map(|k| match k {
+            0 => lo,
+            k if k + 1 == options.points => hi,
+            k => lo * (hi / lo).powf(k as f64 / last),
+        })
+        .collect();
+    let frf = frequency_response_at(&model.matrices(), model.positions(), v, &f_hz)?;
+    let g: Vec<f64> = f_hz.iter().map(|&f| road.temporal(f, v)).collect();
+    let psd_of =
+        |h: &dyn Fn(usize) -> f64| -> Vec<f64> { (0..f_hz.len()).map(|k| h(k) * g[k]).collect() };
+    let w2 = |k: usize| (2.0 * PI * f_hz[k]).powi(2);
+    let x = options.seat;
+    let bounce = psd_of(&|k| frf.bounce[k].norm_sqr());
+    let pitch = psd_of(&|k| frf.pitch[k].norm_sqr());
+    let accel_cg = psd_of(&|k| frf.acceleration[k].norm_sqr());
+    let accel_seat = psd_of(&|k| ((frf.bounce[k] + frf.pitch[k] * x) * w2(k)).norm_sqr());
+    let pitch_accel = psd_of(&|k| (frf.pitch[k] * w2(k)).norm_sqr());
+    let axles = model.axles();
+    let deflection: Vec<Vec<f64>> = (0..axles)
+        .map(|i| psd_of(&|k| frf.deflection[i][k].norm_sqr()))
+        .collect();
+    let tyre_force: Vec<Vec<f64>> = (0..axles)
+        .map(|i| psd_of(&|k| frf.tyre_force[i][k].norm_sqr()))
+        .collect();
+    let weighted = |psd: &[f64], gain: &dyn Fn(f64) -> f64| -> f64 {
+        let y: Vec<f64> = psd.iter().zip(&f_hz).map(|(p, &f)| p * gain(f)).collect();
+        integral(&f_hz, &y)
+    };
+    let rms = |psd: &[f64]| integral(&f_hz, psd).sqrt();
+    let wk2 = |f: f64| WK.magnitude(f).powi(2);
+    let we2 = |f: f64| WE.magnitude(f).powi(2);
+    let static_load = static_loads(model.positions(), &model.params(), GRAVITY);
+    let accel_seat_wk = weighted(&accel_seat, &wk2).sqrt();
+    let pitch_accel_we = weighted(&pitch_accel, &we2).sqrt();
+    let tyre_rms: Vec<f64> = tyre_force.iter().map(|p| rms(p)).collect();
+    let rms = RandomRms {
+        bounce: rms(&bounce),
+        pitch: rms(&pitch),
+        accel_cg: rms(&accel_cg),
+        accel_seat: rms(&accel_seat),
+        pitch_accel: rms(&pitch_accel),
+        accel_cg_wk: weighted(&accel_cg, &wk2).sqrt(),
+        accel_seat_wk,
+        pitch_accel_we,
+        seat_total: (accel_seat_wk.powi(2) + (PITCH_FACTOR * pitch_accel_we).powi(2)).sqrt(),
+        absorbed_power_seat: weighted(&accel_seat, &absorbed_power_gain),
+        absorbed_power_cg: weighted(&accel_cg, &absorbed_power_gain),
+        deflection: deflection.iter().map(|p| rms(p)).collect(),
+        tyre_load_ratio: tyre_rms
+            .iter()
+            .zip(&static_load)
+            .map(|(f, p)| f / p)
+            .collect(),
+        tyre_force: tyre_rms,
+    };
+    Ok(RandomResponse {
+        speed: v,
+        seat: x,
+        road_psd: road,
+        f_hz,
+        road: g,
+        bounce,
+        pitch,
+        accel_cg,
+        accel_seat,
+        pitch_accel,
+        deflection,
+        tyre_force,
+        static_load,
+        rms,
+    })
+}
