@@ -32,6 +32,8 @@ pub struct Cli {
 #[derive(Subcommand)]
 enum Command {
     Simulate(commands::simulate::Args),
+    Ride(commands::ride::Args),
+    RideLimit(commands::ride_limit::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -68,6 +70,8 @@ where
     };
     match cli.command {
         Command::Simulate(args) => commands::simulate::run(args),
+        Command::Ride(args) => commands::ride::run(args),
+        Command::RideLimit(args) => commands::ride_limit::run(args),
     }
 }
 

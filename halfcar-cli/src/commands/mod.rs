@@ -1,5 +1,7 @@
 //! One module per subcommand; shared flags live here.
 
+pub mod ride;
+pub mod ride_limit;
 pub mod simulate;
 
 use crate::error::{CliError, CliResult};

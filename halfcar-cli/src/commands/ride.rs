@@ -1,0 +1,559 @@
+//! `halfcar ride`: ride quality and road holding of a vehicle on a road (an ISO 8608 random road
+//! by default), from a time-domain run, checked against the frequency-domain random response
+//! when the road is random.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use halfcar_core::ride::{
+    GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
+};
+use halfcar_core::road::{Road, RoadSpec};
+use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
+use halfcar_modal::{RandomOptions, RandomResponse, random_response};
+use serde::Serialize;
+
+use super::simulate::MethodArg;
+use super::{road, seconds, speed_kmh};
+use crate::error::{CliError, CliResult};
+use crate::output::{emit, replace_dir, write_file};
+use crate::plot::{Panel, Scale, Series, svg};
+use crate::progress::{Counting, bar};
+use crate::vehicle::VehicleArgs;
+
+/// Ride quality and road holding on a road: ISO 2631-1 weighted acceleration (a_w, VDV, MTVV,
+/// crest factor) at the centre of gravity and at a seat, weighted pitch, absorbed power, dynamic
+/// tyre load per axle, wheel lift-off, suspension working space, and the comfort verdict.
+///
+/// On an ISO 8608 random road the same metrics come also from the frequency-domain random
+/// response (|H(f)|² times the road PSD, each wheel's delay included), with the statistical spread
+/// that the record's length allows. With --out DIR the report goes to DIR/report.md (or .json)
+/// with psd.svg (seat acceleration PSD: simulation and prediction), accel.svg (weighted seat
+/// acceleration over time) and ride.csv (t, seat acceleration, its Wk-weighted form).
+///
+/// Examples:
+///   halfcar ride --vehicle 8x8 --road iso8608:C --speed 60
+///   halfcar ride --vehicle 4x4 --road iso8608:D --speed 40 --seat 1.2 --out ride-4x4
+///   halfcar ride --road pothole:depth=0.08,length=0.6,t=1 --speed 30 --format json
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Road: iso8608:A..H (ISO 8608 class), iso8608:gd=M3,w=W or iso8608:rms=M (random roads,
+    /// with optional seed=, length=, dx=, nmin=, nmax=, lead=), or an obstacle: step, ramp,
+    /// bump, cosine, pothole, csv:PATH (see `halfcar simulate --help`).
+    #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road)]
+    pub road: RoadSpec,
+    /// Speed in km/h (> 0).
+    #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Distance driven, m (> 0). A random road is generated this long [default: the spec's
+    /// length=, else 2000]; on an obstacle the run lasts until 5 s after the rear wheel has passed
+    /// it unless this is given.
+    #[arg(long, value_name = "M", value_parser = length, allow_negative_numbers = true)]
+    pub length: Option<f64>,
+    /// Seed of a random road (an integer; the same seed gives the same road) [default: the
+    /// spec's seed=, else 1].
+    #[arg(long, value_name = "N", value_parser = seed)]
+    pub seed: Option<u64>,
+    /// Seat position, m ahead of the centre of gravity (negative: behind).
+    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_negative_numbers = true)]
+    pub seat: f64,
+    /// Output step in s (and the RK4 step); the weightings need 1/dt >= 250 Hz.
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Integrator: rk4, dopri5, or exact (roads linear between samples: random, step, ramp,
+    /// pothole, csv).
+    #[arg(long, value_enum, default_value_t = MethodArg::Rk4)]
+    pub method: MethodArg,
+    /// Report format.
+    #[arg(long, value_enum, default_value_t = Format::Md)]
+    pub format: Format,
+    /// Write the report, PSD plot, acceleration plot and time history into this folder
+    /// (replaced as a whole) instead of printing the report.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Report format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Markdown tables.
+    Md,
+    /// JSON.
+    Json,
+}
+
+/// Parses a length in m: finite and > 0.
+pub fn length(text: &str) -> Result<f64, String> {
+    let v: f64 = text.trim().parse().map_err(|_| {
+        format!("`{text}` is not a number; allowed is a length in m, finite and > 0")
+    })?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a length in m, finite and > 0"))
+    }
+}
+
+/// Parses a seed: an integer 0 to 2^64 - 1.
+pub fn seed(text: &str) -> Result<u64, String> {
+    text.trim().parse().map_err(|_| {
+        format!("`{text}` is not a seed; allowed is an integer 0 to 18446744073709551615")
+    })
+}
+
+/// Parses a finite number of metres (either sign).
+pub fn finite_m(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number; allowed is a finite position in m"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a finite position in m"))
+    }
+}
+
+/// The seconds of a run that the metrics skip: the rear wheel's travel over the random road's
+/// fade-in, and 2 s more for the hull to forget its start.
+const SETTLE_EXTRA: f64 = 2.0;
+
+/// What `halfcar ride` reports (its JSON form).
+#[derive(Clone, Debug, Serialize)]
+pub struct RideReport {
+    /// Vehicle label.
+    pub vehicle: String,
+    /// Axle positions, m.
+    pub axles: Vec<f64>,
+    /// The road's name.
+    pub road: String,
+    /// Speed, km/h.
+    pub speed_kmh: f64,
+    /// Integrator and step, s.
+    pub method: String,
+    /// Output step, s.
+    pub dt: f64,
+    /// Simulated time, s.
+    pub t_end: f64,
+    /// The time-domain metrics (from `settle` s on).
+    pub time_domain: RideMetrics,
+    /// The frequency-domain prediction on a random road.
+    pub frequency_domain: Option<Prediction>,
+    /// The comfort verdict at the seat.
+    pub verdict: String,
+    /// A warning when the linear model does not hold (a wheel left the ground), or the record is
+    /// too short for its statistics.
+    pub warnings: Vec<String>,
+}
+
+/// The frequency-domain random response beside the simulation, with the statistical spread of
+/// the simulation's record (1 σ, relative).
+#[derive(Clone, Debug, Serialize)]
+pub struct Prediction {
+    /// The RMS values.
+    pub rms: halfcar_modal::RandomRms,
+    /// Relative 1 σ spread of a record as long as the simulation's, per metric of `rms` that has one.
+    pub spread: Vec<(String, f64)>,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    let v = kmh(args.speed);
+    let mut spec = args.road.clone();
+    if let Some(seed) = args.seed {
+        spec = spec.with_seed(seed);
+    }
+    if let (Some(len), Some(_)) = (args.length, spec.psd()) {
+        spec = spec.with_length(len)?;
+    }
+    let road = spec.build(v)?;
+    let positions = loaded.vehicle.positions().to_vec();
+    let wheelbase = positions[0] - positions[positions.len() - 1];
+    let (t_end, settle) = match spec.profile_options() {
+        Some(o) => {
+            let t_end = o.length / v;
+            let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
+            if t_end < settle + 10.0 {
+                return Err(CliError::input(format!(
+                    "--length {} m: allowed is a road long enough for 10 s of record after {settle:.1} s of settling at {} km/h, i.e. >= {:.0} m",
+                    o.length,
+                    args.speed,
+                    (settle + 10.0) * v
+                )));
+            }
+            (t_end, settle)
+        }
+        None => {
+            let last = road.breakpoints().last().copied().unwrap_or(0.0);
+            let t = match args.length {
+                Some(len) => len / v,
+                None => ((last + wheelbase) / v + 5.0).max(10.0),
+            };
+            (t, 0.0)
+        }
+    };
+    let opts = SimOptions {
+        speed: v,
+        t_end,
+        dt: args.dt,
+        method: args.method.into(),
+        ..SimOptions::default()
+    };
+    if 1.0 / args.dt < 250.0 {
+        return Err(CliError::input(format!(
+            "--dt {}: allowed is <= 0.004 s (the ISO 2631 weightings reach 80 Hz)",
+            args.dt
+        )));
+    }
+    let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
+    let (report, rec, prediction) = report;
+    let text = match args.format {
+        Format::Md => markdown(&report),
+        Format::Json => {
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
+        }
+    };
+    match &args.out {
+        None => emit(None, |w| w.write_all(text.as_bytes())),
+        Some(dir) => replace_dir(dir, |d| {
+            let name = match args.format {
+                Format::Md => "report.md",
+                Format::Json => "report.json",
+            };
+            write_file(&d.join(name), text.as_bytes())?;
+            write_plots(d, &report, &rec, prediction.as_ref())
+        }),
+    }
+}
+
+type Outcome = (RideReport, RideRecorder, Option<RandomResponse>);
+
+fn run_model<M: Model>(
+    model: &M,
+    label: &str,
+    road: &dyn Road,
+    spec: &RoadSpec,
+    opts: &SimOptions,
+    settle: f64,
+    args: &Args,
+) -> CliResult<Outcome> {
+    opts.validate(model)?;
+    let loads = static_loads(model.positions(), &model.params(), GRAVITY);
+    let mut rec = RideRecorder::new(args.seat, settle, loads);
+    let progress = bar(opts.steps() as u64 + 1, "ride");
+    simulate(model, road, opts, &mut Counting::new(&mut rec, &progress))?;
+    let metrics = rec.metrics();
+    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("random response: {e}"));
+    let prediction = match spec.psd() {
+        Some(psd) => Some(
+            random_response(
+                model,
+                &psd,
+                &RandomOptions {
+                    speed: opts.speed,
+                    seat: args.seat,
+                    points: 4000,
+                },
+            )
+            .map_err(modal)?,
+        ),
+        None => None,
+    };
+    let mut warnings = Vec::new();
+    for a in metrics.axles.iter().filter(|a| a.lift_off_samples > 0) {
+        warnings.push(format!(
+            "wheel {} left the ground ({} samples from t = {:.3} s; lowest load {:.0} % of static): the linear model, whose tyre can pull, is invalid there",
+            a.axle,
+            a.lift_off_samples,
+            a.lift_off_at.unwrap_or(0.0),
+            100.0 * a.min_load_ratio
+        ));
+    }
+    if metrics.seat_wk.crest > 9.0 {
+        warnings.push(format!(
+            "crest factor {:.1} > 9: ISO 2631-1 asks for VDV or MTVV rather than a_w",
+            metrics.seat_wk.crest
+        ));
+    }
+    let frequency_domain = prediction.as_ref().map(|p| {
+        let t = metrics.duration;
+        let mut spread = vec![
+            ("bounce".to_string(), p.rms_spread(&p.bounce, t)),
+            ("pitch".to_string(), p.rms_spread(&p.pitch, t)),
+            ("accel_cg".to_string(), p.rms_spread(&p.accel_cg, t)),
+            ("accel_seat".to_string(), p.rms_spread(&p.accel_seat, t)),
+            ("pitch_accel".to_string(), p.rms_spread(&p.pitch_accel, t)),
+        ];
+        for i in 0..p.deflection.len() {
+            spread.push((format!("defl{}", i + 1), p.rms_spread(&p.deflection[i], t)));
+            spread.push((format!("ftyre{}", i + 1), p.rms_spread(&p.tyre_force[i], t)));
+        }
+        Prediction {
+            rms: p.rms.clone(),
+            spread,
+        }
+    });
+    let report = RideReport {
+        vehicle: label.to_string(),
+        axles: model.positions().to_vec(),
+        road: road.name(),
+        speed_kmh: args.speed,
+        method: opts.method.name().to_string(),
+        dt: opts.dt,
+        t_end: opts.t_end,
+        verdict: comfort_verdict(metrics.seat_total),
+        time_domain: metrics,
+        frequency_domain,
+        warnings,
+    };
+    Ok((report, rec, prediction))
+}
+
+fn markdown(r: &RideReport) -> String {
+    let m = &r.time_domain;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Ride: {} at {} km/h on {}\n",
+        r.vehicle, r.speed_kmh, r.road
+    );
+    let _ = writeln!(
+        s,
+        "{} dt = {} s, t = 0..{:.1} s; metrics from t = {:.1} s ({:.1} s of record); seat {} m ahead of the CG.\n",
+        r.method, r.dt, r.t_end, m.settle, m.duration, m.seat
+    );
+    let _ = writeln!(
+        s,
+        "**Comfort (ISO 2631-1 Annex C): {}** (vibration total value {:.3} m/s² at the seat).\n",
+        r.verdict, m.seat_total
+    );
+    for w in &r.warnings {
+        let _ = writeln!(s, "**Warning:** {w}\n");
+    }
+    let fd = r.frequency_domain.as_ref();
+    let spread = |name: &str| {
+        fd.and_then(|p| p.spread.iter().find(|(n, _)| n == name))
+            .map(|(_, v)| format!("±{:.1} %", 100.0 * v))
+            .unwrap_or_default()
+    };
+    let pred = |f: &dyn Fn(&halfcar_modal::RandomRms) -> f64| {
+        fd.map(|p| format!("{:.4e}", f(&p.rms)))
+            .unwrap_or_else(|| "-".into())
+    };
+    let _ = writeln!(s, "## Ride\n");
+    let _ = writeln!(
+        s,
+        "| metric | unit | simulation | random response | spread of the record (1σ) |\n|---|---|---:|---:|---:|"
+    );
+    let mut row = |name: &str, unit: &str, td: f64, fd: String, sp: String| {
+        let _ = writeln!(s, "| {name} | {unit} | {td:.4e} | {fd} | {sp} |");
+    };
+    row(
+        "bounce RMS",
+        "m",
+        m.bounce_rms,
+        pred(&|p| p.bounce),
+        spread("bounce"),
+    );
+    row(
+        "pitch RMS",
+        "rad",
+        m.pitch_rms,
+        pred(&|p| p.pitch),
+        spread("pitch"),
+    );
+    row(
+        "acceleration RMS at CG",
+        "m/s²",
+        m.accel_cg_rms,
+        pred(&|p| p.accel_cg),
+        spread("accel_cg"),
+    );
+    row(
+        "acceleration RMS at seat",
+        "m/s²",
+        m.accel_seat_rms,
+        pred(&|p| p.accel_seat),
+        spread("accel_seat"),
+    );
+    row(
+        "pitch acceleration RMS",
+        "rad/s²",
+        m.pitch_accel_rms,
+        pred(&|p| p.pitch_accel),
+        spread("pitch_accel"),
+    );
+    row(
+        "a_w (Wk) at CG",
+        "m/s²",
+        m.cg_wk.a_w,
+        pred(&|p| p.accel_cg_wk),
+        String::new(),
+    );
+    row(
+        "a_w (Wk) at seat",
+        "m/s²",
+        m.seat_wk.a_w,
+        pred(&|p| p.accel_seat_wk),
+        String::new(),
+    );
+    row(
+        "a_w (We) pitch",
+        "rad/s²",
+        m.pitch_we.a_w,
+        pred(&|p| p.pitch_accel_we),
+        String::new(),
+    );
+    row(
+        "vibration total value at seat",
+        "m/s²",
+        m.seat_total,
+        pred(&|p| p.seat_total),
+        String::new(),
+    );
+    row(
+        "VDV (Wk) at seat",
+        "m/s^1.75",
+        m.seat_wk.vdv,
+        "-".into(),
+        String::new(),
+    );
+    row(
+        "MTVV (Wk, 1 s) at seat",
+        "m/s²",
+        m.seat_wk.mtvv,
+        "-".into(),
+        String::new(),
+    );
+    row(
+        "crest factor (Wk) at seat",
+        "-",
+        m.seat_wk.crest,
+        "-".into(),
+        String::new(),
+    );
+    row(
+        "absorbed power at seat",
+        "W",
+        m.absorbed_power_seat,
+        pred(&|p| p.absorbed_power_seat),
+        String::new(),
+    );
+    row(
+        "absorbed power at CG",
+        "W",
+        m.absorbed_power_cg,
+        pred(&|p| p.absorbed_power_cg),
+        String::new(),
+    );
+    let _ = writeln!(s, "\n## Road holding and working space\n");
+    let _ = writeln!(
+        s,
+        "| axle | static load (N) | dyn. load RMS/static | predicted | peak/static | min load/static | lift-off | deflection RMS (m) | predicted | working space peak (m) |\n|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|"
+    );
+    for a in &m.axles {
+        let i = a.axle - 1;
+        let (pl, pd) = fd
+            .map(|p| {
+                (
+                    format!("{:.4}", p.rms.tyre_load_ratio[i]),
+                    format!("{:.4e}", p.rms.deflection[i]),
+                )
+            })
+            .unwrap_or(("-".into(), "-".into()));
+        let lift = match a.lift_off_at {
+            Some(t) => format!("yes, from {t:.3} s"),
+            None => "no".into(),
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {:.0} | {:.4} | {pl} | {:.4} | {:.4} | {lift} | {:.4e} | {pd} | {:.4e} |",
+            a.axle,
+            a.static_load,
+            a.load_ratio_rms,
+            a.load_ratio_peak,
+            a.min_load_ratio,
+            a.deflection_rms,
+            a.deflection_peak
+        );
+    }
+    s
+}
+
+fn write_plots(
+    dir: &Path,
+    r: &RideReport,
+    rec: &RideRecorder,
+    prediction: Option<&RandomResponse>,
+) -> CliResult {
+    let draw = |panels: &[Panel], name: &str| -> CliResult {
+        let doc = svg(panels, 900).map_err(|e| CliError::Io(format!("cannot draw {name}: {e}")))?;
+        write_file(&dir.join(name), doc.as_bytes())
+    };
+    let dt = rec.dt();
+    let title = format!(
+        "{} at {} km/h, seat {} m",
+        r.vehicle,
+        r.speed_kmh,
+        rec.seat()
+    );
+    let weighted = rec.weighted_seat();
+    // PSD of the seat acceleration: the simulation's (Welch) and the prediction.
+    let mut psd_panel = Panel::new(
+        format!("Seat acceleration PSD: {title}"),
+        "f (Hz)",
+        "PSD ((m/s²)²/Hz)",
+    );
+    psd_panel.x_scale = Scale::Log;
+    psd_panel.y_scale = Scale::Log;
+    let n = rec.accel_seat.len();
+    let mut segment = 1usize << 14;
+    while segment > 256 && segment * 4 > n {
+        segment /= 2;
+    }
+    if let Some(p) = welch(&rec.accel_seat, 1.0 / dt, segment) {
+        let keep: Vec<usize> = (1..p.f.len()).filter(|&k| p.f[k] <= 80.0).collect();
+        let f: Vec<f64> = keep.iter().map(|&k| p.f[k]).collect();
+        let y: Vec<f64> = keep.iter().map(|&k| p.psd[k]).collect();
+        psd_panel = psd_panel.with(Series::new("simulation (Welch)", &f, &y));
+        let wy: Vec<f64> = f
+            .iter()
+            .zip(&y)
+            .map(|(&f, &y)| y * WK.magnitude(f).powi(2))
+            .collect();
+        psd_panel = psd_panel.with(Series::new("simulation, Wk-weighted", &f, &wy));
+    }
+    if let Some(p) = prediction {
+        let keep: Vec<usize> = (0..p.f_hz.len()).filter(|&k| p.f_hz[k] <= 80.0).collect();
+        let f: Vec<f64> = keep.iter().map(|&k| p.f_hz[k]).collect();
+        let y: Vec<f64> = keep.iter().map(|&k| p.accel_seat[k]).collect();
+        psd_panel = psd_panel.with(Series::new("random response |H|²·G", &f, &y));
+    }
+    draw(&[psd_panel], "psd.svg")?;
+    let step = (weighted.len() / 20_000).max(1);
+    let t: Vec<f64> = rec.t.iter().step_by(step).copied().collect();
+    let aw: Vec<f64> = weighted.iter().step_by(step).copied().collect();
+    let m = &r.time_domain;
+    let mut accel = Panel::new(
+        format!(
+            "Wk-weighted seat acceleration: {title}; a_w = {:.3} m/s², {}",
+            m.seat_wk.a_w, r.verdict
+        ),
+        "t (s)",
+        "a_w(t) (m/s²)",
+    )
+    .with(Series::new("Wk-weighted", &t, &aw));
+    accel.markers.push((m.settle, "metrics from here".into()));
+    draw(&[accel], "accel.svg")?;
+    crate::output::write_atomic(&dir.join("ride.csv"), |w| {
+        writeln!(w, "t,accel_seat,accel_seat_wk")?;
+        for k in 0..rec.t.len() {
+            writeln!(w, "{},{},{}", rec.t[k], rec.accel_seat[k], weighted[k])?;
+        }
+        Ok(())
+    })
+}

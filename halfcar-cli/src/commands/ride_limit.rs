@@ -1,0 +1,344 @@
+//! `halfcar ride-limit`: the ride-limited speed (absorbed power at the seat reaching 6 W) on
+//! random terrain of given RMS roughness, found by a speed sweep of the frequency-domain random
+//! response.
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use halfcar_core::ride::ride_limited_speed;
+use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
+use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_modal::{RandomOptions, random_response};
+use serde::Serialize;
+
+use super::ride::{Format, finite_m};
+use crate::error::{CliError, CliResult};
+use crate::output::{emit, replace_dir, write_file};
+use crate::plot::{Panel, Series, svg};
+use crate::vehicle::{VehicleArgs, parse_list};
+
+/// The ride-limited speed per terrain roughness: the speed at which the absorbed power at the
+/// seat (Pradko-Lee/Lins vertical weighting) reaches the limit, 6 W by default, on a random road
+/// whose profile has the given RMS height.
+///
+/// The terrain PSD is Gd(n) = Gd(n0)·(n/n0)^-w (ISO 8608 form, n0 = 0.1 cycle/m) on the band
+/// nmin..nmax, scaled so that the RMS height over the band is the roughness. Absorbed power comes
+/// from the frequency-domain random response at each speed of the sweep (vmin to vmax every
+/// step km/h), the crossing refined by bisection. With --out DIR the report goes to
+/// DIR/report.md (or .json) and the plot to DIR/ride-limit.svg.
+///
+/// Examples:
+///   halfcar ride-limit --vehicle 8x8 --roughness 0.5,1,2,3
+///   halfcar ride-limit --vehicle 4x4 --roughness 1,2 --seat 1.5 --format json
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Terrain RMS roughness values, cm, comma-separated (each > 0).
+    #[arg(
+        long,
+        value_name = "CM,CM,..",
+        default_value = "0.5,1,2,3",
+        allow_hyphen_values = true
+    )]
+    pub roughness: String,
+    /// Seat position, m ahead of the centre of gravity.
+    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_negative_numbers = true)]
+    pub seat: f64,
+    /// Absorbed-power limit, W.
+    #[arg(long, value_name = "W", default_value = "6", value_parser = positive, allow_negative_numbers = true)]
+    pub limit: f64,
+    /// Waviness w of the terrain PSD.
+    #[arg(long, value_name = "W", default_value = "2", value_parser = positive, allow_negative_numbers = true)]
+    pub w: f64,
+    /// Lowest spatial frequency of the terrain, cycle/m.
+    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.0, value_parser = positive, allow_negative_numbers = true)]
+    pub nmin: f64,
+    /// Highest spatial frequency of the terrain, cycle/m.
+    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.1, value_parser = positive, allow_negative_numbers = true)]
+    pub nmax: f64,
+    /// Lowest speed of the sweep, km/h.
+    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_negative_numbers = true)]
+    pub vmin: f64,
+    /// Highest speed of the sweep, km/h.
+    #[arg(long, value_name = "KM/H", default_value = "150", value_parser = positive, allow_negative_numbers = true)]
+    pub vmax: f64,
+    /// Step of the sweep, km/h.
+    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_negative_numbers = true)]
+    pub step: f64,
+    /// Report format.
+    #[arg(long, value_enum, default_value_t = Format::Md)]
+    pub format: Format,
+    /// Write the report and the plot into this folder (replaced as a whole).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+fn positive(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number; allowed is a finite number > 0"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a finite number > 0"))
+    }
+}
+
+/// One roughness and its ride-limited speed.
+#[derive(Clone, Debug, Serialize)]
+pub struct Limit {
+    /// RMS roughness, cm.
+    pub roughness_cm: f64,
+    /// Gd(n0) of the terrain PSD, m³.
+    pub gd_n0: f64,
+    /// The ISO 8608 class whose range holds Gd(n0), if any.
+    pub iso_class: Option<String>,
+    /// Ride-limited speed, km/h; `None` when the limit is not reached in the sweep.
+    pub speed_kmh: Option<f64>,
+    /// Whether the limit is already exceeded at the sweep's lowest speed.
+    pub below_sweep: bool,
+    /// Stretches of the sweep above the ride-limited speed where the absorbed power falls back
+    /// below the limit (wheelbase filtering), km/h: `(from, to)` sweep speeds.
+    pub below_limit_again: Vec<(f64, f64)>,
+}
+
+/// What `halfcar ride-limit` reports.
+#[derive(Clone, Debug, Serialize)]
+pub struct LimitReport {
+    /// Vehicle label.
+    pub vehicle: String,
+    /// Seat position, m ahead of the centre of gravity.
+    pub seat: f64,
+    /// Limit, W.
+    pub limit_w: f64,
+    /// Terrain waviness and band, cycle/m.
+    pub w: f64,
+    /// Band, cycle/m.
+    pub band: (f64, f64),
+    /// One entry per roughness.
+    pub limits: Vec<Limit>,
+    /// Sweep speeds, km/h.
+    pub sweep_kmh: Vec<f64>,
+    /// Absorbed power at the seat per m² of roughness variance at each sweep speed, W/m²
+    /// (absorbed power scales with the roughness squared).
+    pub power_per_m2: Vec<f64>,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    let roughness = parse_list("--roughness", &args.roughness)?;
+    if let Some(r) = roughness.iter().find(|r| **r <= 0.0) {
+        return Err(CliError::input(format!(
+            "--roughness: {r}: allowed is RMS heights in cm, each > 0"
+        )));
+    }
+    if args.vmax <= args.vmin {
+        return Err(CliError::input(format!(
+            "--vmax {}: allowed is > --vmin ({} km/h)",
+            args.vmax, args.vmin
+        )));
+    }
+    if (args.vmax - args.vmin) / args.step > 10_000.0 {
+        return Err(CliError::input(format!(
+            "--step {}: allowed is at most 10000 sweep points between --vmin and --vmax",
+            args.step
+        )));
+    }
+    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax)?;
+    let report =
+        with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
+    let text = match args.format {
+        Format::Md => markdown(&report),
+        Format::Json => {
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
+        }
+    };
+    match &args.out {
+        None => emit(None, |w| w.write_all(text.as_bytes())),
+        Some(dir) => replace_dir(dir, |d| {
+            let name = match args.format {
+                Format::Md => "report.md",
+                Format::Json => "report.json",
+            };
+            write_file(&d.join(name), text.as_bytes())?;
+            let doc = svg(&plot(&report), 900)
+                .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
+            write_file(&d.join("ride-limit.svg"), doc.as_bytes())
+        }),
+    }
+}
+
+fn sweep<M: Model>(
+    model: &M,
+    label: &str,
+    unit: &RoadPsd,
+    roughness: &[f64],
+    args: &Args,
+) -> CliResult<LimitReport> {
+    let n = ((args.vmax - args.vmin) / args.step).floor() as usize;
+    let speeds: Vec<f64> = (0..=n).map(|k| args.vmin + k as f64 * args.step).collect();
+    let mut cache: HashMap<u64, f64> = HashMap::new();
+    let mut power = |v_kmh: f64| -> Result<f64, halfcar_modal::ModalError> {
+        if let Some(p) = cache.get(&v_kmh.to_bits()) {
+            return Ok(*p);
+        }
+        let r = random_response(
+            model,
+            unit,
+            &RandomOptions {
+                speed: kmh(v_kmh),
+                seat: args.seat,
+                points: 1500,
+            },
+        )?;
+        cache.insert(v_kmh.to_bits(), r.rms.absorbed_power_seat);
+        Ok(r.rms.absorbed_power_seat)
+    };
+    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("random response: {e}"));
+    let mut power_per_m2 = Vec::with_capacity(speeds.len());
+    for &v in &speeds {
+        power_per_m2.push(power(v).map_err(modal)?);
+    }
+    let mut limits = Vec::new();
+    for &cm in roughness {
+        let s2 = (cm / 100.0).powi(2);
+        let found =
+            ride_limited_speed(|v| power(v).map(|p| p * s2), &speeds, args.limit).map_err(modal)?;
+        let mut again: Vec<(f64, f64)> = Vec::new();
+        if let Some(v6) = found {
+            let mut open: Option<(f64, f64)> = None;
+            for (&v, &p) in speeds.iter().zip(&power_per_m2) {
+                if v <= v6 {
+                    continue;
+                }
+                if p * s2 < args.limit {
+                    open = Some(open.map_or((v, v), |(a, _)| (a, v)));
+                } else if let Some(run) = open.take() {
+                    again.push(run);
+                }
+            }
+            again.extend(open);
+        }
+        let gd = unit.gd_n0 * s2;
+        let psd = RoadPsd { gd_n0: gd, ..*unit };
+        limits.push(Limit {
+            roughness_cm: cm,
+            gd_n0: gd,
+            iso_class: psd.nearest_class().map(|c| format!("{c:?}")),
+            below_sweep: found == Some(speeds[0]),
+            below_limit_again: again,
+            speed_kmh: found,
+        });
+    }
+    Ok(LimitReport {
+        vehicle: label.to_string(),
+        seat: args.seat,
+        limit_w: args.limit,
+        w: unit.w,
+        band: (unit.n_min, unit.n_max),
+        limits,
+        sweep_kmh: speeds,
+        power_per_m2,
+    })
+}
+
+fn markdown(r: &LimitReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Ride-limited speed: {} (absorbed power {} W at the seat, {} m ahead of the CG)\n",
+        r.vehicle, r.limit_w, r.seat
+    );
+    let _ = writeln!(
+        s,
+        "Terrain: Gd(n) = Gd(n0)·(n/0.1)^-{} on {}..{} cycle/m, scaled to each RMS roughness. Sweep {}..{} km/h.\n",
+        r.w,
+        r.band.0,
+        r.band.1,
+        r.sweep_kmh[0],
+        r.sweep_kmh[r.sweep_kmh.len() - 1]
+    );
+    let _ = writeln!(
+        s,
+        "| roughness RMS (cm) | Gd(n0) (1e-6 m³) | ISO 8608 class | ride-limited speed (km/h) |\n|---:|---:|---|---:|"
+    );
+    let top = r.sweep_kmh[r.sweep_kmh.len() - 1];
+    for l in &r.limits {
+        let speed = match (l.speed_kmh, l.below_sweep) {
+            (Some(_), true) => format!("<= {}", r.sweep_kmh[0]),
+            (Some(v), false) => format!("{v:.1}"),
+            (None, _) => format!("> {top} (not ride-limited)"),
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {:.1} | {} | {speed} |",
+            l.roughness_cm,
+            l.gd_n0 * 1e6,
+            l.iso_class.as_deref().unwrap_or("outside A..H")
+        );
+    }
+    for l in r.limits.iter().filter(|l| !l.below_limit_again.is_empty()) {
+        let runs: Vec<String> = l
+            .below_limit_again
+            .iter()
+            .map(|(a, b)| format!("{a}..{b} km/h"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "\nAt {} cm the absorbed power falls below {} W again at {} (wheelbase filtering): the limit is first reached at the speed in the table.",
+            l.roughness_cm,
+            r.limit_w,
+            runs.join(", ")
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nRoughness is the RMS height over {}..{} cycle/m. Terrain RMS values that were detrended (long wavelengths removed) correspond to a larger --nmin.",
+        r.band.0, r.band.1
+    );
+    s
+}
+
+fn plot(r: &LimitReport) -> Vec<Panel> {
+    let (x, y): (Vec<f64>, Vec<f64>) = r
+        .limits
+        .iter()
+        .filter_map(|l| l.speed_kmh.map(|v| (l.roughness_cm, v)))
+        .unzip();
+    let limits = Panel::new(
+        format!("Ride-limited speed ({} W): {}", r.limit_w, r.vehicle),
+        "RMS roughness (cm)",
+        "speed (km/h)",
+    )
+    .with(Series::new("ride-limited speed", &x, &y));
+    let mut power = Panel::new(
+        "Absorbed power at the seat against speed",
+        "speed (km/h)",
+        "absorbed power (W)",
+    );
+    for l in &r.limits {
+        let s2 = (l.roughness_cm / 100.0).powi(2);
+        let p: Vec<f64> = r
+            .power_per_m2
+            .iter()
+            .map(|p| (p * s2).min(4.0 * r.limit_w))
+            .collect();
+        power = power.with(Series::new(
+            format!("{} cm", l.roughness_cm),
+            &r.sweep_kmh,
+            &p,
+        ));
+    }
+    let ends = [r.sweep_kmh[0], r.sweep_kmh[r.sweep_kmh.len() - 1]];
+    power = power.with(Series::new(
+        format!("{} W", r.limit_w),
+        &ends,
+        &[r.limit_w; 2],
+    ));
+    vec![limits, power]
+}
