@@ -135,12 +135,33 @@ pub fn damped_modes_of(matrices: &SystemMatrices) -> Result<DampedModes, ModalEr
     kept.sort_by(|p, q| p.0.norm().total_cmp(&q.0.norm()));
     let mirror = Mirror::of(n, &[&matrices.mass, &matrices.stiffness, &matrices.damping]);
     let lambdas: Vec<Complex<f64>> = kept.iter().map(|k| k.0).collect();
+    let scaled = |a: &DMatrix<f64>, r: usize, c: usize| a[(r, c)] / (sqrt_m[r] * sqrt_m[c]);
     for group in clusters(&lambdas).into_iter().filter(|g| g.len() > 1) {
-        let block =
-            DMatrix::from_columns(&group.iter().map(|&i| kept[i].1.clone()).collect::<Vec<_>>());
+        // The eigenvectors the general solver returns for a repeated eigenvalue can be nearly
+        // parallel (a 32-axle vehicle has one 30 times over), so their span is not trusted: the
+        // eigenspace is the null space of the mass-scaled quadratic pencil
+        // λ²I + λ M^-1/2 C M^-1/2 + M^-1/2 K M^-1/2 at the cluster's mean, from an SVD.
+        let k = group.len();
+        let lambda = group.iter().map(|&i| kept[i].0).sum::<Complex<f64>>() / k as f64;
+        let lambda = if lambda.im == 0.0 || group.iter().all(|&i| kept[i].0.im == 0.0) {
+            Complex::from(lambda.re)
+        } else {
+            lambda
+        };
+        let pencil = Mat::<Complex<f64>>::from_fn(n, n, |r, c| {
+            let id = if r == c { 1.0 } else { 0.0 };
+            lambda * lambda * id
+                + lambda * scaled(&matrices.damping, r, c)
+                + Complex::from(scaled(&matrices.stiffness, r, c))
+        });
+        let svd = pencil.svd().map_err(|_| ModalError::NoConvergence {
+            problem: "damped (repeated-eigenvalue SVD)",
+        })?;
+        let v = svd.V();
+        let block = DMatrix::from_fn(n, k, |r, c| v[(r, n - k + c)]);
         let canon = canonical_basis(&block, mirror.as_ref());
         for (j, &i) in group.iter().enumerate() {
-            kept[i].1 = canon.column(j).into_owned();
+            kept[i] = (lambda, canon.column(j).into_owned());
         }
     }
     if let Some(mirror) = &mirror {

@@ -40,6 +40,8 @@ pub use error::ModalError;
 pub use frf::{Frf, FrfChannel, FrfOptions, frequency_response, frequency_response_at, phase_deg};
 pub use kind::{DOMINANT_SHARE, EnergyFractions, ModeKind, WHEEL_SHARE, WheelPhase, axle_list};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
+/// The complex numbers of [`Frf`] and [`ComplexShape`] (nalgebra's, i.e. `num_complex::Complex`).
+pub use nalgebra::Complex;
 pub use random::{RandomOptions, RandomResponse, RandomRms, random_response};
 pub use report::{DampedEntry, ModalReport, UndampedEntry, equations_text};
 pub use shape_plot::{ShapePlotOptions, mode_shape_svg};
