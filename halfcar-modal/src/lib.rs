@@ -28,6 +28,7 @@ pub mod error;
 pub mod frf;
 pub mod kind;
 pub mod modes;
+pub mod optimise;
 pub mod random;
 pub mod report;
 pub mod shape_plot;

@@ -1,0 +1,333 @@
+//! Damping optimisation: per-axle damping coefficients that minimise the peak of the hull's
+//! response to the paper's step, by sequential convex QPs solved with clarabel.
+//!
+//! The peak `F(c) = max_{speed, term, k} w |y(t_k; c)|` is a max over samples: non-smooth and
+//! non-convex in the damping `c`. Each iteration
+//! 1. simulates the current point with the forward sensitivities of
+//!    [`halfcar_core::sensitivity`] (exact derivatives of the sampled response, no finite
+//!    differences),
+//! 2. keeps the samples near the current peaks (the active set, [`peak`]-local maxima of `|y|`),
+//! 3. solves the epigraph QP `min s + ½ Δcᵀ B Δc` s.t. `±(y_k + g_k·Δc) <= s`, the linearised
+//!    constraints, the box and an ∞-norm trust region (`qp`); `B` starts as `μ I` and learns the
+//!    curvature of the Lagrangian by damped BFGS (`bfgs`) from the multipliers clarabel returns,
+//!    so that smooth minima are reached at a superlinear rate rather than crawled into,
+//! 4. simulates the trial point and accepts it, or shrinks the region, on the true peak
+//!    (`trust`, `solve`).
+//!
+//! Damping is optimised in scaled units `u = (c - c_min) / (c_max - c_min)` and the peak relative
+//! to its value at the start, so the QP sees numbers of order one. Several starts
+//! (`multistart`) guard against the local minima that larger vehicles show.
+//!
+//! ```
+//! use halfcar_core::RuntimeModel;
+//! use halfcar_modal::optimise::{optimise, Settings};
+//! let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+//! // A short, coarse run for the example: the bounce peak of the 4x4 at 40 km/h comes within 4 s.
+//! let s = Settings { t_end: 4.0, dt: 2e-3, starts: 2, ..Default::default() };
+//! let r = optimise(&car, &s).unwrap();
+//! assert!(r.peak <= r.initial_peak);
+//! assert_eq!(r.damping.len(), 2);
+//! ```
+
+mod bfgs;
+mod error;
+mod multistart;
+mod peak;
+mod problem;
+mod qp;
+mod report;
+mod solve;
+mod trust;
+
+pub use error::OptimiseError;
+pub use problem::{Objective, Output, Settings, Term};
+pub use report::{
+    ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
+};
+pub use solve::Progress;
+
+use halfcar_core::road::Step;
+use halfcar_core::sensitivity::Sensitivity;
+use halfcar_core::{Metrics, Model, SimOptions, simulate};
+
+use multistart::{best, start_points};
+use peak::Layout;
+use problem::Problem;
+use solve::{StartRun, run_start, violation};
+
+/// Optimises the damping of `model` as `settings` say; see the [module](self) documentation.
+///
+/// The model's own damping is the first start and the reference of `initial_peak`; its other
+/// parameters are kept. An infeasible constraint set is not an error: the report's `feasible` is
+/// false and `infeasible` names the constraints, at the best point found.
+pub fn optimise<M: Model>(model: &M, settings: &Settings) -> Result<Report, OptimiseError> {
+    optimise_with_progress(model, settings, &mut |_| {})
+}
+
+/// [`optimise`], calling `progress` after every iteration of every start.
+///
+/// Starts run in parallel (one thread per available core, at most one per start), so calls
+/// for different starts interleave; the result does not depend on their order.
+///
+/// ```
+/// use halfcar_modal::optimise::{optimise_with_progress, Settings};
+/// let car = halfcar_core::RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+/// let s = Settings { t_end: 3.0, dt: 2e-3, starts: 1, max_iterations: 3, ..Default::default() };
+/// let mut seen = 0;
+/// optimise_with_progress(&car, &s, &mut |p| seen = seen.max(p.iteration)).unwrap();
+/// assert!(seen >= 1);
+/// ```
+pub fn optimise_with_progress<M: Model>(
+    model: &M,
+    settings: &Settings,
+    progress: &mut (dyn FnMut(&Progress) + Send),
+) -> Result<Report, OptimiseError> {
+    let mut problem = settings.resolve(model)?;
+    check_stability(&problem, model)?;
+    let sens = Sensitivity::new(model.clone(), problem.groups.clone())?;
+    let layout = Layout::new(&problem, model.axles());
+    let points = start_points(&problem.nominal_point(), settings.starts, settings.seed);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let workers = cores.min(points.len());
+    // One level of threads only: across starts when there are several, else across speeds.
+    problem.parallel_speeds = workers <= 1 && cores > 1;
+    let runs = if workers <= 1 {
+        let mut runs = Vec::with_capacity(points.len());
+        for (k, u0) in points.iter().enumerate() {
+            runs.push(run_start(
+                &problem,
+                &layout,
+                &sens,
+                (k + 1, points.len()),
+                u0,
+                progress,
+            )?);
+        }
+        runs
+    } else {
+        run_parallel(&problem, &layout, &sens, &points, workers, progress)?
+    };
+    let (b, reached) = best(&problem, &runs);
+    build_report(&problem, model, &runs, b, reached)
+}
+
+/// Runs the starts on `workers` threads, each taking the next start not yet taken; returns them
+/// in start order (or the error of the first start that failed).
+fn run_parallel<M: Model>(
+    problem: &Problem,
+    layout: &Layout,
+    sens: &Sensitivity<M>,
+    points: &[Vec<f64>],
+    workers: usize,
+    progress: &mut (dyn FnMut(&Progress) + Send),
+) -> Result<Vec<StartRun>, OptimiseError> {
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let next = AtomicUsize::new(0);
+    let progress = Mutex::new(progress);
+    let results: Mutex<Vec<Option<Result<StartRun, OptimiseError>>>> =
+        Mutex::new((0..points.len()).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    if k >= points.len() {
+                        break;
+                    }
+                    let mut report = |p: &Progress| {
+                        if let Ok(mut f) = progress.lock() {
+                            f(p)
+                        }
+                    };
+                    let run = run_start(
+                        problem,
+                        layout,
+                        sens,
+                        (k + 1, points.len()),
+                        &points[k],
+                        &mut report,
+                    );
+                    results.lock().expect("no worker panics while holding it")[k] = Some(run);
+                }
+            });
+        }
+    });
+    results
+        .into_inner()
+        .expect("workers finished")
+        .into_iter()
+        .map(|r| r.expect("every start ran"))
+        .collect()
+}
+
+/// Refuses an RK4 step above the stability limit at either end of the box, before any work.
+fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), OptimiseError> {
+    let s = &problem.settings;
+    for u in [0.0, 1.0] {
+        let mut m = model.clone();
+        m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
+        let opts = SimOptions {
+            speed: problem.speeds[0],
+            t_end: s.t_end,
+            dt: s.dt,
+            method: s.method,
+            ..Default::default()
+        };
+        opts.validate(&m)?;
+    }
+    Ok(())
+}
+
+/// Peaks of the hull and suspension quantities of `model` with damping `cb`, at `speed` (m/s):
+/// bounce, pitch, accel, worst travel, worst tyre force.
+fn peaks<M: Model>(
+    problem: &Problem,
+    model: &M,
+    cb: &[f64],
+    speed: f64,
+) -> Result<[f64; 5], OptimiseError> {
+    let s = &problem.settings;
+    let mut m = model.clone();
+    m.set_damping(cb)?;
+    let opts = SimOptions {
+        speed,
+        t_end: s.t_end,
+        dt: s.dt,
+        method: s.method,
+        ..Default::default()
+    };
+    let road = Step::new(s.step_height, speed * s.step_time).expect("checked height");
+    let mut metrics = Metrics::default();
+    simulate(&m, &road, &opts, &mut metrics)?;
+    let peak = |name: &str| metrics.get(name).map(|c| c.max_abs()).unwrap_or(0.0);
+    let worst = |prefix: &str| {
+        (1..=model.axles())
+            .map(|i| peak(&format!("{prefix}{i}")))
+            .fold(0.0, f64::max)
+    };
+    Ok([
+        peak("bounce"),
+        peak("pitch"),
+        peak("bounce_accel"),
+        worst("defl"),
+        worst("ftyre"),
+    ])
+}
+
+fn build_report<M: Model>(
+    problem: &Problem,
+    model: &M,
+    runs: &[StartRun],
+    b: usize,
+    reached: usize,
+) -> Result<Report, OptimiseError> {
+    let s = &problem.settings;
+    let run = &runs[b];
+    let first = &runs[0].first;
+    let damping = problem.damping(&run.last.u);
+    let constraints: Vec<ConstraintCheck> = problem
+        .limits
+        .iter()
+        .enumerate()
+        .map(|(c, &(limit, value))| ConstraintCheck {
+            name: limit.name().into(),
+            limit: value,
+            value: run.last.limits[c],
+            holds: run.last.limits[c] <= value,
+            initial_value: first.limits[c],
+        })
+        .collect();
+    let infeasible: Vec<String> = constraints
+        .iter()
+        .filter(|c| !c.holds)
+        .map(|c| c.name.clone())
+        .collect();
+    let mut tradeoff = Vec::new();
+    for (&v_kmh, &v) in s.speeds.iter().zip(&problem.speeds) {
+        let before = peaks(problem, model, &problem.nominal, v)?;
+        let after = peaks(problem, model, &damping, v)?;
+        for (k, (name, unit)) in [
+            ("bounce", "m"),
+            ("pitch", "rad"),
+            ("accel", "m/s^2"),
+            ("travel", "m"),
+            ("tyre_force", "N"),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            tradeoff.push(report::tradeoff_entry(
+                name, unit, v_kmh, before[k], after[k],
+            ));
+        }
+    }
+    Ok(Report {
+        damping,
+        peak: run.last.objective,
+        initial_peak: first.objective,
+        iterations: run.iterations,
+        stop_reason: run.stop_reason.clone(),
+        per_speed: s
+            .speeds
+            .iter()
+            .enumerate()
+            .map(|(k, &v)| SpeedPeak {
+                speed_kmh: v,
+                peak: run.last.per_speed[k],
+                initial_peak: first.per_speed[k],
+            })
+            .collect(),
+        history: run
+            .history
+            .iter()
+            .map(|h| HistoryEntry {
+                iteration: h.iteration,
+                peak: h.peak,
+                step: h.step,
+                radius: h.radius,
+                accepted: h.accepted,
+            })
+            .collect(),
+        feasible: infeasible.is_empty(),
+        infeasible,
+        constraints,
+        initial_damping: problem.nominal.clone(),
+        reduction_pct: if first.objective > 0.0 {
+            100.0 * (first.objective - run.last.objective) / first.objective
+        } else {
+            0.0
+        },
+        objective: s.objective.to_string(),
+        unit: s.objective.unit().into(),
+        positions: model.positions().to_vec(),
+        groups: problem
+            .groups
+            .iter()
+            .map(|g| g.iter().map(|i| i + 1).collect())
+            .collect(),
+        c_min: s.c_min,
+        c_max: s.c_max,
+        dt: s.dt,
+        t_end: s.t_end,
+        method: s.method.name().into(),
+        starts: StartsSummary {
+            count: runs.len(),
+            reached_best: reached,
+            best: run.start,
+        },
+        per_start: runs
+            .iter()
+            .map(|r| StartSummary {
+                start: r.start,
+                from: problem.damping(&r.first.u),
+                damping: problem.damping(&r.last.u),
+                peak: r.last.objective,
+                feasible: violation(problem, &r.last, 1.0) <= 0.0,
+                iterations: r.iterations,
+                stop_reason: r.stop_reason.clone(),
+            })
+            .collect(),
+        tradeoff,
+    })
+}

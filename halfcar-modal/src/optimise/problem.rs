@@ -1,0 +1,599 @@
+//! What to optimise: settings as a plain struct, the objective, and their checked form.
+
+use core::fmt;
+use core::str::FromStr;
+
+use halfcar_core::{Method, Model, kmh};
+use serde::Serialize;
+
+use super::OptimiseError;
+
+/// A hull output whose peak the objective minimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Output {
+    /// Hull bounce at the centre of gravity, m.
+    Bounce,
+    /// Hull pitch, rad.
+    Pitch,
+    /// Hull vertical acceleration at the centre of gravity, m/s².
+    Accel,
+}
+
+impl Output {
+    /// The name the CLI uses: `bounce`, `pitch`, `accel`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Output::Bounce => "bounce",
+            Output::Pitch => "pitch",
+            Output::Accel => "accel",
+        }
+    }
+
+    /// SI unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Output::Bounce => "m",
+            Output::Pitch => "rad",
+            Output::Accel => "m/s^2",
+        }
+    }
+}
+
+/// One weighted output of the objective.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Term {
+    /// The output.
+    pub output: Output,
+    /// Its weight (> 0), in 1/(unit of the output) if outputs of several units are mixed.
+    pub weight: f64,
+}
+
+/// The objective: the largest, over the terms, the speeds and the samples, of `weight |y(t_k)|`.
+///
+/// Parsed from the CLI's spelling: `bounce`, or `bounce=1,pitch=10` (a name alone weighs 1).
+///
+/// ```
+/// use halfcar_modal::optimise::{Objective, Output};
+/// let o: Objective = "bounce=1,pitch=10".parse().unwrap();
+/// assert_eq!(o.terms[1].output, Output::Pitch);
+/// assert_eq!(o.terms[1].weight, 10.0);
+/// assert_eq!(o.to_string(), "bounce=1,pitch=10");
+/// assert!("bounce,bounce=2".parse::<Objective>().is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Objective {
+    /// The terms, each output at most once.
+    pub terms: Vec<Term>,
+}
+
+impl Objective {
+    /// The peak of one output, weight 1.
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::{Objective, Output};
+    /// assert_eq!(Objective::single(Output::Accel).to_string(), "accel");
+    /// ```
+    pub fn single(output: Output) -> Self {
+        Objective {
+            terms: vec![Term {
+                output,
+                weight: 1.0,
+            }],
+        }
+    }
+
+    /// The unit of the objective: the output's for one term of weight 1, else `weighted`.
+    pub fn unit(&self) -> &'static str {
+        match self.terms.as_slice() {
+            [t] if t.weight == 1.0 => t.output.unit(),
+            _ => "weighted",
+        }
+    }
+
+    fn check(&self) -> Result<(), OptimiseError> {
+        let bad = |allowed: &str| OptimiseError::InvalidSetting {
+            field: "objective",
+            value: self.to_string(),
+            allowed: allowed.into(),
+        };
+        if self.terms.is_empty() {
+            return Err(bad("at least one of bounce, pitch, accel"));
+        }
+        for (k, t) in self.terms.iter().enumerate() {
+            if !(t.weight.is_finite() && t.weight > 0.0) {
+                return Err(bad("weights finite and > 0"));
+            }
+            if self.terms[..k].iter().any(|u| u.output == t.output) {
+                return Err(bad("each output at most once"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Default for Objective {
+    fn default() -> Self {
+        Objective::single(Output::Bounce)
+    }
+}
+
+impl fmt::Display for Objective {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let [t] = self.terms.as_slice()
+            && t.weight == 1.0
+        {
+            return f.write_str(t.output.name());
+        }
+        for (k, t) in self.terms.iter().enumerate() {
+            if k > 0 {
+                f.write_str(",")?;
+            }
+            write!(f, "{}={}", t.output.name(), t.weight)?;
+        }
+        Ok(())
+    }
+}
+
+impl FromStr for Objective {
+    type Err = OptimiseError;
+
+    fn from_str(s: &str) -> Result<Self, OptimiseError> {
+        let bad = |allowed: &str| OptimiseError::InvalidSetting {
+            field: "objective",
+            value: s.into(),
+            allowed: allowed.into(),
+        };
+        let mut terms = Vec::new();
+        for part in s.split(',') {
+            let (name, weight) = match part.split_once('=') {
+                Some((n, w)) => (
+                    n.trim(),
+                    w.trim()
+                        .parse::<f64>()
+                        .map_err(|_| bad("name=weight with a number as weight"))?,
+                ),
+                None => (part.trim(), 1.0),
+            };
+            let output = match name {
+                "bounce" => Output::Bounce,
+                "pitch" => Output::Pitch,
+                "accel" => Output::Accel,
+                _ => {
+                    return Err(bad(
+                        "bounce, pitch, accel, or a list like bounce=1,pitch=10",
+                    ));
+                }
+            };
+            terms.push(Term { output, weight });
+        }
+        let o = Objective { terms };
+        o.check().map_err(|_| {
+            bad("each of bounce, pitch, accel at most once, weights finite and > 0")
+        })?;
+        Ok(o)
+    }
+}
+
+/// Everything an optimisation run needs besides the model; SI units except speeds (km/h).
+///
+/// The road is the paper's step: `step_height` m, met by the front wheel at `step_time` s.
+///
+/// ```
+/// use halfcar_modal::optimise::Settings;
+/// let s = Settings { speeds: vec![10.0, 40.0, 60.0], max_travel: Some(0.08), ..Default::default() };
+/// assert_eq!((s.c_min, s.c_max, s.dt, s.t_end), (5000.0, 80_000.0, 1e-3, 10.0));
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Settings {
+    /// Lower bound of every damping coefficient, N·s/m (>= 0).
+    pub c_min: f64,
+    /// Upper bound of every damping coefficient, N·s/m (> `c_min`).
+    pub c_max: f64,
+    /// A group label per axle (`[1, 1, 2, 2]`: front pair and rear pair share a value); label 0
+    /// keeps that axle's damping fixed at the model's. `None`: one value per axle.
+    pub groups: Option<Vec<usize>>,
+    /// Tie each axle to its mirror image about the centre of gravity (`l_j = -l_i`), nothing
+    /// else. Not together with `groups`.
+    pub symmetric: bool,
+    /// What to minimise.
+    pub objective: Objective,
+    /// Vehicle speeds, km/h; the objective is the worst case over them.
+    pub speeds: Vec<f64>,
+    /// Output (and RK4) step, s.
+    pub dt: f64,
+    /// Simulated time, s.
+    pub t_end: f64,
+    /// Integrator: `Rk4` (the paper's) or `Dopri5`.
+    pub method: Method,
+    /// Step height, m.
+    pub step_height: f64,
+    /// Time at which the front wheel meets the step, s.
+    pub step_time: f64,
+    /// Bound on the peak suspension deflection `|Zb + l θ - Zw|` of every axle, m.
+    pub max_travel: Option<f64>,
+    /// Bound on the peak tyre force change `|Kw (z_r - Zw)|` of every wheel, N.
+    pub max_tyre_force: Option<f64>,
+    /// Bound on the peak hull vertical acceleration at the centre of gravity, m/s².
+    pub max_accel: Option<f64>,
+    /// Number of starting points (>= 1): the model's damping, then mixes of the box corners,
+    /// then a seeded spread.
+    pub starts: usize,
+    /// Seed of the spread of starting points.
+    pub seed: u64,
+    /// Iteration cap per start.
+    pub max_iterations: usize,
+    /// Initial trust radius, as a fraction of `c_max - c_min`.
+    pub initial_radius: f64,
+    /// Stop when the step (or the trust radius) falls below this fraction of `c_max - c_min`.
+    pub step_tolerance: f64,
+    /// Stop when the QP predicts a relative decrease of the peak below this.
+    pub decrease_tolerance: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            c_min: 5000.0,
+            c_max: 80_000.0,
+            groups: None,
+            symmetric: false,
+            objective: Objective::default(),
+            speeds: vec![40.0],
+            dt: 1e-3,
+            t_end: 10.0,
+            method: Method::Rk4,
+            step_height: 0.1,
+            step_time: 1.0,
+            max_travel: None,
+            max_tyre_force: None,
+            max_accel: None,
+            starts: 4,
+            seed: 1,
+            max_iterations: 50,
+            initial_radius: 0.1,
+            step_tolerance: 1e-4,
+            decrease_tolerance: 1e-7,
+        }
+    }
+}
+
+/// A constrained quantity: its CLI name and what it bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Limit {
+    Travel,
+    TyreForce,
+    Accel,
+}
+
+impl Limit {
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Limit::Travel => "max-travel",
+            Limit::TyreForce => "max-tyre-force",
+            Limit::Accel => "max-accel",
+        }
+    }
+}
+
+/// The settings checked against a model and resolved: groups as axle lists, speeds in m/s.
+#[derive(Clone, Debug)]
+pub(crate) struct Problem {
+    pub settings: Settings,
+    /// Axles (0-based) of each parameter.
+    pub groups: Vec<Vec<usize>>,
+    /// Speeds, m/s.
+    pub speeds: Vec<f64>,
+    /// The constraints and their limits.
+    pub limits: Vec<(Limit, f64)>,
+    /// The model's damping, N·s/m per axle (kept on axles in no group).
+    pub nominal: Vec<f64>,
+    /// Whether an evaluation simulates its speeds on threads of its own.
+    pub parallel_speeds: bool,
+}
+
+impl Problem {
+    /// Width of the box, N·s/m: the unit of the scaled variables `u = (c - c_min) / width`.
+    pub fn width(&self) -> f64 {
+        self.settings.c_max - self.settings.c_min
+    }
+
+    /// Damping per axle (N·s/m) for scaled group values `u` in [0, 1].
+    pub fn damping(&self, u: &[f64]) -> Vec<f64> {
+        let mut cb = self.nominal.clone();
+        for (axles, &ui) in self.groups.iter().zip(u) {
+            for &i in axles {
+                cb[i] = self.settings.c_min + ui * self.width();
+            }
+        }
+        cb
+    }
+
+    /// The model's damping as a scaled point: each group's mean, clamped into the box.
+    pub fn nominal_point(&self) -> Vec<f64> {
+        self.groups
+            .iter()
+            .map(|axles| {
+                let mean = axles.iter().map(|&i| self.nominal[i]).sum::<f64>() / axles.len() as f64;
+                ((mean - self.settings.c_min) / self.width()).clamp(0.0, 1.0)
+            })
+            .collect()
+    }
+}
+
+impl Settings {
+    /// Checks the settings against `model` and resolves them.
+    pub(crate) fn resolve<M: Model>(&self, model: &M) -> Result<Problem, OptimiseError> {
+        let bad = |field: &'static str, value: String, allowed: String| {
+            Err(OptimiseError::InvalidSetting {
+                field,
+                value,
+                allowed,
+            })
+        };
+        let s = self;
+        if !(s.c_min.is_finite() && s.c_min >= 0.0) {
+            return bad("c-min", s.c_min.to_string(), "finite and >= 0 N·s/m".into());
+        }
+        if !(s.c_max.is_finite() && s.c_max > s.c_min) {
+            return bad(
+                "c-max",
+                s.c_max.to_string(),
+                format!("finite and > c-min = {} N·s/m", s.c_min),
+            );
+        }
+        self.objective.check()?;
+        if s.speeds.is_empty() {
+            return bad("speeds", "[]".into(), "at least one speed in km/h".into());
+        }
+        for &v in &s.speeds {
+            if !(v.is_finite() && v > 0.0) {
+                return bad("speed", v.to_string(), "finite and > 0 km/h".into());
+            }
+        }
+        if !(s.dt.is_finite() && s.dt > 0.0) {
+            return bad("dt", s.dt.to_string(), "finite and > 0 s".into());
+        }
+        if !(s.step_time.is_finite() && s.step_time >= 0.0) {
+            return bad(
+                "step-time",
+                s.step_time.to_string(),
+                "finite and >= 0 s".into(),
+            );
+        }
+        if !(s.t_end.is_finite() && s.t_end > s.step_time + s.dt) {
+            return bad(
+                "t-end",
+                s.t_end.to_string(),
+                format!(
+                    "finite and past the step at {} s by more than dt",
+                    s.step_time
+                ),
+            );
+        }
+        if !(s.step_height.is_finite() && s.step_height != 0.0) {
+            return bad(
+                "step-height",
+                s.step_height.to_string(),
+                "finite and non-zero m".into(),
+            );
+        }
+        if s.method == Method::Exact {
+            return bad(
+                "method",
+                "exact".into(),
+                "rk4 or dopri5 (sensitivities need a Runge-Kutta integrator)".into(),
+            );
+        }
+        let mut limits = Vec::new();
+        for (limit, value, unit) in [
+            (Limit::Travel, s.max_travel, "m"),
+            (Limit::TyreForce, s.max_tyre_force, "N"),
+            (Limit::Accel, s.max_accel, "m/s^2"),
+        ] {
+            if let Some(v) = value {
+                if !(v.is_finite() && v > 0.0) {
+                    return bad(
+                        limit.name(),
+                        v.to_string(),
+                        format!("finite and > 0 {unit}"),
+                    );
+                }
+                limits.push((limit, v));
+            }
+        }
+        if s.starts == 0 {
+            return bad("starts", "0".into(), "at least 1".into());
+        }
+        for (field, v) in [
+            ("initial-radius", s.initial_radius),
+            ("step-tolerance", s.step_tolerance),
+            ("decrease-tolerance", s.decrease_tolerance),
+        ] {
+            if !(v.is_finite() && v > 0.0 && v <= 1.0) {
+                return bad(field, v.to_string(), "in (0, 1]".into());
+            }
+        }
+        if s.max_iterations == 0 {
+            return bad("max-iterations", "0".into(), "at least 1".into());
+        }
+        let groups = self.resolve_groups(model.positions())?;
+        Ok(Problem {
+            settings: s.clone(),
+            groups,
+            speeds: s.speeds.iter().map(|&v| kmh(v)).collect(),
+            limits,
+            nominal: model.params().cb,
+            parallel_speeds: false,
+        })
+    }
+
+    fn resolve_groups(&self, positions: &[f64]) -> Result<Vec<Vec<usize>>, OptimiseError> {
+        let n = positions.len();
+        match (&self.groups, self.symmetric) {
+            (Some(_), true) => Err(OptimiseError::InvalidSetting {
+                field: "symmetric",
+                value: "true".into(),
+                allowed: "either --groups or --symmetric, not both".into(),
+            }),
+            (Some(labels), false) => {
+                let shown = || {
+                    labels
+                        .iter()
+                        .map(|l| l.to_string())
+                        .collect::<Vec<_>>()
+                        .join(",")
+                };
+                if labels.len() != n {
+                    return Err(OptimiseError::InvalidSetting {
+                        field: "groups",
+                        value: shown(),
+                        allowed: format!("one label per axle ({n}); 0 keeps an axle fixed"),
+                    });
+                }
+                let mut order: Vec<usize> = Vec::new();
+                for &l in labels {
+                    if l != 0 && !order.contains(&l) {
+                        order.push(l);
+                    }
+                }
+                if order.is_empty() {
+                    return Err(OptimiseError::InvalidSetting {
+                        field: "groups",
+                        value: shown(),
+                        allowed: "at least one non-zero label".into(),
+                    });
+                }
+                Ok(order
+                    .iter()
+                    .map(|&g| (0..n).filter(|&i| labels[i] == g).collect())
+                    .collect())
+            }
+            (None, true) => {
+                let scale = positions
+                    .iter()
+                    .fold(0.0f64, |a, l| a.max(l.abs()))
+                    .max(1.0);
+                let mut groups: Vec<Vec<usize>> = Vec::new();
+                let mut taken = vec![false; n];
+                for i in 0..n {
+                    if taken[i] {
+                        continue;
+                    }
+                    taken[i] = true;
+                    let mut g = vec![i];
+                    if let Some(j) = (i + 1..n)
+                        .find(|&j| !taken[j] && (positions[i] + positions[j]).abs() <= 1e-9 * scale)
+                    {
+                        taken[j] = true;
+                        g.push(j);
+                    }
+                    groups.push(g);
+                }
+                Ok(groups)
+            }
+            (None, false) => Ok((0..n).map(|i| vec![i]).collect()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use halfcar_core::RuntimeModel;
+
+    fn car(positions: &[f64]) -> RuntimeModel {
+        RuntimeModel::paper(positions).unwrap()
+    }
+
+    #[test]
+    fn groups_from_labels_symmetry_and_default() {
+        let c8 = car(&[2.38, 0.79, -0.79, -2.38]);
+        let s = Settings {
+            groups: Some(vec![1, 1, 2, 2]),
+            ..Default::default()
+        };
+        assert_eq!(s.resolve(&c8).unwrap().groups, vec![vec![0, 1], vec![2, 3]]);
+        let s = Settings {
+            groups: Some(vec![2, 0, 0, 2]),
+            ..Default::default()
+        };
+        assert_eq!(s.resolve(&c8).unwrap().groups, vec![vec![0, 3]]);
+        let s = Settings {
+            symmetric: true,
+            ..Default::default()
+        };
+        assert_eq!(s.resolve(&c8).unwrap().groups, vec![vec![0, 3], vec![1, 2]]);
+        let c6 = car(&[2.38, 0.0, -2.38]);
+        assert_eq!(s.resolve(&c6).unwrap().groups, vec![vec![0, 2], vec![1]]);
+        assert_eq!(Settings::default().resolve(&c6).unwrap().groups.len(), 3);
+    }
+
+    #[test]
+    fn bad_settings_name_their_flag() {
+        let c = car(&[2.38, -2.38]);
+        let cases: [(Settings, &str); 6] = [
+            (
+                Settings {
+                    c_min: 9e4,
+                    ..Default::default()
+                },
+                "c-max",
+            ),
+            (
+                Settings {
+                    c_min: -1.0,
+                    ..Default::default()
+                },
+                "c-min",
+            ),
+            (
+                Settings {
+                    speeds: vec![40.0, 0.0],
+                    ..Default::default()
+                },
+                "speed",
+            ),
+            (
+                Settings {
+                    groups: Some(vec![1, 1, 2]),
+                    ..Default::default()
+                },
+                "groups",
+            ),
+            (
+                Settings {
+                    max_travel: Some(-0.1),
+                    ..Default::default()
+                },
+                "max-travel",
+            ),
+            (
+                Settings {
+                    t_end: 0.5,
+                    ..Default::default()
+                },
+                "t-end",
+            ),
+        ];
+        for (s, field) in cases {
+            match s.resolve(&c) {
+                Err(OptimiseError::InvalidSetting { field: f, .. }) => assert_eq!(f, field),
+                other => panic!("{field}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn scaled_points_map_to_damping() {
+        let c = car(&[2.38, 0.0, -2.38]);
+        let p = Settings {
+            groups: Some(vec![1, 0, 1]),
+            ..Default::default()
+        }
+        .resolve(&c)
+        .unwrap();
+        assert_eq!(p.damping(&[1.0]), vec![80_000.0, 28_000.0, 80_000.0]);
+        assert!((p.nominal_point()[0] - 23_000.0 / 75_000.0).abs() < 1e-15);
+    }
+}
