@@ -4,6 +4,7 @@
 pub mod commands;
 pub mod error;
 pub mod output;
+pub mod paper;
 pub mod plot;
 pub mod progress;
 pub mod vehicle;
@@ -34,6 +35,7 @@ enum Command {
     Simulate(commands::simulate::Args),
     Ride(commands::ride::Args),
     RideLimit(commands::ride_limit::Args),
+    Paper(commands::paper::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -72,6 +74,7 @@ where
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Ride(args) => commands::ride::run(args),
         Command::RideLimit(args) => commands::ride_limit::run(args),
+        Command::Paper(args) => commands::paper::run(args),
     }
 }
 

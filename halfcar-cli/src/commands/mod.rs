@@ -1,5 +1,6 @@
 //! One module per subcommand; shared flags live here.
 
+pub mod paper;
 pub mod ride;
 pub mod ride_limit;
 pub mod simulate;

@@ -1,0 +1,161 @@
+//! The paper's nine cases (Figures 1-6): each Table 1 layout at 10, 40 and 60 km/h over the 0.1 m
+//! step, by RK4 as in the paper and by the exact (matrix-exponential) solution beside it.
+//!
+//! The exact solution is exact at any output step (its steps are split where a wheel meets the
+//! step), so it runs at [`EXACT_STRIDE`] RK4 steps and is compared at every `EXACT_STRIDE`-th RK4
+//! sample: the same check for a tenth of the cost (halfcar-core's exact integrator builds a fresh
+//! transition matrix for any step whose floating-point length differs from `dt` in the last bit,
+//! which on a decimal `dt` is most steps).
+
+use halfcar_core::cases::{Case, paper_cases};
+use halfcar_core::{Method, Metrics, Model, Response, SimError, Vehicle, simulate, with_vehicle};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// RK4 samples per exact sample: the exact run's output step is `EXACT_STRIDE · dt`.
+pub const EXACT_STRIDE: usize = 10;
+
+/// Peaks of one case, SI units, from the RK4 run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CaseMetrics {
+    /// Largest hull bounce at the centre of gravity, m (up positive).
+    pub max_bounce: f64,
+    /// Time of `max_bounce`, s.
+    pub t_max_bounce: f64,
+    /// Largest pitch, rad (nose up positive).
+    pub max_pitch: f64,
+    /// Smallest pitch, rad (most nose-down).
+    pub min_pitch: f64,
+    /// Largest |pitch|, rad.
+    pub max_abs_pitch: f64,
+    /// Time of `max_abs_pitch`, s.
+    pub t_max_abs_pitch: f64,
+    /// Largest |hull vertical acceleration| at the centre of gravity, m/s².
+    pub max_bounce_accel: f64,
+}
+
+impl CaseMetrics {
+    fn from_metrics(m: &Metrics) -> Self {
+        let get = |name: &str| {
+            m.get(name)
+                .expect("bounce, pitch and bounce_accel are channels")
+        };
+        let (b, p, a) = (get("bounce"), get("pitch"), get("bounce_accel"));
+        CaseMetrics {
+            max_bounce: b.max,
+            t_max_bounce: b.t_max,
+            max_pitch: p.max,
+            min_pitch: p.min,
+            max_abs_pitch: p.max_abs(),
+            t_max_abs_pitch: p.t_max_abs(),
+            max_bounce_accel: a.max_abs(),
+        }
+    }
+}
+
+/// One of the nine cases, run.
+#[derive(Clone, Debug)]
+pub struct CaseRun {
+    /// Which layout at which speed.
+    pub case: Case,
+    /// Axle positions, m from the centre of gravity, front first.
+    pub positions: Vec<f64>,
+    /// Output times, s (`k dt`, 0 to 10 s).
+    pub t: Vec<f64>,
+    /// RK4 hull bounce, m, at `t`.
+    pub bounce: Vec<f64>,
+    /// RK4 hull pitch, rad, at `t`.
+    pub pitch: Vec<f64>,
+    /// Peaks of the RK4 run.
+    pub metrics: CaseMetrics,
+    /// max of |RK4 - exact| bounce over every [`EXACT_STRIDE`]-th sample, m.
+    pub rk4_exact_bounce: f64,
+    /// max of |RK4 - exact| pitch over every [`EXACT_STRIDE`]-th sample, rad.
+    pub rk4_exact_pitch: f64,
+    /// Number of samples compared with the exact solution.
+    pub exact_samples: usize,
+}
+
+impl CaseRun {
+    /// Number of axles.
+    pub fn axles(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Times (s) at which each wheel meets the step, front first: `1 s + (l_1 - l_i)/v`.
+    pub fn wheel_times(&self) -> Vec<f64> {
+        let v = self.case.speed();
+        let l1 = self.positions[0];
+        self.positions
+            .iter()
+            .map(|l| halfcar_core::cases::PAPER_STEP_TIME + (l1 - l) / v)
+            .collect()
+    }
+}
+
+/// Runs the nine cases of [`paper_cases`] in parallel at step `dt` s, on the generated presets.
+pub fn run_cases(dt: f64) -> Result<Vec<CaseRun>, SimError> {
+    paper_cases()
+        .into_par_iter()
+        .map(|case| run_case(case, dt))
+        .collect()
+}
+
+/// Runs one case by RK4 and by the exact solution.
+pub fn run_case(case: Case, dt: f64) -> Result<CaseRun, SimError> {
+    let vehicle = Vehicle::preset(case.vehicle).expect("paper layouts are presets");
+    with_vehicle!(&vehicle, m => run_model(m, case.clone(), dt))
+}
+
+fn run_model<M: Model>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimError> {
+    let road = case.road();
+    let (rk4, exact) = rayon::join(
+        || -> Result<_, SimError> {
+            let mut metrics = Metrics::default();
+            let mut response = Response::new(model.axles());
+            let opts = case.options(Method::Rk4, dt);
+            simulate(model, &road, &opts, &mut (&mut metrics, &mut response))?;
+            Ok((metrics, response))
+        },
+        || {
+            let opts = case.options(Method::Exact, dt * EXACT_STRIDE as f64);
+            halfcar_core::record(model, &road, &opts)
+        },
+    );
+    let ((metrics, rk4), exact) = (rk4?, exact?);
+    let column = |r: &Response, name: &str| r.column(name).expect("bounce and pitch are channels");
+    debug_assert!(
+        column(&rk4, "t")
+            .iter()
+            .step_by(EXACT_STRIDE)
+            .zip(column(&exact, "t"))
+            .all(|(a, b)| (a - b).abs() <= 1e-9 * dt),
+        "the exact samples fall on every EXACT_STRIDE-th RK4 sample"
+    );
+    let max_diff = |name: &str| {
+        column(&rk4, name)
+            .iter()
+            .step_by(EXACT_STRIDE)
+            .zip(column(&exact, name))
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+    };
+    Ok(CaseRun {
+        positions: model.positions().to_vec(),
+        t: column(&rk4, "t"),
+        bounce: column(&rk4, "bounce"),
+        pitch: column(&rk4, "pitch"),
+        metrics: CaseMetrics::from_metrics(&metrics),
+        rk4_exact_bounce: max_diff("bounce"),
+        rk4_exact_pitch: max_diff("pitch"),
+        exact_samples: exact.len(),
+        case,
+    })
+}
+
+/// The run of `vehicle` at `speed_kmh` among `runs`.
+#[track_caller]
+pub fn find<'a>(runs: &'a [CaseRun], vehicle: &str, speed_kmh: f64) -> &'a CaseRun {
+    runs.iter()
+        .find(|r| r.case.vehicle == vehicle && r.case.speed_kmh == speed_kmh)
+        .unwrap_or_else(|| panic!("no case {vehicle} at {speed_kmh} km/h"))
+}

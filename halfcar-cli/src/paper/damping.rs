@@ -1,0 +1,61 @@
+//! A check of the paper's explanation of `more-axles-less-bounce` ("more dampers dissipate more
+//! energy"): the 8x8 with the 4x4's total damping, and the 4x4 with the 8x8's, at the paper's
+//! speeds. If the dampers explain the result, the 8x8 loses its advantage when it has no more
+//! damping than the 4x4.
+
+use halfcar_core::cases::{Case, PAPER_SPEEDS_KMH};
+use halfcar_core::{Method, Metrics, Model, Paper4x4, Paper8x8, SimError, simulate};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Peak bounce of the two re-damped layouts at one speed, m.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DampingPoint {
+    /// Speed, km/h.
+    pub speed_kmh: f64,
+    /// Damping per axle of the 8x8 given the 4x4's total, N·s/m (Table 1's C_b · 2/4).
+    pub cb_8x8: f64,
+    /// Peak bounce of that 8x8, m.
+    pub max_bounce_8x8_with_4x4_total: f64,
+    /// Damping per axle of the 4x4 given the 8x8's total, N·s/m (Table 1's C_b · 4/2).
+    pub cb_4x4: f64,
+    /// Peak bounce of that 4x4, m.
+    pub max_bounce_4x4_with_8x8_total: f64,
+}
+
+/// Runs the two re-damped layouts at 10, 40 and 60 km/h by RK4 at `dt` s, 0 to 10 s.
+pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
+    PAPER_SPEEDS_KMH
+        .par_iter()
+        .map(|&speed_kmh| {
+            let cb = Paper8x8::paper().params().cb[0];
+            let mut car8 = Paper8x8::paper();
+            let cb8 = cb * 2.0 / 4.0;
+            car8.set_damping(&[cb8; 4])
+                .expect("positive damping, one per axle");
+            let mut car4 = Paper4x4::paper();
+            let cb4 = cb * 4.0 / 2.0;
+            car4.set_damping(&[cb4; 2])
+                .expect("positive damping, one per axle");
+            Ok(DampingPoint {
+                speed_kmh,
+                cb_8x8: cb8,
+                max_bounce_8x8_with_4x4_total: peak_bounce(&car8, "8x8", speed_kmh, dt)?,
+                cb_4x4: cb4,
+                max_bounce_4x4_with_8x8_total: peak_bounce(&car4, "4x4", speed_kmh, dt)?,
+            })
+        })
+        .collect()
+}
+
+fn peak_bounce<M: Model>(
+    model: &M,
+    vehicle: &'static str,
+    speed_kmh: f64,
+    dt: f64,
+) -> Result<f64, SimError> {
+    let case = Case { vehicle, speed_kmh };
+    let mut m = Metrics::default();
+    simulate(model, &case.road(), &case.options(Method::Rk4, dt), &mut m)?;
+    Ok(m.get("bounce").expect("bounce is a channel").max)
+}

@@ -1,0 +1,180 @@
+//! Beyond the paper: peak bounce and peak |pitch| of each layout against speed, over the paper's
+//! step, by RK4 at the paper's step. Runs in parallel (rayon), one progress tick per run.
+
+use halfcar_core::cases::{Case, PAPER_LAYOUTS, PAPER_STEP_TIME};
+use halfcar_core::{Method, Model, Observer, Sample, SimError, Vehicle, simulate, with_vehicle};
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Time the sweep runs on after the rear wheel meets the step, s. The peaks come within about a
+/// second of the last wheel's step; with the hull damping ratios of Table 1 (0.35 to 0.5) what
+/// is left 3 s later is under 1% of them.
+pub const SETTLE_TIME: f64 = 3.0;
+
+/// The peaks of one run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SweepPoint {
+    /// Speed, km/h.
+    pub speed_kmh: f64,
+    /// Largest hull bounce, m.
+    pub max_bounce: f64,
+    /// Largest |pitch|, rad.
+    pub max_abs_pitch: f64,
+    /// Time of `max_abs_pitch`, s.
+    pub t_max_abs_pitch: f64,
+    /// Wheelbase delay `(l_1 - l_N)/v` between the front and the rear wheel meeting the step, s.
+    pub wheelbase_delay: f64,
+}
+
+/// One layout across the speeds.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepSeries {
+    /// Layout name (`4x4`, `6x6`, `8x8`).
+    pub vehicle: &'static str,
+    /// One point per speed, in the order asked.
+    pub points: Vec<SweepPoint>,
+}
+
+impl SweepSeries {
+    /// The first point (lowest speed) of largest `max_abs_pitch`.
+    pub fn pitch_peak(&self) -> &SweepPoint {
+        let largest = self
+            .points
+            .iter()
+            .map(|p| p.max_abs_pitch)
+            .fold(f64::NEG_INFINITY, f64::max);
+        self.points
+            .iter()
+            .find(|p| p.max_abs_pitch == largest)
+            .expect("a sweep has points")
+    }
+
+    /// The lowest and highest speed (km/h) at which `max_abs_pitch` is the largest to within
+    /// [`TIE`]: where the peak is flat, both ends of the flat.
+    pub fn pitch_plateau(&self) -> (f64, f64) {
+        let largest = self.pitch_peak().max_abs_pitch;
+        let on: Vec<f64> = self
+            .points
+            .iter()
+            .filter(|p| !exceeds(largest, p.max_abs_pitch))
+            .map(|p| p.speed_kmh)
+            .collect();
+        (on[0], on[on.len() - 1])
+    }
+
+    /// The point at `speed_kmh`, if it was run.
+    pub fn at(&self, speed_kmh: f64) -> Option<&SweepPoint> {
+        self.points.iter().find(|p| p.speed_kmh == speed_kmh)
+    }
+}
+
+/// Relative difference below which two peaks count as equal: RK4 runs that agree up to the
+/// moment of a peak give it to rounding (about 1e-15), so anything under 1e-9 is a tie.
+pub const TIE: f64 = 1e-9;
+
+/// Whether `a` is larger than `b` by more than a [`TIE`].
+///
+/// ```
+/// use halfcar_cli::paper::sweep::exceeds;
+/// assert!(exceeds(1.0 + 1e-6, 1.0));
+/// assert!(!exceeds(1.0 + 1e-15, 1.0) && !exceeds(1.0, 1.0 + 1e-15));
+/// ```
+pub fn exceeds(a: f64, b: f64) -> bool {
+    a - b > TIE * a.abs().max(b.abs())
+}
+
+/// The speeds of the sweep: `from`, `from + step`, ... up to `to` (km/h), each computed, not
+/// accumulated.
+///
+/// ```
+/// assert_eq!(halfcar_cli::paper::sweep::speeds(1.0, 120.0, 1.0).len(), 120);
+/// ```
+pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
+    let n = ((to - from) / step + 1e-9).floor() as usize;
+    (0..=n).map(|k| from + k as f64 * step).collect()
+}
+
+/// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
+/// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances once per run.
+pub fn run_sweep(
+    speeds_kmh: &[f64],
+    dt: f64,
+    bar: &ProgressBar,
+) -> Result<Vec<SweepSeries>, SimError> {
+    let jobs: Vec<(&'static str, f64)> = PAPER_LAYOUTS
+        .iter()
+        .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
+        .collect();
+    let points: Vec<SweepPoint> = jobs
+        .par_iter()
+        .map(|&(vehicle, speed_kmh)| {
+            let point = peaks(vehicle, speed_kmh, dt);
+            bar.inc(1);
+            point
+        })
+        .collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+    Ok(PAPER_LAYOUTS
+        .iter()
+        .zip(points.chunks(speeds_kmh.len().max(1)))
+        .map(|(&vehicle, chunk)| SweepSeries {
+            vehicle,
+            points: chunk.to_vec(),
+        })
+        .collect())
+}
+
+/// The peaks of the Table 1 layout `vehicle` at `speed_kmh` km/h over the paper's step, by RK4 at
+/// `dt` s, from t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step.
+pub fn peaks(vehicle: &'static str, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
+    let model = Vehicle::preset(vehicle).expect("paper layouts are presets");
+    with_vehicle!(&model, m => peaks_of(m, Case { vehicle, speed_kmh }, dt))
+}
+
+fn peaks_of<M: Model>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
+    let l = model.positions();
+    let delay = (l[0] - l[l.len() - 1]) / case.speed();
+    let mut opts = case.options(Method::Rk4, dt);
+    opts.t_end = PAPER_STEP_TIME + delay + SETTLE_TIME;
+    let mut peaks = Peaks::default();
+    simulate(model, &case.road(), &opts, &mut peaks)?;
+    Ok(SweepPoint {
+        speed_kmh: case.speed_kmh,
+        max_bounce: peaks.max_bounce,
+        max_abs_pitch: peaks.max_abs_pitch,
+        t_max_abs_pitch: peaks.t_max_abs_pitch,
+        wheelbase_delay: delay,
+    })
+}
+
+/// Keeps only what the sweep needs: peak bounce and peak |pitch| (cheaper than
+/// [`halfcar_core::Metrics`], which follows every channel).
+#[derive(Debug)]
+struct Peaks {
+    max_bounce: f64,
+    max_abs_pitch: f64,
+    t_max_abs_pitch: f64,
+}
+
+impl Default for Peaks {
+    fn default() -> Self {
+        Peaks {
+            max_bounce: f64::NEG_INFINITY,
+            max_abs_pitch: 0.0,
+            t_max_abs_pitch: 0.0,
+        }
+    }
+}
+
+impl Observer for Peaks {
+    #[inline]
+    fn observe(&mut self, s: &Sample<'_>) {
+        self.max_bounce = self.max_bounce.max(s.bounce());
+        let p = s.pitch().abs();
+        if p > self.max_abs_pitch {
+            self.max_abs_pitch = p;
+            self.t_max_abs_pitch = s.t;
+        }
+    }
+}

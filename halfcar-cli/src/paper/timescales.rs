@@ -1,0 +1,121 @@
+//! The time scales that explain the speed sweep: each layout's hull pitch and bounce periods (from
+//! halfcar-modal), the time the nose-up swing from the front wheel alone takes to peak, and the
+//! delays `(l_1 - l_i)/v` of the road input.
+
+use halfcar_core::cases::Case;
+use halfcar_core::{Method, Metrics, Model, Vehicle, simulate, with_vehicle};
+use halfcar_modal::{damped_modes, undamped_modes};
+use serde::Serialize;
+
+use crate::error::{CliError, CliResult};
+
+/// Speed of the front-wheel-only run, km/h: slow enough that no other wheel meets the step within
+/// [`FRONT_ONLY_WINDOW`].
+pub const FRONT_ONLY_SPEED_KMH: f64 = 0.01;
+/// How long the front-wheel-only run follows the swing after the front wheel meets the step, s.
+pub const FRONT_ONLY_WINDOW: f64 = 5.0;
+
+/// Periods of one Table 1 layout.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Timescales {
+    /// Layout name.
+    pub vehicle: &'static str,
+    /// Position of the front axle `l_1`, m.
+    pub front_axle: f64,
+    /// Wheelbase `l_1 - l_N`, m.
+    pub wheelbase: f64,
+    /// Undamped natural frequency of the hull-pitch mode, Hz.
+    pub pitch_frequency_hz: f64,
+    /// Its period `1/f`, s.
+    pub pitch_period: f64,
+    /// Damped frequency of the pitch mode, Hz.
+    pub pitch_damped_frequency_hz: f64,
+    /// Damping ratio of the pitch mode.
+    pub pitch_damping_ratio: f64,
+    /// Undamped natural frequency of the hull-bounce mode, Hz.
+    pub bounce_frequency_hz: f64,
+    /// Damping ratio of the bounce mode.
+    pub bounce_damping_ratio: f64,
+    /// The speed at which the wheelbase delay is half the undamped pitch period,
+    /// `2 (l_1 - l_N) f_pitch`, km/h (the usual rule of thumb for the worst pitch).
+    pub half_period_speed_kmh: f64,
+    /// Largest pitch when only the front wheel has met the step, rad (nose up).
+    pub front_swing_peak: f64,
+    /// How long after the front wheel meets the step that swing peaks, s.
+    pub front_swing_time: f64,
+    /// Position of the first axle behind the centre of gravity (`l < 0`), m: the first wheel
+    /// whose step pulls the nose down.
+    pub first_rear_axle: f64,
+    /// The speed at which that wheel meets the step just as the front wheel's swing peaks,
+    /// `(l_1 - l_r) / front_swing_time`, km/h. Above it the nose-down input cuts the swing.
+    pub cut_speed_kmh: f64,
+}
+
+impl Timescales {
+    /// The wheelbase delay at `speed_kmh`, s.
+    pub fn delay(&self, speed_kmh: f64) -> f64 {
+        self.wheelbase / halfcar_core::kmh(speed_kmh)
+    }
+}
+
+/// The time scales of the Table 1 layout `vehicle`; the front-wheel swing by RK4 at `dt` s.
+pub fn timescales(vehicle: &'static str, dt: f64) -> CliResult<Timescales> {
+    let v = Vehicle::preset(vehicle).expect("paper layouts are presets");
+    with_vehicle!(&v, m => of_model(vehicle, m, dt))
+}
+
+fn of_model<M: Model>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Timescales> {
+    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("modal analysis: {e}"));
+    let l = model.positions();
+    let wheelbase = l[0] - l[l.len() - 1];
+    // The hull modes are the two whose kinetic energy sits most in pitch and in bounce.
+    let undamped = undamped_modes(model).map_err(modal)?;
+    let hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
+        undamped
+            .iter()
+            .max_by(|a, b| share(&a.energy).total_cmp(&share(&b.energy)))
+            .expect("a model has modes")
+    };
+    let pitch = hull(|e| e.pitch);
+    let bounce = hull(|e| e.bounce);
+    let damped = damped_modes(model).map_err(modal)?;
+    let damped_hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
+        damped
+            .pairs
+            .iter()
+            .max_by(|a, b| share(&a.energy).total_cmp(&share(&b.energy)))
+    };
+    let dp = damped_hull(|e| e.pitch);
+    let db = damped_hull(|e| e.bounce);
+    let case = Case {
+        vehicle,
+        speed_kmh: FRONT_ONLY_SPEED_KMH,
+    };
+    let mut opts = case.options(Method::Rk4, dt);
+    opts.t_end = halfcar_core::cases::PAPER_STEP_TIME + FRONT_ONLY_WINDOW;
+    let mut front = Metrics::default();
+    simulate(model, &case.road(), &opts, &mut front)?;
+    let swing = front.get("pitch").expect("pitch is a channel");
+    let first_rear_axle = l
+        .iter()
+        .copied()
+        .find(|&x| x < 0.0)
+        .unwrap_or(l[l.len() - 1]);
+    let front_swing_time = swing.t_max - halfcar_core::cases::PAPER_STEP_TIME;
+    Ok(Timescales {
+        vehicle,
+        front_axle: l[0],
+        wheelbase,
+        pitch_frequency_hz: pitch.frequency_hz,
+        pitch_period: 1.0 / pitch.frequency_hz,
+        pitch_damped_frequency_hz: dp.map_or(f64::NAN, |m| m.damped_frequency_hz),
+        pitch_damping_ratio: dp.map_or(f64::NAN, |m| m.damping_ratio),
+        bounce_frequency_hz: bounce.frequency_hz,
+        bounce_damping_ratio: db.map_or(f64::NAN, |m| m.damping_ratio),
+        half_period_speed_kmh: 2.0 * wheelbase * pitch.frequency_hz * 3.6,
+        front_swing_peak: swing.max,
+        front_swing_time,
+        first_rear_axle,
+        cut_speed_kmh: (l[0] - first_rear_axle) / front_swing_time * 3.6,
+    })
+}
