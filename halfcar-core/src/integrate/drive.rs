@@ -13,6 +13,10 @@ pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
     exc: Excitation<'a, R>,
     pieces: M::Wheels<usize>,
     pub road: M::Wheels<f64>,
+    /// The time `road` holds the heights for, on the current pieces; NaN when it holds none.
+    /// RK4 evaluates its two middle stages at one time and ends a step where the next starts, so
+    /// half of its road evaluations are repeats.
+    road_t: f64,
     breakpoints: Vec<f64>,
     cursor: usize,
     /// Breakpoints closer than this to a step's end are taken as on it.
@@ -28,6 +32,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             exc,
             pieces: model.zero_wheels(),
             road: model.zero_wheels(),
+            road_t: f64::NAN,
             model,
             opts,
             cursor: 0,
@@ -58,14 +63,19 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
     /// Fixes the road piece of every wheel for a step from `a` to `b` that crosses no breakpoint.
     #[inline]
     pub fn enter(&mut self, a: f64, b: f64) {
-        self.exc.pieces(a, b, self.pieces.as_mut());
+        if self.exc.pieces_changed(a, b, self.pieces.as_mut()) {
+            self.road_t = f64::NAN;
+        }
     }
 
     /// Road heights at `t` on the current pieces, into `self.road`.
     #[inline]
     pub fn road_at(&mut self, t: f64) {
-        self.exc
-            .heights(t, self.pieces.as_ref(), self.road.as_mut());
+        if t != self.road_t {
+            self.exc
+                .heights(t, self.pieces.as_ref(), self.road.as_mut());
+            self.road_t = t;
+        }
     }
 
     /// `ẋ` at `t` on the current pieces.

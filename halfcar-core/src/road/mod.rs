@@ -65,6 +65,29 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     fn height(&self, x: f64) -> f64 {
         self.piece_height(self.piece_at(x), x)
     }
+
+    /// [`Road::piece_at`] for wheels at `x_i = front - lags[i]` (m), into `out`, which holds
+    /// their previous pieces: returns whether any changed. One call for all wheels, so that
+    /// through `&dyn Road` only this call is dynamic and the loop runs on the concrete type.
+    #[inline]
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
+        let mut changed = false;
+        for (piece, &lag) in out.iter_mut().zip(lags) {
+            let now = self.piece_at(front - lag);
+            changed |= now != *piece;
+            *piece = now;
+        }
+        changed
+    }
+
+    /// [`Road::piece_height`] for wheels at `x_i = front - lags[i]` (m) on `pieces`, into `out`:
+    /// one call for all wheels, as [`Road::pieces_behind`].
+    #[inline]
+    fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
+        for ((z, &piece), &lag) in out.iter_mut().zip(pieces).zip(lags) {
+            *z = self.piece_height(piece, front - lag);
+        }
+    }
 }
 
 impl<R: Road + ?Sized> Road for &R {
@@ -80,6 +103,18 @@ impl<R: Road + ?Sized> Road for &R {
     fn is_piecewise_linear(&self) -> bool {
         (**self).is_piecewise_linear()
     }
+    fn piece_at(&self, x: f64) -> usize {
+        (**self).piece_at(x)
+    }
+    fn height(&self, x: f64) -> f64 {
+        (**self).height(x)
+    }
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
+        (**self).pieces_behind(front, lags, out)
+    }
+    fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
+        (**self).piece_heights_behind(front, lags, pieces, out)
+    }
 }
 
 impl<R: Road + ?Sized> Road for Box<R> {
@@ -94,6 +129,18 @@ impl<R: Road + ?Sized> Road for Box<R> {
     }
     fn is_piecewise_linear(&self) -> bool {
         (**self).is_piecewise_linear()
+    }
+    fn piece_at(&self, x: f64) -> usize {
+        (**self).piece_at(x)
+    }
+    fn height(&self, x: f64) -> f64 {
+        (**self).height(x)
+    }
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
+        (**self).pieces_behind(front, lags, out)
+    }
+    fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
+        (**self).piece_heights_behind(front, lags, pieces, out)
     }
 }
 
