@@ -113,6 +113,9 @@ fn definition(
     };
     let names = Names::new(quote!(self.params));
     let (x, zr, dx) = (&names.x, &names.zr, &names.dx);
+    // Argument names are patterns too: hygienic and `__`-prefixed, like the locals.
+    let arg = |name: &str| proc_macro2::Ident::new(name, proc_macro2::Span::mixed_site());
+    let (params, cb) = (arg("__params"), arg("__cb"));
     let body = system.tokens(&names);
     let text = system.text();
     let positions_doc =
@@ -149,8 +152,8 @@ fn definition(
 
             /// A model with the parameters `params`, after checking them (and that they are for
             /// this number of axles).
-            pub fn with_params(params: &#private::Params) -> #result<Self, #private::LayoutError> {
-                ::core::result::Result::Ok(Self { params: #private::FixedParams::from_params(params)? })
+            pub fn with_params(#params: &#private::Params) -> #result<Self, #private::LayoutError> {
+                ::core::result::Result::Ok(Self { params: #private::FixedParams::from_params(#params)? })
             }
 
             /// The parameters as stored: arrays and precomputed reciprocals.
@@ -211,13 +214,13 @@ fn definition(
                 self.params.to_params()
             }
 
-            fn set_params(&mut self, params: &#private::Params) -> #result<(), #private::LayoutError> {
-                self.params = #private::FixedParams::from_params(params)?;
+            fn set_params(&mut self, #params: &#private::Params) -> #result<(), #private::LayoutError> {
+                self.params = #private::FixedParams::from_params(#params)?;
                 ::core::result::Result::Ok(())
             }
 
-            fn set_damping(&mut self, cb: &[#f64_]) -> #result<(), #private::LayoutError> {
-                self.params.set_damping(cb)
+            fn set_damping(&mut self, #cb: &[#f64_]) -> #result<(), #private::LayoutError> {
+                self.params.set_damping(#cb)
             }
 
             #[inline]

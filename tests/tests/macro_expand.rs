@@ -333,6 +333,8 @@ mod hygiene {
     const zr: ::core::primitive::f64 = 3.0;
     const f1: ::core::primitive::f64 = 4.0;
     const kb: ::core::primitive::f64 = 5.0;
+    const params: ::core::primitive::f64 = 6.0;
+    const cb: ::core::primitive::f64 = 7.0;
     struct f64;
     struct usize;
     struct Result;
@@ -354,6 +356,9 @@ mod hygiene {
         local.derivative(&[0.01; 8], &[0.0; 2], &mut again);
         assert_eq!(out, again);
         assert!(out.iter().any(|&v| v != 0.0));
+        let mut tuned = Shadowed::with_params(&halfcar_core::Params::paper(2)).unwrap();
+        tuned.set_params(&halfcar_core::Params::paper(2)).unwrap();
+        tuned.set_damping(&[1.0, 2.0]).unwrap();
     }
 }
 
