@@ -17,15 +17,84 @@ use crate::params::{AxleParams, Params};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FixedParams<const N: usize> {
-    kb: [f64; N],
-    cb: [f64; N],
-    kw: [f64; N],
+    coef: Coefficients<f64, N>,
     mw: [f64; N],
     mb: f64,
     iy: f64,
-    inv_mb: f64,
-    inv_iy: f64,
-    inv_mw: [f64; N],
+}
+
+/// What the equations of motion read: stiffness, damping and reciprocal masses, in a number type
+/// `T` that is `f64` for one vehicle or a SIMD lane type ([`Lanes`](crate::batch::Lanes)) for
+/// several advanced together, one per lane.
+///
+/// ```
+/// use halfcar_core::{FixedParams, batch::Lanes};
+/// use halfcar_core::batch::Coefficients;
+/// let (a, b) = (FixedParams::<2>::paper(), FixedParams::<2>::paper());
+/// let lanes: Coefficients<Lanes<2>, 2> = Coefficients::gather([a.coefficients(), b.coefficients()]);
+/// assert_eq!(lanes.cb()[1], Lanes([28_000.0; 2]));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients<T, const N: usize> {
+    kb: [T; N],
+    cb: [T; N],
+    kw: [T; N],
+    inv_mw: [T; N],
+    inv_mb: T,
+    inv_iy: T,
+}
+
+impl<T: Copy, const N: usize> Coefficients<T, N> {
+    /// Suspension stiffness per axle, N/m.
+    #[inline(always)]
+    pub fn kb(&self) -> &[T; N] {
+        &self.kb
+    }
+    /// Suspension damping per axle, N·s/m.
+    #[inline(always)]
+    pub fn cb(&self) -> &[T; N] {
+        &self.cb
+    }
+    /// Tyre stiffness per axle, N/m.
+    #[inline(always)]
+    pub fn kw(&self) -> &[T; N] {
+        &self.kw
+    }
+    /// 1 / wheel mass per axle, 1/kg.
+    #[inline(always)]
+    pub fn inv_mw(&self) -> &[T; N] {
+        &self.inv_mw
+    }
+    /// 1 / hull mass, 1/kg.
+    #[inline(always)]
+    pub fn inv_mb(&self) -> T {
+        self.inv_mb
+    }
+    /// 1 / pitch inertia, 1/(kg·m²).
+    #[inline(always)]
+    pub fn inv_iy(&self) -> T {
+        self.inv_iy
+    }
+}
+
+impl<const N: usize> Coefficients<f64, N> {
+    /// The coefficients of `L` vehicles side by side: lane `j` of every value is vehicle `j`'s.
+    pub fn gather<const L: usize>(
+        parts: [&Coefficients<f64, N>; L],
+    ) -> Coefficients<crate::batch::Lanes<L>, N> {
+        use crate::batch::Lanes;
+        let per_axle = |get: fn(&Coefficients<f64, N>) -> &[f64; N]| -> [Lanes<L>; N] {
+            core::array::from_fn(|i| Lanes(parts.map(|p| get(p)[i])))
+        };
+        Coefficients {
+            kb: per_axle(|p| &p.kb),
+            cb: per_axle(|p| &p.cb),
+            kw: per_axle(|p| &p.kw),
+            inv_mw: per_axle(|p| &p.inv_mw),
+            inv_mb: Lanes(parts.map(|p| p.inv_mb)),
+            inv_iy: Lanes(parts.map(|p| p.inv_iy)),
+        }
+    }
 }
 
 impl<const N: usize> FixedParams<N> {
@@ -76,9 +145,9 @@ impl<const N: usize> FixedParams<N> {
         Params {
             mb: self.mb,
             iy: self.iy,
-            kb: self.kb.to_vec(),
-            cb: self.cb.to_vec(),
-            kw: self.kw.to_vec(),
+            kb: self.coef.kb.to_vec(),
+            cb: self.coef.cb.to_vec(),
+            kw: self.coef.kw.to_vec(),
             mw: self.mw.to_vec(),
         }
     }
@@ -101,46 +170,54 @@ impl<const N: usize> FixedParams<N> {
 
     fn build(kb: [f64; N], cb: [f64; N], kw: [f64; N], mw: [f64; N], mb: f64, iy: f64) -> Self {
         FixedParams {
-            kb,
-            cb,
-            kw,
+            coef: Coefficients {
+                kb,
+                cb,
+                kw,
+                inv_mw: mw.map(|m| 1.0 / m),
+                inv_mb: 1.0 / mb,
+                inv_iy: 1.0 / iy,
+            },
             mw,
             mb,
             iy,
-            inv_mb: 1.0 / mb,
-            inv_iy: 1.0 / iy,
-            inv_mw: mw.map(|m| 1.0 / m),
         }
+    }
+
+    /// What the equations of motion read, as the generated `derivative` takes them.
+    #[inline(always)]
+    pub fn coefficients(&self) -> &Coefficients<f64, N> {
+        &self.coef
     }
 
     /// Suspension stiffness per axle, N/m.
     #[inline(always)]
     pub fn kb(&self) -> &[f64; N] {
-        &self.kb
+        &self.coef.kb
     }
     /// Suspension damping per axle, N·s/m.
     #[inline(always)]
     pub fn cb(&self) -> &[f64; N] {
-        &self.cb
+        &self.coef.cb
     }
     /// Tyre stiffness per axle, N/m.
     #[inline(always)]
     pub fn kw(&self) -> &[f64; N] {
-        &self.kw
+        &self.coef.kw
     }
     /// 1 / hull mass, 1/kg.
     #[inline(always)]
     pub fn inv_mb(&self) -> f64 {
-        self.inv_mb
+        self.coef.inv_mb
     }
     /// 1 / pitch inertia, 1/(kg·m²).
     #[inline(always)]
     pub fn inv_iy(&self) -> f64 {
-        self.inv_iy
+        self.coef.inv_iy
     }
     /// 1 / wheel mass per axle, 1/kg.
     #[inline(always)]
     pub fn inv_mw(&self) -> &[f64; N] {
-        &self.inv_mw
+        &self.coef.inv_mw
     }
 }

@@ -4,7 +4,7 @@
 //! Runtime items are named only by absolute path (`::halfcar_core::__private::...`,
 //! `::core::...`), so nothing the user has in scope can capture them.
 
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::equations::{Names, System};
@@ -111,7 +111,11 @@ fn definition(
             + ::core::marker::Sync
             + 'static
     };
-    let names = Names::new(quote!(self.params));
+    // The equations are expanded once, generic over the number type (`f64`, or SIMD lanes of
+    // several vehicles), reading their coefficients from `__c`; `derivative` is their `f64` case.
+    let coef = Ident::new("__c", Span::mixed_site());
+    let models = Ident::new("__models", Span::mixed_site());
+    let names = Names::new(quote!(#coef));
     let (x, zr, dx) = (&names.x, &names.zr, &names.dx);
     // Argument names are patterns too: hygienic and `__`-prefixed, like the locals.
     let arg = |name: &str| proc_macro2::Ident::new(name, proc_macro2::Span::mixed_site());
@@ -240,6 +244,35 @@ fn definition(
 
             #[inline]
             fn derivative(&self, #x: &[#f64_; #states], #zr: &[#f64_; #axles], #dx: &mut [#f64_; #states]) {
+                <Self as #private::LaneModel>::lane_derivative::<#f64_>(self.params.coefficients(), #x, #zr, #dx)
+            }
+        }
+
+        #[automatically_derived]
+        #[allow(clippy::approx_constant)]
+        impl #private::LaneModel for #ident {
+            type LaneState<T: #private::Lane> = [T; #states];
+            type LaneCoefficients<T: #private::Lane> = #private::Coefficients<T, #axles>;
+
+            #[inline]
+            fn lane_zero<T: #private::Lane>() -> [T; #states] {
+                [<T as ::core::default::Default>::default(); #states]
+            }
+
+            #[inline]
+            fn lane_coefficients<const L: #usize_>(#models: [&Self; L]) -> #private::Coefficients<#private::Lanes<L>, #axles> {
+                #private::Coefficients::gather(#models.map(|__m| __m.params.coefficients()))
+            }
+
+            #[inline(always)]
+            fn lane_derivative<T: #private::Lane>(
+                #coef: &#private::Coefficients<T, #axles>,
+                #x: &[T; #states],
+                #zr: &[T; #axles],
+                #dx: &mut [T; #states],
+            ) where
+                #f64_: ::core::ops::Mul<T, Output = T>,
+            {
                 #body
             }
         }
