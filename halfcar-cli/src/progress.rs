@@ -47,7 +47,7 @@ impl<O: Observer> Observer for Counting<'_, O> {
     fn observe(&mut self, s: &Sample<'_>) {
         self.inner.observe(s);
         self.seen += 1;
-        if self.seen % self.chunk == 0 {
+        if self.seen.is_multiple_of(self.chunk) {
             self.bar.inc(self.chunk);
         }
     }
