@@ -60,7 +60,7 @@ pub struct Args {
     /// Seat position, m ahead of the centre of gravity (negative: behind).
     #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_negative_numbers = true)]
     pub seat: f64,
-    /// Output step in s (and the RK4 step); the weightings need 1/dt >= 250 Hz.
+    /// Output step in s (and the RK4 step), <= 0.002 s: the weightings reach 80 Hz.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_negative_numbers = true)]
     pub dt: f64,
     /// Integrator: rk4, dopri5, or exact (roads linear between samples: random, step, ramp,
@@ -203,9 +203,9 @@ pub fn run(args: Args) -> CliResult {
         method: args.method.into(),
         ..SimOptions::default()
     };
-    if 1.0 / args.dt < 250.0 {
+    if args.dt > 2e-3 {
         return Err(CliError::input(format!(
-            "--dt {}: allowed is <= 0.004 s (the ISO 2631 weightings reach 80 Hz)",
+            "--dt {}: allowed is <= 0.002 s (the ISO 2631 weightings reach 80 Hz)",
             args.dt
         )));
     }

@@ -125,8 +125,8 @@ impl Weighting {
     }
 
     /// Weights `signal` sampled every `dt` s (the bilinear transform of each section, pre-warped
-    /// at its own frequency; a sampling rate of at least 250 Hz keeps it within 1 % of the
-    /// analogue weighting up to 80 Hz).
+    /// at its own frequency). At 1 kHz the digital Wk is within 0.25 % of the analogue one up to
+    /// 31.5 Hz and 1.5 % at 80 Hz; at 500 Hz, 1 % and 6 %.
     pub fn apply(&self, signal: &[f64], dt: f64) -> Vec<f64> {
         self.cascade().apply(signal, dt)
     }
