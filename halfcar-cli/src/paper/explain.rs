@@ -62,7 +62,7 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
 /// The explanation as paragraphs of plain text.
 pub fn pitch_peak(r: &Reproduction) -> Vec<String> {
     let mut out = vec![
-        "Why the pitch peaks where it does. The front wheel's step lifts the nose, and that \
+        "The front wheel's step lifts the nose, and that \
          swing peaks a fixed time t_p after the step. A wheel behind the centre of gravity \
          pulls the nose down when it meets the step, (l_1 − l)/v after the front wheel. While \
          that delay is longer than t_p, the front wheel's swing completes undisturbed and sets \

@@ -174,20 +174,23 @@ fn cases(s: &mut String, r: &Reproduction) {
 }
 
 fn sweep(s: &mut String, r: &Reproduction) {
+    s.push_str("<h3>Why the pitch peaks where it does</h3>\n");
     s.push_str(&super::explain::pitch_peak_html(r));
     s.push_str(
         "<table>\n<tr><th class=\"l\">vehicle</th><th>wheelbase l₁ − l_N (m)</th><th>pitch f \
          (Hz)</th><th>pitch T (s)</th><th>pitch ζ</th><th>bounce f (Hz)</th><th>bounce ζ</th>\
-         <th>speed where τ = T/2 (km/h)</th><th>largest pitch at (km/h)</th><th>τ there (s)</th>\
-         <th>τ/T there</th></tr>\n",
+         <th>speed where τ = T/2 (km/h)</th><th>largest pitch at (km/h)</th><th>τ at its top \
+         speed (s)</th><th>τ/T there</th><th>front swing peaks after t_p (s)</th><th>speed where \
+         the first rear wheel arrives at t_p (km/h)</th></tr>\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
-        let peak = sw.pitch_peak();
+        let (lo, hi) = sw.pitch_plateau();
+        let at = sw.at(hi).expect("the plateau is on the sweep");
         let _ = writeln!(
             s,
             "<tr><td class=\"l\">{}</td><td>{:.2}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td>\
              <td>{:.3}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td><td>{:.3}</td><td>{:.2}</td>\
-             </tr>",
+             <td>{:.3}</td><td>{:.1}</td></tr>",
             t.vehicle,
             t.wheelbase,
             t.pitch_frequency_hz,
@@ -196,15 +199,23 @@ fn sweep(s: &mut String, r: &Reproduction) {
             t.bounce_frequency_hz,
             t.bounce_damping_ratio,
             t.half_period_speed_kmh,
-            peak.speed_kmh,
-            peak.wheelbase_delay,
-            peak.wheelbase_delay / t.pitch_period
+            if lo == hi {
+                format!("{hi}")
+            } else {
+                format!("{lo}-{hi}")
+            },
+            at.wheelbase_delay,
+            at.wheelbase_delay / t.pitch_period,
+            t.front_swing_time,
+            t.cut_speed_kmh
         );
     }
     s.push_str(
         "</table>\n<p>Frequencies are the undamped natural frequencies of the hull-pitch and \
          hull-bounce modes (<code>K φ = ω² M φ</code>, halfcar-modal); ζ is the damping ratio of \
-         the same mode from the eigenvalues of the state matrix. The numbers of the sweep are in \
+         the same mode from the eigenvalues of the state matrix; τ = (l₁ − l_N)/v is the \
+         wheelbase delay; t_p is the time from the front wheel's step to the peak of the pitch it \
+         causes alone. The numbers of the sweep are in \
          <a href=\"sweep.json\">sweep.json</a> and <a href=\"sweep.csv\">sweep.csv</a>.</p>\n",
     );
 }

@@ -142,13 +142,15 @@ pub fn markdown(r: &Reproduction) -> String {
     }
     s.push_str(
         "\n## Time scales\n\n| vehicle | wheelbase (m) | pitch f (Hz) | pitch T (s) | pitch ζ | \
-         bounce f (Hz) | bounce ζ | speed where τ = T/2 (km/h) | sweep pitch peak (km/h) |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+         bounce f (Hz) | bounce ζ | speed where τ = T/2 (km/h) | largest pitch at (km/h) | front \
+         swing t_p (s) | first rear wheel at t_p (km/h) |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
+        let (lo, hi) = sw.pitch_plateau();
         let _ = writeln!(
             s,
-            "| {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {} |",
+            "| {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {} | {:.3} | {:.1} |",
             t.vehicle,
             t.wheelbase,
             t.pitch_frequency_hz,
@@ -157,8 +159,19 @@ pub fn markdown(r: &Reproduction) -> String {
             t.bounce_frequency_hz,
             t.bounce_damping_ratio,
             t.half_period_speed_kmh,
-            sw.pitch_peak().speed_kmh
+            if lo == hi {
+                format!("{hi}")
+            } else {
+                format!("{lo}-{hi}")
+            },
+            t.front_swing_time,
+            t.cut_speed_kmh
         );
+    }
+    s.push_str("\n## Why the pitch peaks where it does\n\n");
+    for p in super::explain::pitch_peak(r) {
+        s.push_str(&p);
+        s.push_str("\n\n");
     }
     s
 }

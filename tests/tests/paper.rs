@@ -1,0 +1,311 @@
+//! `halfcar paper`: the reproduction's physics (the claims the computation supports, asserted with
+//! their numbers; the ones it does not, asserted as failing for the reason found), its files
+//! (well-formed SVG with the three series, PNG, JSON with the contract's keys, an HTML page that
+//! shows every figure) and re-running over an existing folder.
+//!
+//! The computation runs once per test process, in-process, with the paper's settings.
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use halfcar_cli::paper::{self, Reproduction, Settings, cases::find, claims::Claim};
+use halfcar_tests::halfcar;
+
+fn paper() -> &'static Reproduction {
+    static R: OnceLock<Reproduction> = OnceLock::new();
+    R.get_or_init(|| paper::compute(&Settings::default()).expect("the reproduction runs"))
+}
+
+fn claim(id: &str) -> &'static Claim {
+    paper()
+        .claims
+        .iter()
+        .find(|c| c.id == id)
+        .unwrap_or_else(|| panic!("claim {id}"))
+}
+
+fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+}
+
+const LAYOUTS: [&str; 3] = ["4x4", "6x6", "8x8"];
+const SPEEDS: [f64; 3] = [10.0, 40.0, 60.0];
+
+#[test]
+fn every_claim_of_the_contract_is_judged() {
+    for id in [
+        "bounce-rises-with-speed",
+        "pitch-peak-at-40",
+        "more-axles-less-bounce",
+        "pitch-4x4-equals-6x6",
+        "pitch-vanishes-at-high-speed",
+        "wheel-climbs-visible",
+    ] {
+        let c = claim(id);
+        assert!(!c.claim.is_empty() && !c.finding.is_empty(), "{id}");
+        assert!(c.numbers.is_object(), "{id}");
+    }
+}
+
+#[test]
+fn the_pitch_of_the_4x4_and_the_6x6_is_the_same_to_1e_12() {
+    let r = paper();
+    for s in SPEEDS {
+        let (c4, c6) = (find(&r.cases, "4x4", s), find(&r.cases, "6x6", s));
+        assert!(max_diff(&c4.pitch, &c6.pitch) <= 1e-12, "{s} km/h");
+        // ... and the bounce is not: the centre axle carries load.
+        assert!(max_diff(&c4.bounce, &c6.bounce) > 1e-3, "{s} km/h");
+    }
+    let c = claim("pitch-4x4-equals-6x6");
+    assert!(c.holds);
+    assert!(c.numbers["max_abs_diff_pitch"].as_f64().unwrap() <= 1e-12);
+}
+
+#[test]
+fn more_axles_less_bounce_at_each_speed() {
+    let r = paper();
+    for s in SPEEDS {
+        let b = LAYOUTS.map(|v| find(&r.cases, v, s).metrics.max_bounce);
+        assert!(b[0] > b[1] && b[1] > b[2], "{s} km/h: {b:?}");
+        // Every peak overshoots the 0.1 m step and stays within 40% of it.
+        assert!(b.iter().all(|&x| x > 0.1 && x < 0.14), "{s} km/h: {b:?}");
+    }
+    assert!(claim("more-axles-less-bounce").holds);
+}
+
+#[test]
+fn the_pitch_vanishes_like_one_over_speed() {
+    let r = paper();
+    for (s, far) in r.sweep.iter().zip(&r.limit) {
+        let (_, flat_to) = s.pitch_plateau();
+        let tail: Vec<f64> = s
+            .points
+            .iter()
+            .filter(|p| p.speed_kmh >= flat_to)
+            .chain(&far.points)
+            .map(|p| p.max_abs_pitch)
+            .collect();
+        assert!(tail.windows(2).all(|w| w[1] <= w[0]), "{}", s.vehicle);
+        // v · θ tends to a constant: the two fastest runs agree to a few per cent.
+        let [.., a, b] = far.points.as_slice() else {
+            panic!("limit speeds")
+        };
+        let (va, vb) = (a.speed_kmh * a.max_abs_pitch, b.speed_kmh * b.max_abs_pitch);
+        assert!((va - vb).abs() < 0.05 * vb, "{}: {va} vs {vb}", s.vehicle);
+        assert!(b.max_abs_pitch < 0.02 * s.pitch_peak().max_abs_pitch);
+    }
+    assert!(claim("pitch-vanishes-at-high-speed").holds);
+}
+
+#[test]
+fn each_wheel_climbing_the_step_shows_as_a_local_maximum_at_10_kmh() {
+    let r = paper();
+    for v in LAYOUTS {
+        let run = find(&r.cases, v, 10.0);
+        let hits = run.wheel_times();
+        assert_eq!(hits.len(), run.axles());
+        // Successive maxima, one between each wheel's step and the next one's, each higher.
+        let mut last = 0.0;
+        for (i, w) in hits.windows(2).enumerate() {
+            let maxima = paper::claims::local_maxima(&run.t, &run.bounce, w[0], w[1]);
+            let top = maxima.iter().map(|m| m.1).fold(f64::MIN, f64::max);
+            assert!(!maxima.is_empty(), "{v}: axle {}", i + 1);
+            assert!(top > last, "{v}: axle {}", i + 1);
+            last = top;
+        }
+    }
+    assert!(claim("wheel-climbs-visible").holds);
+}
+
+#[test]
+fn claims_the_model_does_not_bear_out_fail_for_the_reason_found() {
+    let r = paper();
+    let pitch = |v, s| find(&r.cases, v, s).metrics.max_abs_pitch;
+    let bounce = |v, s| find(&r.cases, v, s).metrics.max_bounce;
+    // The 4x4's bounce at 10 km/h is above its bounce at 40 km/h.
+    assert!(bounce("4x4", 10.0) > bounce("4x4", 40.0) + 1e-3);
+    assert!(!claim("bounce-rises-with-speed").holds);
+    // 4x4 and 6x6: the largest pitch at 10 and at 40 km/h is the same front-wheel swing, reached
+    // before the rear wheel meets the step (0.4284 s after the front at 40 km/h).
+    for v in ["4x4", "6x6"] {
+        assert!((pitch(v, 10.0) - pitch(v, 40.0)).abs() < 1e-12, "{v}");
+        assert!(find(&r.cases, v, 40.0).metrics.t_max_abs_pitch < 1.0 + 4.76 / (40.0 / 3.6));
+    }
+    assert!(pitch("8x8", 40.0) > pitch("8x8", 10.0) && pitch("8x8", 40.0) > pitch("8x8", 60.0));
+    assert!(!claim("pitch-peak-at-40").holds);
+    // The 8x8 pitches more than the 4x4 at 40 and 60 km/h.
+    assert!(pitch("8x8", 40.0) > pitch("4x4", 40.0) && pitch("8x8", 60.0) > pitch("4x4", 60.0));
+    assert!(!claim("more-axles-less-pitch-4x4-vs-8x8").holds);
+}
+
+#[test]
+fn the_pitch_peak_sits_where_the_first_rear_wheel_meets_the_step_as_the_front_swing_peaks() {
+    let r = paper();
+    for (s, t) in r.sweep.iter().zip(&r.timescales) {
+        let (lo, hi) = s.pitch_plateau();
+        // The flat top ends within 2 km/h below the speed at which the first wheel behind the
+        // centre of gravity arrives just as the front wheel's swing peaks.
+        assert!(
+            hi <= t.cut_speed_kmh && t.cut_speed_kmh < hi + 2.0,
+            "{}: {hi} vs {}",
+            s.vehicle,
+            t.cut_speed_kmh
+        );
+        assert!(
+            t.front_swing_time > 0.3 * t.pitch_period && t.front_swing_time < 0.5 * t.pitch_period
+        );
+        if s.vehicle == "8x8" {
+            assert_eq!(lo, hi, "a single peak");
+        } else {
+            assert_eq!(
+                lo, s.points[0].speed_kmh,
+                "{}: flat from the lowest speed",
+                s.vehicle
+            );
+        }
+    }
+}
+
+#[test]
+fn rk4_matches_the_exact_solution_and_the_sweep_matches_the_cases() {
+    let r = paper();
+    for c in &r.cases {
+        assert!(
+            c.rk4_exact_bounce < 1e-8 && c.rk4_exact_pitch < 1e-8,
+            "{:?}",
+            c.case
+        );
+        assert_eq!(c.exact_samples, 1001);
+        assert_eq!((c.t.len(), c.t[c.t.len() - 1]), (10_001, 10.0));
+        let s = r
+            .sweep
+            .iter()
+            .find(|s| s.vehicle == c.case.vehicle)
+            .unwrap();
+        let p = s.at(c.case.speed_kmh).unwrap();
+        // The sweep stops 3 s after the rear wheel's step, the cases at 10 s: same peaks.
+        assert_eq!(p.max_bounce, c.metrics.max_bounce, "{:?}", c.case);
+        assert_eq!(p.max_abs_pitch, c.metrics.max_abs_pitch, "{:?}", c.case);
+    }
+}
+
+fn well_formed_svg(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    assert_eq!(doc.root_element().tag_name().name(), "svg", "{path:?}");
+    text
+}
+
+#[test]
+fn the_report_folder_has_every_file_well_formed() {
+    let r = paper();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("report");
+    std::fs::create_dir(&out).unwrap();
+    paper::write_into(r, &out).unwrap();
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for stem in (1..=6)
+        .map(|k| format!("figure{k}"))
+        .chain(["sweep".into()])
+    {
+        let svg = well_formed_svg(&out.join(format!("{stem}.svg")));
+        for v in LAYOUTS {
+            assert!(svg.contains(&format!("{v} (")), "{stem}: legend {v}");
+        }
+        let lines = svg.matches("stroke-width=\"2\"").count();
+        assert!(
+            lines >= 3 * (1 + usize::from(stem == "sweep")),
+            "{stem}: {lines} series lines"
+        );
+        let png = std::fs::read(out.join(format!("{stem}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{stem}.png");
+        assert!(html.contains(&format!("href=\"{stem}.svg\"")), "{stem}");
+        assert!(html.contains(&format!("id=\"{stem}\"")), "{stem}");
+    }
+    for (k, what) in (1..=6).zip([
+        "Bounce (10",
+        "Pitch (10",
+        "Bounce (40",
+        "Pitch (40",
+        "Bounce (60",
+        "Pitch (60",
+    ]) {
+        let svg = std::fs::read_to_string(out.join(format!("figure{k}.svg"))).unwrap();
+        assert!(
+            svg.contains(&format!("Figure {k}: {what} km/h)")),
+            "caption of figure {k}"
+        );
+        assert!(svg.contains("t (s)") && (svg.contains("(m)") || svg.contains("(rad)")));
+    }
+    // Self-contained: every figure inline, nothing fetched.
+    assert_eq!(html.matches("<svg").count(), 7);
+    assert!(!html.contains("<script") && !html.contains("src=\"http"));
+    assert!(html.contains("z_r1(t − τ_i)") && html.contains("second"));
+
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let cases = summary["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 9);
+    for c in cases {
+        for key in [
+            "axles",
+            "speed_kmh",
+            "max_bounce",
+            "t_max_bounce",
+            "max_pitch",
+            "min_pitch",
+            "max_abs_pitch",
+            "t_max_abs_pitch",
+            "max_bounce_accel",
+        ] {
+            assert!(c[key].is_number(), "{key} in {c}");
+        }
+    }
+    let claims: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("claims.json")).unwrap()).unwrap();
+    for c in claims["claims"].as_array().unwrap() {
+        assert!(c["id"].is_string() && c["claim"].is_string() && c["holds"].is_boolean());
+        assert!(html.contains(&format!("id=\"{}\"", c["id"].as_str().unwrap())));
+    }
+    let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(md.contains("| 8x8 | 4 | 60 |"));
+}
+
+#[test]
+fn rerunning_over_an_existing_folder_replaces_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper-output");
+    let out_s = out.to_str().unwrap();
+    let args = ["paper", "--out", out_s, "--sweep-step", "20", "--no-png"];
+    let first = halfcar(&args);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    assert!(String::from_utf8_lossy(&first.stdout).contains("pitch-4x4-equals-6x6"));
+    std::fs::write(out.join("stale.txt"), "from before").unwrap();
+    let second = halfcar(&args);
+    assert!(
+        second.status.success(),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    assert!(!out.join("stale.txt").exists(), "the old folder is gone");
+    assert!(out.join("index.html").exists() && out.join("figure6.svg").exists());
+    assert!(!out.join("figure1.png").exists(), "--no-png");
+    // No staging or set-aside folders are left beside it.
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .filter(|n| n != "paper-output")
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn bad_settings_are_refused_with_exit_2() {
+    let out = halfcar(&["paper", "--out", "/nonexistent-dir/x", "--sweep-max", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--sweep-max"));
+}
