@@ -1,6 +1,11 @@
 //! How the CLI reports failure: one line on stderr, and an exit code that scripts can test.
 
+use std::ffi::OsStr;
 use std::fmt;
+use std::marker::PhantomData;
+
+use clap::builder::{PossibleValue, TypedValueParser};
+use clap::{Arg, Command, ValueEnum};
 
 /// A failure of a command. `Input` (exit 2) is the user's to fix; `Failed` (exit 1) is a result
 /// that is not what was asked for (e.g. an infeasible optimisation); `Io` (exit 1) is the system's.
@@ -52,6 +57,7 @@ impl From<halfcar_core::SimError> for CliError {
             | E::StepAboveStabilityLimit { .. }
             | E::NotPiecewiseLinear { .. }
             | E::Param(_) => CliError::Input(format!("--{e}")),
+            E::NonFiniteModel { .. } => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }
@@ -71,3 +77,73 @@ impl From<std::io::Error> for CliError {
 
 /// The result of a command.
 pub type CliResult<T = ()> = Result<T, CliError>;
+
+/// A value parser for a [`ValueEnum`] flag whose error names every allowed value on its one
+/// line (clap's own lists them on a second line, which the one-line report drops). Help texts
+/// still list the values, with their descriptions.
+///
+/// ```
+/// use clap::Parser;
+/// #[derive(Clone, Debug, PartialEq, clap::ValueEnum)]
+/// enum Colour { Red, Green }
+/// #[derive(Parser)]
+/// struct Cli {
+///     #[arg(long, value_parser = halfcar_cli::error::OneOf::<Colour>::new(), default_value = "red")]
+///     colour: Colour,
+/// }
+/// let e = Cli::try_parse_from(["x", "--colour", "blue"]).err().unwrap().to_string();
+/// assert!(e.starts_with("error: invalid value 'blue' for '--colour <COLOUR>': allowed is one of red, green"));
+/// ```
+pub struct OneOf<T>(PhantomData<fn() -> T>);
+
+impl<T> OneOf<T> {
+    /// The parser.
+    pub fn new() -> Self {
+        OneOf(PhantomData)
+    }
+}
+
+impl<T> Default for OneOf<T> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<T> Clone for OneOf<T> {
+    fn clone(&self) -> Self {
+        Self::new()
+    }
+}
+
+impl<T: ValueEnum + Clone + Send + Sync + 'static> TypedValueParser for OneOf<T> {
+    type Value = T;
+
+    fn parse_ref(&self, cmd: &Command, arg: Option<&Arg>, value: &OsStr) -> Result<T, clap::Error> {
+        let text = value.to_string_lossy();
+        T::from_str(&text, false).map_err(|_| {
+            let names: Vec<String> = T::value_variants()
+                .iter()
+                .filter_map(ValueEnum::to_possible_value)
+                .filter(|p| !p.is_hide_set())
+                .map(|p| p.get_name().to_string())
+                .collect();
+            let flag = arg.map_or_else(|| "value".to_string(), |a| a.to_string());
+            clap::Error::raw(
+                clap::error::ErrorKind::InvalidValue,
+                format!(
+                    "invalid value '{text}' for '{flag}': allowed is one of {}\n",
+                    names.join(", ")
+                ),
+            )
+            .with_cmd(cmd)
+        })
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new(
+            T::value_variants()
+                .iter()
+                .filter_map(ValueEnum::to_possible_value),
+        ))
+    }
+}

@@ -101,7 +101,10 @@ struct VehicleFile {
 }
 
 #[derive(Deserialize)]
-#[serde(untagged, expecting = "a number, or a list of one number per axle")]
+#[serde(
+    untagged,
+    expecting = "allowed is a number, or a list of one number per axle"
+)]
 enum PerAxle {
     One(f64),
     Each(Vec<f64>),
@@ -120,7 +123,7 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
             .span()
             .map(&at)
             .unwrap_or_else(|| path.display().to_string());
-        CliError::input(format!("--vehicle {place}: {}", e.message().trim()))
+        CliError::input(format!("--vehicle {place}: {}", toml_message(&e, &text)))
     })?;
     let positions = file.axles.get_ref().clone();
     let n = positions.len();
@@ -175,6 +178,42 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
     })
 }
 
+/// The fields of a vehicle file, for messages.
+const FIELDS: &str = "axles, mb, iy, kb, cb, kw, mw (and an optional name)";
+
+/// A TOML error as one line that names the field at fault (toml's own message for a value of the
+/// wrong type does not) and what is allowed.
+fn toml_message(e: &toml::de::Error, text: &str) -> String {
+    let message = e
+        .message()
+        .trim()
+        .replace("expected f64", "expected a number")
+        .replace("expected a sequence", "expected a list of numbers");
+    // Without the input, toml renders the key path of the value at fault on a line of its own.
+    let mut bare = e.clone();
+    bare.set_input(None);
+    let rendered = bare.to_string();
+    let key = rendered
+        .lines()
+        .find_map(|l| l.strip_prefix("in `").and_then(|k| k.strip_suffix('`')));
+    let quoted = e
+        .span()
+        .and_then(|s| text.get(s))
+        .map(str::trim)
+        .filter(|k| !k.is_empty() && !k.contains('\n'));
+    if message == "duplicate key"
+        && let Some(k) = quoted
+    {
+        format!("duplicate key `{k}`: allowed is each field once")
+    } else if message.starts_with("missing field") {
+        format!("{message}: a vehicle file needs {FIELDS}")
+    } else if let Some(key) = key.filter(|k| !message.contains(&format!("`{k}`"))) {
+        format!("{key}: {message}")
+    } else {
+        message
+    }
+}
+
 /// The flags that choose a vehicle, shared by every command.
 #[derive(Clone, Debug, clap::Args)]
 pub struct VehicleArgs {
@@ -193,7 +232,7 @@ pub struct VehicleArgs {
     pub axles: Option<String>,
     /// For presets: run the macro-generated model or the runtime (loop) model of the same
     /// layout, to compare the two.
-    #[arg(long, value_enum, default_value_t = ModelKind::Generated)]
+    #[arg(long, value_parser = crate::error::OneOf::<ModelKind>::new(), default_value = "generated")]
     pub model: ModelKind,
 }
 

@@ -1,6 +1,34 @@
 //! Typed errors of the runtime: each names the field or flag at fault and what is allowed.
 
+use core::fmt;
+
 use thiserror::Error;
+
+/// A number as messages show it: plainly when that is short (`0.001`, `-2.38`, `11000`), in
+/// exponent form when it is very large or very small (`1e-300`, `2.5e20`), so that no message
+/// spells out three hundred digits.
+///
+/// ```
+/// use halfcar_core::error::Num;
+/// assert_eq!(Num(0.001).to_string(), "0.001");
+/// assert_eq!(Num(-2.38).to_string(), "-2.38");
+/// assert_eq!(Num(1e-300).to_string(), "1e-300");
+/// assert_eq!(Num(2.5e20).to_string(), "2.5e20");
+/// assert_eq!(Num(f64::NAN).to_string(), "NaN");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
 
 /// A parameter set that is not physical.
 ///
@@ -8,7 +36,7 @@ use thiserror::Error;
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum ParamError {
     /// A value outside its physical range.
-    #[error("{}{} = {value}: allowed range is {allowed}", field, axle.map(|i| format!("[{}]", i + 1)).unwrap_or_default())]
+    #[error("{}{} = {}: allowed range is {allowed}", field, axle.map(|i| format!("[{}]", i + 1)).unwrap_or_default(), Num(*value))]
     OutOfRange {
         /// Field name (`mb`, `iy`, `kb`, `cb`, `kw`, `mw`).
         field: &'static str,
@@ -49,7 +77,7 @@ pub enum LayoutError {
         value: f64,
     },
     /// Two axles at one position.
-    #[error("axles[{}] = {value} m repeats axles[{}]: allowed is distinct positions", index + 1, index)]
+    #[error("axles[{}] = {} m repeats axles[{}]: allowed is distinct positions", index + 1, Num(*value), index)]
     Duplicate {
         /// 0-based index of the second of the pair.
         index: usize,
@@ -57,7 +85,7 @@ pub enum LayoutError {
         value: f64,
     },
     /// Positions not listed front to rear.
-    #[error("axles[{}] = {value} m is ahead of axles[{}] = {previous} m: allowed is strictly decreasing positions, front (+) to rear (-)", index + 1, index)]
+    #[error("axles[{}] = {} m is ahead of axles[{}] = {} m: allowed is strictly decreasing positions, front (+) to rear (-)", index + 1, Num(*value), index, Num(*previous))]
     Unsorted {
         /// 0-based index.
         index: usize,
@@ -83,7 +111,7 @@ pub enum LayoutError {
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum SimError {
     /// An option outside its range.
-    #[error("{field} = {value}: allowed range is {allowed}")]
+    #[error("{field} = {}: allowed range is {allowed}", Num(*value))]
     InvalidOption {
         /// Option name, as the CLI flag names it (`speed`, `dt`, `t-end`, ...).
         field: &'static str,
@@ -94,7 +122,8 @@ pub enum SimError {
     },
     /// An RK4 step past the stability limit of the model: the numbers would grow without bound.
     #[error(
-        "dt = {dt} s is above the RK4 stability limit of this model, {limit:.4e} s (from its fastest eigenvalue): allowed is dt <= {limit:.4e} s"
+        "dt = {} s is above the RK4 stability limit of this model, {limit:.4e} s (from its fastest eigenvalue): allowed is dt <= {limit:.4e} s",
+        Num(*dt)
     )]
     StepAboveStabilityLimit {
         /// The step asked for, s.
@@ -111,15 +140,28 @@ pub enum SimError {
         road: String,
     },
     /// The adaptive integrator could not meet its tolerance.
-    #[error("dopri5 step size fell to {h:e} s at t = {t} s: the tolerance cannot be met")]
+    #[error("dopri5 step size fell to {h:e} s at t = {} s: the tolerance cannot be met", Num(*t))]
     StepSizeUnderflow {
         /// Time reached, s.
         t: f64,
         /// Step size, s.
         h: f64,
     },
+    /// The parameters are finite but their ratios are not: the state matrix overflows, so no
+    /// integrator (nor the stability limit) can be computed.
+    #[error(
+        "vehicle parameters overflow: the state matrix entry of d({row})/dt in {column} is {value}: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite"
+    )]
+    NonFiniteModel {
+        /// State component whose rate overflows (`vw1`, `pitch_rate`, ...).
+        row: String,
+        /// State component it multiplies.
+        column: String,
+        /// The entry.
+        value: f64,
+    },
     /// The state stopped being finite.
-    #[error("state {component} became {value} at t = {t} s")]
+    #[error("state {component} became {value} at t = {} s", Num(*t))]
     NonFinite {
         /// Time, s.
         t: f64,

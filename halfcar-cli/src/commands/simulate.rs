@@ -10,7 +10,7 @@ use halfcar_core::{
 };
 
 use super::{plot_format, road, seconds, speed_kmh};
-use crate::error::{CliError, CliResult};
+use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{emit, write_file};
 use crate::plot::{Panel, Series, svg};
 use crate::progress::{Counting, bar};
@@ -28,6 +28,9 @@ use crate::vehicle::VehicleArgs;
 ///   halfcar simulate --vehicle 8x8 --speed 40 > run.csv
 ///   halfcar simulate --vehicle 4x4 --speed 10 --format summary
 ///   halfcar simulate --axles=2.4,0.8,-0.8,-2.4 --road bump:h=0.08,length=1.5,t=1 --plot run.svg
+///
+/// Exit status: 0 done; 2 bad input (a flag, a vehicle file, a road); 1 the run failed (the
+/// state stopped being finite, dopri5 could not meet its tolerance, a file could not be written).
 #[derive(Clone, Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {
@@ -49,17 +52,17 @@ pub struct Args {
     pub dt: f64,
     /// Integrator: rk4 (classic Runge-Kutta, the paper's), dopri5 (adaptive 5(4)), exact
     /// (matrix exponential; roads linear between breakpoints).
-    #[arg(long, value_enum, default_value_t = MethodArg::Rk4)]
+    #[arg(long, value_parser = OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
-    /// Relative tolerance of dopri5.
-    #[arg(long, default_value = "1e-9", allow_negative_numbers = true)]
+    /// Relative tolerance of dopri5 (> 0).
+    #[arg(long, default_value = "1e-9", value_parser = tolerance, allow_negative_numbers = true)]
     pub rtol: f64,
-    /// Absolute tolerance of dopri5.
-    #[arg(long, default_value = "1e-12", allow_negative_numbers = true)]
+    /// Absolute tolerance of dopri5 (> 0; m, rad and their rates).
+    #[arg(long, default_value = "1e-12", value_parser = tolerance, allow_negative_numbers = true)]
     pub atol: f64,
     /// What to print: csv (every sample), json (metrics and every sample), summary (the
     /// metrics table only: peaks, their times, RMS, final values).
-    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
     /// Write to this file (atomically) instead of stdout.
     #[arg(long, short, value_name = "FILE")]
@@ -67,6 +70,26 @@ pub struct Args {
     /// Also draw bounce and pitch against time into this SVG (or PNG) file.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+}
+
+/// The most values (samples x channels) a run keeps in memory for `--format json` or `--plot`:
+/// 400 MB of samples, a few GB once rendered.
+pub const MAX_KEPT_VALUES: f64 = 5e7;
+
+/// Parses a tolerance: finite and > 0.
+fn tolerance(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number; allowed is finite and > 0"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "{}: allowed is finite and > 0",
+            halfcar_core::error::Num(v)
+        ))
+    }
 }
 
 /// Integrator, as a flag.
@@ -128,9 +151,21 @@ fn run_model<M: Model>(
 ) -> CliResult {
     opts.validate(model)?;
     let steps = opts.steps() as u64 + 1;
+    let keep = args.format == Format::Json || args.plot.is_some();
+    let values = steps as f64 * channels(model.axles()).len() as f64;
+    if keep && values > MAX_KEPT_VALUES {
+        let (flag, instead) = if args.format == Format::Json {
+            ("--format json", "or use --format csv or summary")
+        } else {
+            ("--plot", "or drop --plot")
+        };
+        return Err(CliError::input(format!(
+            "{flag} keeps every sample in memory: {steps} samples x {} channels = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values (raise --dt, lower --t-end, {instead})",
+            channels(model.axles()).len()
+        )));
+    }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();
-    let keep = args.format == Format::Json || args.plot.is_some();
     let mut response = keep.then(|| Response::new(model.axles()));
     let header = || {
         format!(

@@ -9,11 +9,15 @@ mod rk4;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::SimError;
-use crate::model::Model;
+use crate::error::{Num, SimError};
+use crate::model::{Model, state_names};
 use crate::response::{Observer, Response};
 use crate::road::Road;
 use drive::Drive;
+
+/// The most output intervals a run may have (`t-end / dt`): more would not finish in any useful
+/// time, and past `usize::MAX` the count itself would overflow.
+pub const MAX_STEPS: f64 = 1e10;
 
 /// How to integrate the equations of motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -105,6 +109,17 @@ impl SimOptions {
         if self.dt > self.t_end {
             return Err(bad("dt", self.dt, &format!("<= t-end = {} s", self.t_end)));
         }
+        if self.t_end / self.dt > MAX_STEPS {
+            return Err(bad(
+                "dt",
+                self.dt,
+                &format!(
+                    "t-end / dt <= {MAX_STEPS:e} steps, i.e. dt >= {} s for t-end = {} s",
+                    Num(self.t_end / MAX_STEPS),
+                    Num(self.t_end)
+                ),
+            ));
+        }
         if self.method == Method::Dopri5 {
             if !(self.rtol.is_finite() && self.rtol > 0.0) {
                 return Err(bad("rtol", self.rtol, "finite and > 0"));
@@ -112,6 +127,22 @@ impl SimOptions {
             if !(self.atol.is_finite() && self.atol > 0.0) {
                 return Err(bad("atol", self.atol, "finite and > 0"));
             }
+        }
+        // Finite parameters can still overflow in their ratios; the eigenvalue search behind the
+        // RK4 limit would never converge on such a matrix.
+        let (a, b) = model.matrices().state_space();
+        if let Some((row, column, value)) = first_non_finite(&a).or_else(|| first_non_finite(&b)) {
+            let names = state_names(model.axles());
+            let column = if a.iter().all(|v| v.is_finite()) {
+                format!("zr{}", column + 1)
+            } else {
+                names[column].clone()
+            };
+            return Err(SimError::NonFiniteModel {
+                row: names[row].clone(),
+                column,
+                value,
+            });
         }
         if self.method == Method::Rk4 {
             let limit = model.matrices().rk4_stability_limit();
@@ -121,6 +152,12 @@ impl SimOptions {
         }
         Ok(())
     }
+}
+
+/// The first non-finite entry of `m` in column-major order, as (row, column, value).
+fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
+    let k = m.iter().position(|v| !v.is_finite())?;
+    Some((k % m.nrows(), k / m.nrows(), m[k]))
 }
 
 /// Simulates `model` from equilibrium over `road` and hands each output sample, at `t = k dt`, to

@@ -144,9 +144,21 @@ impl<R: Road + ?Sized> Road for Box<R> {
     }
 }
 
-/// A road parameter outside its range.
-#[derive(Clone, Debug, thiserror::Error, PartialEq)]
-#[error("road {field} = {value}: allowed range is {allowed}")]
+/// A road parameter outside its range, or road text that does not parse.
+///
+/// Shown as `road {field} = {value}: allowed range is {allowed}`. A NaN `value` with an
+/// `allowed` that is not about finiteness stands for "no number at all" (text that did not
+/// parse: an unknown kind, a missing `=`, a file that cannot be read), and is shown as
+/// `road {field}: allowed is {allowed}`.
+///
+/// ```
+/// use halfcar_core::road::RoadSpec;
+/// let e = "step:h=nan".parse::<RoadSpec>().unwrap_err();
+/// assert_eq!(e.to_string(), "road h = NaN: allowed range is finite, in m");
+/// let e = "puddle".parse::<RoadSpec>().unwrap_err();
+/// assert!(e.to_string().starts_with("road kind `puddle`: allowed is one of step"));
+/// ```
+#[derive(Clone, Debug, PartialEq)]
 pub struct RoadError {
     /// Parameter name.
     pub field: String,
@@ -155,6 +167,24 @@ pub struct RoadError {
     /// The allowed range, with unit.
     pub allowed: String,
 }
+
+impl core::fmt::Display for RoadError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        if self.value.is_nan() && !self.allowed.contains("finite") {
+            write!(f, "road {}: allowed is {}", self.field, self.allowed)
+        } else {
+            write!(
+                f,
+                "road {} = {}: allowed range is {}",
+                self.field,
+                crate::error::Num(self.value),
+                self.allowed
+            )
+        }
+    }
+}
+
+impl std::error::Error for RoadError {}
 
 pub(crate) fn finite(field: &str, value: f64, unit: &str) -> Result<f64, RoadError> {
     if value.is_finite() {

@@ -155,10 +155,15 @@ impl core::str::FromStr for RoadSpec {
                 "x" => spec.at = At::Distance(super::finite("x", v, "m")?),
                 "t" => spec.at = At::Time(super::finite("t", v, "s")?),
                 other => {
+                    let keys = match spec.kind {
+                        Kind::Step => "h, t or x",
+                        Kind::Pothole => "depth, length, edge, t or x",
+                        _ => "h, length, t or x",
+                    };
                     return Err(bad(
-                        format!("parameter `{other}` of {kind_text}"),
-                        v,
-                        format!("one of {ROAD_KINDS}"),
+                        format!("parameter `{other}` of {}", kind_text.trim()),
+                        f64::NAN,
+                        format!("{keys} for {}", kind_text.trim()),
                     ));
                 }
             }
@@ -318,6 +323,16 @@ impl RoadSpec {
     pub fn build(&self, speed: f64) -> Result<Box<dyn Road>, RoadError> {
         let x0 = match self.at {
             At::Distance(x) => x,
+            At::Time(t) if !(speed * t).is_finite() => {
+                return Err(bad(
+                    "t",
+                    t,
+                    format!(
+                        "finite, with speed·t finite (here speed = {} m/s)",
+                        crate::error::Num(speed)
+                    ),
+                ));
+            }
             At::Time(t) => speed * t,
         };
         Ok(match &self.kind {
