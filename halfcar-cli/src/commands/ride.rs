@@ -551,8 +551,8 @@ fn write_plots(
     draw(&[accel], "accel.svg")?;
     crate::output::write_atomic(&dir.join("ride.csv"), |w| {
         writeln!(w, "t,accel_seat,accel_seat_wk")?;
-        for k in 0..rec.t.len() {
-            writeln!(w, "{},{},{}", rec.t[k], rec.accel_seat[k], weighted[k])?;
+        for ((t, a), aw) in rec.t.iter().zip(&rec.accel_seat).zip(&weighted) {
+            writeln!(w, "{t},{a},{aw}")?;
         }
         Ok(())
     })
