@@ -1,0 +1,119 @@
+//! A sweep of the paper's 8x8 (N = 4) over 8 speeds x 8 damping sets, 64 runs of 2 s at
+//! dt = 1e-4, each keeping its peak bounce and pitch: one run at a time through `simulate`, then
+//! `L` runs at a time in SIMD lanes (`batch::simulate_lanes`), then lanes on both cores (rayon).
+//!
+//! `cargo bench -p halfcar-core --bench batch`. Single-thread cases are timed in thread CPU time
+//! (throughput per core); the rayon cases in wall time (their point is the second core).
+
+mod common;
+
+use std::time::Duration;
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use halfcar_core::batch::{LaneModel, Scenario, simulate_lanes};
+use halfcar_core::road::Step;
+use halfcar_core::{Model, SimOptions, simulate};
+use rayon::prelude::*;
+
+/// The sweep: speeds 10 .. 80 km/h, damping 14 .. 42 kN·s/m on every axle.
+fn sweep() -> Vec<(common::Gen4, Step, f64)> {
+    let mut runs = Vec::new();
+    for s in 0..8 {
+        let speed = (10.0 + 10.0 * s as f64) / 3.6;
+        for d in 0..8 {
+            let mut car = common::Gen4::paper();
+            car.set_damping(&[14_000.0 + 4_000.0 * d as f64; 4])
+                .unwrap();
+            runs.push((car, Step::new(0.1, speed).unwrap(), speed));
+        }
+    }
+    runs
+}
+
+fn opts() -> SimOptions {
+    SimOptions {
+        t_end: 2.0,
+        dt: 1e-4,
+        ..SimOptions::default()
+    }
+}
+
+fn one_at_a_time(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
+    runs.iter()
+        .map(|(car, road, speed)| {
+            let mut peaks = common::Peaks::default();
+            let opts = SimOptions {
+                speed: *speed,
+                ..opts()
+            };
+            simulate(car, road, &opts, &mut peaks).unwrap();
+            peaks
+        })
+        .collect()
+}
+
+fn lanes<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
+    let scenarios = core::array::from_fn(|j| Scenario {
+        model: &chunk[j].0,
+        road: &chunk[j].1,
+        speed: chunk[j].2,
+    });
+    let mut peaks = [common::Peaks::default(); L];
+    simulate_lanes(scenarios, &opts(), &mut peaks).unwrap();
+    peaks
+}
+
+fn batched<const L: usize>(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
+    runs.chunks_exact(L).flat_map(lanes::<_, L>).collect()
+}
+
+fn parallel<const L: usize>(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
+    runs.par_chunks_exact(L)
+        .flat_map_iter(lanes::<_, L>)
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let runs = sweep();
+    let mut g = c.benchmark_group("sweep64_n4");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(4))
+        .throughput(Throughput::Elements(runs.len() as u64));
+    g.bench_function("one_at_a_time", |b| {
+        b.iter_custom(|n| common::cpu(n, || one_at_a_time(&runs)))
+    });
+    g.bench_function(BenchmarkId::new("lanes", 2), |b| {
+        b.iter_custom(|n| common::cpu(n, || batched::<2>(&runs)))
+    });
+    g.bench_function(BenchmarkId::new("lanes", 4), |b| {
+        b.iter_custom(|n| common::cpu(n, || batched::<4>(&runs)))
+    });
+    g.bench_function(BenchmarkId::new("lanes", 8), |b| {
+        b.iter_custom(|n| common::cpu(n, || batched::<8>(&runs)))
+    });
+    g.bench_function("one_at_a_time_rayon", |b| {
+        b.iter(|| {
+            runs.par_iter()
+                .map(|r| one_at_a_time(core::slice::from_ref(r))[0])
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function(BenchmarkId::new("lanes_rayon", 4), |b| {
+        b.iter(|| parallel::<4>(&runs))
+    });
+    g.bench_function(BenchmarkId::new("lanes_rayon", 8), |b| {
+        b.iter(|| parallel::<8>(&runs))
+    });
+    g.finish();
+    // The lanes give the numbers of one-at-a-time runs (to the method's local error where the
+    // lanes' breakpoints differ).
+    let (one, four) = (one_at_a_time(&runs), batched::<4>(&runs));
+    for (a, b) in one.iter().zip(&four) {
+        assert!((a.bounce - b.bounce).abs() < 1e-9 && (a.pitch - b.pitch).abs() < 1e-9);
+    }
+    let _ = runs[0].0.axles();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
