@@ -212,9 +212,12 @@ fn non_negative(
 mod tests {
     use super::*;
 
+    /// A way to spoil a valid parameter set, and how its message starts.
+    type Spoil = (fn(&mut Params), &'static str);
+
     #[test]
     fn rejects_each_unphysical_value_by_name() {
-        let cases: [(fn(&mut Params), &str); 6] = [
+        let cases: [Spoil; 6] = [
             (|p| p.mb = 0.0, "mb = 0"),
             (|p| p.iy = f64::NAN, "iy = NaN"),
             (|p| p.kb[0] = -5.0, "kb[1] = -5"),
