@@ -486,7 +486,7 @@ fn more_axles_less_bounce(cases: &[CaseRun]) -> Claim {
 }
 
 fn dampers_explain_less_bounce(cases: &[CaseRun], damping: &[DampingPoint]) -> Claim {
-    let mut kept = Vec::new();
+    let (mut kept, mut lost) = (Vec::new(), Vec::new());
     let mut rows = Vec::new();
     for d in damping {
         let b4 = find(cases, "4x4", d.speed_kmh).metrics.max_bounce;
@@ -497,6 +497,8 @@ fn dampers_explain_less_bounce(cases: &[CaseRun], damping: &[DampingPoint]) -> C
                 "{} km/h: 4x4 {b4:.5} m, 8x8 with the 4x4's total damping {:.5} m",
                 d.speed_kmh, d.max_bounce_8x8_with_4x4_total
             ));
+        } else {
+            lost.push(format!("{}", d.speed_kmh));
         }
         rows.push(json!({
             "speed_kmh": d.speed_kmh,
@@ -522,10 +524,19 @@ fn dampers_explain_less_bounce(cases: &[CaseRun], damping: &[DampingPoint]) -> C
                 .into()
         } else {
             format!(
-                "Not on its own: with no more total damping than the 4x4, the 8x8 still bounces \
-                 less ({}), so the extra springs and the spread of the axles account for part of \
-                 the reduction.",
-                list(&kept)
+                "Not at every speed: with no more total damping than the 4x4 (C_b halved on each \
+                 of its four axles), the 8x8 still bounces less ({}), so there the extra springs \
+                 and the spread of the axles, not the dampers, make the difference.{}",
+                list(&kept),
+                if lost.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        " At {} km/h the re-damped 8x8 bounces at least as much as the 4x4: \
+                         there the dampers do explain it.",
+                        lost.join(" and ")
+                    )
+                }
             )
         },
         numbers: json!({ "by_speed": rows }),

@@ -8,7 +8,7 @@ use super::cases::find;
 use crate::plot::{Panel, Series, svg_sized};
 
 /// Device pixels per SVG pixel of the PNGs.
-pub const PNG_SCALE: f32 = 1.5;
+pub const PNG_SCALE: f32 = 1.0;
 /// Width of every figure, SVG px.
 pub const WIDTH: u32 = 900;
 /// Height of one panel, SVG px.
