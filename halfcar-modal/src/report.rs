@@ -187,12 +187,12 @@ impl ModalReport {
                 .collect();
             let _ = writeln!(
                 s,
-                "| {} | {:.4} | {} | {:.3e} | {:.3e} |{wheels} {:.1}/{:.1}/{:.1} | {:.1e} |",
+                "| {} | {:.4} | {} | {} | {} |{wheels} {:.1}/{:.1}/{:.1} | {:.1e} |",
                 k + 1,
                 m.frequency_hz,
                 m.kind,
-                m.shape.bounce,
-                m.shape.pitch,
+                sci(m.shape.bounce),
+                sci(m.shape.pitch),
                 100.0 * m.energy.bounce,
                 100.0 * m.energy.pitch,
                 100.0 * m.energy.wheels_total(),
@@ -314,6 +314,15 @@ pub fn equations_text(positions: &[f64]) -> String {
     }
     let _ = writeln!(out, "(Zb, θ, Zw1..Zw{n})' = (Zb', θ', Zw1'..Zw{n}')");
     out
+}
+
+/// `1.234e-3`, or `0` for an exact zero.
+fn sci(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else {
+        format!("{x:.3e}")
+    }
 }
 
 fn list(values: &[f64]) -> String {

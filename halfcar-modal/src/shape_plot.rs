@@ -34,7 +34,7 @@ impl Default for ShapePlotOptions {
 
 /// Drawn heights (data units): wheel centres at 0, hull at `HULL`, road at `ROAD`.
 const HULL: f64 = 1.0;
-const ROAD: f64 = -0.3;
+const ROAD: f64 = -0.6;
 
 /// An SVG picture of undamped mode `mode` (number `index`, 1-based in the title) of a vehicle with
 /// axles at `positions` (m, front positive, drawn on the right).
@@ -97,7 +97,7 @@ fn draw(
         .caption(title, ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(36)
-        .build_cartesian_2d(rear..front, (ROAD - 0.3)..(HULL + 0.6))?;
+        .build_cartesian_2d(rear..front, (ROAD - 0.25)..(HULL + 0.6))?;
     chart
         .configure_mesh()
         .disable_y_axis()
@@ -138,7 +138,7 @@ fn draw(
     for (i, &l) in positions.iter().enumerate() {
         chart.draw_series(std::iter::once(Text::new(
             format!("axle {}", i + 1),
-            (l - 0.2, ROAD - 0.12),
+            (l - 0.2, ROAD - 0.08),
             ("sans-serif", 12).into_font().color(&road),
         )))?;
     }

@@ -1,0 +1,62 @@
+//! A modal report of one of the paper's vehicles, as the `halfcar modes` command writes it.
+//!
+//! ```text
+//! cargo run -p halfcar-modal --example modal_report            # the 8x8
+//! cargo run -p halfcar-modal --example modal_report -- 6x6     # 4x4, 6x6 or 8x8
+//! ```
+//!
+//! Prints the markdown report (equations, undamped and damped tables, notes, residuals), then
+//! the frequency response at 40 km/h at the undamped bounce and pitch frequencies.
+
+use halfcar_core::{Model, Paper4x4, Paper6x6, Paper8x8, kmh};
+use halfcar_modal::{FrfOptions, ModalAnalysis, ModalReport, ModeKind, frequency_response_at};
+
+fn report<M: Model>(
+    name: &str,
+    car: &M,
+    equations: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let analysis = ModalAnalysis::of(car)?;
+    print!(
+        "{}",
+        ModalReport::new(name, &analysis, Some(equations)).to_markdown(&[])
+    );
+
+    let speed = kmh(40.0);
+    println!("\n## Frequency response at 40 km/h\n");
+    for kind in [ModeKind::Bounce, ModeKind::Pitch] {
+        let Some(mode) = analysis.undamped.iter().find(|m| m.kind == kind) else {
+            continue;
+        };
+        let frf = frequency_response_at(
+            &car.matrices(),
+            car.positions(),
+            speed,
+            &[mode.frequency_hz],
+        )?;
+        println!(
+            "- at the {kind} frequency {:.3} Hz: |bounce| = {:.3} m/m, |pitch| = {:.4} rad/m",
+            mode.frequency_hz,
+            frf.bounce[0].norm(),
+            frf.pitch[0].norm()
+        );
+    }
+    let grid = FrfOptions::default().grid()?;
+    println!(
+        "- default grid: {} log-spaced points, {} to {} Hz",
+        grid.len(),
+        grid[0],
+        grid[grid.len() - 1]
+    );
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let name = std::env::args().nth(1).unwrap_or_else(|| "8x8".into());
+    match name.as_str() {
+        "4x4" => report(&name, &Paper4x4::paper(), Paper4x4::equations()),
+        "6x6" => report(&name, &Paper6x6::paper(), Paper6x6::equations()),
+        "8x8" => report(&name, &Paper8x8::paper(), Paper8x8::equations()),
+        other => Err(format!("vehicle `{other}`: allowed is 4x4, 6x6 or 8x8").into()),
+    }
+}
