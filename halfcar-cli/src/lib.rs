@@ -36,6 +36,8 @@ enum Command {
     Ride(commands::ride::Args),
     RideLimit(commands::ride_limit::Args),
     Paper(commands::paper::Args),
+    Modes(commands::modes::Args),
+    Frf(commands::frf::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -75,6 +77,8 @@ where
         Command::Ride(args) => commands::ride::run(args),
         Command::RideLimit(args) => commands::ride_limit::run(args),
         Command::Paper(args) => commands::paper::run(args),
+        Command::Modes(args) => commands::modes::run(args),
+        Command::Frf(args) => commands::frf::run(args),
     }
 }
 

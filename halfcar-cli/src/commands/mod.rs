@@ -1,5 +1,7 @@
 //! One module per subcommand; shared flags live here.
 
+pub mod frf;
+pub mod modes;
 pub mod paper;
 pub mod ride;
 pub mod ride_limit;

@@ -1,0 +1,272 @@
+//! `halfcar frf`: road-to-response frequency response of a vehicle at a speed.
+
+use std::io::{self, Write};
+use std::path::PathBuf;
+
+use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
+
+use super::modes::modal_error;
+use super::{plot_format, speed_kmh};
+use crate::error::{CliError, CliResult, OneOf};
+use crate::output::{emit, write_file};
+use crate::plot::{Panel, Scale, Series, svg};
+use crate::vehicle::VehicleArgs;
+
+/// Frequency response from the road to the hull, suspensions and tyres at a constant speed.
+///
+/// A harmonic road of unit amplitude (1 m) under the front wheel reaches wheel i later by
+/// τ_i = (l_1 - l_i)/v, so every wheel's input carries e^{-iωτ_i} and the responses show the
+/// wheelbase filtering (frequencies at which the wheels cancel in bounce or in pitch). Each
+/// frequency is one complex solve of (K - ω²M + iωC) X = B e^{-iωτ}, on a log-spaced grid.
+///
+/// CSV columns: f_hz (Hz), then <channel>_mag and <channel>_phase for each channel, phase in
+/// degrees in (-180, 180], relative to the road under the front wheel:
+///   bounce      hull bounce at the CG, m/m
+///   pitch       hull pitch (nose up +), rad/m
+///   hull_accel  hull vertical acceleration at the CG, (m/s^2)/m
+///   defl_i      suspension deflection Zb + l_i θ - Zw_i of axle i, m/m
+///   tyre_force_i  dynamic tyre force Kw_i (z_ri - Zw_i) of axle i (more load +), N/m
+///
+/// Examples:
+///   halfcar frf --vehicle 8x8 --speed 40 > frf.csv
+///   halfcar frf --vehicle 6x6 --speed 60 --plot bode.svg
+///   halfcar frf --vehicle 4x4 --f-min 0.5 --f-max 5 --points 200 --format json
+///
+/// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 a file could not be written.
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Speed in km/h (> 0).
+    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Lowest frequency of the grid, Hz (> 0).
+    #[arg(long, value_name = "HZ", default_value = "0.1", value_parser = hertz, allow_negative_numbers = true)]
+    pub f_min: f64,
+    /// Highest frequency of the grid, Hz (> --f-min).
+    #[arg(long, value_name = "HZ", default_value = "50", value_parser = hertz, allow_negative_numbers = true)]
+    pub f_max: f64,
+    /// Number of log-spaced frequencies, 2 to 100000.
+    #[arg(long, value_name = "N", default_value = "400", value_parser = points, allow_negative_numbers = true)]
+    pub points: usize,
+    /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
+    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
+    pub format: Format,
+    /// Write to this file (atomically) instead of stdout.
+    #[arg(long, short, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural
+    /// frequencies marked) into this SVG (or PNG) file.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// One row per frequency.
+    Csv,
+    /// Column by column, with units.
+    Json,
+}
+
+/// Parses a frequency in Hz: finite and > 0.
+pub fn hertz(text: &str) -> Result<f64, String> {
+    let v: f64 = text.trim().parse().map_err(|_| {
+        format!("`{text}` is not a number; allowed is a frequency in Hz, finite and > 0")
+    })?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v}: allowed is a frequency in Hz, finite and > 0"))
+    }
+}
+
+/// Parses a number of grid points: an integer from 2 to 100000.
+pub fn points(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<i64>() {
+        Ok(n) if (2..=100_000).contains(&n) => Ok(n as usize),
+        Ok(n) => Err(format!("{n}: allowed is an integer from 2 to 100000")),
+        Err(_) => Err(format!(
+            "`{text}` is not an integer; allowed is an integer from 2 to 100000"
+        )),
+    }
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    if let Some(p) = &args.plot {
+        plot_format(p)?;
+    }
+    let options = FrfOptions {
+        speed: kmh(args.speed),
+        f_min_hz: args.f_min,
+        f_max_hz: args.f_max,
+        points: args.points,
+    };
+    options.validate().map_err(modal_error)?;
+    let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
+    match args.format {
+        Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
+        Format::Json => {
+            let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
+            emit(args.output.as_deref(), |w| {
+                serde_json::to_writer_pretty(&mut *w, &json)?;
+                writeln!(w)
+            })?
+        }
+    }
+    if let Some(path) = &args.plot {
+        let title = format!("{}, {} km/h", loaded.label, args.speed);
+        let doc = svg(&bode(&title, &frf, &modes), 900)
+            .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+        if path.extension().and_then(|e| e.to_str()) == Some("png") {
+            let png = crate::plot::svg_to_png(&doc, 2.0)
+                .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+            write_file(path, &png)?;
+        } else {
+            write_file(path, doc.as_bytes())?;
+        }
+    }
+    Ok(())
+}
+
+type Computed = (Frf, Vec<UndampedMode>, Vec<f64>);
+
+fn compute<M: Model>(model: &M, options: &FrfOptions) -> CliResult<Computed> {
+    let frf = frequency_response(model, options).map_err(modal_error)?;
+    let modes = undamped_modes(model).map_err(modal_error)?;
+    Ok((frf, modes, model.positions().to_vec()))
+}
+
+fn write_csv(w: &mut dyn Write, frf: &Frf) -> io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(frf.header()).map_err(csv_io)?;
+    for mut row in frf.rows() {
+        for v in &mut row {
+            *v += 0.0; // -0.0 reads as a sign where there is none
+        }
+        out.serialize(&row[..]).map_err(csv_io)?;
+    }
+    out.flush()
+}
+
+/// The I/O error inside a CSV error, so that a closed pipe stays a closed pipe.
+fn csv_io(e: csv::Error) -> io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(io) => io,
+        other => io::Error::other(format!("{other:?}")),
+    }
+}
+
+fn json(
+    label: &str,
+    positions: &[f64],
+    speed_kmh: f64,
+    frf: &Frf,
+    modes: &[UndampedMode],
+) -> serde_json::Value {
+    let channels: Vec<serde_json::Value> = frf
+        .channels()
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "name": c.name,
+                "unit": c.unit,
+                "magnitude": c.values.iter().map(|z| z.norm()).collect::<Vec<_>>(),
+                "phase_deg": c.values.iter().map(|&z| halfcar_modal::phase_deg(z)).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    let natural: Vec<serde_json::Value> = modes
+        .iter()
+        .map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "kind": m.kind.to_string()}))
+        .collect();
+    serde_json::json!({
+        "vehicle": label,
+        "axles": positions,
+        "speed_kmh": speed_kmh,
+        "speed_m_s": frf.speed,
+        "input": "unit road height under the front wheel (1 m); wheel i delayed by (l_1 - l_i)/v",
+        "phase_unit": "deg",
+        "natural_frequencies": natural,
+        "f_hz": frf.f_hz,
+        "channels": channels,
+    })
+}
+
+/// Markers at the natural frequencies inside the grid. Modes within 2 % of each other share one
+/// line (`13.90 Hz wheel-hop x4`); lines closer than a factor 1.6 share one label, carried by the
+/// first of them, so the labels do not overprint.
+fn markers(frf: &Frf, modes: &[UndampedMode]) -> Vec<(f64, String)> {
+    let (lo, hi) = (frf.f_hz[0], frf.f_hz[frf.f_hz.len() - 1]);
+    let mut lines: Vec<(f64, String, usize)> = Vec::new();
+    for m in modes.iter().filter(|m| (lo..=hi).contains(&m.frequency_hz)) {
+        let kind = m.kind.to_string();
+        let kind = kind.split(' ').next().unwrap_or("").to_string();
+        match lines.last_mut() {
+            Some((f, _, count)) if m.frequency_hz <= *f * 1.02 => *count += 1,
+            _ => lines.push((m.frequency_hz, kind, 1)),
+        }
+    }
+    let mut out: Vec<(f64, String)> = Vec::new();
+    let mut label_at = 0;
+    for (f, kind, count) in lines {
+        let text = if count > 1 {
+            format!("{f:.2} Hz {kind} x{count}")
+        } else {
+            format!("{f:.2} Hz {kind}")
+        };
+        if !out.is_empty() && f < out[label_at].0 * 1.6 {
+            out[label_at].1.push_str(&format!(", {text}"));
+            out.push((f, String::new()));
+        } else {
+            label_at = out.len();
+            out.push((f, text));
+        }
+    }
+    out
+}
+
+fn magnitudes(values: &[halfcar_modal::Complex<f64>]) -> Vec<f64> {
+    values.iter().map(|z| z.norm()).collect()
+}
+
+fn bode(title: &str, frf: &Frf, modes: &[UndampedMode]) -> Vec<Panel> {
+    let marks = markers(frf, modes);
+    let panel = |name: &str, what: &str, unit: &str, mags: Vec<f64>| {
+        let mut p = Panel::new(
+            format!("{what}: {title}"),
+            "f (Hz)",
+            format!("|{name}| ({unit})"),
+        )
+        .with(Series::new(name, &frf.f_hz, &mags));
+        p.x_scale = Scale::Log;
+        p.y_scale = Scale::Log;
+        p.markers = marks.clone();
+        p
+    };
+    vec![
+        panel(
+            "bounce",
+            "Bounce transmissibility",
+            "m/m",
+            magnitudes(&frf.bounce),
+        ),
+        panel(
+            "pitch",
+            "Pitch per road height",
+            "rad/m",
+            magnitudes(&frf.pitch),
+        ),
+        panel(
+            "hull_accel",
+            "Hull acceleration per road height",
+            "(m/s^2)/m",
+            magnitudes(&frf.acceleration),
+        ),
+    ]
+}

@@ -1,0 +1,117 @@
+//! `halfcar modes`: natural frequencies, damping ratios and mode shapes of a vehicle.
+
+use std::path::PathBuf;
+
+use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
+use halfcar_modal::{ModalAnalysis, ModalError, ModalReport, ShapePlotOptions, mode_shape_svg};
+
+use crate::error::{CliError, CliResult, OneOf};
+use crate::output::{emit, replace_dir, write_file};
+use crate::vehicle::VehicleArgs;
+
+/// Modal analysis: the undamped modes (K φ = ω² M φ: natural frequency in Hz, mass-normalised
+/// shape, kind from the kinetic-energy shares: bounce, pitch, wheel-hop, coupled), the damped
+/// modes (eigenvalues of the state matrix: natural and damped frequency in Hz, damping ratio),
+/// real eigenvalues (overdamped motion, 1/s), the residual of every mode, and notes (e.g. which
+/// modes an axle at the centre of gravity cannot excite).
+///
+/// The report (markdown or JSON) goes to stdout. With --out DIR it goes to DIR/report.md (or
+/// report.json) with one picture per undamped mode, DIR/mode-1.svg .. mode-K.svg: the hull as a
+/// beam over its springs and wheels, at rest and deformed by the mode.
+///
+/// JSON keys: undamped[].{frequency_hz, kind, shape.{bounce, pitch, wheels[]}, energy, residual},
+/// damped[].{natural_frequency_hz, damped_frequency_hz, damping_ratio, kind, eigenvalue, shape,
+/// residual}, real_eigenvalues[] (1/s), notes[], warnings[]; lists ascending in frequency.
+///
+/// Examples:
+///   halfcar modes --vehicle 8x8
+///   halfcar modes --vehicle 6x6 --format json > modes-6x6.json
+///   halfcar modes --vehicle 4x4 --out modes-4x4
+///
+/// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 an eigensolver failed or a file
+/// could not be written.
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Report format: md (tables for people) or json (for programs).
+    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "md")]
+    pub format: Format,
+    /// Write the report and the mode-shape SVGs into this folder (replaced as a whole) instead
+    /// of printing the report.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Report format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Markdown tables.
+    Md,
+    /// JSON.
+    Json,
+}
+
+/// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
+/// is not (exit 1).
+pub fn modal_error(e: ModalError) -> CliError {
+    match e {
+        ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
+        _ => CliError::Failed(e.to_string()),
+    }
+}
+
+/// The generated model's own equations of motion, for the presets.
+fn generated_equations(vehicle: &Vehicle) -> Option<&'static str> {
+    match vehicle {
+        Vehicle::Paper4x4(_) => Some(Paper4x4::equations()),
+        Vehicle::Paper6x6(_) => Some(Paper6x6::equations()),
+        Vehicle::Paper8x8(_) => Some(Paper8x8::equations()),
+        Vehicle::Runtime(_) => None,
+    }
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    let analysis =
+        with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m)).map_err(modal_error)?;
+    let report = ModalReport::new(
+        &loaded.label,
+        &analysis,
+        generated_equations(&loaded.vehicle),
+    );
+    let name = |k: usize| format!("mode-{}.svg", k + 1);
+    let images: Vec<String> = match args.out {
+        Some(_) => (0..analysis.undamped.len()).map(name).collect(),
+        None => Vec::new(),
+    };
+    let text = match args.format {
+        Format::Md => report.to_markdown(&images),
+        Format::Json => {
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
+        }
+    };
+    match &args.out {
+        None => emit(None, |w| w.write_all(text.as_bytes())),
+        Some(dir) => replace_dir(dir, |d| {
+            let file = match args.format {
+                Format::Md => "report.md",
+                Format::Json => "report.json",
+            };
+            write_file(&d.join(file), text.as_bytes())?;
+            for (k, mode) in analysis.undamped.iter().enumerate() {
+                let svg = mode_shape_svg(
+                    &analysis.positions,
+                    mode,
+                    k + 1,
+                    &ShapePlotOptions::default(),
+                )
+                .map_err(|e| CliError::Io(format!("cannot draw {}: {e}", name(k))))?;
+                write_file(&d.join(name(k)), svg.as_bytes())?;
+            }
+            Ok(())
+        }),
+    }
+}
