@@ -64,9 +64,10 @@ pub fn page(r: &Reproduction, figures: &[(&Figure, &str)]) -> String {
         s,
         "<p>Integration: classic RK4 as in the paper, dt = {} s, t = 0..10 s, steps split where a \
          wheel meets the step; the exact (matrix-exponential) solution runs beside every case, and \
-         the largest RK4-exact difference over the nine cases is {:.1e} m in bounce and {:.1e} \
-         rad in pitch.</p>",
+         the largest RK4-exact difference over the nine cases, compared every {} s, is {:.1e} m in \
+         bounce and {:.1e} rad in pitch.</p>",
         r.settings.dt,
+        r.settings.dt * super::cases::EXACT_STRIDE as f64,
         r.cases
             .iter()
             .map(|c| c.rk4_exact_bounce)

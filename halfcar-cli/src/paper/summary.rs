@@ -47,6 +47,7 @@ pub fn json(r: &Reproduction) -> Value {
             "t_end": 10.0,
             "road": "step of 0.1 m met by the front wheel at t = 1 s",
             "checked_against": "exact (matrix exponential, first-order hold)",
+            "exact_compared_every": r.settings.dt * super::cases::EXACT_STRIDE as f64,
         },
         "timescales": r.timescales,
     })
