@@ -86,7 +86,11 @@ fn during<M: Model, R: Road + ?Sized>(model: &M, road: &R, method: Method) -> (u
     };
     let mut b = Bracket::default();
     simulate(model, road, &opts, &mut b).unwrap();
-    assert!(b.peak > 0.01, "the run met the road: peak bounce {} m", b.peak);
+    assert!(
+        b.peak > 0.01,
+        "the run met the road: peak bounce {} m",
+        b.peak
+    );
     (b.during.unwrap(), b.samples)
 }
 
@@ -116,13 +120,21 @@ fn rk4_on_64_axles_allocates_nothing_per_step() {
 #[test]
 fn dopri5_on_a_generated_model_allocates_nothing_per_step() {
     let bump = HalfSineBump::new(0.1, 1.0, 10.0).unwrap();
-    assert_eq!(during(&Paper8x8::paper(), &bump, Method::Dopri5), (0, 30_001));
+    assert_eq!(
+        during(&Paper8x8::paper(), &bump, Method::Dopri5),
+        (0, 30_001)
+    );
 }
 
 #[test]
 fn batched_lanes_allocate_nothing_per_step() {
     let road = Step::new(0.1, 10.0).unwrap();
-    let cars = [Paper8x8::paper(), Paper8x8::paper(), Paper8x8::paper(), Paper8x8::paper()];
+    let cars = [
+        Paper8x8::paper(),
+        Paper8x8::paper(),
+        Paper8x8::paper(),
+        Paper8x8::paper(),
+    ];
     let lanes = core::array::from_fn(|j| Scenario {
         model: &cars[j],
         road: &road,
