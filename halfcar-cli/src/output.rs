@@ -17,6 +17,12 @@ pub fn write_atomic(
         _ => Path::new("."),
     };
     let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", path.display()));
+    if path.is_dir() {
+        return Err(CliError::input(format!(
+            "cannot write {}: it is a folder: allowed is a file name",
+            path.display()
+        )));
+    }
     std::fs::create_dir_all(dir).map_err(fail)?;
     let mut tmp = tempfile::Builder::new()
         .prefix(".halfcar-")

@@ -37,7 +37,7 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
-    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
     /// Road, as a kind with optional parameters: step (the paper's 0.1 m step met by the front
     /// wheel at t = 1 s), step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1.
@@ -45,20 +45,20 @@ pub struct Args {
     #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road)]
     pub road: RoadSpec,
     /// End time in s.
-    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
     pub t_end: f64,
     /// Output step in s (and the step of rk4; must be below the model's RK4 stability limit).
-    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
     /// Integrator: rk4 (classic Runge-Kutta, the paper's), dopri5 (adaptive 5(4)), exact
     /// (matrix exponential; roads linear between breakpoints).
     #[arg(long, value_parser = OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
     /// Relative tolerance of dopri5 (> 0).
-    #[arg(long, default_value = "1e-9", value_parser = tolerance, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-9", value_parser = tolerance, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute tolerance of dopri5 (> 0; m, rad and their rates).
-    #[arg(long, default_value = "1e-12", value_parser = tolerance, allow_negative_numbers = true)]
+    #[arg(long, default_value = "1e-12", value_parser = tolerance, allow_hyphen_values = true)]
     pub atol: f64,
     /// What to print: csv (every sample), json (metrics and every sample), summary (the
     /// metrics table only: peaks, their times, RMS, final values).
@@ -75,6 +75,22 @@ pub struct Args {
 /// The most values (samples x channels) a run keeps in memory for `--format json` or `--plot`:
 /// 400 MB of samples, a few GB once rendered.
 pub const MAX_KEPT_VALUES: f64 = 5e7;
+
+/// Checks that `path` can name an output file: not empty, not a folder.
+fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
+    if path.as_os_str().is_empty() {
+        return Err(CliError::input(format!(
+            "{flag}: empty: allowed is a file name"
+        )));
+    }
+    if path.is_dir() {
+        return Err(CliError::input(format!(
+            "{flag} {}: is a folder: allowed is a file name",
+            path.display()
+        )));
+    }
+    Ok(())
+}
 
 /// Parses a tolerance: finite and > 0.
 fn tolerance(text: &str) -> Result<f64, String> {
@@ -130,6 +146,12 @@ pub fn run(args: Args) -> CliResult {
     if let Some(p) = &args.plot {
         plot_format(p)?;
     }
+    // Refused now rather than after the run: a result that cannot be put where it was asked.
+    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+        if let Some(p) = path {
+            writable_file(flag, p)?;
+        }
+    }
     let opts = SimOptions {
         speed: kmh(args.speed),
         t_end: args.t_end,
@@ -150,6 +172,10 @@ fn run_model<M: Model>(
     args: &Args,
 ) -> CliResult {
     opts.validate(model)?;
+    // Checked before any output starts (simulate checks it too, once the CSV header is out).
+    if opts.method == Method::Exact && !road.is_piecewise_linear() {
+        return Err(halfcar_core::SimError::NotPiecewiseLinear { road: road.name() }.into());
+    }
     let steps = opts.steps() as u64 + 1;
     let keep = args.format == Format::Json || args.plot.is_some();
     let values = steps as f64 * channels(model.axles()).len() as f64;

@@ -85,8 +85,9 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         self.model.derivative(x, &self.road, dx);
     }
 
-    /// Hands a sample to the observer after checking the state is finite. `self.road` must hold
-    /// the heights at `t` that `rate` was computed with.
+    /// Hands a sample to the observer after checking that the state and its rate (whence the
+    /// accelerations and tyre forces) are finite. `self.road` must hold the heights at `t` that
+    /// `rate` was computed with.
     pub fn emit<O: Observer>(
         &self,
         t: f64,
@@ -95,11 +96,25 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         observer: &mut O,
     ) -> Result<(), SimError> {
         let state = x.as_ref();
+        // Augmented states (sensitivities) are longer than the model's own: name by index there.
+        let name = |j: usize| {
+            state_names(self.model.axles())
+                .get(j)
+                .cloned()
+                .unwrap_or_else(|| format!("state[{j}]"))
+        };
         if let Some(j) = state.iter().position(|v| !v.is_finite()) {
             return Err(SimError::NonFinite {
                 t,
-                component: state_names(self.model.axles())[j].clone(),
+                component: name(j),
                 value: state[j],
+            });
+        }
+        if let Some(j) = rate.as_ref().iter().position(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite {
+                t,
+                component: format!("d({})/dt", name(j)),
+                value: rate.as_ref()[j],
             });
         }
         observer.observe(&Sample {

@@ -85,8 +85,17 @@ impl Default for SimOptions {
 
 impl SimOptions {
     /// Number of output intervals: samples are at `k dt` for `k = 0 ..= steps()`.
+    ///
+    /// A `t_end` that is a whole number of steps counts as one even when `t_end / dt` rounds
+    /// just below it (1000 / 1e-5 is 99999999.99999999 in f64):
+    ///
+    /// ```
+    /// let o = halfcar_core::SimOptions { t_end: 1000.0, dt: 1e-5, ..Default::default() };
+    /// assert_eq!(o.steps(), 100_000_000);
+    /// ```
     pub fn steps(&self) -> usize {
-        (self.t_end / self.dt + 1e-9).floor() as usize
+        let ratio = self.t_end / self.dt;
+        (ratio + 1e-9 + 1e-12 * ratio).floor() as usize
     }
 
     /// Checks the options against `model`: speed, dt and t-end positive and finite, dt <= t-end,

@@ -47,9 +47,13 @@ pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
         }
         seen_data = true;
         if fields.len() != 2 {
+            let n = fields.len();
             return Err(RoadError {
-                field: at(line, "row"),
-                value: fields.len() as f64,
+                field: at(
+                    line,
+                    &format!("row of {n} field{}", if n == 1 { "" } else { "s" }),
+                ),
+                value: f64::NAN,
                 allowed: "exactly 2 fields, x_m,z_m".into(),
             });
         }
@@ -86,8 +90,12 @@ pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
     }
     if x.len() < 2 {
         return Err(RoadError {
-            field: format!("csv `{source}`"),
-            value: x.len() as f64,
+            field: format!(
+                "csv `{source}` with {} row{}",
+                x.len(),
+                if x.len() == 1 { "" } else { "s" }
+            ),
+            value: f64::NAN,
             allowed: "at least 2 rows of x_m,z_m".into(),
         });
     }
