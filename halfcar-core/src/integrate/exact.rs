@@ -67,8 +67,10 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                 *wi = (ue - us) / h;
             }
             // Sub-steps cut at a breakpoint are rare: their transitions are built on the spot.
+            // A whole step's length, (k+1)·dt - k·dt, differs from dt by rounding only: the
+            // transition of dt is then exact to the same rounding.
             let local;
-            let tr = if h == full.h {
+            let tr = if (h - full.h).abs() <= 1e-12 * full.h {
                 &full
             } else {
                 local = Transition::new(&a, &b, h);
