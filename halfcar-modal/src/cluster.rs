@@ -115,27 +115,23 @@ pub(crate) fn canonical_basis(
             .flatten()
             .collect(),
     };
+    // Remaining projection of each candidate: P a, minus its parts along the vectors chosen so
+    // far (updated as each is chosen: modified Gram-Schmidt).
+    let mut remaining: Vec<DVector<Complex<f64>>> =
+        axes.iter().map(|a| &q * (q.adjoint() * a)).collect();
     let mut chosen: Vec<DVector<Complex<f64>>> = Vec::with_capacity(k);
     while chosen.len() < k {
-        // Remaining projection of each candidate: P a minus its parts along `chosen`.
-        let candidates: Vec<DVector<Complex<f64>>> = axes
-            .iter()
-            .map(|a| {
-                let mut p = &q * (q.adjoint() * a);
-                for u in &chosen {
-                    let c = u.dotc(&p);
-                    p -= u * c;
-                }
-                p
-            })
-            .collect();
-        let best = candidates.iter().map(|p| p.norm()).fold(0.0, f64::max);
-        let pick = candidates
+        let best = remaining.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        let pick = remaining
             .iter()
             .position(|p| p.norm() >= best * (1.0 - 1e-9))
             .expect("a non-empty eigenspace has a non-zero projection");
-        let p = &candidates[pick];
-        chosen.push(p.unscale(p.norm()));
+        let u = remaining[pick].unscale(remaining[pick].norm());
+        for p in &mut remaining {
+            let c = u.dotc(p);
+            p.axpy(-c, &u, Complex::from(1.0));
+        }
+        chosen.push(u);
     }
     DMatrix::from_columns(&chosen)
 }
