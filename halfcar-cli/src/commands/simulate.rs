@@ -12,7 +12,7 @@ use halfcar_core::{
 use super::{plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{emit, write_file};
-use crate::plot::{Panel, Series, svg};
+use crate::plot::{Panel, Series, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
 
@@ -270,7 +270,13 @@ fn run_model<M: Model>(
             ];
         let doc =
             svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
-        write_file(path, doc.as_bytes())?;
+        if plot_format(path)? == "png" {
+            let png = svg_to_png(&doc, 1.0)
+                .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+            write_file(path, &png)?;
+        } else {
+            write_file(path, doc.as_bytes())?;
+        }
     }
     Ok(())
 }
