@@ -9,7 +9,7 @@ mod common;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use halfcar_core::{Method, Model, SimOptions, simulate};
+use halfcar_core::{Method, SimOptions, simulate};
 
 fn methods(c: &mut Criterion) {
     let road = common::road();
