@@ -38,6 +38,7 @@ enum Command {
     Paper(commands::paper::Args),
     Modes(commands::modes::Args),
     Frf(commands::frf::Args),
+    Optimise(commands::optimise::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -79,6 +80,7 @@ where
         Command::Paper(args) => commands::paper::run(args),
         Command::Modes(args) => commands::modes::run(args),
         Command::Frf(args) => commands::frf::run(args),
+        Command::Optimise(args) => commands::optimise::run(args),
     }
 }
 

@@ -2,6 +2,7 @@
 
 pub mod frf;
 pub mod modes;
+pub mod optimise;
 pub mod paper;
 pub mod ride;
 pub mod ride_limit;

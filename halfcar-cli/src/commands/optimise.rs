@@ -1,0 +1,417 @@
+//! `halfcar optimise`: damping coefficients that minimise the peak response to the paper's step.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use halfcar_core::{Model, Response, SimOptions, kmh, record, road::Step, with_vehicle};
+use halfcar_modal::optimise::{
+    Objective, OptimiseError, Progress, Report, Settings, optimise_with_progress,
+};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{seconds, speed_kmh};
+use crate::error::{CliError, CliResult, OneOf};
+use crate::output::{emit, replace_dir, write_file};
+use crate::plot::{Panel, Scale, Series, svg};
+use crate::vehicle::{VehicleArgs, parse_list};
+
+/// Optimise the damping: per-axle damping coefficients Cb_i in [c-min, c-max] that minimise the
+/// peak over the samples t = k·dt in [0, T] of |y(t)| after the paper's step (0.1 m, met by the
+/// front wheel at t = 1 s), y being the hull's bounce (m), pitch (rad), vertical acceleration
+/// (accel, m/s^2) or a weighted set, worst case over the speeds.
+///
+/// Method: sequential convex QPs (clarabel) in epigraph form with a trust region, on exact
+/// forward sensitivities of the sampled response; each start stops on a small step, a small
+/// predicted decrease or the iteration cap, and says which. The peak is not convex in the
+/// damping, so several starts run (the vehicle's own damping, mixes of the box corners, a seeded
+/// spread) and the best is reported with how many starts reached it.
+///
+/// Constraints (--max-travel, --max-tyre-force, --max-accel) are checked on the true response
+/// at the end. A set that cannot be met is reported as infeasible, naming the constraint, at the
+/// best point found, with exit status 1.
+///
+/// The report (markdown or JSON) goes to stdout. With --out DIR it goes to DIR/report.md (or
+/// report.json) with DIR/history.svg (peak, step and trust radius per iteration) and
+/// DIR/response.svg (bounce, pitch and acceleration before and after, at the worst speed).
+///
+/// JSON keys: damping[] (N·s/m, one per axle), peak, initial_peak, iterations, stop_reason,
+/// per_speed[].{speed_kmh, peak}, history[].{iteration, peak, step}, constraints[].{name,
+/// limit, value, holds}; then feasible, infeasible[], initial_damping[], reduction_pct,
+/// tradeoff[], starts, per_start[] and the settings.
+///
+/// Examples:
+///   halfcar optimise --vehicle 4x4 --speed 40 --objective bounce --c-min 5000 --c-max 80000
+///   halfcar optimise --vehicle 8x8 --speeds 10,40,60 --groups 1,1,2,2 --out opt-8x8
+///   halfcar optimise --vehicle 6x6 --objective bounce=1,pitch=10 --max-travel 0.08 --format json
+///
+/// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 the constraints cannot be met
+/// (the report is still written), a QP failed, or a file could not be written.
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// Speed in km/h (> 0).
+    #[arg(long, value_name = "KM/H", value_parser = speed_kmh, allow_hyphen_values = true, conflicts_with = "speeds")]
+    pub speed: Option<f64>,
+    /// Several speeds in km/h, comma-separated: the objective is the worst case over them.
+    /// Default: 40.
+    #[arg(long, value_name = "KM/H,..")]
+    pub speeds: Option<String>,
+    /// What to minimise: bounce, pitch, accel, or weighted peaks like bounce=1,pitch=10 (the
+    /// largest weighted peak counts).
+    #[arg(long, value_name = "SPEC", default_value = "bounce", value_parser = objective)]
+    pub objective: Objective,
+    /// Lower bound of every damping coefficient, N·s/m (>= 0).
+    #[arg(
+        long,
+        value_name = "N·S/M",
+        default_value = "5000",
+        allow_hyphen_values = true
+    )]
+    pub c_min: f64,
+    /// Upper bound of every damping coefficient, N·s/m (> c-min).
+    #[arg(
+        long,
+        value_name = "N·S/M",
+        default_value = "80000",
+        allow_hyphen_values = true
+    )]
+    pub c_max: f64,
+    /// Tie axles: one label per axle, front to rear; axles with the same label share one value,
+    /// label 0 keeps the vehicle's damping (e.g. 1,1,2,2: front pair and rear pair).
+    #[arg(long, value_name = "L,L,..", conflicts_with = "symmetric")]
+    pub groups: Option<String>,
+    /// Tie each axle to its mirror image about the centre of gravity (l_j = -l_i), nothing else.
+    #[arg(long)]
+    pub symmetric: bool,
+    /// Limit on the peak suspension deflection |Zb + l·θ - Zw| of every axle, m.
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub max_travel: Option<f64>,
+    /// Limit on the peak tyre force change |Kw·(zr - Zw)| of every wheel, N.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub max_tyre_force: Option<f64>,
+    /// Limit on the peak hull vertical acceleration at the centre of gravity, m/s^2.
+    #[arg(long, value_name = "M/S^2", allow_hyphen_values = true)]
+    pub max_accel: Option<f64>,
+    /// Number of starting points (>= 1).
+    #[arg(long, default_value = "4")]
+    pub starts: usize,
+    /// Seed of the spread of starting points.
+    #[arg(long, default_value = "1")]
+    pub seed: u64,
+    /// Iteration cap per start.
+    #[arg(long, default_value = "50")]
+    pub max_iterations: usize,
+    /// End time in s.
+    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
+    pub t_end: f64,
+    /// Output step (and RK4 step) in s.
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// Report format: md (tables for people) or json (for programs).
+    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "md")]
+    pub format: Format,
+    /// Write the report and its figures into this folder (replaced as a whole) instead of
+    /// printing the report.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Report format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Markdown tables.
+    Md,
+    /// JSON.
+    Json,
+}
+
+fn objective(text: &str) -> Result<Objective, String> {
+    text.parse::<Objective>().map_err(|e| {
+        let msg = e.to_string();
+        msg.strip_prefix("objective = ").unwrap_or(&msg).to_string()
+    })
+}
+
+/// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
+/// failure is not (exit 1).
+fn optimise_error(e: OptimiseError) -> CliError {
+    match e {
+        OptimiseError::InvalidSetting { .. } => CliError::Input(format!("--{e}")),
+        OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
+        OptimiseError::Sim(s) => s.into(),
+        OptimiseError::Qp { .. } => CliError::Failed(e.to_string()),
+    }
+}
+
+impl Args {
+    /// The optimiser's settings from the flags.
+    pub fn settings(&self) -> CliResult<Settings> {
+        let speeds = match (&self.speeds, self.speed) {
+            (Some(list), _) => parse_list("--speeds", list)?,
+            (None, Some(v)) => vec![v],
+            (None, None) => vec![40.0],
+        };
+        for &v in &speeds {
+            speed_kmh(&v.to_string()).map_err(|e| CliError::input(format!("--speeds: {e}")))?;
+        }
+        let groups = match &self.groups {
+            None => None,
+            Some(text) => Some(
+                text.split(',')
+                    .map(|s| {
+                        s.trim().parse::<usize>().map_err(|_| {
+                            CliError::input(format!(
+                                "--groups: `{}` is not a label; allowed is a comma-separated list of whole numbers, one per axle (0 keeps an axle fixed)",
+                                s.trim()
+                            ))
+                        })
+                    })
+                    .collect::<CliResult<Vec<usize>>>()?,
+            ),
+        };
+        Ok(Settings {
+            c_min: self.c_min,
+            c_max: self.c_max,
+            groups,
+            symmetric: self.symmetric,
+            objective: self.objective.clone(),
+            speeds,
+            dt: self.dt,
+            t_end: self.t_end,
+            max_travel: self.max_travel,
+            max_tyre_force: self.max_tyre_force,
+            max_accel: self.max_accel,
+            starts: self.starts,
+            seed: self.seed,
+            max_iterations: self.max_iterations,
+            ..Settings::default()
+        })
+    }
+}
+
+/// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
+/// not a terminal.
+fn spinner(unit: &str) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new_spinner();
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} optimise: {msg} ({elapsed})")
+            .expect("valid template"),
+    );
+    bar.enable_steady_tick(Duration::from_millis(120));
+    bar.set_message(format!("starting (peak in {unit})"));
+    bar
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    let settings = args.settings()?;
+    let unit = settings.objective.unit();
+    let bar = spinner(unit);
+    let mut show = |p: &Progress| {
+        bar.set_message(format!(
+            "start {}/{} · iteration {} · peak {:.6} {unit} · trust radius {:.0} N·s/m",
+            p.start, p.starts, p.iteration, p.peak, p.radius
+        ))
+    };
+    let result =
+        with_vehicle!(&loaded.vehicle, m => optimise_with_progress(m, &settings, &mut show));
+    bar.finish_and_clear();
+    let report = result.map_err(optimise_error)?;
+    let text = match args.format {
+        Format::Md => {
+            let mut md = report.to_markdown();
+            if args.out.is_some() {
+                md.push_str(
+                    "\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n",
+                );
+            }
+            md.replace(
+                "# Damping optimisation",
+                &format!("# Damping optimisation: {}", loaded.label),
+            )
+        }
+        Format::Json => {
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
+        }
+    };
+    match &args.out {
+        None => emit(None, |w| w.write_all(text.as_bytes()))?,
+        Some(dir) => {
+            let history = history_svg(&report)?;
+            let response =
+                with_vehicle!(&loaded.vehicle, m => response_svg(m, &settings, &report))?;
+            replace_dir(dir, |d| {
+                let file = match args.format {
+                    Format::Md => "report.md",
+                    Format::Json => "report.json",
+                };
+                write_file(&d.join(file), text.as_bytes())?;
+                write_file(&d.join("history.svg"), history.as_bytes())?;
+                write_file(&d.join("response.svg"), response.as_bytes())
+            })?;
+        }
+    }
+    if report.feasible {
+        Ok(())
+    } else {
+        let what: Vec<String> = report
+            .constraints
+            .iter()
+            .filter(|c| !c.holds)
+            .map(|c| {
+                format!(
+                    "--{} {} (best point found reaches {:.6})",
+                    c.name, c.limit, c.value
+                )
+            })
+            .collect();
+        Err(CliError::Failed(format!(
+            "infeasible: {} cannot be met; the report gives the best point found",
+            what.join(", ")
+        )))
+    }
+}
+
+/// Peak per iteration; accepted steps and the trust radius (N·s/m, log scale) per iteration.
+fn history_svg(r: &Report) -> CliResult<String> {
+    let it: Vec<f64> = r.history.iter().map(|h| h.iteration as f64).collect();
+    let peak: Vec<f64> = r.history.iter().map(|h| h.peak).collect();
+    let radius: Vec<f64> = r.history.iter().map(|h| h.radius).collect();
+    let steps: Vec<(f64, f64)> = r
+        .history
+        .iter()
+        .filter(|h| h.accepted && h.step > 0.0)
+        .map(|h| (h.iteration as f64, h.step))
+        .collect();
+    let top = Panel::new(
+        format!(
+            "Peak {} per iteration (start {})",
+            r.objective, r.starts.best
+        ),
+        "iteration",
+        format!("peak ({})", r.unit),
+    )
+    .with(Series::new("peak", &it, &peak));
+    let mut bottom = Panel::new("Step and trust radius", "iteration", "N·s/m")
+        .with(Series {
+            name: "accepted step".into(),
+            points: steps,
+        })
+        .with(Series::new("trust radius", &it, &radius));
+    bottom.y_scale = Scale::Log;
+    svg(&[top, bottom], 900).map_err(|e| CliError::Io(format!("cannot draw history.svg: {e}")))
+}
+
+/// Bounce, pitch and acceleration before and after at the speed where the optimum is worst.
+fn response_svg<M: Model>(model: &M, s: &Settings, r: &Report) -> CliResult<String> {
+    let worst = r
+        .per_speed
+        .iter()
+        .max_by(|a, b| a.peak.total_cmp(&b.peak))
+        .map_or(40.0, |p| p.speed_kmh);
+    let run = |cb: &[f64]| -> CliResult<Response> {
+        let mut m = model.clone();
+        m.set_damping(cb)
+            .map_err(|e| CliError::Failed(e.to_string()))?;
+        let v = kmh(worst);
+        let opts = SimOptions {
+            speed: v,
+            t_end: s.t_end,
+            dt: s.dt,
+            ..Default::default()
+        };
+        let road = Step::new(s.step_height, v * s.step_time)?;
+        Ok(record(&m, &road, &opts)?)
+    };
+    let (before, after) = (run(&r.initial_damping)?, run(&r.damping)?);
+    let col = |resp: &Response, name: &str| resp.column(name).unwrap_or_default();
+    let t = col(&before, "t");
+    let panel = |name: &str, title: &str, unit: &str| {
+        Panel::new(
+            format!("{title} at {worst} km/h"),
+            "t (s)",
+            format!("{name} ({unit})"),
+        )
+        .with(Series::new("before", &t, &col(&before, name)))
+        .with(Series::new("after", &t, &col(&after, name)))
+    };
+    let panels = [
+        panel("bounce", "Hull bounce", "m"),
+        panel("pitch", "Hull pitch", "rad"),
+        panel("bounce_accel", "Hull vertical acceleration", "m/s^2"),
+    ];
+    svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw response.svg: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        args: Args,
+    }
+
+    fn parse(line: &[&str]) -> Result<Settings, String> {
+        let cli = Cli::try_parse_from(std::iter::once("optimise").chain(line.iter().copied()))
+            .map_err(|e| e.to_string())?;
+        cli.args.settings().map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn flags_become_settings() {
+        let s = parse(&[
+            "--vehicle",
+            "8x8",
+            "--speeds",
+            "10,40,60",
+            "--groups",
+            "1,1,2,2",
+        ])
+        .unwrap();
+        assert_eq!(s.speeds, vec![10.0, 40.0, 60.0]);
+        assert_eq!(s.groups, Some(vec![1, 1, 2, 2]));
+        let s = parse(&[
+            "--speed",
+            "60",
+            "--objective",
+            "bounce=1,pitch=10",
+            "--max-travel",
+            "0.08",
+        ])
+        .unwrap();
+        assert_eq!((s.speeds.clone(), s.max_travel), (vec![60.0], Some(0.08)));
+        assert_eq!(s.objective.to_string(), "bounce=1,pitch=10");
+        assert_eq!(parse(&[]).unwrap().speeds, vec![40.0]);
+    }
+
+    #[test]
+    fn bad_flags_are_one_line_errors() {
+        assert!(
+            parse(&["--objective", "roll"])
+                .unwrap_err()
+                .contains("bounce, pitch, accel")
+        );
+        assert!(
+            parse(&["--groups", "1,a"])
+                .unwrap_err()
+                .contains("`a` is not a label")
+        );
+        assert!(
+            parse(&["--speeds", "10,-5"])
+                .unwrap_err()
+                .contains("--speeds")
+        );
+        assert!(parse(&["--speed", "40", "--speeds", "10"]).is_err());
+        assert!(parse(&["--groups", "1,2", "--symmetric"]).is_err());
+    }
+}
