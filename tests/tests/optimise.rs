@@ -344,7 +344,7 @@ fn bad_settings_are_errors_naming_the_setting() {
             c_min: 9e4,
             ..short()
         })
-        .starts_with("c-max = 80000")
+        .starts_with("c-min = 90000: allowed is < c-max = 80000")
     );
     assert!(
         bad(Settings {
@@ -358,7 +358,15 @@ fn bad_settings_are_errors_naming_the_setting() {
             dt: 0.05,
             ..short()
         })
-        .contains("stability limit")
+        .contains("stability limit with the optimised dampers at c-min")
+    );
+    // 10 ms is stable with soft dampers, not with stiff ones.
+    assert!(
+        bad(Settings {
+            dt: 0.01,
+            ..short()
+        })
+        .contains("at c-max = 80000")
     );
     assert!("pitch=-1".parse::<Objective>().is_err());
 }

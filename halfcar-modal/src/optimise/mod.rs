@@ -48,7 +48,7 @@ pub use solve::Progress;
 
 use halfcar_core::road::Step;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Metrics, Model, SimOptions, simulate};
+use halfcar_core::{Method, Metrics, Model, SimOptions, simulate};
 
 use multistart::{best, start_points};
 use peak::Layout;
@@ -161,12 +161,25 @@ fn run_parallel<M: Model>(
         .collect()
 }
 
-/// Refuses an RK4 step above the stability limit at either end of the box, before any work.
+/// Refuses an RK4 step above the stability limit at either end of the box, before any work,
+/// naming the bound where it fails (the limit falls as damping grows: a faster real eigenvalue).
 fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), OptimiseError> {
     let s = &problem.settings;
-    for u in [0.0, 1.0] {
+    for (u, bound, value) in [(0.0, "c-min", s.c_min), (1.0, "c-max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
+        if s.method == Method::Rk4 {
+            let limit = m.matrices().rk4_stability_limit();
+            if s.dt > limit {
+                return Err(OptimiseError::InvalidSetting {
+                    field: "dt",
+                    value: s.dt.to_string(),
+                    allowed: format!(
+                        "<= {limit:.4e} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m"
+                    ),
+                });
+            }
+        }
         let opts = SimOptions {
             speed: problem.speeds[0],
             t_end: s.t_end,

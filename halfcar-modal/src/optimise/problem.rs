@@ -253,7 +253,7 @@ impl Default for Settings {
             max_iterations: 50,
             initial_radius: 0.1,
             step_tolerance: 1e-4,
-            decrease_tolerance: 1e-7,
+            decrease_tolerance: 1e-6,
         }
     }
 }
@@ -335,11 +335,14 @@ impl Settings {
         if !(s.c_min.is_finite() && s.c_min >= 0.0) {
             return bad("c-min", s.c_min.to_string(), "finite and >= 0 N·s/m".into());
         }
-        if !(s.c_max.is_finite() && s.c_max > s.c_min) {
+        if !s.c_max.is_finite() {
+            return bad("c-max", s.c_max.to_string(), "finite, in N·s/m".into());
+        }
+        if s.c_min >= s.c_max {
             return bad(
-                "c-max",
-                s.c_max.to_string(),
-                format!("finite and > c-min = {} N·s/m", s.c_min),
+                "c-min",
+                s.c_min.to_string(),
+                format!("< c-max = {} N·s/m", s.c_max),
             );
         }
         self.objective.check()?;
@@ -538,7 +541,7 @@ mod tests {
                     c_min: 9e4,
                     ..Default::default()
                 },
-                "c-max",
+                "c-min",
             ),
             (
                 Settings {
