@@ -124,7 +124,7 @@ fn bad_input_is_one_line_and_exit_code_2() {
         (&["simulate", "--axles=1"], "allowed is 2 to 64"),
         (&["simulate", "--vehicle", "9x9"], "--vehicle"),
         (&["simulate", "--vehicle", "missing.toml"], "cannot read"),
-        (&["simulate", "--road", "pothole"], "--road"),
+        (&["simulate", "--road", "volcano"], "--road"),
         (
             &["simulate", "--road", "bump", "--method", "exact"],
             "piecewise-linear",

@@ -139,7 +139,8 @@ fn an_overflowing_state_stops_every_method_at_its_time() {
 /// return on a non-finite matrix).
 #[test]
 fn parameters_whose_ratios_overflow_are_refused_up_front() {
-    let spoil: [(&str, fn(&mut Params)); 4] = [
+    type Spoil = (&'static str, fn(&mut Params));
+    let spoil: [Spoil; 4] = [
         ("kb", |p| p.kb = vec![1e308; 2]),
         ("kw/mw", |p| p.mw = vec![1e-305; 2]),
         ("cb/mb", |p| {
