@@ -40,6 +40,7 @@ mod params;
 pub mod presets;
 pub mod response;
 pub mod ride;
+pub mod rng;
 pub mod road;
 mod runtime;
 pub mod sensitivity;

@@ -274,7 +274,7 @@ impl Iso8608Road {
         }
         let n = samples.next_power_of_two().max(16);
         let period = n as f64 * dx;
-        let mut rng = SplitMix64(options.seed);
+        let mut rng = crate::rng::SplitMix64::new(options.seed);
         let mut spectrum = vec![Complex::new(0.0, 0.0); n];
         for (k, slot) in spectrum.iter_mut().enumerate().take(n / 2).skip(1) {
             // One phase per harmonic, drawn whether or not the harmonic is in the band, so a
@@ -351,25 +351,6 @@ impl Road for Iso8608Road {
     }
 }
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a small, fast generator whose stream is fixed by its
-/// definition, so a seed gives the same road in every version and on every platform.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform on [0, 1), 53 bits.
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -377,9 +358,9 @@ mod tests {
     #[test]
     fn splitmix_matches_its_reference_stream() {
         // First outputs for seed 1234567 of the reference implementation.
-        let mut r = SplitMix64(1234567);
-        assert_eq!(r.next(), 6457827717110365317);
-        assert_eq!(r.next(), 3203168211198807973);
+        let mut r = crate::rng::SplitMix64::new(1234567);
+        assert_eq!(r.next_u64(), 6457827717110365317);
+        assert_eq!(r.next_u64(), 3203168211198807973);
     }
 
     #[test]

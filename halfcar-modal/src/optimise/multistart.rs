@@ -34,37 +34,19 @@ pub(crate) fn start_points(nominal: &[f64], count: usize, seed: u64) -> Vec<Vec<
     let mut mixes = (1..corners)
         .map(|i| i ^ (i >> 1))
         .filter(move |&g| g != all_high);
-    let mut rng = SplitMix64(seed);
+    let mut rng = halfcar_core::rng::SplitMix64::new(seed);
     let mut points = vec![nominal.to_vec(), corner(0), corner(all_high)];
     let mut spread_next = true;
     while points.len() < count {
         let mix = if spread_next { None } else { mixes.next() };
         match mix {
             Some(bits) => points.push(corner(bits)),
-            None => points.push((0..m).map(|_| 0.05 + 0.9 * rng.unit()).collect()),
+            None => points.push((0..m).map(|_| 0.05 + 0.9 * rng.uniform()).collect()),
         }
         spread_next = !spread_next;
     }
     points.truncate(count);
     points
-}
-
-/// Sebastiano Vigna's SplitMix64: a small, seedable, portable generator (no dependency).
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 /// How good a run's end point is: feasible points by objective, then infeasible ones by
