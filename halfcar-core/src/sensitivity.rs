@@ -83,6 +83,13 @@ pub enum GroupError {
     },
 }
 
+/// [`Method::Exact`](crate::Method::Exact) asked of a [`Sensitivity`] model.
+#[derive(Clone, Copy, Debug, thiserror::Error, PartialEq, Eq)]
+#[error(
+    "method exact cannot integrate sensitivities (its transition matrix is built in the [q, q̇] layout of the base model): allowed is rk4 or dopri5"
+)]
+pub struct ExactUnsupported;
+
 /// A model `M` augmented with the sensitivities of its state to `m` damping parameters.
 ///
 /// Parameter `j` is the common damping coefficient (N·s/m) of the axles in `groups()[j]`; the
@@ -244,20 +251,19 @@ impl<M: Model> Sensitivity<M> {
     }
 
     /// Refuses [`Method::Exact`](crate::Method::Exact), which cannot integrate the augmented state
-    /// (see the type's documentation); accepts the others.
+    /// (see the type's documentation); accepts the others. Call it before
+    /// [`simulate`](crate::simulate): given this wrapper, the exact integrator would stop on a
+    /// dimension mismatch.
     ///
     /// ```
     /// use halfcar_core::{sensitivity::Sensitivity, Method, RuntimeModel};
     /// assert!(Sensitivity::<RuntimeModel>::check_method(Method::Rk4).is_ok());
-    /// assert!(Sensitivity::<RuntimeModel>::check_method(Method::Exact).is_err());
+    /// let e = Sensitivity::<RuntimeModel>::check_method(Method::Exact).unwrap_err();
+    /// assert!(e.to_string().starts_with("method exact cannot integrate sensitivities"));
     /// ```
-    pub fn check_method(method: crate::Method) -> Result<(), crate::SimError> {
+    pub fn check_method(method: crate::Method) -> Result<(), ExactUnsupported> {
         if method == crate::Method::Exact {
-            Err(crate::SimError::InvalidOption {
-                field: "method",
-                value: f64::NAN,
-                allowed: "rk4 or dopri5 for sensitivities (exact has no augmented form)".into(),
-            })
+            Err(ExactUnsupported)
         } else {
             Ok(())
         }
