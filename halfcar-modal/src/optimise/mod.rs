@@ -60,6 +60,16 @@ use solve::{StartRun, run_start, violation};
 /// The model's own damping is the first start and the reference of `initial_peak`; its other
 /// parameters are kept. An infeasible constraint set is not an error: the report's `feasible` is
 /// false and `infeasible` names the constraints, at the best point found.
+///
+/// ```
+/// use halfcar_core::Paper4x4;
+/// use halfcar_modal::optimise::{optimise, Settings};
+/// // Front and rear dampers of the 4x4 tied, travel at most 6.5 cm (short run for the example).
+/// let s = Settings { groups: Some(vec![1, 1]), max_travel: Some(0.065), t_end: 4.0, dt: 2e-3, starts: 2, ..Default::default() };
+/// let r = optimise(&Paper4x4::paper(), &s).unwrap();
+/// assert_eq!(r.damping[0], r.damping[1]);
+/// assert!(r.feasible && r.constraints[0].value <= 0.065);
+/// ```
 pub fn optimise<M: Model>(model: &M, settings: &Settings) -> Result<Report, OptimiseError> {
     optimise_with_progress(model, settings, &mut |_| {})
 }

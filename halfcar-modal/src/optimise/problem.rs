@@ -9,6 +9,11 @@ use serde::Serialize;
 use super::OptimiseError;
 
 /// A hull output whose peak the objective minimises.
+///
+/// ```
+/// use halfcar_modal::optimise::Output;
+/// assert_eq!((Output::Accel.name(), Output::Accel.unit()), ("accel", "m/s^2"));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Output {

@@ -210,6 +210,14 @@ impl Report {
 
     /// The report as markdown: result, damping before and after, peaks per speed, constraints,
     /// trade-off, history and starts. Figures are the caller's to append.
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::{optimise, Settings};
+    /// let car = halfcar_core::Paper4x4::paper();
+    /// let s = Settings { t_end: 4.0, dt: 2e-3, starts: 1, max_accel: Some(1.0), ..Default::default() };
+    /// let md = optimise(&car, &s).unwrap().to_markdown();
+    /// assert!(md.contains("**Infeasible: max-accel = 1 cannot be met**"));
+    /// ```
     pub fn to_markdown(&self) -> String {
         let mut md = String::new();
         let u = &self.unit;
