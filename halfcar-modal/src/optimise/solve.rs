@@ -79,6 +79,22 @@ pub(crate) fn violation(problem: &Problem, e: &Evaluation, target: f64) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// Within this (scaled) distance of a bound, a point is on it: the interior-point QP stops a
+/// hair inside its bounds, and `c_max` reads better than `c_max - 0.002 N·s/m`.
+const SNAP: f64 = 1e-7;
+
+/// `u` clamped into [0, 1] and snapped onto a bound it is within [`SNAP`] of.
+fn snap(u: f64) -> f64 {
+    let u = u.clamp(0.0, 1.0);
+    if u < SNAP {
+        0.0
+    } else if u > 1.0 - SNAP {
+        1.0
+    } else {
+        u
+    }
+}
+
 /// `Σ λ_k (g_k(trial) - g_k)` over the rows of the QP just solved (objective and constraints).
 fn lagrangian_change(
     trial: &Evaluation,
@@ -189,7 +205,7 @@ pub(crate) fn run_start<M: Model>(
                 .u
                 .iter()
                 .zip(&step.du)
-                .map(|(u, d)| (u + d).clamp(0.0, 1.0))
+                .map(|(u, d)| snap(u + d))
                 .collect();
             let trial = evaluate(problem, layout, sens, &trial_u)?;
             let actual = phi - merit(&trial, rho);
