@@ -479,3 +479,24 @@ fn cli_out_dir_has_the_report_and_its_figures() {
         assert!(words.iter().all(|w| text.contains(w)), "{svg}");
     }
 }
+
+#[test]
+fn the_reference_is_the_vehicle_as_given_even_outside_the_box() {
+    let settings = Settings {
+        c_max: 20_000.0,
+        starts: 1,
+        ..short()
+    };
+    let r = optimise(&Paper4x4::paper(), &settings).unwrap();
+    let opts = SimOptions {
+        speed: kmh(40.0),
+        t_end: settings.t_end,
+        dt: settings.dt,
+        ..Default::default()
+    };
+    assert_eq!(r.initial_damping, vec![28_000.0; 2]);
+    assert_eq!(r.initial_peak, peak_bounce([28_000.0; 2], &opts));
+    assert_eq!(r.per_start[0].from, vec![20_000.0; 2]);
+    assert!(r.damping.iter().all(|&c| (5000.0..=20_000.0).contains(&c)));
+    assert!(r.to_markdown().contains("lies outside [5000, 20000] N·s/m"));
+}

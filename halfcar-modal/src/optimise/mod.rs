@@ -51,14 +51,14 @@ use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{Method, Metrics, Model, SimOptions, simulate};
 
 use multistart::{best, start_points};
-use peak::Layout;
+use peak::{Evaluation, Layout, evaluate_damping};
 use problem::Problem;
 use solve::{StartRun, run_start, violation};
 
 /// Optimises the damping of `model` as `settings` say; see the [module](self) documentation.
 ///
-/// The model's own damping is the first start and the reference of `initial_peak`; its other
-/// parameters are kept. An infeasible constraint set is not an error: the report's `feasible` is
+/// The model's own damping is the reference of `initial_peak` and, clamped into the box, the
+/// first start; its other parameters are kept. An infeasible constraint set is not an error: the report's `feasible` is
 /// false and `infeasible` names the constraints, at the best point found.
 ///
 /// ```
@@ -118,7 +118,13 @@ pub fn optimise_with_progress<M: Model>(
         run_parallel(&problem, &layout, &sens, &points, workers, progress)?
     };
     let (b, reached) = best(&problem, &runs);
-    build_report(&problem, model, &runs, b, reached)
+    // The reference is the vehicle as given; start 1 is that point clamped into the box.
+    let initial = if problem.damping(&runs[0].first.u) == problem.nominal {
+        runs[0].first.clone()
+    } else {
+        evaluate_damping(&problem, &layout, &sens, &runs[0].first.u, &problem.nominal)?
+    };
+    build_report(&problem, model, &runs, &initial, b, reached)
 }
 
 /// Runs the starts on `workers` threads, each taking the next start not yet taken; returns them
@@ -242,12 +248,12 @@ fn build_report<M: Model>(
     problem: &Problem,
     model: &M,
     runs: &[StartRun],
+    first: &Evaluation,
     b: usize,
     reached: usize,
 ) -> Result<Report, OptimiseError> {
     let s = &problem.settings;
     let run = &runs[b];
-    let first = &runs[0].first;
     let damping = problem.damping(&run.last.u);
     let constraints: Vec<ConstraintCheck> = problem
         .limits

@@ -151,8 +151,20 @@ pub(crate) fn evaluate<M: Model>(
     sens: &Sensitivity<M>,
     u: &[f64],
 ) -> Result<Evaluation, OptimiseError> {
+    evaluate_damping(problem, layout, sens, u, &problem.damping(u))
+}
+
+/// Simulates `sens` with damping `cb` (N·s/m per axle) at every speed of `problem`; `u` is only
+/// recorded (the scaled point `cb` stands for).
+pub(crate) fn evaluate_damping<M: Model>(
+    problem: &Problem,
+    layout: &Layout,
+    sens: &Sensitivity<M>,
+    u: &[f64],
+    cb: &[f64],
+) -> Result<Evaluation, OptimiseError> {
     let mut model = sens.clone();
-    model.set_damping(&problem.damping(u))?;
+    model.set_damping(cb)?;
     let s = &problem.settings;
     let run = |v: f64| -> Result<Vec<Series>, OptimiseError> {
         let opts = SimOptions {

@@ -9,8 +9,8 @@ use serde::Serialize;
 /// `peak`, `initial_peak`, `iterations`, `stop_reason`, `per_speed`, `history`, `constraints`,
 /// followed by further keys.
 ///
-/// `initial_*` values are at the model's damping (the first start); everything else at the best
-/// point found.
+/// `initial_*` values are at the model's own damping (the first start is that point, clamped
+/// into the box); everything else at the best point found.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Report {
     /// Damping per axle at the best point, N·s/m.
@@ -239,16 +239,31 @@ impl Report {
             self.dt,
             self.t_end,
         );
+        let change = if self.reduction_pct >= 0.0 {
+            format!("{:.2} % lower", self.reduction_pct)
+        } else {
+            format!("{:.2} % higher", -self.reduction_pct)
+        };
         let _ = writeln!(
             md,
-            "**Peak {:.6} {u} -> {:.6} {u} ({:.2} % lower).** Stop: {}. Best of {} starts reached by {}.\n",
+            "**Peak {:.6} {u} -> {:.6} {u} ({change}).** Stop: {}. Best of {} starts reached by {}.\n",
             self.initial_peak,
             self.peak,
-            self.reduction_pct,
             self.stop_reason,
             self.starts.count,
             self.starts.reached_best
         );
+        if self
+            .initial_damping
+            .iter()
+            .any(|&c| c < self.c_min || c > self.c_max)
+        {
+            let _ = writeln!(
+                md,
+                "The vehicle's own damping lies outside [{}, {}] N·s/m: \"before\" is the vehicle as given, start 1 that point clamped into the box.\n",
+                self.c_min, self.c_max
+            );
+        }
         if !self.feasible {
             for c in self.constraints.iter().filter(|c| !c.holds) {
                 let _ = writeln!(
