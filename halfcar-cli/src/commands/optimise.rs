@@ -89,7 +89,9 @@ pub struct Args {
     /// Limit on the peak suspension deflection |Zb + l·θ - Zw| of every axle, m.
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub max_travel: Option<f64>,
-    /// Limit on the peak tyre force change |Kw·(zr - Zw)| of every wheel, N.
+    /// Limit on the peak tyre force change |Kw·(zr - Zw)| of every wheel, N. It cannot go below
+    /// Kw·h (125 kN with Table 1 and the 0.1 m step): the tyre takes the step before any damper
+    /// can act.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub max_tyre_force: Option<f64>,
     /// Limit on the peak hull vertical acceleration at the centre of gravity, m/s^2.
