@@ -95,9 +95,29 @@ impl SystemMatrices {
     }
 
     /// Eigenvalues of the state matrix `A` (1/s), in no particular order.
-    pub fn eigenvalues(&self) -> Vec<Complex<f64>> {
+    ///
+    /// faer's QR algorithm, not nalgebra's: nalgebra's Schur iteration has no exceptional shifts
+    /// and never returns on some heavily damped symmetric layouts (six axles 1 m apart at
+    /// 80 kN·s/m). Should faer too report no convergence, nalgebra is tried with an iteration cap.
+    ///
+    /// ```
+    /// use halfcar_core::{Params, SystemMatrices};
+    /// let mut p = Params::paper(6);
+    /// p.cb = vec![80_000.0; 6];
+    /// let m = SystemMatrices::assemble(&[3.0, 2.0, 1.0, -1.0, -2.0, -3.0], &p);
+    /// let eig = m.eigenvalues().expect("converges");
+    /// assert_eq!(eig.len(), 16);
+    /// assert!(eig.iter().all(|l| l.re < 0.0));
+    /// ```
+    pub fn eigenvalues(&self) -> Option<Vec<Complex<f64>>> {
         let (a, _) = self.state_space();
-        a.complex_eigenvalues().iter().copied().collect()
+        let n = a.nrows();
+        let f = faer::Mat::<f64>::from_fn(n, n, |r, c| a[(r, c)]);
+        if let Ok(values) = f.eigenvalues() {
+            return Some(values);
+        }
+        nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n)
+            .map(|s| s.complex_eigenvalues().iter().copied().collect())
     }
 
     /// The largest step (s) for which classic RK4 is stable on this system: the smallest, over the
@@ -110,11 +130,42 @@ impl SystemMatrices {
     /// assert!(limit > 1e-3 && limit < 0.05);
     /// ```
     pub fn rk4_stability_limit(&self) -> f64 {
-        self.eigenvalues()
+        let Some(eigenvalues) = self.eigenvalues() else {
+            return self.rk4_stability_bound();
+        };
+        eigenvalues
             .into_iter()
             .filter(|l| l.norm() > 0.0)
             .map(|l| rk4_ray_limit(l / l.norm()) / l.norm())
             .fold(f64::INFINITY, f64::min)
+    }
+}
+
+impl SystemMatrices {
+    /// A safe RK4 step from a bound on the spectral radius alone, for the case where no
+    /// eigenvalue solver converges: the shortest ray limit over the left half-plane (where a
+    /// passive model's eigenvalues lie) divided by the bound. The bound is `‖A'‖∞` of `A` in
+    /// mass-scaled coordinates with velocities scaled by `σ = √‖K̃‖∞`, which balances the two
+    /// blocks: `ρ(A) <= √‖K̃‖∞ + ‖C̃‖∞` with `K̃ = M^-1/2 K M^-1/2`, `C̃` likewise.
+    fn rk4_stability_bound(&self) -> f64 {
+        let root: Vec<f64> = self.mass.diagonal().iter().map(|m| m.sqrt()).collect();
+        let scaled_norm = |x: &DMatrix<f64>| {
+            (0..x.nrows())
+                .map(|r| {
+                    (0..x.ncols())
+                        .map(|c| (x[(r, c)] / (root[r] * root[c])).abs())
+                        .sum::<f64>()
+                })
+                .fold(0.0, f64::max)
+        };
+        let radius = scaled_norm(&self.stiffness).sqrt() + scaled_norm(&self.damping);
+        let shortest = (0..=180)
+            .map(|k| {
+                let angle = std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 180.0;
+                rk4_ray_limit(Complex::from_polar(1.0, angle))
+            })
+            .fold(f64::INFINITY, f64::min);
+        shortest / radius
     }
 }
 
@@ -150,6 +201,17 @@ fn rk4_ray_limit(d: Complex<f64>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_norm_bound_is_below_the_eigenvalue_limit() {
+        let m = SystemMatrices::assemble(&[2.38, 0.79, -0.79, -2.38], &Params::paper(4));
+        let (exact, bound) = (m.rk4_stability_limit(), m.rk4_stability_bound());
+        assert!(bound > 0.0 && bound < exact, "bound {bound} exact {exact}");
+        assert!(
+            bound > 0.05 * exact,
+            "bound {bound} too pessimistic against {exact}"
+        );
+    }
 
     #[test]
     fn rk4_limits_on_the_axes_match_the_textbook() {

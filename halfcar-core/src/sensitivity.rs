@@ -402,6 +402,26 @@ mod tests {
     }
 
     #[test]
+    fn the_exact_method_refuses_an_augmented_state() {
+        let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+        let sens = Sensitivity::new(car, vec![vec![0, 1]]).unwrap();
+        let opts = SimOptions {
+            method: crate::Method::Exact,
+            t_end: 1.5,
+            ..Default::default()
+        };
+        let road = crate::road::Step::new(0.1, 1.0).unwrap();
+        let e = simulate(&sens, &road, &opts, &mut crate::Metrics::default()).unwrap_err();
+        assert_eq!(
+            e,
+            crate::SimError::ExactNeedsStateSpace {
+                matrix: 8,
+                state: 16
+            }
+        );
+    }
+
+    #[test]
     fn state_block_is_the_base_response() {
         let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
         let opts = SimOptions {
@@ -495,7 +515,7 @@ mod tests {
             s.derivative(&x, &road, &mut dx);
             a.column_mut(c).copy_from_slice(dx.as_ref());
         }
-        let base = car.matrices().eigenvalues();
+        let base = car.matrices().eigenvalues().unwrap();
         for l in a.complex_eigenvalues().iter() {
             let nearest = base
                 .iter()

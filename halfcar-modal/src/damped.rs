@@ -241,6 +241,7 @@ mod tests {
         let mut core: Vec<f64> = car
             .matrices()
             .eigenvalues()
+            .unwrap()
             .iter()
             .map(|l| l.norm() / (2.0 * PI))
             .collect();

@@ -373,6 +373,7 @@ proptest! {
 /// Slowest decay rate of the free motion, 1/s: `min |Re λ|` over the state matrix.
 fn slowest_decay(m: &SystemMatrices) -> f64 {
     m.eigenvalues()
+        .expect("the eigenvalues converge")
         .iter()
         .map(|l| -l.re)
         .fold(f64::INFINITY, f64::min)
