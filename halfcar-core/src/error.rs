@@ -19,6 +19,21 @@ use thiserror::Error;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Num(pub f64);
 
+impl Num {
+    /// `value` rounded to `digits` significant digits, for figures in messages.
+    ///
+    /// ```
+    /// use halfcar_core::error::Num;
+    /// assert_eq!(Num::sig(0.067875123, 4).to_string(), "0.06788");
+    /// assert_eq!(Num::sig(125_000.0, 4).to_string(), "125000");
+    /// assert_eq!(Num::sig(7.502561280000009e-15, 4).to_string(), "7.503e-15");
+    /// ```
+    pub fn sig(value: f64, digits: usize) -> Num {
+        let text = format!("{:.*e}", digits.max(1) - 1, value);
+        Num(text.parse().unwrap_or(value))
+    }
+}
+
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let a = self.0.abs();
@@ -139,8 +154,19 @@ pub enum SimError {
         /// The road's name.
         road: String,
     },
+    /// The exact method was asked of a model whose state is not the `[q, q']` of its matrices
+    /// (an augmented system such as [`crate::sensitivity::Sensitivity`]).
+    #[error(
+        "method exact needs a model whose state is that of its state-space matrices ({matrix} components); this one has {state}: use rk4 or dopri5"
+    )]
+    ExactNeedsStateSpace {
+        /// Rows of the state matrix.
+        matrix: usize,
+        /// Components of the model's state.
+        state: usize,
+    },
     /// The adaptive integrator could not meet its tolerance.
-    #[error("dopri5 step size fell to {h:e} s at t = {} s: the tolerance cannot be met", Num(*t))]
+    #[error("dopri5 step size fell to {} s at t = {} s: the tolerance cannot be met", Num::sig(*h, 4), Num(*t))]
     StepSizeUnderflow {
         /// Time reached, s.
         t: f64,
