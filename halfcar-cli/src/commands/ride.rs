@@ -65,10 +65,10 @@ pub struct Args {
     pub dt: f64,
     /// Integrator: rk4, dopri5, or exact (roads linear between samples: random, step, ramp,
     /// pothole, csv).
-    #[arg(long, value_enum, default_value_t = MethodArg::Rk4)]
+    #[arg(long, value_parser = crate::error::OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
     /// Report format.
-    #[arg(long, value_enum, default_value_t = Format::Md)]
+    #[arg(long, value_parser = crate::error::OneOf::<Format>::new(), default_value = "md")]
     pub format: Format,
     /// Write the report, PSD plot, acceleration plot and time history into this folder
     /// (replaced as a whole) instead of printing the report.

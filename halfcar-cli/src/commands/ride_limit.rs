@@ -69,7 +69,7 @@ pub struct Args {
     #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_negative_numbers = true)]
     pub step: f64,
     /// Report format.
-    #[arg(long, value_enum, default_value_t = Format::Md)]
+    #[arg(long, value_parser = crate::error::OneOf::<Format>::new(), default_value = "md")]
     pub format: Format,
     /// Write the report and the plot into this folder (replaced as a whole).
     #[arg(long, value_name = "DIR")]
@@ -149,7 +149,15 @@ pub fn run(args: Args) -> CliResult {
             args.step
         )));
     }
-    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax)?;
+    // The band and waviness are flags here, not parts of a --road spec.
+    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| {
+        CliError::input(format!(
+            "--{} = {}: allowed range is {}",
+            e.field,
+            halfcar_core::error::Num(e.value),
+            e.allowed
+        ))
+    })?;
     let report =
         with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
     let text = match args.format {

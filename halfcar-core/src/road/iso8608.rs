@@ -125,6 +125,17 @@ impl RoadPsd {
         }
         .validated()?;
         let rms = positive("rms", rms, "m")?;
+        let variance = unit.variance();
+        if !(variance.is_finite() && variance > 0.0) {
+            return Err(RoadError {
+                field: "nmin".into(),
+                value: n_min,
+                allowed: format!(
+                    "a band nmin..nmax whose unit-PSD variance is finite and > 0 (here {})",
+                    crate::error::Num(variance)
+                ),
+            });
+        }
         Ok(RoadPsd {
             gd_n0: rms * rms / unit.variance(),
             ..unit
@@ -134,11 +145,13 @@ impl RoadPsd {
     /// Checks every field: `gd_n0` > 0, `w` finite, `0 < n_min < n_max`.
     pub fn validated(self) -> Result<Self, RoadError> {
         positive("gd", self.gd_n0, "m^3")?;
-        if !self.w.is_finite() {
+        // Measured terrain has w from about 1.5 to 3.5 (ISO 8608: 2); far outside, the band's
+        // variance over- or underflows and the road is silently flat or infinite.
+        if !(self.w > 0.0 && self.w <= 10.0) {
             return Err(RoadError {
                 field: "w".into(),
                 value: self.w,
-                allowed: "finite".into(),
+                allowed: "0 < w <= 10 (ISO 8608: 2)".into(),
             });
         }
         positive("nmin", self.n_min, "cycle/m")?;
@@ -260,18 +273,21 @@ impl Iso8608Road {
                 allowed: "finite and >= 0 m".into(),
             });
         }
-        let samples = (length / dx).ceil() as usize + 1;
-        if samples > MAX_SAMPLES {
+        // Compared as f64: length / dx can be far past usize (length=1e300 or dx=1e-300).
+        let intervals = (length / dx).ceil();
+        if intervals.is_nan() || intervals >= MAX_SAMPLES as f64 {
             return Err(RoadError {
                 field: "length".into(),
                 value: length,
                 allowed: format!(
-                    "at most {} samples of dx = {dx} m, i.e. length <= {} m",
+                    "at most {} samples of dx = {} m, i.e. length <= {} m",
                     MAX_SAMPLES,
-                    (MAX_SAMPLES - 1) as f64 * dx
+                    crate::error::Num(dx),
+                    crate::error::Num((MAX_SAMPLES - 1) as f64 * dx)
                 ),
             });
         }
+        let samples = intervals as usize + 1;
         let n = samples.next_power_of_two().max(16);
         let period = n as f64 * dx;
         let mut rng = crate::rng::SplitMix64::new(options.seed);
