@@ -1,5 +1,6 @@
 //! `halfcar optimise`: damping coefficients that minimise the peak response to the paper's step.
 
+use halfcar_core::error::Num;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -97,13 +98,13 @@ pub struct Args {
     /// Limit on the peak hull vertical acceleration at the centre of gravity, m/s^2.
     #[arg(long, value_name = "M/S^2", allow_hyphen_values = true)]
     pub max_accel: Option<f64>,
-    /// Number of starting points (>= 1).
+    /// Number of starting points (1 to 1000).
     #[arg(long, default_value = "4")]
     pub starts: usize,
     /// Seed of the spread of starting points.
     #[arg(long, default_value = "1")]
     pub seed: u64,
-    /// Iteration cap per start.
+    /// Iteration cap per start (1 to 10000).
     #[arg(long, default_value = "50")]
     pub max_iterations: usize,
     /// End time in s.
@@ -269,8 +270,11 @@ pub fn run(args: Args) -> CliResult {
             .filter(|c| !c.holds)
             .map(|c| {
                 format!(
-                    "--{} {} (best point found reaches {:.6})",
-                    c.name, c.limit, c.value
+                    "--{} {} {unit} (the best point found reaches {} {unit})",
+                    c.name,
+                    Num(c.limit),
+                    Num::sig(c.value, 4),
+                    unit = c.unit
                 )
             })
             .collect();

@@ -1,5 +1,6 @@
 //! `halfcar paper`: the paper reproduced in one run (see [`crate::paper`]).
 
+use halfcar_core::error::Num;
 use std::path::PathBuf;
 
 use super::speed_kmh;
@@ -43,12 +44,26 @@ pub struct Args {
     pub no_png: bool,
 }
 
+/// The most speeds a sweep takes.
+const MAX_SWEEP_POINTS: usize = 10_000;
+
 /// Runs the command; prints where the report is and the verdicts, one line each.
 pub fn run(args: Args) -> CliResult {
     if args.sweep_max < args.sweep_step {
         return Err(CliError::input(format!(
             "--sweep-max {}: allowed is >= --sweep-step {}",
-            args.sweep_max, args.sweep_step
+            Num(args.sweep_max),
+            Num(args.sweep_step)
+        )));
+    }
+    // Each point is nine runs; past this the sweep is hours of work (or no memory at all).
+    let points = ((args.sweep_max - args.sweep_step) / args.sweep_step).floor() + 1.0;
+    if points > MAX_SWEEP_POINTS as f64 {
+        return Err(CliError::input(format!(
+            "--sweep-max {} with --sweep-step {}: {} sweep speeds, allowed is at most {MAX_SWEEP_POINTS}",
+            Num(args.sweep_max),
+            Num(args.sweep_step),
+            Num(points)
         )));
     }
     let settings = Settings {

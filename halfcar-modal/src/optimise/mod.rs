@@ -40,7 +40,7 @@ mod solve;
 mod trust;
 
 pub use error::OptimiseError;
-pub use problem::{Objective, Output, Settings, Term};
+pub use problem::{MAX_ITERATIONS, MAX_STARTS, Objective, Output, Settings, Term};
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
 };
@@ -261,6 +261,7 @@ fn build_report<M: Model>(
         .enumerate()
         .map(|(c, &(limit, value))| ConstraintCheck {
             name: limit.name().into(),
+            unit: limit.unit().into(),
             limit: value,
             value: run.last.limits[c],
             holds: run.last.limits[c] <= value,

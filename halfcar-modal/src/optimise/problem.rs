@@ -8,6 +8,11 @@ use serde::Serialize;
 
 use super::OptimiseError;
 
+/// The most starting points a run takes.
+pub const MAX_STARTS: usize = 1000;
+/// The most QP iterations a start takes.
+pub const MAX_ITERATIONS: usize = 10_000;
+
 /// A hull output whose peak the objective minimises.
 ///
 /// ```
@@ -279,6 +284,14 @@ impl Limit {
             Limit::Accel => "max-accel",
         }
     }
+
+    pub(crate) fn unit(self) -> &'static str {
+        match self {
+            Limit::Travel => "m",
+            Limit::TyreForce => "N",
+            Limit::Accel => "m/s^2",
+        }
+    }
 }
 
 /// The settings checked against a model and resolved: groups as axle lists, speeds in m/s.
@@ -394,24 +407,26 @@ impl Settings {
             );
         }
         let mut limits = Vec::new();
-        for (limit, value, unit) in [
-            (Limit::Travel, s.max_travel, "m"),
-            (Limit::TyreForce, s.max_tyre_force, "N"),
-            (Limit::Accel, s.max_accel, "m/s^2"),
+        for (limit, value) in [
+            (Limit::Travel, s.max_travel),
+            (Limit::TyreForce, s.max_tyre_force),
+            (Limit::Accel, s.max_accel),
         ] {
             if let Some(v) = value {
                 if !(v.is_finite() && v > 0.0) {
                     return bad(
                         limit.name(),
                         v.to_string(),
-                        format!("finite and > 0 {unit}"),
+                        format!("finite and > 0 {}", limit.unit()),
                     );
                 }
                 limits.push((limit, v));
             }
         }
-        if s.starts == 0 {
-            return bad("starts", "0".into(), "at least 1".into());
+        // Each start is a whole optimisation: past these counts a run takes hours, not a typo's
+        // worth of extra work.
+        if !(1..=MAX_STARTS).contains(&s.starts) {
+            return bad("starts", s.starts.to_string(), format!("1 to {MAX_STARTS}"));
         }
         for (field, v) in [
             ("initial-radius", s.initial_radius),
@@ -422,8 +437,12 @@ impl Settings {
                 return bad(field, v.to_string(), "in (0, 1]".into());
             }
         }
-        if s.max_iterations == 0 {
-            return bad("max-iterations", "0".into(), "at least 1".into());
+        if !(1..=MAX_ITERATIONS).contains(&s.max_iterations) {
+            return bad(
+                "max-iterations",
+                s.max_iterations.to_string(),
+                format!("1 to {MAX_ITERATIONS}"),
+            );
         }
         let groups = self.resolve_groups(model.positions())?;
         Ok(Problem {

@@ -2,6 +2,7 @@
 //! markdown form.
 
 use core::fmt::Write;
+use halfcar_core::error::Num;
 
 use serde::Serialize;
 
@@ -95,6 +96,8 @@ pub struct HistoryEntry {
 pub struct ConstraintCheck {
     /// Flag name: `max-travel` (m), `max-tyre-force` (N), `max-accel` (m/s²).
     pub name: String,
+    /// The unit of the limit and the value: `m`, `N` or `m/s^2`.
+    pub unit: String,
     /// The limit.
     pub limit: f64,
     /// The peak at the best point, over speeds (and axles).
@@ -268,8 +271,11 @@ impl Report {
             for c in self.constraints.iter().filter(|c| !c.holds) {
                 let _ = writeln!(
                     md,
-                    "**Infeasible: {} = {} cannot be met**; the best point found reaches {:.6}.\n",
-                    c.name, c.limit, c.value
+                    "**Infeasible: {} = {} {unit} cannot be met**; the best point found reaches {} {unit}.\n",
+                    c.name,
+                    Num(c.limit),
+                    Num::sig(c.value, 4),
+                    unit = c.unit
                 );
             }
         }
