@@ -17,7 +17,7 @@ pub fn write_atomic(
         _ => Path::new("."),
     };
     let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", path.display()));
-    if path.is_dir() {
+    if path.is_dir() || path.file_name().is_none() {
         return Err(CliError::input(format!(
             "cannot write {}: it is a folder: allowed is a file name",
             path.display()
@@ -79,6 +79,19 @@ pub fn replace_dir(dir: &Path, fill: impl FnOnce(&Path) -> CliResult) -> CliResu
         _ => Path::new("."),
     };
     let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", dir.display()));
+    // `.`, `..` or `/` cannot be replaced; a file in the way would be moved aside for a folder.
+    if dir.file_name().is_none() {
+        return Err(CliError::input(format!(
+            "cannot write {}: allowed is a folder name (not `.`, `..` or `/`)",
+            dir.display()
+        )));
+    }
+    if dir.exists() && !dir.is_dir() {
+        return Err(CliError::input(format!(
+            "cannot write {}: it is a file: allowed is a folder",
+            dir.display()
+        )));
+    }
     std::fs::create_dir_all(parent).map_err(fail)?;
     let staging = tempfile::Builder::new()
         .prefix(".halfcar-new-")

@@ -28,8 +28,23 @@ pub struct Loaded {
     pub vehicle: Vehicle,
 }
 
-/// The vehicle from `--vehicle` (preset name or TOML file) or `--axles` (positions, m).
+/// The vehicle from `--vehicle` (preset name or TOML file) or `--axles` (positions, m); one
+/// whose parameters overflow in their ratios is refused here, for every command.
 pub fn load(vehicle: Option<&str>, axles: Option<&str>, kind: ModelKind) -> CliResult<Loaded> {
+    let loaded = load_unchecked(vehicle, axles, kind)?;
+    halfcar_core::with_vehicle!(&loaded.vehicle, m => halfcar_core::integrate::check_model(m))
+        .map_err(|e| match vehicle {
+            Some(v) if axles.is_none() => CliError::input(format!("--vehicle {v}: {e}")),
+            _ => CliError::input(format!("--axles: {e}")),
+        })?;
+    Ok(loaded)
+}
+
+fn load_unchecked(
+    vehicle: Option<&str>,
+    axles: Option<&str>,
+    kind: ModelKind,
+) -> CliResult<Loaded> {
     match (vehicle, axles) {
         (Some(_), Some(_)) => Err(CliError::input(
             "--vehicle and --axles: allowed is one of them, not both",

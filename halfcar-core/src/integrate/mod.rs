@@ -137,22 +137,7 @@ impl SimOptions {
                 return Err(bad("atol", self.atol, "finite and > 0"));
             }
         }
-        // Finite parameters can still overflow in their ratios; the eigenvalue search behind the
-        // RK4 limit would never converge on such a matrix.
-        let (a, b) = model.matrices().state_space();
-        if let Some((row, column, value)) = first_non_finite(&a).or_else(|| first_non_finite(&b)) {
-            let names = state_names(model.axles());
-            let column = if a.iter().all(|v| v.is_finite()) {
-                format!("zr{}", column + 1)
-            } else {
-                names[column].clone()
-            };
-            return Err(SimError::NonFiniteModel {
-                row: names[row].clone(),
-                column,
-                value,
-            });
-        }
+        check_model(model)?;
         if self.method == Method::Rk4 {
             let limit = model.matrices().rk4_stability_limit();
             if self.dt > limit {
@@ -161,6 +146,42 @@ impl SimOptions {
         }
         Ok(())
     }
+}
+
+/// Checks that the state-space matrices of `model` are finite: parameters that are each finite
+/// can still overflow in their ratios (`kb/mw`, `kb·l²/iy`, ...), and no integrator, eigenvalue
+/// search (which would not return) or frequency response can use such a model.
+///
+/// ```
+/// use halfcar_core::{integrate::check_model, Params, RuntimeModel, SimError};
+/// check_model(&RuntimeModel::paper(&[2.38, -2.38]).unwrap()).unwrap();
+/// let mut p = Params::paper(2);
+/// p.mw = vec![1e-305; 2];
+/// let e = check_model(&RuntimeModel::new(vec![2.38, -2.38], p).unwrap()).unwrap_err();
+/// assert!(matches!(e, SimError::NonFiniteModel { .. }));
+/// ```
+pub fn check_model<M: Model>(model: &M) -> Result<(), SimError> {
+    let (a, b) = model.matrices().state_space();
+    if let Some((row, column, value)) = first_non_finite(&a).or_else(|| first_non_finite(&b)) {
+        let names = state_names(model.axles());
+        let name = |j: usize| {
+            names
+                .get(j)
+                .cloned()
+                .unwrap_or_else(|| format!("state[{j}]"))
+        };
+        let column = if a.iter().all(|v| v.is_finite()) {
+            format!("zr{}", column + 1)
+        } else {
+            name(column)
+        };
+        return Err(SimError::NonFiniteModel {
+            row: name(row),
+            column,
+            value,
+        });
+    }
+    Ok(())
 }
 
 /// The first non-finite entry of `m` in column-major order, as (row, column, value).
