@@ -40,7 +40,7 @@ const CASES: &[Case] = &[
         files: &[],
         shown: "",
         code: 1,
-        message: "halfcar: dopri5 step size fell to 7.502561280000009e-15 s at t = 1 s: the tolerance cannot be met",
+        message: "halfcar: dopri5 step size fell to 7.503e-15 s at t = 1 s: the tolerance cannot be met",
     },
     Case {
         id: "model-overflow",
@@ -52,7 +52,7 @@ const CASES: &[Case] = &[
         )],
         shown: "kb = 1e308",
         code: 2,
-        message: "halfcar: vehicle parameters overflow: the state matrix entry of d(bounce_rate)/dt in bounce is NaN: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite",
+        message: "halfcar: --vehicle stiff.toml: vehicle parameters overflow: the state matrix entry of d(bounce_rate)/dt in bounce is NaN: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite",
     },
 ];
 

@@ -232,7 +232,7 @@ const CASES: &[Case] = &[
         files: &[("overflowing-ratios.toml", b"axles = [2.38, -2.38]\nmb = 11000.0\niy = 57499.2\nkb = 200000.0\ncb = 28000.0\nkw = 1250000.0\nmw = 1e-305\n")],
         shown: "mw = 1e-305",
         code: 2,
-        message: "halfcar: vehicle parameters overflow: the state matrix entry of d(vw1)/dt in bounce is inf: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite",
+        message: "halfcar: --vehicle overflowing-ratios.toml: vehicle parameters overflow: the state matrix entry of d(vw1)/dt in bounce is inf: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite",
     },
     Case {
         id: "not-utf8",

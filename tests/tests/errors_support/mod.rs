@@ -28,8 +28,9 @@ pub struct Outcome {
 /// Runs `halfcar args..` in `cwd` with a deadline; stdin is closed. `RUST_BACKTRACE=1` makes any
 /// panic show its backtrace, which [`assert_clean`] then refuses.
 pub fn run_in(cwd: &Path, args: &[String], deadline: Duration) -> Outcome {
+    let bin = halfcar_bin(); // built (once) before the clock starts
     let start = Instant::now();
-    let mut child = Command::new(halfcar_bin())
+    let mut child = Command::new(bin)
         .args(args)
         .current_dir(cwd)
         .env("RUST_BACKTRACE", "1")
@@ -87,6 +88,9 @@ pub const EXIT_1_MESSAGES: &[&str] = &[
     "dopri5 step size fell",
     "cannot write",
     "cannot draw",
+    "infeasible",
+    "singular",
+    "did not converge",
 ];
 
 /// The invariants of every run, whatever its input: it ends by itself (no deadline kill), with

@@ -1,0 +1,335 @@
+//! Every class of bad input to the commands other than `simulate` (`paper`, `modes`, `frf`,
+//! `optimise`, `ride`, `ride-limit`), with the exact line it is refused with. The table in
+//! `docs/errors.md` (section `errors_commands`) is rendered from [`CASES`]
+//! (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-tests --test errors_commands` rewrites it).
+//! The vehicle, road and output-path layers these commands share with `simulate` are in
+//! `errors_flags`, `errors_toml` and `errors_csv`.
+
+mod errors_support;
+
+use errors_support::{Case, check_cases, check_doc_section, render};
+
+/// The 8x8 preset's file, for a case that needs a file where a folder is asked for.
+const GOOD_TOML: &[u8] = include_bytes!("../../vehicles/8x8.toml");
+
+const fn case(
+    id: &'static str,
+    class: &'static str,
+    args: &'static [&'static str],
+    code: i32,
+    message: &'static str,
+) -> Case {
+    Case {
+        id,
+        class,
+        args,
+        files: &[("good.toml", GOOD_TOML)],
+        shown: "",
+        code,
+        message,
+    }
+}
+
+const CASES: &[Case] = &[
+    case(
+        "paper-dt-unstable",
+        "paper: RK4 step above the stability limit",
+        &["paper", "--dt", "0.05"],
+        2,
+        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 3.3962e-2 s (from its fastest eigenvalue): allowed is dt <= 3.3962e-2 s",
+    ),
+    case(
+        "paper-dt-zero",
+        "paper: step zero",
+        &["paper", "--dt", "0"],
+        2,
+        "halfcar: invalid value '0' for '--dt <S>': 0: allowed is a time in s, finite and > 0 (see --help)",
+    ),
+    case(
+        "paper-sweep-zero",
+        "paper: sweep top speed zero",
+        &["paper", "--sweep-max", "0"],
+        2,
+        "halfcar: invalid value '0' for '--sweep-max <KM/H>': 0: allowed is a speed in km/h, finite and > 0 (see --help)",
+    ),
+    case(
+        "paper-sweep-inverted",
+        "paper: sweep top below its step",
+        &["paper", "--sweep-max", "10", "--sweep-step", "20"],
+        2,
+        "halfcar: --sweep-max 10: allowed is >= --sweep-step 20",
+    ),
+    case(
+        "paper-sweep-points",
+        "paper: a sweep of too many speeds",
+        &["paper", "--sweep-step", "1e-300"],
+        2,
+        "halfcar: --sweep-max 120 with --sweep-step 1e-300: 1.2e302 sweep speeds, allowed is at most 10000",
+    ),
+    case(
+        "paper-out-dot",
+        "paper: output folder `.`",
+        &["paper", "--out", "."],
+        2,
+        "halfcar: cannot write .: allowed is a folder name (not `.`, `..` or `/`)",
+    ),
+    case(
+        "paper-out-file",
+        "paper: output folder is a file",
+        &["paper", "--out", "good.toml"],
+        2,
+        "halfcar: cannot write good.toml: it is a file: allowed is a folder",
+    ),
+    case(
+        "modes-format",
+        "modes: unknown format",
+        &["modes", "--format", "csv"],
+        2,
+        "halfcar: invalid value 'csv' for '--format <FORMAT>': allowed is one of md, json (see --help)",
+    ),
+    case(
+        "modes-vehicle",
+        "modes: unknown preset",
+        &["modes", "--vehicle", "10x10"],
+        2,
+        "halfcar: --vehicle `10x10`: allowed is 4x4, 6x6, 8x8 or a path to a .toml vehicle file",
+    ),
+    case(
+        "frf-points-one",
+        "frf: fewer than 2 frequencies",
+        &["frf", "--points", "1"],
+        2,
+        "halfcar: invalid value '1' for '--points <N>': 1: allowed is an integer from 2 to 100000 (see --help)",
+    ),
+    case(
+        "frf-points-many",
+        "frf: too many frequencies",
+        &["frf", "--points", "100001"],
+        2,
+        "halfcar: invalid value '100001' for '--points <N>': 100001: allowed is an integer from 2 to 100000 (see --help)",
+    ),
+    case(
+        "frf-band-inverted",
+        "frf: f-max below f-min",
+        &["frf", "--f-min", "10", "--f-max", "1"],
+        2,
+        "halfcar: --f-max = 1: allowed range is finite and > f-min (10 Hz)",
+    ),
+    case(
+        "frf-f-min-zero",
+        "frf: f-min zero",
+        &["frf", "--f-min", "0"],
+        2,
+        "halfcar: invalid value '0' for '--f-min <HZ>': 0: allowed is a frequency in Hz, finite and > 0 (see --help)",
+    ),
+    case(
+        "frf-f-max-inf",
+        "frf: f-max not finite",
+        &["frf", "--f-max", "inf"],
+        2,
+        "halfcar: invalid value 'inf' for '--f-max <HZ>': inf: allowed is a frequency in Hz, finite and > 0 (see --help)",
+    ),
+    case(
+        "frf-plot-kind",
+        "frf: plot of an unknown kind",
+        &["frf", "--plot", "p.pdf"],
+        2,
+        "halfcar: --plot p.pdf: allowed is a file name ending in .svg or .png",
+    ),
+    case(
+        "optimise-box-inverted",
+        "optimise: c-min above c-max",
+        &["optimise", "--c-min", "9e4"],
+        2,
+        "halfcar: --c-min = 90000: allowed is < c-max = 80000 N·s/m",
+    ),
+    case(
+        "optimise-c-min-negative",
+        "optimise: negative c-min",
+        &["optimise", "--c-min", "-1"],
+        2,
+        "halfcar: --c-min = -1: allowed is finite and >= 0 N·s/m",
+    ),
+    case(
+        "optimise-starts-zero",
+        "optimise: no starts",
+        &["optimise", "--starts", "0"],
+        2,
+        "halfcar: --starts = 0: allowed is 1 to 1000",
+    ),
+    case(
+        "optimise-starts-many",
+        "optimise: too many starts",
+        &["optimise", "--starts", "1000000"],
+        2,
+        "halfcar: --starts = 1000000: allowed is 1 to 1000",
+    ),
+    case(
+        "optimise-iterations-zero",
+        "optimise: no iterations",
+        &["optimise", "--max-iterations", "0"],
+        2,
+        "halfcar: --max-iterations = 0: allowed is 1 to 10000",
+    ),
+    case(
+        "optimise-objective",
+        "optimise: unknown objective",
+        &["optimise", "--objective", "x"],
+        2,
+        "halfcar: invalid value 'x' for '--objective <SPEC>': x: allowed is bounce, pitch, accel, or a list like bounce=1,pitch=10 (see --help)",
+    ),
+    case(
+        "optimise-weight",
+        "optimise: negative weight",
+        &["optimise", "--objective", "bounce=-1"],
+        2,
+        "halfcar: invalid value 'bounce=-1' for '--objective <SPEC>': bounce=-1: allowed is each of bounce, pitch, accel at most once, weights finite and > 0 (see --help)",
+    ),
+    case(
+        "optimise-groups-length",
+        "optimise: groups of the wrong length",
+        &["optimise", "--groups", "1"],
+        2,
+        "halfcar: --groups = 1: allowed is one label per axle (4); 0 keeps an axle fixed",
+    ),
+    case(
+        "optimise-speeds-zero",
+        "optimise: a speed zero in the list",
+        &["optimise", "--speeds", "0,10"],
+        2,
+        "halfcar: --speeds: 0: allowed is a speed in km/h, finite and > 0",
+    ),
+    case(
+        "optimise-speed-and-speeds",
+        "optimise: both --speed and --speeds",
+        &["optimise", "--speed", "40", "--speeds", "10,20"],
+        2,
+        "halfcar: the argument '--speed <KM/H>' cannot be used with '--speeds <KM/H,..>' (see --help)",
+    ),
+    case(
+        "optimise-t-end-short",
+        "optimise: run ending before the rear wheel meets the step",
+        &["optimise", "--t-end", "1"],
+        2,
+        "halfcar: --t-end = 1: allowed is finite and past the step at 1 s by more than dt",
+    ),
+    case(
+        "optimise-dt-unstable",
+        "optimise: RK4 step above the stability limit at a box corner",
+        &["optimise", "--dt", "0.05"],
+        2,
+        "halfcar: --dt = 0.05: allowed is <= 3.3876e-2 s, the RK4 stability limit with the optimised dampers at c-min = 5000 N·s/m",
+    ),
+    case(
+        "optimise-infeasible",
+        "optimise: a travel limit no damping meets (exit 1, report still written)",
+        &[
+            "optimise",
+            "--max-travel",
+            "0.001",
+            "--t-end",
+            "2",
+            "--max-iterations",
+            "3",
+            "--starts",
+            "1",
+        ],
+        1,
+        "halfcar: infeasible: --max-travel 0.001 m (the best point found reaches 0.06788 m) cannot be met; the report gives the best point found",
+    ),
+    case(
+        "optimise-tyre-below-step",
+        "optimise: a tyre-force limit below Kw·h (exit 1)",
+        &[
+            "optimise",
+            "--max-tyre-force",
+            "1",
+            "--t-end",
+            "2",
+            "--starts",
+            "1",
+        ],
+        1,
+        "halfcar: infeasible: --max-tyre-force 1 N (the best point found reaches 125000 N) cannot be met; the report gives the best point found",
+    ),
+    case(
+        "ride-length-long",
+        "ride: random road too long",
+        &["ride", "--length", "1e7"],
+        2,
+        "halfcar: --road: road length = 10000000: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
+    ),
+    case(
+        "ride-seed",
+        "ride: seed past u64",
+        &["ride", "--seed", "18446744073709551616"],
+        2,
+        "halfcar: invalid value '18446744073709551616' for '--seed <N>': `18446744073709551616` is not a seed; allowed is an integer 0 to 18446744073709551615 (see --help)",
+    ),
+    case(
+        "ride-format",
+        "ride: unknown format",
+        &["ride", "--format", "csv"],
+        2,
+        "halfcar: invalid value 'csv' for '--format <FORMAT>': allowed is one of md, json (see --help)",
+    ),
+    case(
+        "ride-speed-zero",
+        "ride: speed zero",
+        &["ride", "--speed", "0"],
+        2,
+        "halfcar: invalid value '0' for '--speed <KM/H>': 0: allowed is a speed in km/h, finite and > 0 (see --help)",
+    ),
+    case(
+        "ride-limit-roughness-zero",
+        "ride-limit: a roughness zero",
+        &["ride-limit", "--roughness", "0,1"],
+        2,
+        "halfcar: --roughness: 0: allowed is RMS heights in cm, each > 0",
+    ),
+    case(
+        "ride-limit-roughness-text",
+        "ride-limit: a roughness not a number",
+        &["ride-limit", "--roughness", "1,x"],
+        2,
+        "halfcar: --roughness: `x` is not a number; allowed is a comma-separated list of numbers",
+    ),
+    case(
+        "ride-limit-band",
+        "ride-limit: nmax below nmin",
+        &["ride-limit", "--nmin", "10", "--nmax", "1"],
+        2,
+        "halfcar: --nmax = 1: allowed range is finite and > nmin = 10 cycle/m",
+    ),
+    case(
+        "ride-limit-waviness",
+        "ride-limit: waviness out of range",
+        &["ride-limit", "--w", "1e300"],
+        2,
+        "halfcar: --w = 1e300: allowed range is 0 < w <= 10 (ISO 8608: 2)",
+    ),
+    case(
+        "ride-limit-speeds",
+        "ride-limit: vmax below vmin",
+        &["ride-limit", "--vmin", "30", "--vmax", "20"],
+        2,
+        "halfcar: --vmax 20: allowed is > --vmin (30 km/h)",
+    ),
+    case(
+        "ride-limit-step",
+        "ride-limit: speed step zero",
+        &["ride-limit", "--step", "0"],
+        2,
+        "halfcar: invalid value '0' for '--step <KM/H>': 0: allowed is a finite number > 0 (see --help)",
+    ),
+];
+
+#[test]
+fn every_bad_input_is_refused_with_its_message() {
+    check_cases(CASES);
+}
+
+#[test]
+fn docs_table_lists_every_case() {
+    check_doc_section("errors_commands", &render("errors_commands", CASES));
+}
