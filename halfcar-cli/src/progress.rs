@@ -28,7 +28,8 @@ pub struct Counting<'a, O> {
     pub bar: &'a ProgressBar,
     /// Samples between updates (updates are not free).
     pub chunk: u64,
-    seen: u64,
+    /// Samples left before the next update (a countdown: `seen % chunk` divides per sample).
+    left: u64,
 }
 
 impl<'a, O> Counting<'a, O> {
@@ -38,7 +39,7 @@ impl<'a, O> Counting<'a, O> {
             inner,
             bar,
             chunk: 65_536,
-            seen: 0,
+            left: 65_536,
         }
     }
 }
@@ -46,9 +47,11 @@ impl<'a, O> Counting<'a, O> {
 impl<O: Observer> Observer for Counting<'_, O> {
     fn observe(&mut self, s: &Sample<'_>) {
         self.inner.observe(s);
-        self.seen += 1;
-        if self.seen.is_multiple_of(self.chunk) {
+        if self.left <= 1 {
             self.bar.inc(self.chunk);
+            self.left = self.chunk.max(1);
+        } else {
+            self.left -= 1;
         }
     }
     fn finish(&mut self) {

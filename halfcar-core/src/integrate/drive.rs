@@ -96,26 +96,12 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         observer: &mut O,
     ) -> Result<(), SimError> {
         let state = x.as_ref();
-        // Augmented states (sensitivities) are longer than the model's own: name by index there.
-        let name = |j: usize| {
-            state_names(self.model.axles())
-                .get(j)
-                .cloned()
-                .unwrap_or_else(|| format!("state[{j}]"))
-        };
-        if let Some(j) = state.iter().position(|v| !v.is_finite()) {
-            return Err(SimError::NonFinite {
-                t,
-                component: name(j),
-                value: state[j],
-            });
-        }
-        if let Some(j) = rate.as_ref().iter().position(|v| !v.is_finite()) {
-            return Err(SimError::NonFinite {
-                t,
-                component: format!("d({})/dt", name(j)),
-                value: rate.as_ref()[j],
-            });
+        // One pass without early exit (it vectorises; this runs once per output sample); the
+        // component is looked for only when something is not finite.
+        let all_finite = |v: &[f64]| v.iter().fold(true, |ok, v| ok & v.is_finite());
+        let finite = all_finite(state) & all_finite(rate.as_ref());
+        if !finite {
+            return Err(self.non_finite(t, state, rate.as_ref()));
         }
         observer.observe(&Sample {
             t,
@@ -126,6 +112,31 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             tyre_stiffness: self.model.tyre_stiffness(),
         });
         Ok(())
+    }
+
+    /// The error naming the first non-finite component of `state`, else of `rate`.
+    #[cold]
+    fn non_finite(&self, t: f64, state: &[f64], rate: &[f64]) -> SimError {
+        // Augmented states (sensitivities) are longer than the model's own: name by index there.
+        let name = |j: usize| {
+            state_names(self.model.axles())
+                .get(j)
+                .cloned()
+                .unwrap_or_else(|| format!("state[{j}]"))
+        };
+        if let Some(j) = state.iter().position(|v| !v.is_finite()) {
+            return SimError::NonFinite {
+                t,
+                component: name(j),
+                value: state[j],
+            };
+        }
+        let j = rate.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        SimError::NonFinite {
+            t,
+            component: format!("d({})/dt", name(j)),
+            value: rate[j],
+        }
     }
 
     /// Emits the sample at output time `t` with the road just after `t`.

@@ -74,17 +74,28 @@ impl Sample<'_> {
     pub fn write_row(&self, row: &mut [f64]) {
         let n = self.axles();
         assert_eq!(row.len(), 5 + 4 * n, "one value per channel");
-        row[0] = self.t;
-        row[1] = self.bounce();
-        row[2] = self.pitch();
-        for i in 0..n {
-            row[3 + i] = self.wheel(i);
-            row[3 + n + i] = self.deflection(i);
-            row[3 + 2 * n + i] = self.tyre_force(i);
-            row[3 + 3 * n + i] = self.road[i];
+        // Split once so the per-axle loop runs on equal-length slices, free of index checks
+        // (this runs once per output sample: 10^7 times in a long summary run).
+        let (head, rest) = row.split_at_mut(3);
+        let (zw, rest) = rest.split_at_mut(n);
+        let (defl, rest) = rest.split_at_mut(n);
+        let (ftyre, rest) = rest.split_at_mut(n);
+        let (zr, tail) = rest.split_at_mut(n);
+        let (zb, theta) = (self.bounce(), self.pitch());
+        head.copy_from_slice(&[self.t, zb, theta]);
+        let wheels = &self.state[2..2 + n];
+        zw.copy_from_slice(wheels);
+        zr.copy_from_slice(&self.road[..n]);
+        for (((d, f), (&w, &l)), (&k, &r)) in defl
+            .iter_mut()
+            .zip(ftyre.iter_mut())
+            .zip(wheels.iter().zip(&self.positions[..n]))
+            .zip(self.tyre_stiffness[..n].iter().zip(&self.road[..n]))
+        {
+            *d = zb + l * theta - w;
+            *f = k * (r - w);
         }
-        row[3 + 4 * n] = self.bounce_accel();
-        row[4 + 4 * n] = self.pitch_accel();
+        tail.copy_from_slice(&[self.bounce_accel(), self.pitch_accel()]);
     }
 }
 
