@@ -276,3 +276,57 @@ fn bad_road_input_is_one_line_exit_2() {
     refused(&["ride-limit", "--roughness", "1,-2"], "--roughness");
     refused(&["ride-limit", "--roughness", "1,x"], "--roughness");
 }
+
+/// A piece a road calls level has one height over its whole stretch (the integrators then
+/// compute it once): checked at many points of every piece of every kind of road.
+#[test]
+fn pieces_called_flat_are_level() {
+    let specs = [
+        "step:h=0.1,x=3",
+        "ramp:h=0.1,length=2,x=3",
+        "bump:h=0.08,length=1.5,x=3",
+        "cosine:h=0.1,length=2,x=3",
+        "pothole:depth=0.1,length=0.8,edge=0.05,x=3",
+        "pothole:depth=0.1,length=0.8,edge=0,x=3",
+        "iso8608:C,length=50,seed=3",
+    ];
+    let mut csv = String::from("x_m,z_m\n0,0\n1,0.02\n2,0.02\n3,-0.01\n");
+    csv.push_str("4,-0.01\n");
+    let sampled = parse_csv(&csv, "level.csv").unwrap();
+    let mut roads: Vec<Box<dyn Road>> = specs
+        .iter()
+        .map(|s| s.parse::<RoadSpec>().unwrap().build(10.0).unwrap())
+        .collect();
+    roads.push(Box::new(sampled));
+    for road in &roads {
+        let b = road.breakpoints().to_vec();
+        let mut flat_pieces = 0;
+        for piece in 0..=b.len() {
+            if !road.piece_is_flat(piece) {
+                continue;
+            }
+            flat_pieces += 1;
+            let lo = if piece == 0 { b[0] - 5.0 } else { b[piece - 1] };
+            let hi = if piece == b.len() {
+                b[b.len() - 1] + 5.0
+            } else {
+                b[piece]
+            };
+            let z0 = road.piece_height(piece, lo);
+            for k in 0..=50 {
+                let x = lo + (hi - lo) * k as f64 / 50.0;
+                assert_eq!(
+                    road.piece_height(piece, x),
+                    z0,
+                    "{} piece {piece} at {x}",
+                    road.name()
+                );
+            }
+        }
+        assert!(
+            flat_pieces >= 2,
+            "{}: the run-in and run-out are level",
+            road.name()
+        );
+    }
+}

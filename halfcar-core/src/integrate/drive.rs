@@ -17,6 +17,12 @@ pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
     /// RK4 evaluates its two middle stages at one time and ends a step where the next starts, so
     /// half of its road evaluations are repeats.
     road_t: f64,
+    /// Every wheel is on a level piece: `road` then holds for any time until the pieces change.
+    flat: bool,
+    /// The pieces hold for steps ending no later than this (the next breakpoint after the one
+    /// they were found at): between breakpoints no wheel changes piece, so they are not looked
+    /// up again (a binary search per wheel per step on a sampled road).
+    pieces_until: f64,
     breakpoints: Vec<f64>,
     cursor: usize,
     /// Breakpoints closer than this to a step's end are taken as on it.
@@ -33,6 +39,8 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             pieces: model.zero_wheels(),
             road: model.zero_wheels(),
             road_t: f64::NAN,
+            flat: false,
+            pieces_until: f64::NEG_INFINITY,
             model,
             opts,
             cursor: 0,
@@ -63,15 +71,24 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
     /// Fixes the road piece of every wheel for a step from `a` to `b` that crosses no breakpoint.
     #[inline]
     pub fn enter(&mut self, a: f64, b: f64) {
-        if self.exc.pieces_changed(a, b, self.pieces.as_mut()) {
+        if b <= self.pieces_until + self.tol {
+            return;
+        }
+        let next = self.breakpoints.partition_point(|&t| t <= a + self.tol);
+        self.pieces_until = self.breakpoints.get(next).copied().unwrap_or(f64::INFINITY);
+        if self.exc.pieces_changed(a, b, self.pieces.as_mut()) || self.road_t.is_nan() {
             self.road_t = f64::NAN;
+            let road = self.exc.road();
+            self.flat = self.pieces.as_ref().iter().all(|&p| road.piece_is_flat(p));
         }
     }
 
     /// Road heights at `t` on the current pieces, into `self.road`.
     #[inline]
     pub fn road_at(&mut self, t: f64) {
-        if t != self.road_t {
+        // On level pieces the heights found once hold until the pieces change (which sets
+        // `road_t` to NaN).
+        if t != self.road_t && (!self.flat || self.road_t.is_nan()) {
             self.exc
                 .heights(t, self.pieces.as_ref(), self.road.as_mut());
             self.road_t = t;

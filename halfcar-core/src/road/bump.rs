@@ -48,4 +48,7 @@ impl Road for HalfSineBump {
     fn is_piecewise_linear(&self) -> bool {
         false
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        piece != 1
+    }
 }

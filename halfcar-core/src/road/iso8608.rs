@@ -365,6 +365,9 @@ impl Road for Iso8608Road {
     fn is_piecewise_linear(&self) -> bool {
         true
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        self.profile.piece_is_flat(piece)
+    }
 }
 
 #[cfg(test)]

@@ -56,6 +56,13 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     /// Whether the profile is linear between breakpoints (what the exact integrator needs).
     fn is_piecewise_linear(&self) -> bool;
 
+    /// Whether piece `piece` is level (one height over its whole stretch). Integrators then
+    /// compute a wheel's height there once, not at every stage; `false` is always correct.
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        let _ = piece;
+        false
+    }
+
     /// The piece that holds `x`, taking a breakpoint itself with the piece after it.
     fn piece_at(&self, x: f64) -> usize {
         self.breakpoints().partition_point(|&b| b <= x)
@@ -103,6 +110,9 @@ impl<R: Road + ?Sized> Road for &R {
     fn is_piecewise_linear(&self) -> bool {
         (**self).is_piecewise_linear()
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        (**self).piece_is_flat(piece)
+    }
     fn piece_at(&self, x: f64) -> usize {
         (**self).piece_at(x)
     }
@@ -129,6 +139,9 @@ impl<R: Road + ?Sized> Road for Box<R> {
     }
     fn is_piecewise_linear(&self) -> bool {
         (**self).is_piecewise_linear()
+    }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        (**self).piece_is_flat(piece)
     }
     fn piece_at(&self, x: f64) -> usize {
         (**self).piece_at(x)

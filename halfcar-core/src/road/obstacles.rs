@@ -55,6 +55,9 @@ impl Road for CosineBump {
     fn is_piecewise_linear(&self) -> bool {
         false
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        piece != 1
+    }
 }
 
 /// A pothole `depth` m deep and `length` m long from `x0` m, its walls sloping over `edge` m
@@ -133,5 +136,9 @@ impl Road for Pothole {
     }
     fn is_piecewise_linear(&self) -> bool {
         true
+    }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        let last = self.at.len();
+        self.edge == 0.0 || piece == 0 || piece >= last || (piece != 1 && piece != last - 1)
     }
 }

@@ -48,4 +48,7 @@ impl Road for Ramp {
     fn is_piecewise_linear(&self) -> bool {
         true
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        piece != 1
+    }
 }

@@ -87,4 +87,8 @@ impl Road for Sampled {
     fn is_piecewise_linear(&self) -> bool {
         true
     }
+    fn piece_is_flat(&self, piece: usize) -> bool {
+        let n = self.x.len();
+        piece == 0 || piece >= n || self.z[piece - 1] == self.z[piece]
+    }
 }

@@ -38,4 +38,7 @@ impl Road for Step {
     fn is_piecewise_linear(&self) -> bool {
         true
     }
+    fn piece_is_flat(&self, _piece: usize) -> bool {
+        true
+    }
 }
