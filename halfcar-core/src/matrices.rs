@@ -133,9 +133,10 @@ impl SystemMatrices {
         let Some(eigenvalues) = self.eigenvalues() else {
             return self.rk4_stability_bound();
         };
+        // A conjugate pair has one limit: the region is symmetric about the real axis.
         eigenvalues
             .into_iter()
-            .filter(|l| l.norm() > 0.0)
+            .filter(|l| l.norm() > 0.0 && l.im >= 0.0)
             .map(|l| rk4_ray_limit(l / l.norm()) / l.norm())
             .fold(f64::INFINITY, f64::min)
     }
@@ -172,19 +173,26 @@ impl SystemMatrices {
 /// Distance r along the unit direction `d` at which `|R(r d)|` first exceeds 1 for RK4's
 /// amplification factor R; infinite never happens for a left-half-plane or imaginary direction.
 fn rk4_ray_limit(d: Complex<f64>) -> f64 {
-    let amp = |r: f64| {
+    ray_limit_scanned(d, 1e-2)
+}
+
+/// [`rk4_ray_limit`] with the scan step as a parameter (the tests check a coarse scan against a
+/// fine one). `|R|²` rather than `|R|`: no square root (`hypot`) in the loop, which every
+/// validation of a run pays.
+fn ray_limit_scanned(d: Complex<f64>, step: f64) -> f64 {
+    let outside = |r: f64| {
         let z = d * r;
-        (Complex::new(1.0, 0.0) + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0).norm()
+        let amp = Complex::new(1.0, 0.0) + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)));
+        amp.norm_sqr() > 1.0 + 2e-15
     };
     // Near the imaginary axis |R| dips below 1 at once; scan for the first exit, then bisect.
-    let step = 1e-3;
     let mut r = step;
     while r < 4.0 {
-        if amp(r) > 1.0 + 1e-15 {
+        if outside(r) {
             let (mut lo, mut hi) = (r - step, r);
             for _ in 0..60 {
                 let mid = 0.5 * (lo + hi);
-                if amp(mid) > 1.0 + 1e-15 {
+                if outside(mid) {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -211,6 +219,19 @@ mod tests {
             bound > 0.05 * exact,
             "bound {bound} too pessimistic against {exact}"
         );
+    }
+
+    #[test]
+    fn the_coarse_scan_finds_the_first_exit_of_a_fine_one() {
+        for k in 0..=2000 {
+            let angle = core::f64::consts::FRAC_PI_2 * (1.0 + k as f64 / 2000.0);
+            let d = Complex::from_polar(1.0, angle);
+            let (coarse, fine) = (rk4_ray_limit(d), ray_limit_scanned(d, 1e-4));
+            assert!(
+                (coarse - fine).abs() < 1e-12,
+                "angle {angle}: {coarse} vs {fine}"
+            );
+        }
     }
 
     #[test]
