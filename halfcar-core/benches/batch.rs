@@ -10,7 +10,7 @@ mod common;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use halfcar_core::batch::{LaneModel, Scenario, simulate_lanes};
+use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, simulate_lanes};
 use halfcar_core::road::Step;
 use halfcar_core::{Model, SimOptions, simulate};
 use rayon::prelude::*;
@@ -52,7 +52,23 @@ fn one_at_a_time(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
         .collect()
 }
 
+/// `L` runs in lanes, their peaks kept in lanes ([`LanePeaks`]).
 fn lanes<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
+    let scenarios = core::array::from_fn(|j| Scenario {
+        model: &chunk[j].0,
+        road: &chunk[j].1,
+        speed: chunk[j].2,
+    });
+    let mut peaks = LanePeaks::<L>::default();
+    simulate_lanes(scenarios, &opts(), &mut peaks).unwrap();
+    core::array::from_fn(|j| common::Peaks {
+        bounce: peaks.max_bounce.0[j],
+        pitch: peaks.max_abs_pitch.0[j],
+    })
+}
+
+/// `L` runs in lanes, each lane's samples handed to its own scalar observer (transposed).
+fn lanes_transposed<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
     let scenarios = core::array::from_fn(|j| Scenario {
         model: &chunk[j].0,
         road: &chunk[j].1,
@@ -92,6 +108,15 @@ fn bench(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("lanes", 8), |b| {
         b.iter_custom(|n| common::cpu(n, || batched::<8>(&runs)))
     });
+    g.bench_function(BenchmarkId::new("lanes_transposed", 4), |b| {
+        b.iter_custom(|n| {
+            common::cpu(n, || {
+                runs.chunks_exact(4)
+                    .flat_map(lanes_transposed::<_, 4>)
+                    .collect::<Vec<_>>()
+            })
+        })
+    });
     g.bench_function("one_at_a_time_rayon", |b| {
         b.iter(|| {
             runs.par_iter()
@@ -110,6 +135,7 @@ fn bench(c: &mut Criterion) {
     // lanes' breakpoints differ).
     let (one, four) = (one_at_a_time(&runs), batched::<4>(&runs));
     for (a, b) in one.iter().zip(&four) {
+        // Peaks is max |bounce|, LanePeaks the signed max: the same after a 0.1 m step up.
         assert!((a.bounce - b.bounce).abs() < 1e-9 && (a.pitch - b.pitch).abs() < 1e-9);
     }
     let _ = runs[0].0.axles();

@@ -56,6 +56,21 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
+/// `lanes` as one slice of `f64`, lane values of a component side by side.
+#[inline(always)]
+fn flat<const L: usize>(lanes: &[Lanes<L>]) -> &[f64] {
+    // SAFETY: `Lanes<L>` is `repr(transparent)` over `[f64; L]`, so a slice of `n` of them is
+    // `n * L` contiguous, aligned, initialised `f64`s borrowed for the same lifetime.
+    unsafe { core::slice::from_raw_parts(lanes.as_ptr().cast::<f64>(), lanes.len() * L) }
+}
+
+/// As [`flat`], mutably.
+#[inline(always)]
+fn flat_mut<const L: usize>(lanes: &mut [Lanes<L>]) -> &mut [f64] {
+    // SAFETY: as in `flat`; the borrow is unique because `lanes` is.
+    unsafe { core::slice::from_raw_parts_mut(lanes.as_mut_ptr().cast::<f64>(), lanes.len() * L) }
+}
+
 impl<const L: usize> Default for Lanes<L> {
     #[inline(always)]
     fn default() -> Self {
@@ -68,29 +83,40 @@ macro_rules! elementwise {
         impl<const L: usize> $trait for Lanes<L> {
             type Output = Self;
             #[inline(always)]
-            fn $method(self, rhs: Self) -> Self {
-                Lanes(core::array::from_fn(|j| self.0[j] $op rhs.0[j]))
+            fn $method(mut self, rhs: Self) -> Self {
+                // An indexed loop over the array in place: `array::from_fn` or `map` build a
+                // new array through a closure, which LLVM left scalar and through the stack.
+                for j in 0..L {
+                    self.0[j] $op rhs.0[j];
+                }
+                self
             }
         }
     };
 }
-elementwise!(Add, add, +);
-elementwise!(Sub, sub, -);
-elementwise!(Mul, mul, *);
+elementwise!(Add, add, +=);
+elementwise!(Sub, sub, -=);
+elementwise!(Mul, mul, *=);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
     #[inline(always)]
-    fn neg(self) -> Self {
-        Lanes(self.0.map(|v| -v))
+    fn neg(mut self) -> Self {
+        for j in 0..L {
+            self.0[j] = -self.0[j];
+        }
+        self
     }
 }
 
 impl<const L: usize> Mul<Lanes<L>> for f64 {
     type Output = Lanes<L>;
     #[inline(always)]
-    fn mul(self, rhs: Lanes<L>) -> Lanes<L> {
-        Lanes(rhs.0.map(|v| self * v))
+    fn mul(self, mut rhs: Lanes<L>) -> Lanes<L> {
+        for j in 0..L {
+            rhs.0[j] *= self;
+        }
+        rhs
     }
 }
 
@@ -160,15 +186,17 @@ impl<M, R: ?Sized> Clone for Scenario<'_, M, R> {
 impl<M, R: ?Sized> Copy for Scenario<'_, M, R> {}
 
 /// Simulates `L` scenarios together with classic RK4 (`opts.method` must be [`Method::Rk4`];
-/// `opts.speed` is ignored for each lane's own) and hands lane `j`'s samples, at `t = k dt`, to
-/// `observers[j]`. Allocates only before the time loop.
+/// `opts.speed` is ignored for each lane's own) and hands the samples, at `t = k dt`, to
+/// `observer`: an array `[O; L]` of ordinary [`Observer`]s (lane `j`'s samples to `O[j]`), or a
+/// [`LaneObserver`] that reads all lanes at once (such as [`LanePeaks`], which keeps them in
+/// SIMD lanes too). Allocates only before the time loop.
 ///
 /// Errors as [`simulate`](crate::simulate) would for the first lane that fails validation, or
 /// the first non-finite state.
-pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: Observer, const L: usize>(
+pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const L: usize>(
     lanes: [Scenario<'_, M, R>; L],
     opts: &SimOptions,
-    observers: &mut [O; L],
+    observer: &mut O,
 ) -> Result<(), SimError> {
     if opts.method != Method::Rk4 {
         return Err(SimError::InvalidOption {
@@ -185,11 +213,121 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: Observer, const L: usiz
         own.validate(lane.model)?;
     }
     let mut run = Batch::new(&lanes, opts);
-    run.rk4(observers)?;
-    for o in observers.iter_mut() {
-        o.finish();
-    }
+    run.rk4(observer)?;
+    observer.finish();
     Ok(())
+}
+
+/// One output time of a batch, every lane at once: `state[i].0[j]` is state component `i` of
+/// lane `j` (see [`crate::model`] for the layout).
+#[derive(Clone, Copy, Debug)]
+pub struct LaneSample<'a, const L: usize> {
+    /// Time, s.
+    pub t: f64,
+    /// State vector, in lanes.
+    pub state: &'a [Lanes<L>],
+    /// Its time derivative (road just after `t`, as [`Sample::rate`]).
+    pub rate: &'a [Lanes<L>],
+    /// Road height under each wheel, m, in lanes.
+    pub road: &'a [Lanes<L>],
+    /// Axle positions, m (one layout for every lane).
+    pub positions: &'a [f64],
+    /// Tyre stiffness per axle of each lane, N/m.
+    pub tyre_stiffness: [&'a [f64]; L],
+}
+
+/// What takes the samples of a batch. `[O; L]` of [`Observer`]s is one (each sees its lane as
+/// a [`Sample`]); an observer that works in lanes itself skips that transposition.
+pub trait LaneObserver<const L: usize> {
+    /// Called once per output time, in order.
+    fn observe_lanes(&mut self, s: &LaneSample<'_, L>);
+    /// Called once after the last sample.
+    fn finish(&mut self) {}
+}
+
+impl<O: Observer, const L: usize> LaneObserver<L> for [O; L] {
+    fn observe_lanes(&mut self, s: &LaneSample<'_, L>) {
+        // Transposes on the stack: a generated layout has at most MAX_AXLES axles.
+        const MAX: usize = crate::model::dofs(crate::model::MAX_AXLES) * 2;
+        let (n, w) = (s.state.len(), s.road.len());
+        let (mut x, mut r, mut z) = ([0.0; MAX], [0.0; MAX], [0.0; MAX]);
+        for (j, observer) in self.iter_mut().enumerate() {
+            for (o, v) in x[..n].iter_mut().zip(s.state) {
+                *o = v.0[j];
+            }
+            for (o, v) in r[..n].iter_mut().zip(s.rate) {
+                *o = v.0[j];
+            }
+            for (o, v) in z[..w].iter_mut().zip(s.road) {
+                *o = v.0[j];
+            }
+            observer.observe(&Sample {
+                t: s.t,
+                state: &x[..n],
+                rate: &r[..n],
+                road: &z[..w],
+                positions: s.positions,
+                tyre_stiffness: s.tyre_stiffness[j],
+            });
+        }
+    }
+    fn finish(&mut self) {
+        for o in self.iter_mut() {
+            o.finish();
+        }
+    }
+}
+
+/// Peak bounce and peak |pitch| of every lane, kept in lanes: what a speed or damping sweep
+/// keeps of each run, without taking the lanes apart.
+///
+/// ```
+/// use halfcar_core::batch::{LanePeaks, Scenario, simulate_lanes};
+/// use halfcar_core::{Paper4x4, SimOptions, road::Step};
+/// let road = Step::new(0.1, 10.0).unwrap();
+/// let car = Paper4x4::paper();
+/// let lanes = [10.0, 20.0].map(|speed| Scenario { model: &car, road: &road, speed });
+/// let mut peaks = LanePeaks::default();
+/// simulate_lanes(lanes, &SimOptions { t_end: 4.0, ..SimOptions::default() }, &mut peaks).unwrap();
+/// assert!(peaks.max_bounce.0.iter().all(|&b| b > 0.1));
+/// assert!(peaks.t_max_abs_pitch.0[1] < peaks.t_max_abs_pitch.0[0]); // the faster lane pitches first
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LanePeaks<const L: usize> {
+    /// Largest bounce, m (signed).
+    pub max_bounce: Lanes<L>,
+    /// Largest |pitch|, rad.
+    pub max_abs_pitch: Lanes<L>,
+    /// Time of the first largest |pitch|, s.
+    pub t_max_abs_pitch: Lanes<L>,
+}
+
+impl<const L: usize> Default for LanePeaks<L> {
+    fn default() -> Self {
+        LanePeaks {
+            max_bounce: Lanes::splat(f64::NEG_INFINITY),
+            max_abs_pitch: Lanes::splat(0.0),
+            t_max_abs_pitch: Lanes::splat(0.0),
+        }
+    }
+}
+
+impl<const L: usize> LaneObserver<L> for LanePeaks<L> {
+    #[inline]
+    fn observe_lanes(&mut self, s: &LaneSample<'_, L>) {
+        let (bounce, pitch) = (s.state[0], s.state[1]);
+        for j in 0..L {
+            self.max_bounce.0[j] = self.max_bounce.0[j].max(bounce.0[j]);
+            let p = pitch.0[j].abs();
+            let newer = p > self.max_abs_pitch.0[j];
+            self.max_abs_pitch.0[j] = if newer { p } else { self.max_abs_pitch.0[j] };
+            self.t_max_abs_pitch.0[j] = if newer {
+                s.t
+            } else {
+                self.t_max_abs_pitch.0[j]
+            };
+        }
+    }
 }
 
 /// The road side of a batch: every lane's excitation, pieces and heights, and the union of
@@ -203,6 +341,10 @@ struct Batch<'a, M: LaneModel, R: Road + ?Sized, const L: usize> {
     road: M::Wheels<Lanes<L>>,
     /// Time the heights in `road` are for, on the current pieces (NaN: none).
     road_t: f64,
+    /// Every wheel of every lane is on a level piece (as `Drive`).
+    flat: bool,
+    /// The pieces hold for steps ending no later than this (as `Drive`).
+    pieces_until: f64,
     breakpoints: Vec<f64>,
     cursor: usize,
     tol: f64,
@@ -233,6 +375,8 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             scalar: model.zero_wheels(),
             road: model.zero_wheels(),
             road_t: f64::NAN,
+            flat: false,
+            pieces_until: f64::NEG_INFINITY,
             breakpoints,
             cursor: 0,
             tol: 1e-9 * opts.dt,
@@ -260,17 +404,26 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
     /// Fixes every lane's road pieces for a step from `a` to `b` that crosses no breakpoint of
     /// any lane; heights already computed stay valid if no piece changed.
     fn enter(&mut self, a: f64, b: f64) {
-        let mut changed = false;
+        if b <= self.pieces_until + self.tol {
+            return;
+        }
+        let next = self.breakpoints.partition_point(|&t| t <= a + self.tol);
+        self.pieces_until = self.breakpoints.get(next).copied().unwrap_or(f64::INFINITY);
+        let mut changed = self.road_t.is_nan();
         for (exc, pieces) in self.exc.iter().zip(self.pieces.iter_mut()) {
             changed |= exc.pieces_changed(a, b, pieces.as_mut());
         }
         if changed {
             self.road_t = f64::NAN;
+            self.flat = self.exc.iter().zip(&self.pieces).all(|(exc, pieces)| {
+                let road = exc.road();
+                pieces.as_ref().iter().all(|&p| road.piece_is_flat(p))
+            });
         }
     }
 
     fn road_at(&mut self, t: f64) {
-        if t == self.road_t {
+        if t == self.road_t || (self.flat && !self.road_t.is_nan()) {
             return;
         }
         for (j, (exc, pieces)) in self.exc.iter().zip(&self.pieces).enumerate() {
@@ -288,49 +441,59 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         M::lane_derivative(&self.coef, x, &self.road, dx);
     }
 
-    /// Hands lane `j` of `x`, `rate` and the current road to `observers[j]`.
-    fn emit<O: Observer>(
+    /// Hands the lanes of `x`, `rate` and the current road to `observer`, after checking that
+    /// every lane is finite.
+    fn emit<O: LaneObserver<L>>(
         &self,
         t: f64,
         x: &M::LaneState<Lanes<L>>,
         rate: &M::LaneState<Lanes<L>>,
-        observers: &mut [O; L],
+        observer: &mut O,
     ) -> Result<(), SimError> {
-        let mut xs = self.models[0].zero_state();
-        let mut rs = self.models[0].zero_state();
-        let mut zs = self.scalar.clone();
-        for (j, observer) in observers.iter_mut().enumerate() {
-            for (o, v) in xs.as_mut().iter_mut().zip(x.as_ref()) {
-                *o = v.0[j];
-            }
-            for (o, v) in rs.as_mut().iter_mut().zip(rate.as_ref()) {
-                *o = v.0[j];
-            }
-            for (o, v) in zs.as_mut().iter_mut().zip(self.road.as_ref()) {
-                *o = v.0[j];
-            }
-            let state = xs.as_ref();
-            if let Some(c) = state.iter().position(|v| !v.is_finite()) {
-                return Err(SimError::NonFinite {
-                    t,
-                    component: state_names(self.models[j].axles())[c].clone(),
-                    value: state[c],
-                });
-            }
-            let model = self.models[j];
-            observer.observe(&Sample {
-                t,
-                state,
-                rate: rs.as_ref(),
-                road: zs.as_ref(),
-                positions: model.positions(),
-                tyre_stiffness: model.tyre_stiffness(),
-            });
+        let all_finite = |v: &[Lanes<L>]| flat(v).iter().fold(true, |ok, c| ok & c.is_finite());
+        if !(all_finite(x.as_ref()) & all_finite(rate.as_ref())) {
+            return Err(self.non_finite(t, x.as_ref(), rate.as_ref()));
         }
+        observer.observe_lanes(&LaneSample {
+            t,
+            state: x.as_ref(),
+            rate: rate.as_ref(),
+            road: self.road.as_ref(),
+            positions: self.models[0].positions(),
+            tyre_stiffness: self.models.map(|m| m.tyre_stiffness()),
+        });
         Ok(())
     }
 
-    fn rk4<O: Observer>(&mut self, observers: &mut [O; L]) -> Result<(), SimError> {
+    /// The error naming the first non-finite component (state, then rate) of the first lane
+    /// that has one.
+    #[cold]
+    fn non_finite(&self, t: f64, x: &[Lanes<L>], rate: &[Lanes<L>]) -> SimError {
+        let names = state_names(self.models[0].axles());
+        for j in 0..L {
+            if let Some(c) = x.iter().position(|v| !v.0[j].is_finite()) {
+                return SimError::NonFinite {
+                    t,
+                    component: names[c].clone(),
+                    value: x[c].0[j],
+                };
+            }
+            if let Some(c) = rate.iter().position(|v| !v.0[j].is_finite()) {
+                return SimError::NonFinite {
+                    t,
+                    component: format!("d({})/dt", names[c]),
+                    value: rate[c].0[j],
+                };
+            }
+        }
+        SimError::NonFinite {
+            t,
+            component: "state".into(),
+            value: f64::NAN,
+        }
+    }
+
+    fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), SimError> {
         let mut x = M::lane_zero::<Lanes<L>>();
         let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (x, x, x, x, x);
         for k in 0..self.steps {
@@ -351,15 +514,16 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
                 axpy::<L>(tmp.as_mut(), x.as_ref(), h, k3.as_ref());
                 self.eval(e, &tmp, &mut k4);
                 let h6 = h / 6.0;
-                for ((((xi, &a1), &a2), &a3), &a4) in x
-                    .as_mut()
+                // Over flat f64 slices: over `Lanes` the vectoriser pairs components, not lanes,
+                // and spends the step shuffling.
+                for ((((xi, &a1), &a2), &a3), &a4) in flat_mut(x.as_mut())
                     .iter_mut()
-                    .zip(k1.as_ref())
-                    .zip(k2.as_ref())
-                    .zip(k3.as_ref())
-                    .zip(k4.as_ref())
+                    .zip(flat(k1.as_ref()))
+                    .zip(flat(k2.as_ref()))
+                    .zip(flat(k3.as_ref()))
+                    .zip(flat(k4.as_ref()))
                 {
-                    *xi = *xi + h6 * (a1 + 2.0 * (a2 + a3) + a4);
+                    *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
                 }
                 if e == b {
                     break;
@@ -378,7 +542,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
 /// `out = x + h k`, lane by lane.
 #[inline(always)]
 fn axpy<const L: usize>(out: &mut [Lanes<L>], x: &[Lanes<L>], h: f64, k: &[Lanes<L>]) {
-    for ((o, &xi), &ki) in out.iter_mut().zip(x).zip(k) {
+    for ((o, &xi), &ki) in flat_mut(out).iter_mut().zip(flat(x)).zip(flat(k)) {
         *o = xi + h * ki;
     }
 }
@@ -450,6 +614,46 @@ mod tests {
             });
         let w = worst(lanes);
         assert!(w < 1e-7, "{w}"); // RK4 at dt = 1e-3 is itself accurate to ~1e-8 here
+    }
+
+    #[test]
+    fn lane_peaks_are_the_peaks_of_each_lanes_samples() {
+        let road = Step::new(0.1, 10.0).unwrap();
+        let cars: [Paper8x8; 4] = core::array::from_fn(|j| {
+            let mut car = Paper8x8::paper();
+            car.set_damping(&[8_000.0 * (j + 1) as f64; 4]).unwrap();
+            car
+        });
+        let lanes: [Scenario<'_, Paper8x8, Step>; 4] = core::array::from_fn(|j| Scenario {
+            model: &cars[j],
+            road: &road,
+            speed: 10.0,
+        });
+        let mut peaks = LanePeaks::default();
+        simulate_lanes(lanes, &opts(), &mut peaks).unwrap();
+        for (j, car) in cars.iter().enumerate() {
+            let r = record(
+                car,
+                &road,
+                &SimOptions {
+                    speed: 10.0,
+                    ..opts()
+                },
+            )
+            .unwrap();
+            let (t, z, p) = (
+                r.column("t").unwrap(),
+                r.column("bounce").unwrap(),
+                r.column("pitch").unwrap(),
+            );
+            let max_bounce = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let k = (0..p.len()).fold(0, |k, i| if p[i].abs() > p[k].abs() { i } else { k });
+            assert_eq!(peaks.max_bounce.0[j], max_bounce);
+            assert_eq!(
+                (peaks.max_abs_pitch.0[j], peaks.t_max_abs_pitch.0[j]),
+                (p[k].abs(), t[k])
+            );
+        }
     }
 
     #[test]
