@@ -11,10 +11,10 @@
 mod errors_support;
 
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::Duration;
 
-use errors_support::{Outcome, assert_clean, halfcar_bin, workspace_root};
+use errors_support::{Outcome, assert_clean, halfcar_bin, run_command, workspace_root};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 
@@ -65,57 +65,12 @@ impl Gen {
 
 /// Runs `halfcar args` in `dir` within 4 GB of address space and a deadline.
 fn run(dir: &Path, args: &[String]) -> Outcome {
-    let bin = halfcar_bin(); // built (once) before the clock starts
-    let start = std::time::Instant::now();
     let mut cmd = Command::new("sh");
     cmd.arg("-c")
         .arg(r#"ulimit -v 4194304 2>/dev/null; exec "$0" "$@""#)
-        .arg(bin)
+        .arg(halfcar_bin())
         .args(args);
-    let child = cmd
-        .current_dir(dir)
-        .env("RUST_BACKTRACE", "1")
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("sh runs");
-    wait(child, start, Duration::from_secs(60))
-}
-
-fn wait(mut child: std::process::Child, start: std::time::Instant, deadline: Duration) -> Outcome {
-    use std::io::Read;
-    let mut out = child.stdout.take().unwrap();
-    let mut err = child.stderr.take().unwrap();
-    let o = std::thread::spawn(move || {
-        let mut v = Vec::new();
-        let _ = out.read_to_end(&mut v);
-        v
-    });
-    let e = std::thread::spawn(move || {
-        let mut v = Vec::new();
-        let _ = err.read_to_end(&mut v);
-        v
-    });
-    let mut timed_out = false;
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if start.elapsed() > deadline {
-            timed_out = true;
-            let _ = child.kill();
-            break child.wait().unwrap();
-        }
-        std::thread::sleep(Duration::from_millis(1));
-    };
-    Outcome {
-        code: status.code(),
-        timed_out,
-        stdout: o.join().unwrap(),
-        stderr: String::from_utf8_lossy(&e.join().unwrap()).into_owned(),
-        elapsed: start.elapsed(),
-    }
+    run_command(cmd, dir, Duration::from_secs(60))
 }
 
 /// A working folder with the files the argument lists name.

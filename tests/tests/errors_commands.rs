@@ -12,6 +12,7 @@ use errors_support::{Case, check_cases, check_doc_section, render};
 /// The 8x8 preset's file, for a case that needs a file where a folder is asked for.
 const GOOD_TOML: &[u8] = include_bytes!("../../vehicles/8x8.toml");
 
+/// [`errors_support::case`] with the 8x8 file beside it.
 const fn case(
     id: &'static str,
     class: &'static str,
@@ -20,13 +21,8 @@ const fn case(
     message: &'static str,
 ) -> Case {
     Case {
-        id,
-        class,
-        args,
         files: &[("good.toml", GOOD_TOML)],
-        shown: "",
-        code,
-        message,
+        ..errors_support::case(id, class, args, code, message)
     }
 }
 

@@ -5,28 +5,10 @@
 
 mod errors_support;
 
-use errors_support::{Case, check_cases, check_doc_section, render};
+use errors_support::{Case, case, check_cases, check_doc_section, render};
 
 /// A 65-axle list: one past the largest layout.
 const AXLES_65: &str = "--axles=32,31,30,29,28,27,26,25,24,23,22,21,20,19,18,17,16,15,14,13,12,11,10,9,8,7,6,5,4,3,2,1,0,-1,-2,-3,-4,-5,-6,-7,-8,-9,-10,-11,-12,-13,-14,-15,-16,-17,-18,-19,-20,-21,-22,-23,-24,-25,-26,-27,-28,-29,-30,-31,-32";
-
-const fn case(
-    id: &'static str,
-    class: &'static str,
-    args: &'static [&'static str],
-    code: i32,
-    message: &'static str,
-) -> Case {
-    Case {
-        id,
-        class,
-        args,
-        files: &[],
-        shown: "",
-        code,
-        message,
-    }
-}
 
 /// The bad flags of `halfcar simulate` (and the layers every command shares: vehicle choice,
 /// roads, output paths, the parser).

@@ -28,10 +28,17 @@ pub struct Outcome {
 /// Runs `halfcar args..` in `cwd` with a deadline; stdin is closed. `RUST_BACKTRACE=1` makes any
 /// panic show its backtrace, which [`assert_clean`] then refuses.
 pub fn run_in(cwd: &Path, args: &[String], deadline: Duration) -> Outcome {
-    let bin = halfcar_bin(); // built (once) before the clock starts
+    let mut cmd = Command::new(halfcar_bin());
+    cmd.args(args);
+    run_command(cmd, cwd, deadline)
+}
+
+/// Runs `cmd` (which runs the binary, directly or through a shell) in `cwd` with a deadline,
+/// stdin closed and `RUST_BACKTRACE=1`; the binary is built before the clock starts.
+pub fn run_command(mut cmd: Command, cwd: &Path, deadline: Duration) -> Outcome {
+    halfcar_bin();
     let start = Instant::now();
-    let mut child = Command::new(bin)
-        .args(args)
+    let mut child = cmd
         .current_dir(cwd)
         .env("RUST_BACKTRACE", "1")
         .stdin(Stdio::null())
@@ -61,7 +68,7 @@ pub fn run_in(cwd: &Path, args: &[String], deadline: Duration) -> Outcome {
             let _ = child.kill();
             break child.wait().expect("wait after kill");
         }
-        std::thread::sleep(Duration::from_millis(2));
+        std::thread::sleep(Duration::from_millis(1));
     };
     Outcome {
         code: status.code(),
@@ -69,6 +76,25 @@ pub fn run_in(cwd: &Path, args: &[String], deadline: Duration) -> Outcome {
         stdout: reader.join().expect("stdout reader"),
         stderr: String::from_utf8_lossy(&err_reader.join().expect("stderr reader")).into_owned(),
         elapsed: start.elapsed(),
+    }
+}
+
+/// A case that needs no files and shows its command line: the common kind.
+pub const fn case(
+    id: &'static str,
+    class: &'static str,
+    args: &'static [&'static str],
+    code: i32,
+    message: &'static str,
+) -> Case {
+    Case {
+        id,
+        class,
+        args,
+        files: &[],
+        shown: "",
+        code,
+        message,
     }
 }
 
