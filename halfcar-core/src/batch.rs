@@ -238,6 +238,27 @@ pub struct LaneSample<'a, const L: usize> {
 
 /// What takes the samples of a batch. `[O; L]` of [`Observer`]s is one (each sees its lane as
 /// a [`Sample`]); an observer that works in lanes itself skips that transposition.
+///
+/// ```
+/// use halfcar_core::batch::{LaneObserver, LaneSample, Lanes, Scenario, simulate_lanes};
+/// use halfcar_core::{Paper4x4, SimOptions, road::Step};
+/// /// The mean bounce of each lane.
+/// #[derive(Default)]
+/// struct MeanBounce { sum: Lanes<2>, n: usize }
+/// impl LaneObserver<2> for MeanBounce {
+///     fn observe_lanes(&mut self, s: &LaneSample<'_, 2>) {
+///         self.sum = self.sum + s.state[0];
+///         self.n += 1;
+///     }
+/// }
+/// let road = Step::new(0.1, 5.0).unwrap();
+/// let car = Paper4x4::paper();
+/// let lanes = [10.0, 20.0].map(|speed| Scenario { model: &car, road: &road, speed });
+/// let mut mean = MeanBounce::default();
+/// simulate_lanes(lanes, &SimOptions { t_end: 10.0, ..SimOptions::default() }, &mut mean).unwrap();
+/// assert_eq!(mean.n, 10_001);
+/// assert!(mean.sum.0[1] > mean.sum.0[0]); // the faster lane is on the step longer
+/// ```
 pub trait LaneObserver<const L: usize> {
     /// Called once per output time, in order.
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>);

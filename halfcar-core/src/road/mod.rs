@@ -58,6 +58,12 @@ pub trait Road: Send + Sync + core::fmt::Debug {
 
     /// Whether piece `piece` is level (one height over its whole stretch). Integrators then
     /// compute a wheel's height there once, not at every stage; `false` is always correct.
+    ///
+    /// ```
+    /// use halfcar_core::road::{Ramp, Road};
+    /// let ramp = Ramp::new(0.1, 2.0, 5.0).unwrap(); // 0.1 m over 2 m from x = 5 m
+    /// assert!(ramp.piece_is_flat(0) && !ramp.piece_is_flat(1) && ramp.piece_is_flat(2));
+    /// ```
     fn piece_is_flat(&self, piece: usize) -> bool {
         let _ = piece;
         false

@@ -9,6 +9,14 @@ use serde::Serialize;
 use super::OptimiseError;
 
 /// The most starting points a run takes.
+///
+/// ```
+/// use halfcar_modal::optimise::{MAX_STARTS, Settings};
+/// let too_many = Settings { starts: MAX_STARTS + 1, ..Settings::default() };
+/// let car = halfcar_core::Paper4x4::paper();
+/// let e = halfcar_modal::optimise::optimise(&car, &too_many).unwrap_err();
+/// assert_eq!(e.to_string(), "starts = 1001: allowed is 1 to 1000");
+/// ```
 pub const MAX_STARTS: usize = 1000;
 /// The most QP iterations a start takes.
 pub const MAX_ITERATIONS: usize = 10_000;

@@ -219,7 +219,7 @@ impl Report {
     /// let car = halfcar_core::Paper4x4::paper();
     /// let s = Settings { t_end: 4.0, dt: 2e-3, starts: 1, max_accel: Some(1.0), ..Default::default() };
     /// let md = optimise(&car, &s).unwrap().to_markdown();
-    /// assert!(md.contains("**Infeasible: max-accel = 1 cannot be met**"));
+    /// assert!(md.contains("**Infeasible: max-accel = 1 m/s^2 cannot be met**"));
     /// ```
     pub fn to_markdown(&self) -> String {
         let mut md = String::new();
