@@ -10,9 +10,9 @@
 //!            pub struct Apc8x8 { axles: [2.38, 0.79, -0.79, -2.38] } }   // a nameable type
 //! ```
 //!
-//! Pipeline: [`parse`] (grammar into a `Layout` with spans) -> [`validate`] (2..=64 finite,
-//! distinct, strictly decreasing positions) -> [`expand`] (tokens), with the equations held once in
-//! [`equations`] and rendered both to code and to the text of the generated `equations()`. Every
+//! Pipeline: `parse` (grammar into a `Layout` with spans) -> `validate` (2..=64 finite,
+//! distinct, strictly decreasing positions) -> `expand` (tokens), with the equations held once in
+//! `equations` and rendered both to code and to the text of the generated `equations()`. Every
 //! mistake becomes a `compile_error!` at its token, next to a well-typed stand-in model so that no
 //! secondary errors follow.
 

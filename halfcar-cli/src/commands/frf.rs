@@ -20,7 +20,7 @@ use crate::vehicle::VehicleArgs;
 /// wheelbase filtering (frequencies at which the wheels cancel in bounce or in pitch). Each
 /// frequency is one complex solve of (K - ω²M + iωC) X = B e^{-iωτ}, on a log-spaced grid.
 ///
-/// CSV columns: f_hz (Hz), then <channel>_mag and <channel>_phase for each channel, phase in
+/// CSV columns: f_hz (Hz), then CHANNEL_mag and CHANNEL_phase for each channel, phase in
 /// degrees in (-180, 180], relative to the road under the front wheel:
 ///   bounce      hull bounce at the CG, m/m
 ///   pitch       hull pitch (nose up +), rad/m

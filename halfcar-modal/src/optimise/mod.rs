@@ -6,7 +6,7 @@
 //! 1. simulates the current point with the forward sensitivities of
 //!    [`halfcar_core::sensitivity`] (exact derivatives of the sampled response, no finite
 //!    differences),
-//! 2. keeps the samples near the current peaks (the active set, [`peak`]-local maxima of `|y|`),
+//! 2. keeps the samples near the current peaks (the active set, `peak`-local maxima of `|y|`),
 //! 3. solves the epigraph QP `min s + ½ Δcᵀ B Δc` s.t. `±(y_k + g_k·Δc) <= s`, the linearised
 //!    constraints, the box and an ∞-norm trust region (`qp`); `B` starts as `μ I` and learns the
 //!    curvature of the Lagrangian by damped BFGS (`bfgs`) from the multipliers clarabel returns,
