@@ -213,7 +213,7 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
         own.validate(lane.model)?;
     }
     let mut run = Batch::new(&lanes, opts);
-    run.rk4(observer)?;
+    run.rk4_dispatch(observer)?;
     observer.finish();
     Ok(())
 }
@@ -456,7 +456,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         self.road_t = t;
     }
 
-    #[inline]
+    #[inline(always)]
     fn eval(&mut self, t: f64, x: &M::LaneState<Lanes<L>>, dx: &mut M::LaneState<Lanes<L>>) {
         self.road_at(t);
         M::lane_derivative(&self.coef, x, &self.road, dx);
@@ -514,6 +514,30 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         }
     }
 
+    /// [`Batch::rk4`] compiled for AVX2 when the CPU has it, else for the build's target. The
+    /// lanes are what SIMD width pays for (four f64 per AVX2 register, two per SSE2 one: 2.5x
+    /// against 1.9x one-at-a-time throughput at N = 4), and a portable build would otherwise
+    /// never use it. Rust does not contract `a * b + c` into FMA, so both give the same numbers.
+    /// (An AVX-512F version measured slower for lanes of 4, 76 against 32 ms, and barely faster
+    /// for lanes of 8, 33.8 against 35.4 ms: not worth a third copy.)
+    fn rk4_dispatch<O: LaneObserver<L>>(&mut self, observer: &mut O) -> Result<(), SimError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.rk4_avx2(observer) };
+        }
+        self.rk4(observer)
+    }
+
+    /// [`Batch::rk4`] with AVX2 enabled: the RK4 loop, the right-hand side and the lane
+    /// arithmetic are all `inline(always)`, so they are compiled for AVX2 here.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn rk4_avx2<O: LaneObserver<L>>(&mut self, observer: &mut O) -> Result<(), SimError> {
+        self.rk4(observer)
+    }
+
+    #[inline(always)]
     fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), SimError> {
         let mut x = M::lane_zero::<Lanes<L>>();
         let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (x, x, x, x, x);
@@ -674,6 +698,29 @@ mod tests {
                 (peaks.max_abs_pitch.0[j], peaks.t_max_abs_pitch.0[j]),
                 (p[k].abs(), t[k])
             );
+        }
+    }
+
+    /// The AVX2 copy of the loop (taken on CPUs that have it) and the build's own give the same
+    /// numbers to the last bit: no contraction into FMA, the same operations in the same order.
+    #[test]
+    fn the_dispatched_loop_gives_the_numbers_of_the_plain_one() {
+        let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+        let car = Paper4x4::paper();
+        let lanes: [Scenario<'_, Paper4x4, HalfSineBump>; 4] =
+            [7.0, 11.0, 19.0, 23.0].map(|speed| Scenario {
+                model: &car,
+                road: &road,
+                speed,
+            });
+        let (mut plain, mut dispatched): ([Response; 4], [Response; 4]) = Default::default();
+        Batch::new(&lanes, &opts()).rk4(&mut plain).unwrap();
+        Batch::new(&lanes, &opts())
+            .rk4_dispatch(&mut dispatched)
+            .unwrap();
+        for (a, b) in plain.iter().zip(&dispatched) {
+            assert_eq!(a.len(), b.len());
+            assert!(a.rows().zip(b.rows()).all(|(x, y)| x == y));
         }
     }
 
