@@ -521,8 +521,10 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
     /// (An AVX-512F version measured slower for lanes of 4, 76 against 32 ms, and barely faster
     /// for lanes of 8, 33.8 against 35.4 ms: not worth a third copy.)
     fn rk4_dispatch<O: LaneObserver<L>>(&mut self, observer: &mut O) -> Result<(), SimError> {
+        // Two lanes fill an SSE2 register already (and measured slower as AVX2 code: 51 against
+        // 43 ms for the benchmark sweep).
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
+        if L >= 4 && std::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
             return unsafe { self.rk4_avx2(observer) };
         }

@@ -142,13 +142,25 @@ impl SystemMatrices {
     }
 }
 
+/// The radius of the largest left half-disk inside RK4's stability region: the shortest ray
+/// limit over the left half-plane (2.61559 at 122.7°; the test scans 18 001 directions).
+const RK4_HALF_DISK: f64 = 2.6155;
+
 impl SystemMatrices {
-    /// A safe RK4 step from a bound on the spectral radius alone, for the case where no
-    /// eigenvalue solver converges: the shortest ray limit over the left half-plane (where a
-    /// passive model's eigenvalues lie) divided by the bound. The bound is `‖A'‖∞` of `A` in
+    /// A step (s) at which RK4 is surely stable, from a bound on the spectral radius alone: the
+    /// eigenvalues of a passive model lie in the left half-plane within `ρ(A)`, so any `dt`
+    /// with `ρ(A) dt <= 2.6155` is inside the region. The bound is `‖A'‖∞` of `A` in
     /// mass-scaled coordinates with velocities scaled by `σ = √‖K̃‖∞`, which balances the two
-    /// blocks: `ρ(A) <= √‖K̃‖∞ + ‖C̃‖∞` with `K̃ = M^-1/2 K M^-1/2`, `C̃` likewise.
-    fn rk4_stability_bound(&self) -> f64 {
+    /// blocks: `ρ(A) <= √‖K̃‖∞ + ‖C̃‖∞` with `K̃ = M^-1/2 K M^-1/2`, `C̃` likewise. Below
+    /// [`SystemMatrices::rk4_stability_limit`] (1.5-3.6x below it on Table 1 layouts) and much cheaper:
+    /// no eigenvalues.
+    ///
+    /// ```
+    /// use halfcar_core::{Params, SystemMatrices};
+    /// let m = SystemMatrices::assemble(&[2.38, -2.38], &Params::paper(2));
+    /// assert!(m.rk4_stability_bound() < m.rk4_stability_limit());
+    /// ```
+    pub fn rk4_stability_bound(&self) -> f64 {
         let root: Vec<f64> = self.mass.diagonal().iter().map(|m| m.sqrt()).collect();
         let scaled_norm = |x: &DMatrix<f64>| {
             (0..x.nrows())
@@ -160,13 +172,7 @@ impl SystemMatrices {
                 .fold(0.0, f64::max)
         };
         let radius = scaled_norm(&self.stiffness).sqrt() + scaled_norm(&self.damping);
-        let shortest = (0..=180)
-            .map(|k| {
-                let angle = std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 180.0;
-                rk4_ray_limit(Complex::from_polar(1.0, angle))
-            })
-            .fold(f64::INFINITY, f64::min);
-        shortest / radius
+        RK4_HALF_DISK / radius
     }
 }
 
@@ -209,6 +215,20 @@ fn ray_limit_scanned(d: Complex<f64>, step: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_half_disk_is_inside_the_region() {
+        let shortest = (0..=18_000)
+            .map(|k| {
+                let angle = core::f64::consts::FRAC_PI_2 * (1.0 + k as f64 / 9_000.0);
+                ray_limit_scanned(Complex::from_polar(1.0, angle), 1e-3)
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (RK4_HALF_DISK..RK4_HALF_DISK + 1e-3).contains(&shortest),
+            "{shortest}"
+        );
+    }
 
     #[test]
     fn the_norm_bound_is_below_the_eigenvalue_limit() {

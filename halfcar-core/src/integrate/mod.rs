@@ -139,9 +139,14 @@ impl SimOptions {
         }
         check_model(model)?;
         if self.method == Method::Rk4 {
-            let limit = model.matrices().rk4_stability_limit();
-            if self.dt > limit {
-                return Err(SimError::StepAboveStabilityLimit { dt: self.dt, limit });
+            // The norm bound settles the usual case (dt far below the limit) without the
+            // eigenvalues, which cost as much as a short run.
+            let m = model.matrices();
+            if self.dt > m.rk4_stability_bound() {
+                let limit = m.rk4_stability_limit();
+                if self.dt > limit {
+                    return Err(SimError::StepAboveStabilityLimit { dt: self.dt, limit });
+                }
             }
         }
         Ok(())

@@ -184,8 +184,9 @@ fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), Optimis
     for (u, bound, value) in [(0.0, "c-min", s.c_min), (1.0, "c-max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
-        if s.method == Method::Rk4 {
-            let limit = m.matrices().rk4_stability_limit();
+        let matrices = m.matrices();
+        if s.method == Method::Rk4 && s.dt > matrices.rk4_stability_bound() {
+            let limit = matrices.rk4_stability_limit();
             if s.dt > limit {
                 return Err(OptimiseError::InvalidSetting {
                     field: "dt",
