@@ -390,11 +390,14 @@ fn pitch_vanishes_at_high_speed(sweep: &[SweepSeries], limit: &[SweepSeries]) ->
         let peak = s.pitch_peak();
         let (_, flat_to) = s.pitch_plateau();
         let far = series(limit, s.vehicle);
+        // The fixed far speeds may lie inside the sweep (`--sweep-max 300` runs to 300 km/h,
+        // past the first far speed, 240): only those above its last speed continue it.
+        let last_swept = s.points.last().map_or(f64::NEG_INFINITY, |q| q.speed_kmh);
         let tail: Vec<_> = s
             .points
             .iter()
             .filter(|q| q.speed_kmh >= flat_to)
-            .chain(far.points.iter())
+            .chain(far.points.iter().filter(|q| q.speed_kmh > last_swept))
             .collect();
         let rises: Vec<f64> = tail
             .windows(2)
@@ -676,5 +679,57 @@ fn wheel_climbs_visible(cases: &[CaseRun], timescales: &[Timescales]) -> Claim {
             format!("Not for every axle: {}.", list(&failures))
         },
         numbers: Value::Object(numbers),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper::sweep::SweepPoint;
+
+    fn point(speed_kmh: f64, max_abs_pitch: f64) -> SweepPoint {
+        SweepPoint {
+            speed_kmh,
+            max_bounce: 0.0,
+            max_abs_pitch,
+            t_max_abs_pitch: 0.0,
+            wheelbase_delay: 0.0,
+        }
+    }
+
+    /// A pitch peaking at 40 km/h and falling as 1/v after it, at `speeds`.
+    fn falling(speeds: &[f64]) -> Vec<SweepSeries> {
+        PAPER_LAYOUTS
+            .iter()
+            .map(|&vehicle| SweepSeries {
+                vehicle,
+                points: speeds
+                    .iter()
+                    .map(|&v| point(v, if v <= 40.0 { v } else { 1600.0 / v }))
+                    .collect(),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn far_speeds_inside_the_sweep_are_not_a_rise() {
+        let sweep: Vec<f64> = (1..=300).map(f64::from).collect();
+        let c = pitch_vanishes_at_high_speed(
+            &falling(&sweep),
+            &falling(&[240.0, 480.0, 1200.0, 12_000.0]),
+        );
+        assert!(c.holds, "{}", c.finding);
+        assert_eq!(
+            c.numbers["4x4"]["rises_above_peak_speed"],
+            json!(Vec::<f64>::new())
+        );
+    }
+
+    #[test]
+    fn speeds_off_by_rounding_are_found() {
+        let s = &falling(&super::super::sweep::speeds(0.1, 120.0, 0.1))[0];
+        assert!(s.at(60.0).is_some() && s.at(120.0).is_some());
+        let s = &falling(&super::super::sweep::speeds(7.0, 120.0, 7.0))[0];
+        assert!(s.at(60.0).is_none());
     }
 }

@@ -63,9 +63,14 @@ impl SweepSeries {
         (on[0], on[on.len() - 1])
     }
 
-    /// The point at `speed_kmh`, if it was run.
+    /// The point at `speed_kmh`, if it was run: the first point within a relative 1e-9 of it
+    /// (sweep speeds are `from + k * step`, which rounding can put a few ulps off, e.g. 60 km/h
+    /// with a 0.1 km/h step). `None` when the sweep steps past it (60 km/h with a 7 km/h step).
     pub fn at(&self, speed_kmh: f64) -> Option<&SweepPoint> {
-        self.points.iter().find(|p| p.speed_kmh == speed_kmh)
+        let tol = 1e-9 * speed_kmh.abs().max(1.0);
+        self.points
+            .iter()
+            .find(|p| (p.speed_kmh - speed_kmh).abs() <= tol)
     }
 }
 
