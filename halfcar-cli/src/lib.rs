@@ -92,3 +92,45 @@ pub fn main() {
         std::process::exit(e.exit_code());
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::Parser;
+
+    /// Negative numbers in any spelling reach our parsers (and their "allowed is" message), not
+    /// clap's "unexpected argument".
+    #[test]
+    fn negative_numbers_reach_the_value_parsers() {
+        let flags = [
+            ("frf", &["--speed", "--f-min", "--f-max", "--points"][..]),
+            ("ride", &["--speed", "--length", "--dt"]),
+            (
+                "ride-limit",
+                &[
+                    "--limit", "--w", "--nmin", "--nmax", "--vmin", "--vmax", "--step",
+                ],
+            ),
+            ("paper", &["--dt", "--sweep-max", "--sweep-step"]),
+        ];
+        for (command, flags) in flags {
+            for flag in flags {
+                for value in ["-1e-1", "-.5", "-1"] {
+                    let e = Cli::try_parse_from(["halfcar", command, flag, value])
+                        .err()
+                        .unwrap_or_else(|| panic!("{command} {flag} {value} parsed"));
+                    let text = e.render().to_string();
+                    assert!(
+                        text.contains("allowed is"),
+                        "{command} {flag} {value}: {text}"
+                    );
+                }
+            }
+        }
+        for command in ["ride", "ride-limit"] {
+            for value in ["-1e-1", "-.5"] {
+                assert!(Cli::try_parse_from(["halfcar", command, "--seat", value]).is_ok());
+            }
+        }
+    }
+}

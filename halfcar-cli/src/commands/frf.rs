@@ -40,16 +40,16 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
-    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
     /// Lowest frequency of the grid, Hz (> 0).
-    #[arg(long, value_name = "HZ", default_value = "0.1", value_parser = hertz, allow_negative_numbers = true)]
+    #[arg(long, value_name = "HZ", default_value = "0.1", value_parser = hertz, allow_hyphen_values = true)]
     pub f_min: f64,
     /// Highest frequency of the grid, Hz (> --f-min).
-    #[arg(long, value_name = "HZ", default_value = "50", value_parser = hertz, allow_negative_numbers = true)]
+    #[arg(long, value_name = "HZ", default_value = "50", value_parser = hertz, allow_hyphen_values = true)]
     pub f_max: f64,
     /// Number of log-spaced frequencies, 2 to 100000.
-    #[arg(long, value_name = "N", default_value = "400", value_parser = points, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value = "400", value_parser = points, allow_hyphen_values = true)]
     pub points: usize,
     /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]

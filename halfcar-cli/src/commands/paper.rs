@@ -31,13 +31,13 @@ pub struct Args {
     #[arg(long, short, value_name = "DIR", default_value = "paper-output")]
     pub out: PathBuf,
     /// RK4 step in s (the paper's runs: 1e-3).
-    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = super::seconds, allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = super::seconds, allow_hyphen_values = true)]
     pub dt: f64,
     /// Highest speed of the sweep, km/h.
-    #[arg(long, value_name = "KM/H", default_value = "120", value_parser = speed_kmh, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "120", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub sweep_max: f64,
     /// Speed step of the sweep, km/h (the sweep starts at this speed).
-    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = speed_kmh, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub sweep_step: f64,
     /// Write the figures as SVG only (no PNG).
     #[arg(long)]

@@ -46,22 +46,22 @@ pub struct Args {
     #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road)]
     pub road: RoadSpec,
     /// Speed in km/h (> 0).
-    #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
     /// Distance driven, m (> 0). A random road is generated this long [default: the spec's
     /// length=, else 2000]; on an obstacle the run lasts until 5 s after the rear wheel has passed
     /// it unless this is given.
-    #[arg(long, value_name = "M", value_parser = length, allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", value_parser = length, allow_hyphen_values = true)]
     pub length: Option<f64>,
     /// Seed of a random road (an integer; the same seed gives the same road) [default: the
     /// spec's seed=, else 1].
     #[arg(long, value_name = "N", value_parser = seed)]
     pub seed: Option<u64>,
     /// Seat position, m ahead of the centre of gravity (negative: behind).
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
     pub seat: f64,
     /// Output step in s (and the RK4 step), <= 0.002 s: the weightings reach 80 Hz.
-    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
     /// Integrator: rk4, dopri5, or exact (roads linear between samples: random, step, ramp,
     /// pothole, csv).

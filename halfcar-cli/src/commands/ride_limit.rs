@@ -45,28 +45,28 @@ pub struct Args {
     )]
     pub roughness: String,
     /// Seat position, m ahead of the centre of gravity.
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
     pub seat: f64,
     /// Absorbed-power limit, W.
-    #[arg(long, value_name = "W", default_value = "6", value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", default_value = "6", value_parser = positive, allow_hyphen_values = true)]
     pub limit: f64,
     /// Waviness w of the terrain PSD.
-    #[arg(long, value_name = "W", default_value = "2", value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "W", default_value = "2", value_parser = positive, allow_hyphen_values = true)]
     pub w: f64,
     /// Lowest spatial frequency of the terrain, cycle/m.
-    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.0, value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.0, value_parser = positive, allow_hyphen_values = true)]
     pub nmin: f64,
     /// Highest spatial frequency of the terrain, cycle/m.
-    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.1, value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "C/M", default_value_t = DEFAULT_BAND.1, value_parser = positive, allow_hyphen_values = true)]
     pub nmax: f64,
     /// Lowest speed of the sweep, km/h.
-    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_hyphen_values = true)]
     pub vmin: f64,
     /// Highest speed of the sweep, km/h.
-    #[arg(long, value_name = "KM/H", default_value = "150", value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "150", value_parser = positive, allow_hyphen_values = true)]
     pub vmax: f64,
     /// Step of the sweep, km/h.
-    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// Report format.
     #[arg(long, value_parser = crate::error::OneOf::<Format>::new(), default_value = "md")]
