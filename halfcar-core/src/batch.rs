@@ -31,6 +31,7 @@ use core::ops::{Add, Mul, Neg, Sub};
 
 use crate::error::SimError;
 pub use crate::fixed::Coefficients;
+use crate::integrate::drive::{HeightCache, Stretches};
 use crate::integrate::{Method, SimOptions};
 use crate::model::{Model, state_names};
 use crate::response::{Observer, Sample};
@@ -360,15 +361,8 @@ struct Batch<'a, M: LaneModel, R: Road + ?Sized, const L: usize> {
     pieces: [M::Wheels<usize>; L],
     scalar: M::Wheels<f64>,
     road: M::Wheels<Lanes<L>>,
-    /// Time the heights in `road` are for, on the current pieces (NaN: none).
-    road_t: f64,
-    /// Every wheel of every lane is on a level piece (as `Drive`).
-    flat: bool,
-    /// The pieces hold for steps ending no later than this (as `Drive`).
-    pieces_until: f64,
-    breakpoints: Vec<f64>,
-    cursor: usize,
-    tol: f64,
+    heights: HeightCache,
+    stretches: Stretches,
     dt: f64,
     steps: usize,
 }
@@ -395,12 +389,8 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             pieces: core::array::from_fn(|_| model.zero_wheels()),
             scalar: model.zero_wheels(),
             road: model.zero_wheels(),
-            road_t: f64::NAN,
-            flat: false,
-            pieces_until: f64::NEG_INFINITY,
-            breakpoints,
-            cursor: 0,
-            tol: 1e-9 * opts.dt,
+            heights: HeightCache::new(),
+            stretches: Stretches::new(breakpoints, opts.dt),
             dt: opts.dt,
             steps,
         }
@@ -410,41 +400,25 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         k as f64 * self.dt
     }
 
-    /// As `Drive::stretch_end`, over the union of the lanes' breakpoints.
-    fn stretch_end(&mut self, s: f64, b: f64) -> f64 {
-        while self.cursor < self.breakpoints.len() && self.breakpoints[self.cursor] <= s + self.tol
-        {
-            self.cursor += 1;
-        }
-        match self.breakpoints.get(self.cursor) {
-            Some(&t) if t < b - self.tol => t,
-            _ => b,
-        }
-    }
-
     /// Fixes every lane's road pieces for a step from `a` to `b` that crosses no breakpoint of
-    /// any lane; heights already computed stay valid if no piece changed.
+    /// any lane (as `Drive::enter`, over the union of the lanes' breakpoints).
+    #[inline(always)]
     fn enter(&mut self, a: f64, b: f64) {
-        if b <= self.pieces_until + self.tol {
-            return;
-        }
-        let next = self.breakpoints.partition_point(|&t| t <= a + self.tol);
-        self.pieces_until = self.breakpoints.get(next).copied().unwrap_or(f64::INFINITY);
-        let mut changed = self.road_t.is_nan();
-        for (exc, pieces) in self.exc.iter().zip(self.pieces.iter_mut()) {
-            changed |= exc.pieces_changed(a, b, pieces.as_mut());
-        }
-        if changed {
-            self.road_t = f64::NAN;
-            self.flat = self.exc.iter().zip(&self.pieces).all(|(exc, pieces)| {
+        if self.stretches.pieces_stale(b) {
+            for (exc, pieces) in self.exc.iter().zip(self.pieces.iter_mut()) {
+                exc.pieces(a, b, pieces.as_mut());
+            }
+            let flat = self.exc.iter().zip(&self.pieces).all(|(exc, pieces)| {
                 let road = exc.road();
                 pieces.as_ref().iter().all(|&p| road.piece_is_flat(p))
             });
+            self.heights.pieces_changed(flat);
         }
     }
 
+    #[inline(always)]
     fn road_at(&mut self, t: f64) {
-        if t == self.road_t || (self.flat && !self.road_t.is_nan()) {
+        if self.heights.holds(t) {
             return;
         }
         for (j, (exc, pieces)) in self.exc.iter().zip(&self.pieces).enumerate() {
@@ -453,7 +427,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
                 z.0[j] = h;
             }
         }
-        self.road_t = t;
+        self.heights.set(t);
     }
 
     #[inline(always)]
@@ -547,7 +521,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             let (a, b) = (self.time(k), self.time(k + 1));
             let mut s = a;
             loop {
-                let e = self.stretch_end(s, b);
+                let e = self.stretches.end(s, b);
                 self.enter(s, e);
                 self.eval(s, &x, &mut k1);
                 if s == a {
@@ -579,7 +553,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             }
         }
         let t = self.time(self.steps);
-        let e = self.stretch_end(t, t + self.dt);
+        let e = self.stretches.end(t, t + self.dt);
         self.enter(t, e);
         self.eval(t, &x, &mut k1);
         self.emit(t, &x, &k1, observers)
@@ -703,10 +677,16 @@ mod tests {
         }
     }
 
-    /// The AVX2 copy of the loop (taken on CPUs that have it) and the build's own give the same
-    /// numbers to the last bit: no contraction into FMA, the same operations in the same order.
+    /// The AVX2 copy of the loop and the build's own give the same numbers to the last bit: no
+    /// contraction into FMA, the same operations in the same order. (On a CPU without AVX2 there
+    /// is no second copy to compare, and the test says so.)
     #[test]
-    fn the_dispatched_loop_gives_the_numbers_of_the_plain_one() {
+    #[cfg(target_arch = "x86_64")]
+    fn the_avx2_loop_gives_the_numbers_of_the_plain_one() {
+        if !std::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
         let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
         let car = Paper4x4::paper();
         let lanes: [Scenario<'_, Paper4x4, HalfSineBump>; 4] =
@@ -715,12 +695,11 @@ mod tests {
                 road: &road,
                 speed,
             });
-        let (mut plain, mut dispatched): ([Response; 4], [Response; 4]) = Default::default();
+        let (mut plain, mut avx2): ([Response; 4], [Response; 4]) = Default::default();
         Batch::new(&lanes, &opts()).rk4(&mut plain).unwrap();
-        Batch::new(&lanes, &opts())
-            .rk4_dispatch(&mut dispatched)
-            .unwrap();
-        for (a, b) in plain.iter().zip(&dispatched) {
+        // SAFETY: the CPU supports AVX2, checked above.
+        unsafe { Batch::new(&lanes, &opts()).rk4_avx2(&mut avx2) }.unwrap();
+        for (a, b) in plain.iter().zip(&avx2) {
             assert_eq!(a.len(), b.len());
             assert!(a.rows().zip(b.rows()).all(|(x, y)| x == y));
         }

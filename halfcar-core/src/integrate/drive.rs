@@ -7,57 +7,36 @@ use crate::model::{Model, state_names};
 use crate::response::{Observer, Sample};
 use crate::road::{Excitation, Road};
 
-pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
-    pub model: &'a M,
-    pub opts: &'a SimOptions,
-    exc: Excitation<'a, R>,
-    pieces: M::Wheels<usize>,
-    pub road: M::Wheels<f64>,
-    /// The time `road` holds the heights for, on the current pieces; NaN when it holds none.
-    /// RK4 evaluates its two middle stages at one time and ends a step where the next starts, so
-    /// half of its road evaluations are repeats.
-    road_t: f64,
-    /// Every wheel is on a level piece: `road` then holds for any time until the pieces change.
-    flat: bool,
-    /// The pieces hold for steps ending no later than this (the next breakpoint after the one
-    /// they were found at): between breakpoints no wheel changes piece, so they are not looked
-    /// up again (a binary search per wheel per step on a sampled road).
-    pieces_until: f64,
+/// The breakpoint times a run must not step across (a wheel meets a kink or a jump of the road),
+/// walked forward once, and how long the road pieces last found stay valid. Shared by [`Drive`]
+/// and the batched lanes.
+#[derive(Debug)]
+pub(crate) struct Stretches {
     breakpoints: Vec<f64>,
     cursor: usize,
     /// Breakpoints closer than this to a step's end are taken as on it.
     tol: f64,
+    /// The pieces hold for steps ending no later than this (the next breakpoint after the one
+    /// they were found at): between breakpoints no wheel changes piece, so they are not looked
+    /// up again (a binary search per wheel per step on a sampled road).
+    pieces_until: f64,
 }
 
-impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
-    pub fn new(model: &'a M, road: &'a R, opts: &'a SimOptions) -> Self {
-        let exc = Excitation::new(road, opts.speed, model.positions());
-        let t_last = opts.steps() as f64 * opts.dt;
-        Drive {
-            breakpoints: exc.breakpoint_times(0.0, t_last + opts.dt),
-            exc,
-            pieces: model.zero_wheels(),
-            road: model.zero_wheels(),
-            road_t: f64::NAN,
-            flat: false,
-            pieces_until: f64::NEG_INFINITY,
-            model,
-            opts,
+impl Stretches {
+    /// Over sorted, distinct `breakpoints` (s), for steps of `dt` s.
+    pub fn new(breakpoints: Vec<f64>, dt: f64) -> Self {
+        Stretches {
+            breakpoints,
             cursor: 0,
-            tol: 1e-9 * opts.dt,
+            tol: 1e-9 * dt,
+            pieces_until: f64::NEG_INFINITY,
         }
-    }
-
-    /// Output time `k`: computed, never accumulated.
-    #[inline]
-    pub fn time(&self, k: usize) -> f64 {
-        k as f64 * self.opts.dt
     }
 
     /// The end of the smooth stretch that starts at `s`, no later than `b`: the first breakpoint
     /// clearly inside `(s, b)`, else `b`. Calls must come with `s` non-decreasing.
-    #[inline]
-    pub fn stretch_end(&mut self, s: f64, b: f64) -> f64 {
+    #[inline(always)]
+    pub fn end(&mut self, s: f64, b: f64) -> f64 {
         while self.cursor < self.breakpoints.len() && self.breakpoints[self.cursor] <= s + self.tol
         {
             self.cursor += 1;
@@ -68,30 +47,118 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         }
     }
 
-    /// Fixes the road piece of every wheel for a step from `a` to `b` that crosses no breakpoint.
+    /// Whether a step ending at `b`, from the `s` of the last [`Stretches::end`] call, needs
+    /// the road pieces looked up again; if it does, they then hold until the next breakpoint.
+    #[inline(always)]
+    pub fn pieces_stale(&mut self, b: f64) -> bool {
+        if b <= self.pieces_until + self.tol {
+            return false;
+        }
+        // `end` has moved the cursor past every breakpoint at or before `s`.
+        self.pieces_until = self
+            .breakpoints
+            .get(self.cursor)
+            .copied()
+            .unwrap_or(f64::INFINITY);
+        true
+    }
+}
+
+/// Which time the road heights held are for. RK4 evaluates its two middle stages at one time
+/// and ends a step where the next starts, so half of its road evaluations are repeats; on level
+/// pieces the heights found once hold until the pieces change.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HeightCache {
+    /// NaN when no heights are held for the current pieces.
+    t: f64,
+    /// Every wheel is on a level piece.
+    flat: bool,
+}
+
+impl HeightCache {
+    pub fn new() -> Self {
+        HeightCache {
+            t: f64::NAN,
+            flat: false,
+        }
+    }
+
+    /// The pieces changed; `flat` says whether they are all level.
+    #[inline(always)]
+    pub fn pieces_changed(&mut self, flat: bool) {
+        self.t = f64::NAN;
+        self.flat = flat;
+    }
+
+    /// Whether the heights held serve at `t`.
+    #[inline(always)]
+    pub fn holds(&self, t: f64) -> bool {
+        t == self.t || (self.flat && !self.t.is_nan())
+    }
+
+    /// The heights held are now those at `t`.
+    #[inline(always)]
+    pub fn set(&mut self, t: f64) {
+        self.t = t;
+    }
+}
+
+pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
+    pub model: &'a M,
+    pub opts: &'a SimOptions,
+    exc: Excitation<'a, R>,
+    pieces: M::Wheels<usize>,
+    pub road: M::Wheels<f64>,
+    heights: HeightCache,
+    stretches: Stretches,
+}
+
+impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
+    pub fn new(model: &'a M, road: &'a R, opts: &'a SimOptions) -> Self {
+        let exc = Excitation::new(road, opts.speed, model.positions());
+        let t_last = opts.steps() as f64 * opts.dt;
+        Drive {
+            stretches: Stretches::new(exc.breakpoint_times(0.0, t_last + opts.dt), opts.dt),
+            exc,
+            pieces: model.zero_wheels(),
+            road: model.zero_wheels(),
+            heights: HeightCache::new(),
+            model,
+            opts,
+        }
+    }
+
+    /// Output time `k`: computed, never accumulated.
+    #[inline]
+    pub fn time(&self, k: usize) -> f64 {
+        k as f64 * self.opts.dt
+    }
+
+    /// [`Stretches::end`].
+    #[inline]
+    pub fn stretch_end(&mut self, s: f64, b: f64) -> f64 {
+        self.stretches.end(s, b)
+    }
+
+    /// Fixes the road piece of every wheel for a step from `a` to `b` that crosses no
+    /// breakpoint; `a` is the `s` of the last [`Drive::stretch_end`] call.
     #[inline]
     pub fn enter(&mut self, a: f64, b: f64) {
-        if b <= self.pieces_until + self.tol {
-            return;
-        }
-        let next = self.breakpoints.partition_point(|&t| t <= a + self.tol);
-        self.pieces_until = self.breakpoints.get(next).copied().unwrap_or(f64::INFINITY);
-        if self.exc.pieces_changed(a, b, self.pieces.as_mut()) || self.road_t.is_nan() {
-            self.road_t = f64::NAN;
+        if self.stretches.pieces_stale(b) {
+            self.exc.pieces(a, b, self.pieces.as_mut());
             let road = self.exc.road();
-            self.flat = self.pieces.as_ref().iter().all(|&p| road.piece_is_flat(p));
+            let flat = self.pieces.as_ref().iter().all(|&p| road.piece_is_flat(p));
+            self.heights.pieces_changed(flat);
         }
     }
 
     /// Road heights at `t` on the current pieces, into `self.road`.
     #[inline]
     pub fn road_at(&mut self, t: f64) {
-        // On level pieces the heights found once hold until the pieces change (which sets
-        // `road_t` to NaN).
-        if t != self.road_t && (!self.flat || self.road_t.is_nan()) {
+        if !self.heights.holds(t) {
             self.exc
                 .heights(t, self.pieces.as_ref(), self.road.as_mut());
-            self.road_t = t;
+            self.heights.set(t);
         }
     }
 

@@ -3,14 +3,15 @@
 //! breakpoint-aware driver and hand their samples to one [`Observer`].
 
 mod dopri5;
-mod drive;
+pub(crate) mod drive;
 mod exact;
 mod rk4;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Num, SimError};
-use crate::model::{Model, state_names};
+use crate::matrices::SystemMatrices;
+use crate::model::{Model, dofs, state_names};
 use crate::response::{Observer, Response};
 use crate::road::Road;
 use drive::Drive;
@@ -137,11 +138,11 @@ impl SimOptions {
                 return Err(bad("atol", self.atol, "finite and > 0"));
             }
         }
-        check_model(model)?;
+        let m = model.matrices();
+        check_matrices(&m, model.axles())?;
         if self.method == Method::Rk4 {
             // The norm bound settles the usual case (dt far below the limit) without the
             // eigenvalues, which cost as much as a short run.
-            let m = model.matrices();
             if self.dt > m.rk4_stability_bound() {
                 let limit = m.rk4_stability_limit();
                 if self.dt > limit {
@@ -166,27 +167,25 @@ impl SimOptions {
 /// assert!(matches!(e, SimError::NonFiniteModel { .. }));
 /// ```
 pub fn check_model<M: Model>(model: &M) -> Result<(), SimError> {
-    let (a, b) = model.matrices().state_space();
-    if let Some((row, column, value)) = first_non_finite(&a).or_else(|| first_non_finite(&b)) {
-        let names = state_names(model.axles());
-        let name = |j: usize| {
-            names
-                .get(j)
-                .cloned()
-                .unwrap_or_else(|| format!("state[{j}]"))
-        };
-        let column = if a.iter().all(|v| v.is_finite()) {
-            format!("zr{}", column + 1)
-        } else {
-            name(column)
-        };
-        return Err(SimError::NonFiniteModel {
-            row: name(row),
-            column,
-            value,
-        });
-    }
-    Ok(())
+    check_matrices(&model.matrices(), model.axles())
+}
+
+/// [`check_model`] on matrices already assembled, of an `axles`-axle model.
+fn check_matrices(m: &SystemMatrices, axles: usize) -> Result<(), SimError> {
+    let (a, b) = m.state_space();
+    let names = || state_names(axles);
+    let (row, column, value) = if let Some((row, column, value)) = first_non_finite(&a) {
+        (row, names()[column].clone(), value)
+    } else if let Some((row, column, value)) = first_non_finite(&b) {
+        (row, format!("zr{}", column + 1), value)
+    } else {
+        return Ok(());
+    };
+    Err(SimError::NonFiniteModel {
+        row: names()[row].clone(),
+        column,
+        value,
+    })
 }
 
 /// The first non-finite entry of `m` in column-major order, as (row, column, value).
@@ -212,8 +211,16 @@ pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
     observer: &mut O,
 ) -> Result<(), SimError> {
     opts.validate(model)?;
-    if opts.method == Method::Exact && !road.is_piecewise_linear() {
-        return Err(SimError::NotPiecewiseLinear { road: road.name() });
+    if opts.method == Method::Exact {
+        if !road.is_piecewise_linear() {
+            return Err(SimError::NotPiecewiseLinear { road: road.name() });
+        }
+        // The exact method steps `[q, q']` with the model's matrices: an augmented state
+        // (sensitivities) has more components than they describe.
+        let (state, matrix) = (model.zero_state().as_ref().len(), 2 * dofs(model.axles()));
+        if state != matrix {
+            return Err(SimError::ExactNeedsStateSpace { matrix, state });
+        }
     }
     let mut drive = Drive::new(model, road, opts);
     match opts.method {

@@ -74,15 +74,8 @@ impl<'r, R: Road + ?Sized> Excitation<'r, R> {
     /// judged at the step's midpoint so that rounding at its ends cannot pick the wrong side.
     #[inline]
     pub fn pieces(&self, a: f64, b: f64, out: &mut [usize]) {
-        self.pieces_changed(a, b, out);
-    }
-
-    /// [`Excitation::pieces`] into `out`, which holds the pieces of the previous step: returns
-    /// whether any wheel changed piece (if none did, heights computed on them still hold).
-    #[inline]
-    pub fn pieces_changed(&self, a: f64, b: f64, out: &mut [usize]) -> bool {
         let mid = 0.5 * (a + b);
-        self.road.pieces_behind(self.speed * mid, &self.lags, out)
+        self.road.pieces_behind(self.speed * mid, &self.lags, out);
     }
 
     /// Heights (m) under each wheel at time `t` (s), each by the formula of its piece in `pieces`.

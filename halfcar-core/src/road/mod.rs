@@ -79,18 +79,14 @@ pub trait Road: Send + Sync + core::fmt::Debug {
         self.piece_height(self.piece_at(x), x)
     }
 
-    /// [`Road::piece_at`] for wheels at `x_i = front - lags[i]` (m), into `out`, which holds
-    /// their previous pieces: returns whether any changed. One call for all wheels, so that
-    /// through `&dyn Road` only this call is dynamic and the loop runs on the concrete type.
+    /// [`Road::piece_at`] for wheels at `x_i = front - lags[i]` (m), into `out`. One call for
+    /// all wheels, so that through `&dyn Road` only this call is dynamic and the loop runs on
+    /// the concrete type.
     #[inline]
-    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
-        let mut changed = false;
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
         for (piece, &lag) in out.iter_mut().zip(lags) {
-            let now = self.piece_at(front - lag);
-            changed |= now != *piece;
-            *piece = now;
+            *piece = self.piece_at(front - lag);
         }
-        changed
     }
 
     /// [`Road::piece_height`] for wheels at `x_i = front - lags[i]` (m) on `pieces`, into `out`:
@@ -103,65 +99,42 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     }
 }
 
-impl<R: Road + ?Sized> Road for &R {
-    fn name(&self) -> String {
-        (**self).name()
-    }
-    fn breakpoints(&self) -> &[f64] {
-        (**self).breakpoints()
-    }
-    fn piece_height(&self, piece: usize, x: f64) -> f64 {
-        (**self).piece_height(piece, x)
-    }
-    fn is_piecewise_linear(&self) -> bool {
-        (**self).is_piecewise_linear()
-    }
-    fn piece_is_flat(&self, piece: usize) -> bool {
-        (**self).piece_is_flat(piece)
-    }
-    fn piece_at(&self, x: f64) -> usize {
-        (**self).piece_at(x)
-    }
-    fn height(&self, x: f64) -> f64 {
-        (**self).height(x)
-    }
-    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
-        (**self).pieces_behind(front, lags, out)
-    }
-    fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
-        (**self).piece_heights_behind(front, lags, pieces, out)
-    }
+/// `Road` for the ways a road is held (`&R`, `Box<R>`): every method forwarded, so that a
+/// concrete road's overrides (say, a cheaper `pieces_behind`) survive the indirection.
+macro_rules! forward_road {
+    ($($holder:ty),*) => {$(
+        impl<R: Road + ?Sized> Road for $holder {
+            fn name(&self) -> String {
+                (**self).name()
+            }
+            fn breakpoints(&self) -> &[f64] {
+                (**self).breakpoints()
+            }
+            fn piece_height(&self, piece: usize, x: f64) -> f64 {
+                (**self).piece_height(piece, x)
+            }
+            fn is_piecewise_linear(&self) -> bool {
+                (**self).is_piecewise_linear()
+            }
+            fn piece_is_flat(&self, piece: usize) -> bool {
+                (**self).piece_is_flat(piece)
+            }
+            fn piece_at(&self, x: f64) -> usize {
+                (**self).piece_at(x)
+            }
+            fn height(&self, x: f64) -> f64 {
+                (**self).height(x)
+            }
+            fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
+                (**self).pieces_behind(front, lags, out)
+            }
+            fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
+                (**self).piece_heights_behind(front, lags, pieces, out)
+            }
+        }
+    )*};
 }
-
-impl<R: Road + ?Sized> Road for Box<R> {
-    fn name(&self) -> String {
-        (**self).name()
-    }
-    fn breakpoints(&self) -> &[f64] {
-        (**self).breakpoints()
-    }
-    fn piece_height(&self, piece: usize, x: f64) -> f64 {
-        (**self).piece_height(piece, x)
-    }
-    fn is_piecewise_linear(&self) -> bool {
-        (**self).is_piecewise_linear()
-    }
-    fn piece_is_flat(&self, piece: usize) -> bool {
-        (**self).piece_is_flat(piece)
-    }
-    fn piece_at(&self, x: f64) -> usize {
-        (**self).piece_at(x)
-    }
-    fn height(&self, x: f64) -> f64 {
-        (**self).height(x)
-    }
-    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) -> bool {
-        (**self).pieces_behind(front, lags, out)
-    }
-    fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
-        (**self).piece_heights_behind(front, lags, pieces, out)
-    }
-}
+forward_road!(&R, Box<R>);
 
 /// A road parameter outside its range, or road text that does not parse.
 ///
