@@ -83,13 +83,6 @@ pub enum GroupError {
     },
 }
 
-/// [`Method::Exact`](crate::Method::Exact) asked of a [`Sensitivity`] model.
-#[derive(Clone, Copy, Debug, thiserror::Error, PartialEq, Eq)]
-#[error(
-    "method exact cannot integrate sensitivities (its transition matrix is built in the [q, q̇] layout of the base model): allowed is rk4 or dopri5"
-)]
-pub struct ExactUnsupported;
-
 /// A model `M` augmented with the sensitivities of its state to `m` damping parameters.
 ///
 /// Parameter `j` is the common damping coefficient (N·s/m) of the axles in `groups()[j]`; the
@@ -107,7 +100,8 @@ pub struct ExactUnsupported;
 /// Integrate it with [`Method::Rk4`](crate::Method::Rk4) or [`Method::Dopri5`](crate::Method::Dopri5).
 /// [`Method::Exact`](crate::Method::Exact) cannot serve it: the exact integrator builds its transition
 /// matrix from `matrices()` in the `[q, q̇]` layout, which no ordering of `[x, s_1 ..]` that keeps
-/// `x` first can match; [`Sensitivity::check_method`] says so as an error.
+/// `x` first can match; [`simulate`](crate::simulate) refuses it with
+/// [`SimError::ExactNeedsStateSpace`](crate::SimError::ExactNeedsStateSpace).
 ///
 /// ```
 /// use halfcar_core::sensitivity::Sensitivity;
@@ -248,25 +242,6 @@ impl<M: Model> Sensitivity<M> {
             }
         }
         self.set_damping(&cb)
-    }
-
-    /// Refuses [`Method::Exact`](crate::Method::Exact), which cannot integrate the augmented state
-    /// (see the type's documentation); accepts the others. Call it before
-    /// [`simulate`](crate::simulate): given this wrapper, the exact integrator would stop on a
-    /// dimension mismatch.
-    ///
-    /// ```
-    /// use halfcar_core::{sensitivity::Sensitivity, Method, RuntimeModel};
-    /// assert!(Sensitivity::<RuntimeModel>::check_method(Method::Rk4).is_ok());
-    /// let e = Sensitivity::<RuntimeModel>::check_method(Method::Exact).unwrap_err();
-    /// assert!(e.to_string().starts_with("method exact cannot integrate sensitivities"));
-    /// ```
-    pub fn check_method(method: crate::Method) -> Result<(), ExactUnsupported> {
-        if method == crate::Method::Exact {
-            Err(ExactUnsupported)
-        } else {
-            Ok(())
-        }
     }
 
     /// The sensitivities of every output of `sample` to parameter `j` (0-based), as a [`Sample`]
@@ -527,10 +502,5 @@ mod tests {
             s.matrices().rk4_stability_limit(),
             car.matrices().rk4_stability_limit()
         );
-    }
-
-    #[test]
-    fn exact_is_refused() {
-        assert!(Sensitivity::<RuntimeModel>::check_method(Method::Exact).is_err());
     }
 }

@@ -44,12 +44,6 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     let (a, b) = model.matrices().state_space();
     let full = Transition::new(&a, &b, d.opts.dt);
     let mut x = model.zero_state();
-    if x.as_ref().len() != a.nrows() {
-        return Err(SimError::ExactNeedsStateSpace {
-            matrix: a.nrows(),
-            state: x.as_ref().len(),
-        });
-    }
     let mut rate = model.zero_state();
     let wheels = model.axles();
     let mut u = DVector::zeros(wheels);
