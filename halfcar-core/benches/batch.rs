@@ -52,15 +52,19 @@ fn one_at_a_time(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
         .collect()
 }
 
-/// `L` runs in lanes, their peaks kept in lanes ([`LanePeaks`]).
-fn lanes<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
-    let scenarios = core::array::from_fn(|j| Scenario {
+/// The first `L` runs of `chunk` as the lanes of one batch.
+fn scenarios<M, const L: usize>(chunk: &[(M, Step, f64)]) -> [Scenario<'_, M, Step>; L] {
+    core::array::from_fn(|j| Scenario {
         model: &chunk[j].0,
         road: &chunk[j].1,
         speed: chunk[j].2,
-    });
+    })
+}
+
+/// `L` runs in lanes, their peaks kept in lanes ([`LanePeaks`]).
+fn lanes<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
     let mut peaks = LanePeaks::<L>::default();
-    simulate_lanes(scenarios, &opts(), &mut peaks).unwrap();
+    simulate_lanes(scenarios(chunk), &opts(), &mut peaks).unwrap();
     core::array::from_fn(|j| common::Peaks {
         bounce: peaks.max_bounce.0[j],
         pitch: peaks.max_abs_pitch.0[j],
@@ -69,13 +73,8 @@ fn lanes<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Pea
 
 /// `L` runs in lanes, each lane's samples handed to its own scalar observer (transposed).
 fn lanes_transposed<M: LaneModel, const L: usize>(chunk: &[(M, Step, f64)]) -> [common::Peaks; L] {
-    let scenarios = core::array::from_fn(|j| Scenario {
-        model: &chunk[j].0,
-        road: &chunk[j].1,
-        speed: chunk[j].2,
-    });
     let mut peaks = [common::Peaks::default(); L];
-    simulate_lanes(scenarios, &opts(), &mut peaks).unwrap();
+    simulate_lanes(scenarios(chunk), &opts(), &mut peaks).unwrap();
     peaks
 }
 
@@ -138,7 +137,6 @@ fn bench(c: &mut Criterion) {
         // Peaks is max |bounce|, LanePeaks the signed max: the same after a 0.1 m step up.
         assert!((a.bounce - b.bounce).abs() < 1e-9 && (a.pitch - b.pitch).abs() < 1e-9);
     }
-    let _ = runs[0].0.axles();
 }
 
 criterion_group!(benches, bench);

@@ -30,9 +30,12 @@ pub struct FixedParams<const N: usize> {
 /// ```
 /// use halfcar_core::{FixedParams, batch::Lanes};
 /// use halfcar_core::batch::Coefficients;
-/// let (a, b) = (FixedParams::<2>::paper(), FixedParams::<2>::paper());
+/// use halfcar_core::Params;
+/// let mut firm = Params::paper(2);
+/// firm.cb = vec![28_000.0, 40_000.0];
+/// let (a, b) = (FixedParams::<2>::paper(), FixedParams::<2>::from_params(&firm).unwrap());
 /// let lanes: Coefficients<Lanes<2>, 2> = Coefficients::gather([a.coefficients(), b.coefficients()]);
-/// assert_eq!(lanes.cb()[1], Lanes([28_000.0; 2]));
+/// assert_eq!(lanes.cb()[1], Lanes([28_000.0, 40_000.0])); // axle 2: lane 0 from a, lane 1 from b
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients<T, const N: usize> {

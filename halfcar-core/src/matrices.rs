@@ -232,13 +232,34 @@ mod tests {
 
     #[test]
     fn the_norm_bound_is_below_the_eigenvalue_limit() {
-        let m = SystemMatrices::assemble(&[2.38, 0.79, -0.79, -2.38], &Params::paper(4));
-        let (exact, bound) = (m.rk4_stability_limit(), m.rk4_stability_bound());
-        assert!(bound > 0.0 && bound < exact, "bound {bound} exact {exact}");
-        assert!(
-            bound > 0.05 * exact,
-            "bound {bound} too pessimistic against {exact}"
-        );
+        // What the bound claims: every eigenvalue within RK4_HALF_DISK / bound of the origin.
+        let layouts: [(&[f64], f64); 4] = [
+            (&[2.38, -2.38], 28_000.0),
+            (&[2.38, 0.79, -0.79, -2.38], 28_000.0),
+            (&[2.38, 0.79, -0.79, -2.38], 5_000.0),
+            (&[3.0, 2.0, 1.0, -1.0, -2.0, -3.0], 80_000.0),
+        ];
+        for (axles, cb) in layouts {
+            let mut p = Params::paper(axles.len());
+            p.cb = vec![cb; axles.len()];
+            let m = SystemMatrices::assemble(axles, &p);
+            let (exact, bound) = (m.rk4_stability_limit(), m.rk4_stability_bound());
+            let radius = m
+                .eigenvalues()
+                .unwrap()
+                .iter()
+                .map(|l| l.norm())
+                .fold(0.0, f64::max);
+            assert!(radius <= RK4_HALF_DISK / bound, "{axles:?}: ρ = {radius}");
+            assert!(
+                bound > 0.0 && bound < exact,
+                "{axles:?}: bound {bound} exact {exact}"
+            );
+            assert!(
+                bound > 0.05 * exact,
+                "{axles:?}: bound {bound} too pessimistic against {exact}"
+            );
+        }
     }
 
     #[test]

@@ -137,7 +137,7 @@ impl RoadPsd {
             });
         }
         Ok(RoadPsd {
-            gd_n0: rms * rms / unit.variance(),
+            gd_n0: rms * rms / variance,
             ..unit
         })
     }
