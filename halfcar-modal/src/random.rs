@@ -7,17 +7,19 @@
 //! the front wheel, each wheel's delay included ([`frequency_response_at`]), a response's PSD is
 //! `|H(f)|² G(f)` and its mean square the integral of that over the road's band. Weighted
 //! accelerations multiply by `|W(f)|²` ([`halfcar_core::ride::WK`], [`halfcar_core::ride::WE`]),
-//! absorbed power by its gain ([`absorbed_power_gain`]).
+//! absorbed power by its gain ([`absorbed_power_gain`](halfcar_core::ride::absorbed_power_gain)).
 
 use core::f64::consts::PI;
 
 use halfcar_core::Model;
-use halfcar_core::ride::{GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_gain, static_loads};
+use halfcar_core::ride::{
+    GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_of_psd, static_loads, trapezoid,
+};
 use halfcar_core::road::RoadPsd;
 use serde::Serialize;
 
 use crate::error::ModalError;
-use crate::frf::frequency_response_at;
+use crate::frf::{FrfOptions, frequency_response_at};
 
 /// What to compute a random response for.
 ///
@@ -121,18 +123,10 @@ pub struct RandomResponse {
     pub rms: RandomRms,
 }
 
-/// `∫ y df` by the trapezoidal rule on the grid `x`.
-fn integral(x: &[f64], y: &[f64]) -> f64 {
-    x.windows(2)
-        .zip(y.windows(2))
-        .map(|(x, y)| 0.5 * (x[1] - x[0]) * (y[0] + y[1]))
-        .sum()
-}
-
 impl RandomResponse {
     /// Mean square of a PSD on this response's grid.
     pub fn mean_square(&self, psd: &[f64]) -> f64 {
-        integral(&self.f_hz, psd)
+        trapezoid(&self.f_hz, psd)
     }
 
     /// The relative standard deviation of the RMS of a record `duration` s long of a Gaussian
@@ -151,7 +145,7 @@ impl RandomResponse {
     pub fn rms_spread(&self, psd: &[f64], duration: f64) -> f64 {
         let ms = self.mean_square(psd);
         let sq: Vec<f64> = psd.iter().map(|g| g * g).collect();
-        0.5 * (integral(&self.f_hz, &sq) / duration).sqrt() / ms
+        0.5 * (trapezoid(&self.f_hz, &sq) / duration).sqrt() / ms
     }
 }
 
@@ -186,14 +180,13 @@ pub fn random_response(
         allowed: e.to_string(),
     })?;
     let (lo, hi) = (road.n_min * v, road.n_max * v);
-    let last = (options.points - 1) as f64;
-    let f_hz: Vec<f64> = (0..options.points)
-        .map(|k| match k {
-            0 => lo,
-            k if k + 1 == options.points => hi,
-            k => lo * (hi / lo).powf(k as f64 / last),
-        })
-        .collect();
+    let f_hz = FrfOptions {
+        speed: v,
+        f_min_hz: lo,
+        f_max_hz: hi,
+        points: options.points,
+    }
+    .grid()?;
     let frf = frequency_response_at(&model.matrices(), model.positions(), v, &f_hz)?;
     let g: Vec<f64> = f_hz.iter().map(|&f| road.temporal(f, v)).collect();
     let psd_of =
@@ -214,9 +207,9 @@ pub fn random_response(
         .collect();
     let weighted = |psd: &[f64], gain: &dyn Fn(f64) -> f64| -> f64 {
         let y: Vec<f64> = psd.iter().zip(&f_hz).map(|(p, &f)| p * gain(f)).collect();
-        integral(&f_hz, &y)
+        trapezoid(&f_hz, &y)
     };
-    let rms = |psd: &[f64]| integral(&f_hz, psd).sqrt();
+    let rms = |psd: &[f64]| trapezoid(&f_hz, psd).sqrt();
     let wk2 = |f: f64| WK.magnitude(f).powi(2);
     let we2 = |f: f64| WE.magnitude(f).powi(2);
     let static_load = static_loads(model.positions(), &model.params(), GRAVITY);
@@ -233,8 +226,8 @@ pub fn random_response(
         accel_seat_wk,
         pitch_accel_we,
         seat_total: (accel_seat_wk.powi(2) + (PITCH_FACTOR * pitch_accel_we).powi(2)).sqrt(),
-        absorbed_power_seat: weighted(&accel_seat, &absorbed_power_gain),
-        absorbed_power_cg: weighted(&accel_cg, &absorbed_power_gain),
+        absorbed_power_seat: absorbed_power_of_psd(&f_hz, &accel_seat),
+        absorbed_power_cg: absorbed_power_of_psd(&f_hz, &accel_cg),
         deflection: deflection.iter().map(|p| rms(p)).collect(),
         tyre_load_ratio: tyre_rms
             .iter()

@@ -95,7 +95,13 @@ pub fn absorbed_power_of_psd(f_hz: &[f64], psd: &[f64]) -> f64 {
     trapezoid(f_hz, &g)
 }
 
-pub(crate) fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
+/// `∫ y dx` by the trapezoidal rule on the increasing grid `x`.
+///
+/// ```
+/// let x = [0.0, 1.0, 3.0];
+/// assert_eq!(halfcar_core::ride::trapezoid(&x, &[0.0, 1.0, 3.0]), 4.5); // ∫₀³ x dx, exact
+/// ```
+pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
     x.windows(2)
         .zip(y.windows(2))
         .map(|(x, y)| 0.5 * (x[1] - x[0]) * (y[0] + y[1]))

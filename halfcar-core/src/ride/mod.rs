@@ -22,7 +22,7 @@ mod record;
 
 pub use absorbed::{
     FT_PER_M, RIDE_LIMIT_W, absorbed_power, absorbed_power_filter, absorbed_power_gain,
-    absorbed_power_of_psd, absorbed_power_response, ride_limited_speed,
+    absorbed_power_of_psd, absorbed_power_response, ride_limited_speed, trapezoid,
 };
 pub use filter::{Biquad, Cascade, Section};
 pub use holding::{AxleHolding, GRAVITY, HoldingStats, static_loads};

@@ -46,9 +46,8 @@ pub use report::{
 };
 pub use solve::Progress;
 
-use halfcar_core::road::Step;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Method, Metrics, Model, SimOptions, simulate};
+use halfcar_core::{Metrics, Model, SimError, simulate};
 
 use multistart::{best, start_points};
 use peak::{Evaluation, Layout, evaluate_damping};
@@ -184,27 +183,16 @@ fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), Optimis
     for (u, bound, value) in [(0.0, "c-min", s.c_min), (1.0, "c-max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
-        let matrices = m.matrices();
-        if s.method == Method::Rk4 && s.dt > matrices.rk4_stability_bound() {
-            let limit = matrices.rk4_stability_limit();
-            if s.dt > limit {
-                return Err(OptimiseError::InvalidSetting {
-                    field: "dt",
-                    value: s.dt.to_string(),
-                    allowed: format!(
-                        "<= {limit:.4e} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m"
-                    ),
-                });
-            }
-        }
-        let opts = SimOptions {
-            speed: problem.speeds[0],
-            t_end: s.t_end,
-            dt: s.dt,
-            method: s.method,
-            ..Default::default()
-        };
-        opts.validate(&m)?;
+        s.sim_options(problem.speeds[0]).validate(&m).map_err(|e| match e {
+            SimError::StepAboveStabilityLimit { dt, limit } => OptimiseError::InvalidSetting {
+                field: "dt",
+                value: dt.to_string(),
+                allowed: format!(
+                    "<= {limit:.4e} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m"
+                ),
+            },
+            e => e.into(),
+        })?;
     }
     Ok(())
 }
@@ -220,16 +208,8 @@ fn peaks<M: Model>(
     let s = &problem.settings;
     let mut m = model.clone();
     m.set_damping(cb)?;
-    let opts = SimOptions {
-        speed,
-        t_end: s.t_end,
-        dt: s.dt,
-        method: s.method,
-        ..Default::default()
-    };
-    let road = Step::new(s.step_height, speed * s.step_time).expect("checked height");
     let mut metrics = Metrics::default();
-    simulate(&m, &road, &opts, &mut metrics)?;
+    simulate(&m, &s.road(speed)?, &s.sim_options(speed), &mut metrics)?;
     let peak = |name: &str| metrics.get(name).map(|c| c.max_abs()).unwrap_or(0.0);
     let worst = |prefix: &str| {
         (1..=model.axles())

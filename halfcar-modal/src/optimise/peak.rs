@@ -1,9 +1,8 @@
 //! Sampled responses with their damping sensitivities, their peaks, and the active set: the
 //! samples near the peaks that the QP linearises.
 
-use halfcar_core::road::Step;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Model, Observer, Sample, SimOptions, simulate};
+use halfcar_core::{Model, Observer, Sample, simulate};
 
 use super::OptimiseError;
 use super::problem::{Limit, Output, Problem};
@@ -167,13 +166,7 @@ pub(crate) fn evaluate_damping<M: Model>(
     model.set_damping(cb)?;
     let s = &problem.settings;
     let run = |v: f64| -> Result<Vec<Series>, OptimiseError> {
-        let opts = SimOptions {
-            speed: v,
-            t_end: s.t_end,
-            dt: s.dt,
-            method: s.method,
-            ..Default::default()
-        };
+        let opts = s.sim_options(v);
         let samples = opts.steps() + 1;
         let m = model.parameters();
         let mut rec = Recorder {
@@ -187,14 +180,7 @@ pub(crate) fn evaluate_damping<M: Model>(
                 layout.quantities.len()
             ],
         };
-        let road = Step::new(s.step_height, v * s.step_time).map_err(|e| {
-            OptimiseError::InvalidSetting {
-                field: "step-height",
-                value: s.step_height.to_string(),
-                allowed: e.to_string(),
-            }
-        })?;
-        simulate(&model, &road, &opts, &mut rec)?;
+        simulate(&model, &s.road(v)?, &opts, &mut rec)?;
         Ok(rec.series)
     };
     // Speeds are independent runs: share them between threads when the starts do not.

@@ -3,7 +3,8 @@
 use core::fmt;
 use core::str::FromStr;
 
-use halfcar_core::{Method, Model, kmh};
+use halfcar_core::road::Step;
+use halfcar_core::{Method, Model, SimOptions, kmh};
 use serde::Serialize;
 
 use super::OptimiseError;
@@ -348,6 +349,43 @@ impl Problem {
 }
 
 impl Settings {
+    /// The options of one run at `speed` m/s: every simulation of the optimisation (and of
+    /// anything drawn from it) is this run.
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::Settings;
+    /// let o = Settings::default().sim_options(10.0);
+    /// assert_eq!((o.speed, o.t_end, o.dt), (10.0, 10.0, 1e-3));
+    /// ```
+    pub fn sim_options(&self, speed: f64) -> SimOptions {
+        SimOptions {
+            speed,
+            t_end: self.t_end,
+            dt: self.dt,
+            method: self.method,
+            ..SimOptions::default()
+        }
+    }
+
+    /// The road of one run at `speed` m/s: the step of `step_height` m that the front wheel
+    /// meets at `step_time` s.
+    ///
+    /// ```
+    /// use halfcar_core::road::Road;
+    /// use halfcar_modal::optimise::Settings;
+    /// let road = Settings::default().road(10.0).unwrap();
+    /// assert_eq!((road.breakpoints(), road.height(20.0)), (&[10.0][..], 0.1));
+    /// ```
+    pub fn road(&self, speed: f64) -> Result<Step, OptimiseError> {
+        Step::new(self.step_height, speed * self.step_time).map_err(|e| {
+            OptimiseError::InvalidSetting {
+                field: "step-height",
+                value: self.step_height.to_string(),
+                allowed: e.to_string(),
+            }
+        })
+    }
+
     /// Checks the settings against `model` and resolves them.
     pub(crate) fn resolve<M: Model>(&self, model: &M) -> Result<Problem, OptimiseError> {
         let bad = |field: &'static str, value: String, allowed: String| {
