@@ -256,6 +256,13 @@ const CASES: &[Case] = &[
         "halfcar: --road: road length = 10000000: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
     ),
     case(
+        "ride-kept-too-many",
+        "ride: record longer than memory holds",
+        &["ride", "--length", "3e5", "--speed", "1"],
+        2,
+        "halfcar: ride keeps every sample in memory: 1079944865 samples x 6 channels = 6.47966919e9 values: allowed is at most 5e7 values (raise --dt, shorten --length or the road, or raise --speed)",
+    ),
+    case(
         "ride-seed",
         "ride: seed past u64",
         &["ride", "--seed", "18446744073709551616"],

@@ -35,6 +35,23 @@ pub fn seconds(text: &str) -> Result<f64, String> {
     }
 }
 
+/// The most values (samples x channels) a run keeps in memory (`simulate --format json` or
+/// `--plot`, `ride`): 400 MB of samples, a few GB once rendered.
+pub const MAX_KEPT_VALUES: f64 = 5e7;
+
+/// Checks that keeping `samples` samples of `channels` channels stays within
+/// [`MAX_KEPT_VALUES`]; the error names `what` keeps them and ends with `(instead)`, what to do
+/// about it.
+pub fn check_kept(samples: u64, channels: usize, what: &str, instead: &str) -> CliResult {
+    let values = samples as f64 * channels as f64;
+    if values > MAX_KEPT_VALUES {
+        return Err(CliError::input(format!(
+            "{what} keeps every sample in memory: {samples} samples x {channels} channels = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values ({instead})"
+        )));
+    }
+    Ok(())
+}
+
 /// Parses a road spec (see `halfcar_core::road::RoadSpec`).
 pub fn road(text: &str) -> Result<halfcar_core::road::RoadSpec, String> {
     text.parse()

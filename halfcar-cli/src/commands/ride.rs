@@ -14,7 +14,7 @@ use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
 use super::simulate::MethodArg;
-use super::{road, seconds, speed_kmh};
+use super::{check_kept, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult};
 use crate::output::{emit, replace_dir, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
@@ -242,6 +242,14 @@ fn run_model<M: Model>(
     args: &Args,
 ) -> CliResult<Outcome> {
     opts.validate(model)?;
+    // The record keeps six channels of every sample from `settle` on.
+    let kept = ((opts.t_end - settle).max(0.0) / opts.dt).ceil() as u64 + 1;
+    check_kept(
+        kept,
+        6,
+        "ride",
+        "raise --dt, shorten --length or the road, or raise --speed",
+    )?;
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
     let progress = bar(opts.steps() as u64 + 1, "ride");

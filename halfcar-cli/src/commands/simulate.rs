@@ -9,7 +9,7 @@ use halfcar_core::{
     with_vehicle,
 };
 
-use super::{plot_format, road, seconds, speed_kmh};
+use super::{check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{emit, write_file};
 use crate::plot::{Panel, Series, svg, svg_to_png};
@@ -72,9 +72,7 @@ pub struct Args {
     pub plot: Option<PathBuf>,
 }
 
-/// The most values (samples x channels) a run keeps in memory for `--format json` or `--plot`:
-/// 400 MB of samples, a few GB once rendered.
-pub const MAX_KEPT_VALUES: f64 = 5e7;
+pub use super::MAX_KEPT_VALUES;
 
 /// Checks that `path` can name an output file: not empty, not a folder.
 fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
@@ -178,17 +176,16 @@ fn run_model<M: Model>(
     }
     let steps = opts.steps() as u64 + 1;
     let keep = args.format == Format::Json || args.plot.is_some();
-    let values = steps as f64 * channels(model.axles()).len() as f64;
-    if keep && values > MAX_KEPT_VALUES {
+    if keep {
         let (flag, instead) = if args.format == Format::Json {
-            ("--format json", "or use --format csv or summary")
+            (
+                "--format json",
+                "raise --dt, lower --t-end, or use --format csv or summary",
+            )
         } else {
-            ("--plot", "or drop --plot")
+            ("--plot", "raise --dt, lower --t-end, or drop --plot")
         };
-        return Err(CliError::input(format!(
-            "{flag} keeps every sample in memory: {steps} samples x {} channels = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values (raise --dt, lower --t-end, {instead})",
-            channels(model.axles()).len()
-        )));
+        check_kept(steps, channels(model.axles()).len(), flag, instead)?;
     }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();
