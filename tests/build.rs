@@ -14,22 +14,12 @@ const PER_COUNT: usize = 2;
 /// Axle counts covered.
 const COUNTS: std::ops::RangeInclusive<usize> = 2..=12;
 
-/// 64-bit linear congruential generator (Knuth's MMIX constants): uniform in [0, 1).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+/// The tests' generator (`tests/src/lcg.rs`), shared by path: the build script cannot depend on
+/// the crate it builds.
+#[allow(dead_code)] // the build script does not draw signed values
+#[path = "src/lcg.rs"]
+mod lcg;
+use lcg::Lcg;
 
 /// Layout number `k` of `n` axles, strictly decreasing, gaps of at least 0.25 m: wholly ahead of
 /// the centre of gravity, wholly behind it, straddling it with an axle on it, or straddling it.
@@ -88,6 +78,7 @@ fn literal(v: f64) -> String {
 
 fn main() {
     println!("cargo::rerun-if-changed=build.rs");
+    println!("cargo::rerun-if-changed=src/lcg.rs");
     let mut rng = Lcg(0x5eed_ca4e_2017);
     let mut layouts = Vec::new();
     for n in COUNTS {

@@ -9,7 +9,7 @@ mod errors_support;
 use errors_support::{Case, check_cases, check_doc_section, render};
 use halfcar_core::road::Step;
 use halfcar_core::{
-    Method, Model, Observer, Params, RuntimeModel, Sample, SimError, SimOptions, Vehicle,
+    Method, Observer, Params, RuntimeModel, Sample, SimError, SimOptions, Vehicle,
     integrate::MAX_STEPS, simulate, state_names, with_vehicle,
 };
 
@@ -190,5 +190,14 @@ fn too_many_steps_are_refused() {
         ..SimOptions::default()
     };
     ok.validate(&car).unwrap(); // at the cap: allowed (and not run here)
-    assert!(car.axles() == 2);
+    // Just past the cap: refused.
+    let over = SimOptions {
+        t_end: MAX_STEPS * 1e-3 * (1.0 + 1e-9),
+        ..ok
+    };
+    let e = over.validate(&car).unwrap_err();
+    assert!(
+        matches!(e, SimError::InvalidOption { field: "dt", .. }),
+        "{e}"
+    );
 }

@@ -8,6 +8,7 @@ use halfcar_core::{
     MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions,
     SystemMatrices, halfcar, record,
 };
+use halfcar_tests::lcg::Lcg;
 
 halfcar! {
     /// A 7-axle layout with an axle on the centre of gravity and uneven spacing.
@@ -23,24 +24,6 @@ halfcar! {
 halfcar! {
     /// Positions that look like mathematical constants to clippy.
     struct Constants { axles: [3.14159, 2.71828, 0.5, -1.41421] }
-}
-
-/// Deterministic pseudo-random numbers in [-1, 1) (64-bit LCG, Knuth's constants).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-
-    /// A value in [lo, hi).
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next() + 1.0) / 2.0
-    }
 }
 
 /// Physical but non-uniform parameters: every axle different.
@@ -80,11 +63,11 @@ fn agrees_with_runtime<M: Model>(mut generated: M, seed: u64) {
     for trial in 0..200 {
         let mut x = generated.zero_state();
         for v in x.as_mut() {
-            *v = 0.1 * rng.next();
+            *v = 0.1 * rng.signed();
         }
         let mut road = generated.zero_wheels::<f64>();
         for r in road.as_mut() {
-            *r = 0.1 * rng.next();
+            *r = 0.1 * rng.signed();
         }
         let mut dx = generated.zero_state();
         generated.derivative(&x, &road, &mut dx);
@@ -173,8 +156,8 @@ fn derivative_is_the_linear_system_m_q_dd_plus_c_q_d_plus_k_q_eq_b_zr() {
     let car = Seven::with_params(&params).unwrap();
     let (a, b) = SystemMatrices::assemble(&Seven::POSITIONS, &params).state_space();
     for _ in 0..50 {
-        let x: [f64; 18] = core::array::from_fn(|_| 0.05 * rng.next());
-        let zr: [f64; 7] = core::array::from_fn(|_| 0.05 * rng.next());
+        let x: [f64; 18] = core::array::from_fn(|_| 0.05 * rng.signed());
+        let zr: [f64; 7] = core::array::from_fn(|_| 0.05 * rng.signed());
         let mut dx = [0.0; 18];
         car.derivative(&x, &zr, &mut dx);
         let expected = &a * nalgebra::DVector::from_row_slice(&x)
@@ -356,9 +339,27 @@ mod hygiene {
         local.derivative(&[0.01; 8], &[0.0; 2], &mut again);
         assert_eq!(out, again);
         assert!(out.iter().any(|&v| v != 0.0));
-        let mut tuned = Shadowed::with_params(&halfcar_core::Params::paper(2)).unwrap();
-        tuned.set_params(&halfcar_core::Params::paper(2)).unwrap();
+        // And both are the right derivative: the runtime model's (independent code, no macro).
+        let oracle = halfcar_core::RuntimeModel::paper(&[1.5, -1.5]).unwrap();
+        let mut want = vec![0.0; 8];
+        oracle.derivative(&vec![0.01; 8], &vec![0.0; 2], &mut want);
+        let scale = want
+            .iter()
+            .fold(0.0, |m: ::core::primitive::f64, v| m.max(v.abs()));
+        assert!(scale > 0.0);
+        for (i, (got, w)) in out.iter().zip(&want).enumerate() {
+            assert!((got - w).abs() <= 1e-12 * scale, "ẋ[{i}]: {got} vs {w}");
+        }
+        let mut p = halfcar_core::Params::paper(2);
+        p.kb[1] *= 2.0;
+        let mut tuned = Shadowed::with_params(&p).unwrap();
+        assert_eq!(tuned.params(), p);
+        p.mw[0] *= 1.5;
+        tuned.set_params(&p).unwrap();
+        assert_eq!(tuned.params(), p);
         tuned.set_damping(&[1.0, 2.0]).unwrap();
+        assert_eq!(tuned.params().cb, vec![1.0, 2.0]);
+        assert_eq!(tuned.params().kb, p.kb, "set_damping leaves the springs");
     }
 }
 

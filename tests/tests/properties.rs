@@ -20,6 +20,7 @@ use halfcar_core::{
     Method, Model, Observer, Params, Response, RuntimeModel, Sample, SimOptions, SystemMatrices,
     record, simulate,
 };
+use halfcar_tests::lcg::Lcg;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -668,6 +669,7 @@ proptest! {
         let t_end = ((f.iter().map(Feature::end).fold(0.0, f64::max) + span(&positions)) / speed + 1.0).min(6.0);
         let a = run(&without, &road, speed, t_end, 2e-3, Method::Exact).column("pitch").unwrap();
         let b = run(&with, &road, speed, t_end, 2e-3, Method::Exact).column("pitch").unwrap();
+        prop_assert_eq!(a.len(), b.len());
         let scale = a.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
         for (t, (x, y)) in a.iter().zip(&b).enumerate() {
             prop_assert!((x - y).abs() <= 1e-9 * scale, "pitch at sample {t}: {x} vs {y}");
@@ -677,19 +679,6 @@ proptest! {
 
 // ---------------------------------------------------------------------------------------------
 // Generated against runtime models, on the layouts tests/build.rs generated.
-
-/// Deterministic pseudo-random numbers in [0, 1) (64-bit LCG).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// `|a - b| <= rel · max(|a|, |b|, floor · scale)` entry by entry.
 fn close(a: &[f64], b: &[f64], rel: f64) -> bool {
@@ -713,11 +702,11 @@ fn generated_matches_runtime<M: Model>(
     for _ in 0..20 {
         let mut x = generated.zero_state();
         for v in x.as_mut() {
-            *v = rng.next() - 0.5;
+            *v = rng.uniform() - 0.5;
         }
         let mut z = generated.zero_wheels::<f64>();
         for v in z.as_mut() {
-            *v = 0.2 * (rng.next() - 0.5);
+            *v = 0.2 * (rng.uniform() - 0.5);
         }
         let mut dg = generated.zero_state();
         generated.derivative(&x, &z, &mut dg);
@@ -744,7 +733,7 @@ fn generated_matches_runtime<M: Model>(
         }
     }
     let road = HalfSineBump::new(0.08, 1.5, 5.0).unwrap();
-    let speed = 5.0 + 20.0 * rng.next();
+    let speed = 5.0 + 20.0 * rng.uniform();
     let t_end = (5.0 + span(&positions) + 1.5) / speed + 0.5;
     let dt = step_for(&runtime, Method::Rk4, 2e-3);
     let a = run(&generated, &road, speed, t_end, dt, Method::Rk4);
@@ -783,10 +772,10 @@ fn every_generated_layout_matches_the_runtime_model() {
             let mut rng = Lcg(index as u64 + 99);
             let mut uneven = paper.clone();
             for i in 0..uneven.axles() {
-                uneven.kb[i] *= 0.5 + rng.next();
-                uneven.cb[i] *= 0.2 + 1.5 * rng.next();
-                uneven.kw[i] *= 0.5 + rng.next();
-                uneven.mw[i] *= 0.5 + rng.next();
+                uneven.kb[i] *= 0.5 + rng.uniform();
+                uneven.cb[i] *= 0.2 + 1.5 * rng.uniform();
+                uneven.kw[i] *= 0.5 + rng.uniform();
+                uneven.mw[i] *= 0.5 + rng.uniform();
             }
             generated_matches_runtime(m, &uneven, index as u64).unwrap();
         });
@@ -812,4 +801,76 @@ proptest! {
         let result = with_generated!(index, m => generated_matches_runtime(m, &p, seed));
         prop_assert!(result.is_ok(), "layout {index}: {}", result.unwrap_err());
     }
+}
+
+/// The case proptest once shrank a failure to (it was saved in `properties.proptest-regressions`,
+/// which nothing read since persistence is off): layout 21 (12 axles) with these parameters and
+/// this seed, checked as the property above checks it.
+#[test]
+fn the_saved_proptest_case_of_layout_21_matches_the_runtime_model() {
+    let p = Params {
+        mb: 20787.35966475488,
+        iy: 38029.178842157744,
+        kb: vec![
+            232395.86145098167,
+            115137.66843236465,
+            447828.04377203423,
+            273084.77641733905,
+            444725.81867895543,
+            241689.64232914374,
+            294556.5379795548,
+            165449.8984196342,
+            260433.94904690934,
+            486086.7834894771,
+            248361.0981351556,
+            69980.49537906652,
+        ],
+        cb: vec![
+            2000.0,
+            5303.529204935357,
+            3172.9694678607043,
+            21029.098228684783,
+            17951.43996077467,
+            27040.375289048843,
+            37017.78954389187,
+            59570.63483354984,
+            58083.32669522643,
+            18717.03726287747,
+            5355.669096710058,
+            42323.21192271747,
+        ],
+        kw: vec![
+            1019379.3313605879,
+            1554129.8616568763,
+            1530963.1114636322,
+            406677.42998930806,
+            560924.0461143223,
+            1290506.8961434034,
+            962629.6210579426,
+            657722.7672555981,
+            1179013.8799753536,
+            1023441.353556999,
+            1027015.0781688989,
+            1555286.5843006244,
+        ],
+        mw: vec![
+            169.91345813106378,
+            299.00016064275775,
+            195.83015601569784,
+            299.67100495200947,
+            287.4592413121566,
+            460.1629590453499,
+            93.47777885005235,
+            328.7013311624213,
+            344.36516154177065,
+            488.06414367654844,
+            166.14894891552333,
+            453.05071451723654,
+        ],
+    };
+    let index = 21;
+    assert_eq!(with_generated!(index, m => m.axles()), p.axles());
+    let result =
+        with_generated!(index, m => generated_matches_runtime(m, &p, 12540261535572263382));
+    assert!(result.is_ok(), "layout {index}: {}", result.unwrap_err());
 }
