@@ -83,29 +83,38 @@ pub fn page(r: &Reproduction, figures: &[(&Figure, &str)]) -> String {
     cases(&mut s, r);
     s.push_str("<h2 id=\"figures\">Figures 1-6</h2>\n");
     for (f, doc) in figures.iter().filter(|(f, _)| f.stem != "sweep") {
-        figure(&mut s, f, doc);
+        figure(&mut s, f, doc, r.settings.png);
     }
     s.push_str("<h2 id=\"sweep\">Beyond the paper: speed sweep</h2>\n");
     for (f, doc) in figures.iter().filter(|(f, _)| f.stem == "sweep") {
-        figure(&mut s, f, doc);
+        figure(&mut s, f, doc, r.settings.png);
     }
     sweep(&mut s, r);
     model(&mut s);
-    files(&mut s, figures);
+    files(&mut s, figures, r.settings.png);
     s.push_str("</body>\n</html>\n");
     s
 }
 
-fn figure(s: &mut String, f: &Figure, doc: &str) {
+/// Links to the figure's files: its SVG, and its PNG when `png` (written only then).
+fn figure_links(stem: &str, png: bool) -> String {
+    let mut links = format!("<a href=\"{stem}.svg\">{stem}.svg</a>");
+    if png {
+        let _ = write!(links, ", <a href=\"{stem}.png\">{stem}.png</a>");
+    }
+    links
+}
+
+fn figure(s: &mut String, f: &Figure, doc: &str, png: bool) {
     let _ = writeln!(
         s,
         "<figure id=\"{stem}\">\n{svg}\n<figcaption>{caption} {description} \
-         (<a href=\"{stem}.svg\">{stem}.svg</a>, <a href=\"{stem}.png\">{stem}.png</a>)\
-         </figcaption>\n</figure>",
+         ({links})</figcaption>\n</figure>",
         stem = f.stem,
         svg = inline_svg(doc),
         caption = escape(&f.caption),
         description = escape(&f.description),
+        links = figure_links(&f.stem, png),
     );
 }
 
@@ -251,7 +260,7 @@ linear spring that never leaves the ground.</p>\n",
     );
 }
 
-fn files(s: &mut String, figures: &[(&Figure, &str)]) {
+fn files(s: &mut String, figures: &[(&Figure, &str)], png: bool) {
     s.push_str(
         "<h2 id=\"files\">Files</h2>\n<ul>\n<li><a href=\"summary.json\">summary.json</a>, \
          <a href=\"summary.md\">summary.md</a>: the nine cases</li>\n<li><a \
@@ -262,8 +271,8 @@ fn files(s: &mut String, figures: &[(&Figure, &str)]) {
     for (f, _) in figures {
         let _ = writeln!(
             s,
-            "<li><a href=\"{0}.svg\">{0}.svg</a>, <a href=\"{0}.png\">{0}.png</a>: {1}</li>",
-            f.stem,
+            "<li>{}: {}</li>",
+            figure_links(&f.stem, png),
             escape(&f.caption)
         );
     }
@@ -271,4 +280,19 @@ fn files(s: &mut String, figures: &[(&Figure, &str)]) {
         "</ul>\n<p>Made by <code>cargo run --release -p halfcar-cli -- paper --out \
          paper-output</code>.</p>\n",
     );
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn png_links_only_when_pngs_are_written() {
+        assert_eq!(
+            super::figure_links("sweep", true),
+            "<a href=\"sweep.svg\">sweep.svg</a>, <a href=\"sweep.png\">sweep.png</a>"
+        );
+        assert_eq!(
+            super::figure_links("sweep", false),
+            "<a href=\"sweep.svg\">sweep.svg</a>"
+        );
+    }
 }
