@@ -1,20 +1,10 @@
 //! `halfcar simulate` end to end: the binary, its outputs and its refusals.
 
-use halfcar_tests::halfcar;
-
-fn stdout(args: &[&str]) -> String {
-    let out = halfcar(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use halfcar_tests::{assert_refused, halfcar, halfcar_ok};
 
 #[test]
 fn csv_starts_with_t_bounce_pitch_and_ends_on_the_step() {
-    let csv = stdout(&["simulate", "--vehicle", "8x8", "--speed", "40"]);
+    let csv = halfcar_ok(&["simulate", "--vehicle", "8x8", "--speed", "40"]);
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(&header[..3], &["t", "bounce", "pitch"]);
@@ -35,7 +25,7 @@ fn csv_starts_with_t_bounce_pitch_and_ends_on_the_step() {
 fn metrics(args: &[&str]) -> Vec<(String, [f64; 4])> {
     let mut all = args.to_vec();
     all.extend(["--format", "json"]);
-    let v: serde_json::Value = serde_json::from_str(&stdout(&all)).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&halfcar_ok(&all)).unwrap();
     v["metrics"]
         .as_array()
         .unwrap()
@@ -87,7 +77,7 @@ fn vehicle_files_match_the_presets() {
 
 #[test]
 fn json_carries_metrics_and_samples() {
-    let json = stdout(&[
+    let json = halfcar_ok(&[
         "simulate",
         "--vehicle",
         "4x4",
@@ -132,11 +122,7 @@ fn bad_input_is_one_line_and_exit_code_2() {
         (&["simulate", "--plot", "x.pdf"], "--plot"),
     ];
     for (args, needle) in cases {
-        let out = halfcar(args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
+        assert_refused(args, needle);
     }
 }
 

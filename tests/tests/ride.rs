@@ -9,7 +9,7 @@ use halfcar_core::ride::{
 use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
 use halfcar_core::{Model, Params, RuntimeModel, SimOptions, Vehicle, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
-use halfcar_tests::halfcar;
+use halfcar_tests::{assert_refused, assert_rel, halfcar_ok};
 
 /// Nominal 1/3-octave centre frequencies of ISO 2631-1:1997 Table 3, 0.1 to 400 Hz (Hz).
 const NOMINAL: [f64; 37] = [
@@ -207,14 +207,8 @@ fn random_response_agrees_with_a_long_simulation() {
     let t = td.duration;
     assert!(t > 110.0);
     let check = |name: &str, time: f64, freq: f64, spread: f64| {
-        let tol = 4.0 * spread + 0.02;
-        let err = time / freq - 1.0;
-        assert!(
-            err.abs() < tol,
-            "{name}: simulation {time:.4e}, random response {freq:.4e} ({:+.2} %, tolerance {:.1} %)",
-            100.0 * err,
-            100.0 * tol
-        );
+        // simulation against random response
+        assert_rel(name, time, freq, 4.0 * spread + 0.02);
     };
     check(
         "bounce",
@@ -359,19 +353,9 @@ fn ride_limited_speed_falls_with_roughness() {
     assert!((p - 6.0).abs() < 1e-4, "{p}");
 }
 
-fn stdout(args: &[&str]) -> String {
-    let out = halfcar(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
 #[test]
 fn ride_command_reports_metrics_verdict_and_files() {
-    let md = stdout(&[
+    let md = halfcar_ok(&[
         "ride",
         "--vehicle",
         "8x8",
@@ -396,7 +380,7 @@ fn ride_command_reports_metrics_verdict_and_files() {
     ] {
         assert!(md.contains(needle), "missing {needle}:\n{md}");
     }
-    let json: serde_json::Value = serde_json::from_str(&stdout(&[
+    let json: serde_json::Value = serde_json::from_str(&halfcar_ok(&[
         "ride",
         "--vehicle",
         "4x4",
@@ -421,7 +405,7 @@ fn ride_command_reports_metrics_verdict_and_files() {
     assert!(json["road"].as_str().unwrap().contains("seed 4"));
     assert!(!json["verdict"].as_str().unwrap().is_empty());
     // An obstacle: no random response, and the run ends after the rear wheel has passed.
-    let bump: serde_json::Value = serde_json::from_str(&stdout(&[
+    let bump: serde_json::Value = serde_json::from_str(&halfcar_ok(&[
         "ride",
         "--road",
         "cosine:h=0.05,length=1,t=1",
@@ -431,10 +415,13 @@ fn ride_command_reports_metrics_verdict_and_files() {
         "json",
     ]))
     .unwrap();
-    assert!(bump["frequency_domain"].is_null());
+    assert!(
+        bump.get("frequency_domain").is_some_and(|v| v.is_null()),
+        "{bump}"
+    );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("ride");
-    stdout(&[
+    halfcar_ok(&[
         "ride",
         "--vehicle",
         "6x6",
@@ -452,7 +439,7 @@ fn ride_command_reports_metrics_verdict_and_files() {
 
 #[test]
 fn ride_limit_command_tabulates_and_plots() {
-    let md = stdout(&[
+    let md = halfcar_ok(&[
         "ride-limit",
         "--vehicle",
         "8x8",
@@ -471,12 +458,12 @@ fn ride_limit_command_tabulates_and_plots() {
     );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("limit");
-    stdout(&[
+    halfcar_ok(&[
         "ride-limit",
         "--vehicle",
         "4x4",
         "--roughness",
-        "4,8",
+        "8,12", // both limited below 80 km/h (4 cm is not limited at any speed up to 160 km/h)
         "--vmax",
         "80",
         "--step",
@@ -489,11 +476,13 @@ fn ride_limit_command_tabulates_and_plots() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     let limits = json["limits"].as_array().unwrap();
-    let (v4, v8) = (
+    assert_eq!(limits.len(), 2, "{json}");
+    let (v8, v12) = (
         limits[0]["speed_kmh"].as_f64(),
         limits[1]["speed_kmh"].as_f64().unwrap(),
     );
-    assert!(v4.is_none_or(|v4| v4 > v8));
+    let v8 = v8.unwrap_or_else(|| panic!("roughness 8 has a limit under --vmax: {json}"));
+    assert!(v8 > v12, "{v8} vs {v12}");
     assert!(out.join("ride-limit.svg").exists());
 }
 
@@ -511,10 +500,6 @@ fn bad_ride_input_is_one_line_exit_2() {
             "--vmax",
         ),
     ] {
-        let out = halfcar(args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
+        assert_refused(args, needle);
     }
 }

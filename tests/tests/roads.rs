@@ -7,7 +7,7 @@ use halfcar_core::road::{
     parse_csv,
 };
 use halfcar_core::{Method, RuntimeModel, SimOptions, record};
-use halfcar_tests::halfcar;
+use halfcar_tests::{assert_refused, assert_rel};
 
 #[test]
 fn class_values_are_the_geometric_means_not_the_limits() {
@@ -71,13 +71,8 @@ fn generated_profile_psd_matches_gd_over_the_band() {
             let expected = bins.iter().map(|&k| psd.gd(est.f[k])).sum::<f64>() / bins.len() as f64;
             let sigma = (1.25 / (bins.len() * est.segments) as f64).sqrt();
             let tol = 4.0 * sigma + 0.05;
-            let err = measured / expected - 1.0;
-            assert!(
-                err.abs() < tol,
-                "{class:?} seed {seed}: band {centre:.3} cycle/m: {measured:.3e} vs Gd {expected:.3e} ({:+.1} %, tolerance {:.1} %)",
-                100.0 * err,
-                100.0 * tol
-            );
+            let what = format!("{class:?} seed {seed}: band {centre:.3} cycle/m, measured vs Gd");
+            let err = assert_rel(&what, measured, expected, tol);
             worst = worst.max(err.abs() / tol);
             bands += 1;
             centre *= 2f64.powf(1.0 / 3.0);
@@ -247,34 +242,21 @@ fn csv_rows_that_are_wrong_are_named_by_line() {
     }
 }
 
-fn refused(args: &[&str], needle: &str) {
-    let out = halfcar(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: one line: {err}"
-    );
-    assert!(err.contains(needle), "{args:?}: {err}");
-    assert!(out.stdout.is_empty());
-}
-
 #[test]
 fn bad_road_input_is_one_line_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let nan = dir.path().join("nan.csv");
     std::fs::write(&nan, "x_m,z_m\n0,0\n1,0.01\n2,NaN\n").unwrap();
     let nan_spec = format!("csv:{}", nan.display());
-    refused(&["ride", "--road", "iso8608:Q"], "class `Q`");
-    refused(&["ride", "--length", "-5"], "--length");
-    refused(&["ride", "--seed", "x"], "--seed");
-    refused(&["ride", "--road", &nan_spec], "line 4: z_m = NaN");
-    refused(&["simulate", "--road", &nan_spec], "line 4");
-    refused(&["ride", "--road", "csv:/nonexistent/road.csv"], "road.csv");
-    refused(&["ride", "--road", "iso8608:C,seed=1.5"], "seed");
-    refused(&["ride-limit", "--roughness", "1,-2"], "--roughness");
-    refused(&["ride-limit", "--roughness", "1,x"], "--roughness");
+    assert_refused(&["ride", "--road", "iso8608:Q"], "class `Q`");
+    assert_refused(&["ride", "--length", "-5"], "--length");
+    assert_refused(&["ride", "--seed", "x"], "--seed");
+    assert_refused(&["ride", "--road", &nan_spec], "line 4: z_m = NaN");
+    assert_refused(&["simulate", "--road", &nan_spec], "line 4");
+    assert_refused(&["ride", "--road", "csv:/nonexistent/road.csv"], "road.csv");
+    assert_refused(&["ride", "--road", "iso8608:C,seed=1.5"], "seed");
+    assert_refused(&["ride-limit", "--roughness", "1,-2"], "--roughness");
+    assert_refused(&["ride-limit", "--roughness", "1,x"], "--roughness");
 }
 
 /// A piece a road calls level has one height over its whole stretch (the integrators then
