@@ -98,6 +98,7 @@ fn a_symmetric_two_axle_vehicle_is_two_quarter_cars_exactly() {
     let [p_lo, p_hi] = quarter_car_hz(p.iy / (2.0 * a * a), axle.mw, axle.kb, axle.kw);
     let mut exact = [b_lo, b_hi, p_lo, p_hi];
     exact.sort_by(f64::total_cmp);
+    assert_eq!(modes.len(), exact.len());
     for (m, e) in modes.iter().zip(exact) {
         assert!(rel(m.frequency_hz, e) < 1e-12, "{} vs {e}", m.frequency_hz);
     }
@@ -115,6 +116,7 @@ fn with_iy_equal_mb_a_squared_front_and_rear_decouple() {
     let axle = p.axle(0);
     let [lo, hi] = quarter_car_hz(mb / 2.0, axle.mw, axle.kb, axle.kw);
     // Each quarter-car frequency twice: bounce = pitch, in-phase hop = out-of-phase hop.
+    assert_eq!(modes.len(), 4);
     for (m, e) in modes.iter().zip([lo, lo, hi, hi]) {
         assert!(rel(m.frequency_hz, e) < 1e-12, "{} vs {e}", m.frequency_hz);
     }
@@ -265,6 +267,7 @@ fn generated_and_runtime_models_agree() {
         ),
     ];
     for ((gu, gd), (ru, rd)) in pairs {
+        assert_eq!((gu.len(), gd.len()), (ru.len(), rd.len()));
         for (g, r) in gu.iter().zip(&ru).chain(gd.iter().zip(&rd)) {
             assert!(rel(*g, *r) <= 1e-12, "{g} vs {r}");
         }
@@ -298,6 +301,7 @@ fn the_6x6_centre_axle_takes_no_part_in_pitch() {
     let options = FrfOptions::default();
     let f6 = frequency_response(&RuntimeModel::paper(&L6X6).unwrap(), &options).unwrap();
     let f4 = frequency_response(&RuntimeModel::paper(&L4X4).unwrap(), &options).unwrap();
+    assert_eq!(f6.pitch.len(), f4.pitch.len());
     for (a, b) in f6.pitch.iter().zip(&f4.pitch) {
         assert!((a - b).norm() <= 1e-10 * b.norm().max(1e-9));
     }
@@ -342,20 +346,16 @@ fn the_json_report_keeps_the_contract() {
 
 // ---- `halfcar modes` and `halfcar frf`, end to end through the binary ----
 
-fn run_ok(args: &[&str]) -> String {
-    let out = halfcar_tests::halfcar(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
 #[test]
 fn cli_modes_json_keeps_the_contract_and_the_notes() {
-    let json: serde_json::Value =
-        serde_json::from_str(&run_ok(&["modes", "--vehicle", "6x6", "--format", "json"])).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&halfcar_tests::halfcar_ok(&[
+        "modes",
+        "--vehicle",
+        "6x6",
+        "--format",
+        "json",
+    ]))
+    .unwrap();
     let undamped = json["undamped"].as_array().unwrap();
     assert_eq!(undamped.len(), 5);
     assert_eq!(undamped[0]["kind"], "pitch");
@@ -381,7 +381,7 @@ fn cli_modes_json_keeps_the_contract_and_the_notes() {
 fn cli_modes_out_writes_the_report_and_one_picture_per_mode() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("modes-8x8");
-    run_ok(&["modes", "--vehicle", "8x8", "--out", out.to_str().unwrap()]);
+    halfcar_tests::halfcar_ok(&["modes", "--vehicle", "8x8", "--out", out.to_str().unwrap()]);
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Undamped modes") && report.contains("## Damped modes"));
     for k in 1..=6 {
@@ -395,7 +395,7 @@ fn cli_modes_out_writes_the_report_and_one_picture_per_mode() {
 fn cli_frf_csv_header_rows_and_plot() {
     let dir = tempfile::tempdir().unwrap();
     let plot = dir.path().join("bode.svg");
-    let csv = run_ok(&[
+    let csv = halfcar_tests::halfcar_ok(&[
         "frf",
         "--vehicle",
         "8x8",
@@ -418,7 +418,7 @@ fn cli_frf_csv_header_rows_and_plot() {
     assert_eq!((rows[0][0], rows[399][0]), (0.1, 50.0));
     assert!((rows[0][1] - 1.0).abs() < 0.01); // quasi-static bounce transmissibility
     assert!(std::fs::read_to_string(&plot).unwrap().contains("Hz pitch"));
-    let json: serde_json::Value = serde_json::from_str(&run_ok(&[
+    let json: serde_json::Value = serde_json::from_str(&halfcar_tests::halfcar_ok(&[
         "frf",
         "--vehicle",
         "4x4",
@@ -443,10 +443,7 @@ fn cli_flags_out_of_range_fail_in_one_line_naming_the_flag() {
         (&["frf", "--format", "xml"], "--format"),
         (&["modes", "--format", "csv"], "--format"),
     ] {
-        let out = halfcar_tests::halfcar(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(err.lines().count(), 1, "{err}");
-        assert!(err.contains(flag) && err.contains("allowed"), "{err}");
+        let err = halfcar_tests::assert_refused(args, flag);
+        assert!(err.contains("allowed"), "{err}");
     }
 }

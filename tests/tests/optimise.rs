@@ -372,7 +372,8 @@ fn bad_settings_are_errors_naming_the_setting() {
 }
 
 /// `halfcar optimise` through the binary, on the short horizon of the library tests.
-fn cli(extra: &[&str]) -> std::process::Output {
+/// `optimise` on the 4x4 over a short run, then `extra`.
+fn cli_args<'a>(extra: &[&'a str]) -> Vec<&'a str> {
     let mut args = vec![
         "optimise",
         "--vehicle",
@@ -383,12 +384,21 @@ fn cli(extra: &[&str]) -> std::process::Output {
         "2e-3",
     ];
     args.extend_from_slice(extra);
-    halfcar_tests::halfcar(&args)
+    args
+}
+
+fn cli(extra: &[&str]) -> std::process::Output {
+    halfcar_tests::halfcar(&cli_args(extra))
+}
+
+/// [`cli`], which must succeed: its stdout.
+fn cli_ok(extra: &[&str]) -> String {
+    halfcar_tests::halfcar_ok(&cli_args(extra))
 }
 
 #[test]
 fn cli_json_report_and_exit_codes() {
-    let out = cli(&[
+    let out = cli_ok(&[
         "--speed",
         "40",
         "--objective",
@@ -400,12 +410,7 @@ fn cli_json_report_and_exit_codes() {
         "--format",
         "json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["damping"].as_array().unwrap().len(), 2);
     assert!(v["peak"].as_f64().unwrap() <= v["initial_peak"].as_f64().unwrap());
     assert_eq!(v["per_speed"][0]["speed_kmh"], 40.0);
@@ -435,10 +440,7 @@ fn cli_json_report_and_exit_codes() {
         ),
         (&["--speeds", "10,0"][..], "halfcar: --speeds"),
     ] {
-        let out = cli(flags);
-        assert_eq!(out.status.code(), Some(2), "{flags:?}");
-        let err = String::from_utf8(out.stderr).unwrap();
-        assert_eq!(err.lines().count(), 1, "{err}");
+        let err = halfcar_tests::assert_refused(&cli_args(flags), start);
         assert!(err.starts_with(start), "{flags:?}: {err}");
     }
 }
@@ -447,7 +449,7 @@ fn cli_json_report_and_exit_codes() {
 fn cli_out_dir_has_the_report_and_its_figures() {
     let dir = tempfile::tempdir().unwrap();
     let out_dir = dir.path().join("opt");
-    let out = cli(&[
+    let out = cli_ok(&[
         "--speeds",
         "10,60",
         "--starts",
@@ -455,12 +457,7 @@ fn cli_out_dir_has_the_report_and_its_figures() {
         "--out",
         out_dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(out.stdout.is_empty());
+    assert!(out.is_empty(), "{out}");
     let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
     assert!(md.starts_with("# Damping optimisation: 4x4"));
     for part in [

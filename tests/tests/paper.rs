@@ -9,7 +9,7 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use halfcar_cli::paper::{self, Reproduction, Settings, cases::find, claims::Claim};
-use halfcar_tests::halfcar;
+use halfcar_tests::{halfcar, halfcar_ok};
 
 fn paper() -> &'static Reproduction {
     static R: OnceLock<Reproduction> = OnceLock::new();
@@ -24,7 +24,9 @@ fn claim(id: &str) -> &'static Claim {
         .unwrap_or_else(|| panic!("claim {id}"))
 }
 
+#[track_caller]
 fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "series of different lengths");
     a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
@@ -277,20 +279,10 @@ fn rerunning_over_an_existing_folder_replaces_it() {
     let out = dir.path().join("paper-output");
     let out_s = out.to_str().unwrap();
     let args = ["paper", "--out", out_s, "--sweep-step", "20", "--no-png"];
-    let first = halfcar(&args);
-    assert!(
-        first.status.success(),
-        "{}",
-        String::from_utf8_lossy(&first.stderr)
-    );
-    assert!(String::from_utf8_lossy(&first.stdout).contains("pitch-4x4-equals-6x6"));
+    let first = halfcar_ok(&args);
+    assert!(first.contains("pitch-4x4-equals-6x6"), "{first}");
     std::fs::write(out.join("stale.txt"), "from before").unwrap();
-    let second = halfcar(&args);
-    assert!(
-        second.status.success(),
-        "{}",
-        String::from_utf8_lossy(&second.stderr)
-    );
+    halfcar_ok(&args);
     assert!(!out.join("stale.txt").exists(), "the old folder is gone");
     assert!(out.join("index.html").exists() && out.join("figure6.svg").exists());
     assert!(!out.join("figure1.png").exists(), "--no-png");
