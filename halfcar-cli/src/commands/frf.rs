@@ -74,14 +74,7 @@ pub enum Format {
 
 /// Parses a frequency in Hz: finite and > 0.
 pub fn hertz(text: &str) -> Result<f64, String> {
-    let v: f64 = text.trim().parse().map_err(|_| {
-        format!("`{text}` is not a number; allowed is a frequency in Hz, finite and > 0")
-    })?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a frequency in Hz, finite and > 0"))
-    }
+    super::finite_positive(text, "a frequency in Hz, finite and > 0")
 }
 
 /// Parses a number of grid points: an integer from 2 to 100000.

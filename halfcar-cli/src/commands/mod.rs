@@ -8,31 +8,100 @@ pub mod ride;
 pub mod ride_limit;
 pub mod simulate;
 
-use crate::error::{CliError, CliResult};
+use std::path::Path;
 
-/// Parses a speed in km/h: finite and > 0.
-pub fn speed_kmh(text: &str) -> Result<f64, String> {
-    let v: f64 = text.trim().parse().map_err(|_| {
-        format!("`{text}` is not a number; allowed is a speed in km/h, finite and > 0")
-    })?;
+use crate::error::{CliError, CliResult};
+use crate::output::{emit, replace_dir, write_file};
+
+/// Report format of `ride`, `ride-limit`, `modes` and `optimise`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ReportFormat {
+    /// Markdown tables.
+    Md,
+    /// JSON.
+    Json,
+}
+
+impl ReportFormat {
+    /// The report as text: `markdown()` for md, `report` pretty-printed (and a newline) for json.
+    pub fn render<T: serde::Serialize + ?Sized>(
+        self,
+        report: &T,
+        markdown: impl FnOnce() -> String,
+    ) -> CliResult<String> {
+        Ok(match self {
+            ReportFormat::Md => markdown(),
+            ReportFormat::Json => {
+                serde_json::to_string_pretty(report).map_err(|e| CliError::Io(e.to_string()))?
+                    + "\n"
+            }
+        })
+    }
+
+    /// The report's file name in an output folder: `report.md` or `report.json`.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            ReportFormat::Md => "report.md",
+            ReportFormat::Json => "report.json",
+        }
+    }
+}
+
+/// Prints `text` on stdout (`out` is `None`), or writes it as `report.md`/`report.json` into the
+/// folder `out` (replaced as a whole) and then whatever `extras` writes into it.
+pub fn write_report(
+    out: Option<&Path>,
+    format: ReportFormat,
+    text: &str,
+    extras: impl FnOnce(&Path) -> CliResult,
+) -> CliResult {
+    match out {
+        None => emit(None, |w| w.write_all(text.as_bytes())),
+        Some(dir) => replace_dir(dir, |d| {
+            write_file(&d.join(format.file_name()), text.as_bytes())?;
+            extras(d)
+        }),
+    }
+}
+
+/// Parses a number that is finite and > 0; refused as "`text` is not a number; allowed is
+/// {what}" or "{value}: allowed is {what}".
+///
+/// ```
+/// use halfcar_cli::commands::finite_positive;
+/// assert_eq!(finite_positive(" 2.5", "a mass"), Ok(2.5));
+/// assert_eq!(finite_positive("0", "a mass").unwrap_err(), "0: allowed is a mass");
+/// assert_eq!(finite_positive("x", "a mass").unwrap_err(), "`x` is not a number; allowed is a mass");
+/// ```
+pub fn finite_positive(text: &str, what: &str) -> Result<f64, String> {
+    finite_positive_shown(text, what, |v| v.to_string())
+}
+
+/// [`finite_positive`], with the refused value written by `show`.
+pub fn finite_positive_shown(
+    text: &str,
+    what: &str,
+    show: impl Fn(f64) -> String,
+) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number; allowed is {what}"))?;
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(format!("{v}: allowed is a speed in km/h, finite and > 0"))
+        Err(format!("{}: allowed is {what}", show(v)))
     }
+}
+
+/// Parses a speed in km/h: finite and > 0.
+pub fn speed_kmh(text: &str) -> Result<f64, String> {
+    finite_positive(text, "a speed in km/h, finite and > 0")
 }
 
 /// Parses a positive, finite number of seconds.
 pub fn seconds(text: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is a time in s, finite and > 0"))?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a time in s, finite and > 0"))
-    }
+    finite_positive(text, "a time in s, finite and > 0")
 }
 
 /// The most values (samples x channels) a run keeps in memory (`simulate --format json` or

@@ -5,8 +5,9 @@ use std::path::PathBuf;
 use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
 use halfcar_modal::{ModalAnalysis, ModalError, ModalReport, ShapePlotOptions, mode_shape_svg};
 
+use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, replace_dir, write_file};
+use crate::output::write_file;
 use crate::vehicle::VehicleArgs;
 
 /// Modal analysis: the undamped modes (K φ = ω² M φ: natural frequency in Hz, mass-normalised
@@ -36,21 +37,12 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Report format: md (tables for people) or json (for programs).
-    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "md")]
-    pub format: Format,
+    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
+    pub format: ReportFormat,
     /// Write the report and the mode-shape SVGs into this folder (replaced as a whole) instead
     /// of printing the report.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-}
-
-/// Report format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Format {
-    /// Markdown tables.
-    Md,
-    /// JSON.
-    Json,
 }
 
 /// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
@@ -87,31 +79,20 @@ pub fn run(args: Args) -> CliResult {
         Some(_) => (0..analysis.undamped.len()).map(name).collect(),
         None => Vec::new(),
     };
-    let text = match args.format {
-        Format::Md => report.to_markdown(&images),
-        Format::Json => {
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
+    let text = args
+        .format
+        .render(&report, || report.to_markdown(&images))?;
+    write_report(args.out.as_deref(), args.format, &text, |d| {
+        for (k, mode) in analysis.undamped.iter().enumerate() {
+            let svg = mode_shape_svg(
+                &analysis.positions,
+                mode,
+                k + 1,
+                &ShapePlotOptions::default(),
+            )
+            .map_err(|e| CliError::Io(format!("cannot draw {}: {e}", name(k))))?;
+            write_file(&d.join(name(k)), svg.as_bytes())?;
         }
-    };
-    match &args.out {
-        None => emit(None, |w| w.write_all(text.as_bytes())),
-        Some(dir) => replace_dir(dir, |d| {
-            let file = match args.format {
-                Format::Md => "report.md",
-                Format::Json => "report.json",
-            };
-            write_file(&d.join(file), text.as_bytes())?;
-            for (k, mode) in analysis.undamped.iter().enumerate() {
-                let svg = mode_shape_svg(
-                    &analysis.positions,
-                    mode,
-                    k + 1,
-                    &ShapePlotOptions::default(),
-                )
-                .map_err(|e| CliError::Io(format!("cannot draw {}: {e}", name(k))))?;
-                write_file(&d.join(name(k)), svg.as_bytes())?;
-            }
-            Ok(())
-        }),
-    }
+        Ok(())
+    })
 }

@@ -11,9 +11,9 @@ use halfcar_modal::optimise::{
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{seconds, speed_kmh};
+use super::{ReportFormat, seconds, speed_kmh, write_report};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, replace_dir, write_file};
+use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::{VehicleArgs, parse_list};
 
@@ -114,21 +114,12 @@ pub struct Args {
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
     /// Report format: md (tables for people) or json (for programs).
-    #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "md")]
-    pub format: Format,
+    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
+    pub format: ReportFormat,
     /// Write the report and its figures into this folder (replaced as a whole) instead of
     /// printing the report.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-}
-
-/// Report format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Format {
-    /// Markdown tables.
-    Md,
-    /// JSON.
-    Json,
 }
 
 fn objective(text: &str) -> Result<Objective, String> {
@@ -227,9 +218,8 @@ pub fn run(args: Args) -> CliResult {
         with_vehicle!(&loaded.vehicle, m => optimise_with_progress(m, &settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
-    let text = match args.format {
-        Format::Md => {
-            let mut md = report.to_markdown();
+    let text = args.format.render(&report, || {
+        let mut md = report.to_markdown();
             if args.out.is_some() {
                 md.push_str(
                     "\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n",
@@ -239,28 +229,20 @@ pub fn run(args: Args) -> CliResult {
                 "# Damping optimisation",
                 &format!("# Damping optimisation: {}", loaded.label),
             )
-        }
-        Format::Json => {
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
-        }
+    })?;
+    // The figures are drawn before the folder is touched.
+    let figures = match &args.out {
+        Some(_) => Some((
+            history_svg(&report)?,
+            with_vehicle!(&loaded.vehicle, m => response_svg(m, &settings, &report))?,
+        )),
+        None => None,
     };
-    match &args.out {
-        None => emit(None, |w| w.write_all(text.as_bytes()))?,
-        Some(dir) => {
-            let history = history_svg(&report)?;
-            let response =
-                with_vehicle!(&loaded.vehicle, m => response_svg(m, &settings, &report))?;
-            replace_dir(dir, |d| {
-                let file = match args.format {
-                    Format::Md => "report.md",
-                    Format::Json => "report.json",
-                };
-                write_file(&d.join(file), text.as_bytes())?;
-                write_file(&d.join("history.svg"), history.as_bytes())?;
-                write_file(&d.join("response.svg"), response.as_bytes())
-            })?;
-        }
-    }
+    write_report(args.out.as_deref(), args.format, &text, |d| {
+        let (history, response) = figures.as_ref().expect("drawn when there is a folder");
+        write_file(&d.join("history.svg"), history.as_bytes())?;
+        write_file(&d.join("response.svg"), response.as_bytes())
+    })?;
     if report.feasible {
         Ok(())
     } else {

@@ -14,9 +14,9 @@ use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
 use super::simulate::MethodArg;
-use super::{check_kept, road, seconds, speed_kmh};
+use super::{ReportFormat, check_kept, road, seconds, speed_kmh, write_report};
 use crate::error::{CliError, CliResult};
-use crate::output::{emit, replace_dir, write_file};
+use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
@@ -68,33 +68,17 @@ pub struct Args {
     #[arg(long, value_parser = crate::error::OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
     /// Report format.
-    #[arg(long, value_parser = crate::error::OneOf::<Format>::new(), default_value = "md")]
-    pub format: Format,
+    #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
+    pub format: ReportFormat,
     /// Write the report, PSD plot, acceleration plot and time history into this folder
     /// (replaced as a whole) instead of printing the report.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }
 
-/// Report format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Format {
-    /// Markdown tables.
-    Md,
-    /// JSON.
-    Json,
-}
-
 /// Parses a length in m: finite and > 0.
 pub fn length(text: &str) -> Result<f64, String> {
-    let v: f64 = text.trim().parse().map_err(|_| {
-        format!("`{text}` is not a number; allowed is a length in m, finite and > 0")
-    })?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a length in m, finite and > 0"))
-    }
+    super::finite_positive(text, "a length in m, finite and > 0")
 }
 
 /// Parses a seed: an integer 0 to 2^64 - 1.
@@ -211,23 +195,10 @@ pub fn run(args: Args) -> CliResult {
     }
     let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
     let (report, rec, prediction) = report;
-    let text = match args.format {
-        Format::Md => markdown(&report),
-        Format::Json => {
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
-        }
-    };
-    match &args.out {
-        None => emit(None, |w| w.write_all(text.as_bytes())),
-        Some(dir) => replace_dir(dir, |d| {
-            let name = match args.format {
-                Format::Md => "report.md",
-                Format::Json => "report.json",
-            };
-            write_file(&d.join(name), text.as_bytes())?;
-            write_plots(d, &report, &rec, prediction.as_ref())
-        }),
-    }
+    let text = args.format.render(&report, || markdown(&report))?;
+    write_report(args.out.as_deref(), args.format, &text, |d| {
+        write_plots(d, &report, &rec, prediction.as_ref())
+    })
 }
 
 type Outcome = (RideReport, RideRecorder, Option<RandomResponse>);

@@ -12,9 +12,10 @@ use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 use serde::Serialize;
 
-use super::ride::{Format, finite_m};
+use super::ride::finite_m;
+use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult};
-use crate::output::{emit, replace_dir, write_file};
+use crate::output::write_file;
 use crate::plot::{Panel, Series, svg};
 use crate::vehicle::{VehicleArgs, parse_list};
 
@@ -69,23 +70,15 @@ pub struct Args {
     #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// Report format.
-    #[arg(long, value_parser = crate::error::OneOf::<Format>::new(), default_value = "md")]
-    pub format: Format,
+    #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
+    pub format: ReportFormat,
     /// Write the report and the plot into this folder (replaced as a whole).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }
 
 fn positive(text: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is a finite number > 0"))?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a finite number > 0"))
-    }
+    super::finite_positive(text, "a finite number > 0")
 }
 
 /// One roughness and its ride-limited speed.
@@ -160,25 +153,12 @@ pub fn run(args: Args) -> CliResult {
     })?;
     let report =
         with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
-    let text = match args.format {
-        Format::Md => markdown(&report),
-        Format::Json => {
-            serde_json::to_string_pretty(&report).map_err(|e| CliError::Io(e.to_string()))? + "\n"
-        }
-    };
-    match &args.out {
-        None => emit(None, |w| w.write_all(text.as_bytes())),
-        Some(dir) => replace_dir(dir, |d| {
-            let name = match args.format {
-                Format::Md => "report.md",
-                Format::Json => "report.json",
-            };
-            write_file(&d.join(name), text.as_bytes())?;
-            let doc = svg(&plot(&report), 900)
-                .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
-            write_file(&d.join("ride-limit.svg"), doc.as_bytes())
-        }),
-    }
+    let text = args.format.render(&report, || markdown(&report))?;
+    write_report(args.out.as_deref(), args.format, &text, |d| {
+        let doc = svg(&plot(&report), 900)
+            .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
+        write_file(&d.join("ride-limit.svg"), doc.as_bytes())
+    })
 }
 
 fn sweep<M: Model>(

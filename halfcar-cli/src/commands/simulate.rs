@@ -92,18 +92,9 @@ fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
 
 /// Parses a tolerance: finite and > 0.
 fn tolerance(text: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is finite and > 0"))?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!(
-            "{}: allowed is finite and > 0",
-            halfcar_core::error::Num(v)
-        ))
-    }
+    super::finite_positive_shown(text, "finite and > 0", |v| {
+        halfcar_core::error::Num(v).to_string()
+    })
 }
 
 /// Integrator, as a flag.
