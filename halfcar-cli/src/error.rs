@@ -49,6 +49,17 @@ impl fmt::Display for CliError {
     }
 }
 
+/// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
+/// is not (exit 1).
+impl From<halfcar_modal::ModalError> for CliError {
+    fn from(e: halfcar_modal::ModalError) -> Self {
+        match e {
+            halfcar_modal::ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
+            _ => CliError::Failed(e.to_string()),
+        }
+    }
+}
+
 impl From<halfcar_core::SimError> for CliError {
     fn from(e: halfcar_core::SimError) -> Self {
         use halfcar_core::SimError as E;

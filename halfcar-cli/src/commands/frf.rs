@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
-use super::modes::modal_error;
 use super::{plot_format, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{emit, write_file};
@@ -100,7 +99,7 @@ pub fn run(args: Args) -> CliResult {
         f_max_hz: args.f_max,
         points: args.points,
     };
-    options.validate().map_err(modal_error)?;
+    options.validate()?;
     let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
     match args.format {
         Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
@@ -130,8 +129,8 @@ pub fn run(args: Args) -> CliResult {
 type Computed = (Frf, Vec<UndampedMode>, Vec<f64>);
 
 fn compute<M: Model>(model: &M, options: &FrfOptions) -> CliResult<Computed> {
-    let frf = frequency_response(model, options).map_err(modal_error)?;
-    let modes = undamped_modes(model).map_err(modal_error)?;
+    let frf = frequency_response(model, options)?;
+    let modes = undamped_modes(model)?;
     Ok((frf, modes, model.positions().to_vec()))
 }
 

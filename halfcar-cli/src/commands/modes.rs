@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
-use halfcar_modal::{ModalAnalysis, ModalError, ModalReport, ShapePlotOptions, mode_shape_svg};
+use halfcar_modal::{ModalAnalysis, ModalReport, ShapePlotOptions, mode_shape_svg};
 
 use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult, OneOf};
@@ -45,15 +45,6 @@ pub struct Args {
     pub out: Option<PathBuf>,
 }
 
-/// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
-/// is not (exit 1).
-pub fn modal_error(e: ModalError) -> CliError {
-    match e {
-        ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
-        _ => CliError::Failed(e.to_string()),
-    }
-}
-
 /// The generated model's own equations of motion, for the presets.
 fn generated_equations(vehicle: &Vehicle) -> Option<&'static str> {
     match vehicle {
@@ -67,8 +58,7 @@ fn generated_equations(vehicle: &Vehicle) -> Option<&'static str> {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    let analysis =
-        with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m)).map_err(modal_error)?;
+    let analysis = with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m))?;
     let report = ModalReport::new(
         &loaded.label,
         &analysis,
