@@ -57,7 +57,7 @@ pub fn run(args: Args) -> CliResult {
         )));
     }
     // Each point is nine runs; past this the sweep is hours of work (or no memory at all).
-    let points = ((args.sweep_max - args.sweep_step) / args.sweep_step).floor() + 1.0;
+    let points = sweep::count(args.sweep_step, args.sweep_max, args.sweep_step);
     if points > MAX_SWEEP_POINTS as f64 {
         return Err(CliError::input(format!(
             "--sweep-max {} with --sweep-step {}: {} sweep speeds, allowed is at most {MAX_SWEEP_POINTS}",

@@ -250,11 +250,7 @@ fn pitch_peak_at_40(cases: &[CaseRun], sweep: &[SweepSeries]) -> Claim {
         let s = series(sweep, v);
         let (lo, hi) = s.pitch_plateau();
         let peak = s.pitch_peak();
-        where_.push(if lo == hi {
-            format!("{v} at {lo} km/h")
-        } else {
-            format!("{v} at every speed from {lo} to {hi} km/h")
-        });
+        where_.push(format!("{v} {}", super::explain::where_largest(s)));
         peaks.insert(
             v.to_string(),
             json!({"speed_kmh": peak.speed_kmh, "flat_from_kmh": lo, "flat_to_kmh": hi,

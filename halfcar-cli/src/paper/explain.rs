@@ -53,8 +53,8 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
             )
         },
         cut = t.cut_speed_kmh,
-        tau = t.wheelbase / halfcar_core::kmh(hi),
-        tau_t = t.wheelbase / halfcar_core::kmh(hi) / t.pitch_period,
+        tau = t.delay(hi),
+        tau_t = t.delay(hi) / t.pitch_period,
         half = t.half_period_speed_kmh,
     )
 }

@@ -194,7 +194,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
          the first rear wheel arrives at t_p (km/h)</th></tr>\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
-        let (lo, hi) = sw.pitch_plateau();
+        let (_, hi) = sw.pitch_plateau();
         let at = sw.at(hi).expect("the plateau is on the sweep");
         let _ = writeln!(
             s,
@@ -209,11 +209,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
             t.bounce_frequency_hz,
             t.bounce_damping_ratio,
             t.half_period_speed_kmh,
-            if lo == hi {
-                format!("{hi}")
-            } else {
-                format!("{lo}-{hi}")
-            },
+            sw.plateau_label(),
             at.wheelbase_delay,
             at.wheelbase_delay / t.pitch_period,
             t.front_swing_time,

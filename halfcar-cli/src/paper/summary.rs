@@ -148,7 +148,6 @@ pub fn markdown(r: &Reproduction) -> String {
          |---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
-        let (lo, hi) = sw.pitch_plateau();
         let _ = writeln!(
             s,
             "| {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {} | {:.3} | {:.1} |",
@@ -160,11 +159,7 @@ pub fn markdown(r: &Reproduction) -> String {
             t.bounce_frequency_hz,
             t.bounce_damping_ratio,
             t.half_period_speed_kmh,
-            if lo == hi {
-                format!("{hi}")
-            } else {
-                format!("{lo}-{hi}")
-            },
+            sw.plateau_label(),
             t.front_swing_time,
             t.cut_speed_kmh
         );

@@ -63,6 +63,17 @@ impl SweepSeries {
         (on[0], on[on.len() - 1])
     }
 
+    /// Where the largest peak |pitch| is, in km/h: `40`, or `1-40` where it is flat (see
+    /// [`SweepSeries::pitch_plateau`]).
+    pub fn plateau_label(&self) -> String {
+        let (lo, hi) = self.pitch_plateau();
+        if lo == hi {
+            format!("{hi}")
+        } else {
+            format!("{lo}-{hi}")
+        }
+    }
+
     /// The point at `speed_kmh`, if it was run: the first point within a relative 1e-9 of it
     /// (sweep speeds are `from + k * step`, which rounding can put a few ulps off, e.g. 60 km/h
     /// with a 0.1 km/h step). `None` when the sweep steps past it (60 km/h with a 7 km/h step).
@@ -96,8 +107,20 @@ pub fn exceeds(a: f64, b: f64) -> bool {
 /// assert_eq!(halfcar_cli::paper::sweep::speeds(1.0, 120.0, 1.0).len(), 120);
 /// ```
 pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
-    let n = ((to - from) / step + 1e-9).floor() as usize;
-    (0..=n).map(|k| from + k as f64 * step).collect()
+    let n = count(from, to, step) as usize;
+    (0..n).map(|k| from + k as f64 * step).collect()
+}
+
+/// How many speeds [`speeds`] gives (as a float, so a huge count can be refused before it is
+/// made).
+///
+/// ```
+/// use halfcar_cli::paper::sweep::count;
+/// assert_eq!(count(1.0, 120.0, 1.0), 120.0);
+/// assert_eq!(count(0.1, 0.3, 0.1), 3.0);
+/// ```
+pub fn count(from: f64, to: f64, step: f64) -> f64 {
+    ((to - from) / step + 1e-9).floor() + 1.0
 }
 
 /// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
