@@ -269,7 +269,7 @@ fn a_killed_report_leaves_the_old_folder_or_the_new_one() {
 
 /// Reads one line of `halfcar args` and closes the pipe: the run ends at once, status 0, and
 /// says nothing (no "Broken pipe", no panic).
-fn closes_quietly(args: &[&str]) {
+fn closes_quietly(args: &[&str], deadline: Duration) {
     let mut child = Command::new(halfcar_bin())
         .args(args)
         .stdout(Stdio::piped())
@@ -282,16 +282,33 @@ fn closes_quietly(args: &[&str]) {
         .read_line(&mut first)
         .unwrap();
     assert!(!first.is_empty(), "{args:?}: no output");
-    // The reader is gone (dropped above); the writer meets a broken pipe on its next write.
+    // The reader is gone (dropped above); the writer meets a broken pipe on its next write. The
+    // whole run would take far longer than the deadline, so one that went on writing (ignoring
+    // EPIPE) is still running then: killed, and reported.
+    let mut stderr = child.stderr.take().unwrap();
+    let err_reader = std::thread::spawn(move || {
+        let mut err = String::new();
+        let _ = stderr.read_to_string(&mut err);
+        err
+    });
     let start = Instant::now();
-    let status = child.wait().unwrap();
-    let mut err = String::new();
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break Some(status);
+        }
+        if start.elapsed() > deadline {
+            let _ = child.kill();
+            child.wait().unwrap();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    };
+    let err = err_reader.join().unwrap();
+    let Some(status) = status else {
+        panic!(
+            "{args:?}: went on after the pipe closed (killed after {deadline:?}), stderr: {err}"
+        );
+    };
     assert_eq!(
         status.code(),
         Some(0),
@@ -299,17 +316,29 @@ fn closes_quietly(args: &[&str]) {
     );
     assert!(err.is_empty(), "{args:?}: said {err:?}");
     assert!(
-        start.elapsed() < Duration::from_secs(20),
+        start.elapsed() < deadline,
         "{args:?}: went on after the pipe closed"
     );
 }
 
 #[test]
 fn a_reader_that_stops_early_ends_the_run_quietly() {
-    // Far more output than a pipe holds (tens of MB), so the writer does meet the closed pipe.
-    closes_quietly(&["simulate", "--t-end", "100"]);
-    closes_quietly(&["simulate", "--t-end", "100", "--method", "dopri5"]);
-    closes_quietly(&["simulate", "--t-end", "50", "--format", "json"]);
+    // Far more output than a pipe holds (GB), so the writer does meet the closed pipe. Run to the
+    // end, even without writing, these take 13 to 17 s here; stopping at the broken pipe, about
+    // 2 s (the binary goes on for a fraction of the run after the pipe closes): an 8 s deadline
+    // tells the two apart.
+    let short = Duration::from_secs(8);
+    closes_quietly(&["simulate", "--t-end", "10000"], short);
+    closes_quietly(
+        &["simulate", "--t-end", "10000", "--method", "dopri5"],
+        short,
+    );
+    // JSON holds every sample before writing (at most 5e7 values), so the run cannot be made
+    // much longer than its writing: this one only checks the status and the silence.
+    closes_quietly(
+        &["simulate", "--t-end", "50", "--format", "json"],
+        Duration::from_secs(20),
+    );
 }
 
 /// The same through a shell, as users write it: `halfcar simulate | head -n 3`.
