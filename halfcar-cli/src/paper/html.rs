@@ -161,26 +161,18 @@ fn cases(s: &mut String, r: &Reproduction) {
          (m/s²)</th><th>|RK4 − exact| bounce (m)</th><th>|RK4 − exact| pitch (rad)</th></tr>\n",
     );
     for c in &r.cases {
-        let m = &c.metrics;
-        let _ = writeln!(
-            s,
-            "<tr><td class=\"l\">{}</td><td>{}</td><td>{:.5}</td><td>{:.3}</td><td>{:.5}</td>\
-             <td>{:.5}</td><td>{:.5}</td><td>{:.3}</td><td>{:.3}</td><td>{:.1e}</td><td>{:.1e}\
-             </td></tr>",
-            c.case.vehicle,
-            c.case.speed_kmh,
-            m.max_bounce,
-            m.t_max_bounce,
-            m.max_pitch,
-            m.min_pitch,
-            m.max_abs_pitch,
-            m.t_max_abs_pitch,
-            m.max_bounce_accel,
-            c.rk4_exact_bounce,
-            c.rk4_exact_pitch
-        );
+        row(s, c.case.vehicle, &super::summary::case_cells(c));
     }
     s.push_str("</table>\n");
+}
+
+/// A table row: `first` left-aligned, then `cells`.
+fn row(s: &mut String, first: &str, cells: &[String]) {
+    let _ = write!(s, "<tr><td class=\"l\">{first}</td>");
+    for c in cells {
+        let _ = write!(s, "<td>{c}</td>");
+    }
+    s.push_str("</tr>\n");
 }
 
 fn sweep(s: &mut String, r: &Reproduction) {
@@ -196,25 +188,16 @@ fn sweep(s: &mut String, r: &Reproduction) {
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
         let (_, hi) = sw.pitch_plateau();
         let at = sw.at(hi).expect("the plateau is on the sweep");
-        let _ = writeln!(
-            s,
-            "<tr><td class=\"l\">{}</td><td>{:.2}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td>\
-             <td>{:.3}</td><td>{:.3}</td><td>{:.1}</td><td>{}</td><td>{:.3}</td><td>{:.2}</td>\
-             <td>{:.3}</td><td>{:.1}</td></tr>",
-            t.vehicle,
-            t.wheelbase,
-            t.pitch_frequency_hz,
-            t.pitch_period,
-            t.pitch_damping_ratio,
-            t.bounce_frequency_hz,
-            t.bounce_damping_ratio,
-            t.half_period_speed_kmh,
-            sw.plateau_label(),
-            at.wheelbase_delay,
-            at.wheelbase_delay / t.pitch_period,
-            t.front_swing_time,
-            t.cut_speed_kmh
+        let mut cells = super::summary::timescale_cells(t, sw);
+        // After where the pitch is largest: the wheelbase delay at its top speed, and over T.
+        cells.splice(
+            8..8,
+            [
+                format!("{:.3}", at.wheelbase_delay),
+                format!("{:.2}", at.wheelbase_delay / t.pitch_period),
+            ],
         );
+        row(s, t.vehicle, &cells);
     }
     s.push_str(
         "</table>\n<p>Frequencies are the undamped natural frequencies of the hull-pitch and \

@@ -7,6 +7,8 @@ use serde_json::{Value, json};
 
 use super::Reproduction;
 use super::cases::CaseRun;
+use super::sweep::SweepSeries;
+use super::timescales::Timescales;
 
 /// One case as a JSON object: `vehicle`, `axles` (count), `positions` (m), `speed_kmh`, the peaks
 /// of [`super::cases::CaseMetrics`] and the RK4-exact differences.
@@ -86,6 +88,42 @@ pub fn sweep_csv(r: &Reproduction) -> String {
     s
 }
 
+/// One case's cells, as in `summary.md` and `index.html`: speed (km/h), then its peaks and the
+/// RK4-exact differences (the vehicle, and in Markdown its axle count, go before them).
+pub fn case_cells(c: &CaseRun) -> Vec<String> {
+    let m = &c.metrics;
+    vec![
+        format!("{}", c.case.speed_kmh),
+        format!("{:.5}", m.max_bounce),
+        format!("{:.3}", m.t_max_bounce),
+        format!("{:.5}", m.max_pitch),
+        format!("{:.5}", m.min_pitch),
+        format!("{:.5}", m.max_abs_pitch),
+        format!("{:.3}", m.t_max_abs_pitch),
+        format!("{:.3}", m.max_bounce_accel),
+        format!("{:.1e}", c.rk4_exact_bounce),
+        format!("{:.1e}", c.rk4_exact_pitch),
+    ]
+}
+
+/// One layout's time scales as cells, as in `summary.md` and `index.html`: wheelbase, pitch and
+/// bounce modes, the τ = T/2 speed, where the pitch is largest, the front swing time t_p and the
+/// speed where the first rear wheel arrives at t_p (the vehicle goes before them).
+pub fn timescale_cells(t: &Timescales, sw: &SweepSeries) -> Vec<String> {
+    vec![
+        format!("{:.2}", t.wheelbase),
+        format!("{:.3}", t.pitch_frequency_hz),
+        format!("{:.3}", t.pitch_period),
+        format!("{:.3}", t.pitch_damping_ratio),
+        format!("{:.3}", t.bounce_frequency_hz),
+        format!("{:.3}", t.bounce_damping_ratio),
+        format!("{:.1}", t.half_period_speed_kmh),
+        sw.plateau_label(),
+        format!("{:.3}", t.front_swing_time),
+        format!("{:.1}", t.cut_speed_kmh),
+    ]
+}
+
 /// The nine cases as a Markdown table.
 pub fn cases_table(r: &Reproduction) -> String {
     let mut s = String::from(
@@ -94,23 +132,12 @@ pub fn cases_table(r: &Reproduction) -> String {
          RK4-exact pitch (rad) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for c in &r.cases {
-        let m = &c.metrics;
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.5} | {:.3} | {:.5} | {:.5} | {:.5} | {:.3} | {:.3} | {:.1e} | \
-             {:.1e} |",
+            "| {} | {} | {} |",
             c.case.vehicle,
             c.axles(),
-            c.case.speed_kmh,
-            m.max_bounce,
-            m.t_max_bounce,
-            m.max_pitch,
-            m.min_pitch,
-            m.max_abs_pitch,
-            m.t_max_abs_pitch,
-            m.max_bounce_accel,
-            c.rk4_exact_bounce,
-            c.rk4_exact_pitch
+            case_cells(c).join(" | ")
         );
     }
     s
@@ -150,18 +177,9 @@ pub fn markdown(r: &Reproduction) -> String {
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
         let _ = writeln!(
             s,
-            "| {} | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {} | {:.3} | {:.1} |",
+            "| {} | {} |",
             t.vehicle,
-            t.wheelbase,
-            t.pitch_frequency_hz,
-            t.pitch_period,
-            t.pitch_damping_ratio,
-            t.bounce_frequency_hz,
-            t.bounce_damping_ratio,
-            t.half_period_speed_kmh,
-            sw.plateau_label(),
-            t.front_swing_time,
-            t.cut_speed_kmh
+            timescale_cells(t, sw).join(" | ")
         );
     }
     s.push_str("\n## Why the pitch peaks where it does\n\n");
