@@ -438,6 +438,12 @@ const COMMANDS: &[Cmd] = &[
 /// An argument list from the grammar: a command, some of its flags in random order with values
 /// from their pools (now and then any number, any junk, or the `--flag=value` form).
 fn generated(g: &mut Gen) -> Vec<String> {
+    generated_with(g, false)
+}
+
+/// [`generated`]; with `benign`, never a hostile case (valid pool values only), drawing the same
+/// numbers from `g` as otherwise.
+fn generated_with(g: &mut Gen, benign: bool) -> Vec<String> {
     let total: usize = COMMANDS.iter().map(|c| c.weight).sum();
     let mut k = g.below(total);
     let cmd = COMMANDS
@@ -461,7 +467,7 @@ fn generated(g: &mut Gen) -> Vec<String> {
     }
     // Half the cases use valid values only, so that runs get past the parser into the work;
     // the other half draw from everything (values marked `!` in the pools are bad ones).
-    let hostile = g.chance(0.5);
+    let hostile = g.chance(0.5) && !benign;
     let mut named = Vec::new();
     for f in &chosen {
         named.push(f.name);
@@ -593,6 +599,36 @@ proptest! {
         let args = generated(&mut g);
         check(dir.path(), &args, "(the fixtures of workdir())");
     }
+}
+
+/// The generated cases do reach the work: of 40 lists of valid values only, at least half run to
+/// exit 0 (were a flag renamed or a value pool stale, they would all stop at the parser with 2,
+/// and the tests above would still pass).
+#[test]
+fn benign_generated_argument_lists_mostly_succeed() {
+    let dir = workdir();
+    let mut ok = 0;
+    let mut failed = Vec::new();
+    for seed in 0..40u64 {
+        let mut g = Gen(seed.wrapping_mul(0x2545_f491_4f6c_dd1d));
+        let args = generated_with(&mut g, true);
+        let o = run(dir.path(), &args);
+        assert_clean(&args, &o);
+        if o.code == Some(0) {
+            ok += 1;
+        } else {
+            failed.push(format!(
+                "{:?} {args:?}: {}",
+                o.code,
+                o.stderr.lines().last().unwrap_or("")
+            ));
+        }
+    }
+    assert!(
+        ok >= 20,
+        "only {ok} of 40 valid argument lists succeeded:\n{}",
+        failed.join("\n")
+    );
 }
 
 proptest! {
