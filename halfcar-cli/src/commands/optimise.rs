@@ -5,7 +5,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Duration;
 
-use halfcar_core::{Model, Response, SimOptions, kmh, record, road::Step, with_vehicle};
+use halfcar_core::{Model, Response, kmh, record, with_vehicle};
 use halfcar_modal::optimise::{
     Objective, OptimiseError, Progress, Report, Settings, optimise_with_progress,
 };
@@ -308,15 +308,10 @@ fn response_svg<M: Model>(model: &M, s: &Settings, r: &Report) -> CliResult<Stri
         let mut m = model.clone();
         m.set_damping(cb)
             .map_err(|e| CliError::Failed(e.to_string()))?;
+        // The optimiser's own run (its method too), so the figure shows what it optimised.
         let v = kmh(worst);
-        let opts = SimOptions {
-            speed: v,
-            t_end: s.t_end,
-            dt: s.dt,
-            ..Default::default()
-        };
-        let road = Step::new(s.step_height, v * s.step_time)?;
-        Ok(record(&m, &road, &opts)?)
+        let road = s.road(v).map_err(|e| CliError::Failed(e.to_string()))?;
+        Ok(record(&m, &road, &s.sim_options(v))?)
     };
     let (before, after) = (run(&r.initial_damping)?, run(&r.damping)?);
     let col = |resp: &Response, name: &str| resp.column(name).unwrap_or_default();
