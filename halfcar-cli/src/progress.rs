@@ -58,4 +58,7 @@ impl<O: Observer> Observer for Counting<'_, O> {
         self.inner.finish();
         self.bar.finish_and_clear();
     }
+    fn done(&self) -> bool {
+        self.inner.done()
+    }
 }

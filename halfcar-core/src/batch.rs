@@ -214,7 +214,10 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
         own.validate(lane.model)?;
     }
     let mut run = Batch::new(&lanes, opts);
-    run.rk4_dispatch(observer)?;
+    match run.rk4_dispatch(observer) {
+        Ok(()) | Err(SimError::ObserverDone) => {}
+        Err(e) => return Err(e),
+    }
     observer.finish();
     Ok(())
 }
@@ -265,6 +268,10 @@ pub trait LaneObserver<const L: usize> {
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>);
     /// Called once after the last sample.
     fn finish(&mut self) {}
+    /// As [`Observer::done`]: no more samples wanted, the batch ends after this one.
+    fn done(&self) -> bool {
+        false
+    }
 }
 
 impl<O: Observer, const L: usize> LaneObserver<L> for [O; L] {
@@ -297,6 +304,10 @@ impl<O: Observer, const L: usize> LaneObserver<L> for [O; L] {
         for o in self.iter_mut() {
             o.finish();
         }
+    }
+    /// Only when no lane needs more.
+    fn done(&self) -> bool {
+        self.iter().all(|o| o.done())
     }
 }
 
@@ -457,6 +468,9 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             positions: self.models[0].positions(),
             tyre_stiffness: self.models.map(|m| m.tyre_stiffness()),
         });
+        if observer.done() {
+            return Err(SimError::ObserverDone);
+        }
         Ok(())
     }
 

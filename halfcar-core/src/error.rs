@@ -154,6 +154,11 @@ pub enum SimError {
         /// The road's name.
         road: String,
     },
+    /// The observer needs no more samples ([`crate::Observer::done`]). Internal: the
+    /// integrators stop on it and [`crate::simulate`] returns `Ok` instead.
+    #[doc(hidden)]
+    #[error("the observer needs no more samples")]
+    ObserverDone,
     /// The exact method was asked of a model whose state is not the `[q, q']` of its matrices
     /// (an augmented system such as [`crate::sensitivity::Sensitivity`]).
     #[error(

@@ -312,6 +312,11 @@ impl Observer for CsvRows<'_> {
             });
         }
     }
+    /// A write failed (the reader closed the pipe, the disk is full): the rest of the run
+    /// would go nowhere.
+    fn done(&self) -> bool {
+        self.error.is_some()
+    }
 }
 
 fn summary(header: &str, m: &Metrics) -> String {

@@ -195,6 +195,9 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),
         });
+        if observer.done() {
+            return Err(SimError::ObserverDone);
+        }
         Ok(())
     }
 

@@ -223,10 +223,14 @@ pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
         }
     }
     let mut drive = Drive::new(model, road, opts);
-    match opts.method {
-        Method::Rk4 => rk4::run(&mut drive, observer)?,
-        Method::Dopri5 => dopri5::run(&mut drive, observer)?,
-        Method::Exact => exact::run(&mut drive, observer)?,
+    let run = match opts.method {
+        Method::Rk4 => rk4::run(&mut drive, observer),
+        Method::Dopri5 => dopri5::run(&mut drive, observer),
+        Method::Exact => exact::run(&mut drive, observer),
+    };
+    match run {
+        Ok(()) | Err(SimError::ObserverDone) => {}
+        Err(e) => return Err(e),
     }
     observer.finish();
     Ok(())

@@ -26,6 +26,27 @@ pub trait Observer {
 
     /// Called once after the last sample (to finish statistics, flush files).
     fn finish(&mut self) {}
+
+    /// Whether the observer needs no more samples (its output is gone, say a closed pipe): the
+    /// run then ends after this sample, without error, as if `t_end` were there.
+    ///
+    /// ```
+    /// use halfcar_core::{simulate, Observer, Paper4x4, Sample, SimOptions, road::Step};
+    /// #[derive(Default)]
+    /// struct FirstTen { seen: usize, finished: bool }
+    /// impl Observer for FirstTen {
+    ///     fn observe(&mut self, _: &Sample<'_>) { self.seen += 1; }
+    ///     fn finish(&mut self) { self.finished = true; }
+    ///     fn done(&self) -> bool { self.seen == 10 }
+    /// }
+    /// let mut o = FirstTen::default();
+    /// let opts = SimOptions { t_end: 1000.0, ..SimOptions::default() };
+    /// simulate(&Paper4x4::paper(), &Step::new(0.1, 10.0).unwrap(), &opts, &mut o).unwrap();
+    /// assert_eq!((o.seen, o.finished), (10, true));
+    /// ```
+    fn done(&self) -> bool {
+        false
+    }
 }
 
 impl<A: Observer, B: Observer> Observer for (A, B) {
@@ -37,6 +58,10 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
         self.0.finish();
         self.1.finish();
     }
+    /// Only when neither needs more.
+    fn done(&self) -> bool {
+        self.0.done() && self.1.done()
+    }
 }
 
 impl<O: Observer + ?Sized> Observer for &mut O {
@@ -45,5 +70,8 @@ impl<O: Observer + ?Sized> Observer for &mut O {
     }
     fn finish(&mut self) {
         (**self).finish();
+    }
+    fn done(&self) -> bool {
+        (**self).done()
     }
 }
