@@ -2,4 +2,21 @@
 //! refusals (`docs/errors.md` is rendered from these cases) and its behaviour under signals and
 //! closed pipes. One test binary, one module per concern.
 
+mod cases;
+mod errors_commands;
+mod errors_csv;
+mod errors_flags;
+mod errors_macro;
+mod errors_numeric;
+mod errors_toml;
+mod fuzz;
+mod interrupt;
+mod modes;
+mod optimise;
+mod paper;
+#[path = "../../../halfcar-core/tests/it/rel.rs"]
+mod rel;
+mod ride;
+mod roads;
+mod simulate;
 mod support;

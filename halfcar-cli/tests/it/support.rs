@@ -2,8 +2,10 @@
 //! checks every run or refusal must pass.
 #![allow(dead_code)] // each test module uses part of it
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
 
 /// The `halfcar` binary of this build (cargo builds it before the tests and names it here).
 pub fn halfcar_bin() -> &'static Path {
@@ -50,24 +52,155 @@ pub fn assert_refused(args: &[&str], needle: &str) -> String {
     err
 }
 
-/// Asserts `|actual / expected - 1| < tol`, naming `what` and both values (and the error in %);
-/// returns `actual / expected - 1`.
-#[track_caller]
-pub fn assert_rel(what: &str, actual: f64, expected: f64, tol: f64) -> f64 {
-    let err = actual / expected - 1.0;
-    assert!(
-        err.abs() < tol,
-        "{what}: {actual:.4e} vs {expected:.4e} ({:+.2} %, tolerance {:.1} %)",
-        100.0 * err,
-        100.0 * tol
-    );
-    err
-}
-
 /// The workspace root (where `vehicles/` is): the examples run from there, as the README says.
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("halfcar-cli/ sits in the workspace")
         .to_path_buf()
+}
+
+/// What a run of the binary gave.
+#[derive(Debug)]
+pub struct Outcome {
+    /// Exit code (`None`: killed by a signal, or by the deadline).
+    pub code: Option<i32>,
+    /// Whether the deadline killed it.
+    pub timed_out: bool,
+    /// Standard output.
+    pub stdout: Vec<u8>,
+    /// Standard error, as text.
+    pub stderr: String,
+    /// Wall time.
+    pub elapsed: Duration,
+}
+
+/// Runs `halfcar args..` in `cwd` with a deadline; stdin is closed. `RUST_BACKTRACE=1` makes any
+/// panic show its backtrace, which [`assert_clean`] then refuses.
+pub fn run_in(cwd: &Path, args: &[String], deadline: Duration) -> Outcome {
+    let mut cmd = Command::new(halfcar_bin());
+    cmd.args(args);
+    run_command(cmd, cwd, deadline)
+}
+
+/// Runs `cmd` (which runs the binary, directly or through a shell) in `cwd` with a deadline,
+/// stdin closed and `RUST_BACKTRACE=1`.
+pub fn run_command(mut cmd: Command, cwd: &Path, deadline: Duration) -> Outcome {
+    let start = Instant::now();
+    let mut child = cmd
+        .current_dir(cwd)
+        .env("RUST_BACKTRACE", "1")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("halfcar starts");
+    let mut out = child.stdout.take().expect("piped");
+    let mut err = child.stderr.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut v = Vec::new();
+        let _ = out.read_to_end(&mut v);
+        v
+    });
+    let err_reader = std::thread::spawn(move || {
+        let mut v = Vec::new();
+        let _ = err.read_to_end(&mut v);
+        v
+    });
+    let mut timed_out = false;
+    let status: ExitStatus = loop {
+        if let Some(s) = child.try_wait().expect("wait") {
+            break s;
+        }
+        if start.elapsed() > deadline {
+            timed_out = true;
+            let _ = child.kill();
+            break child.wait().expect("wait after kill");
+        }
+        std::thread::sleep(Duration::from_millis(1));
+    };
+    Outcome {
+        code: status.code(),
+        timed_out,
+        stdout: reader.join().expect("stdout reader"),
+        stderr: String::from_utf8_lossy(&err_reader.join().expect("stderr reader")).into_owned(),
+        elapsed: start.elapsed(),
+    }
+}
+
+/// Strings from `&str`s.
+pub fn owned(args: &[&str]) -> Vec<String> {
+    args.iter().map(|s| s.to_string()).collect()
+}
+
+/// The failure classes a command may end with exit code 1 (the run, not the input, failed): the
+/// state stopped being finite, dopri5 could not meet its tolerance, a file could not be written,
+/// an optimisation did not converge or a modal problem was ill-conditioned (see each command's
+/// `--help`, "Exit status").
+pub const EXIT_1_MESSAGES: &[&str] = &[
+    "became NaN",
+    "became inf",
+    "became -inf",
+    "dopri5 step size fell",
+    "cannot write",
+    "cannot draw",
+    "infeasible",
+    "singular",
+    "did not converge",
+];
+
+/// The invariants of every run, whatever its input: it ends by itself (no deadline kill), with
+/// 0, 2, or 1 for a documented failure; no panic, no backtrace; a refusal is one line on stderr,
+/// `halfcar: ` and a message, and prints nothing on stdout.
+#[track_caller]
+pub fn assert_clean(args: &[String], o: &Outcome) {
+    let what = || format!("halfcar {args:?}\nexit {:?}\nstderr: {}", o.code, o.stderr);
+    assert!(
+        !o.timed_out,
+        "hung (killed after {:?}): {}",
+        o.elapsed,
+        what()
+    );
+    assert!(
+        !o.stderr.contains("panicked") && !o.stderr.contains("stack backtrace"),
+        "panic: {}",
+        what()
+    );
+    match o.code {
+        Some(0) => {
+            // Help and version go to stdout; a run says nothing on stderr (the progress bar is
+            // hidden when stderr is not a terminal).
+            assert!(o.stderr.is_empty(), "success with stderr: {}", what());
+        }
+        Some(code @ (1 | 2)) => {
+            let lines: Vec<&str> = o.stderr.lines().collect();
+            // A missing subcommand prints the help first (clap), then the one-line refusal.
+            let last = lines.last().copied().unwrap_or("");
+            let help_first = last == "halfcar: a subcommand is needed (see --help)";
+            assert!(
+                lines.len() == 1 || help_first,
+                "refusal not on one line: {}",
+                what()
+            );
+            let msg = last
+                .strip_prefix("halfcar: ")
+                .unwrap_or_else(|| panic!("refusal without the `halfcar: ` prefix: {}", what()));
+            assert!(msg.trim().len() > 8, "empty refusal: {}", what());
+            // Bad input is refused before any output; a run that fails (exit 1) may have
+            // streamed rows to stdout already.
+            assert!(
+                o.stdout.is_empty() || help_first || code == 1,
+                "refusal with output on stdout: {}",
+                what()
+            );
+            if code == 1 {
+                assert!(
+                    EXIT_1_MESSAGES.iter().any(|m| msg.contains(m)),
+                    "exit 1 for an undocumented failure (bad input is exit 2): {}",
+                    what()
+                );
+            }
+        }
+        other => panic!("exit {other:?} (101 is a panic; None a signal): {}", what()),
+    }
 }

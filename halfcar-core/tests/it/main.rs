@@ -1,3 +1,16 @@
 //! Integration tests of `halfcar-core`, as a user's crate sees it: the generated models against the
-//! runtime model and exact solutions, roads, integrators, responses. One test binary (one link),
-//! one module per concern.
+//! runtime model and exact solutions, roads, integrators, responses, physics invariants. One test
+//! binary (one link), one module per concern.
+
+mod alloc_free;
+mod integrate;
+mod layout_gen;
+#[macro_use]
+mod layouts;
+mod lcg;
+mod macro_expand;
+mod numeric;
+mod properties;
+mod rel;
+mod ride;
+mod roads;

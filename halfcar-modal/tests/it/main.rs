@@ -1,2 +1,8 @@
 //! Integration tests of `halfcar-modal`: modes, frequency responses, random-road responses and the
 //! damping optimiser against independent references. One test binary, one module per concern.
+
+mod modes;
+mod optimise;
+mod random;
+#[path = "../../../halfcar-core/tests/it/rel.rs"]
+mod rel;

@@ -2,69 +2,13 @@
 //! the time and the state component named (and no non-finite sample reaches an observer);
 //! parameters whose ratios overflow are refused before any step; an adaptive step that cannot
 //! meet its tolerance says so. The binary's cases are in `docs/errors.md` (section
-//! `errors_numeric`, rendered from [`CASES`]).
+//! `errors_numeric`, rendered from the CLI tests' `errors_numeric.rs`).
 
-mod errors_support;
-
-use errors_support::{Case, check_cases, check_doc_section, render};
 use halfcar_core::road::Step;
 use halfcar_core::{
     Method, Observer, Params, RuntimeModel, Sample, SimError, SimOptions, Vehicle,
     integrate::MAX_STEPS, simulate, state_names, with_vehicle,
 };
-
-const CASES: &[Case] = &[
-    Case {
-        id: "state-overflow",
-        class: "absurd but finite input that overflows during the run (exit 1: the run failed)",
-        args: &["simulate", "--road", "step:h=1e303", "--format", "summary"],
-        files: &[],
-        shown: "",
-        code: 1,
-        message: "halfcar: state d(vw1)/dt became inf at t = 1 s",
-    },
-    Case {
-        id: "dopri5-tolerance",
-        class: "dopri5 tolerance below what f64 can meet (exit 1)",
-        args: &[
-            "simulate",
-            "--method",
-            "dopri5",
-            "--rtol",
-            "1e-300",
-            "--atol",
-            "1e-300",
-            "--format",
-            "summary",
-        ],
-        files: &[],
-        shown: "",
-        code: 1,
-        message: "halfcar: dopri5 step size fell to 7.503e-15 s at t = 1 s: the tolerance cannot be met",
-    },
-    Case {
-        id: "model-overflow",
-        class: "finite parameters whose ratios overflow (refused before the run)",
-        args: &["simulate", "--vehicle", "stiff.toml"],
-        files: &[(
-            "stiff.toml",
-            b"axles = [2.38, -2.38]\nmb = 11000.0\niy = 57499.2\nkb = 1e308\ncb = 28000.0\nkw = 1250000.0\nmw = 190.0\n",
-        )],
-        shown: "kb = 1e308",
-        code: 2,
-        message: "halfcar: --vehicle stiff.toml: vehicle parameters overflow: the state matrix entry of d(bounce_rate)/dt in bounce is NaN: allowed is masses, inertia, stiffnesses, damping and positions whose ratios (kb/mw, kw/mw, kb·l²/iy, cb/mb, ...) are finite",
-    },
-];
-
-#[test]
-fn numerical_faults_end_the_run_with_their_message() {
-    check_cases(CASES);
-}
-
-#[test]
-fn docs_table_lists_every_case() {
-    check_doc_section("errors_numeric", &render("errors_numeric", CASES));
-}
 
 /// Counts samples and checks each is finite: nothing past the fault may be handed on.
 #[derive(Default)]

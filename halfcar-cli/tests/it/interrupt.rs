@@ -6,14 +6,12 @@
 //! A kill does leave the temporary file it was writing (`.halfcar-*`, hidden, beside the
 //! output): nothing can remove it once the process is gone. The tests allow exactly that.
 
-mod errors_support;
-
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use errors_support::{halfcar_bin, owned};
+use crate::support::{halfcar_bin, owned};
 
 /// Visible entries of `dir` (hidden `.halfcar-*` temporaries aside), sorted.
 fn visible(dir: &Path) -> Vec<String> {

@@ -1,24 +1,34 @@
 //! The command line never panics: the binary is driven with a few thousand generated and mutated
 //! argument lists, vehicle files and road profile files, and every run must end by itself with
 //! exit 0, 2 (bad input) or 1 (a documented failure of the run), a one-line message on a
-//! refusal, never a panic (101), a signal, a backtrace or a hang (see `errors_support`).
+//! refusal, never a panic (101), a signal, a backtrace or a hang (see `support::assert_clean`).
 //!
 //! Each case is generated from a proptest-drawn seed (fixed by default so CI runs the same cases;
 //! `PROPTEST_RNG_SEED=n` explores others, `PROPTEST_CASES=n` sets the count of each test). A
 //! failure prints the arguments and files to reproduce it. Runs are held to 4 GB of address space
 //! (`ulimit -v`), so an input that would exhaust memory fails here instead of on the machine.
 
-mod errors_support;
-
 use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use errors_support::{Outcome, assert_clean, halfcar_bin, run_command, workspace_root};
+use crate::support::{Outcome, assert_clean, halfcar_bin, run_command, workspace_root};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 
+/// Cases per family in the default tier: a few hundred in all, enough to catch a contract break
+/// on every command; the slow tier (`--include-ignored`) runs the long budget on other seeds.
+const FAST: u32 = 80;
+
 fn config(cases: u32) -> Config {
+    config_seeded(cases, 8)
+}
+
+fn config_slow(cases: u32) -> Config {
+    config_seeded(cases, 9)
+}
+
+fn config_seeded(cases: u32, seed: u64) -> Config {
     let cases = std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
@@ -27,7 +37,7 @@ fn config(cases: u32) -> Config {
     let rng_seed = if std::env::var_os("PROPTEST_RNG_SEED").is_some() {
         base.rng_seed
     } else {
-        RngSeed::Fixed(8)
+        RngSeed::Fixed(seed)
     };
     Config {
         cases,
@@ -63,13 +73,25 @@ impl Gen {
     }
 }
 
-/// Runs `halfcar args` in `dir` within 4 GB of address space and a deadline.
+/// Runs `halfcar args` in `dir` within 4 GB of address space and a deadline. The limit is set in
+/// the child between fork and exec (no shell in between: a process per case is cost enough).
 fn run(dir: &Path, args: &[String]) -> Outcome {
-    let mut cmd = Command::new("sh");
-    cmd.arg("-c")
-        .arg(r#"ulimit -v 4194304 2>/dev/null; exec "$0" "$@""#)
-        .arg(halfcar_bin())
-        .args(args);
+    use std::os::unix::process::CommandExt;
+    let mut cmd = Command::new(halfcar_bin());
+    cmd.args(args);
+    // SAFETY: setrlimit is async-signal-safe and touches nothing the parent shares.
+    unsafe {
+        cmd.pre_exec(|| {
+            let limit = libc::rlimit {
+                rlim_cur: 4 << 30,
+                rlim_max: 4 << 30,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
     run_command(cmd, dir, Duration::from_secs(60))
 }
 
@@ -588,16 +610,28 @@ fn check(dir: &Path, args: &[String], files: &str) {
     assert_clean(args, &o);
 }
 
-proptest! {
-    #![proptest_config(config(700))]
+/// Argument lists from the grammar of every command.
+fn generated_argument_lists_case(seed: u64) {
+    let dir = workdir();
+    let mut g = Gen(seed);
+    let args = generated(&mut g);
+    check(dir.path(), &args, "(the fixtures of workdir())");
+}
 
-    /// Argument lists from the grammar of every command.
+proptest! {
+    #![proptest_config(config(FAST))]
     #[test]
     fn generated_argument_lists_never_crash(seed in any::<u64>()) {
-        let dir = workdir();
-        let mut g = Gen(seed);
-        let args = generated(&mut g);
-        check(dir.path(), &args, "(the fixtures of workdir())");
+        generated_argument_lists_case(seed);
+    }
+}
+
+proptest! {
+    #![proptest_config(config_slow(700))]
+    #[test]
+    #[ignore = "slow: the long fuzz budget"]
+    fn generated_argument_lists_never_crash_long(seed in any::<u64>()) {
+        generated_argument_lists_case(seed);
     }
 }
 
@@ -631,17 +665,29 @@ fn benign_generated_argument_lists_mostly_succeed() {
     );
 }
 
-proptest! {
-    #![proptest_config(config(700))]
+/// The same, with random edits.
+fn mutated_argument_lists_case(seed: u64) {
+    let dir = workdir();
+    let mut g = Gen(seed);
+    let args = generated(&mut g);
+    let args = mutated(&mut g, args);
+    check(dir.path(), &args, "(the fixtures of workdir())");
+}
 
-    /// The same, with random edits.
+proptest! {
+    #![proptest_config(config(FAST))]
     #[test]
     fn mutated_argument_lists_never_crash(seed in any::<u64>()) {
-        let dir = workdir();
-        let mut g = Gen(seed);
-        let args = generated(&mut g);
-        let args = mutated(&mut g, args);
-        check(dir.path(), &args, "(the fixtures of workdir())");
+        mutated_argument_lists_case(seed);
+    }
+}
+
+proptest! {
+    #![proptest_config(config_slow(700))]
+    #[test]
+    #[ignore = "slow: the long fuzz budget"]
+    fn mutated_argument_lists_never_crash_long(seed in any::<u64>()) {
+        mutated_argument_lists_case(seed);
     }
 }
 
@@ -752,28 +798,52 @@ fn vehicle_file(g: &mut Gen) -> String {
     text
 }
 
-proptest! {
-    #![proptest_config(config(500))]
+/// Random and mutated vehicle files through `simulate` (each method), `modes` and `frf`.
+fn vehicle_files_case(seed: u64) {
+    let dir = workdir();
+    let mut g = Gen(seed);
+    let text = vehicle_file(&mut g);
+    std::fs::write(dir.path().join("fuzz.toml"), &text).unwrap();
+    let args: Vec<String> = match g.below(8) {
+        0 => vec!["modes", "--vehicle", "fuzz.toml"],
+        1 => vec!["frf", "--vehicle", "fuzz.toml", "--points", "20"],
+        k => {
+            let method = ["rk4", "dopri5", "exact"][k % 3];
+            vec![
+                "simulate",
+                "--vehicle",
+                "fuzz.toml",
+                "--t-end",
+                "0.3",
+                "--format",
+                "summary",
+                "--method",
+                method,
+                "--road",
+                "step:t=0.1",
+            ]
+        }
+    }
+    .into_iter()
+    .map(String::from)
+    .collect();
+    check(dir.path(), &args, &format!("fuzz.toml:\n{text}"));
+}
 
-    /// Random and mutated vehicle files through `simulate` (each method), `modes` and `frf`.
+proptest! {
+    #![proptest_config(config(FAST))]
     #[test]
     fn vehicle_files_never_crash(seed in any::<u64>()) {
-        let dir = workdir();
-        let mut g = Gen(seed);
-        let text = vehicle_file(&mut g);
-        std::fs::write(dir.path().join("fuzz.toml"), &text).unwrap();
-        let args: Vec<String> = match g.below(8) {
-            0 => vec!["modes", "--vehicle", "fuzz.toml"],
-            1 => vec!["frf", "--vehicle", "fuzz.toml", "--points", "20"],
-            k => {
-                let method = ["rk4", "dopri5", "exact"][k % 3];
-                vec!["simulate", "--vehicle", "fuzz.toml", "--t-end", "0.3", "--format", "summary", "--method", method, "--road", "step:t=0.1"]
-            }
-        }
-        .into_iter()
-        .map(String::from)
-        .collect();
-        check(dir.path(), &args, &format!("fuzz.toml:\n{text}"));
+        vehicle_files_case(seed);
+    }
+}
+
+proptest! {
+    #![proptest_config(config_slow(500))]
+    #[test]
+    #[ignore = "slow: the long fuzz budget"]
+    fn vehicle_files_never_crash_long(seed in any::<u64>()) {
+        vehicle_files_case(seed);
     }
 }
 
@@ -819,21 +889,43 @@ fn profile_file(g: &mut Gen) -> String {
     text
 }
 
-proptest! {
-    #![proptest_config(config(400))]
+/// Random profile files through `simulate --road csv:FILE` (RK4 and exact).
+fn profile_files_case(seed: u64) {
+    let dir = workdir();
+    let mut g = Gen(seed);
+    let text = profile_file(&mut g);
+    std::fs::write(dir.path().join("fuzz.csv"), &text).unwrap();
+    let method = if g.chance(0.5) { "exact" } else { "rk4" };
+    let args: Vec<String> = [
+        "simulate",
+        "--road",
+        "csv:fuzz.csv",
+        "--t-end",
+        "1",
+        "--format",
+        "summary",
+        "--method",
+        method,
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect();
+    check(dir.path(), &args, &format!("fuzz.csv:\n{text}"));
+}
 
-    /// Random profile files through `simulate --road csv:FILE` (RK4 and exact).
+proptest! {
+    #![proptest_config(config(FAST))]
     #[test]
     fn profile_files_never_crash(seed in any::<u64>()) {
-        let dir = workdir();
-        let mut g = Gen(seed);
-        let text = profile_file(&mut g);
-        std::fs::write(dir.path().join("fuzz.csv"), &text).unwrap();
-        let method = if g.chance(0.5) { "exact" } else { "rk4" };
-        let args: Vec<String> = ["simulate", "--road", "csv:fuzz.csv", "--t-end", "1", "--format", "summary", "--method", method]
-            .into_iter()
-            .map(String::from)
-            .collect();
-        check(dir.path(), &args, &format!("fuzz.csv:\n{text}"));
+        profile_files_case(seed);
+    }
+}
+
+proptest! {
+    #![proptest_config(config_slow(400))]
+    #[test]
+    #[ignore = "slow: the long fuzz budget"]
+    fn profile_files_never_crash_long(seed in any::<u64>()) {
+        profile_files_case(seed);
     }
 }

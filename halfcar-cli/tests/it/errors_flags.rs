@@ -1,11 +1,9 @@
 //! Every class of bad command-line flag, with the exact line it is refused with. The table in
 //! `docs/errors.md` (section `errors_flags`) is rendered from [`CASES`]: a message changed here
-//! must change there (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-tests --test errors_flags`
+//! must change there (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-cli --test it errors_flags`
 //! rewrites it).
 
-mod errors_support;
-
-use errors_support::{Case, case, check_cases, check_doc_section, render};
+use crate::cases::{Case, case, check_cases, check_doc_section, render};
 
 /// A 65-axle list: one past the largest layout.
 const AXLES_65: &str = "--axles=32,31,30,29,28,27,26,25,24,23,22,21,20,19,18,17,16,15,14,13,12,11,10,9,8,7,6,5,4,3,2,1,0,-1,-2,-3,-4,-5,-6,-7,-8,-9,-10,-11,-12,-13,-14,-15,-16,-17,-18,-19,-20,-21,-22,-23,-24,-25,-26,-27,-28,-29,-30,-31,-32";

@@ -4,9 +4,7 @@
 //! is accepted; a header with other names is refused at its line. The table in `docs/errors.md`
 //! (section `errors_csv`) is rendered from [`CASES`] (`HALFCAR_BLESS_DOCS=1` rewrites it).
 
-mod errors_support;
-
-use errors_support::{Case, check_cases, check_doc_section, render};
+use crate::cases::{Case, check_cases, check_doc_section, render};
 
 /// Each case writes its file into a fresh folder and runs
 /// `halfcar simulate --road csv:FILE --t-end 0.1` there.
@@ -196,7 +194,7 @@ fn every_bad_profile_is_refused_with_its_line() {
 fn a_profile_without_header_is_read() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("p.csv"), "0,0\n1,0.01\n2,0\n").unwrap();
-    let args = errors_support::owned(&[
+    let args = crate::support::owned(&[
         "simulate",
         "--road",
         "csv:p.csv",
@@ -205,8 +203,8 @@ fn a_profile_without_header_is_read() {
         "--format",
         "summary",
     ]);
-    let o = errors_support::run_in(dir.path(), &args, std::time::Duration::from_secs(60));
-    errors_support::assert_clean(&args, &o);
+    let o = crate::support::run_in(dir.path(), &args, std::time::Duration::from_secs(60));
+    crate::support::assert_clean(&args, &o);
     assert_eq!(o.code, Some(0), "{}", o.stderr);
 }
 

@@ -12,20 +12,19 @@
 //!   the latter from an independent matrix-exponential oracle;
 //! - a layout symmetric about the centre of gravity pitches the same with or without an axle at
 //!   the centre of gravity;
-//! - generated and runtime models agree on layouts of 2 to 12 axles that `tests/build.rs`
+//! - generated and runtime models agree on layouts of 2 to 12 axles that `layout_gen.rs`
 //!   generates, with random per-axle parameters.
 
+use crate::layouts::*;
+use crate::lcg::Lcg;
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Step};
 use halfcar_core::{
     Method, Model, Observer, Params, Response, RuntimeModel, Sample, SimOptions, SystemMatrices,
     record, simulate,
 };
-use halfcar_tests::lcg::Lcg;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
-
-include!(concat!(env!("OUT_DIR"), "/generated_layouts.rs"));
 
 /// `cases` cases, or `PROPTEST_CASES` if set; a fixed seed unless `PROPTEST_RNG_SEED` is set.
 fn config(cases: u32) -> Config {
@@ -678,7 +677,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Generated against runtime models, on the layouts tests/build.rs generated.
+// Generated against runtime models, on the layouts layout_gen.rs generated.
 
 /// `|a - b| <= rel · max(|a|, |b|, floor · scale)` entry by entry.
 fn close(a: &[f64], b: &[f64], rel: f64) -> bool {

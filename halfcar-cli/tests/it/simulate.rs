@@ -1,6 +1,6 @@
 //! `halfcar simulate` end to end: the binary, its outputs and its refusals.
 
-use halfcar_tests::{assert_refused, halfcar, halfcar_ok};
+use crate::support::{assert_refused, halfcar, halfcar_ok};
 
 #[test]
 fn csv_starts_with_t_bounce_pitch_and_ends_on_the_step() {

@@ -1,8 +1,7 @@
-//! A deterministic pseudo-random generator for the tests and `tests/build.rs` (which includes this
-//! file by path, so it must stay dependency-free).
+//! A deterministic pseudo-random generator for the tests, dependency-free.
 //!
 //! 64-bit linear congruential generator with Knuth's MMIX constants; the values take the top 53
-//! bits of the state. The sequences are part of the tests: `build.rs` draws the generated layouts
+//! bits of the state. The sequences are part of the tests: `layout_gen.rs` draws the generated layouts
 //! from it, so changing the arithmetic changes the layouts compiled.
 
 /// 64-bit LCG; the field is the state (the seed, before the first draw).

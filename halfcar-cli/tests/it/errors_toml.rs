@@ -2,9 +2,7 @@
 //! with: the file and line, the field, and what is allowed. The table in `docs/errors.md`
 //! (section `errors_toml`) is rendered from [`CASES`] (`HALFCAR_BLESS_DOCS=1` rewrites it).
 
-mod errors_support;
-
-use errors_support::{Case, check_cases, check_doc_section, render};
+use crate::cases::{Case, check_cases, check_doc_section, render};
 
 /// Each case writes its file into a fresh folder and runs
 /// `halfcar simulate --vehicle FILE --t-end 0.1` there.

@@ -8,8 +8,8 @@
 use std::path::Path;
 use std::sync::OnceLock;
 
+use crate::support::{halfcar, halfcar_ok};
 use halfcar_cli::paper::{self, Reproduction, Settings, cases::find, claims::Claim};
-use halfcar_tests::{halfcar, halfcar_ok};
 
 fn paper() -> &'static Reproduction {
     static R: OnceLock<Reproduction> = OnceLock::new();

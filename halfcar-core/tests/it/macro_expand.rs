@@ -3,12 +3,12 @@
 //! The runtime model (`RuntimeModel`, loops over the axles) is the oracle for the unrolled code:
 //! on random states, road heights and per-axle parameters both must give the same `ẋ`.
 
+use crate::lcg::Lcg;
 use halfcar_core::road::Step;
 use halfcar_core::{
     MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions,
     SystemMatrices, halfcar, record,
 };
-use halfcar_tests::lcg::Lcg;
 
 halfcar! {
     /// A 7-axle layout with an axle on the centre of gravity and uneven spacing.

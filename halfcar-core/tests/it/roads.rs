@@ -1,13 +1,13 @@
 //! Roads: ISO 8608 random profiles (their PSD, class values, reproducibility), obstacles, CSV
 //! profiles, road specs, and the CLI's refusals of bad road input.
 
+use crate::rel::assert_rel;
 use halfcar_core::ride::welch;
 use halfcar_core::road::{
     CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadPsd, RoadSpec,
     parse_csv,
 };
 use halfcar_core::{Method, RuntimeModel, SimOptions, record};
-use halfcar_tests::{assert_refused, assert_rel};
 
 #[test]
 fn class_values_are_the_geometric_means_not_the_limits() {
@@ -240,23 +240,6 @@ fn csv_rows_that_are_wrong_are_named_by_line() {
         let e = parse_csv(text, "p.csv").unwrap_err().to_string();
         assert!(e.contains(needle) && e.contains("p.csv"), "{text:?}: {e}");
     }
-}
-
-#[test]
-fn bad_road_input_is_one_line_exit_2() {
-    let dir = tempfile::tempdir().unwrap();
-    let nan = dir.path().join("nan.csv");
-    std::fs::write(&nan, "x_m,z_m\n0,0\n1,0.01\n2,NaN\n").unwrap();
-    let nan_spec = format!("csv:{}", nan.display());
-    assert_refused(&["ride", "--road", "iso8608:Q"], "class `Q`");
-    assert_refused(&["ride", "--length", "-5"], "--length");
-    assert_refused(&["ride", "--seed", "x"], "--seed");
-    assert_refused(&["ride", "--road", &nan_spec], "line 4: z_m = NaN");
-    assert_refused(&["simulate", "--road", &nan_spec], "line 4");
-    assert_refused(&["ride", "--road", "csv:/nonexistent/road.csv"], "road.csv");
-    assert_refused(&["ride", "--road", "iso8608:C,seed=1.5"], "seed");
-    assert_refused(&["ride-limit", "--roughness", "1,-2"], "--roughness");
-    assert_refused(&["ride-limit", "--roughness", "1,x"], "--roughness");
 }
 
 /// A piece a road calls level has one height over its whole stretch (the integrators then

@@ -1,13 +1,12 @@
 //! The `halfcar!` compile-error suite as a table: every case in `tests/ui/` (run by
-//! `compile_fail.rs`) has an expected `.stderr` whose errors each point at a token of the
+//! `halfcar-macros/tests/ui.rs`) has an expected `.stderr` whose errors each point at a token of the
 //! invocation, with a caret under it. The table in `docs/errors.md` (section `errors_macro`) is
 //! rendered from those files (`HALFCAR_BLESS_DOCS=1` rewrites it).
 
-mod errors_support;
-
 use std::path::Path;
 
-use errors_support::{check_doc_section, workspace_root};
+use crate::cases::check_doc_section;
+use crate::support::workspace_root;
 
 /// One error of a `.stderr`: message, line and column, and the underlined source text.
 struct Diagnostic {
@@ -75,9 +74,12 @@ fn code_cell(text: &str) -> String {
 
 #[test]
 fn every_ui_case_points_at_its_token_and_is_in_the_table() {
-    let ui = workspace_root().join("tests").join("tests").join("ui");
+    let ui = workspace_root()
+        .join("halfcar-macros")
+        .join("tests")
+        .join("ui");
     let mut names: Vec<String> = std::fs::read_dir(&ui)
-        .expect("tests/ui")
+        .expect("halfcar-macros/tests/ui")
         .filter_map(|e| {
             let p = e.ok()?.path();
             let stem = p.file_stem()?.to_string_lossy().into_owned();
@@ -104,7 +106,7 @@ fn every_ui_case_points_at_its_token_and_is_in_the_table() {
         let first = &found[0];
         let invocation = source.lines().nth(first.line - 1).unwrap().trim();
         table.push_str(&format!(
-            "| {} | {} | {} | {} | {} | `compile_fail.rs` `ui/{name}.rs` |\n",
+            "| {} | {} | {} | {} | {} | `ui.rs` `ui/{name}.rs` |\n",
             name.replace('-', " "),
             code_cell(invocation),
             code_cell(&format!("error: {}", first.message)),

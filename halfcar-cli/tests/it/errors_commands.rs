@@ -1,18 +1,16 @@
 //! Every class of bad input to the commands other than `simulate` (`paper`, `modes`, `frf`,
 //! `optimise`, `ride`, `ride-limit`), with the exact line it is refused with. The table in
 //! `docs/errors.md` (section `errors_commands`) is rendered from [`CASES`]
-//! (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-tests --test errors_commands` rewrites it).
+//! (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-cli --test it errors_commands` rewrites it).
 //! The vehicle, road and output-path layers these commands share with `simulate` are in
 //! `errors_flags`, `errors_toml` and `errors_csv`.
 
-mod errors_support;
-
-use errors_support::{Case, check_cases, check_doc_section, render};
+use crate::cases::{Case, check_cases, check_doc_section, render};
 
 /// The 8x8 preset's file, for a case that needs a file where a folder is asked for.
-const GOOD_TOML: &[u8] = include_bytes!("../../vehicles/8x8.toml");
+const GOOD_TOML: &[u8] = include_bytes!("../../../vehicles/8x8.toml");
 
-/// [`errors_support::case`] with the 8x8 file beside it.
+/// [`crate::cases::case`] with the 8x8 file beside it.
 const fn case(
     id: &'static str,
     class: &'static str,
@@ -22,7 +20,7 @@ const fn case(
 ) -> Case {
     Case {
         files: &[("good.toml", GOOD_TOML)],
-        ..errors_support::case(id, class, args, code, message)
+        ..crate::cases::case(id, class, args, code, message)
     }
 }
 
