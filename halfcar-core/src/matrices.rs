@@ -98,7 +98,9 @@ impl SystemMatrices {
     ///
     /// faer's QR algorithm, not nalgebra's: nalgebra's Schur iteration has no exceptional shifts
     /// and never returns on some heavily damped symmetric layouts (six axles 1 m apart at
-    /// 80 kN·s/m). Should faer too report no convergence, nalgebra is tried with an iteration cap.
+    /// 80 kN·s/m). Should faer too report no convergence, nalgebra is tried with an iteration cap;
+    /// `None` when that gives up too. Without the `faer` feature only nalgebra's capped iteration
+    /// runs.
     ///
     /// ```
     /// use halfcar_core::{Params, SystemMatrices};
@@ -112,9 +114,12 @@ impl SystemMatrices {
     pub fn eigenvalues(&self) -> Option<Vec<Complex<f64>>> {
         let (a, _) = self.state_space();
         let n = a.nrows();
-        let f = faer::Mat::<f64>::from_fn(n, n, |r, c| a[(r, c)]);
-        if let Ok(values) = f.eigenvalues() {
-            return Some(values);
+        #[cfg(feature = "faer")]
+        {
+            let f = faer::Mat::<f64>::from_fn(n, n, |r, c| a[(r, c)]);
+            if let Ok(values) = f.eigenvalues() {
+                return Some(values);
+            }
         }
         nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n)
             .map(|s| s.complex_eigenvalues().iter().copied().collect())

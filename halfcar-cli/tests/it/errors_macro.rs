@@ -1,5 +1,5 @@
 //! The `halfcar!` compile-error suite as a table: every case in `tests/ui/` (run by
-//! `halfcar-macros/tests/ui.rs`) has an expected `.stderr` whose errors each point at a token of the
+//! `halfcar-macros/ui/tests/ui.rs`) has an expected `.stderr` whose errors each point at a token of the
 //! invocation, with a caret under it. The table in `docs/errors.md` (section `errors_macro`) is
 //! rendered from those files (`HALFCAR_BLESS_DOCS=1` rewrites it).
 
@@ -74,12 +74,9 @@ fn code_cell(text: &str) -> String {
 
 #[test]
 fn every_ui_case_points_at_its_token_and_is_in_the_table() {
-    let ui = workspace_root()
-        .join("halfcar-macros")
-        .join("tests")
-        .join("ui");
+    let ui = workspace_root().join("halfcar-macros/ui/tests/ui");
     let mut names: Vec<String> = std::fs::read_dir(&ui)
-        .expect("halfcar-macros/tests/ui")
+        .expect("halfcar-macros/ui/tests/ui")
         .filter_map(|e| {
             let p = e.ok()?.path();
             let stem = p.file_stem()?.to_string_lossy().into_owned();

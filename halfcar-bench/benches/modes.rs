@@ -1,6 +1,6 @@
 //! Modal analysis and frequency response timings.
 //!
-//! `cargo bench -p halfcar-modal --bench modes`: undamped and damped modes of the paper's 8x8
+//! `cargo bench -p halfcar-bench --bench modes`: undamped and damped modes of the paper's 8x8
 //! (N = 4) and of a uniform 32-axle vehicle (N = 32), and the 8x8's frequency response over the
 //! default 400-point grid.
 

@@ -1,7 +1,7 @@
 //! Every mistake in a `halfcar!` invocation is a compile error at the offending token, with a
 //! message that quotes the expected syntax, and no secondary errors after it. One file per mistake
 //! under `tests/ui/`, named after it; the expected compiler output is the `.stderr` beside it
-//! (regenerate with `TRYBUILD=overwrite cargo test -p halfcar-macros --test ui`, then
+//! (regenerate with `TRYBUILD=overwrite cargo test -p halfcar-macros-ui --test ui`, then
 //! read every diff).
 
 #[test]

@@ -2,7 +2,7 @@
 //! dt = 1e-4, each keeping its peak bounce and pitch: one run at a time through `simulate`, then
 //! `L` runs at a time in SIMD lanes (`batch::simulate_lanes`), then lanes on both cores (rayon).
 //!
-//! `cargo bench -p halfcar-core --bench batch`. Single-thread cases are timed in thread CPU time
+//! `cargo bench -p halfcar-bench --bench batch`. Single-thread cases are timed in thread CPU time
 //! (throughput per core); the rayon cases in wall time (their point is the second core).
 
 mod common;

@@ -2,7 +2,7 @@
 //! model, the runtime model, the `SMatrix` state-space baseline `ẋ = A x + B u` as a user would
 //! write it, and (N = 4) a hand-written straight-line right-hand side.
 //!
-//! `cargo bench -p halfcar-core --bench rk4`; times are thread CPU time (see `common::cpu_now`),
+//! `cargo bench -p halfcar-bench --bench rk4`; times are thread CPU time (see `common::cpu_now`),
 //! and ratios are read within one group (one process).
 
 mod common;

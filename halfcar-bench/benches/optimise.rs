@@ -2,7 +2,7 @@
 //! 10, 40 and 60 km/h, default settings (dt = 1 ms, T = 10 s, four starts). Target: under 2 s.
 //!
 //! ```text
-//! cargo bench -p halfcar-modal --bench optimise
+//! cargo bench -p halfcar-bench --bench optimise
 //! ```
 
 use std::hint::black_box;

@@ -2,7 +2,7 @@
 //! meets the paper's step at t = 1 s) of the generated model with `exact` (matrix exponential), `dopri5`
 //! (adaptive, rtol 1e-9) and `rk4` beside them, N = 2 .. 32.
 //!
-//! `cargo bench -p halfcar-core --bench methods`
+//! `cargo bench -p halfcar-bench --bench methods`
 
 mod common;
 
