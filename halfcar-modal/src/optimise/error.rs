@@ -44,4 +44,7 @@ pub enum OptimiseError {
         /// Clarabel's status, e.g. `NumericalError`.
         status: String,
     },
+    /// The progress callback of [`optimise_until`](super::optimise_until) asked to stop.
+    #[error("stopped by its caller")]
+    Stopped,
 }

@@ -46,6 +46,8 @@ pub use report::{
 };
 pub use solve::Progress;
 
+use std::ops::ControlFlow;
+
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{Metrics, Model, SimError, simulate};
 
@@ -91,6 +93,31 @@ pub fn optimise_with_progress<M: Model>(
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) + Send),
 ) -> Result<Report, OptimiseError> {
+    optimise_until(model, settings, &mut |p| {
+        progress(p);
+        ControlFlow::Continue(())
+    })
+}
+
+/// [`optimise_with_progress`], with a callback that may stop the run: once it returns
+/// `ControlFlow::Break`, every start ends at its next iteration and the result is
+/// [`OptimiseError::Stopped`] (the CLI stops so on SIGINT).
+///
+/// ```
+/// use std::ops::ControlFlow;
+/// use halfcar_modal::optimise::{optimise_until, OptimiseError, Settings};
+/// let car = halfcar_core::RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+/// let s = Settings { t_end: 3.0, dt: 2e-3, starts: 1, ..Default::default() };
+/// let stopped = optimise_until(&car, &s, &mut |p| {
+///     if p.iteration >= 1 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+/// });
+/// assert_eq!(stopped.unwrap_err(), OptimiseError::Stopped);
+/// ```
+pub fn optimise_until<M: Model>(
+    model: &M,
+    settings: &Settings,
+    progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
+) -> Result<Report, OptimiseError> {
     let mut problem = settings.resolve(model)?;
     check_stability(&problem, model)?;
     let sens = Sensitivity::new(model.clone(), problem.groups.clone())?;
@@ -134,7 +161,7 @@ fn run_parallel<M: Model>(
     sens: &Sensitivity<M>,
     points: &[Vec<f64>],
     workers: usize,
-    progress: &mut (dyn FnMut(&Progress) + Send),
+    progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<Vec<StartRun>, OptimiseError> {
     use std::sync::Mutex;
     use std::sync::atomic::{AtomicUsize, Ordering};
@@ -150,10 +177,9 @@ fn run_parallel<M: Model>(
                     if k >= points.len() {
                         break;
                     }
-                    let mut report = |p: &Progress| {
-                        if let Ok(mut f) = progress.lock() {
-                            f(p)
-                        }
+                    let mut report = |p: &Progress| match progress.lock() {
+                        Ok(mut f) => f(p),
+                        Err(_) => ControlFlow::Continue(()),
                     };
                     let run = run_start(
                         problem,

@@ -7,6 +7,8 @@
 //! still violating a constraint raises `ρ` tenfold (up to a cap) and goes on, so that a feasible
 //! point is found whenever the constraints allow one.
 
+use std::ops::ControlFlow;
+
 use halfcar_core::Model;
 use halfcar_core::sensitivity::Sensitivity;
 
@@ -128,7 +130,7 @@ pub(crate) fn run_start<M: Model>(
     sens: &Sensitivity<M>,
     (start, starts): (usize, usize),
     u0: &[f64],
-    progress: &mut dyn FnMut(&Progress),
+    progress: &mut dyn FnMut(&Progress) -> ControlFlow<()>,
 ) -> Result<StartRun, OptimiseError> {
     let s = &problem.settings;
     let width = problem.width();
@@ -154,13 +156,17 @@ pub(crate) fn run_start<M: Model>(
         radius: tr.radius * width,
         accepted: true,
     }];
-    progress(&Progress {
+    if progress(&Progress {
         start,
         starts,
         iteration: 0,
         peak: current.objective,
         radius: tr.radius * width,
-    });
+    })
+    .is_break()
+    {
+        return Err(OptimiseError::Stopped);
+    }
     let mut stop_reason = format!("iteration cap ({} iterations)", s.max_iterations);
     let mut iterations = 0;
     for it in 1..=s.max_iterations {
@@ -247,13 +253,17 @@ pub(crate) fn run_start<M: Model>(
             radius: tr.radius * width,
             accepted,
         });
-        progress(&Progress {
+        if progress(&Progress {
             start,
             starts,
             iteration: it,
             peak: current.objective,
             radius: tr.radius * width,
-        });
+        })
+        .is_break()
+        {
+            return Err(OptimiseError::Stopped);
+        }
         if let Some(reason) = stop {
             // Stopped outside the constraints: weigh them more and go on, while the cap allows.
             if violation(problem, &current, target) > 0.0 && rho < RHO.1 {
