@@ -285,6 +285,15 @@ impl RoadSpec {
         }
     }
 
+    /// The file a `csv:PATH` road was read from, `None` for the other kinds (the CLI keeps its
+    /// outputs off it).
+    pub fn csv_path(&self) -> Option<&std::path::Path> {
+        match &self.kind {
+            Kind::Csv(path, _) => Some(path),
+            _ => None,
+        }
+    }
+
     /// The displacement PSD of a random road, `None` for the other kinds.
     pub fn psd(&self) -> Option<RoadPsd> {
         match &self.kind {
