@@ -9,6 +9,8 @@ use clap::{Arg, Command, ValueEnum};
 
 /// A failure of a command. `Input` (exit 2) is the user's to fix; `Failed` (exit 1) is a result
 /// that is not what was asked for (e.g. an infeasible optimisation); `Io` (exit 1) is the system's.
+/// `ClosedPipe` and `Interrupted` end a run early on the user's word: `main` exits 0 silently for
+/// the first (the reader has what it wanted) and 130 for the second.
 #[derive(Debug)]
 pub enum CliError {
     /// Bad input: a flag, a file, a value out of range.
@@ -17,6 +19,10 @@ pub enum CliError {
     Failed(String),
     /// Reading or writing a file failed.
     Io(String),
+    /// The reader of stdout (or of a FIFO written to) closed it, e.g. `| head`.
+    ClosedPipe,
+    /// SIGINT or SIGTERM arrived; the run stopped and removed its temporaries.
+    Interrupted,
 }
 
 impl CliError {
@@ -30,6 +36,8 @@ impl CliError {
         match self {
             CliError::Input(_) => 2,
             CliError::Failed(_) | CliError::Io(_) => 1,
+            CliError::ClosedPipe => 0,
+            CliError::Interrupted => crate::output::interrupt::EXIT_INTERRUPTED,
         }
     }
 }
@@ -38,6 +46,8 @@ impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let msg = match self {
             CliError::Input(m) | CliError::Failed(m) | CliError::Io(m) => m,
+            CliError::ClosedPipe => "stdout closed by its reader",
+            CliError::Interrupted => "interrupted",
         };
         // One line, always: messages from libraries may carry newlines.
         let one_line: Vec<&str> = msg

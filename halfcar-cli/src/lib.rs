@@ -1,5 +1,10 @@
 //! The `halfcar` command line as a library: every subcommand, the shared flags, output and
 //! plotting helpers. The binary (`main.rs`) only calls [`main`]; tests drive the same code.
+//!
+//! Nothing here prints with `print!`/`eprintln!` (they panic on a closed or full stdout): output
+//! goes through [`output`], and only [`main`] turns an error into a line on stderr and an exit
+//! status. [`run`] never exits the process.
+#![warn(clippy::print_stdout, clippy::print_stderr)]
 
 pub mod commands;
 pub mod error;
@@ -8,6 +13,8 @@ pub mod paper;
 pub mod plot;
 pub mod progress;
 pub mod vehicle;
+
+use std::io::Write as _;
 
 use clap::{Parser, Subcommand};
 
@@ -57,11 +64,12 @@ where
                     | ErrorKind::DisplayVersion
                     | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
             ) {
-                let _ = e.print();
+                let text = e.render().to_string();
                 return if e.use_stderr() {
+                    let _ = std::io::Write::write_all(&mut std::io::stderr(), text.as_bytes());
                     Err(CliError::input("a subcommand is needed (see --help)"))
                 } else {
-                    Ok(())
+                    output::print(&text)
                 };
             }
             // One line: clap's own text, without its usage block.
@@ -84,13 +92,21 @@ where
     }
 }
 
-/// The binary's entry point: runs the process's arguments, reports a failure in one line on
-/// stderr and exits with its code (2: bad input, 1: failed).
+/// The binary's entry point: installs the SIGINT/SIGTERM handlers, runs the process's
+/// arguments, reports a failure in one line on stderr and exits with its code (2: bad input,
+/// 1: failed, 130: interrupted; 0 when the reader closed stdout, silently).
 pub fn main() {
-    if let Err(e) = run(std::env::args_os()) {
-        eprintln!("halfcar: {e}");
-        std::process::exit(e.exit_code());
-    }
+    output::interrupt::install();
+    let code = match run(std::env::args_os()) {
+        Ok(()) => 0,
+        Err(CliError::ClosedPipe) => 0,
+        Err(e) => {
+            // Not eprintln!: a closed stderr must not turn a refusal into a panic.
+            let _ = writeln!(std::io::stderr(), "halfcar: {e}");
+            e.exit_code()
+        }
+    };
+    std::process::exit(code);
 }
 
 #[cfg(test)]

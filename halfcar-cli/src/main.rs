@@ -1,4 +1,5 @@
 //! `halfcar`: ride dynamics of multi-axle wheeled vehicles from the command line.
+#![warn(clippy::print_stdout, clippy::print_stderr)]
 
 fn main() {
     halfcar_cli::main();

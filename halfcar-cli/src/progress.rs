@@ -20,7 +20,8 @@ pub fn bar(len: u64, message: &str) -> ProgressBar {
     bar
 }
 
-/// Passes samples on to `inner`, advancing `bar` every `chunk` samples.
+/// Passes samples on to `inner`, advancing `bar` every `chunk` samples; ends the run (through
+/// [`Observer::done`]) when `inner` is done or SIGINT/SIGTERM has arrived.
 pub struct Counting<'a, O> {
     /// The observer that does the work.
     pub inner: O,
@@ -59,6 +60,6 @@ impl<O: Observer> Observer for Counting<'_, O> {
         self.bar.finish_and_clear();
     }
     fn done(&self) -> bool {
-        self.inner.done()
+        self.inner.done() || crate::output::interrupt::interrupted()
     }
 }

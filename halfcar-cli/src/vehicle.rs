@@ -256,4 +256,19 @@ impl VehicleArgs {
     pub fn load(&self) -> CliResult<Loaded> {
         load(self.vehicle.as_deref(), self.axles.as_deref(), self.model)
     }
+
+    /// The vehicle file these flags read, if they name one (not a preset, not `--axles`): an
+    /// input that no output may overwrite.
+    pub fn file(&self) -> Option<&Path> {
+        let name = self.vehicle.as_deref()?;
+        if self.axles.is_some() || Vehicle::preset(name).is_some() {
+            return None;
+        }
+        Some(Path::new(name))
+    }
+
+    /// [`VehicleArgs::file`] as the list of a command's inputs, with its flag.
+    pub fn inputs(&self) -> Vec<(&'static str, &Path)> {
+        self.file().map(|p| ("--vehicle", p)).into_iter().collect()
+    }
 }

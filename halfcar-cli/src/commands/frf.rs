@@ -53,7 +53,8 @@ pub struct Args {
     /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file (atomically) instead of stdout.
+    /// Write to this file instead of stdout (`-`: stdout). A regular file is replaced
+    /// atomically and keeps its permissions; a device or FIFO is written in place.
     #[arg(long, short, value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural
@@ -93,6 +94,15 @@ pub fn run(args: Args) -> CliResult {
     if let Some(p) = &args.plot {
         plot_format(p)?;
     }
+    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+        if let Some(p) = path {
+            super::simulate::writable_file(flag, p)?;
+        }
+    }
+    let stdout = std::path::Path::new("-");
+    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    crate::output::check_apart(&args.vehicle.inputs(), &outputs, None)?;
     let options = FrfOptions {
         speed: kmh(args.speed),
         f_min_hz: args.f_min,
@@ -100,6 +110,13 @@ pub fn run(args: Args) -> CliResult {
         points: args.points,
     };
     options.validate()?;
+    // Magnitude and phase of every channel at every frequency, kept for the CSV, JSON and plot.
+    super::check_kept(
+        args.points as u64,
+        2 * (3 + 2 * loaded.vehicle.positions().len()),
+        "frf",
+        "lower --points",
+    )?;
     let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
     match args.format {
         Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
@@ -115,7 +132,7 @@ pub fn run(args: Args) -> CliResult {
         let title = format!("{}, {} km/h", loaded.label, args.speed);
         let doc = svg(&bode(&title, &frf, &modes), 900)
             .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
-        if path.extension().and_then(|e| e.to_str()) == Some("png") {
+        if plot_format(path)? == "png" {
             let png = crate::plot::svg_to_png(&doc, 2.0)
                 .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
             write_file(path, &png)?;

@@ -11,7 +11,7 @@ pub mod simulate;
 use std::path::Path;
 
 use crate::error::{CliError, CliResult};
-use crate::output::{emit, replace_dir, write_file};
+use crate::output::{OutDir, emit, write_file};
 
 /// Report format of `ride`, `ride-limit`, `modes` and `optimise`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -48,20 +48,38 @@ impl ReportFormat {
 }
 
 /// Prints `text` on stdout (`out` is `None`), or writes it as `report.md`/`report.json` into the
-/// folder `out` (replaced as a whole) and then whatever `extras` writes into it.
+/// folder `out` (replaced as a whole, see [`OutDir::replace`]) and then whatever `extras` writes
+/// into it.
 pub fn write_report(
-    out: Option<&Path>,
+    out: Option<OutDir<'_>>,
     format: ReportFormat,
     text: &str,
     extras: impl FnOnce(&Path) -> CliResult,
 ) -> CliResult {
     match out {
         None => emit(None, |w| w.write_all(text.as_bytes())),
-        Some(dir) => replace_dir(dir, |d| {
+        Some(dir) => dir.replace(|d| {
             write_file(&d.join(format.file_name()), text.as_bytes())?;
             extras(d)
         }),
     }
+}
+
+/// The report folder of a command with `--out DIR` and `--force`, checked before any work
+/// (see [`OutDir::check`]), and checked apart from the command's `inputs`.
+pub fn out_dir<'a>(
+    out: Option<&'a Path>,
+    command: &'static str,
+    force: bool,
+    inputs: &[(&str, &Path)],
+) -> CliResult<Option<OutDir<'a>>> {
+    let Some(path) = out else {
+        return Ok(None);
+    };
+    let dir = OutDir::new(path, command, force);
+    dir.check()?;
+    crate::output::check_apart(inputs, &[], Some(("--out", path)))?;
+    Ok(Some(dir))
 }
 
 /// Parses a number that is finite and > 0; refused as "`text` is not a number; allowed is
@@ -104,18 +122,30 @@ pub fn seconds(text: &str) -> Result<f64, String> {
     finite_positive(text, "a time in s, finite and > 0")
 }
 
-/// The most values (samples x channels) a run keeps in memory (`simulate --format json` or
-/// `--plot`, `ride`): 400 MB of samples, a few GB once rendered.
+/// The most values (f64 numbers) a command keeps in memory at once: 400 MB, a few GB once
+/// rendered. Every command that keeps results in proportion to its flags checks its estimate
+/// against it before it starts: `simulate --format json` or `--plot`, `ride` (samples x
+/// channels), `optimise` (sampled responses and their sensitivities), `paper` (its nine cases),
+/// `frf` and `ride-limit` (grid or sweep points x channels).
 pub const MAX_KEPT_VALUES: f64 = 5e7;
 
 /// Checks that keeping `samples` samples of `channels` channels stays within
 /// [`MAX_KEPT_VALUES`]; the error names `what` keeps them and ends with `(instead)`, what to do
-/// about it.
+/// about it (the flags to change).
 pub fn check_kept(samples: u64, channels: usize, what: &str, instead: &str) -> CliResult {
-    let values = samples as f64 * channels as f64;
-    if values > MAX_KEPT_VALUES {
+    check_values(
+        samples as f64 * channels as f64,
+        &format!("{what} keeps every sample in memory: {samples} samples x {channels} channels"),
+        instead,
+    )
+}
+
+/// Checks an estimate of `values` kept in memory against [`MAX_KEPT_VALUES`]; `what` says what
+/// they are, `instead` which flags to change.
+pub fn check_values(values: f64, what: &str, instead: &str) -> CliResult {
+    if values.is_nan() || values > MAX_KEPT_VALUES {
         return Err(CliError::input(format!(
-            "{what} keeps every sample in memory: {samples} samples x {channels} channels = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values ({instead})"
+            "{what} = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values ({instead})"
         )));
     }
     Ok(())
@@ -127,8 +157,13 @@ pub fn road(text: &str) -> Result<halfcar_core::road::RoadSpec, String> {
         .map_err(|e: halfcar_core::road::RoadError| e.to_string())
 }
 
-/// The extension of a plot path: `svg` or `png`.
+/// The extension of a plot path: `svg` or `png`. Stdout (`-`) and what is not a file at all (a
+/// device such as `/dev/null`, a FIFO), whose names carry no extension, get SVG.
 pub fn plot_format(path: &std::path::Path) -> CliResult<&'static str> {
+    let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+    if crate::output::file::is_dash(path) || special {
+        return Ok("svg");
+    }
     match path.extension().and_then(|e| e.to_str()) {
         Some("svg") => Ok("svg"),
         Some("png") => Ok("png"),

@@ -39,10 +39,14 @@ pub struct Args {
     /// Report format: md (tables for people) or json (for programs).
     #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
-    /// Write the report and the mode-shape SVGs into this folder (replaced as a whole) instead
-    /// of printing the report.
+    /// Write the report and the mode-shape SVGs into this folder instead of printing the report.
+    /// The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output
+    /// file) or it is empty, unless --force.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
+    #[arg(long, requires = "out")]
+    pub force: bool,
 }
 
 /// The generated model's own equations of motion, for the presets.
@@ -58,6 +62,12 @@ fn generated_equations(vehicle: &Vehicle) -> Option<&'static str> {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    let out = super::out_dir(
+        args.out.as_deref(),
+        "modes",
+        args.force,
+        &args.vehicle.inputs(),
+    )?;
     let analysis = with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m))?;
     let report = ModalReport::new(
         &loaded.label,
@@ -72,7 +82,7 @@ pub fn run(args: Args) -> CliResult {
     let text = args
         .format
         .render(&report, || report.to_markdown(&images))?;
-    write_report(args.out.as_deref(), args.format, &text, |d| {
+    write_report(out, args.format, &text, |d| {
         for (k, mode) in analysis.undamped.iter().enumerate() {
             let svg = mode_shape_svg(
                 &analysis.positions,

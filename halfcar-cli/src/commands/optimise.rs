@@ -2,12 +2,13 @@
 
 use halfcar_core::error::Num;
 use std::io::IsTerminal;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
 
 use halfcar_core::{Model, Response, kmh, record, with_vehicle};
 use halfcar_modal::optimise::{
-    Objective, OptimiseError, Progress, Report, Settings, optimise_with_progress,
+    Objective, OptimiseError, Progress, Report, Settings, optimise_until,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -116,10 +117,14 @@ pub struct Args {
     /// Report format: md (tables for people) or json (for programs).
     #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
-    /// Write the report and its figures into this folder (replaced as a whole) instead of
-    /// printing the report.
+    /// Write the report and its figures into this folder instead of printing the report. The
+    /// folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file)
+    /// or it is empty, unless --force.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
+    #[arg(long, requires = "out")]
+    pub force: bool,
 }
 
 fn objective(text: &str) -> Result<Objective, String> {
@@ -137,6 +142,7 @@ fn optimise_error(e: OptimiseError) -> CliError {
         OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
         OptimiseError::Sim(s) => s.into(),
         OptimiseError::Qp { .. } => CliError::Failed(e.to_string()),
+        OptimiseError::Stopped => CliError::Interrupted,
     }
 }
 
@@ -205,17 +211,28 @@ fn spinner(unit: &str) -> ProgressBar {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    let out = super::out_dir(
+        args.out.as_deref(),
+        "optimise",
+        args.force,
+        &args.vehicle.inputs(),
+    )?;
     let settings = args.settings()?;
+    check_memory(&settings, loaded.vehicle.positions().len())?;
     let unit = settings.objective.unit();
     let bar = spinner(unit);
     let mut show = |p: &Progress| {
         bar.set_message(format!(
             "start {}/{} · iteration {} · peak {:.6} {unit} · trust radius {:.0} N·s/m",
             p.start, p.starts, p.iteration, p.peak, p.radius
-        ))
+        ));
+        if crate::output::interrupt::interrupted() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     };
-    let result =
-        with_vehicle!(&loaded.vehicle, m => optimise_with_progress(m, &settings, &mut show));
+    let result = with_vehicle!(&loaded.vehicle, m => optimise_until(m, &settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
@@ -238,7 +255,7 @@ pub fn run(args: Args) -> CliResult {
         )),
         None => None,
     };
-    write_report(args.out.as_deref(), args.format, &text, |d| {
+    write_report(out, args.format, &text, |d| {
         let (history, response) = figures.as_ref().expect("drawn when there is a folder");
         write_file(&d.join("history.svg"), history.as_bytes())?;
         write_file(&d.join("response.svg"), response.as_bytes())
@@ -265,6 +282,33 @@ pub fn run(args: Args) -> CliResult {
             what.join(", ")
         )))
     }
+}
+
+/// Refuses an optimisation whose sampled responses and sensitivities would not fit in
+/// [`super::MAX_KEPT_VALUES`]: every evaluation keeps, per speed, each recorded quantity (the
+/// objective's terms, one per axle for a travel or tyre-force limit, one for an acceleration
+/// limit) and its derivative by each free damping value (at most one per axle) at every sample;
+/// each worker thread (one per core, at most one per start) holds two evaluations, the current
+/// point and the trial.
+fn check_memory(s: &Settings, axles: usize) -> CliResult {
+    let samples = (s.t_end / s.dt).floor() + 1.0;
+    let quantities = s.objective.terms.len()
+        + if s.max_travel.is_some() { axles } else { 0 }
+        + if s.max_tyre_force.is_some() { axles } else { 0 }
+        + usize::from(s.max_accel.is_some());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let evaluations = 2 * cores.min(s.starts.max(1));
+    let per_sample = quantities * (1 + axles) * s.speeds.len() * evaluations;
+    super::check_values(
+        samples * per_sample as f64,
+        &format!(
+            "optimise keeps every sample's response and sensitivities in memory: {} samples x {per_sample} values ({quantities} quantities x {} with their derivatives x {} speeds x {evaluations} evaluations at once)",
+            Num(samples),
+            1 + axles,
+            s.speeds.len()
+        ),
+        "raise --dt, lower --t-end, or give fewer --speeds or constraints",
+    )
 }
 
 /// Peak per iteration; accepted steps and the trust radius (N·s/m, log scale) per iteration.

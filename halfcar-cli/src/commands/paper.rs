@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use super::speed_kmh;
 use crate::error::{CliError, CliResult};
+use crate::output::{OutDir, print};
 use crate::paper::{self, Settings, sweep};
 
 /// Reproduce de Carvalho et al. (CNMAC 2017): its nine cases, Figures 1-6, its claims judged
@@ -14,7 +15,9 @@ use crate::paper::{self, Settings, sweep};
 /// met by the front wheel at t = 1 s, t = 0..10 s, by RK4 as in the paper (steps split at every
 /// wheel's step), with the exact matrix-exponential solution beside it.
 ///
-/// Writes into DIR (replaced as a whole once complete; an interrupted run leaves the old DIR):
+/// Writes into DIR (replaced as a whole once complete; an interrupted run leaves the old DIR; a
+/// folder that halfcar did not write, i.e. without its .halfcar-output file, is replaced only
+/// with --force):
 ///   index.html                  the report: tables, claims, figures, model and assumptions
 ///   figure1.svg .. figure6.svg  the paper's figures (1, 3, 5 bounce; 2, 4, 6 pitch), and .png
 ///   sweep.svg, sweep.png        peak bounce and peak |pitch| against speed
@@ -42,6 +45,9 @@ pub struct Args {
     /// Write the figures as SVG only (no PNG).
     #[arg(long)]
     pub no_png: bool,
+    /// Replace DIR even if halfcar did not write it (everything in it is lost).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// The most speeds a sweep takes.
@@ -66,6 +72,8 @@ pub fn run(args: Args) -> CliResult {
             Num(points)
         )));
     }
+    let out = OutDir::new(&args.out, "paper", args.force);
+    out.check()?;
     let settings = Settings {
         dt: args.dt,
         sweep_speeds: sweep::speeds(args.sweep_step, args.sweep_max, args.sweep_step),
@@ -73,10 +81,14 @@ pub fn run(args: Args) -> CliResult {
         progress: true,
         ..Settings::default()
     };
-    let r = paper::run(&args.out, &settings)?;
-    println!("wrote {}", args.out.join("index.html").display());
+    let r = paper::run(out, &settings)?;
+    let mut text = format!("wrote {}\n", args.out.join("index.html").display());
     for c in &r.claims {
-        println!("{:<5} {}", if c.holds { "holds" } else { "fails" }, c.id);
+        text.push_str(&format!(
+            "{:<5} {}\n",
+            if c.holds { "holds" } else { "fails" },
+            c.id
+        ));
     }
-    Ok(())
+    print(&text)
 }

@@ -70,10 +70,14 @@ pub struct Args {
     /// Report format.
     #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
-    /// Write the report, PSD plot, acceleration plot and time history into this folder
-    /// (replaced as a whole) instead of printing the report.
+    /// Write the report, PSD plot, acceleration plot and time history into this folder instead
+    /// of printing the report. The folder is replaced as a whole, and only if halfcar wrote it
+    /// (its .halfcar-output file) or it is empty, unless --force.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
+    #[arg(long, requires = "out")]
+    pub force: bool,
 }
 
 /// Parses a length in m: finite and > 0.
@@ -146,6 +150,9 @@ pub struct Prediction {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    let mut inputs = args.vehicle.inputs();
+    inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
+    let out = super::out_dir(args.out.as_deref(), "ride", args.force, &inputs)?;
     let v = kmh(args.speed);
     let mut spec = args.road.clone();
     if let Some(seed) = args.seed {
@@ -196,7 +203,8 @@ pub fn run(args: Args) -> CliResult {
     let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
     let (report, rec, prediction) = report;
     let text = args.format.render(&report, || markdown(&report))?;
-    write_report(args.out.as_deref(), args.format, &text, |d| {
+    crate::output::interrupt::check()?;
+    write_report(out, args.format, &text, |d| {
         write_plots(d, &report, &rec, prediction.as_ref())
     })
 }

@@ -72,9 +72,13 @@ pub struct Args {
     /// Report format.
     #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
-    /// Write the report and the plot into this folder (replaced as a whole).
+    /// Write the report and the plot into this folder. The folder is replaced as a whole, and
+    /// only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
+    #[arg(long, requires = "out")]
+    pub force: bool,
 }
 
 fn positive(text: &str) -> Result<f64, String> {
@@ -124,6 +128,12 @@ pub struct LimitReport {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    let out = super::out_dir(
+        args.out.as_deref(),
+        "ride-limit",
+        args.force,
+        &args.vehicle.inputs(),
+    )?;
     let roughness = parse_list("--roughness", &args.roughness)?;
     if let Some(r) = roughness.iter().find(|r| **r <= 0.0) {
         return Err(CliError::input(format!(
@@ -142,6 +152,13 @@ pub fn run(args: Args) -> CliResult {
             args.step
         )));
     }
+    // The sweep's power per speed and, per roughness, its crossings.
+    super::check_kept(
+        ((args.vmax - args.vmin) / args.step) as u64 + 1,
+        roughness.len() + 2,
+        "ride-limit",
+        "raise --step or give fewer --roughness values",
+    )?;
     // The band and waviness are flags here, not parts of a --road spec.
     let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| {
         CliError::input(format!(
@@ -154,7 +171,7 @@ pub fn run(args: Args) -> CliResult {
     let report =
         with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
     let text = args.format.render(&report, || markdown(&report))?;
-    write_report(args.out.as_deref(), args.format, &text, |d| {
+    write_report(out, args.format, &text, |d| {
         let doc = svg(&plot(&report), 900)
             .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
         write_file(&d.join("ride-limit.svg"), doc.as_bytes())

@@ -11,7 +11,7 @@ use halfcar_core::{
 
 use super::{check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, write_file};
+use crate::output::{check_apart, emit, interrupt, write_file};
 use crate::plot::{Panel, Series, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
@@ -64,18 +64,20 @@ pub struct Args {
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file (atomically) instead of stdout.
+    /// Write to this file instead of stdout (`-`: stdout). A regular file is replaced
+    /// atomically and keeps its permissions; a device or FIFO is written in place.
     #[arg(long, short, value_name = "FILE")]
     pub output: Option<PathBuf>,
-    /// Also draw bounce and pitch against time into this SVG (or PNG) file.
+    /// Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout,
+    /// with --output FILE).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
 
 pub use super::MAX_KEPT_VALUES;
 
-/// Checks that `path` can name an output file: not empty, not a folder.
-fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
+/// Checks that `path` can name an output file: not empty, not a folder (`-` is stdout).
+pub(crate) fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
     if path.as_os_str().is_empty() {
         return Err(CliError::input(format!(
             "{flag}: empty: allowed is a file name"
@@ -135,12 +137,19 @@ pub fn run(args: Args) -> CliResult {
     if let Some(p) = &args.plot {
         plot_format(p)?;
     }
-    // Refused now rather than after the run: a result that cannot be put where it was asked.
+    // Refused now rather than after the run: a result that cannot be put where it was asked,
+    // or that would overwrite an input or another output.
     for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
         if let Some(p) = path {
             writable_file(flag, p)?;
         }
     }
+    let mut inputs = args.vehicle.inputs();
+    inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
+    let stdout = std::path::Path::new("-");
+    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    check_apart(&inputs, &outputs, None)?;
     let opts = SimOptions {
         speed: kmh(args.speed),
         t_end: args.t_end,
@@ -191,6 +200,7 @@ fn run_model<M: Model>(
             opts.t_end
         )
     };
+    let mut closed = false;
     match args.format {
         Format::Csv => {
             // A failed run must not leave a file: the writer gets an error, so nothing is renamed
@@ -216,7 +226,14 @@ fn run_model<M: Model>(
             if let Some(e) = failed {
                 return Err(e.into());
             }
-            written?;
+            match written {
+                // The run went on for the plot (a pair of observers is done only when both
+                // are), so the plot is complete: drawn, then the closed pipe reported.
+                Err(CliError::ClosedPipe) if response.is_some() && !interrupt::interrupted() => {
+                    closed = true
+                }
+                other => other?,
+            }
         }
         Format::Summary | Format::Json => {
             match &mut response {
@@ -233,6 +250,7 @@ fn run_model<M: Model>(
                     &mut Counting::new(&mut metrics, &progress),
                 )?,
             }
+            interrupt::check()?;
             if args.format == Format::Summary {
                 let text = summary(&header(), &metrics);
                 emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))?;
@@ -265,6 +283,9 @@ fn run_model<M: Model>(
         } else {
             write_file(path, doc.as_bytes())?;
         }
+    }
+    if closed {
+        return Err(CliError::ClosedPipe);
     }
     Ok(())
 }

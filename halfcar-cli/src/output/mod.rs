@@ -1,138 +1,75 @@
-//! Writing results so that nothing is lost: files appear whole or not at all (temporary file in
-//! the same folder, then rename), and a closed stdout (`| head`) ends the run quietly.
+//! Every byte the CLI writes goes through here, so that nothing the user had is destroyed:
+//!
+//! - a file output ([`write_atomic`], [`emit`]): a regular file is replaced atomically and keeps
+//!   its permission bits, a symbolic link's target is replaced (the link stays), anything else
+//!   (a device, a FIFO, `/dev/stdout`) is written in place, `-` is stdout ([`file::Target`]);
+//! - a report folder ([`OutDir`]): replaced as a whole, and only if halfcar wrote it (its
+//!   [`MARKER`] file), it is empty, or `--force` says so; never the current folder or one above;
+//! - an output that is an input, or two outputs that are one file, are refused before the run
+//!   ([`paths::check_apart`]);
+//! - SIGINT/SIGTERM stop the run at its next check and remove its temporaries ([`interrupt`]);
+//! - a closed stdout (`| head`) is [`CliError::ClosedPipe`] (exit 0, silent) and a full disk an
+//!   I/O error (exit 1, one line), for every command the same way ([`finish`]).
+
+pub mod dir;
+pub mod file;
+pub mod interrupt;
+pub mod paths;
 
 use std::io::{self, Write};
 use std::path::Path;
 
 use crate::error::{CliError, CliResult};
 
-/// Writes `path` atomically: the bytes go to a temporary file beside it, which is renamed over
-/// `path` only once complete, so a reader sees the old file or the new one, never half of one.
-pub fn write_atomic(
-    path: &Path,
-    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> CliResult {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", path.display()));
-    if path.is_dir() || path.file_name().is_none() {
-        return Err(CliError::input(format!(
-            "cannot write {}: it is a folder: allowed is a file name",
-            path.display()
-        )));
-    }
-    std::fs::create_dir_all(dir).map_err(fail)?;
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".halfcar-")
-        .tempfile_in(dir)
-        .map_err(fail)?;
-    {
-        let mut buf = io::BufWriter::new(tmp.as_file_mut());
-        write(&mut buf).map_err(fail)?;
-        buf.flush().map_err(fail)?;
-    }
-    tmp.as_file().sync_all().map_err(fail)?;
-    // Temporary files are private (0600); the result is an ordinary file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = 0o666 & !umask();
-        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(mode))
-            .map_err(fail)?;
-    }
-    tmp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
-}
+pub use dir::{MARKER, OutDir};
+pub use file::{Target, write_atomic};
+pub use paths::check_apart;
 
-/// Writes `bytes` to `path` atomically.
+/// Writes `bytes` to `path` (see [`write_atomic`]).
 pub fn write_file(path: &Path, bytes: &[u8]) -> CliResult {
     write_atomic(path, |w| w.write_all(bytes))
 }
 
-/// Sends output to `path` atomically, or to stdout when there is none. A broken pipe on stdout
-/// is not an error: the reader has what it wanted.
+/// Sends output to `path` (see [`write_atomic`]), or to stdout when there is none.
 pub fn emit(
     path: Option<&Path>,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> CliResult {
     match path {
         Some(p) => write_atomic(p, write),
-        None => {
-            let stdout = io::stdout();
-            let mut out = io::BufWriter::new(stdout.lock());
-            match write(&mut out).and_then(|_| out.flush()) {
-                Err(e) if e.kind() == io::ErrorKind::BrokenPipe => std::process::exit(0),
-                other => other.map_err(|e| CliError::Io(format!("cannot write to stdout: {e}"))),
-            }
-        }
+        None => write_stdout(write),
     }
 }
 
-/// Fills a report folder atomically: `fill` writes into a fresh temporary folder beside `dir`,
-/// which then takes the place of `dir` (an old `dir` is moved aside and removed only after the
-/// new one is in place). An interrupted run leaves the old folder, or none, never half of one.
-pub fn replace_dir(dir: &Path, fill: impl FnOnce(&Path) -> CliResult) -> CliResult {
-    let parent = match dir.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", dir.display()));
-    // `.`, `..` or `/` cannot be replaced; a file in the way would be moved aside for a folder.
-    if dir.file_name().is_none() {
-        return Err(CliError::input(format!(
-            "cannot write {}: allowed is a folder name (not `.`, `..` or `/`)",
-            dir.display()
-        )));
-    }
-    if dir.exists() && !dir.is_dir() {
-        return Err(CliError::input(format!(
-            "cannot write {}: it is a file: allowed is a folder",
-            dir.display()
-        )));
-    }
-    std::fs::create_dir_all(parent).map_err(fail)?;
-    let staging = tempfile::Builder::new()
-        .prefix(".halfcar-new-")
-        .tempdir_in(parent)
-        .map_err(fail)?;
-    fill(staging.path())?;
-    let staged = staging.keep();
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = 0o777 & !umask();
-        std::fs::set_permissions(&staged, std::fs::Permissions::from_mode(mode)).map_err(fail)?;
-    }
-    let mut aside = None;
-    if dir.exists() {
-        let old = tempfile::Builder::new()
-            .prefix(".halfcar-old-")
-            .tempdir_in(parent)
-            .map_err(fail)?
-            .keep();
-        std::fs::remove_dir(&old).map_err(fail)?;
-        std::fs::rename(dir, &old).map_err(fail)?;
-        aside = Some(old);
-    }
-    if let Err(e) = std::fs::rename(&staged, dir) {
-        if let Some(old) = &aside {
-            let _ = std::fs::rename(old, dir);
-        }
-        let _ = std::fs::remove_dir_all(&staged);
-        return Err(fail(e));
-    }
-    if let Some(old) = aside {
-        std::fs::remove_dir_all(&old).map_err(fail)?;
-    }
-    Ok(())
+/// Prints `text` on stdout.
+pub fn print(text: &str) -> CliResult {
+    write_stdout(|w| w.write_all(text.as_bytes()))
 }
 
-/// The process's file-creation mask, read without changing it for long.
-#[cfg(unix)]
+/// Writes to stdout through one buffer, flushed at the end.
+fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResult {
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(file::Guarded(stdout.lock()));
+    let result = write(&mut out).and_then(|()| out.flush());
+    finish(result, "to stdout")
+}
+
+/// The one place a write's outcome becomes the command's: a signal is
+/// [`CliError::Interrupted`] whatever the write said, a closed pipe is
+/// [`CliError::ClosedPipe`] (the reader has what it wanted), any other error is "cannot write
+/// `what`" (exit 1).
+pub fn finish(result: io::Result<()>, what: &str) -> CliResult {
+    interrupt::check()?;
+    match result {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Err(CliError::ClosedPipe),
+        Err(e) => Err(CliError::Io(format!("cannot write {what}: {e}"))),
+    }
+}
+
+/// The process's file-creation mask, read without changing it (from /proc; the usual 022 where
+/// there is none).
 fn umask() -> u32 {
-    // Without libc: read it from /proc, falling back to the usual 022.
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {

@@ -25,7 +25,7 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 
 use crate::error::{CliError, CliResult};
-use crate::output::replace_dir;
+use crate::output::{OutDir, interrupt};
 use cases::CaseRun;
 use claims::Claim;
 use sweep::SweepSeries;
@@ -98,6 +98,7 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
             )));
         }
     }
+    check_memory(settings)?;
     let bar = if settings.progress {
         crate::progress::bar(
             (PAPER_LAYOUTS.len() * settings.sweep_speeds.len()) as u64,
@@ -126,6 +127,7 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
             )
         },
     );
+    interrupt::check()?;
     let (cases, sweep, limit, timescales) = (cases?, sweep?, limit?, timescales?);
     let damping = damping::equal_total_damping(settings.dt)?;
     let claims = claims::judge(&cases, &sweep, &limit, &timescales, &damping);
@@ -144,6 +146,7 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
 /// parallel).
 pub fn write_into(r: &Reproduction, dir: &Path) -> CliResult {
     let write = |name: &str, bytes: &[u8]| {
+        interrupt::check()?;
         std::fs::write(dir.join(name), bytes)
             .map_err(|e| CliError::Io(format!("cannot write {name}: {e}")))
     };
@@ -191,9 +194,32 @@ pub fn write_into(r: &Reproduction, dir: &Path) -> CliResult {
 }
 
 /// Computes the reproduction and writes it to `out`, replacing any folder there only once the
-/// new one is complete (see [`replace_dir`]).
-pub fn run(out: &Path, settings: &Settings) -> CliResult<Reproduction> {
+/// new one is complete (see [`OutDir::replace`]).
+pub fn run(out: OutDir<'_>, settings: &Settings) -> CliResult<Reproduction> {
     let r = compute(settings)?;
-    replace_dir(out, |dir| write_into(&r, dir))?;
+    out.replace(|dir| write_into(&r, dir))?;
     Ok(r)
+}
+
+/// Refuses settings whose nine cases would not fit in [`crate::commands::MAX_KEPT_VALUES`]:
+/// each keeps every RK4 sample of every channel, and the exact run every
+/// [`cases::EXACT_STRIDE`]-th (the sweep keeps only peaks).
+fn check_memory(settings: &Settings) -> CliResult {
+    let values: f64 = halfcar_core::cases::paper_cases()
+        .iter()
+        .map(|c| {
+            let samples = c.options(halfcar_core::Method::Rk4, settings.dt).steps() as f64 + 1.0;
+            let axles = halfcar_core::Vehicle::preset(c.vehicle).map_or(4, |v| v.positions().len());
+            let channels = halfcar_core::channels(axles).len() as f64;
+            samples * channels * (1.0 + 1.0 / cases::EXACT_STRIDE as f64)
+        })
+        .sum();
+    crate::commands::check_values(
+        values,
+        &format!(
+            "paper keeps every sample of its nine cases in memory (every channel, at --dt {} s)",
+            halfcar_core::error::Num(settings.dt)
+        ),
+        "raise --dt",
+    )
 }

@@ -137,6 +137,10 @@ pub fn run_sweep(
     let points: Vec<SweepPoint> = jobs
         .par_iter()
         .map(|&(vehicle, speed_kmh)| {
+            // After SIGINT the remaining points are skipped; `compute` reports the interrupt.
+            if crate::output::interrupt::interrupted() {
+                return Err(SimError::ObserverDone);
+            }
             let point = peaks(vehicle, speed_kmh, dt);
             bar.inc(1);
             point
