@@ -2,4 +2,10 @@
 //! refusals (`docs/errors.md` is rendered from these cases) and its behaviour under signals and
 //! closed pipes. One test binary, one module per concern.
 
+mod interrupts;
+mod memory;
+mod output_dirs;
+mod output_files;
+mod output_inputs;
+mod output_stdout;
 mod support;

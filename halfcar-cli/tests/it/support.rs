@@ -71,3 +71,24 @@ pub fn workspace_root() -> PathBuf {
         .expect("halfcar-cli/ sits in the workspace")
         .to_path_buf()
 }
+
+/// The output of `halfcar args...` run in `dir` (for tests of files: relative paths land there).
+pub fn halfcar_in(dir: &Path, args: &[&str]) -> std::process::Output {
+    Command::new(halfcar_bin())
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("halfcar runs")
+}
+
+/// Entries of `dir` whose names start with `.halfcar-` other than the folder marker: the
+/// temporaries and staging folders a run must not leave behind.
+pub fn debris(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("readable folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with(".halfcar-") && n != ".halfcar-output")
+        .collect();
+    names.sort();
+    names
+}
