@@ -74,6 +74,11 @@ pub fn out_dir<'a>(
     inputs: &[(&str, &Path)],
 ) -> CliResult<Option<OutDir<'a>>> {
     let Some(path) = out else {
+        if force {
+            return Err(CliError::input(
+                "--force: allowed only with --out DIR (it lets --out replace a folder that halfcar did not write)",
+            ));
+        }
         return Ok(None);
     };
     let dir = OutDir::new(path, command, force);
@@ -145,7 +150,7 @@ pub fn check_kept(samples: u64, channels: usize, what: &str, instead: &str) -> C
 pub fn check_values(values: f64, what: &str, instead: &str) -> CliResult {
     if values.is_nan() || values > MAX_KEPT_VALUES {
         return Err(CliError::input(format!(
-            "{what} = {values:e} values: allowed is at most {MAX_KEPT_VALUES:e} values ({instead})"
+            "{what} = {values:.3e} values: allowed is at most {MAX_KEPT_VALUES:e} values ({instead})"
         )));
     }
     Ok(())

@@ -123,7 +123,7 @@ pub struct Args {
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long, requires = "out")]
+    #[arg(long)]
     pub force: bool,
 }
 
@@ -302,7 +302,7 @@ fn check_memory(s: &Settings, axles: usize) -> CliResult {
     super::check_values(
         samples * per_sample as f64,
         &format!(
-            "optimise keeps every sample's response and sensitivities in memory: {} samples x {per_sample} values ({quantities} quantities x {} with their derivatives x {} speeds x {evaluations} evaluations at once)",
+            "optimise keeps every sample's response and sensitivities in memory: {} samples x {per_sample} values (quantities {quantities}, x{} with their derivatives, x{} speeds, x{evaluations} evaluations held at once)",
             Num(samples),
             1 + axles,
             s.speeds.len()

@@ -76,7 +76,7 @@ pub struct Args {
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long, requires = "out")]
+    #[arg(long)]
     pub force: bool,
 }
 
