@@ -67,7 +67,68 @@ const CASES: &[Case] = &[
         "paper: output folder `.`",
         &["paper", "--out", "."],
         2,
-        "halfcar: cannot write .: allowed is a folder name (not `.`, `..` or `/`)",
+        "halfcar: --out .: it is the current folder or one above it, which would be replaced: allowed is a folder elsewhere (e.g. --out report)",
+    ),
+    case(
+        "paper-out-parent",
+        "paper: output folder above the current one",
+        &["paper", "--out", ".."],
+        2,
+        "halfcar: --out ..: it is the current folder or one above it, which would be replaced: allowed is a folder elsewhere (e.g. --out report)",
+    ),
+    case(
+        "paper-memory",
+        "paper: a step so fine that the nine cases do not fit in memory",
+        &["paper", "--dt", "1e-7"],
+        2,
+        "halfcar: paper keeps every sample of its nine cases in memory (every channel, at --dt 1e-7 s) = 1.683e10 values: allowed is at most 5e7 values (raise --dt)",
+    ),
+    Case {
+        files: &[
+            ("thesis/chapter1.tex", b"my work\n"),
+            ("thesis/notes.txt", b"mine\n"),
+        ],
+        ..case(
+            "modes-out-foreign",
+            "modes: output folder that halfcar did not write (no `.halfcar-output`)",
+            &["modes", "--out", "thesis"],
+            2,
+            "halfcar: --out thesis: holds 2 entries that halfcar did not write (chapter1.tex, notes.txt) and no .halfcar-output file: allowed is a new or empty folder or one halfcar wrote; name another folder, or add --force to replace it with everything in it",
+        )
+    },
+    case(
+        "modes-force-alone",
+        "modes: --force without --out",
+        &["modes", "--force"],
+        2,
+        "halfcar: --force: allowed only with --out DIR (it lets --out replace a folder that halfcar did not write)",
+    ),
+    Case {
+        files: &[
+            ("rep/.halfcar-output", b"halfcar ride\n"),
+            ("rep/road.csv", b"x_m,z_m\n0,0\n100,0.1\n"),
+        ],
+        ..case(
+            "ride-out-holds-input",
+            "ride: output folder holding the road profile it reads",
+            &["ride", "--road", "csv:rep/road.csv", "--out", "rep"],
+            2,
+            "halfcar: --road csv:rep/road.csv is inside --out rep, which is replaced as a whole: allowed is an input outside the output folder",
+        )
+    },
+    case(
+        "frf-output-is-vehicle",
+        "frf: output over the vehicle file it reads",
+        &["frf", "--vehicle", "good.toml", "-o", "good.toml"],
+        2,
+        "halfcar: --output good.toml is the same file as --vehicle good.toml: allowed is an output that is not an input",
+    ),
+    case(
+        "optimise-memory",
+        "optimise: a run whose sensitivities do not fit in memory",
+        &["optimise", "--t-end", "1e7", "--starts", "1"],
+        2,
+        "halfcar: optimise keeps every sample's response and sensitivities in memory: 10000000001 samples x 10 values (quantities 1, x5 with their derivatives, x1 speeds, x2 evaluations held at once) = 1.000e11 values: allowed is at most 5e7 values (raise --dt, lower --t-end, or give fewer --speeds or constraints)",
     ),
     case(
         "paper-out-file",
@@ -260,7 +321,7 @@ const CASES: &[Case] = &[
         "ride: record longer than memory holds",
         &["ride", "--length", "3e5", "--speed", "1"],
         2,
-        "halfcar: ride keeps every sample in memory: 1079944865 samples x 6 channels = 6.47966919e9 values: allowed is at most 5e7 values (raise --dt, shorten --length or the road, or raise --speed)",
+        "halfcar: ride keeps every sample in memory: 1079944865 samples x 6 channels = 6.480e9 values: allowed is at most 5e7 values (raise --dt, shorten --length or the road, or raise --speed)",
     ),
     case(
         "ride-seed",

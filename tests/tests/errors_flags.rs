@@ -111,7 +111,7 @@ const CASES: &[Case] = &[
             "simulate", "--t-end", "1000", "--dt", "1e-5", "--format", "json",
         ],
         2,
-        "halfcar: --format json keeps every sample in memory: 100000001 samples x 21 channels = 2.100000021e9 values: allowed is at most 5e7 values (raise --dt, lower --t-end, or use --format csv or summary)",
+        "halfcar: --format json keeps every sample in memory: 100000001 samples x 21 channels = 2.100e9 values: allowed is at most 5e7 values (raise --dt, lower --t-end, or use --format csv or summary)",
     ),
     case(
         "method-unknown",
@@ -294,6 +294,33 @@ const CASES: &[Case] = &[
         &["simulate", "--output", "."],
         2,
         "halfcar: --output .: is a folder: allowed is a file name",
+    ),
+    Case {
+        files: &[("v.toml", include_bytes!("../../vehicles/8x8.toml"))],
+        ..case(
+            "output-is-vehicle",
+            "output over the vehicle file it reads",
+            &["simulate", "--vehicle", "v.toml", "-o", "v.toml"],
+            2,
+            "halfcar: --output v.toml is the same file as --vehicle v.toml: allowed is an output that is not an input",
+        )
+    },
+    Case {
+        files: &[("road.csv", b"x_m,z_m\n0,0\n100,0.1\n")],
+        ..case(
+            "output-is-road",
+            "output over the road profile it reads",
+            &["simulate", "--road", "csv:road.csv", "-o", "road.csv"],
+            2,
+            "halfcar: --output road.csv is the same file as --road csv:road.csv: allowed is an output that is not an input",
+        )
+    },
+    case(
+        "output-is-plot",
+        "output and plot into one file",
+        &["simulate", "-o", "run.svg", "--plot", "run.svg"],
+        2,
+        "halfcar: --plot run.svg is the same file as --output run.svg: allowed is a separate file for each output",
     ),
     case(
         "flag-unknown",

@@ -245,12 +245,18 @@ fn a_killed_report_leaves_the_old_folder_or_the_new_one() {
     };
     let new = read_all(&report);
     assert!(new.len() >= 8, "the report has its files");
-    let old = vec![("old.txt".to_string(), b"the old report\n".to_vec())];
+    // The old report is one halfcar wrote (its marker file), so it may be replaced.
+    let old = vec![
+        (".halfcar-output".to_string(), b"halfcar paper\n".to_vec()),
+        ("old.txt".to_string(), b"the old report\n".to_vec()),
+    ];
     let mut killed_running = 0;
     for delay in delays(full, 12) {
         let _ = std::fs::remove_dir_all(&report);
         std::fs::create_dir(&report).unwrap();
-        std::fs::write(report.join("old.txt"), &old[0].1).unwrap();
+        for (name, bytes) in &old {
+            std::fs::write(report.join(name), bytes).unwrap();
+        }
         if kill_after(d, &args, delay) {
             killed_running += 1;
         }

@@ -183,7 +183,8 @@ pub struct Case {
     pub class: &'static str,
     /// The arguments after `halfcar`.
     pub args: &'static [&'static str],
-    /// Files written into the working folder first: (name, content).
+    /// Files written into the working folder first: (name, content); a name may hold folders
+    /// (`thesis/chapter1.tex`), which are made.
     pub files: &'static [(&'static str, &'static [u8])],
     /// The offending input as the table shows it (defaults to the command line).
     pub shown: &'static str,
@@ -213,7 +214,11 @@ pub fn check_cases(cases: &[Case]) {
         assert!(seen.insert(case.id), "case id {} twice", case.id);
         let dir = tempfile::tempdir().expect("temp dir");
         for (name, content) in case.files {
-            std::fs::write(dir.path().join(name), content).expect("write fixture");
+            let path = dir.path().join(name);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent).expect("fixture folder");
+            }
+            std::fs::write(path, content).expect("write fixture");
         }
         let args = owned(case.args);
         let o = run_in(dir.path(), &args, Duration::from_secs(120));
