@@ -45,6 +45,11 @@ impl<'a> OutDir<'a> {
         if self.path.as_os_str().is_empty() {
             return Err(CliError::input("--out: empty: allowed is a folder name"));
         }
+        if super::file::is_dash(self.path) {
+            return Err(CliError::input(
+                "--out -: allowed is a folder name (stdout cannot hold a folder of files)",
+            ));
+        }
         let real = resolve(self.path);
         let here = std::env::current_dir()
             .and_then(fs::canonicalize)

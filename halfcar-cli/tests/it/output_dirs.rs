@@ -142,6 +142,7 @@ fn the_current_folder_and_those_above_it_are_refused() {
             );
         }
     }
+    refused_in(&w, &["modes", "--out", "-"], &["--out -", "folder name"]);
     assert_eq!(fs::read_to_string(w.join("notes.txt")).unwrap(), "mine\n");
     assert!(debris(d).is_empty() && debris(&w).is_empty());
 }
