@@ -11,8 +11,14 @@ mod errors_numeric;
 mod errors_toml;
 mod fuzz;
 mod interrupt;
+mod interrupts;
+mod memory;
 mod modes;
 mod optimise;
+mod output_dirs;
+mod output_files;
+mod output_inputs;
+mod output_stdout;
 mod paper;
 #[path = "../../../halfcar-core/tests/it/rel.rs"]
 mod rel;

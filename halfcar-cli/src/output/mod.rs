@@ -1,0 +1,81 @@
+//! Every byte the CLI writes goes through here, so that nothing the user had is destroyed:
+//!
+//! - a file output ([`write_atomic`], [`emit`]): a regular file is replaced atomically and keeps
+//!   its permission bits, a symbolic link's target is replaced (the link stays), anything else
+//!   (a device, a FIFO, `/dev/stdout`) is written in place, `-` is stdout ([`file::Target`]);
+//! - a report folder ([`OutDir`]): replaced as a whole, and only if halfcar wrote it (its
+//!   [`MARKER`] file), it is empty, or `--force` says so; never the current folder or one above;
+//! - an output that is an input, or two outputs that are one file, are refused before the run
+//!   ([`paths::check_apart`]);
+//! - SIGINT/SIGTERM stop the run at its next check and remove its temporaries ([`interrupt`]);
+//! - a closed stdout (`| head`) is [`CliError::ClosedPipe`] (exit 0, silent) and a full disk an
+//!   I/O error (exit 1, one line), for every command the same way ([`finish`]).
+
+pub mod dir;
+pub mod file;
+pub mod interrupt;
+pub mod paths;
+
+use std::io::{self, Write};
+use std::path::Path;
+
+use crate::error::{CliError, CliResult};
+
+pub use dir::{MARKER, OutDir};
+pub use file::{Target, write_atomic};
+pub use paths::check_apart;
+
+/// Writes `bytes` to `path` (see [`write_atomic`]).
+pub fn write_file(path: &Path, bytes: &[u8]) -> CliResult {
+    write_atomic(path, |w| w.write_all(bytes))
+}
+
+/// Sends output to `path` (see [`write_atomic`]), or to stdout when there is none.
+pub fn emit(
+    path: Option<&Path>,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> CliResult {
+    match path {
+        Some(p) => write_atomic(p, write),
+        None => write_stdout(write),
+    }
+}
+
+/// Prints `text` on stdout.
+pub fn print(text: &str) -> CliResult {
+    write_stdout(|w| w.write_all(text.as_bytes()))
+}
+
+/// Writes to stdout through one buffer, flushed at the end.
+fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResult {
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(file::Guarded(stdout.lock()));
+    let result = write(&mut out).and_then(|()| out.flush());
+    finish(result, "to stdout")
+}
+
+/// The one place a write's outcome becomes the command's: a signal is
+/// [`CliError::Interrupted`] whatever the write said, a closed pipe is
+/// [`CliError::ClosedPipe`] (the reader has what it wanted), any other error is "cannot write
+/// `what`" (exit 1).
+pub fn finish(result: io::Result<()>, what: &str) -> CliResult {
+    interrupt::check()?;
+    match result {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Err(CliError::ClosedPipe),
+        Err(e) => Err(CliError::Io(format!("cannot write {what}: {e}"))),
+    }
+}
+
+/// The process's file-creation mask, read without changing it (from /proc; the usual 022 where
+/// there is none).
+fn umask() -> u32 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("Umask:"))
+                .and_then(|v| u32::from_str_radix(v.trim(), 8).ok())
+        })
+        .unwrap_or(0o022)
+}
