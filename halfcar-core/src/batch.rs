@@ -34,6 +34,7 @@ pub use crate::fixed::Coefficients;
 use crate::integrate::drive::{HeightCache, Stretches};
 use crate::integrate::{Method, SimOptions};
 use crate::model::{Model, state_names};
+use crate::response::hermite::{hermite_turning_point, opposite};
 use crate::response::{Observer, Sample};
 use crate::road::{Excitation, Road};
 
@@ -333,6 +334,9 @@ pub struct LanePeaks<const L: usize> {
     pub max_abs_pitch: Lanes<L>,
     /// Time of the first largest |pitch|, s.
     pub t_max_abs_pitch: Lanes<L>,
+    /// The previous sample's time, bounce, pitch and their rates, for the peaks between
+    /// samples (refined as [`Metrics`](crate::Metrics) refines them).
+    prev: Option<(f64, [Lanes<L>; 4])>,
 }
 
 impl<const L: usize> Default for LanePeaks<L> {
@@ -341,6 +345,35 @@ impl<const L: usize> Default for LanePeaks<L> {
             max_bounce: Lanes::splat(f64::NEG_INFINITY),
             max_abs_pitch: Lanes::splat(0.0),
             t_max_abs_pitch: Lanes::splat(0.0),
+            prev: None,
+        }
+    }
+}
+
+impl<const L: usize> LanePeaks<L> {
+    /// Takes the turning points of the cubic Hermite between the previous sample and `now`
+    /// (bounce, pitch and their rates) where a rate changed sign and the point beats the peak.
+    #[cold]
+    fn refine(&mut self, t: f64, now: &[Lanes<L>; 4]) {
+        let Some((t0, before)) = self.prev else {
+            return;
+        };
+        let h = t - t0;
+        for j in 0..L {
+            let (b0, b1, vb0, vb1) = (before[0].0[j], now[0].0[j], before[2].0[j], now[2].0[j]);
+            if opposite(vb0, vb1)
+                && let Some((_, y)) = hermite_turning_point(b0, b1, h * vb0, h * vb1)
+            {
+                self.max_bounce.0[j] = self.max_bounce.0[j].max(y);
+            }
+            let (p0, p1, vp0, vp1) = (before[1].0[j], now[1].0[j], before[3].0[j], now[3].0[j]);
+            if opposite(vp0, vp1)
+                && let Some((s, y)) = hermite_turning_point(p0, p1, h * vp0, h * vp1)
+                && y.abs() > self.max_abs_pitch.0[j]
+            {
+                self.max_abs_pitch.0[j] = y.abs();
+                self.t_max_abs_pitch.0[j] = t0 + s * h;
+            }
         }
     }
 }
@@ -349,6 +382,19 @@ impl<const L: usize> LaneObserver<L> for LanePeaks<L> {
     #[inline]
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>) {
         let (bounce, pitch) = (s.state[0], s.state[1]);
+        // Rates of bounce and pitch are the first two entries of the state's derivative.
+        let now = [bounce, pitch, s.rate[0], s.rate[1]];
+        if let Some((_, before)) = &self.prev {
+            let mut turning = false;
+            for j in 0..L {
+                turning |=
+                    opposite(before[2].0[j], now[2].0[j]) | opposite(before[3].0[j], now[3].0[j]);
+            }
+            if turning {
+                self.refine(s.t, &now);
+            }
+        }
+        self.prev = Some((s.t, now));
         for j in 0..L {
             self.max_bounce.0[j] = self.max_bounce.0[j].max(bounce.0[j]);
             let p = pitch.0[j].abs();
@@ -376,6 +422,8 @@ struct Batch<'a, M: LaneModel, R: Road + ?Sized, const L: usize> {
     stretches: Stretches,
     dt: f64,
     steps: usize,
+    /// The state every lane starts from ([`SimOptions::initial`] on its own road and speed).
+    start: M::LaneState<Lanes<L>>,
 }
 
 impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
@@ -393,7 +441,16 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         breakpoints.sort_by(f64::total_cmp);
         breakpoints.dedup();
         let models = lanes.each_ref().map(|s| s.model);
+        let mut start = M::lane_zero::<Lanes<L>>();
+        for (j, lane) in lanes.iter().enumerate() {
+            let x =
+                crate::integrate::initial_state(lane.model, lane.road, lane.speed, opts.initial);
+            for (c, v) in start.as_mut().iter_mut().zip(x.as_ref()) {
+                c.0[j] = *v;
+            }
+        }
         Batch {
+            start,
             coef: M::lane_coefficients(models),
             models,
             exc,
@@ -529,7 +586,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
 
     #[inline(always)]
     fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), SimError> {
-        let mut x = M::lane_zero::<Lanes<L>>();
+        let mut x = self.start;
         let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (x, x, x, x, x);
         for k in 0..self.steps {
             let (a, b) = (self.time(k), self.time(k + 1));
@@ -586,7 +643,7 @@ fn axpy<const L: usize>(out: &mut [Lanes<L>], x: &[Lanes<L>], h: f64, k: &[Lanes
 mod tests {
     use super::*;
     use crate::road::{HalfSineBump, Step};
-    use crate::{Paper4x4, Paper8x8, Response, record};
+    use crate::{Paper4x4, Paper8x8, Response, record, simulate};
 
     fn opts() -> SimOptions {
         SimOptions {
@@ -683,11 +740,30 @@ mod tests {
             );
             let max_bounce = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let k = (0..p.len()).fold(0, |k, i| if p[i].abs() > p[k].abs() { i } else { k });
-            assert_eq!(peaks.max_bounce.0[j], max_bounce);
-            assert_eq!(
-                (peaks.max_abs_pitch.0[j], peaks.t_max_abs_pitch.0[j]),
-                (p[k].abs(), t[k])
+            // Refined between samples: at or above the sampled peaks, by less than
+            // max|y''| dt² / 8 (|y''| < 10 m/s², rad/s² here), within a step of them, and the
+            // very figures Metrics gives.
+            let slack = 10.0 * 1e-6 / 8.0;
+            let (b, a) = (peaks.max_bounce.0[j], peaks.max_abs_pitch.0[j]);
+            assert!(
+                b >= max_bounce && b - max_bounce < slack,
+                "{b} {max_bounce}"
             );
+            assert!(a >= p[k].abs() && a - p[k].abs() < slack, "{a} {}", p[k]);
+            assert!((peaks.t_max_abs_pitch.0[j] - t[k]).abs() <= 1e-3);
+            let mut m = crate::Metrics::default();
+            simulate(
+                car,
+                &road,
+                &SimOptions {
+                    speed: 10.0,
+                    ..opts()
+                },
+                &mut m,
+            )
+            .unwrap();
+            assert_eq!(m.get("bounce").unwrap().max, b);
+            assert_eq!(m.get("pitch").unwrap().max_abs(), a);
         }
     }
 

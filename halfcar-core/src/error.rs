@@ -191,6 +191,47 @@ pub enum SimError {
         /// The entry.
         value: f64,
     },
+    /// Axles so close together (for their distance from the centre of gravity) that the pitch
+    /// stiffness is below the rounding of the model's matrices: any pitch figure would be noise.
+    #[error(
+        "axles: wheelbase {} m gives a pitch stiffness {} of the model's stiffest (below {:e} its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about {} m or more for these parameters",
+        Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::integrate::MIN_PITCH_RATIO, Num::sig(*needed, 2)
+    )]
+    IllConditionedPitch {
+        /// Front to rear axle, m.
+        wheelbase: f64,
+        /// [`crate::integrate::pitch_conditioning`].
+        ratio: f64,
+        /// About the smallest wheelbase (m, same positions scaled) that passes.
+        needed: f64,
+    },
+    /// An axle with a static load that is not positive: the hull cannot stand on the layout
+    /// (every axle on one side of the centre of gravity, say).
+    #[error(
+        "static load on axle {axle} is {} N (of the vehicle's weight {} N): allowed is every axle carrying a positive load, i.e. axles on both sides of the centre of gravity",
+        Num::sig(*load, 4), Num::sig(*weight, 4)
+    )]
+    AxleLoad {
+        /// 1-based axle, front first.
+        axle: usize,
+        /// Its static tyre load, N (compression positive).
+        load: f64,
+        /// Hull and wheels' weight, N.
+        weight: f64,
+    },
+    /// An output figure that is not finite although the state was (a tyre force or RMS beyond
+    /// the range of f64).
+    #[error(
+        "{figure} of {channel} is {value}: allowed is a finite result (the inputs are beyond the range of f64 for this output)"
+    )]
+    NonFiniteOutput {
+        /// Channel name.
+        channel: String,
+        /// `max`, `min`, `rms` or `final value`.
+        figure: &'static str,
+        /// The value.
+        value: f64,
+    },
     /// The state stopped being finite.
     #[error("state {component} became {value} at t = {} s", Num(*t))]
     NonFinite {

@@ -68,7 +68,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     let (rtol, atol, dt) = (d.opts.rtol, d.opts.atol, d.opts.dt);
     let steps = d.opts.steps();
     let t_last = d.time(steps);
-    let mut x = model.zero_state();
+    let mut x = d.initial();
     let mut y = model.zero_state();
     let mut tmp = model.zero_state();
     let mut dense = model.zero_state();

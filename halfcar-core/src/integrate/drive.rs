@@ -128,6 +128,21 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         }
     }
 
+    /// The road.
+    pub fn road(&self) -> &'a R {
+        self.exc.road()
+    }
+
+    /// The state the run starts from ([`SimOptions::initial`]).
+    pub fn initial(&self) -> M::State {
+        super::initial_state(
+            self.model,
+            self.exc.road(),
+            self.opts.speed,
+            self.opts.initial,
+        )
+    }
+
     /// Output time `k`: computed, never accumulated.
     #[inline]
     pub fn time(&self, k: usize) -> f64 {

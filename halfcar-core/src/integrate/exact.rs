@@ -3,7 +3,7 @@
 //! `x(h) = Φ x(0) + Γ₀ u + Γ₁ w`, read off the exponential of the augmented matrix
 //! `[[A, B, 0], [0, 0, I], [0, 0, 0]] h` (Van Loan's block form of the first-order hold).
 
-use nalgebra::{DMatrix, DVector, DVectorView};
+use nalgebra::{DMatrix, DVector};
 
 use super::Drive;
 use crate::error::SimError;
@@ -43,12 +43,25 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     let model = d.model;
     let (a, b) = model.matrices().state_space();
     let full = Transition::new(&a, &b, d.opts.dt);
-    let mut x = model.zero_state();
+    let mut x = d.initial();
     let mut rate = model.zero_state();
     let wheels = model.axles();
     let mut u = DVector::zeros(wheels);
     let mut w = DVector::zeros(wheels);
     let mut next = DVector::zeros(x.as_ref().len());
+    // Stepped about a datum, the road height under the front wheel at the start: a level road
+    // of height d has the equilibrium d·e (bounce and wheels d), and `Φ (x - d e) + Γ₀ (u - d)`
+    // keeps the digits that `Φ x + Γ₀ u` loses to cancellation when d is large. Exact
+    // arithmetic gives the same; on a road at 0 at the start (the paper's) it is the same bits.
+    let datum = super::road_at_start(model, d.road(), d.opts.speed)[0];
+    let mut shifted = DVector::zeros(x.as_ref().len());
+    let datum_of = |j: usize| {
+        if j == 0 || (2..2 + wheels).contains(&j) {
+            datum
+        } else {
+            0.0
+        }
+    };
     let steps = d.opts.steps();
     for k in 0..steps {
         let (t0, t1) = (d.time(k), d.time(k + 1));
@@ -61,10 +74,11 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                 d.emit(t0, &x, &rate, observer)?;
             }
             u.copy_from_slice(d.road.as_ref());
+            u.add_scalar_mut(-datum);
             d.road_at(e);
             let h = e - s;
             for (wi, (ue, us)) in w.iter_mut().zip(d.road.as_ref().iter().zip(u.iter())) {
-                *wi = (ue - us) / h;
+                *wi = (ue - datum - us) / h;
             }
             // Sub-steps cut at a breakpoint are rare: their transitions are built on the spot.
             // A whole step's length, (k+1)·dt - k·dt, differs from dt by rounding only: the
@@ -76,11 +90,15 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                 local = Transition::new(&a, &b, h);
                 &local
             };
-            let xs = DVectorView::from_slice(x.as_ref(), x.as_ref().len());
-            next.gemv(1.0, &tr.phi, &xs, 0.0);
+            for (j, (sj, &xj)) in shifted.iter_mut().zip(x.as_ref()).enumerate() {
+                *sj = xj - datum_of(j);
+            }
+            next.gemv(1.0, &tr.phi, &shifted, 0.0);
             next.gemv(1.0, &tr.gamma0, &u, 1.0);
             next.gemv(1.0, &tr.gamma1, &w, 1.0);
-            x.as_mut().copy_from_slice(next.as_slice());
+            for (j, (xj, &nj)) in x.as_mut().iter_mut().zip(next.iter()).enumerate() {
+                *xj = nj + datum_of(j);
+            }
             if e == t1 {
                 break;
             }

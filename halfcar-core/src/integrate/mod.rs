@@ -5,7 +5,15 @@
 mod dopri5;
 pub(crate) mod drive;
 mod exact;
+mod initial;
 mod rk4;
+mod validity;
+
+pub use initial::{Initial, equilibrium, initial_state, road_at_start};
+pub use validity::{
+    MIN_FEATURE_STEPS, MIN_PITCH_RATIO, RK4_WARN_FRACTION, check_statics, pitch_conditioning,
+    warnings,
+};
 
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +27,12 @@ use drive::Drive;
 /// The most output intervals a run may have (`t-end / dt`): more would not finish in any useful
 /// time, and past `usize::MAX` the count itself would overflow.
 pub const MAX_STEPS: f64 = 1e10;
+
+/// The largest `rtol` and `atol` of `dopri5`.
+pub const MAX_TOLERANCE: f64 = 0.1;
+
+/// The range of `rtol` and `atol`, as messages name it.
+pub const TOLERANCE_RANGE: &str = "> 0 and <= 0.1";
 
 /// How to integrate the equations of motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -59,7 +73,7 @@ impl Method {
 pub struct SimOptions {
     /// Vehicle speed, m/s (> 0).
     pub speed: f64,
-    /// End time, s; the run starts at 0 from equilibrium.
+    /// End time, s; the run starts at 0 (from the state [`SimOptions::initial`] says).
     pub t_end: f64,
     /// Output step (and RK4 step), s.
     pub dt: f64,
@@ -69,6 +83,10 @@ pub struct SimOptions {
     pub rtol: f64,
     /// Absolute tolerance of `dopri5` (m, rad and their rates).
     pub atol: f64,
+    /// The state the run starts from: static equilibrium on the road under the wheels at t = 0
+    /// (the default), or zero.
+    #[serde(default)]
+    pub initial: Initial,
 }
 
 impl Default for SimOptions {
@@ -80,6 +98,7 @@ impl Default for SimOptions {
             method: Method::Rk4,
             rtol: 1e-9,
             atol: 1e-12,
+            initial: Initial::Equilibrium,
         }
     }
 }
@@ -100,7 +119,8 @@ impl SimOptions {
     }
 
     /// Checks the options against `model`: speed, dt and t-end positive and finite, dt <= t-end,
-    /// tolerances positive, and for RK4 dt within the model's stability limit.
+    /// tolerances in (0, 0.1], the model itself ([`check_model`]), and for RK4 dt within the
+    /// model's stability limit. What is allowed but inaccurate is in [`warnings`].
     pub fn validate<M: Model>(&self, model: &M) -> Result<(), SimError> {
         let bad = |field, value, allowed: &str| SimError::InvalidOption {
             field,
@@ -131,15 +151,17 @@ impl SimOptions {
             ));
         }
         if self.method == Method::Dopri5 {
-            if !(self.rtol.is_finite() && self.rtol > 0.0) {
-                return Err(bad("rtol", self.rtol, "finite and > 0"));
-            }
-            if !(self.atol.is_finite() && self.atol > 0.0) {
-                return Err(bad("atol", self.atol, "finite and > 0"));
+            // Above 0.1 the error control controls nothing: rtol = atol = 1 gave 36 m of bounce
+            // on a 0.1 m step.
+            for (field, value) in [("rtol", self.rtol), ("atol", self.atol)] {
+                if !(value > 0.0 && value <= MAX_TOLERANCE) {
+                    return Err(bad(field, value, TOLERANCE_RANGE));
+                }
             }
         }
         let m = model.matrices();
         check_matrices(&m, model.axles())?;
+        check_statics(model.positions(), &model.params())?;
         if self.method == Method::Rk4 {
             // The norm bound settles the usual case (dt far below the limit) without the
             // eigenvalues, which cost as much as a short run.
@@ -167,7 +189,8 @@ impl SimOptions {
 /// assert!(matches!(e, SimError::NonFiniteModel { .. }));
 /// ```
 pub fn check_model<M: Model>(model: &M) -> Result<(), SimError> {
-    check_matrices(&model.matrices(), model.axles())
+    check_matrices(&model.matrices(), model.axles())?;
+    check_statics(model.positions(), &model.params())
 }
 
 /// [`check_model`] on matrices already assembled, of an `axles`-axle model.

@@ -11,7 +11,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     observer: &mut O,
 ) -> Result<(), SimError> {
     let model = d.model;
-    let mut x = model.zero_state();
+    let mut x = d.initial();
     let mut k1 = model.zero_state();
     let mut k2 = model.zero_state();
     let mut k3 = model.zero_state();

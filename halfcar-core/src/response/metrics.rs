@@ -1,5 +1,6 @@
 use serde::Serialize;
 
+use super::hermite::{hermite_turning_point, opposite};
 use super::{Observer, Sample, channels};
 
 /// Running statistics of one channel.
@@ -9,15 +10,17 @@ pub struct ChannelMetrics {
     pub name: String,
     /// Unit.
     pub unit: &'static str,
-    /// Largest value (signed).
+    /// Largest value (signed); refined between samples for the channels whose rate the state
+    /// gives (see [`Metrics`]).
     pub max: f64,
-    /// Time of the first largest value, s.
+    /// Time of the first largest value, s (between samples where refined).
     pub t_max: f64,
-    /// Smallest value (signed).
+    /// Smallest value (signed), refined as `max`.
     pub min: f64,
     /// Time of the first smallest value, s.
     pub t_min: f64,
-    /// Root mean square over the samples (set when the run finishes).
+    /// Root mean square over the samples (set when the run finishes), from scaled sums: it
+    /// neither overflows nor underflows where the values themselves do not.
     pub rms: f64,
     /// Value at the last sample.
     pub last: f64,
@@ -42,6 +45,16 @@ impl ChannelMetrics {
 /// stream by (so a run of 10^7 steps needs no memory for its history). [`Metrics::channels`]
 /// holds the figures once the run has finished ([`Observer::finish`], which
 /// [`simulate`](crate::simulate) calls).
+///
+/// Peaks are the response's, not only the samples': for bounce, pitch, the wheels and the
+/// suspension deflections (whose rates the state holds), wherever a rate changes sign between
+/// two samples the turning point of the cubic Hermite through both (values and rates) is taken
+/// as an extreme where it beats them. Between samples `h = dt` apart a sampled peak lies at
+/// most `max|y''| h² / 8` below the true one (the samples are within `h/2` of it, where the rate
+/// is 0); the Hermite peak is within `max|y⁗| h⁴ / 384` of it. The other channels (tyre
+/// forces, road heights, accelerations) depend on the road between samples and keep their
+/// sampled peaks: a road feature shorter than a few output steps of travel is named by
+/// [`integrate::warnings`](crate::integrate::warnings).
 ///
 /// ```
 /// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
@@ -69,51 +82,88 @@ pub struct Metrics {
 struct Accumulators {
     /// The current sample, time first.
     row: Vec<f64>,
+    /// The previous sample, time first (NaN time before the first).
+    prev: Vec<f64>,
+    /// Time derivative of the first `slopes.len()` channels (bounce, pitch, wheels, deflections:
+    /// those whose rate the state gives) at the current sample, and at the previous one.
+    slope: Vec<f64>,
+    prev_slope: Vec<f64>,
     max: Vec<f64>,
     t_max: Vec<f64>,
     min: Vec<f64>,
     t_min: Vec<f64>,
+    /// Sum of `(v · inv_scale)²`: with the scale a power of two near the largest |v| so far,
+    /// the squares neither overflow (a road of 1e300 m) nor underflow (values of 1e-194).
     sum_sq: Vec<f64>,
+    inv_scale: Vec<f64>,
+}
+
+/// The power of two at or above `a` (> 0, finite) as its reciprocal, kept in the normal range.
+fn inv_power_of_two(a: f64) -> f64 {
+    if !(a > 0.0 && a.is_finite()) {
+        return 1.0;
+    }
+    let e = (a.log2().ceil() as i64).clamp(-1021, 1022);
+    // 2^-e, built from its exponent bits: exact.
+    f64::from_bits(((1023 - e) as u64) << 52)
 }
 
 impl Accumulators {
-    fn new(len: usize) -> Self {
+    fn new(len: usize, refined: usize) -> Self {
         Accumulators {
             row: vec![0.0; len + 1],
+            prev: vec![f64::NAN; len + 1],
+            slope: vec![0.0; refined],
+            prev_slope: vec![0.0; refined],
             max: vec![f64::NEG_INFINITY; len],
             t_max: vec![0.0; len],
             min: vec![f64::INFINITY; len],
             t_min: vec![0.0; len],
             sum_sq: vec![0.0; len],
+            inv_scale: vec![1.0; len],
         }
     }
 
     fn update(&mut self) {
         let values = &self.row[1..];
         // New extremes grow rare as a run goes on (a step response settles, a random record's
-        // record highs come ever later): one compare-and-accumulate pass finds whether there is
-        // any, and only then are times tracked channel by channel.
+        // record highs come ever later): one compare pass finds whether there is any, and only
+        // then are times (and the scales of the sums) updated channel by channel.
         let mut newer = false;
-        for (((q, &v), &hi), &lo) in self
-            .sum_sq
-            .iter_mut()
-            .zip(values)
-            .zip(&self.max)
-            .zip(&self.min)
-        {
-            *q += v * v;
+        for ((&v, &hi), &lo) in values.iter().zip(&self.max).zip(&self.min) {
             newer |= (v > hi) | (v < lo);
         }
         if newer {
             self.record_extremes();
         }
+        for ((q, &v), &inv) in self
+            .sum_sq
+            .iter_mut()
+            .zip(&self.row[1..])
+            .zip(&self.inv_scale)
+        {
+            let w = v * inv;
+            *q += w * w;
+        }
+        // A rate that changes sign between two samples brackets a turning point of its channel
+        // that the samples may cut short: found by the cubic Hermite through both samples.
+        let mut turning = false;
+        for (&a, &b) in self.slope.iter().zip(&self.prev_slope) {
+            turning |= opposite(a, b);
+        }
+        if turning && !self.prev[0].is_nan() {
+            self.refine();
+        }
+        self.prev.copy_from_slice(&self.row);
+        self.prev_slope.copy_from_slice(&self.slope);
     }
 
     /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
     #[cold]
     fn record_extremes(&mut self) {
         let t = self.row[0];
-        for (i, &v) in self.row[1..].iter().enumerate() {
+        for i in 0..self.max.len() {
+            let v = self.row[i + 1];
             if v > self.max[i] {
                 self.max[i] = v;
                 self.t_max[i] = t;
@@ -122,6 +172,49 @@ impl Accumulators {
                 self.min[i] = v;
                 self.t_min[i] = t;
             }
+            self.rescale(i, v.abs());
+        }
+    }
+
+    /// Keeps channel `i`'s scale at or above `a`: the sum so far is rescaled by a power of two
+    /// (exact unless its smallest terms underflow, which are then below 1e-300 of the largest).
+    fn rescale(&mut self, i: usize, a: f64) {
+        if self.sum_sq[i] == 0.0 && a > 0.0 && a.is_finite() {
+            // The first value that is not 0 sets the scale (up or down).
+            self.inv_scale[i] = inv_power_of_two(a);
+        } else if a * self.inv_scale[i] > 1.0 {
+            let inv = inv_power_of_two(a);
+            let ratio = inv / self.inv_scale[i];
+            self.sum_sq[i] *= ratio * ratio;
+            self.inv_scale[i] = inv;
+        }
+    }
+
+    /// The turning points of the cubic Hermite through the previous and current samples of
+    /// every refined channel whose rate changed sign, taken as extremes where they beat them.
+    #[cold]
+    fn refine(&mut self) {
+        let (t0, t1) = (self.prev[0], self.row[0]);
+        let h = t1 - t0;
+        for i in 0..self.slope.len() {
+            let (d0, d1) = (self.prev_slope[i], self.slope[i]);
+            if !opposite(d0, d1) {
+                continue;
+            }
+            let (y0, y1) = (self.prev[i + 1], self.row[i + 1]);
+            let Some((s, y)) = hermite_turning_point(y0, y1, h * d0, h * d1) else {
+                continue;
+            };
+            let t = t0 + s * h;
+            if y > self.max[i] {
+                self.max[i] = y;
+                self.t_max[i] = t;
+            }
+            if y < self.min[i] {
+                self.min[i] = y;
+                self.t_min[i] = t;
+            }
+            self.rescale(i, y.abs());
         }
     }
 }
@@ -131,14 +224,42 @@ impl Metrics {
     pub fn get(&self, name: &str) -> Option<&ChannelMetrics> {
         self.channels.iter().find(|c| c.name == name)
     }
+
+    /// Checks that every figure is finite: an output channel can overflow where the state does
+    /// not (a tyre force `Kw (z_r - Zw)` on a road of 1e300 m), and an `inf` is no answer.
+    ///
+    /// ```
+    /// use halfcar_core::{Metrics, SimError};
+    /// assert!(Metrics::default().check_finite().is_ok());
+    /// ```
+    pub fn check_finite(&self) -> Result<(), crate::SimError> {
+        for c in &self.channels {
+            for (figure, value) in [
+                ("max", c.max),
+                ("min", c.min),
+                ("rms", c.rms),
+                ("final value", c.last),
+            ] {
+                if !value.is_finite() {
+                    return Err(crate::SimError::NonFiniteOutput {
+                        channel: c.name.clone(),
+                        figure,
+                        value,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Observer for Metrics {
     #[inline]
     fn observe(&mut self, s: &Sample<'_>) {
+        let n = s.axles();
         if self.acc.row.is_empty() {
-            let all = channels(s.axles());
-            self.acc = Accumulators::new(all.len() - 1);
+            let all = channels(n);
+            self.acc = Accumulators::new(all.len() - 1, 2 + 2 * n);
             self.channels = all[1..]
                 .iter()
                 .map(|c| ChannelMetrics {
@@ -154,6 +275,14 @@ impl Observer for Metrics {
                 .collect();
         }
         s.write_row(&mut self.acc.row);
+        // Rates of bounce, pitch and the wheels (the first N + 2 entries of the state's
+        // derivative) and of the deflections, in channel order.
+        let (head, defl) = self.acc.slope.split_at_mut(2 + n);
+        head.copy_from_slice(&s.rate[..2 + n]);
+        let (vb, vp) = (s.rate[0], s.rate[1]);
+        for ((d, &l), &vw) in defl.iter_mut().zip(s.positions).zip(&s.rate[2..2 + n]) {
+            *d = vb + l * vp - vw;
+        }
         self.acc.update();
         self.samples += 1;
     }
@@ -166,7 +295,7 @@ impl Observer for Metrics {
             c.t_max = a.t_max[i];
             c.min = a.min[i];
             c.t_min = a.t_min[i];
-            c.rms = (a.sum_sq[i] / n).sqrt();
+            c.rms = (a.sum_sq[i] / n).sqrt() / a.inv_scale[i];
             c.last = a.row[i + 1];
         }
     }
@@ -177,6 +306,52 @@ mod tests {
     use super::*;
     use crate::road::HalfSineBump;
     use crate::{Response, RuntimeModel, SimOptions, simulate};
+
+    fn refined(name: &str) -> bool {
+        ["bounce", "pitch", "zw", "defl"]
+            .iter()
+            .any(|p| name.starts_with(p) && !name.ends_with("accel"))
+    }
+
+    /// max |y''| over the samples, from second differences (times 2 for the stretch between).
+    fn second_difference_bound(v: &[f64], h: f64) -> f64 {
+        2.0 * v
+            .windows(3)
+            .map(|w| ((w[0] - 2.0 * w[1] + w[2]) / (h * h)).abs())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn hermite_turning_point_is_exact_on_cubics() {
+        // y = s - s³/3 ... on a parabola 1 - (s - 0.3)²: y0 = 0.91, y1 = 0.51, m0 = 0.6, m1 = -1.4.
+        let (s, y) = hermite_turning_point(0.91, 0.51, 0.6, -1.4).unwrap();
+        assert!(
+            (s - 0.3).abs() < 1e-14 && (y - 1.0).abs() < 1e-14,
+            "{s} {y}"
+        );
+        // A cubic: y = s³ - 1.5 s², minimum at s = 1... shifted: y = (s-0.6)^3 - 0.75 (s-0.6)
+        let f = |s: f64| (s - 0.6f64).powi(3) - 0.75 * (s - 0.6);
+        let d = |s: f64| 3.0 * (s - 0.6f64).powi(2) - 0.75;
+        let (s, y) = hermite_turning_point(f(0.0), f(1.0), d(0.0), d(1.0)).unwrap();
+        assert!(
+            (s - 0.1).abs() < 1e-12 && (y - f(0.1)).abs() < 1e-14,
+            "{s} {y}"
+        );
+    }
+
+    #[test]
+    fn rms_neither_underflows_nor_overflows() {
+        for scale in [1e-194, 1.0, 1e300] {
+            let mut a = Accumulators::new(1, 0);
+            for k in 0..1000 {
+                a.row[0] = k as f64;
+                a.row[1] = scale * if k % 2 == 0 { 1.0 } else { -1.0 };
+                a.update();
+            }
+            let rms = (a.sum_sq[0] / 1000.0).sqrt() / a.inv_scale[0];
+            assert!((rms / scale - 1.0).abs() < 1e-12, "{scale}: {rms:e}");
+        }
+    }
 
     /// The streamed figures against the same figures taken from every recorded sample.
     #[test]
@@ -205,8 +380,34 @@ mod tests {
                 k
             };
             let (hi, lo) = (first(|a, b| a > b), first(|a, b| a < b));
-            assert_eq!((c.max, c.t_max), (v[hi], t[hi]), "{}", c.name);
-            assert_eq!((c.min, c.t_min), (v[lo], t[lo]), "{}", c.name);
+            if refined(&c.name) {
+                // Refined: at or beyond the sampled extreme, by at most max|y''| dt² / 8,
+                // and within a step of its sample.
+                let curv = second_difference_bound(&v, opts.dt);
+                let slack = curv * opts.dt * opts.dt / 8.0 + 1e-15;
+                assert!(
+                    c.max >= v[hi] && c.max - v[hi] <= slack,
+                    "{}: {} vs {}",
+                    c.name,
+                    c.max,
+                    v[hi]
+                );
+                assert!(
+                    c.min <= v[lo] && v[lo] - c.min <= slack,
+                    "{}: {} vs {}",
+                    c.name,
+                    c.min,
+                    v[lo]
+                );
+                assert!(
+                    (c.t_max - t[hi]).abs() <= opts.dt && (c.t_min - t[lo]).abs() <= opts.dt,
+                    "{}",
+                    c.name
+                );
+            } else {
+                assert_eq!((c.max, c.t_max), (v[hi], t[hi]), "{}", c.name);
+                assert_eq!((c.min, c.t_min), (v[lo], t[lo]), "{}", c.name);
+            }
             let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
             assert!((c.rms - rms).abs() <= 1e-12 * rms.max(1e-300), "{}", c.name);
             assert_eq!(c.last, *v.last().unwrap(), "{}", c.name);

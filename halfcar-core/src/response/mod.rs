@@ -1,6 +1,7 @@
 //! What a simulation gives: samples at each output time, the named output channels, a recorder
 //! that keeps them and streaming metrics (peaks, their times, RMS, final value).
 
+pub(crate) mod hermite;
 mod metrics;
 mod record;
 mod sample;

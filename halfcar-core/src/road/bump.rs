@@ -29,6 +29,9 @@ impl HalfSineBump {
 }
 
 impl Road for HalfSineBump {
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        Some(("bump length", self.length))
+    }
     fn name(&self) -> String {
         format!(
             "bump(h={} m, length={} m, x={} m)",

@@ -24,9 +24,13 @@ pub fn read_csv(path: &Path) -> Result<Sampled, RoadError> {
 /// assert!((r.height(1.5) - 0.01).abs() < 1e-15);
 /// let e = parse_csv("x_m,z_m\n0,0\n1,NaN\n", "p.csv").unwrap_err();
 /// assert_eq!(e.to_string(), "road csv `p.csv` line 3: z_m = NaN: allowed range is a finite height in m");
+/// // A UTF-8 byte-order mark before the header (as spreadsheets write it) is skipped.
+/// assert!(parse_csv("\u{feff}x_m,z_m\n0,0\n1,0\n", "p.csv").is_ok());
 /// ```
 pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
     let at = |line: usize, what: &str| format!("csv `{source}` line {line}: {what}");
+    // Spreadsheets save UTF-8 CSV with a byte-order mark; it is not part of the first field.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let (mut x, mut z) = (Vec::new(), Vec::new());
     let mut seen_data = false;
     for (i, raw) in text.lines().enumerate() {

@@ -287,6 +287,35 @@ impl Iso8608Road {
                 ),
             });
         }
+        // The band must be one the profile can hold: wavelengths down to 1/nmax need at least
+        // two samples each (Nyquist), and the longest, 1/nmin, must fit in the record. Past
+        // either, the harmonics are silently dropped (dx = 1000 m gave a road identically 0,
+        // still called class C).
+        let nyquist = 0.5 / dx;
+        if psd.n_max > nyquist {
+            return Err(RoadError {
+                field: "nmax".into(),
+                value: psd.n_max,
+                allowed: format!(
+                    "<= 1/(2 dx) = {} cycle/m, the shortest wavelength that samples dx = {} m apart can hold (lower dx to {} m or less, or nmax)",
+                    crate::error::Num::sig(nyquist, 4),
+                    crate::error::Num(dx),
+                    crate::error::Num::sig(0.5 / psd.n_max, 4)
+                ),
+            });
+        }
+        if psd.n_min * length < 1.0 {
+            return Err(RoadError {
+                field: "nmin".into(),
+                value: psd.n_min,
+                allowed: format!(
+                    ">= 1/length = {} cycle/m, the longest wavelength a road of length = {} m holds (raise length to {} m or more, or nmin)",
+                    crate::error::Num::sig(1.0 / length, 4),
+                    crate::error::Num(length),
+                    crate::error::Num::sig(1.0 / psd.n_min, 4)
+                ),
+            });
+        }
         let samples = intervals as usize + 1;
         let n = samples.next_power_of_two().max(16);
         let period = n as f64 * dx;
@@ -345,6 +374,9 @@ impl Iso8608Road {
 }
 
 impl Road for Iso8608Road {
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        Some(("shortest wavelength 1/nmax", 1.0 / self.psd.n_max))
+    }
     fn name(&self) -> String {
         let class = self
             .psd

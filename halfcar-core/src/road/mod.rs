@@ -69,6 +69,19 @@ pub trait Road: Send + Sync + core::fmt::Debug {
         false
     }
 
+    /// The shortest feature of the profile that a run should resolve, as (what it is, length in
+    /// m): an obstacle's length, a pothole's wall, a random road's shortest wavelength. `None`
+    /// for a profile with no length of its own (a step, a measured profile).
+    ///
+    /// ```
+    /// use halfcar_core::road::{CosineBump, Road, Step};
+    /// assert_eq!(CosineBump::new(0.1, 0.5, 3.0).unwrap().shortest_feature(), Some(("bump length", 0.5)));
+    /// assert_eq!(Step::new(0.1, 3.0).unwrap().shortest_feature(), None);
+    /// ```
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        None
+    }
+
     /// The piece that holds `x`, taking a breakpoint itself with the piece after it.
     fn piece_at(&self, x: f64) -> usize {
         self.breakpoints().partition_point(|&b| b <= x)
@@ -121,6 +134,9 @@ macro_rules! forward_road {
             }
             fn piece_at(&self, x: f64) -> usize {
                 (**self).piece_at(x)
+            }
+            fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+                (**self).shortest_feature()
             }
             fn height(&self, x: f64) -> f64 {
                 (**self).height(x)

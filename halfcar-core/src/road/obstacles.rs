@@ -36,6 +36,9 @@ impl CosineBump {
 }
 
 impl Road for CosineBump {
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        Some(("bump length", self.length))
+    }
     fn name(&self) -> String {
         format!(
             "cosine(h={} m, length={} m, x={} m)",
@@ -110,6 +113,9 @@ impl Pothole {
 }
 
 impl Road for Pothole {
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        Some(("pothole length", self.length))
+    }
     fn name(&self) -> String {
         format!(
             "pothole(depth={} m, length={} m, edge={} m, x={} m)",

@@ -29,6 +29,9 @@ impl Ramp {
 }
 
 impl Road for Ramp {
+    fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        Some(("ramp length", self.length))
+    }
     fn name(&self) -> String {
         format!(
             "ramp(h={} m, length={} m, x={} m)",
