@@ -55,6 +55,7 @@ impl From<halfcar_modal::ModalError> for CliError {
     fn from(e: halfcar_modal::ModalError) -> Self {
         match e {
             halfcar_modal::ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
+            halfcar_modal::ModalError::Undamped { .. } => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }
@@ -68,7 +69,9 @@ impl From<halfcar_core::SimError> for CliError {
             | E::StepAboveStabilityLimit { .. }
             | E::NotPiecewiseLinear { .. }
             | E::Param(_) => CliError::Input(format!("--{e}")),
-            E::NonFiniteModel { .. } => CliError::Input(e.to_string()),
+            E::NonFiniteModel { .. } | E::IllConditionedPitch { .. } | E::AxleLoad { .. } => {
+                CliError::Input(e.to_string())
+            }
             _ => CliError::Failed(e.to_string()),
         }
     }

@@ -194,7 +194,7 @@ pub enum SimError {
     /// Axles so close together (for their distance from the centre of gravity) that the pitch
     /// stiffness is below the rounding of the model's matrices: any pitch figure would be noise.
     #[error(
-        "axles: wheelbase {} m gives a pitch stiffness {} of the model's stiffest (below {:e} its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about {} m or more for these parameters",
+        "wheelbase {} m gives a pitch stiffness {} of the model's stiffest (below {:e} its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about {} m or more for these parameters",
         Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::integrate::MIN_PITCH_RATIO, Num::sig(*needed, 2)
     )]
     IllConditionedPitch {

@@ -54,6 +54,21 @@ pub enum ModalError {
         /// Frequency, Hz.
         f_hz: f64,
     },
+    /// A mode without damping inside the band of a random road: its resonance makes the
+    /// spectral integral of the response diverge, so no RMS value exists.
+    #[error(
+        "the mode at {} Hz has damping ratio {}, inside the road's band {}..{} Hz: the random response diverges at an undamped resonance: allowed is a vehicle with damping (cb > 0)",
+        halfcar_core::error::Num::sig(*f_hz, 4), halfcar_core::error::Num::sig(*zeta, 2),
+        halfcar_core::error::Num::sig(band.0, 4), halfcar_core::error::Num::sig(band.1, 4)
+    )]
+    Undamped {
+        /// Natural frequency of the mode, Hz.
+        f_hz: f64,
+        /// Its damping ratio.
+        zeta: f64,
+        /// The band, Hz.
+        band: (f64, f64),
+    },
     /// A picture could not be drawn.
     #[error("cannot draw the picture: {reason}")]
     Plot {

@@ -121,6 +121,56 @@ pub struct RandomResponse {
     pub static_load: Vec<f64>,
     /// The RMS values.
     pub rms: RandomRms,
+    /// Modes whose resonance the grid cannot resolve (half-power width below
+    /// [`MIN_POINTS_PER_PEAK`] grid steps): their share of the RMS values is not converged.
+    pub warnings: Vec<String>,
+}
+
+/// Damping ratios below this count as no damping: the random response diverges.
+pub const UNDAMPED_ZETA: f64 = 1e-6;
+
+/// A resonance narrower than this many grid steps (half-power width `2 ζ f`) is not resolved.
+pub const MIN_POINTS_PER_PEAK: f64 = 4.0;
+
+/// Checks the modes of `model` against a log-spaced grid of `points` over `lo..hi` Hz: an
+/// undamped one in the band is an error, one too sharp for the grid a warning.
+fn resonances(
+    model: &impl Model,
+    lo: f64,
+    hi: f64,
+    points: usize,
+) -> Result<Vec<String>, ModalError> {
+    let Some(eigenvalues) = model.matrices().eigenvalues() else {
+        return Err(ModalError::NoConvergence {
+            problem: "damped (state matrix)",
+        });
+    };
+    let step = (hi / lo).ln() / (points - 1) as f64; // relative grid step
+    let mut warnings = Vec::new();
+    for l in eigenvalues.iter().filter(|l| l.im > 0.0) {
+        let f = l.norm() / (2.0 * PI);
+        if !(f >= lo && f <= hi) {
+            continue;
+        }
+        let zeta = (-l.re / l.norm()).max(0.0);
+        if zeta < UNDAMPED_ZETA {
+            return Err(ModalError::Undamped {
+                f_hz: f,
+                zeta,
+                band: (lo, hi),
+            });
+        }
+        if 2.0 * zeta < MIN_POINTS_PER_PEAK * step {
+            warnings.push(format!(
+                "the mode at {} Hz (damping ratio {}) has a resonance {} Hz wide, under {MIN_POINTS_PER_PEAK} steps of the frequency grid ({} Hz there): the random response's RMS values are not converged (raise the grid's points or the damping)",
+                halfcar_core::error::Num::sig(f, 4),
+                halfcar_core::error::Num::sig(zeta, 2),
+                halfcar_core::error::Num::sig(2.0 * zeta * f, 2),
+                halfcar_core::error::Num::sig(step * f, 2)
+            ));
+        }
+    }
+    Ok(warnings)
 }
 
 impl RandomResponse {
@@ -187,6 +237,7 @@ pub fn random_response(
         points: options.points,
     }
     .grid()?;
+    let warnings = resonances(model, lo, hi, options.points)?;
     let frf = frequency_response_at(&model.matrices(), model.positions(), v, &f_hz)?;
     let g: Vec<f64> = f_hz.iter().map(|&f| road.temporal(f, v)).collect();
     let psd_of =
@@ -251,5 +302,6 @@ pub fn random_response(
         tyre_force,
         static_load,
         rms,
+        warnings,
     })
 }

@@ -13,6 +13,26 @@ use std::path::Path;
 use crate::error::{CliError, CliResult};
 use crate::output::{emit, replace_dir, write_file};
 
+/// The state a run starts from, as a flag (`--initial`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum InitialArg {
+    /// At rest in static equilibrium on the road under the wheels at t = 0.
+    #[default]
+    Equilibrium,
+    /// Every displacement and velocity 0, whatever the road (a road that does not start at 0
+    /// under a wheel then begins with a jump).
+    Zero,
+}
+
+impl From<InitialArg> for halfcar_core::integrate::Initial {
+    fn from(a: InitialArg) -> Self {
+        match a {
+            InitialArg::Equilibrium => halfcar_core::integrate::Initial::Equilibrium,
+            InitialArg::Zero => halfcar_core::integrate::Initial::Zero,
+        }
+    }
+}
+
 /// Report format of `ride`, `ride-limit`, `modes` and `optimise`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum ReportFormat {
@@ -74,7 +94,7 @@ pub fn write_report(
 /// assert_eq!(finite_positive("x", "a mass").unwrap_err(), "`x` is not a number; allowed is a mass");
 /// ```
 pub fn finite_positive(text: &str, what: &str) -> Result<f64, String> {
-    finite_positive_shown(text, what, |v| v.to_string())
+    finite_positive_shown(text, what, |v| halfcar_core::error::Num(v).to_string())
 }
 
 /// [`finite_positive`], with the refused value written by `show`.
@@ -95,8 +115,25 @@ pub fn finite_positive_shown(
 }
 
 /// Parses a speed in km/h: finite and > 0.
+///
+/// A speed so small that it is 0 in m/s is refused as typed, not as the 0 it becomes:
+///
+/// ```
+/// use halfcar_cli::commands::speed_kmh;
+/// assert_eq!(speed_kmh("40"), Ok(40.0));
+/// assert!(speed_kmh("5e-324").unwrap_err().starts_with("5e-324: allowed is"));
+/// ```
 pub fn speed_kmh(text: &str) -> Result<f64, String> {
-    finite_positive(text, "a speed in km/h, finite and > 0")
+    let what = "a speed in km/h, finite and > 0";
+    let v = finite_positive(text, what)?;
+    if !(halfcar_core::kmh(v) > 0.0) {
+        return Err(format!(
+            "{}: allowed is {what} and at least {} (this one is 0 m/s in f64)",
+            halfcar_core::error::Num(v),
+            halfcar_core::error::Num(2.0 * f64::from_bits(1) * 3.6)
+        ));
+    }
+    Ok(v)
 }
 
 /// Parses a positive, finite number of seconds.

@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use halfcar_core::error::Num;
 use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
@@ -67,6 +68,9 @@ pub struct Args {
     /// pothole, csv).
     #[arg(long, value_parser = crate::error::OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
+    /// Initial state: equilibrium (at rest on the road under the wheels at t = 0) or zero.
+    #[arg(long, value_parser = crate::error::OneOf::<super::InitialArg>::new(), default_value = "equilibrium")]
+    pub initial: super::InitialArg,
     /// Report format.
     #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
@@ -163,10 +167,10 @@ pub fn run(args: Args) -> CliResult {
             let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
             if t_end < settle + 10.0 {
                 return Err(CliError::input(format!(
-                    "--length {} m: allowed is a road long enough for 10 s of record after {settle:.1} s of settling at {} km/h, i.e. >= {:.0} m",
-                    o.length,
-                    args.speed,
-                    (settle + 10.0) * v
+                    "--length {} m: allowed is a road long enough for 10 s of record after {settle:.1} s of settling at {} km/h, i.e. >= {} m",
+                    Num(o.length),
+                    Num(args.speed),
+                    Num::sig((settle + 10.0) * v, 6)
                 )));
             }
             (t_end, settle)
@@ -180,11 +184,27 @@ pub fn run(args: Args) -> CliResult {
             (t, 0.0)
         }
     };
+    // `ride` has no --t-end: the run's length comes from the road and the speed, and a run
+    // that cannot be is refused in those terms (SimOptions would name its t-end).
+    let steps = t_end / args.dt;
+    if !(t_end.is_finite() && steps >= 1.0 && steps <= halfcar_core::integrate::MAX_STEPS) {
+        let distance = t_end * v;
+        return Err(CliError::input(format!(
+            "--speed {} km/h over {} m of road lasts {} s, {} steps of --dt {} s: allowed is 1 to {:e} steps (change --speed, --length or the road, or --dt)",
+            Num(args.speed),
+            Num::sig(distance, 6),
+            Num::sig(t_end, 6),
+            Num::sig(steps, 4),
+            Num(args.dt),
+            halfcar_core::integrate::MAX_STEPS
+        )));
+    }
     let opts = SimOptions {
         speed: v,
         t_end,
         dt: args.dt,
         method: args.method.into(),
+        initial: args.initial.into(),
         ..SimOptions::default()
     };
     if args.dt > 2e-3 {
@@ -195,6 +215,9 @@ pub fn run(args: Args) -> CliResult {
     }
     let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
     let (report, rec, prediction) = report;
+    for w in &report.warnings {
+        eprintln!("halfcar: warning: {w}");
+    }
     let text = args.format.render(&report, || markdown(&report))?;
     write_report(args.out.as_deref(), args.format, &text, |d| {
         write_plots(d, &report, &rec, prediction.as_ref())
@@ -226,7 +249,12 @@ fn run_model<M: Model>(
     let progress = bar(opts.steps() as u64 + 1, "ride");
     simulate(model, road, opts, &mut Counting::new(&mut rec, &progress))?;
     let metrics = rec.metrics();
-    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("random response: {e}"));
+    let modal = |e: halfcar_modal::ModalError| match e {
+        halfcar_modal::ModalError::Undamped { .. } => {
+            CliError::input(format!("random response: {e}"))
+        }
+        _ => CliError::Failed(format!("random response: {e}")),
+    };
     let prediction = match spec.psd() {
         Some(psd) => Some(
             random_response(
@@ -242,7 +270,10 @@ fn run_model<M: Model>(
         ),
         None => None,
     };
-    let mut warnings = Vec::new();
+    let mut warnings = halfcar_core::integrate::warnings(model, road, opts);
+    if let Some(p) = &prediction {
+        warnings.extend(p.warnings.iter().cloned());
+    }
     for a in metrics.axles.iter().filter(|a| a.lift_off_samples > 0) {
         warnings.push(format!(
             "wheel {} left the ground ({} samples from t = {:.3} s; lowest load {:.0} % of static): the linear model, whose tyre can pull, is invalid there",

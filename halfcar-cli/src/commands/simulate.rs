@@ -3,13 +3,14 @@
 use std::io::{self, Write};
 use std::path::PathBuf;
 
+use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
     Method, Metrics, Model, Observer, Response, Sample, SimOptions, channels, kmh, simulate,
     with_vehicle,
 };
 
-use super::{check_kept, plot_format, road, seconds, speed_kmh};
+use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{emit, write_file};
 use crate::plot::{Panel, Series, svg, svg_to_png};
@@ -54,12 +55,17 @@ pub struct Args {
     /// (matrix exponential; roads linear between breakpoints).
     #[arg(long, value_parser = OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
-    /// Relative tolerance of dopri5 (> 0).
+    /// Relative tolerance of dopri5 (> 0 and <= 0.1).
     #[arg(long, default_value = "1e-9", value_parser = tolerance, allow_hyphen_values = true)]
     pub rtol: f64,
-    /// Absolute tolerance of dopri5 (> 0; m, rad and their rates).
+    /// Absolute tolerance of dopri5 (> 0 and <= 0.1; m, rad and their rates).
     #[arg(long, default_value = "1e-12", value_parser = tolerance, allow_hyphen_values = true)]
     pub atol: f64,
+    /// Initial state: equilibrium (at rest on the road heights under the wheels at t = 0, so a
+    /// road that does not start at 0 gives no start-up transient) or zero (every displacement
+    /// 0, the behaviour before).
+    #[arg(long, value_parser = OneOf::<InitialArg>::new(), default_value = "equilibrium")]
+    pub initial: InitialArg,
     /// What to print: csv (every sample), json (metrics and every sample), summary (the
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
@@ -92,9 +98,13 @@ fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
 
 /// Parses a tolerance: finite and > 0.
 fn tolerance(text: &str) -> Result<f64, String> {
-    super::finite_positive_shown(text, "finite and > 0", |v| {
-        halfcar_core::error::Num(v).to_string()
-    })
+    let range = halfcar_core::integrate::TOLERANCE_RANGE;
+    let show = |v: f64| halfcar_core::error::Num(v).to_string();
+    let v = super::finite_positive_shown(text, range, show)?;
+    if v > halfcar_core::integrate::MAX_TOLERANCE {
+        return Err(format!("{}: allowed is {range}", show(v)));
+    }
+    Ok(v)
 }
 
 /// Integrator, as a flag.
@@ -148,6 +158,7 @@ pub fn run(args: Args) -> CliResult {
         method: args.method.into(),
         rtol: args.rtol,
         atol: args.atol,
+        initial: args.initial.into(),
     };
     let road = args.road.build(opts.speed)?;
     with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &opts, &args))
@@ -178,17 +189,23 @@ fn run_model<M: Model>(
         };
         check_kept(steps, channels(model.axles()).len(), flag, instead)?;
     }
+    // Allowed but inaccurate: said on stderr (and in the JSON), never silently.
+    let warnings = halfcar_core::integrate::warnings(model, road, opts);
+    for w in &warnings {
+        eprintln!("halfcar: warning: {w}");
+    }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();
     let mut response = keep.then(|| Response::new(model.axles()));
     let header = || {
         format!(
-            "{label}, {} km/h, {}, {} dt = {} s, t = 0..{} s",
-            args.speed,
+            "{label}, {} km/h, {}, {} dt = {} s, t = 0..{} s, from {}",
+            Num(args.speed),
             road.name(),
             opts.method.name(),
-            opts.dt,
-            opts.t_end
+            Num(opts.dt),
+            Num(opts.t_end),
+            opts.initial.name()
         )
     };
     match args.format {
@@ -207,6 +224,7 @@ fn run_model<M: Model>(
                     ),
                     None => simulate(model, road, opts, &mut Counting::new(&mut csv, &progress)),
                 };
+                let result = result.and_then(|()| csv.non_finite.take().map_or(Ok(()), Err));
                 if let Err(e) = result {
                     failed = Some(e);
                     return Err(io::Error::other("simulation failed"));
@@ -233,11 +251,13 @@ fn run_model<M: Model>(
                     &mut Counting::new(&mut metrics, &progress),
                 )?,
             }
+            metrics.check_finite()?;
             if args.format == Format::Summary {
                 let text = summary(&header(), &metrics);
                 emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))?;
             } else {
-                let json = json(model, label, args, opts, road, &metrics, response.as_ref());
+                let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
+                json["warnings"] = warnings.into();
                 emit(args.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
@@ -273,7 +293,11 @@ fn run_model<M: Model>(
 struct CsvRows<'w> {
     out: csv::Writer<&'w mut dyn Write>,
     row: Vec<f64>,
+    names: Vec<String>,
     error: Option<io::Error>,
+    /// A value that is not finite (an output beyond f64 where the state is not): the run
+    /// fails rather than write `inf`.
+    non_finite: Option<halfcar_core::SimError>,
 }
 
 impl<'w> CsvRows<'w> {
@@ -284,7 +308,9 @@ impl<'w> CsvRows<'w> {
         Ok(CsvRows {
             out,
             row: vec![0.0; names.len()],
+            names,
             error: None,
+            non_finite: None,
         })
     }
 
@@ -302,8 +328,19 @@ impl Observer for CsvRows<'_> {
             return;
         }
         s.write_row(&mut self.row);
+        let mut finite = true;
         for v in &mut self.row {
             *v += 0.0; // -0.0 reads as a sign where there is none
+            finite &= v.is_finite();
+        }
+        if !finite {
+            let j = self.row.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            self.non_finite = Some(halfcar_core::SimError::NonFinite {
+                t: s.t,
+                component: format!("output {}", self.names[j]),
+                value: self.row[j],
+            });
+            return;
         }
         if let Err(e) = self.out.serialize(&self.row[..]) {
             self.error = Some(match e.into_kind() {
@@ -315,7 +352,7 @@ impl Observer for CsvRows<'_> {
     /// A write failed (the reader closed the pipe, the disk is full): the rest of the run
     /// would go nowhere.
     fn done(&self) -> bool {
-        self.error.is_some()
+        self.error.is_some() || self.non_finite.is_some()
     }
 }
 
@@ -358,6 +395,7 @@ fn json<M: Model>(
         "method": opts.method.name(),
         "dt": opts.dt,
         "t_end": opts.t_end,
+        "initial": opts.initial.name(),
         "channels": channels(model.axles()),
         "metrics": metrics.channels,
         "samples": samples,
