@@ -132,14 +132,14 @@ const CASES: &[Case] = &[
         "tolerance not > 0",
         &["simulate", "--method", "dopri5", "--rtol", "-1"],
         2,
-        "halfcar: invalid value '-1' for '--rtol <RTOL>': -1: allowed is finite and > 0 (see --help)",
+        "halfcar: invalid value '-1' for '--rtol <RTOL>': -1: allowed is > 0 and <= 0.1 (see --help)",
     ),
     case(
         "atol-text",
         "tolerance not a number",
         &["simulate", "--atol", "tiny"],
         2,
-        "halfcar: invalid value 'tiny' for '--atol <ATOL>': `tiny` is not a number; allowed is finite and > 0 (see --help)",
+        "halfcar: invalid value 'tiny' for '--atol <ATOL>': `tiny` is not a number; allowed is > 0 and <= 0.1 (see --help)",
     ),
     case(
         "format-unknown",

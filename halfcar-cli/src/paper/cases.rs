@@ -95,10 +95,13 @@ impl CaseRun {
 
 /// Runs the nine cases of [`paper_cases`] in parallel at step `dt` s, on the generated presets.
 pub fn run_cases(dt: f64) -> Result<Vec<CaseRun>, SimError> {
-    paper_cases()
+    // Every result first, then the first error in case order: rayon's own collect into a
+    // Result returns whichever error a thread meets first, so the message changed between runs.
+    let runs: Vec<Result<CaseRun, SimError>> = paper_cases()
         .into_par_iter()
         .map(|case| run_case(case, dt))
-        .collect()
+        .collect();
+    runs.into_iter().collect()
 }
 
 /// Runs one case by RK4 and by the exact solution.
