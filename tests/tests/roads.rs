@@ -185,7 +185,7 @@ fn obstacles_have_their_shape_and_run_with_every_method() {
     // Exact runs on the pothole and on a random road (linear between samples), not on the bump.
     let r = record(&car, &p, &opts).unwrap();
     assert!(r.column("bounce").unwrap().iter().any(|&z| z < -0.01));
-    let spec: RoadSpec = "iso8608:D,length=40".parse().unwrap();
+    let spec: RoadSpec = "iso8608:D,length=100".parse().unwrap();
     let road = spec.build(10.0).unwrap();
     let exact = record(&car, road.as_ref(), &opts).unwrap();
     let rk4 = record(
@@ -270,7 +270,7 @@ fn pieces_called_flat_are_level() {
         "cosine:h=0.1,length=2,x=3",
         "pothole:depth=0.1,length=0.8,edge=0.05,x=3",
         "pothole:depth=0.1,length=0.8,edge=0,x=3",
-        "iso8608:C,length=50,seed=3",
+        "iso8608:C,length=100,seed=3",
     ];
     let mut csv = String::from("x_m,z_m\n0,0\n1,0.02\n2,0.02\n3,-0.01\n");
     csv.push_str("4,-0.01\n");

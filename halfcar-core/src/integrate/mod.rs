@@ -119,8 +119,9 @@ impl SimOptions {
     }
 
     /// Checks the options against `model`: speed, dt and t-end positive and finite, dt <= t-end,
-    /// tolerances in (0, 0.1], the model itself ([`check_model`]), and for RK4 dt within the
-    /// model's stability limit. What is allowed but inaccurate is in [`warnings`].
+    /// tolerances in (0, 0.1], the model's matrices finite, and for RK4 dt within the model's
+    /// stability limit. Whether the hull can stand on the layout is [`check_model`]'s (and
+    /// [`check_statics`]') question; what is allowed but inaccurate is in [`warnings`].
     pub fn validate<M: Model>(&self, model: &M) -> Result<(), SimError> {
         let bad = |field, value, allowed: &str| SimError::InvalidOption {
             field,
@@ -160,8 +161,10 @@ impl SimOptions {
             }
         }
         let m = model.matrices();
+        // Not `check_statics`: the equations of motion are well posed for any layout (the
+        // generated-model tests use layouts wholly ahead of the centre of gravity); whether a
+        // hull can stand on it is `check_model`'s question, which every CLI command asks.
         check_matrices(&m, model.axles())?;
-        check_statics(model.positions(), &model.params())?;
         if self.method == Method::Rk4 {
             // The norm bound settles the usual case (dt far below the limit) without the
             // eigenvalues, which cost as much as a short run.

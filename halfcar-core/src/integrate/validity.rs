@@ -62,7 +62,9 @@ pub fn pitch_conditioning(positions: &[f64], p: &Params) -> f64 {
 /// Checks that the hull can stand on the layout: its pitch stiffness is above rounding
 /// ([`MIN_PITCH_RATIO`], else [`SimError::IllConditionedPitch`]) and every axle carries a
 /// positive static load under gravity (else [`SimError::AxleLoad`] naming the first axle that
-/// does not). Part of [`check_model`](crate::integrate::check_model).
+/// does not). Part of [`check_model`](crate::integrate::check_model), which every command of
+/// the CLI runs on its vehicle; not of `SimOptions::validate`, since the equations of motion
+/// themselves are well posed for any layout.
 ///
 /// ```
 /// use halfcar_core::{integrate::check_statics, Params, SimError};

@@ -23,17 +23,20 @@ fn a_layout_behind_the_centre_of_gravity_is_refused_naming_the_axle_and_its_load
             .starts_with("static load on axle 2 is -106000 N"),
         "{e}"
     );
-    // The run itself refuses it too.
+    // check_model asks it (as every CLI command does); the equations themselves stay well posed.
     let car = RuntimeModel::paper(&[-1.0, -2.0]).unwrap();
     assert!(matches!(
-        simulate(
-            &car,
-            &Step::new(0.1, 10.0).unwrap(),
-            &SimOptions::default(),
-            &mut Metrics::default()
-        ),
+        check_model(&car),
         Err(SimError::AxleLoad { axle: 2, .. })
     ));
+    let opts = SimOptions::default();
+    simulate(
+        &car,
+        &Step::new(0.1, 10.0).unwrap(),
+        &opts,
+        &mut Metrics::default(),
+    )
+    .unwrap();
     // A layout with its centre of gravity between the axles stands.
     check_statics(&[0.5, -4.0], &Params::paper(2)).unwrap();
 }
