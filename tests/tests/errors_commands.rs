@@ -253,7 +253,7 @@ const CASES: &[Case] = &[
         "ride: random road too long",
         &["ride", "--length", "1e7"],
         2,
-        "halfcar: --road: road length = 10000000: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
+        "halfcar: --length 10000000 m: road length = 10000000: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
     ),
     case(
         "ride-kept-too-many",

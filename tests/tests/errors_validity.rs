@@ -101,7 +101,7 @@ const CASES: &[Case] = &[
         files: &[],
         shown: "",
         code: 2,
-        message: "halfcar: --road: road length = 1e300: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
+        message: "halfcar: --length 1e300 m: road length = 1e300: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
     },
 ];
 

@@ -158,7 +158,13 @@ pub fn run(args: Args) -> CliResult {
     if let (Some(len), Some(_)) = (args.length, spec.psd()) {
         spec = spec.with_length(len)?;
     }
-    let road = spec.build(v)?;
+    // A random road too short for its band was asked for by --length when that was given.
+    let road = spec.build(v).map_err(|e| match args.length {
+        Some(len) if spec.psd().is_some() && (e.field == "nmin" || e.field == "length") => {
+            CliError::input(format!("--length {} m: {e}", Num(len)))
+        }
+        _ => e.into(),
+    })?;
     let positions = loaded.vehicle.positions().to_vec();
     let wheelbase = positions[0] - positions[positions.len() - 1];
     let (t_end, settle) = match spec.profile_options() {
