@@ -128,18 +128,13 @@ fn sensitivities_match_central_differences_on_generated_and_runtime_models() {
 }
 
 /// Peak |bounce| of the 4x4 with damping `cb`.
+/// The peak |bounce| as `Metrics` gives it: refined between samples.
 fn peak_bounce(cb: [f64; 2], opts: &SimOptions) -> f64 {
-    struct Peak(f64);
-    impl Observer for Peak {
-        fn observe(&mut self, s: &Sample<'_>) {
-            self.0 = self.0.max(s.bounce().abs());
-        }
-    }
     let mut car = Paper4x4::paper();
     car.set_damping(&cb).unwrap();
-    let mut p = Peak(0.0);
-    simulate(&car, &step_at(opts.speed), opts, &mut p).unwrap();
-    p.0
+    let mut m = Metrics::default();
+    simulate(&car, &step_at(opts.speed), opts, &mut m).unwrap();
+    m.get("bounce").unwrap().max_abs()
 }
 
 fn short() -> Settings {

@@ -2,6 +2,7 @@
 //! step, by RK4 at the paper's step. Runs in parallel (rayon), one progress tick per run.
 
 use halfcar_core::cases::{Case, PAPER_LAYOUTS, PAPER_STEP_TIME};
+use halfcar_core::response::turning_point;
 use halfcar_core::{Method, Model, Observer, Sample, SimError, Vehicle, simulate, with_vehicle};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
@@ -178,11 +179,15 @@ fn peaks_of<M: Model>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimE
 
 /// Keeps only what the sweep needs: peak bounce and peak |pitch| (cheaper than
 /// [`halfcar_core::Metrics`], which follows every channel).
+/// Peaks between samples are refined as `Metrics` refines them
+/// ([`halfcar_core::response::turning_point`]), so the sweep and the cases agree.
 #[derive(Debug)]
 struct Peaks {
     max_bounce: f64,
     max_abs_pitch: f64,
     t_max_abs_pitch: f64,
+    /// The previous sample: t, bounce, pitch and their rates.
+    prev: Option<[f64; 5]>,
 }
 
 impl Default for Peaks {
@@ -191,6 +196,7 @@ impl Default for Peaks {
             max_bounce: f64::NEG_INFINITY,
             max_abs_pitch: 0.0,
             t_max_abs_pitch: 0.0,
+            prev: None,
         }
     }
 }
@@ -198,6 +204,20 @@ impl Default for Peaks {
 impl Observer for Peaks {
     #[inline]
     fn observe(&mut self, s: &Sample<'_>) {
+        let now = [s.t, s.bounce(), s.pitch(), s.rate[0], s.rate[1]];
+        if let Some([t0, b0, p0, vb0, vp0]) = self.prev {
+            let h = s.t - t0;
+            if let Some((_, y)) = turning_point(b0, now[1], vb0, now[3], h) {
+                self.max_bounce = self.max_bounce.max(y);
+            }
+            if let Some((dt, y)) = turning_point(p0, now[2], vp0, now[4], h)
+                && y.abs() > self.max_abs_pitch
+            {
+                self.max_abs_pitch = y.abs();
+                self.t_max_abs_pitch = t0 + dt;
+            }
+        }
+        self.prev = Some(now);
         self.max_bounce = self.max_bounce.max(s.bounce());
         let p = s.pitch().abs();
         if p > self.max_abs_pitch {

@@ -61,3 +61,22 @@ pub(crate) fn hermite_turning_point(y0: f64, y1: f64, m0: f64, m1: f64) -> Optio
 pub(crate) fn opposite(a: f64, b: f64) -> bool {
     ((a > 0.0) & (b < 0.0)) | ((a < 0.0) & (b > 0.0))
 }
+
+/// The turning point between two samples `h` s apart with values `y0`, `y1` and rates `r0`,
+/// `r1` (per s) of opposite signs: the extreme of the cubic Hermite through them, as (time after
+/// the first sample, s; value). `None` when the rates do not change sign. What
+/// [`Metrics`](crate::Metrics) refines its peaks with, for observers of their own.
+///
+/// ```
+/// use halfcar_core::response::turning_point;
+/// // y = sin t around its maximum at π/2, sampled at 1.5 and 1.7 s.
+/// let (t, y) = turning_point(1.5f64.sin(), 1.7f64.sin(), 1.5f64.cos(), 1.7f64.cos(), 0.2).unwrap();
+/// assert!((1.5 + t - core::f64::consts::FRAC_PI_2).abs() < 1e-4 && (y - 1.0).abs() < 1e-6);
+/// assert!(turning_point(0.0, 1.0, 1.0, 1.0, 0.1).is_none());
+/// ```
+pub fn turning_point(y0: f64, y1: f64, r0: f64, r1: f64, h: f64) -> Option<(f64, f64)> {
+    if !opposite(r0, r1) {
+        return None;
+    }
+    hermite_turning_point(y0, y1, h * r0, h * r1).map(|(s, y)| (s * h, y))
+}

@@ -6,6 +6,7 @@ mod metrics;
 mod record;
 mod sample;
 
+pub use hermite::turning_point;
 pub use metrics::{ChannelMetrics, Metrics};
 pub use record::Response;
 pub use sample::{Channel, Sample, channels};

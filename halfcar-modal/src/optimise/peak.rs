@@ -1,6 +1,7 @@
 //! Sampled responses with their damping sensitivities, their peaks, and the active set: the
 //! samples near the peaks that the QP linearises.
 
+use halfcar_core::response::turning_point;
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{Model, Observer, Sample, simulate};
 
@@ -26,6 +27,18 @@ impl Quantity {
             Quantity::Output(Output::Accel) => s.bounce_accel(),
             Quantity::Travel(i) => s.deflection(i),
             Quantity::TyreForce(i) => s.tyre_force(i),
+        }
+    }
+
+    /// Its rate, where the state gives it (what the peaks between samples are refined with, as
+    /// [`halfcar_core::Metrics`] refines them); `None` for the acceleration and tyre forces.
+    #[inline]
+    fn rate_of(self, s: &Sample<'_>) -> Option<f64> {
+        match self {
+            Quantity::Output(Output::Bounce) => Some(s.rate[0]),
+            Quantity::Output(Output::Pitch) => Some(s.rate[1]),
+            Quantity::Travel(i) => Some(s.rate[0] + s.positions[i] * s.rate[1] - s.rate[2 + i]),
+            Quantity::Output(Output::Accel) | Quantity::TyreForce(_) => None,
         }
     }
 }
@@ -72,18 +85,38 @@ pub(crate) struct Series {
     pub values: Vec<f64>,
     /// `m` values per sample.
     pub grads: Vec<f64>,
+    /// The rate at each sample, where the state gives it (else empty).
+    pub rates: Vec<f64>,
+    /// Output step, s.
+    pub dt: f64,
 }
 
 impl Series {
-    /// max |value| and its first sample.
+    /// max |value| and its first sample; refined between samples where the rates are known
+    /// (the largest |turning point| of the cubic Hermite between two samples whose rates change
+    /// sign, as [`halfcar_core::Metrics`] takes it), the sample then being the nearer one.
     pub fn peak(&self) -> (f64, usize) {
-        self.values
+        let (mut m, mut k) = self
+            .values
             .iter()
             .enumerate()
             .fold(
                 (0.0, 0),
                 |(m, k), (j, v)| if v.abs() > m { (v.abs(), j) } else { (m, k) },
-            )
+            );
+        if self.rates.len() == self.values.len() {
+            for j in 1..self.values.len() {
+                let (y0, y1) = (self.values[j - 1], self.values[j]);
+                let (r0, r1) = (self.rates[j - 1], self.rates[j]);
+                if let Some((t, y)) = turning_point(y0, y1, r0, r1, self.dt)
+                    && y.abs() > m
+                {
+                    m = y.abs();
+                    k = if t < 0.5 * self.dt { j - 1 } else { j };
+                }
+            }
+        }
+        (m, k)
     }
 }
 
@@ -98,6 +131,9 @@ impl<M: Model> Observer for Recorder<'_, M> {
         let m = self.sens.parameters();
         for (q, series) in self.quantities.iter().zip(&mut self.series) {
             series.values.push(q.of(s));
+            if let Some(r) = q.rate_of(s) {
+                series.rates.push(r);
+            }
         }
         for j in 0..m {
             let d = self.sens.derivative_sample(s, j);
@@ -176,6 +212,8 @@ pub(crate) fn evaluate_damping<M: Model>(
                 Series {
                     values: Vec::with_capacity(samples),
                     grads: Vec::with_capacity(samples * m),
+                    rates: Vec::with_capacity(samples),
+                    dt: opts.dt,
                 };
                 layout.quantities.len()
             ],
