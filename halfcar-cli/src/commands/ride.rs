@@ -193,7 +193,7 @@ pub fn run(args: Args) -> CliResult {
     // `ride` has no --t-end: the run's length comes from the road and the speed, and a run
     // that cannot be is refused in those terms (SimOptions would name its t-end).
     let steps = t_end / args.dt;
-    if !(t_end.is_finite() && steps >= 1.0 && steps <= halfcar_core::integrate::MAX_STEPS) {
+    if !(t_end.is_finite() && (1.0..=halfcar_core::integrate::MAX_STEPS).contains(&steps)) {
         let distance = t_end * v;
         return Err(CliError::input(format!(
             "--speed {} km/h over {} m of road lasts {} s, {} steps of --dt {} s: allowed is 1 to {:e} steps (change --speed, --length or the road, or --dt)",

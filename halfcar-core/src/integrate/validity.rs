@@ -74,7 +74,7 @@ pub fn pitch_conditioning(positions: &[f64], p: &Params) -> f64 {
 /// ```
 pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
     let ratio = pitch_conditioning(positions, p);
-    if !(ratio >= MIN_PITCH_RATIO) {
+    if ratio.is_nan() || ratio < MIN_PITCH_RATIO {
         let wheelbase = positions[0] - positions[positions.len() - 1];
         return Err(SimError::IllConditionedPitch {
             wheelbase,
@@ -84,7 +84,7 @@ pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
         });
     }
     let loads = static_loads(positions, p, GRAVITY);
-    if let Some(i) = loads.iter().position(|&w| !(w > 0.0)) {
+    if let Some(i) = loads.iter().position(|&w| w.is_nan() || w <= 0.0) {
         return Err(SimError::AxleLoad {
             axle: i + 1,
             load: loads[i],
