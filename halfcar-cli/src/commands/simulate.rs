@@ -365,7 +365,15 @@ fn summary(header: &str, m: &Metrics) -> String {
     for c in &m.channels {
         s.push_str(&format!(
             "{:<14} {:<8} {:>13.6e} {:>9.4} {:>13.6e} {:>9.4} {:>13.6e} {:>13.6e}\n",
-            c.name, c.unit, c.max, c.t_max, c.min, c.t_min, c.rms, c.last
+            // + 0.0: -0.0 reads as a sign where there is none.
+            c.name,
+            c.unit,
+            c.max + 0.0,
+            c.t_max,
+            c.min + 0.0,
+            c.t_min,
+            c.rms,
+            c.last + 0.0
         ));
     }
     s

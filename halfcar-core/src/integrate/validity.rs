@@ -140,7 +140,7 @@ pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptio
         let travel = opts.speed * opts.dt;
         if length < MIN_FEATURE_STEPS * travel {
             out.push(format!(
-                "the road's {what} ({} m) is crossed in {} output steps of {} m (dt = {} s at {} m/s): the samples cannot show it; peaks are refined between samples, but lower --dt for its shape",
+                "the road's {what} ({} m) is crossed in {} output steps of {} m (dt = {} s at {} m/s): the tyre forces, road heights and accelerations are its samples' and can miss it (lower --dt)",
                 Num::sig(length, 4),
                 Num::sig(length / travel, 3),
                 Num::sig(travel, 4),
