@@ -120,7 +120,8 @@ pub const EXIT_1_MESSAGES: &[&str] = &[
 ];
 
 /// The invariants of every run, whatever its input: it ends by itself (no deadline kill), with
-/// 0, 2, or 1 for a documented failure; no panic, no backtrace; a refusal is one line on stderr,
+/// 0, 2, or 1 for a documented failure; no panic, no backtrace; a success prints on stderr only
+/// warnings (`halfcar: warning: ...`, one line each); a refusal is one line on stderr,
 /// `halfcar: ` and a message, and prints nothing on stdout.
 #[track_caller]
 pub fn assert_clean(args: &[String], o: &Outcome) {
@@ -138,9 +139,15 @@ pub fn assert_clean(args: &[String], o: &Outcome) {
     );
     match o.code {
         Some(0) => {
-            // Help and version go to stdout; a run says nothing on stderr (the progress bar is
-            // hidden when stderr is not a terminal).
-            assert!(o.stderr.is_empty(), "success with stderr: {}", what());
+            // Help and version go to stdout; a run says nothing on stderr but its warnings,
+            // one line each (the progress bar is hidden when stderr is not a terminal).
+            assert!(
+                o.stderr
+                    .lines()
+                    .all(|l| l.starts_with("halfcar: warning: ") && l.len() > 30),
+                "success with stderr: {}",
+                what()
+            );
         }
         Some(code @ (1 | 2)) => {
             let lines: Vec<&str> = o.stderr.lines().collect();
