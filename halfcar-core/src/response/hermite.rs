@@ -71,7 +71,8 @@ pub(crate) fn opposite(a: f64, b: f64) -> bool {
 /// use halfcar_core::response::turning_point;
 /// // y = sin t around its maximum at π/2, sampled at 1.5 and 1.7 s.
 /// let (t, y) = turning_point(1.5f64.sin(), 1.7f64.sin(), 1.5f64.cos(), 1.7f64.cos(), 0.2).unwrap();
-/// assert!((1.5 + t - core::f64::consts::FRAC_PI_2).abs() < 1e-4 && (y - 1.0).abs() < 1e-6);
+/// // Within h⁴ max|y⁗| / 384 = 4.2e-6 of the true peak, 1.
+/// assert!((1.5 + t - core::f64::consts::FRAC_PI_2).abs() < 1e-4 && (y - 1.0).abs() < 4.2e-6);
 /// assert!(turning_point(0.0, 1.0, 1.0, 1.0, 0.1).is_none());
 /// ```
 pub fn turning_point(y0: f64, y1: f64, r0: f64, r1: f64, h: f64) -> Option<(f64, f64)> {
