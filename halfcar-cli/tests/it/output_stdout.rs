@@ -6,7 +6,7 @@ use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use crate::support::halfcar_bin;
+use crate::support::{halfcar_bin, not_warnings};
 
 /// One quick run of each command (and of help and version), printing on stdout; `paper`
 /// prints where its report went and the verdicts, so it runs in its own temporary folder.
@@ -53,7 +53,8 @@ fn a_closed_stdout_ends_every_command_quietly() {
             .unwrap();
         drop(child.stdout.take());
         let out = child.wait_with_output().unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
+        // Warnings about the run (`halfcar: warning: ...`) may come first; nothing else may.
+        let err = not_warnings(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
         assert!(err.is_empty(), "{args:?} said {err:?}");
     }
@@ -78,7 +79,8 @@ fn a_reader_taking_one_line_ends_every_command_quietly() {
             .unwrap();
         assert!(!line.is_empty(), "{args:?}: no output");
         let out = child.wait_with_output().unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
+        // Warnings about the run (`halfcar: warning: ...`) may come first; nothing else may.
+        let err = not_warnings(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
         assert!(err.is_empty(), "{args:?} said {err:?}");
     }
@@ -129,7 +131,8 @@ fn a_full_disk_on_stdout_is_one_line_and_exit_1_for_every_command() {
             .stderr(Stdio::piped())
             .output()
             .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
+        // Warnings about the run (`halfcar: warning: ...`) may come first; nothing else may.
+        let err = not_warnings(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(
@@ -163,7 +166,8 @@ fn a_full_disk_as_output_file_is_one_line_and_exit_1() {
             .current_dir(dir.path())
             .output()
             .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
+        // Warnings about the run (`halfcar: warning: ...`) may come first; nothing else may.
+        let err = not_warnings(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
         assert!(

@@ -1,10 +1,12 @@
 //! What a simulation gives: samples at each output time, the named output channels, a recorder
 //! that keeps them and streaming metrics (peaks, their times, RMS, final value).
 
+pub(crate) mod hermite;
 mod metrics;
 mod record;
 mod sample;
 
+pub use hermite::turning_point;
 pub use metrics::{ChannelMetrics, Metrics};
 pub use record::Response;
 pub use sample::{Channel, Sample, channels};

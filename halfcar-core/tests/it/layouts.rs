@@ -117,94 +117,28 @@ pub const GENERATED: usize = 22;
 macro_rules! with_generated {
     ($index:expr, $m:ident => $body:expr) => {
         match $index {
-            0 => {
-                let $m = Gen0::paper();
-                $body
-            }
-            1 => {
-                let $m = Gen1::paper();
-                $body
-            }
-            2 => {
-                let $m = Gen2::paper();
-                $body
-            }
-            3 => {
-                let $m = Gen3::paper();
-                $body
-            }
-            4 => {
-                let $m = Gen4::paper();
-                $body
-            }
-            5 => {
-                let $m = Gen5::paper();
-                $body
-            }
-            6 => {
-                let $m = Gen6::paper();
-                $body
-            }
-            7 => {
-                let $m = Gen7::paper();
-                $body
-            }
-            8 => {
-                let $m = Gen8::paper();
-                $body
-            }
-            9 => {
-                let $m = Gen9::paper();
-                $body
-            }
-            10 => {
-                let $m = Gen10::paper();
-                $body
-            }
-            11 => {
-                let $m = Gen11::paper();
-                $body
-            }
-            12 => {
-                let $m = Gen12::paper();
-                $body
-            }
-            13 => {
-                let $m = Gen13::paper();
-                $body
-            }
-            14 => {
-                let $m = Gen14::paper();
-                $body
-            }
-            15 => {
-                let $m = Gen15::paper();
-                $body
-            }
-            16 => {
-                let $m = Gen16::paper();
-                $body
-            }
-            17 => {
-                let $m = Gen17::paper();
-                $body
-            }
-            18 => {
-                let $m = Gen18::paper();
-                $body
-            }
-            19 => {
-                let $m = Gen19::paper();
-                $body
-            }
-            20 => {
-                let $m = Gen20::paper();
-                $body
-            }
-            21 => {
-                let $m = Gen21::paper();
-                $body
-            }
+            0 => { let $m = Gen0::paper(); $body }
+            1 => { let $m = Gen1::paper(); $body }
+            2 => { let $m = Gen2::paper(); $body }
+            3 => { let $m = Gen3::paper(); $body }
+            4 => { let $m = Gen4::paper(); $body }
+            5 => { let $m = Gen5::paper(); $body }
+            6 => { let $m = Gen6::paper(); $body }
+            7 => { let $m = Gen7::paper(); $body }
+            8 => { let $m = Gen8::paper(); $body }
+            9 => { let $m = Gen9::paper(); $body }
+            10 => { let $m = Gen10::paper(); $body }
+            11 => { let $m = Gen11::paper(); $body }
+            12 => { let $m = Gen12::paper(); $body }
+            13 => { let $m = Gen13::paper(); $body }
+            14 => { let $m = Gen14::paper(); $body }
+            15 => { let $m = Gen15::paper(); $body }
+            16 => { let $m = Gen16::paper(); $body }
+            17 => { let $m = Gen17::paper(); $body }
+            18 => { let $m = Gen18::paper(); $body }
+            19 => { let $m = Gen19::paper(); $body }
+            20 => { let $m = Gen20::paper(); $body }
+            21 => { let $m = Gen21::paper(); $body }
             other => panic!("no generated layout {other}"),
         }
     };

@@ -3,9 +3,12 @@
 //! binary (one link), one module per concern.
 
 mod alloc_free;
+mod equilibrium;
 mod integrate;
 mod layout_gen;
+// Generated text, checked against its generator byte for byte: rustfmt must leave it alone.
 #[macro_use]
+#[rustfmt::skip]
 mod layouts;
 mod lcg;
 mod macro_expand;
@@ -14,3 +17,4 @@ mod properties;
 mod rel;
 mod ride;
 mod roads;
+mod validity;
