@@ -229,7 +229,7 @@ pub fn run(args: Args) -> CliResult {
     let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
     let (report, rec, prediction) = report;
     for w in &report.warnings {
-        eprintln!("halfcar: warning: {w}");
+        crate::output::warn(w);
     }
     let text = args.format.render(&report, || markdown(&report))?;
     crate::output::interrupt::check()?;

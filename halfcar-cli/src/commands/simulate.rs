@@ -201,7 +201,7 @@ fn run_model<M: Model>(
     // Allowed but inaccurate: said on stderr (and in the JSON), never silently.
     let warnings = halfcar_core::integrate::warnings(model, road, opts);
     for w in &warnings {
-        eprintln!("halfcar: warning: {w}");
+        crate::output::warn(w);
     }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();

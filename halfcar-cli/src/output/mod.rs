@@ -54,6 +54,12 @@ fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResu
     finish(result, "to stdout")
 }
 
+/// Says `text` on stderr as one line, `halfcar: warning: text`: the run goes on and its result
+/// stands. A closed stderr loses the line silently (not `eprintln!`, which would panic).
+pub fn warn(text: impl std::fmt::Display) {
+    let _ = writeln!(io::stderr(), "halfcar: warning: {text}");
+}
+
 /// The one place a write's outcome becomes the command's: a signal is
 /// [`CliError::Interrupted`] whatever the write said, a closed pipe is
 /// [`CliError::ClosedPipe`] (the reader has what it wanted), any other error is "cannot write
