@@ -37,20 +37,26 @@ fn commands() -> Vec<Vec<&'static str>> {
     ]
 }
 
+/// `halfcar args` started in `dir` with stdout and stderr piped (and backtraces on, so a panic
+/// cannot pass for a quiet exit).
+fn spawn_piped<S: AsRef<std::ffi::OsStr>>(args: &[S], dir: &Path) -> std::process::Child {
+    Command::new(halfcar_bin())
+        .args(args)
+        .current_dir(dir)
+        .env("RUST_BACKTRACE", "1")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
 /// Runs `args` in a fresh folder with stdout closed before the command writes a byte: the
 /// strongest `| head -1` (the reader is gone however little there is to write).
 #[test]
 fn a_closed_stdout_ends_every_command_quietly() {
     for args in commands() {
         let dir = tempfile::tempdir().unwrap();
-        let mut child = Command::new(halfcar_bin())
-            .args(&args)
-            .current_dir(dir.path())
-            .env("RUST_BACKTRACE", "1")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = spawn_piped(&args, dir.path());
         drop(child.stdout.take());
         let out = child.wait_with_output().unwrap();
         // Warnings about the run (`halfcar: warning: ...`) may come first; nothing else may.
@@ -66,13 +72,7 @@ fn a_closed_stdout_ends_every_command_quietly() {
 fn a_reader_taking_one_line_ends_every_command_quietly() {
     for args in commands() {
         let dir = tempfile::tempdir().unwrap();
-        let mut child = Command::new(halfcar_bin())
-            .args(&args)
-            .current_dir(dir.path())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = spawn_piped(&args, dir.path());
         let mut line = String::new();
         BufReader::new(child.stdout.take().unwrap())
             .read_line(&mut line)
@@ -90,13 +90,10 @@ fn a_reader_taking_one_line_ends_every_command_quietly() {
 #[test]
 fn a_closed_stdout_still_gets_the_plot_written() {
     let dir = tempfile::tempdir().unwrap();
-    let mut child = Command::new(halfcar_bin())
-        .args(["simulate", "--t-end", "5", "--plot", "run.svg"])
-        .current_dir(dir.path())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_piped(
+        &["simulate", "--t-end", "5", "--plot", "run.svg"],
+        dir.path(),
+    );
     drop(child.stdout.take());
     let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(0));
