@@ -5,8 +5,8 @@ use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::integrate::{Initial, equilibrium, road_at_start};
 use halfcar_core::road::{HalfSineBump, Road, Sampled, Step};
 use halfcar_core::{
-    Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params, Response, RuntimeModel,
-    SimOptions, SystemMatrices, record,
+    AxleParams, Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params, Response,
+    RuntimeModel, SimOptions, SystemMatrices, record,
 };
 use nalgebra::DVector;
 use proptest::prelude::*;
@@ -212,7 +212,7 @@ fn batched_lanes_start_from_each_lanes_equilibrium() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(crate::properties::config(24))]
 
     /// At rest on a level road of any height, nothing moves, whatever the method.
     #[test]
@@ -244,11 +244,21 @@ proptest! {
         let base = record(&car, &bump, &o).unwrap();
         let lifted = record(&car, &Shifted { road: HalfSineBump::new(h, 1.5, x0).unwrap(), by: c }, &o).unwrap();
         prop_assert_eq!(base.len(), lifted.len());
-        let eps = 1e-12 * (1.0 + c.abs());
+        // With RK4's fixed steps, lifting the state by c costs rounding of order ulp(c) per
+        // step. Dopri5 scales its error test by rtol |y|, so lifting changes its steps and the
+        // two runs agree only to the error it controls. A tyre force is Kw times the difference
+        // of two heights, a wheel's acceleration the difference of two forces over its mass:
+        // each bound follows from the one before, so no bound is met by luck.
+        let height = match method {
+            Method::Dopri5 => 10.0 * (o.atol + o.rtol * (c.abs() + h.abs())),
+            _ => 10.0 * 1e-12 * (1.0 + c.abs()),
+        };
+        let axle = AxleParams::paper();
+        let force = 2.0 * axle.kw * height;
+        let accel = 2.0 * force / axle.mw;
         for (j, name) in base.names().iter().enumerate().skip(1) {
             let shift = if is_height(name) { c } else { 0.0 };
-            // Forces are Kw times a height difference, accelerations K/m times one.
-            let tol = if name.starts_with("ftyre") { 2e6 * eps } else if name.ends_with("accel") { 1e4 * eps } else { 10.0 * eps };
+            let tol = if name.starts_with("ftyre") { force } else if name.ends_with("accel") { accel } else { height };
             for (a, b) in base.rows().zip(lifted.rows()) {
                 prop_assert!((b[j] - a[j] - shift).abs() <= tol, "{} at t = {}: {} vs {} + {}", name, a[0], b[j], a[j], shift);
             }
