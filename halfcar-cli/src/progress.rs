@@ -55,6 +55,9 @@ impl<O: Observer> Observer for Counting<'_, O> {
             self.left -= 1;
         }
     }
+    fn observe_between(&mut self, s: &Sample<'_>) {
+        self.inner.observe_between(s);
+    }
     fn finish(&mut self) {
         self.inner.finish();
         self.bar.finish_and_clear();

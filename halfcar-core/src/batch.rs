@@ -267,6 +267,11 @@ pub struct LaneSample<'a, const L: usize> {
 pub trait LaneObserver<const L: usize> {
     /// Called once per output time, in order.
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>);
+    /// A state between output times, for peaks only, as [`Observer::observe_between`]; a
+    /// batch has the breakpoints of all its lanes, so each lane sees the others' too.
+    fn observe_lanes_between(&mut self, s: &LaneSample<'_, L>) {
+        let _ = s;
+    }
     /// Called once after the last sample.
     fn finish(&mut self) {}
     /// As [`Observer::done`]: no more samples wanted, the batch ends after this one.
@@ -277,29 +282,10 @@ pub trait LaneObserver<const L: usize> {
 
 impl<O: Observer, const L: usize> LaneObserver<L> for [O; L] {
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>) {
-        // Transposes on the stack: a generated layout has at most MAX_AXLES axles.
-        const MAX: usize = crate::model::dofs(crate::model::MAX_AXLES) * 2;
-        let (n, w) = (s.state.len(), s.road.len());
-        let (mut x, mut r, mut z) = ([0.0; MAX], [0.0; MAX], [0.0; MAX]);
-        for (j, observer) in self.iter_mut().enumerate() {
-            for (o, v) in x[..n].iter_mut().zip(s.state) {
-                *o = v.0[j];
-            }
-            for (o, v) in r[..n].iter_mut().zip(s.rate) {
-                *o = v.0[j];
-            }
-            for (o, v) in z[..w].iter_mut().zip(s.road) {
-                *o = v.0[j];
-            }
-            observer.observe(&Sample {
-                t: s.t,
-                state: &x[..n],
-                rate: &r[..n],
-                road: &z[..w],
-                positions: s.positions,
-                tyre_stiffness: s.tyre_stiffness[j],
-            });
-        }
+        each_lane(self, s, |o, sample| o.observe(sample));
+    }
+    fn observe_lanes_between(&mut self, s: &LaneSample<'_, L>) {
+        each_lane(self, s, |o, sample| o.observe_between(sample));
     }
     fn finish(&mut self) {
         for o in self.iter_mut() {
@@ -309,6 +295,43 @@ impl<O: Observer, const L: usize> LaneObserver<L> for [O; L] {
     /// Only when no lane needs more.
     fn done(&self) -> bool {
         self.iter().all(|o| o.done())
+    }
+}
+
+/// Hands lane `j` of `s` to `observers[j]` through `take`, as a [`Sample`].
+#[inline]
+fn each_lane<O: Observer, const L: usize>(
+    observers: &mut [O; L],
+    s: &LaneSample<'_, L>,
+    take: impl Fn(&mut O, &Sample<'_>),
+) {
+    {
+        // Transposes on the stack: a generated layout has at most MAX_AXLES axles.
+        const MAX: usize = crate::model::dofs(crate::model::MAX_AXLES) * 2;
+        let (n, w) = (s.state.len(), s.road.len());
+        let (mut x, mut r, mut z) = ([0.0; MAX], [0.0; MAX], [0.0; MAX]);
+        for (j, observer) in observers.iter_mut().enumerate() {
+            for (o, v) in x[..n].iter_mut().zip(s.state) {
+                *o = v.0[j];
+            }
+            for (o, v) in r[..n].iter_mut().zip(s.rate) {
+                *o = v.0[j];
+            }
+            for (o, v) in z[..w].iter_mut().zip(s.road) {
+                *o = v.0[j];
+            }
+            take(
+                observer,
+                &Sample {
+                    t: s.t,
+                    state: &x[..n],
+                    rate: &r[..n],
+                    road: &z[..w],
+                    positions: s.positions,
+                    tyre_stiffness: s.tyre_stiffness[j],
+                },
+            );
+        }
     }
 }
 
@@ -379,6 +402,11 @@ impl<const L: usize> LanePeaks<L> {
 }
 
 impl<const L: usize> LaneObserver<L> for LanePeaks<L> {
+    /// Peaks are all these keep: a state between output times counts as one on them.
+    fn observe_lanes_between(&mut self, s: &LaneSample<'_, L>) {
+        self.observe_lanes(s);
+    }
+
     #[inline]
     fn observe_lanes(&mut self, s: &LaneSample<'_, L>) {
         let (bounce, pitch) = (s.state[0], s.state[1]);
@@ -420,6 +448,8 @@ struct Batch<'a, M: LaneModel, R: Road + ?Sized, const L: usize> {
     road: M::Wheels<Lanes<L>>,
     heights: HeightCache,
     stretches: Stretches,
+    /// Some wheel of some lane is on a piece neither level nor straight (as `Drive`).
+    curved: bool,
     dt: f64,
     steps: usize,
     /// The state every lane starts from ([`SimOptions::initial`] on its own road and speed).
@@ -459,6 +489,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             road: model.zero_wheels(),
             heights: HeightCache::new(),
             stretches: Stretches::new(breakpoints, opts.dt),
+            curved: false,
             dt: opts.dt,
             steps,
         }
@@ -481,6 +512,17 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
                 pieces.as_ref().iter().all(|&p| road.piece_is_flat(p))
             });
             self.heights.pieces_changed(flat);
+            self.curved = !flat && !self.exc.iter().all(|e| e.road().is_piecewise_linear());
+        }
+    }
+
+    /// As `Drive::substep_end`, over the union of the lanes' breakpoints.
+    #[inline(always)]
+    fn substep_end(&self, s: f64, e: f64) -> f64 {
+        if self.curved {
+            self.stretches.substep_end(s, e, self.dt)
+        } else {
+            e
         }
     }
 
@@ -505,26 +547,32 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
     }
 
     /// Hands the lanes of `x`, `rate` and the current road to `observer`, after checking that
-    /// every lane is finite.
+    /// every lane is finite; `on_grid` false for a state between output times.
     fn emit<O: LaneObserver<L>>(
         &self,
         t: f64,
         x: &M::LaneState<Lanes<L>>,
         rate: &M::LaneState<Lanes<L>>,
         observer: &mut O,
+        on_grid: bool,
     ) -> Result<(), SimError> {
         let all_finite = |v: &[Lanes<L>]| flat(v).iter().fold(true, |ok, c| ok & c.is_finite());
         if !(all_finite(x.as_ref()) & all_finite(rate.as_ref())) {
             return Err(self.non_finite(t, x.as_ref(), rate.as_ref()));
         }
-        observer.observe_lanes(&LaneSample {
+        let sample = LaneSample {
             t,
             state: x.as_ref(),
             rate: rate.as_ref(),
             road: self.road.as_ref(),
             positions: self.models[0].positions(),
             tyre_stiffness: self.models.map(|m| m.tyre_stiffness()),
-        });
+        };
+        if on_grid {
+            observer.observe_lanes(&sample);
+        } else {
+            observer.observe_lanes_between(&sample);
+        }
         if observer.done() {
             return Err(SimError::ObserverDone);
         }
@@ -594,10 +642,11 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             loop {
                 let e = self.stretches.end(s, b);
                 self.enter(s, e);
+                let e = self.substep_end(s, e);
                 self.eval(s, &x, &mut k1);
-                if s == a {
-                    self.emit(a, &x, &k1, observers)?;
-                }
+                // Between output times: a breakpoint of some lane, or a step inside a short
+                // curved feature (as `rk4::run`).
+                self.emit(s, &x, &k1, observers, s == a)?;
                 let h = e - s;
                 axpy::<L>(tmp.as_mut(), x.as_ref(), 0.5 * h, k1.as_ref());
                 self.eval(s + 0.5 * h, &tmp, &mut k2);
@@ -627,7 +676,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         let e = self.stretches.end(t, t + self.dt);
         self.enter(t, e);
         self.eval(t, &x, &mut k1);
-        self.emit(t, &x, &k1, observers)
+        self.emit(t, &x, &k1, observers, true)
     }
 }
 

@@ -84,15 +84,21 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             d.emit_at(d.time(next), &x, &mut rate, observer)?;
             next += 1;
         }
+        let on_grid = next > 0 && (d.time(next - 1) - s).abs() <= 1e-9 * dt;
         d.enter(s, stretch);
         let mut t = s;
         let (k0, _) = k.split_at_mut(1);
         d.eval(t, &x, &mut k0[0]);
+        if s > 0.0 && !on_grid {
+            // A breakpoint between output times: the peaks should see the road just after it.
+            d.emit_between(s, &x, &k0[0], observer)?;
+        }
         while t < stretch {
             if stretch - t < 1e-9 * dt {
                 break;
             }
-            h = h.min(stretch - t);
+            // Never across a division of a short curved stretch: each is a step's end.
+            h = h.min(d.substep_end(t, stretch) - t);
             if stretch - (t + h) < 1e-9 * dt {
                 h = stretch - t;
             }
@@ -147,6 +153,12 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                 x.clone_from(&y);
                 let (first, last) = k.split_at_mut(6);
                 first[0].clone_from(&last[0]);
+                if stretch - t >= 1e-9 * dt && next <= steps && d.time(next) > t + 1e-9 * dt {
+                    // An accepted step's end inside the stretch, off the output grid: its
+                    // state and rate (the last stage) are known, and the peaks should see them.
+                    d.road_at(t);
+                    d.emit_between(t, &x, &first[0], observer)?;
+                }
                 h *= fac;
             } else {
                 h *= fac;

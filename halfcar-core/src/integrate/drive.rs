@@ -7,6 +7,11 @@ use crate::model::{Model, state_names};
 use crate::response::{Observer, Sample};
 use crate::road::{Excitation, Road};
 
+/// Steps at least taken over a curved stretch of road shorter than this many output steps:
+/// with 16, a cosine crest is sampled within `1 - cos(π/16) ≈ 2 %` of its height's
+/// curvature term and RK4's error per step there is `(ω h)⁵ / 120` with `h ≤ dt / 16`.
+pub const SUBSTEPS: usize = 16;
+
 /// The breakpoint times a run must not step across (a wheel meets a kink or a jump of the road),
 /// walked forward once, and how long the road pieces last found stay valid. Shared by [`Drive`]
 /// and the batched lanes.
@@ -45,6 +50,30 @@ impl Stretches {
             Some(&t) if t < b - self.tol => t,
             _ => b,
         }
+    }
+
+    /// The start of the stretch of the last [`Stretches::end`] call and the longest step (s)
+    /// on it when its road is curved: a smooth stretch between breakpoints shorter than
+    /// [`SUBSTEPS`] output steps `dt` (a short bump) is stepped at the [`SUBSTEPS`] equal
+    /// divisions of its whole length, so a crest that one output step would jump over is
+    /// stepped through (and the crest of a symmetric bump is a step's end).
+    #[inline(always)]
+    fn short_stretch(&self, dt: f64) -> Option<(f64, f64)> {
+        let next = *self.breakpoints.get(self.cursor)?;
+        let prev = *self.breakpoints.get(self.cursor.checked_sub(1)?)?;
+        (next - prev < SUBSTEPS as f64 * dt).then(|| (prev, (next - prev) / SUBSTEPS as f64))
+    }
+
+    /// The end of a step from `s` towards `e` (from the last [`Stretches::end`]) on a curved
+    /// road: the next division of a short stretch ([`Stretches::short_stretch`]), else `e`.
+    #[inline(always)]
+    pub fn substep_end(&self, s: f64, e: f64, dt: f64) -> f64 {
+        let Some((start, h)) = self.short_stretch(dt) else {
+            return e;
+        };
+        // Divisions from the stretch's start, never accumulated; `s` on a division counts as it.
+        let node = start + (((s - start) / h + 1e-6).floor() + 1.0) * h;
+        if node < e - self.tol { node } else { e }
     }
 
     /// Whether a step ending at `b`, from the `s` of the last [`Stretches::end`] call, needs
@@ -111,6 +140,8 @@ pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
     pub road: M::Wheels<f64>,
     heights: HeightCache,
     stretches: Stretches,
+    /// Some wheel is on a piece that is neither level nor straight.
+    curved: bool,
 }
 
 impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
@@ -123,6 +154,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             pieces: model.zero_wheels(),
             road: model.zero_wheels(),
             heights: HeightCache::new(),
+            curved: false,
             model,
             opts,
         }
@@ -164,6 +196,18 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             let road = self.exc.road();
             let flat = self.pieces.as_ref().iter().all(|&p| road.piece_is_flat(p));
             self.heights.pieces_changed(flat);
+            self.curved = !flat && !road.is_piecewise_linear();
+        }
+    }
+
+    /// Where a step from `s` towards `e` (the last [`Drive::enter`]) ends: `e`, or sooner on
+    /// a short curved stretch ([`Stretches::substep_end`]).
+    #[inline]
+    pub fn substep_end(&self, s: f64, e: f64) -> f64 {
+        if self.curved {
+            self.stretches.substep_end(s, e, self.opts.dt)
+        } else {
+            e
         }
     }
 
@@ -184,15 +228,38 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         self.model.derivative(x, &self.road, dx);
     }
 
-    /// Hands a sample to the observer after checking that the state and its rate (whence the
-    /// accelerations and tyre forces) are finite. `self.road` must hold the heights at `t` that
-    /// `rate` was computed with.
+    /// Hands the sample at output time `t` to the observer after checking that the state and
+    /// its rate (whence the accelerations and tyre forces) are finite. `self.road` must hold the
+    /// heights at `t` that `rate` was computed with.
     pub fn emit<O: Observer>(
         &self,
         t: f64,
         x: &M::State,
         rate: &M::State,
         observer: &mut O,
+    ) -> Result<(), SimError> {
+        self.hand_over(t, x, rate, observer, true)
+    }
+
+    /// [`Drive::emit`] for a state between output times ([`Observer::observe_between`]).
+    pub fn emit_between<O: Observer>(
+        &self,
+        t: f64,
+        x: &M::State,
+        rate: &M::State,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
+        self.hand_over(t, x, rate, observer, false)
+    }
+
+    #[inline]
+    fn hand_over<O: Observer>(
+        &self,
+        t: f64,
+        x: &M::State,
+        rate: &M::State,
+        observer: &mut O,
+        on_grid: bool,
     ) -> Result<(), SimError> {
         let state = x.as_ref();
         // One pass without early exit (it vectorises; this runs once per output sample); the
@@ -202,14 +269,19 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         if !finite {
             return Err(self.non_finite(t, state, rate.as_ref()));
         }
-        observer.observe(&Sample {
+        let sample = Sample {
             t,
             state,
             rate: rate.as_ref(),
             road: self.road.as_ref(),
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),
-        });
+        };
+        if on_grid {
+            observer.observe(&sample);
+        } else {
+            observer.observe_between(&sample);
+        }
         if observer.done() {
             return Err(SimError::ObserverDone);
         }

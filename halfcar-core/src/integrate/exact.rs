@@ -72,6 +72,9 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             d.eval(s, &x, &mut rate);
             if s == t0 {
                 d.emit(t0, &x, &rate, observer)?;
+            } else {
+                // A breakpoint between output times: the peaks should see the road after it.
+                d.emit_between(s, &x, &rate, observer)?;
             }
             u.copy_from_slice(d.road.as_ref());
             u.add_scalar_mut(-datum);

@@ -4,6 +4,7 @@
 
 mod dopri5;
 pub(crate) mod drive;
+pub use drive::SUBSTEPS;
 mod exact;
 mod initial;
 mod rk4;

@@ -24,9 +24,14 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
         loop {
             let e = d.stretch_end(s, b);
             d.enter(s, e);
+            let e = d.substep_end(s, e);
             d.eval(s, &x, &mut k1);
             if s == a {
                 d.emit(a, &x, &k1, observer)?;
+            } else {
+                // A breakpoint, or a step's end inside a short curved feature: its state is
+                // computed anyway, and the peaks should see it.
+                d.emit_between(s, &x, &k1, observer)?;
             }
             let h = e - s;
             axpy(&mut tmp, &x, 0.5 * h, &k1);

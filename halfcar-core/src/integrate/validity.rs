@@ -20,7 +20,8 @@ pub const MIN_PITCH_RATIO: f64 = 1e-10;
 pub const RK4_WARN_FRACTION: f64 = 0.5;
 
 /// A road feature (obstacle length, shortest wavelength) shorter than this many output steps of
-/// travel gets a warning: the output samples cannot show it.
+/// travel gets a warning: the output samples cannot show it (the peaks still do: the
+/// integrators step through short curved features and report the states between samples).
 pub const MIN_FEATURE_STEPS: f64 = 3.0;
 
 /// The pitch stiffness about the elastic centre over the pitch inertia, divided by the largest
@@ -140,7 +141,7 @@ pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptio
         let travel = opts.speed * opts.dt;
         if length < MIN_FEATURE_STEPS * travel {
             out.push(format!(
-                "the road's {what} ({} m) is crossed in {} output steps of {} m (dt = {} s at {} m/s): the tyre forces, road heights and accelerations are its samples' and can miss it (lower --dt)",
+                "the road's {what} ({} m) is crossed in {} output steps of {} m (dt = {} s at {} m/s): the output rows and the RMS can miss it (the peaks are stepped through it; lower --dt to see it in the rows)",
                 Num::sig(length, 4),
                 Num::sig(length / travel, 3),
                 Num::sig(travel, 4),

@@ -51,10 +51,14 @@ impl ChannelMetrics {
 /// two samples the turning point of the cubic Hermite through both (values and rates) is taken
 /// as an extreme where it beats them. Between samples `h = dt` apart a sampled peak lies at
 /// most `max|y''| h² / 8` below the true one (the samples are within `h/2` of it, where the rate
-/// is 0); the Hermite peak is within `max|y⁗| h⁴ / 384` of it. The other channels (tyre
-/// forces, road heights, accelerations) depend on the road between samples and keep their
-/// sampled peaks: a road feature shorter than a few output steps of travel is named by
-/// [`integrate::warnings`](crate::integrate::warnings).
+/// is 0); the Hermite peak is within `max|y⁗| h⁴ / 384` of it. Peaks also take the states the
+/// integrators compute between output times ([`Observer::observe_between`]): where a wheel
+/// meets a breakpoint of the road (the top of a step, the corners of a sampled profile) and
+/// through a short curved feature, stepped at least [`SUBSTEPS`](crate::integrate::SUBSTEPS)
+/// times. So the tyre forces, road heights and accelerations, which depend on the road between
+/// samples, see a bump shorter than one output step; their peaks are sampled at those states
+/// (within `max|y''| h² / 8`, `h` the step there). RMS values and final values are the output
+/// grid's.
 ///
 /// ```
 /// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
@@ -124,7 +128,8 @@ impl Accumulators {
         }
     }
 
-    fn update(&mut self) {
+    /// Takes the current row; `on_grid` rows count for the RMS, the others for peaks only.
+    fn update(&mut self, on_grid: bool) {
         let values = &self.row[1..];
         // New extremes grow rare as a run goes on (a step response settles, a random record's
         // record highs come ever later): one compare pass finds whether there is any, and only
@@ -136,14 +141,8 @@ impl Accumulators {
         if newer {
             self.record_extremes();
         }
-        for ((q, &v), &inv) in self
-            .sum_sq
-            .iter_mut()
-            .zip(&self.row[1..])
-            .zip(&self.inv_scale)
-        {
-            let w = v * inv;
-            *q += w * w;
+        if on_grid {
+            self.add_squares();
         }
         // A rate that changes sign between two samples brackets a turning point of its channel
         // that the samples may cut short: found by the cubic Hermite through both samples.
@@ -156,6 +155,18 @@ impl Accumulators {
         }
         self.prev.copy_from_slice(&self.row);
         self.prev_slope.copy_from_slice(&self.slope);
+    }
+
+    fn add_squares(&mut self) {
+        for ((q, &v), &inv) in self
+            .sum_sq
+            .iter_mut()
+            .zip(&self.row[1..])
+            .zip(&self.inv_scale)
+        {
+            let w = v * inv;
+            *q += w * w;
+        }
     }
 
     /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
@@ -253,9 +264,10 @@ impl Metrics {
     }
 }
 
-impl Observer for Metrics {
+impl Metrics {
+    /// Takes sample `s` into the accumulators; `on_grid` samples count for the RMS too.
     #[inline]
-    fn observe(&mut self, s: &Sample<'_>) {
+    fn take(&mut self, s: &Sample<'_>, on_grid: bool) {
         let n = s.axles();
         if self.acc.row.is_empty() {
             let all = channels(n);
@@ -283,8 +295,21 @@ impl Observer for Metrics {
         for ((d, &l), &vw) in defl.iter_mut().zip(s.positions).zip(&s.rate[2..2 + n]) {
             *d = vb + l * vp - vw;
         }
-        self.acc.update();
+        self.acc.update(on_grid);
+    }
+}
+
+impl Observer for Metrics {
+    #[inline]
+    fn observe(&mut self, s: &Sample<'_>) {
+        self.take(s, true);
         self.samples += 1;
+    }
+
+    /// Peaks between output times (breakpoints, short curved features); the RMS, `samples`
+    /// and the final value stay the output grid's.
+    fn observe_between(&mut self, s: &Sample<'_>) {
+        self.take(s, false);
     }
 
     fn finish(&mut self) {
@@ -346,7 +371,7 @@ mod tests {
             for k in 0..1000 {
                 a.row[0] = k as f64;
                 a.row[1] = scale * if k % 2 == 0 { 1.0 } else { -1.0 };
-                a.update();
+                a.update(true);
             }
             let rms = (a.sum_sq[0] / 1000.0).sqrt() / a.inv_scale[0];
             assert!((rms / scale - 1.0).abs() < 1e-12, "{scale}: {rms:e}");
@@ -405,8 +430,20 @@ mod tests {
                     c.name
                 );
             } else {
-                assert_eq!((c.max, c.t_max), (v[hi], t[hi]), "{}", c.name);
-                assert_eq!((c.min, c.t_min), (v[lo], t[lo]), "{}", c.name);
+                // The states between samples (here the bump's ends, where the tyre force turns)
+                // may beat the samples: by no more than the channel moves in one step, as it
+                // is continuous on this road, and within a step of the sampled extreme.
+                let step = v
+                    .windows(2)
+                    .map(|w| (w[1] - w[0]).abs())
+                    .fold(0.0, f64::max);
+                assert!(c.max >= v[hi] && c.max - v[hi] <= step, "{}", c.name);
+                assert!(c.min <= v[lo] && v[lo] - c.min <= step, "{}", c.name);
+                assert!(
+                    (c.t_max - t[hi]).abs() <= opts.dt && (c.t_min - t[lo]).abs() <= opts.dt,
+                    "{}",
+                    c.name
+                );
             }
             let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
             assert!((c.rms - rms).abs() <= 1e-12 * rms.max(1e-300), "{}", c.name);

@@ -26,6 +26,37 @@ pub trait Observer {
     /// One sample; the slices are valid only during the call.
     fn observe(&mut self, sample: &Sample<'_>);
 
+    /// A state between output times that the run computed anyway: where a wheel meets a
+    /// breakpoint of the road, at the end of each step inside a short curved feature (see
+    /// [`SUBSTEPS`](crate::integrate::SUBSTEPS)), at each accepted `dopri5` step. It counts for
+    /// peaks, which are the response's and not only the output grid's, never for records or
+    /// statistics over the grid; ignored unless an observer takes it. Times still increase.
+    ///
+    /// ```
+    /// use halfcar_core::{simulate, Observer, Paper4x4, Sample, SimOptions, road::CosineBump};
+    /// #[derive(Default)]
+    /// struct Road { on_grid: f64, anywhere: f64 }
+    /// impl Observer for Road {
+    ///     fn observe(&mut self, s: &Sample<'_>) {
+    ///         self.on_grid = self.on_grid.max(s.road[0]);
+    ///         self.observe_between(s);
+    ///     }
+    ///     fn observe_between(&mut self, s: &Sample<'_>) {
+    ///         self.anywhere = self.anywhere.max(s.road[0]);
+    ///     }
+    /// }
+    /// // A 5 mm cosine bump 0.1 m high at 60 km/h lies between two output times 1 ms apart.
+    /// let bump = CosineBump::new(0.1, 0.005, 10.002).unwrap();
+    /// let opts = SimOptions { speed: 60.0 / 3.6, t_end: 1.0, ..SimOptions::default() };
+    /// let mut seen = Road::default();
+    /// simulate(&Paper4x4::paper(), &bump, &opts, &mut seen).unwrap();
+    /// assert_eq!(seen.on_grid, 0.0);
+    /// assert!((seen.anywhere - 0.1).abs() < 1e-12); // the crest, stepped through
+    /// ```
+    fn observe_between(&mut self, sample: &Sample<'_>) {
+        let _ = sample;
+    }
+
     /// Called once after the last sample (to finish statistics, flush files).
     fn finish(&mut self) {}
 
@@ -56,6 +87,10 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
         self.0.observe(sample);
         self.1.observe(sample);
     }
+    fn observe_between(&mut self, sample: &Sample<'_>) {
+        self.0.observe_between(sample);
+        self.1.observe_between(sample);
+    }
     fn finish(&mut self) {
         self.0.finish();
         self.1.finish();
@@ -69,6 +104,9 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
 impl<O: Observer + ?Sized> Observer for &mut O {
     fn observe(&mut self, sample: &Sample<'_>) {
         (**self).observe(sample);
+    }
+    fn observe_between(&mut self, sample: &Sample<'_>) {
+        (**self).observe_between(sample);
     }
     fn finish(&mut self) {
         (**self).finish();

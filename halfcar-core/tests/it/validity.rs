@@ -279,3 +279,56 @@ fn peaks_are_refined_between_samples() {
         "refinement should beat the samples on most channels ({gained})"
     );
 }
+
+#[test]
+fn a_bump_shorter_than_one_output_step_is_not_missed() {
+    // 5 mm long and 5 cm high at 60 km/h: the wheel crosses it in 0.3 ms, a third of the 1 ms
+    // output step, so no output row sees it. The peaks must still be the response's: against a
+    // run with 500 output samples on the bump, for every channel, by both RK4 and dopri5.
+    let car = Paper8x8::paper();
+    let bump = CosineBump::new(0.05, 0.005, 16.67).unwrap();
+    let coarse = |method| SimOptions {
+        speed: 60.0 / 3.6,
+        t_end: 1.6,
+        method,
+        ..SimOptions::default()
+    };
+    let fine_opts = SimOptions {
+        dt: 6e-7,
+        ..coarse(Method::Dopri5)
+    };
+    let mut fine = Metrics::default();
+    simulate(&car, &bump, &fine_opts, &mut fine).unwrap();
+    // The reference sees the crest: the tyre force there is Kw h, as the wheel has barely moved.
+    let crest = fine.get("ftyre1").unwrap().max;
+    assert!((crest - 1.25e6 * 0.05).abs() < 0.01 * crest, "{crest}");
+    let rows = record(&car, &bump, &coarse(Method::Rk4)).unwrap();
+    let zr1 = rows.column("zr1").unwrap();
+    assert!(zr1.iter().all(|&z| z == 0.0), "the rows never see the bump");
+    for method in [Method::Rk4, Method::Dopri5] {
+        let mut m = Metrics::default();
+        simulate(&car, &bump, &coarse(method), &mut m).unwrap();
+        for (c, f) in m.channels.iter().zip(&fine.channels) {
+            // The crest is a step's end and the integration through the bump as good as the
+            // fine run's: peaks within 2e-5 of the channel's range. The hull's accelerations
+            // peak later, away from the bump, where they are sampled at the output step and
+            // are within max|y''| dt²/8 (about 2e-4 of their range here).
+            let range = f.max - f.min;
+            let share = if c.name.ends_with("accel") {
+                1e-3
+            } else {
+                2e-5
+            };
+            let tol = share * range + 1e-15;
+            assert!(
+                (c.max - f.max).abs() <= tol && (c.min - f.min).abs() <= tol,
+                "{method:?} {}: max {} vs {}, min {} vs {}",
+                c.name,
+                c.max,
+                f.max,
+                c.min,
+                f.min
+            );
+        }
+    }
+}
