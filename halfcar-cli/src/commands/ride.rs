@@ -258,11 +258,8 @@ fn run_model<M: Model>(
         "ride",
         "raise --dt, shorten --length or the road, or raise --speed",
     )?;
-    let loads = static_loads(model.positions(), &model.params(), GRAVITY);
-    let mut rec = RideRecorder::new(args.seat, settle, loads);
-    let progress = bar(opts.steps() as u64 + 1, "ride");
-    simulate(model, road, opts, &mut Counting::new(&mut rec, &progress))?;
-    let metrics = rec.metrics();
+    // The frequency domain first: a vehicle it refuses (an undamped mode inside the band) is
+    // refused before a simulation of minutes whose numbers would then be thrown away.
     let modal = |e: halfcar_modal::ModalError| match e {
         halfcar_modal::ModalError::Undamped { .. } => {
             CliError::input(format!("random response: {e}"))
@@ -284,6 +281,11 @@ fn run_model<M: Model>(
         ),
         None => None,
     };
+    let loads = static_loads(model.positions(), &model.params(), GRAVITY);
+    let mut rec = RideRecorder::new(args.seat, settle, loads);
+    let progress = bar(opts.steps() as u64 + 1, "ride");
+    simulate(model, road, opts, &mut Counting::new(&mut rec, &progress))?;
+    let metrics = rec.metrics();
     let mut warnings = halfcar_core::integrate::warnings(model, road, opts);
     if let Some(p) = &prediction {
         warnings.extend(p.warnings.iter().cloned());
