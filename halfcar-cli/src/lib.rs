@@ -14,8 +14,6 @@ pub mod plot;
 pub mod progress;
 pub mod vehicle;
 
-use std::io::Write as _;
-
 use clap::{Parser, Subcommand};
 
 pub use error::{CliError, CliResult};
@@ -66,7 +64,7 @@ where
             ) {
                 let text = e.render().to_string();
                 return if e.use_stderr() {
-                    let _ = std::io::Write::write_all(&mut std::io::stderr(), text.as_bytes());
+                    output::say(&text);
                     Err(CliError::input("a subcommand is needed (see --help)"))
                 } else {
                     output::print(&text)
@@ -92,21 +90,82 @@ where
     }
 }
 
+/// The exit status of a run's result, as the binary ends with it: 0 done (or the reader closed
+/// stdout), 2 bad input, 1 the run failed, 130 interrupted.
+///
+/// ```
+/// use halfcar_cli::{CliError, exit_code};
+/// assert_eq!(exit_code(&Ok(())), 0);
+/// assert_eq!(exit_code(&Err(CliError::ClosedPipe)), 0);
+/// assert_eq!(exit_code(&Err(CliError::input("--speed = 0"))), 2);
+/// ```
+pub fn exit_code(result: &CliResult) -> i32 {
+    match result {
+        Ok(()) | Err(CliError::ClosedPipe) => 0,
+        Err(e) => e.exit_code(),
+    }
+}
+
+/// Reports a failed run as the binary does: one line on stderr, `halfcar: {error}` (nothing for
+/// a closed stdout, where the reader has what it wanted).
+fn report(result: &CliResult) {
+    match result {
+        Ok(()) | Err(CliError::ClosedPipe) => {}
+        // Not eprintln!: a closed stderr must not turn a refusal into a panic.
+        Err(e) => output::say(&format!("halfcar: {e}\n")),
+    }
+}
+
+/// A run of the command line inside this process: its exit status and what it wrote to stdout
+/// and stderr, exactly as the binary would have written them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Captured {
+    /// Exit status ([`exit_code`]).
+    pub code: i32,
+    /// Bytes written to stdout.
+    pub stdout: Vec<u8>,
+    /// Bytes written to stderr: warnings, and the one-line refusal.
+    pub stderr: Vec<u8>,
+}
+
+/// Runs the command line `args` (the first item is the program name) as the binary does, but
+/// inside this process with its stdout and stderr held in memory on this thread
+/// ([`output::capture`]). Output files are written as ever, and relative paths in `args` are
+/// taken from the process's current folder. SIGINT and SIGTERM are the caller's own.
+///
+/// ```
+/// let run = halfcar_cli::run_captured(["halfcar", "simulate", "--speed", "0"]);
+/// assert_eq!(run.code, 2);
+/// let refusal = String::from_utf8(run.stderr).unwrap();
+/// assert!(refusal.starts_with("halfcar: ") && refusal.contains("--speed"), "{refusal}");
+/// let run = halfcar_cli::run_captured(["halfcar", "modes", "--vehicle", "4x4"]);
+/// assert_eq!(run.code, 0);
+/// assert!(String::from_utf8(run.stdout).unwrap().contains("Hz"));
+/// ```
+pub fn run_captured<I, T>(args: I) -> Captured
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let (code, streams) = output::capture::streams(|| {
+        let result = run(args);
+        report(&result);
+        exit_code(&result)
+    });
+    Captured {
+        code,
+        stdout: streams.stdout,
+        stderr: streams.stderr,
+    }
+}
+
 /// The binary's entry point: installs the SIGINT/SIGTERM handlers, runs the process's
-/// arguments, reports a failure in one line on stderr and exits with its code (2: bad input,
-/// 1: failed, 130: interrupted; 0 when the reader closed stdout, silently).
+/// arguments, reports a failure in one line on stderr and exits with its code ([`exit_code`]).
 pub fn main() {
     output::interrupt::install();
-    let code = match run(std::env::args_os()) {
-        Ok(()) => 0,
-        Err(CliError::ClosedPipe) => 0,
-        Err(e) => {
-            // Not eprintln!: a closed stderr must not turn a refusal into a panic.
-            let _ = writeln!(std::io::stderr(), "halfcar: {e}");
-            e.exit_code()
-        }
-    };
-    std::process::exit(code);
+    let result = run(std::env::args_os());
+    report(&result);
+    std::process::exit(exit_code(&result));
 }
 
 #[cfg(test)]

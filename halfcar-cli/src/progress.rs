@@ -1,13 +1,11 @@
 //! Progress bars for long runs: on stderr, and silent when stderr is not a terminal (CI, pipes).
 
-use std::io::IsTerminal;
-
 use halfcar_core::{Observer, Sample};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// A bar of `len` units with a message, hidden when stderr is not a terminal.
 pub fn bar(len: u64, message: &str) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
+    if !crate::output::stderr_is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(len);

@@ -1,7 +1,6 @@
 //! `halfcar optimise`: damping coefficients that minimise the peak response to the paper's step.
 
 use halfcar_core::error::Num;
-use std::io::IsTerminal;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -195,7 +194,7 @@ impl Args {
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
 fn spinner(unit: &str) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
+    if !crate::output::stderr_is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new_spinner();

@@ -11,6 +11,7 @@
 //! - a closed stdout (`| head`) is [`CliError::ClosedPipe`] (exit 0, silent) and a full disk an
 //!   I/O error (exit 1, one line), for every command the same way ([`finish`]).
 
+pub mod capture;
 pub mod dir;
 pub mod file;
 pub mod interrupt;
@@ -48,6 +49,9 @@ pub fn print(text: &str) -> CliResult {
 
 /// Writes to stdout through one buffer, flushed at the end.
 fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResult {
+    if capture::active() {
+        return finish(capture::stdout(write), "to stdout");
+    }
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(file::Guarded(stdout.lock()));
     let result = write(&mut out).and_then(|()| out.flush());
@@ -57,7 +61,22 @@ fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResu
 /// Says `text` on stderr as one line, `halfcar: warning: text`: the run goes on and its result
 /// stands. A closed stderr loses the line silently (not `eprintln!`, which would panic).
 pub fn warn(text: impl std::fmt::Display) {
-    let _ = writeln!(io::stderr(), "halfcar: warning: {text}");
+    say(&format!("halfcar: warning: {text}\n"));
+}
+
+/// Writes `text` to stderr as it is (or to the capture, see [`capture`]); a closed stderr
+/// loses it silently.
+pub fn say(text: &str) {
+    if !capture::stderr(text) {
+        let _ = io::stderr().write_all(text.as_bytes());
+    }
+}
+
+/// Whether a person may be watching stderr: progress bars are drawn only then (never into a
+/// pipe, a file or a [`capture`]).
+pub fn stderr_is_terminal() -> bool {
+    use std::io::IsTerminal;
+    !capture::active() && io::stderr().is_terminal()
 }
 
 /// The one place a write's outcome becomes the command's: a signal is

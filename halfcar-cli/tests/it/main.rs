@@ -10,7 +10,6 @@ mod errors_macro;
 mod errors_numeric;
 mod errors_toml;
 mod errors_validity;
-mod fuzz;
 mod initial;
 mod interrupt;
 mod interrupts;

@@ -1,20 +1,33 @@
-//! The command line never panics: the binary is driven with a few thousand generated and mutated
+//! The command line never panics: the CLI is driven with a few thousand generated and mutated
 //! argument lists, vehicle files and road profile files, and every run must end by itself with
 //! exit 0, 2 (bad input) or 1 (a documented failure of the run), a one-line message on a
-//! refusal, never a panic (101), a signal, a backtrace or a hang (see `support::assert_clean`).
+//! refusal, never a panic, a backtrace or a hang (see `support::assert_clean`).
+//!
+//! The cases run inside this test process, through the CLI's library entry point
+//! (`halfcar_cli::run_captured`: the exit code and both streams as the binary would write them),
+//! one at a time in a folder of their own (the current folder is the process's, so a case's
+//! relative paths land there and nowhere else). A few cases of each family also run through the
+//! binary (`process_level_smoke_set`): the real exit status, stderr and signals, and 4 GB of
+//! address space, so that an input that would exhaust memory fails there instead of on the
+//! machine. In-process runs are held to 8 GB of address space (an allocation beyond aborts this
+//! binary, loudly) and a hang aborts it after 120 s naming the case.
 //!
 //! Each case is generated from a proptest-drawn seed (fixed by default so CI runs the same cases;
 //! `PROPTEST_RNG_SEED=n` explores others, `PROPTEST_CASES=n` sets the count of each test). A
-//! failure prints the arguments and files to reproduce it. Runs are held to 4 GB of address space
-//! (`ulimit -v`), so an input that would exhaust memory fails here instead of on the machine.
+//! failure prints the arguments and files to reproduce it.
+
+// Shared with the `it` binary (it allows the dead code of the parts each binary leaves).
+#[path = "../it/support.rs"]
+mod support;
 
 use std::path::Path;
 use std::process::Command;
-use std::time::Duration;
+use std::sync::{Mutex, Once};
+use std::time::{Duration, Instant};
 
-use crate::support::{Outcome, assert_clean, halfcar_bin, run_command, workspace_root};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
+use support::{Outcome, assert_clean, halfcar_bin, run_command, workspace_root};
 
 /// Cases per family in the default tier: a few hundred in all, enough to catch a contract break
 /// on every command; the slow tier (`--include-ignored`) runs the long budget on other seeds.
@@ -73,9 +86,12 @@ impl Gen {
     }
 }
 
-/// Runs `halfcar args` in `dir` within 4 GB of address space and a deadline. The limit is set in
-/// the child between fork and exec (no shell in between: a process per case is cost enough).
-fn run(dir: &Path, args: &[String]) -> Outcome {
+/// How a case is run: inside this process, or through the binary.
+type Runner = fn(&Path, &[String]) -> Outcome;
+
+/// Runs `halfcar args` through the binary in `dir` within 4 GB of address space and a deadline.
+/// The limit is set in the child between fork and exec (no shell in between).
+fn run_process(dir: &Path, args: &[String]) -> Outcome {
     use std::os::unix::process::CommandExt;
     let mut cmd = Command::new(halfcar_bin());
     cmd.args(args);
@@ -93,6 +109,88 @@ fn run(dir: &Path, args: &[String]) -> Outcome {
         });
     }
     run_command(cmd, dir, Duration::from_secs(60))
+}
+
+/// The case running in this process now, and since when: for the watchdog.
+static RUNNING: Mutex<Option<(Instant, Vec<String>)>> = Mutex::new(None);
+
+/// One in-process case at a time: they share the process's current folder.
+static HERE: Mutex<()> = Mutex::new(());
+
+/// Once per process: the address-space limit and the watchdog that ends a hung case.
+fn guard_the_process() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // SAFETY: plain system calls on this process's own limits.
+        unsafe {
+            let mut limit = libc::rlimit {
+                rlim_cur: 0,
+                rlim_max: 0,
+            };
+            if libc::getrlimit(libc::RLIMIT_AS, &mut limit) == 0 {
+                limit.rlim_cur = limit.rlim_max.min(8 << 30);
+                libc::setrlimit(libc::RLIMIT_AS, &limit);
+            }
+        }
+        std::thread::spawn(|| {
+            loop {
+                std::thread::sleep(Duration::from_secs(1));
+                let running = RUNNING.lock().unwrap_or_else(|e| e.into_inner());
+                if let Some((start, args)) = running.as_ref()
+                    && start.elapsed() > Duration::from_secs(120)
+                {
+                    // A thread cannot be killed: the process ends, saying which case hung.
+                    let _ = std::io::Write::write_all(
+                        &mut std::io::stderr(),
+                        format!("hung for 120 s: halfcar {args:?}\n").as_bytes(),
+                    );
+                    std::process::abort();
+                }
+            }
+        });
+    });
+}
+
+/// Runs `halfcar args` inside this process in `dir` (`halfcar_cli::run_captured`), as
+/// [`run_process`] would through the binary; a panic is caught and reported as the binary's
+/// exit 101 with the panic on stderr.
+fn run_here(dir: &Path, args: &[String]) -> Outcome {
+    guard_the_process();
+    let _one = HERE.lock().unwrap_or_else(|e| e.into_inner());
+    let back = std::env::current_dir().unwrap();
+    std::env::set_current_dir(dir).unwrap();
+    *RUNNING.lock().unwrap_or_else(|e| e.into_inner()) = Some((Instant::now(), args.to_vec()));
+    let start = Instant::now();
+    let argv: Vec<&str> = std::iter::once("halfcar")
+        .chain(args.iter().map(String::as_str))
+        .collect();
+    let run = std::panic::catch_unwind(|| halfcar_cli::run_captured(argv));
+    let elapsed = start.elapsed();
+    *RUNNING.lock().unwrap_or_else(|e| e.into_inner()) = None;
+    std::env::set_current_dir(back).unwrap();
+    match run {
+        Ok(c) => Outcome {
+            code: Some(c.code),
+            timed_out: false,
+            stdout: c.stdout,
+            stderr: String::from_utf8_lossy(&c.stderr).into_owned(),
+            elapsed,
+        },
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            Outcome {
+                code: Some(101),
+                timed_out: false,
+                stdout: Vec::new(),
+                stderr: format!("panicked: {what}"),
+                elapsed,
+            }
+        }
+    }
 }
 
 /// A working folder with the files the argument lists name.
@@ -585,7 +683,7 @@ fn mutated(g: &mut Gen, mut args: Vec<String>) -> Vec<String> {
     args
 }
 
-fn check(dir: &Path, args: &[String], files: &str) {
+fn check(run: Runner, dir: &Path, args: &[String], files: &str) {
     let o = run(dir, args);
     // HALFCAR_FUZZ_LOG=FILE appends each run (exit code, time, arguments, message), to see what
     // the cases reach.
@@ -611,18 +709,18 @@ fn check(dir: &Path, args: &[String], files: &str) {
 }
 
 /// Argument lists from the grammar of every command.
-fn generated_argument_lists_case(seed: u64) {
+fn generated_argument_lists_case(seed: u64, run: Runner) {
     let dir = workdir();
     let mut g = Gen(seed);
     let args = generated(&mut g);
-    check(dir.path(), &args, "(the fixtures of workdir())");
+    check(run, dir.path(), &args, "(the fixtures of workdir())");
 }
 
 proptest! {
     #![proptest_config(config(FAST))]
     #[test]
     fn generated_argument_lists_never_crash(seed in any::<u64>()) {
-        generated_argument_lists_case(seed);
+        generated_argument_lists_case(seed, run_here);
     }
 }
 
@@ -631,7 +729,7 @@ proptest! {
     #[test]
     #[ignore = "slow: the long fuzz budget"]
     fn generated_argument_lists_never_crash_long(seed in any::<u64>()) {
-        generated_argument_lists_case(seed);
+        generated_argument_lists_case(seed, run_here);
     }
 }
 
@@ -646,7 +744,7 @@ fn benign_generated_argument_lists_mostly_succeed() {
     for seed in 0..40u64 {
         let mut g = Gen(seed.wrapping_mul(0x2545_f491_4f6c_dd1d));
         let args = generated_with(&mut g, true);
-        let o = run(dir.path(), &args);
+        let o = run_here(dir.path(), &args);
         assert_clean(&args, &o);
         if o.code == Some(0) {
             ok += 1;
@@ -666,19 +764,19 @@ fn benign_generated_argument_lists_mostly_succeed() {
 }
 
 /// The same, with random edits.
-fn mutated_argument_lists_case(seed: u64) {
+fn mutated_argument_lists_case(seed: u64, run: Runner) {
     let dir = workdir();
     let mut g = Gen(seed);
     let args = generated(&mut g);
     let args = mutated(&mut g, args);
-    check(dir.path(), &args, "(the fixtures of workdir())");
+    check(run, dir.path(), &args, "(the fixtures of workdir())");
 }
 
 proptest! {
     #![proptest_config(config(FAST))]
     #[test]
     fn mutated_argument_lists_never_crash(seed in any::<u64>()) {
-        mutated_argument_lists_case(seed);
+        mutated_argument_lists_case(seed, run_here);
     }
 }
 
@@ -687,7 +785,7 @@ proptest! {
     #[test]
     #[ignore = "slow: the long fuzz budget"]
     fn mutated_argument_lists_never_crash_long(seed in any::<u64>()) {
-        mutated_argument_lists_case(seed);
+        mutated_argument_lists_case(seed, run_here);
     }
 }
 
@@ -799,7 +897,7 @@ fn vehicle_file(g: &mut Gen) -> String {
 }
 
 /// Random and mutated vehicle files through `simulate` (each method), `modes` and `frf`.
-fn vehicle_files_case(seed: u64) {
+fn vehicle_files_case(seed: u64, run: Runner) {
     let dir = workdir();
     let mut g = Gen(seed);
     let text = vehicle_file(&mut g);
@@ -827,14 +925,14 @@ fn vehicle_files_case(seed: u64) {
     .into_iter()
     .map(String::from)
     .collect();
-    check(dir.path(), &args, &format!("fuzz.toml:\n{text}"));
+    check(run, dir.path(), &args, &format!("fuzz.toml:\n{text}"));
 }
 
 proptest! {
     #![proptest_config(config(FAST))]
     #[test]
     fn vehicle_files_never_crash(seed in any::<u64>()) {
-        vehicle_files_case(seed);
+        vehicle_files_case(seed, run_here);
     }
 }
 
@@ -843,7 +941,7 @@ proptest! {
     #[test]
     #[ignore = "slow: the long fuzz budget"]
     fn vehicle_files_never_crash_long(seed in any::<u64>()) {
-        vehicle_files_case(seed);
+        vehicle_files_case(seed, run_here);
     }
 }
 
@@ -890,7 +988,7 @@ fn profile_file(g: &mut Gen) -> String {
 }
 
 /// Random profile files through `simulate --road csv:FILE` (RK4 and exact).
-fn profile_files_case(seed: u64) {
+fn profile_files_case(seed: u64, run: Runner) {
     let dir = workdir();
     let mut g = Gen(seed);
     let text = profile_file(&mut g);
@@ -910,14 +1008,14 @@ fn profile_files_case(seed: u64) {
     .into_iter()
     .map(String::from)
     .collect();
-    check(dir.path(), &args, &format!("fuzz.csv:\n{text}"));
+    check(run, dir.path(), &args, &format!("fuzz.csv:\n{text}"));
 }
 
 proptest! {
     #![proptest_config(config(FAST))]
     #[test]
     fn profile_files_never_crash(seed in any::<u64>()) {
-        profile_files_case(seed);
+        profile_files_case(seed, run_here);
     }
 }
 
@@ -926,6 +1024,69 @@ proptest! {
     #[test]
     #[ignore = "slow: the long fuzz budget"]
     fn profile_files_never_crash_long(seed in any::<u64>()) {
-        profile_files_case(seed);
+        profile_files_case(seed, run_here);
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Through the binary.
+
+/// A few cases of every family through the binary itself: what the in-process runs cannot show
+/// (the process's exit status and stderr, signals, the 4 GB limit) on the same grammar.
+#[test]
+fn process_level_smoke_set() {
+    for seed in 0..6u64 {
+        let seed = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        generated_argument_lists_case(seed, run_process);
+        mutated_argument_lists_case(seed, run_process);
+        vehicle_files_case(seed, run_process);
+        profile_files_case(seed, run_process);
+    }
+}
+
+/// The in-process runner is the binary: the same exit status, stdout and stderr, byte for byte,
+/// on runs that succeed, warn, are refused and fail to parse (else the fuzzer above would test
+/// something else than what users run).
+#[test]
+fn in_process_runs_give_what_the_binary_gives() {
+    let dir = workdir();
+    let cases: &[&[&str]] = &[
+        &["modes", "--vehicle", "good.toml"],
+        &[
+            "simulate",
+            "--t-end",
+            "0.2",
+            "--road",
+            "csv:road.csv",
+            "--format",
+            "summary",
+        ],
+        &[
+            "simulate",
+            "--t-end",
+            "0.05",
+            "--speed",
+            "60",
+            "--road",
+            "cosine:h=0.1,length=0.005,t=0.01",
+        ],
+        &["simulate", "--speed", "0"],
+        &["simulate", "--vehicle", "missing.toml"],
+        &["simulate", "--road", "csv:bad.csv"],
+        &["frf", "--points", "5", "--format", "csv"],
+        &["nonsense"],
+        &[],
+        &["--help"],
+    ];
+    let mut codes = Vec::new();
+    for args in cases {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let (here, there) = (run_here(dir.path(), &args), run_process(dir.path(), &args));
+        assert_eq!(here.code, there.code, "{args:?}: {}", there.stderr);
+        assert_eq!(here.stderr, there.stderr, "{args:?}");
+        assert!(here.stdout == there.stdout, "{args:?}: stdout differs");
+        codes.push(here.code.unwrap());
+    }
+    // The cases do reach every outcome: done, refused.
+    assert!(codes.contains(&0) && codes.contains(&2), "{codes:?}");
 }
