@@ -18,7 +18,7 @@ use crate::error::LayoutError;
 use crate::model::Model;
 use crate::runtime::RuntimeModel;
 
-halfcar_macros::halfcar! {
+crate::halfcar! {
     /// The paper's 4x4: two axles, at 2.38 m ahead of and 2.38 m behind the centre of gravity,
     /// with the parameters of Table 1.
     ///
@@ -31,7 +31,7 @@ halfcar_macros::halfcar! {
     pub struct Paper4x4 { axles: [2.38, -2.38] }
 }
 
-halfcar_macros::halfcar! {
+crate::halfcar! {
     /// The paper's 6x6: the 4x4's axles and a third one at the centre of gravity (which therefore
     /// exerts no pitch moment), with the parameters of Table 1.
     ///
@@ -44,7 +44,7 @@ halfcar_macros::halfcar! {
     pub struct Paper6x6 { axles: [2.38, 0, -2.38] }
 }
 
-halfcar_macros::halfcar! {
+crate::halfcar! {
     /// The paper's 8x8: axles at 2.38, 0.79, -0.79 and -2.38 m (l_1 .. l_4 of Table 1), with the
     /// parameters of Table 1.
     ///

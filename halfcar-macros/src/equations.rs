@@ -252,7 +252,9 @@ pub struct Names {
 impl Names {
     /// Hygienic names; `params` is the expression the parameters are read from.
     pub fn new(params: TokenStream) -> Self {
-        let local = |name: &str| Ident::new(&format!("__{name}"), Span::mixed_site());
+        // A prefix no user item has: a call-site `const __x` would otherwise turn a binding
+        // into a constant pattern (mixed-site hygiene hides locals, not items).
+        let local = |name: &str| Ident::new(&format!("__halfcar_{name}"), Span::mixed_site());
         Names {
             x: local("x"),
             zr: local("zr"),
@@ -266,7 +268,7 @@ impl Names {
     }
 
     fn force(&self, axle: usize) -> Ident {
-        format_ident!("__f{}", axle + 1, span = Span::mixed_site())
+        format_ident!("__halfcar_f{}", axle + 1, span = Span::mixed_site())
     }
 }
 
@@ -393,7 +395,7 @@ mod tests {
         let code = System::new(&[2.0, 0.0, -1.5])
             .tokens(&names)
             .to_string()
-            .replace("__", "");
+            .replace("__halfcar_", "");
         assert!(
             code.contains("let f1 = kb [0] * (x [0] + 2f64 * x [1] - x [2])"),
             "{code}"

@@ -1,8 +1,9 @@
 //! The code `halfcar!` generates for a valid layout, and the well-typed stand-in it emits beside
 //! the errors of an invalid one.
 //!
-//! Runtime items are named only by absolute path (`::halfcar_core::__private::...`,
-//! `::core::...`), so nothing the user has in scope can capture them.
+//! Runtime items are named only by absolute path (`$crate::__private::...` with the `$crate` of
+//! `halfcar_core::halfcar!`, and `::core::...`), so nothing the user has in scope can capture
+//! them and a renamed or re-exported `halfcar_core` still resolves.
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -11,7 +12,8 @@ use crate::equations::{Names, System};
 use crate::parse::Form;
 
 /// The model of the valid layout `positions` (m), in the form it was asked for.
-pub fn model(form: &Form, positions: &[f64]) -> TokenStream {
+/// `krate` is the path of the runtime crate (`$crate` of `halfcar_core::halfcar!`).
+pub fn model(krate: &TokenStream, form: &Form, positions: &[f64]) -> TokenStream {
     match form {
         Form::Item { attrs, vis, ident } => {
             let system = System::new(positions);
@@ -31,11 +33,12 @@ pub fn model(form: &Form, positions: &[f64]) -> TokenStream {
                 #[doc = #text]
                 #[doc = "```"]
             };
-            definition(attrs, quote!(#vis), ident, positions, &system)
+            definition(krate, attrs, quote!(#vis), ident, positions, &system)
         }
         Form::Expr => {
             let ident = format_ident!("HalfCar");
             let definition = definition(
+                krate,
                 quote!(),
                 quote!(),
                 &ident,
@@ -54,18 +57,23 @@ pub fn model(form: &Form, positions: &[f64]) -> TokenStream {
 
 /// `errors` as `compile_error!`s, followed by the model of a placeholder layout of `axles` axles,
 /// so that the user's code that uses the model still type-checks and shows no further errors.
-pub fn fallback(form: &Form, axles: usize, errors: &syn::Error) -> TokenStream {
+pub fn fallback(
+    krate: &TokenStream,
+    form: &Form,
+    axles: usize,
+    errors: &syn::Error,
+) -> TokenStream {
     let placeholder: Vec<f64> = (0..axles)
         .map(|i| (axles - 1) as f64 / 2.0 - i as f64)
         .collect();
     let errors = errors.to_compile_error();
     match form {
         Form::Item { .. } => {
-            let model = model(form, &placeholder);
+            let model = model(krate, form, &placeholder);
             quote! { #errors #model }
         }
         Form::Expr => {
-            let model = model(form, &placeholder);
+            let model = model(krate, form, &placeholder);
             quote! { { #errors #model } }
         }
     }
@@ -83,6 +91,7 @@ fn signed(value: f64) -> TokenStream {
 
 /// `#attrs #vis struct Name { .. }`, its inherent API and its `Model` impl.
 fn definition(
+    krate: &TokenStream,
     attrs: TokenStream,
     vis: TokenStream,
     ident: &syn::Ident,
@@ -96,7 +105,7 @@ fn definition(
         Literal::usize_unsuffixed(2 * (n + 2)),
     );
     let positions_lits = positions.iter().map(|&l| signed(l));
-    let private = quote!(::halfcar_core::__private);
+    let private = quote!(#krate::__private);
     let f64_ = quote!(::core::primitive::f64);
     let usize_ = quote!(::core::primitive::usize);
     let result = quote!(::core::result::Result);
@@ -112,14 +121,15 @@ fn definition(
             + 'static
     };
     // The equations are expanded once, generic over the number type (`f64`, or SIMD lanes of
-    // several vehicles), reading their coefficients from `__c`; `derivative` is their `f64` case.
-    let coef = Ident::new("__c", Span::mixed_site());
-    let models = Ident::new("__models", Span::mixed_site());
+    // several vehicles), reading their coefficients from `__halfcar_c`; `derivative` is their `f64` case.
+    let coef = Ident::new("__halfcar_c", Span::mixed_site());
+    let models = Ident::new("__halfcar_models", Span::mixed_site());
     let names = Names::new(quote!(#coef));
     let (x, zr, dx) = (&names.x, &names.zr, &names.dx);
-    // Argument names are patterns too: hygienic and `__`-prefixed, like the locals.
+    // Argument names are patterns too: hygienic and `__halfcar_`-prefixed, like the locals (a
+    // user's `static __params` would make a plain `__params` a pattern that cannot bind).
     let arg = |name: &str| proc_macro2::Ident::new(name, proc_macro2::Span::mixed_site());
-    let (params, cb) = (arg("__params"), arg("__cb"));
+    let (params, cb) = (arg("__halfcar_params"), arg("__halfcar_cb"));
     let body = system.tokens(&names);
     let text = system.text();
     let positions_doc =
@@ -261,7 +271,7 @@ fn definition(
 
             #[inline]
             fn lane_coefficients<const L: #usize_>(#models: [&Self; L]) -> #private::Coefficients<#private::Lanes<L>, #axles> {
-                #private::Coefficients::gather(#models.map(|__m| __m.params.coefficients()))
+                #private::Coefficients::gather(#models.map(|__halfcar_m| __halfcar_m.params.coefficients()))
             }
 
             #[inline(always)]

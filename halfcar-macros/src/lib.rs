@@ -2,7 +2,9 @@
 //!
 //! The `halfcar!` procedural macro: the equations of motion of an N-axle half-car (de Carvalho et
 //! al., CNMAC 2017, eqs. 1-3) unrolled at compile time for one axle layout. Use it through
-//! `halfcar_core`, which re-exports it and provides the runtime it names.
+//! `halfcar_core::halfcar!`, a `macro_rules!` wrapper that hands this crate's
+//! `halfcar_impl!` the `$crate` path of the runtime it names, so that the macro works however
+//! the user reached `halfcar_core` (a renamed dependency, a facade crate).
 //!
 //! ```text
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);       // a value of a hidden type
@@ -24,47 +26,29 @@ mod validate;
 
 use proc_macro::TokenStream;
 
-/// Generates a half-car model for one axle layout, with its equations of motion unrolled.
-///
-/// Positions are in m from the hull's centre of gravity, front positive, listed front to rear
-/// (strictly decreasing), 2 to 64 of them; each is a float or integer literal with an optional
-/// `-` (`2.38`, `-0.79`, `0`), and a trailing comma is allowed.
-///
-/// **Expression form**, a value of a hidden struct with the parameters of Table 1:
-///
-/// ```text
-/// let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
-/// ```
-///
-/// **Item form**, a struct you can name; outer attributes (doc comments, extra derives) and the
-/// visibility are passed through, and `Clone`, `Debug` and `PartialEq` are always derived:
-///
-/// ```text
-/// halfcar! {
-///     /// An 8x8 carrier.
-///     #[derive(Copy)]
-///     pub struct Apc8x8 { axles: [2.38, 0.79, -0.79, -2.38] }
-/// }
-/// ```
-///
-/// The struct gets `AXLES`, `POSITIONS`, `STATES` and `DOFS` constants; `paper()`, `new()`,
-/// `with_params(&Params)`, `fixed_params()`, `mass_matrix()`, `damping_matrix()`,
-/// `stiffness_matrix()`, `road_matrix()` (fixed-size copies of `Model::matrices`) and
-/// `equations()` (the text of the generated equations); `Default`; and `halfcar_core::Model`, with
-/// `State = [f64; 2(N+2)]`, `Wheels<T> = [T; N]` and a straight-line `derivative`.
-///
-/// A mistake in the invocation is a compile error at the offending token; next to it the macro
-/// still emits a model of the same number of axles, so code that uses it shows no further errors.
+/// The procedural half of `halfcar_core::halfcar!`, which calls it as
+/// `halfcar_impl! { $crate; <the user's input> }`: the path before the `;` names the runtime
+/// crate however the user reached it (renamed in `Cargo.toml`, or re-exported by a facade
+/// crate), and every runtime item of the expansion is named through it. Not for direct use: the
+/// grammar, the generated items and the errors are documented on `halfcar_core::halfcar!`.
+#[doc(hidden)]
 #[proc_macro]
-pub fn halfcar(input: TokenStream) -> TokenStream {
-    let input = syn::parse_macro_input!(input as parse::Input);
+pub fn halfcar_impl(input: TokenStream) -> TokenStream {
+    let (krate, input) = match split_path(input.into()) {
+        Ok(split) => split,
+        Err(e) => return e.to_compile_error().into(),
+    };
+    let input = match syn::parse2::<parse::Input>(input) {
+        Ok(input) => input,
+        Err(e) => return e.to_compile_error().into(),
+    };
     let checked = input
         .layout
         .as_ref()
         .map_err(Clone::clone)
         .and_then(validate::check);
     match checked {
-        Ok(positions) => expand::model(&input.form, &positions),
+        Ok(positions) => expand::model(&krate, &input.form, &positions),
         Err(errors) => {
             let written = input.layout.as_ref().map_or(0, |l| l.entries.len());
             let axles = if (2..=validate::MAX_AXLES).contains(&written) {
@@ -72,8 +56,28 @@ pub fn halfcar(input: TokenStream) -> TokenStream {
             } else {
                 2
             };
-            expand::fallback(&input.form, axles, &errors)
+            expand::fallback(&krate, &input.form, axles, &errors)
         }
     }
     .into()
+}
+
+/// `path ; rest` into the path of the runtime crate and the rest.
+fn split_path(
+    input: proc_macro2::TokenStream,
+) -> syn::Result<(proc_macro2::TokenStream, proc_macro2::TokenStream)> {
+    let mut tokens = input.into_iter();
+    let mut path = proc_macro2::TokenStream::new();
+    for token in tokens.by_ref() {
+        match &token {
+            proc_macro2::TokenTree::Punct(p) if p.as_char() == ';' => {
+                return Ok((path, tokens.collect()));
+            }
+            _ => path.extend([token]),
+        }
+    }
+    Err(syn::Error::new(
+        proc_macro2::Span::call_site(),
+        "halfcar_impl! is called by halfcar_core::halfcar! as `halfcar_impl! { $crate; ... }`: use `halfcar_core::halfcar!`",
+    ))
 }
