@@ -1,0 +1,36 @@
+//! The paper's 8x8 on a random road of ISO 8608 class C at 60 km/h: RMS and peak responses.
+//!
+//! `cargo run -p halfcar-core --example iso8608`
+
+use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
+use halfcar_core::{Metrics, Paper8x8, SimOptions, simulate};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let speed = 60.0 / 3.6; // m/s
+    let road = Iso8608Road::generate(
+        RoadPsd::class(RoadClass::C),
+        ProfileOptions {
+            length: 500.0, // m of road, 30 s at this speed
+            seed: 7,       // the same seed gives the same road
+            ..ProfileOptions::default()
+        },
+    )?;
+    let opts = SimOptions {
+        speed,
+        t_end: 500.0 / speed,
+        ..SimOptions::default()
+    };
+    let mut m = Metrics::default();
+    simulate(&Paper8x8::paper(), &road, &opts, &mut m)?;
+    for name in ["bounce", "pitch", "bounce_accel", "defl1", "ftyre1"] {
+        let c = m.get(name).ok_or("no such channel")?;
+        println!(
+            "{name:<13} rms {:>10.4e} {:<8} peak {:>10.4e}",
+            c.rms,
+            c.unit,
+            c.max_abs()
+        );
+    }
+    assert!(m.get("bounce_accel").is_some_and(|c| c.rms > 0.0));
+    Ok(())
+}
