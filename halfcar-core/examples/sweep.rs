@@ -28,12 +28,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         });
         let mut peaks = LanePeaks::default();
         simulate_lanes(lanes, &opts, &mut peaks)?;
-        for j in 0..4 {
-            println!(
-                "{:>12}  {:>15.5}  {:>18.5}",
-                speeds[j], peaks.max_bounce.0[j], peaks.max_abs_pitch.0[j]
-            );
-            assert!(peaks.max_bounce.0[j] > 0.1);
+        for (j, speed) in speeds.iter().enumerate() {
+            let (bounce, pitch) = (peaks.max_bounce.0[j], peaks.max_abs_pitch.0[j]);
+            println!("{speed:>12}  {bounce:>15.5}  {pitch:>18.5}");
+            assert!(bounce > 0.1);
         }
     }
     Ok(())
