@@ -13,14 +13,21 @@ use crate::road::Road;
 
 /// The transition matrices of one step length.
 struct Transition {
-    h: f64,
     phi: DMatrix<f64>,
     gamma0: DMatrix<f64>,
     gamma1: DMatrix<f64>,
 }
 
+#[cfg(test)]
+thread_local! {
+    /// Transitions built on this thread: what the test of the whole-step rule counts.
+    static BUILT: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+}
+
 impl Transition {
     fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Self {
+        #[cfg(test)]
+        BUILT.with(|c| c.set(c.get() + 1));
         let (n, m) = (a.nrows(), b.ncols());
         let mut big = DMatrix::zeros(n + 2 * m, n + 2 * m);
         big.view_mut((0, 0), (n, n)).copy_from(&(a * h));
@@ -28,7 +35,6 @@ impl Transition {
         big.view_mut((n, n + m), (m, m)).fill_diagonal(h);
         let e = big.exp();
         Transition {
-            h,
             phi: e.view((0, 0), (n, n)).into_owned(),
             gamma0: e.view((0, n), (n, m)).into_owned(),
             gamma1: e.view((0, n + m), (n, m)).into_owned(),
@@ -83,11 +89,12 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             for (wi, (ue, us)) in w.iter_mut().zip(d.road.as_ref().iter().zip(u.iter())) {
                 *wi = (ue - datum - us) / h;
             }
-            // Sub-steps cut at a breakpoint are rare: their transitions are built on the spot.
-            // A whole step's length, (k+1)·dt - k·dt, differs from dt by rounding only: the
-            // transition of dt is then exact to the same rounding.
+            // A whole output step is known by its ends, never by its float length: (k+1)·dt -
+            // k·dt drifts from dt by ulps of t, and a length test rebuilt a matrix exponential
+            // at nearly every step past t = 100 s. The transition of dt is exact to the same
+            // rounding. Sub-steps cut at a breakpoint are rare: theirs are built on the spot.
             let local;
-            let tr = if (h - full.h).abs() <= 1e-12 * full.h {
+            let tr = if s == t0 && e == t1 {
                 &full
             } else {
                 local = Transition::new(&a, &b, h);
@@ -109,4 +116,33 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
         }
     }
     d.emit_at(d.time(steps), &x, &mut rate, observer)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::BUILT;
+    use crate::road::Step;
+    use crate::{Method, Metrics, Paper4x4, SimOptions, simulate};
+
+    /// Over 1000 s, where `(k+1)·dt - k·dt` is 1e-11 dt away from dt, the whole steps share one
+    /// transition: one for dt, and one for each part of a step a wheel's breakpoint cuts.
+    #[test]
+    fn whole_steps_share_one_transition_however_long_the_run() {
+        let car = Paper4x4::paper();
+        let step = Step::new(0.1, 10.0).unwrap();
+        let opts = SimOptions {
+            speed: 10.0,
+            t_end: 1000.0,
+            dt: 1e-2,
+            method: Method::Exact,
+            ..SimOptions::default()
+        };
+        let before = BUILT.with(|c| c.get());
+        let mut m = Metrics::default();
+        simulate(&car, &step, &opts, &mut m).unwrap();
+        let built = BUILT.with(|c| c.get()) - before;
+        // Two wheels, each cutting one step in two where it meets the step.
+        assert!(built <= 1 + 2 * 2, "{built} transitions for 100 000 steps");
+        assert!((m.get("bounce").unwrap().last - 0.1).abs() < 1e-9);
+    }
 }
