@@ -32,6 +32,7 @@ use core::ops::{Add, Mul, Neg, Sub};
 use crate::error::SimError;
 pub use crate::fixed::Coefficients;
 use crate::integrate::drive::{HeightCache, Stretches};
+use crate::integrate::rk4::{axpy, combine};
 use crate::integrate::{Method, SimOptions};
 use crate::model::{Model, state_names};
 use crate::response::hermite::{hermite_turning_point, opposite};
@@ -648,24 +649,29 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
                 // curved feature (as `rk4::run`).
                 self.emit(s, &x, &k1, observers, s == a)?;
                 let h = e - s;
-                axpy::<L>(tmp.as_mut(), x.as_ref(), 0.5 * h, k1.as_ref());
+                axpy(
+                    flat_mut(tmp.as_mut()),
+                    flat(x.as_ref()),
+                    0.5 * h,
+                    flat(k1.as_ref()),
+                );
                 self.eval(s + 0.5 * h, &tmp, &mut k2);
-                axpy::<L>(tmp.as_mut(), x.as_ref(), 0.5 * h, k2.as_ref());
+                axpy(
+                    flat_mut(tmp.as_mut()),
+                    flat(x.as_ref()),
+                    0.5 * h,
+                    flat(k2.as_ref()),
+                );
                 self.eval(s + 0.5 * h, &tmp, &mut k3);
-                axpy::<L>(tmp.as_mut(), x.as_ref(), h, k3.as_ref());
+                axpy(
+                    flat_mut(tmp.as_mut()),
+                    flat(x.as_ref()),
+                    h,
+                    flat(k3.as_ref()),
+                );
                 self.eval(e, &tmp, &mut k4);
-                let h6 = h / 6.0;
-                // Over flat f64 slices: over `Lanes` the vectoriser pairs components, not lanes,
-                // and spends the step shuffling.
-                for ((((xi, &a1), &a2), &a3), &a4) in flat_mut(x.as_mut())
-                    .iter_mut()
-                    .zip(flat(k1.as_ref()))
-                    .zip(flat(k2.as_ref()))
-                    .zip(flat(k3.as_ref()))
-                    .zip(flat(k4.as_ref()))
-                {
-                    *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
-                }
+                let stages = [k1.as_ref(), k2.as_ref(), k3.as_ref(), k4.as_ref()].map(flat);
+                combine(flat_mut(x.as_mut()), h, stages);
                 if e == b {
                     break;
                 }
@@ -677,14 +683,6 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         self.enter(t, e);
         self.eval(t, &x, &mut k1);
         self.emit(t, &x, &k1, observers, true)
-    }
-}
-
-/// `out = x + h k`, lane by lane.
-#[inline(always)]
-fn axpy<const L: usize>(out: &mut [Lanes<L>], x: &[Lanes<L>], h: f64, k: &[Lanes<L>]) {
-    for ((o, &xi), &ki) in flat_mut(out).iter_mut().zip(flat(x)).zip(flat(k)) {
-        *o = xi + h * ki;
     }
 }
 

@@ -7,7 +7,7 @@ pub(crate) mod drive;
 pub use drive::SUBSTEPS;
 mod exact;
 mod initial;
-mod rk4;
+pub(crate) mod rk4;
 mod validity;
 
 pub use initial::{Initial, equilibrium, initial_state, road_at_start};

@@ -34,23 +34,17 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                 d.emit_between(s, &x, &k1, observer)?;
             }
             let h = e - s;
-            axpy(&mut tmp, &x, 0.5 * h, &k1);
+            axpy(tmp.as_mut(), x.as_ref(), 0.5 * h, k1.as_ref());
             d.eval(s + 0.5 * h, &tmp, &mut k2);
-            axpy(&mut tmp, &x, 0.5 * h, &k2);
+            axpy(tmp.as_mut(), x.as_ref(), 0.5 * h, k2.as_ref());
             d.eval(s + 0.5 * h, &tmp, &mut k3);
-            axpy(&mut tmp, &x, h, &k3);
+            axpy(tmp.as_mut(), x.as_ref(), h, k3.as_ref());
             d.eval(e, &tmp, &mut k4);
-            let h6 = h / 6.0;
-            for ((((xi, a1), a2), a3), a4) in x
-                .as_mut()
-                .iter_mut()
-                .zip(k1.as_ref())
-                .zip(k2.as_ref())
-                .zip(k3.as_ref())
-                .zip(k4.as_ref())
-            {
-                *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
-            }
+            combine(
+                x.as_mut(),
+                h,
+                [k1.as_ref(), k2.as_ref(), k3.as_ref(), k4.as_ref()],
+            );
             if e == b {
                 break;
             }
@@ -60,10 +54,21 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     d.emit_at(d.time(steps), &x, &mut k1, observer)
 }
 
-/// `out = x + h k`.
+/// `out = x + h k`, over flat slices: shared with the batched lanes, whose states are flat
+/// `f64`s too.
 #[inline(always)]
-fn axpy<S: AsRef<[f64]> + AsMut<[f64]>>(out: &mut S, x: &S, h: f64, k: &S) {
-    for ((o, xi), ki) in out.as_mut().iter_mut().zip(x.as_ref()).zip(k.as_ref()) {
+pub(crate) fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
+    for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
         *o = xi + h * ki;
+    }
+}
+
+/// The RK4 update `x += h/6 (k1 + 2 k2 + 2 k3 + k4)` over flat slices, for one vehicle and for
+/// lanes of them alike (over `Lanes` the vectoriser would pair components, not lanes).
+#[inline(always)]
+pub(crate) fn combine(x: &mut [f64], h: f64, [k1, k2, k3, k4]: [&[f64]; 4]) {
+    let h6 = h / 6.0;
+    for ((((xi, a1), a2), a3), a4) in x.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
+        *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
     }
 }
