@@ -68,7 +68,9 @@ pub fn kmh(speed_kmh: f64) -> f64 {
 ///
 /// Positions are in m from the hull's centre of gravity, front positive, listed front to rear
 /// (strictly decreasing), 2 to 64 of them; each is a float or integer literal with an optional
-/// `-` (`2.38`, `-0.79`, `0`), and a trailing comma is allowed.
+/// `-` (`2.38`, `-0.79`, `0`), and a trailing comma is allowed. `-0` is the centre of gravity as
+/// `0` is (no signed zero reaches `POSITIONS`); a literal written non-zero that rounds to 0 in
+/// `f64` (`1e-400`) is an error, as one that overflows (`1e999`).
 ///
 /// **Expression form**, a value of a hidden struct with the parameters of Table 1:
 ///

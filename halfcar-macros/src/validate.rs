@@ -59,6 +59,17 @@ pub fn check(layout: &Layout) -> syn::Result<Vec<f64>> {
             ));
             continue;
         }
+        if value == 0.0 && written_nonzero(&axle.to_token_stream().to_string()) {
+            errors.push(Error::new_spanned(
+                axle,
+                format!(
+                    "axle {} at `{}` rounds to 0 in f64 (it underflows): expected a distance in m from the centre of gravity, 0 for an axle at it",
+                    index + 1,
+                    axle.to_token_stream().to_string().replace(' ', "")
+                ),
+            ));
+            continue;
+        }
         if let Some((before, prev)) = previous {
             if value == prev {
                 errors.push(Error::new_spanned(
@@ -83,8 +94,22 @@ pub fn check(layout: &Layout) -> syn::Result<Vec<f64>> {
         previous = Some((index, value));
     }
 
-    let positions = layout.entries.iter().flatten().map(|a| a.value).collect();
+    // `-0` is the centre of gravity as `0` is: adding +0 drops the sign, so POSITIONS and the
+    // equations' text never show a `-0`.
+    let positions = layout
+        .entries
+        .iter()
+        .flatten()
+        .map(|a| a.value + 0.0)
+        .collect();
     errors.finish(positions)
+}
+
+/// Whether a literal's digits (before any exponent) are not all zeros: `1e-400` is written
+/// non-zero even where it is 0 in f64.
+fn written_nonzero(literal: &str) -> bool {
+    let digits = literal.split(['e', 'E']).next().unwrap_or("");
+    digits.chars().any(|c| ('1'..='9').contains(&c))
 }
 
 #[cfg(test)]
@@ -149,6 +174,25 @@ mod tests {
         );
         // +0 and -0 are one position.
         assert!(checked("axles: [0.0, -0.0]").unwrap_err()[0].starts_with("duplicate"));
+    }
+
+    #[test]
+    fn a_literal_that_underflows_is_refused_and_minus_zero_is_zero() {
+        let e = checked("axles: [1.0, 1e-400, -1.0]").unwrap_err();
+        assert_eq!(e.len(), 1, "{e:?}");
+        assert!(
+            e[0].starts_with("axle 2 at `1e-400` rounds to 0 in f64"),
+            "{}",
+            e[0]
+        );
+        assert!(checked("axles: [1.0, -1e-400, -1.0]").is_err());
+        // Zero as written, in any spelling, is the centre of gravity, with no sign.
+        for zero in ["0", "0.0", "-0", "-0.0", "0e5", "00.000"] {
+            let p = checked(&format!("axles: [1.0, {zero}, -1.0]")).unwrap();
+            assert!(p[1] == 0.0 && p[1].is_sign_positive(), "{zero}: {p:?}");
+        }
+        // Small but representable positions stay.
+        assert_eq!(checked("axles: [1e-300, -1.0]").unwrap()[0], 1e-300);
     }
 
     #[test]
