@@ -46,6 +46,7 @@ enum Command {
     Modes(commands::modes::Args),
     Frf(commands::frf::Args),
     Optimise(commands::optimise::Args),
+    Fmu(commands::fmu::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -89,6 +90,7 @@ where
         Command::Modes(args) => commands::modes::run(args),
         Command::Frf(args) => commands::frf::run(args),
         Command::Optimise(args) => commands::optimise::run(args),
+        Command::Fmu(args) => commands::fmu::run(args),
     }
 }
 

@@ -1,5 +1,6 @@
 //! One module per subcommand; shared flags live here.
 
+pub mod fmu;
 pub mod frf;
 pub mod modes;
 pub mod optimise;

@@ -1,5 +1,5 @@
 //! Every class of bad input to the commands other than `simulate` (`paper`, `modes`, `frf`,
-//! `optimise`, `ride`, `ride-limit`), with the exact line it is refused with. The table in
+//! `optimise`, `ride`, `ride-limit`, `fmu`), with the exact line it is refused with. The table in
 //! `docs/errors.md` (section `errors_commands`) is rendered from [`CASES`]
 //! (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-cli --test it errors_commands` rewrites it).
 //! The vehicle, road and output-path layers these commands share with `simulate` are in
@@ -383,6 +383,44 @@ const CASES: &[Case] = &[
         &["ride-limit", "--step", "0"],
         2,
         "halfcar: invalid value '0' for '--step <KM/H>': 0: allowed is a finite number > 0 (see --help)",
+    ),
+    case(
+        "fmu-no-output",
+        "fmu: no output file",
+        &["fmu", "--vehicle", "8x8"],
+        2,
+        "halfcar: fmu: --output NAME.fmu is needed: allowed is the FMU file to write (`-`: stdout)",
+    ),
+    case(
+        "fmu-unknown-preset",
+        "fmu: unknown vehicle",
+        &["fmu", "--vehicle", "9x9", "-o", "a.fmu"],
+        2,
+        "halfcar: --vehicle `9x9`: allowed is 4x4, 6x6, 8x8 or a path to a .toml vehicle file",
+    ),
+    Case {
+        files: &[("bad.toml", b"axles = [1\n")],
+        ..case(
+            "fmu-bad-toml",
+            "fmu: vehicle file that is not TOML",
+            &["fmu", "--vehicle", "bad.toml", "-o", "a.fmu"],
+            2,
+            "halfcar: --vehicle bad.toml:1: unclosed array, expected `]`",
+        )
+    },
+    case(
+        "fmu-output-is-input",
+        "fmu: output onto the vehicle file",
+        &["fmu", "--vehicle", "good.toml", "-o", "good.toml"],
+        2,
+        "halfcar: --output good.toml is the same file as --vehicle good.toml: allowed is an output that is not an input",
+    ),
+    case(
+        "fmu-dt-unstable",
+        "fmu: substep above the RK4 stability limit",
+        &["fmu", "--dt", "0.05", "-o", "a.fmu"],
+        2,
+        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 3.2352e-2 s (from its fastest eigenvalue): allowed is dt <= 3.2352e-2 s",
     ),
 ];
 

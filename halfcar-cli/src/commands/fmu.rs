@@ -1,0 +1,118 @@
+//! `halfcar fmu`: the vehicle as an FMI 2.0 FMU for other tools (Simulink, Dymola,
+//! OpenModelica, FMPy).
+
+use std::path::{Path, PathBuf};
+
+use halfcar_core::{Method, SimOptions, with_vehicle};
+use halfcar_fmi::Fmu;
+
+use super::seconds;
+use crate::error::{CliError, CliResult};
+use crate::output::{check_apart, emit};
+use crate::vehicle::VehicleArgs;
+
+/// File name of the FMI library every FMU of this command runs (the `halfcar-fmi-runtime`
+/// crate's cdylib).
+pub const LIBRARY: &str = "libhalfcar_fmi_runtime.so";
+
+/// Environment variable naming that library's path, over the default next to `halfcar`.
+pub const LIBRARY_ENV: &str = "HALFCAR_FMI_LIB";
+
+/// The model identifier: the library's name inside the FMU, `binaries/linux64/halfcar.so`.
+pub const IDENTIFIER: &str = "halfcar";
+
+/// Export a vehicle as an FMI 2.0 FMU (Model Exchange and Co-Simulation, Linux x86-64).
+///
+/// The FMU is a zip: modelDescription.xml, binaries/linux64/halfcar.so (the runtime model,
+/// any number of axles) and resources/vehicle.toml (the vehicle's values, also the parameters'
+/// start values). The importer owns the road: it feeds the height under each wheel, delays
+/// included.
+///
+/// Variables (SI units, names as in `simulate`'s CSV): inputs zr1..zrN (m); outputs bounce
+/// (m), pitch (rad), zw1..zwN (m), defl1..deflN (m), ftyre1..ftyreN (N), bounce_accel (m/s^2),
+/// pitch_accel (rad/s^2); parameters mb (kg), iy (kg m^2), kb1.. (N/m), cb1.. (N s/m), kw1..
+/// (N/m), mw1.. (kg), settable until the end of initialisation. The run starts at rest in
+/// static equilibrium on the inputs' road heights at initialisation. Co-Simulation steps by RK4
+/// in substeps of at most --dt, the inputs held over each communication step.
+///
+/// The library is found next to this halfcar binary (target/release or target/debug), or at
+/// $HALFCAR_FMI_LIB; build it with `cargo build --release -p halfcar-fmi-runtime`.
+///
+/// Examples:
+///   halfcar fmu --vehicle 8x8 -o apc.fmu
+///   halfcar fmu --vehicle vehicles/6x6.toml -o 6x6.fmu --dt 5e-4
+///   halfcar fmu --axles=2.4,0.8,-0.8,-2.4 -o custom.fmu
+///
+/// Exit status: 0 done; 2 bad input (a flag, a vehicle file, the library missing); 1 the FMU
+/// could not be written.
+#[derive(Clone, Debug, clap::Args)]
+#[command(verbatim_doc_comment)]
+pub struct Args {
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+    /// The FMU to write, e.g. apc.fmu (replaced atomically; `-`: stdout).
+    /// Needed; checked in `run` rather than by clap, whose refusal names the flag on a second
+    /// line that the CLI's one-line errors would drop.
+    #[arg(long, short, value_name = "NAME.fmu")]
+    pub output: Option<PathBuf>,
+    /// Largest Co-Simulation substep in s (RK4; must be below the model's RK4 stability limit).
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
+    pub dt: f64,
+}
+
+/// Where the FMI library is: `$HALFCAR_FMI_LIB` if set, else beside the running executable.
+/// Missing: an input error that says which command builds it.
+pub fn library() -> CliResult<PathBuf> {
+    if let Some(p) = std::env::var_os(LIBRARY_ENV) {
+        let p = PathBuf::from(p);
+        if p.is_file() {
+            return Ok(p);
+        }
+        return Err(CliError::input(format!(
+            "{LIBRARY_ENV}={}: no such file; allowed is the path of {LIBRARY} (`cargo build --release -p halfcar-fmi-runtime` makes target/release/{LIBRARY})",
+            p.display()
+        )));
+    }
+    let exe = std::env::current_exe()
+        .map_err(|e| CliError::Io(format!("cannot find the halfcar executable: {e}")))?;
+    let dir = exe.parent().unwrap_or(Path::new("."));
+    let candidate = dir.join(LIBRARY);
+    if candidate.is_file() {
+        return Ok(candidate);
+    }
+    // The build that puts the library beside this binary: the profile folder it is in.
+    let release = dir.file_name().is_some_and(|d| d != "debug");
+    let command = if release {
+        "cargo build --release -p halfcar-fmi-runtime"
+    } else {
+        "cargo build -p halfcar-fmi-runtime"
+    };
+    Err(CliError::input(format!(
+        "the FMI library {} is missing: run `{command}` (or set {LIBRARY_ENV} to its path)",
+        candidate.display()
+    )))
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let output = args.output.as_deref().ok_or_else(|| {
+        CliError::input(
+            "fmu: --output NAME.fmu is needed: allowed is the FMU file to write (`-`: stdout)",
+        )
+    })?;
+    let loaded = args.vehicle.load()?;
+    check_apart(&args.vehicle.inputs(), &[("--output", output)], None)?;
+    // The same check `simulate --dt` makes: a substep the RK4 cannot take stably is refused.
+    let check = SimOptions {
+        dt: args.dt,
+        t_end: args.dt.max(1.0),
+        method: Method::Rk4,
+        ..Default::default()
+    };
+    with_vehicle!(&loaded.vehicle, m => check.validate(m))?;
+    let path = library()?;
+    let library = std::fs::read(&path)
+        .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
+    let fmu = with_vehicle!(&loaded.vehicle, m => Fmu::new(&loaded.label, m, args.dt, IDENTIFIER, library));
+    emit(Some(output), |w| fmu.write(w))
+}

@@ -1,0 +1,299 @@
+//! `halfcar fmu` through a real importer: FMPy validates the FMU and simulates it in both
+//! interfaces over the paper's step fed as inputs; the responses must be `halfcar simulate`'s.
+//! Also: the library missing, the help, reproducible files. The refusals of bad input are
+//! in `errors_commands` (and so in `docs/errors.md`).
+//!
+//! FMPy runs in the Python that `HALFCAR_FMPY_PYTHON` names, else in `target/fmpy-venv`
+//! (which `.ci/run` makes); without either these tests fail and say what to run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::support::{halfcar, halfcar_bin, halfcar_ok, workspace_root};
+
+/// The Python with FMPy 0.3.32 in it.
+pub fn fmpy_python() -> PathBuf {
+    if let Some(p) = std::env::var_os("HALFCAR_FMPY_PYTHON") {
+        return PathBuf::from(p);
+    }
+    let venv = workspace_root().join("target/fmpy-venv/bin/python");
+    assert!(
+        venv.exists(),
+        "FMPy is needed for this test and was not found: run `python3 -m venv target/fmpy-venv && \
+         target/fmpy-venv/bin/pip install fmpy==0.3.32` in the workspace root (what .ci/run \
+         does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
+    );
+    venv
+}
+
+/// What `halfcar-fmi/tests/fmpy_check.py` reports about an FMU.
+#[derive(serde::Deserialize)]
+pub struct Check {
+    pub fmpy: String,
+    pub validation: Vec<String>,
+    pub names: Vec<String>,
+    pub variables: Vec<(String, String, String, Option<String>)>,
+    pub cs: Vec<Vec<f64>>,
+    pub me: Vec<Vec<f64>>,
+    pub rollback: f64,
+    pub refused: Refused,
+}
+
+/// What the FMU said to calls it must refuse.
+#[derive(serde::Deserialize)]
+pub struct Refused {
+    pub status: Option<String>,
+    pub messages: Vec<String>,
+}
+
+/// Runs the FMPy script on `fmu` for wheels `taus` s behind the front one (the step met by the
+/// front wheel at 1 s, 10 s of run).
+pub fn fmpy_check(fmu: &Path, taus: &[f64]) -> Check {
+    let script = workspace_root().join("halfcar-fmi/tests/fmpy_check.py");
+    let taus: Vec<String> = taus.iter().map(|t| format!("{t:e}")).collect();
+    let out = Command::new(fmpy_python())
+        .arg(&script)
+        .arg(fmu)
+        .arg(taus.join(","))
+        .args(["10", "1"])
+        .output()
+        .expect("python runs");
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        script.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("the script prints one JSON object")
+}
+
+/// The largest difference of column `name` between `rows` (from FMPy, time first) and the CSV
+/// of `simulate` on the same 1 ms grid, and the number of rows compared.
+fn largest_difference(rows: &[Vec<f64>], names: &[String], csv: &str, name: &str) -> (f64, usize) {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == name)
+        .expect("column in the CSV");
+    let reference: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    let k = 1 + names
+        .iter()
+        .position(|n| n == name)
+        .expect("column from FMPy");
+    let mut worst = 0.0_f64;
+    let mut count = 0;
+    for row in rows {
+        let i = (row[0] / 1e-3).round() as usize;
+        let want = &reference[i];
+        assert!(
+            (want[0] - row[0]).abs() < 1e-12,
+            "t {} vs {}",
+            want[0],
+            row[0]
+        );
+        worst = worst.max((row[k] - want[col]).abs());
+        count += 1;
+    }
+    (worst, count)
+}
+
+/// The 8x8 at 40 km/h over the paper's step: FMPy validates the FMU, and its Co-Simulation
+/// (communication points on the 1 ms grid and the wheel times) and Model Exchange (CVode,
+/// rtol 1e-10) responses are `halfcar simulate`'s within 1e-9 m and 1e-6 m.
+#[test]
+fn fmu_through_fmpy_is_simulate() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let fmu = dir.path().join("8x8.fmu");
+    halfcar_ok(&[
+        "fmu",
+        "--vehicle",
+        "8x8",
+        "-o",
+        fmu.to_str().expect("UTF-8"),
+    ]);
+    let csv = halfcar_ok(&["simulate", "--vehicle", "8x8", "--speed", "40"]);
+    let v = 40.0 / 3.6;
+    let taus: Vec<f64> = [2.38, 0.79, -0.79, -2.38]
+        .iter()
+        .map(|l| (2.38 - l) / v)
+        .collect();
+    let check = fmpy_check(&fmu, &taus);
+    assert_eq!(check.fmpy, "0.3.32");
+    assert!(
+        check.validation.is_empty(),
+        "validate_fmu: {:?}",
+        check.validation
+    );
+    // The whole run on the grid, both ways.
+    assert_eq!(check.cs.len(), 10_001);
+    assert_eq!(check.me.len(), 10_001);
+    let mut lengths = vec!["bounce".to_string(), "pitch".to_string()];
+    for p in ["zw", "defl"] {
+        lengths.extend((1..=4).map(|i| format!("{p}{i}")));
+    }
+    for name in &lengths {
+        let (cs, n) = largest_difference(&check.cs, &check.names, &csv, name);
+        assert_eq!(n, 10_001);
+        assert!(cs <= 1e-9, "Co-Simulation {name}: {cs:e} from simulate");
+        let (me, _) = largest_difference(&check.me, &check.names, &csv, name);
+        assert!(me <= 1e-6, "Model Exchange {name}: {me:e} from simulate");
+    }
+    // Tyre forces and accelerations: the same errors through the tyre stiffness and the
+    // equations of motion (the road under each wheel is the importer's input, right limit at
+    // the step as simulate's).
+    for (name, cs_tol, me_tol) in [
+        ("ftyre1", 1e-9 * 1.25e6, 1e-6 * 1.25e6),
+        ("ftyre4", 1e-9 * 1.25e6, 1e-6 * 1.25e6),
+        ("bounce_accel", 1e-9 * 1e3, 1e-6 * 1e3),
+        ("pitch_accel", 1e-9 * 1e3, 1e-6 * 1e3),
+    ] {
+        let (cs, _) = largest_difference(&check.cs, &check.names, &csv, name);
+        assert!(cs <= cs_tol, "Co-Simulation {name}: {cs:e}");
+        let (me, _) = largest_difference(&check.me, &check.names, &csv, name);
+        assert!(me <= me_tol, "Model Exchange {name}: {me:e}");
+    }
+    // The response is not trivially zero: the hull rose onto the step.
+    let bounce_end = check.cs.last().expect("rows")[1];
+    assert!(
+        (bounce_end - 0.1).abs() < 1e-3,
+        "bounce at 10 s {bounce_end}"
+    );
+    assert_eq!(
+        check.rollback, 0.0,
+        "fmi2SetFMUstate and the same step again"
+    );
+}
+
+/// The variables the issue names, with their causality, variability and SI unit.
+#[test]
+fn fmu_variables_are_the_contract() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let fmu = dir.path().join("4x4.fmu");
+    halfcar_ok(&[
+        "fmu",
+        "--vehicle",
+        "4x4",
+        "-o",
+        fmu.to_str().expect("UTF-8"),
+    ]);
+    let check = fmpy_check(&fmu, &[0.0, 4.76 / (40.0 / 3.6)]);
+    assert!(
+        check.validation.is_empty(),
+        "validate_fmu: {:?}",
+        check.validation
+    );
+    let find = |name: &str| {
+        check
+            .variables
+            .iter()
+            .find(|v| v.0 == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .clone()
+    };
+    let v = |c: &str, var: &str, u: &str| (c.to_string(), var.to_string(), Some(u.to_string()));
+    for (name, want) in [
+        ("zr1", v("input", "continuous", "m")),
+        ("zr2", v("input", "continuous", "m")),
+        ("bounce", v("output", "continuous", "m")),
+        ("pitch", v("output", "continuous", "rad")),
+        ("zw2", v("output", "continuous", "m")),
+        ("defl1", v("output", "continuous", "m")),
+        ("ftyre2", v("output", "continuous", "N")),
+        ("bounce_accel", v("output", "continuous", "m/s2")),
+        ("pitch_accel", v("output", "continuous", "rad/s2")),
+        ("mb", v("parameter", "fixed", "kg")),
+        ("iy", v("parameter", "fixed", "kg.m2")),
+        ("kb1", v("parameter", "fixed", "N/m")),
+        ("cb2", v("parameter", "fixed", "N.s/m")),
+        ("kw1", v("parameter", "fixed", "N/m")),
+        ("mw2", v("parameter", "fixed", "kg")),
+    ] {
+        let got = find(name);
+        assert_eq!((got.1, got.2, got.3), want, "{name}");
+    }
+    assert!(check.variables.iter().all(|v| v.0 != "zr3"));
+    // A refused call says why through the logger.
+    let said = check.refused.messages.join("\n");
+    assert!(
+        check.refused.status.is_some(),
+        "the refused calls returned OK"
+    );
+    assert!(
+        said.contains("fmi2SetReal: `bounce` is calculated by the FMU"),
+        "{said}"
+    );
+    assert!(
+        said.contains("fmi2SerializedFMUstateSize is not supported"),
+        "{said}"
+    );
+}
+
+/// Without the library the command says in one line what to build; with HALFCAR_FMI_LIB
+/// pointing nowhere, that it points nowhere.
+#[test]
+fn fmu_without_its_library_says_what_to_build() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // A copy of the binary in a folder without the library.
+    let bin = dir.path().join("halfcar");
+    std::fs::copy(halfcar_bin(), &bin).expect("copy the binary");
+    let out = Command::new(&bin)
+        .args(["fmu", "--vehicle", "8x8", "-o"])
+        .arg(dir.path().join("a.fmu"))
+        .env_remove("HALFCAR_FMI_LIB")
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("libhalfcar_fmi_runtime.so is missing: run `cargo build --release -p halfcar-fmi-runtime`"),
+        "{err}"
+    );
+    assert!(!dir.path().join("a.fmu").exists());
+    let out = Command::new(halfcar_bin())
+        .args(["fmu", "-o"])
+        .arg(dir.path().join("a.fmu"))
+        .env("HALFCAR_FMI_LIB", dir.path().join("nothing.so"))
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("nothing.so: no such file"), "{err}");
+}
+
+/// `--help` says what the FMU holds, its variables and how to get the library.
+#[test]
+fn fmu_help_teaches() {
+    let help = halfcar_ok(&["fmu", "--help"]);
+    for needle in [
+        "Model Exchange and Co-Simulation",
+        "zr1..zrN",
+        "bounce_accel",
+        "cargo build --release -p halfcar-fmi-runtime",
+        "halfcar fmu --vehicle 8x8 -o apc.fmu",
+        "--dt <S>",
+        "--axles",
+    ] {
+        assert!(help.contains(needle), "no {needle:?} in\n{help}");
+    }
+    assert!(halfcar_ok(&["--help"]).contains("fmu"));
+}
+
+/// The same vehicle gives the same bytes (no time stamps), a different one other bytes.
+#[test]
+fn fmu_is_reproducible() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = |n: &str| dir.path().join(n).to_str().expect("UTF-8").to_string();
+    for name in ["a.fmu", "b.fmu"] {
+        halfcar_ok(&["fmu", "--vehicle", "6x6", "-o", &path(name)]);
+    }
+    halfcar_ok(&["fmu", "--axles=2.38,0,-2.3", "-o", &path("c.fmu")]);
+    let read = |n: &str| std::fs::read(path(n)).expect("written");
+    assert_eq!(read("a.fmu"), read("b.fmu"));
+    assert_ne!(read("a.fmu"), read("c.fmu"));
+    assert_eq!(&read("a.fmu")[..4], b"PK\x03\x04");
+    let _ = halfcar(&["fmu", "--help"]);
+}
