@@ -8,7 +8,7 @@
 //!
 //! ```
 //! // The exported functions are plain Rust functions too.
-//! let version = unsafe { std::ffi::CStr::from_ptr(halfcar_fmi_runtime::fmi2GetVersion()) };
+//! let version = unsafe { std::ffi::CStr::from_ptr(halfcar_fmi_runtime::fmi2::fmi2GetVersion()) };
 //! assert_eq!(version.to_str().unwrap(), "2.0");
 //! ```
 

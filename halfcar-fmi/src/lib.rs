@@ -53,6 +53,7 @@ pub use error::FmiError;
 /// - `export_fmu!(Type, loader)`: any [`halfcar_core::Model`], built by `loader`, a
 ///   [`resources::Loader`] (e.g. [`resources::load_runtime`]).
 ///
+/// The functions are also a module `fmi2` at the invocation site, for calling them from Rust.
 /// The library then goes into an FMU made with [`Fmu`] under the identifier that is its file
 /// name without `lib` and `.so`. In the user's `Cargo.toml`:
 /// `[lib] crate-type = ["cdylib"]` and dependencies `halfcar-core` and `halfcar-fmi`.
@@ -73,7 +74,12 @@ macro_rules! export_fmu {
         ));
     };
     ($model:ty, $loader:expr) => {
-        const _: () = {
+        /// The FMI 2.0 functions of this library (exported under their C names; callable from
+        /// Rust too, as an importer calls them).
+        #[allow(non_snake_case)]
+        pub mod fmi2 {
+            #[allow(unused_imports)]
+            use super::*;
             use ::core::ffi::c_char;
             use $crate::ffi::*;
             use $crate::glue;
@@ -634,6 +640,6 @@ macro_rules! export_fmu {
                     )
                 }
             }
-        };
+        }
     };
 }

@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::support::{halfcar, halfcar_bin, halfcar_ok, workspace_root};
+use crate::support::{halfcar_bin, halfcar_ok, workspace_root};
 
 /// The Python with FMPy 0.3.32 in it.
 pub fn fmpy_python() -> PathBuf {
@@ -24,6 +24,36 @@ pub fn fmpy_python() -> PathBuf {
          does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
     );
     venv
+}
+
+/// The runtime FMI library of this build: cargo builds it for this test (a dev-dependency)
+/// beside the test binary, in `target/<profile>/deps/`.
+fn runtime_library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test path");
+    let lib = exe.with_file_name("libhalfcar_fmi_runtime.so");
+    assert!(
+        lib.exists(),
+        "{} missing: cargo builds it for the tests",
+        lib.display()
+    );
+    lib
+}
+
+/// `halfcar fmu args...` with this build's library; must succeed.
+#[track_caller]
+fn fmu_ok(args: &[&str]) {
+    let out = Command::new(halfcar_bin())
+        .arg("fmu")
+        .args(args)
+        .env("HALFCAR_FMI_LIB", runtime_library())
+        .current_dir(workspace_root())
+        .output()
+        .expect("halfcar runs");
+    assert!(
+        out.status.success(),
+        "fmu {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// What `halfcar-fmi/tests/fmpy_check.py` reports about an FMU.
@@ -288,12 +318,11 @@ fn fmu_is_reproducible() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = |n: &str| dir.path().join(n).to_str().expect("UTF-8").to_string();
     for name in ["a.fmu", "b.fmu"] {
-        halfcar_ok(&["fmu", "--vehicle", "6x6", "-o", &path(name)]);
+        fmu_ok(&["--vehicle", "6x6", "-o", &path(name)]);
     }
-    halfcar_ok(&["fmu", "--axles=2.38,0,-2.3", "-o", &path("c.fmu")]);
+    fmu_ok(&["--axles=2.38,0,-2.3", "-o", &path("c.fmu")]);
     let read = |n: &str| std::fs::read(path(n)).expect("written");
     assert_eq!(read("a.fmu"), read("b.fmu"));
     assert_ne!(read("a.fmu"), read("c.fmu"));
     assert_eq!(&read("a.fmu")[..4], b"PK\x03\x04");
-    let _ = halfcar(&["fmu", "--help"]);
 }

@@ -1,0 +1,115 @@
+//! The `export_fmu!` 8x8 through FMPy: packed with `halfcar_fmi::Fmu` around this crate's own
+//! `libhalfcar_fmi_8x8.so`, it validates, and both interfaces give core's run of the same
+//! generated model over the paper's step at 40 km/h (Co-Simulation within 1e-9 m, Model
+//! Exchange within 1e-6 m).
+//!
+//! FMPy runs in the Python that `HALFCAR_FMPY_PYTHON` names, else in `target/fmpy-venv`
+//! (which `.ci/run` makes); without either this test fails and says what to run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use halfcar_core::road::Step;
+use halfcar_core::{Model, SimOptions, record};
+use halfcar_fmi::Fmu;
+use halfcar_fmi_8x8::Apc8x8;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn python() -> PathBuf {
+    if let Some(p) = std::env::var_os("HALFCAR_FMPY_PYTHON") {
+        return PathBuf::from(p);
+    }
+    let venv = workspace().join("target/fmpy-venv/bin/python");
+    assert!(
+        venv.exists(),
+        "FMPy is needed for this test and was not found: run `python3 -m venv target/fmpy-venv && \
+         target/fmpy-venv/bin/pip install fmpy==0.3.32` in the workspace root (what .ci/run \
+         does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
+    );
+    venv
+}
+
+/// This crate's cdylib as cargo built it for this test: beside the test binary, in
+/// `target/<profile>/deps/` (`cargo test` does not copy it up to `target/<profile>/`, where an
+/// older `cargo build` may have left another).
+fn library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test path");
+    let lib = exe.with_file_name("libhalfcar_fmi_8x8.so");
+    assert!(
+        lib.exists(),
+        "{} missing: cargo builds it with this test",
+        lib.display()
+    );
+    lib
+}
+
+#[derive(serde::Deserialize)]
+struct Check {
+    validation: Vec<String>,
+    names: Vec<String>,
+    cs: Vec<Vec<f64>>,
+    me: Vec<Vec<f64>>,
+    rollback: f64,
+}
+
+#[test]
+fn exported_8x8_through_fmpy_is_cores_run() {
+    let car = Apc8x8::paper();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let fmu_path = dir.path().join("apc8x8.fmu");
+    let lib = std::fs::read(library()).expect("read the library");
+    let fmu = Fmu::new("Apc8x8", &car, 1e-3, "halfcar_fmi_8x8", lib);
+    let mut bytes = Vec::new();
+    fmu.write(&mut bytes).expect("zip");
+    std::fs::write(&fmu_path, bytes).expect("write the FMU");
+
+    let v = 40.0 / 3.6;
+    let l = car.positions();
+    let taus: Vec<String> = l
+        .iter()
+        .map(|li| format!("{:e}", (l[0] - li) / v))
+        .collect();
+    let out = Command::new(python())
+        .arg(workspace().join("halfcar-fmi/tests/fmpy_check.py"))
+        .arg(&fmu_path)
+        .arg(taus.join(","))
+        .args(["10", "1"])
+        .output()
+        .expect("python runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let check: Check = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert!(check.validation.is_empty(), "{:?}", check.validation);
+    assert_eq!(check.rollback, 0.0);
+
+    let run = record(
+        &car,
+        &Step::new(0.1, v).unwrap(),
+        &SimOptions {
+            speed: v,
+            ..Default::default()
+        },
+    )
+    .expect("core runs");
+    for (rows, tol, what) in [
+        (&check.cs, 1e-9, "Co-Simulation"),
+        (&check.me, 1e-6, "Model Exchange"),
+    ] {
+        assert_eq!(rows.len(), 10_001, "{what}");
+        for name in ["bounce", "pitch", "zw1", "zw4", "defl2", "defl3"] {
+            let want = run.column(name).expect("column");
+            let k = 1 + check.names.iter().position(|n| n == name).expect("name");
+            let worst = rows
+                .iter()
+                .map(|r| (r[k] - want[(r[0] / 1e-3).round() as usize]).abs())
+                .fold(0.0, f64::max);
+            assert!(worst <= tol, "{what} {name}: {worst:e}");
+        }
+    }
+}
