@@ -165,7 +165,8 @@ fn instantiation_refuses_what_does_not_fit() {
     assert!(instantiate(fmi2Type::fmi2CoSimulation, other, uri.as_ptr(), &silent).is_null());
     let said = logged();
     for needle in [
-        "fmuGUID {00000000-0000-0000-0000-000000000000}: the resources are for",
+        "fmi2Error logStatusError: fmi2Instantiate: fmuGUID {00000000-0000-0000-0000-000000000000}: the resources are for",
+        "fmi2Instantiate: resources (none): the runtime FMU needs its resources folder",
         "the runtime FMU needs its resources folder: fmuResourceLocation was null",
         "resources /nonexistent/halfcar/resources/vehicle.toml: cannot read",
     ] {

@@ -171,7 +171,12 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             on: loggingOn != fmi2False,
         };
         let fail = |e: FmiError| {
-            logger.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {e}"));
+            // The resources' errors do not name the function; the others do.
+            let text = match e {
+                FmiError::Resources { .. } => format!("fmi2Instantiate: {e}"),
+                _ => e.to_string(),
+            };
+            logger.log(fmi2Status::fmi2Error, &text);
         };
         // `fmi2Type` is a C enum: read it as the integer it is, since an importer could
         // pass a value that is no variant.

@@ -254,18 +254,19 @@ impl<M: Model> Instance<M> {
             vr,
             kind: "Real",
         })?;
-        let n = self.model.axles();
         let x = self.x.as_ref();
         let needs_rate = matches!(var, Var::Derivative(_) | Var::BounceAccel | Var::PitchAccel);
-        let mut rate = self.scratch[0].clone();
-        if needs_rate {
+        let rate = needs_rate.then(|| {
+            let mut rate = self.model.zero_state();
             self.model.derivative(&self.x, &self.zr, &mut rate);
-        }
-        // The derived outputs are core's own definitions (those of `halfcar simulate`).
+            rate
+        });
+        // The derived outputs are core's own definitions (those of `halfcar simulate`); the
+        // rate is only read for the derivatives and accelerations.
         let sample = Sample {
             t: self.time,
             state: x,
-            rate: rate.as_ref(),
+            rate: rate.as_ref().map_or(x, |r| r.as_ref()),
             road: self.zr.as_ref(),
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),
@@ -273,14 +274,11 @@ impl<M: Model> Instance<M> {
         Ok(match var {
             Var::Road(i) => self.zr.as_ref()[i],
             Var::State(k) => x[k],
-            Var::Derivative(k) => rate.as_ref()[k],
+            Var::Derivative(k) => sample.rate[k],
             Var::Deflection(i) => sample.deflection(i),
             Var::TyreForce(i) => sample.tyre_force(i),
             Var::BounceAccel => sample.bounce_accel(),
-            Var::PitchAccel => {
-                debug_assert_eq!(rate.as_ref().len(), states(n));
-                sample.pitch_accel()
-            }
+            Var::PitchAccel => sample.pitch_accel(),
             Var::Param(p) => p.get(&self.model.params()),
         })
     }

@@ -64,6 +64,8 @@ pub use error::FmiError;
 ///     pub struct Apc8x8 { axles: [2.38, 0.79, -0.79, -2.38] }
 /// }
 /// halfcar_fmi::export_fmu!(Apc8x8);
+/// # fn main() {} // items at module level, as in a crate root (the macro's `fmi2` module
+/// #              // sees the model type through `super::*`)
 /// ```
 #[macro_export]
 macro_rules! export_fmu {
