@@ -9,22 +9,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::support::{halfcar_bin, halfcar_ok, workspace_root};
+#[path = "../../../halfcar-fmi/tests/fmpy/python.rs"]
+mod fmpy;
 
-/// The Python with FMPy 0.3.32 in it.
-pub fn fmpy_python() -> PathBuf {
-    if let Some(p) = std::env::var_os("HALFCAR_FMPY_PYTHON") {
-        return PathBuf::from(p);
-    }
-    let venv = workspace_root().join("target/fmpy-venv/bin/python");
-    assert!(
-        venv.exists(),
-        "FMPy is needed for this test and was not found: run `python3 -m venv target/fmpy-venv && \
-         target/fmpy-venv/bin/pip install fmpy==0.3.32` in the workspace root (what .ci/run \
-         does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
-    );
-    venv
-}
+use crate::support::{halfcar_bin, halfcar_ok, workspace_root};
 
 /// The runtime FMI library of this build: cargo builds it for this test (a dev-dependency)
 /// beside the test binary, in `target/<profile>/deps/`.
@@ -56,45 +44,30 @@ fn fmu_ok(args: &[&str]) {
     );
 }
 
-/// What `halfcar-fmi/tests/fmpy_check.py` reports about an FMU.
+/// What `halfcar-fmi/tests/fmpy/check.py` reports about an FMU.
 #[derive(serde::Deserialize)]
-pub struct Check {
-    pub fmpy: String,
-    pub validation: Vec<String>,
-    pub names: Vec<String>,
-    pub variables: Vec<(String, String, String, Option<String>)>,
-    pub cs: Vec<Vec<f64>>,
-    pub me: Vec<Vec<f64>>,
-    pub rollback: f64,
-    pub refused: Refused,
+struct Check {
+    fmpy: String,
+    validation: Vec<String>,
+    names: Vec<String>,
+    variables: Vec<(String, String, String, Option<String>)>,
+    cs: Vec<Vec<f64>>,
+    me: Vec<Vec<f64>>,
+    rollback: f64,
+    refused: Refused,
 }
 
 /// What the FMU said to calls it must refuse.
 #[derive(serde::Deserialize)]
-pub struct Refused {
-    pub status: Option<String>,
-    pub messages: Vec<String>,
+struct Refused {
+    status: Option<String>,
+    messages: Vec<String>,
 }
 
-/// Runs the FMPy script on `fmu` for wheels `taus` s behind the front one (the step met by the
-/// front wheel at 1 s, 10 s of run).
-pub fn fmpy_check(fmu: &Path, taus: &[f64]) -> Check {
-    let script = workspace_root().join("halfcar-fmi/tests/fmpy_check.py");
-    let taus: Vec<String> = taus.iter().map(|t| format!("{t:e}")).collect();
-    let out = Command::new(fmpy_python())
-        .arg(&script)
-        .arg(fmu)
-        .arg(taus.join(","))
-        .args(["10", "1"])
-        .output()
-        .expect("python runs");
-    assert!(
-        out.status.success(),
-        "{}: {}",
-        script.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("the script prints one JSON object")
+/// Runs the FMPy script on `fmu` for wheels `taus` s behind the front one.
+fn fmpy_check(fmu: &Path, taus: &[f64]) -> Check {
+    let json = fmpy::fmpy_check(&workspace_root(), fmu, taus);
+    serde_json::from_slice(&json).expect("the script prints one JSON object")
 }
 
 /// The largest difference of column `name` between `rows` (from FMPy, time first) and the CSV

@@ -7,7 +7,9 @@
 //! (which `.ci/run` makes); without either this test fails and says what to run.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+#[path = "../../tests/fmpy/python.rs"]
+mod fmpy;
 
 use halfcar_core::road::Step;
 use halfcar_core::{Model, SimOptions, record};
@@ -16,20 +18,6 @@ use halfcar_fmi_8x8::Apc8x8;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn python() -> PathBuf {
-    if let Some(p) = std::env::var_os("HALFCAR_FMPY_PYTHON") {
-        return PathBuf::from(p);
-    }
-    let venv = workspace().join("target/fmpy-venv/bin/python");
-    assert!(
-        venv.exists(),
-        "FMPy is needed for this test and was not found: run `python3 -m venv target/fmpy-venv && \
-         target/fmpy-venv/bin/pip install fmpy==0.3.32` in the workspace root (what .ci/run \
-         does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
-    );
-    venv
 }
 
 /// This crate's cdylib as cargo built it for this test: beside the test binary, in
@@ -68,23 +56,9 @@ fn exported_8x8_through_fmpy_is_cores_run() {
 
     let v = 40.0 / 3.6;
     let l = car.positions();
-    let taus: Vec<String> = l
-        .iter()
-        .map(|li| format!("{:e}", (l[0] - li) / v))
-        .collect();
-    let out = Command::new(python())
-        .arg(workspace().join("halfcar-fmi/tests/fmpy_check.py"))
-        .arg(&fmu_path)
-        .arg(taus.join(","))
-        .args(["10", "1"])
-        .output()
-        .expect("python runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let check: Check = serde_json::from_slice(&out.stdout).expect("JSON");
+    let taus: Vec<f64> = l.iter().map(|li| (l[0] - li) / v).collect();
+    let json = fmpy::fmpy_check(&workspace(), &fmu_path, &taus);
+    let check: Check = serde_json::from_slice(&json).expect("JSON");
     assert!(check.validation.is_empty(), "{:?}", check.validation);
     assert_eq!(check.rollback, 0.0);
 

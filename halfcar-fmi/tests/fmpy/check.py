@@ -1,6 +1,6 @@
 """Runs an FMU of a halfcar vehicle through FMPy (a real importer), for the Rust tests.
 
-    python fmpy_check.py FMU TAUS T_END STEP_T
+    python check.py FMU TAUS T_END STEP_T
 
 TAUS: the wheels' delays behind the front wheel, s, comma-separated; the road is the paper's
 step fed as inputs, zr_i(t) = 0.1 m for t >= STEP_T + tau_i. Prints one JSON object:
