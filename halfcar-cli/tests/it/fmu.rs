@@ -50,12 +50,15 @@ struct Check {
     fmpy: String,
     validation: Vec<String>,
     names: Vec<String>,
-    variables: Vec<(String, String, String, Option<String>)>,
+    variables: Vec<Variable>,
     cs: Vec<Vec<f64>>,
     me: Vec<Vec<f64>>,
     rollback: f64,
     refused: Refused,
 }
+
+/// A model variable as FMPy read it: name, causality, variability, unit, start.
+type Variable = (String, String, String, Option<String>, Option<String>);
 
 /// What the FMU said to calls it must refuse.
 #[derive(serde::Deserialize)]
@@ -110,13 +113,7 @@ fn largest_difference(rows: &[Vec<f64>], names: &[String], csv: &str, name: &str
 fn fmu_through_fmpy_is_simulate() {
     let dir = tempfile::tempdir().expect("temp dir");
     let fmu = dir.path().join("8x8.fmu");
-    halfcar_ok(&[
-        "fmu",
-        "--vehicle",
-        "8x8",
-        "-o",
-        fmu.to_str().expect("UTF-8"),
-    ]);
+    fmu_ok(&["--vehicle", "8x8", "-o", fmu.to_str().expect("UTF-8")]);
     let csv = halfcar_ok(&["simulate", "--vehicle", "8x8", "--speed", "40"]);
     let v = 40.0 / 3.6;
     let taus: Vec<f64> = [2.38, 0.79, -0.79, -2.38]
@@ -175,13 +172,7 @@ fn fmu_through_fmpy_is_simulate() {
 fn fmu_variables_are_the_contract() {
     let dir = tempfile::tempdir().expect("temp dir");
     let fmu = dir.path().join("4x4.fmu");
-    halfcar_ok(&[
-        "fmu",
-        "--vehicle",
-        "4x4",
-        "-o",
-        fmu.to_str().expect("UTF-8"),
-    ]);
+    fmu_ok(&["--vehicle", "4x4", "-o", fmu.to_str().expect("UTF-8")]);
     let check = fmpy_check(&fmu, &[0.0, 4.76 / (40.0 / 3.6)]);
     assert!(
         check.validation.is_empty(),
@@ -215,7 +206,13 @@ fn fmu_variables_are_the_contract() {
         ("mw2", v("parameter", "fixed", "kg")),
     ] {
         let got = find(name);
+        let exact = matches!(got.1.as_str(), "parameter" | "input");
         assert_eq!((got.1, got.2, got.3), want, "{name}");
+        assert_eq!(
+            got.4.is_some(),
+            exact,
+            "{name}: a start value only where initial is exact"
+        );
     }
     assert!(check.variables.iter().all(|v| v.0 != "zr3"));
     // A refused call says why through the logger.
@@ -232,6 +229,46 @@ fn fmu_variables_are_the_contract() {
         said.contains("fmi2SerializedFMUstateSize is not supported"),
         "{said}"
     );
+}
+
+/// A vehicle file's values are the FMU's parameter start values (and its resources, which the
+/// instance runs: the response is `simulate`'s for the same file).
+#[test]
+fn fmu_of_a_vehicle_file_carries_its_values() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let toml = dir.path().join("heavy.toml");
+    std::fs::write(
+        &toml,
+        "name = \"heavy 4x4\"\naxles = [2.0, -2.5]\nmb = 14000\niy = 60000\nkb = [210000, 230000]\ncb = 31000\nkw = 1300000\nmw = [200, 210]\n",
+    )
+    .expect("write the vehicle");
+    let toml = toml.to_str().expect("UTF-8");
+    let fmu = dir.path().join("heavy.fmu");
+    fmu_ok(&["--vehicle", toml, "-o", fmu.to_str().expect("UTF-8")]);
+    let v = 40.0 / 3.6;
+    let check = fmpy_check(&fmu, &[0.0, 4.5 / v]);
+    assert!(check.validation.is_empty(), "{:?}", check.validation);
+    let start = |name: &str| -> f64 {
+        let var = check
+            .variables
+            .iter()
+            .find(|x| x.0 == name)
+            .expect("variable");
+        var.4
+            .as_deref()
+            .expect("a start value")
+            .parse()
+            .expect("a number")
+    };
+    assert_eq!(
+        ["mb", "iy", "kb1", "kb2", "cb2", "kw1", "mw1", "mw2"].map(start),
+        [14e3, 6e4, 2.1e5, 2.3e5, 3.1e4, 1.3e6, 200.0, 210.0]
+    );
+    let csv = halfcar_ok(&["simulate", "--vehicle", toml, "--speed", "40"]);
+    for name in ["bounce", "pitch", "zw2"] {
+        let (cs, _) = largest_difference(&check.cs, &check.names, &csv, name);
+        assert!(cs <= 1e-9, "Co-Simulation {name}: {cs:e}");
+    }
 }
 
 /// Without the library the command says in one line what to build; with HALFCAR_FMI_LIB

@@ -140,7 +140,7 @@ print(json.dumps({
     "fmpy": fmpy.__version__,
     "validation": validate_fmu(fmu_path),
     "names": names,
-    "variables": [(v.name, v.causality, v.variability, v.unit) for v in md.modelVariables],
+    "variables": [(v.name, v.causality, v.variability, v.unit, v.start) for v in md.modelVariables],
     "cs": cs_rows,
     "me": model_exchange(),
     "rollback": rollback,
