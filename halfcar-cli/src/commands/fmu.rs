@@ -47,12 +47,15 @@ pub const IDENTIFIER: &str = "halfcar";
 /// could not be written.
 #[derive(Clone, Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
+// The FMU always carries the runtime model (the same equations as the generated presets):
+// `--model`, which chooses between the two, has nothing to choose here.
+#[command(mut_arg("model", |a| a.hide(true)))]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// The FMU to write, e.g. apc.fmu (replaced atomically; `-`: stdout).
-    /// Needed; checked in `run` rather than by clap, whose refusal names the flag on a second
-    /// line that the CLI's one-line errors would drop.
+    /// The FMU to write, e.g. apc.fmu (needed; replaced atomically; `-`: stdout).
+    // Optional to clap, needed by `run`: clap's refusal names the flag on a second line, which
+    // the CLI's one-line errors drop.
     #[arg(long, short, value_name = "NAME.fmu")]
     pub output: Option<PathBuf>,
     /// Largest Co-Simulation substep in s (RK4; must be below the model's RK4 stability limit).

@@ -319,6 +319,8 @@ fn fmu_help_teaches() {
     ] {
         assert!(help.contains(needle), "no {needle:?} in\n{help}");
     }
+    // The FMU runs the runtime model whatever --model says: the flag is not offered.
+    assert!(!help.contains("--model"), "{help}");
     assert!(halfcar_ok(&["--help"]).contains("fmu"));
 }
 
