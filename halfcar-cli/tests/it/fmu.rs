@@ -54,6 +54,7 @@ struct Check {
     cs: Vec<Vec<f64>>,
     me: Vec<Vec<f64>>,
     rollback: f64,
+    missing_symbols: Vec<String>,
     refused: Refused,
 }
 
@@ -164,6 +165,11 @@ fn fmu_through_fmpy_is_simulate() {
     assert_eq!(
         check.rollback, 0.0,
         "fmi2SetFMUstate and the same step again"
+    );
+    assert!(
+        check.missing_symbols.is_empty(),
+        "not exported: {:?}",
+        check.missing_symbols
     );
 }
 

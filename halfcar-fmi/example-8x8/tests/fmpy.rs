@@ -41,6 +41,7 @@ struct Check {
     cs: Vec<Vec<f64>>,
     me: Vec<Vec<f64>>,
     rollback: f64,
+    missing_symbols: Vec<String>,
 }
 
 #[test]
@@ -61,6 +62,11 @@ fn exported_8x8_through_fmpy_is_cores_run() {
     let check: Check = serde_json::from_slice(&json).expect("JSON");
     assert!(check.validation.is_empty(), "{:?}", check.validation);
     assert_eq!(check.rollback, 0.0);
+    assert!(
+        check.missing_symbols.is_empty(),
+        "not exported: {:?}",
+        check.missing_symbols
+    );
 
     let run = record(
         &car,

@@ -7,7 +7,8 @@ step fed as inputs, zr_i(t) = 0.1 m for t >= STEP_T + tau_i. Prints one JSON obj
 validation (fmpy.validation.validate_fmu's problems), cs and me (the response on the 1 ms grid
 from Co-Simulation, communication points on the grid and on the wheel times, and from Model
 Exchange, CVode at rtol 1e-10), rollback (the largest difference after fmi2SetFMUstate and
-the same step again), refused (what the logger said to a call the FMU must refuse). The Rust
+the same step again), refused (what the logger said to a call the FMU must refuse),
+missing_symbols (functions of FMPy's fmi2FunctionTypes.h the library lacks). The Rust
 test compares the responses with halfcar's own; this script judges nothing itself.
 """
 import ctypes
@@ -135,6 +136,19 @@ def refused():
     return {"status": status, "messages": messages}
 
 
+def missing_symbols():
+    """Every function of the FMI 2.0 header that FMPy ships (fmi2FunctionTypes.h declares one
+    `fmi2<Name>TYPE` per function) that the FMU's library does not export."""
+    import os
+    import re
+    header = os.path.join(os.path.dirname(fmpy.__file__), "c-code", "fmi2FunctionTypes.h")
+    names = sorted(set(re.findall(r"\b(fmi2\w+)TYPE\b", open(header).read())))
+    lib = ctypes.CDLL(os.path.join(extract(fmu_path), "binaries", "linux64",
+                                   md.coSimulation.modelIdentifier + ".so"))
+    assert len(names) == 44, names  # the FMI 2.0 function set
+    return [n for n in names if not hasattr(lib, n)]
+
+
 cs_rows, rollback = cosim()
 print(json.dumps({
     "fmpy": fmpy.__version__,
@@ -144,5 +158,6 @@ print(json.dumps({
     "cs": cs_rows,
     "me": model_exchange(),
     "rollback": rollback,
+    "missing_symbols": missing_symbols(),
     "refused": refused(),
 }))
