@@ -44,6 +44,7 @@ enum Command {
     Modes(commands::modes::Args),
     Frf(commands::frf::Args),
     Optimise(commands::optimise::Args),
+    Fmu(commands::fmu::Args),
 }
 
 /// Runs the command line `args` (the first item is the program name).
@@ -87,6 +88,7 @@ where
         Command::Modes(args) => commands::modes::run(args),
         Command::Frf(args) => commands::frf::run(args),
         Command::Optimise(args) => commands::optimise::run(args),
+        Command::Fmu(args) => commands::fmu::run(args),
     }
 }
 
