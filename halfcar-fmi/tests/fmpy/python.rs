@@ -1,16 +1,56 @@
 //! FMPy for the FMU tests (included by `#[path]` into the CLI's tests and the 8x8 crate's):
 //! the Python that has it, and `check.py` run on an FMU.
 //!
-//! FMPy runs in the Python that `HALFCAR_FMPY_PYTHON` names, else in `target/fmpy-venv`
-//! (which `.ci/run` makes). Without either the tests fail, saying what to run: a test that
-//! passed without its importer would claim what it did not check.
+//! FMPy runs in the Python that `HALFCAR_FMPY_PYTHON` names, else in `target/fmpy-venv`, which
+//! the first test that needs it creates (`python3 -m venv`, then `pip install fmpy==0.3.32`;
+//! `.ci/run` makes it beforehand). Where that cannot be done (no python3, no network) the tests
+//! fail, saying what to run: a test that passed without its importer would claim what it did
+//! not check.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::OnceLock;
 
 /// What to run to get FMPy, for the messages.
 const SETUP: &str =
     "python3 -m venv target/fmpy-venv && target/fmpy-venv/bin/pip install fmpy==0.3.32";
+
+/// Whether `python` runs and imports fmpy.
+fn has_fmpy(python: &Path) -> bool {
+    Command::new(python)
+        .args(["-c", "import fmpy"])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// Makes the virtual environment `venv` with FMPy in it: built beside it and renamed into
+/// place, so that an interrupted install leaves no half-made `venv` behind and two test
+/// binaries racing end with one.
+fn make_venv(venv: &Path) -> Result<(), String> {
+    let staging = venv.with_file_name(format!("fmpy-venv.tmp-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&staging);
+    let run = |cmd: &mut Command| -> Result<(), String> {
+        let out = cmd.output().map_err(|e| format!("{cmd:?}: {e}"))?;
+        if out.status.success() {
+            Ok(())
+        } else {
+            Err(format!("{cmd:?}: {}", String::from_utf8_lossy(&out.stderr)))
+        }
+    };
+    let made = run(Command::new("python3").arg("-m").arg("venv").arg(&staging)).and_then(|()| {
+        run(Command::new(staging.join("bin/python"))
+            .args(["-m", "pip", "install", "--quiet", "fmpy==0.3.32"]))
+    });
+    if let Err(e) = made {
+        let _ = std::fs::remove_dir_all(&staging);
+        return Err(e);
+    }
+    if std::fs::rename(&staging, venv).is_err() {
+        // Another test binary made it first: use that one.
+        let _ = std::fs::remove_dir_all(&staging);
+    }
+    Ok(())
+}
 
 /// The Python with FMPy in it, for the workspace at `root`.
 pub fn fmpy_python(root: &Path) -> PathBuf {
@@ -23,13 +63,27 @@ pub fn fmpy_python(root: &Path) -> PathBuf {
         );
         return p;
     }
-    let venv = root.join("target/fmpy-venv/bin/python");
-    assert!(
-        venv.exists(),
-        "FMPy is needed for this test and was not found: run `{SETUP}` in the workspace root \
-         (what .ci/run does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
-    );
-    venv
+    let venv = root.join("target/fmpy-venv");
+    let python = venv.join("bin/python");
+    static READY: OnceLock<Result<(), String>> = OnceLock::new();
+    let ready = READY.get_or_init(|| {
+        if has_fmpy(&python) {
+            return Ok(());
+        }
+        let _ = std::fs::remove_dir_all(&venv); // a venv without fmpy: made again
+        make_venv(&venv).and_then(|()| {
+            has_fmpy(&python)
+                .then_some(())
+                .ok_or_else(|| "fmpy does not import after installing it".to_string())
+        })
+    });
+    if let Err(e) = ready {
+        panic!(
+            "FMPy is needed for this test and could not be installed ({e}): run `{SETUP}` in the \
+             workspace root (what .ci/run does), or set HALFCAR_FMPY_PYTHON to a python that has fmpy"
+        );
+    }
+    python
 }
 
 /// Runs `check.py` on `fmu` for wheels `taus` s behind the front one (the 0.1 m step met by
