@@ -233,7 +233,8 @@ fn toml_message(e: &toml::de::Error, text: &str) -> String {
 #[derive(Clone, Debug, clap::Args)]
 pub struct VehicleArgs {
     /// Vehicle: a Table 1 preset (4x4: axles at 2.38, -2.38 m; 6x6: 2.38, 0, -2.38 m;
-    /// 8x8: 2.38, 0.79, -0.79, -2.38 m) or a TOML vehicle file (see vehicles/8x8.toml).
+    /// 8x8: 2.38, 0.79, -0.79, -2.38 m) or a TOML vehicle file (see vehicles/8x8.toml)
+    /// [default: 8x8, when --axles is not given either].
     #[arg(long, value_name = "PRESET|FILE.toml")]
     pub vehicle: Option<String>,
     /// Axle positions in m from the centre of gravity, front positive, front to rear, with

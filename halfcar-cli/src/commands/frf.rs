@@ -29,12 +29,15 @@ use crate::vehicle::VehicleArgs;
 ///
 /// Examples:
 ///   halfcar frf --vehicle 8x8 --speed 40 > frf.csv
-///   halfcar frf --vehicle 6x6 --speed 60 --plot bode.svg
-///   halfcar frf --vehicle 4x4 --f-min 0.5 --f-max 5 --points 200 --format json
+///   halfcar frf --vehicle 6x6 --speed 60 --plot bode.svg > bode.csv
+///   halfcar frf --vehicle 4x4 --f-min 0.5 --f-max 5 --points 200 --format json > frf-4x4.json
 ///
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 a file could not be written.
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Frequency response from the road to the hull, suspensions and tyres at one speed"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
@@ -53,7 +56,7 @@ pub struct Args {
     /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout). A regular file is replaced
+    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
     /// atomically and keeps its permissions; a device or FIFO is written in place.
     #[arg(long, short, value_name = "FILE")]
     pub output: Option<PathBuf>,

@@ -13,6 +13,42 @@ use std::path::Path;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, emit, write_file};
 
+/// What `--road` accepts, one text for every command that takes a road (`simulate`, `ride`),
+/// so that each kind is described once, with its shape, where it starts and its parameters
+/// (the parser is `halfcar_core::road::RoadSpec`; its defaults are the ones written here).
+pub const ROAD_HELP: &str = "\
+Road, as KIND or KIND:key=value,... (m, s). The front wheel is at x = 0 at t = 0 and x counts \
+its travel; wheel i meets every feature (l_1 - l_i)/v later. An obstacle starts at x= (m) or at \
+the point the front wheel reaches at t= (s: x = v·t, so a feature met at t = 1 s is met then at \
+any speed); the default is t=1. Before its start the road is flat at 0.
+  step[:h=M]
+    a jump from 0 to h at the start, flat after (default h = 0.1 m: the paper's step)
+  ramp[:h=M,length=M]
+    a straight rise from 0 to h over length, flat at h after (defaults 0.1 m, 1 m)
+  bump[:h=M,length=M]
+    a half-sine h·sin(π s/length) over s = 0..length from the start, 0 after (defaults 0.1 m, \
+0.5 m; h < 0 is a dip); also spelt half-sine
+  cosine[:h=M,length=M]
+    a haversine h/2·(1 - cos(2π s/length)) over s = 0..length, zero slope at both ends \
+(defaults 0.1 m, 0.5 m)
+  pothole[:depth=M,length=M,edge=M]
+    a pit depth deep and length long, walls sloping over edge each, linear between its corners \
+(defaults 0.1 m, 0.5 m, 0 m: vertical walls)
+  iso8608:CLASS|gd=M3|rms=M[,w=W,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M]
+    an ISO 8608 random road from x = 0, of PSD Gd(n) = Gd(0.1)·(n/0.1)^-w on nmin..nmax \
+cycle/m (defaults w = 2, 0.011..10), Gd(0.1) from a class A..H (16e-6·4^k m³ for the k-th), \
+gd=, or rms= (the RMS height over the band); a sum of harmonics with random phases (seed, \
+default 1) sampled every dx (0.02 m), linear between samples, faded in from 0 over lead (10 m), \
+length long (2000 m) and held after
+  csv:PATH
+    a measured profile: x_m,z_m rows, x increasing (x as above), linear between points, flat at \
+the first height before them and at the last after; t= and x= do not apply
+Examples: step, step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1, \
+pothole:depth=0.08,length=0.6, iso8608:C, iso8608:rms=0.02,seed=3, csv:profile.csv";
+
+/// The one-line help of `--road` (`-h`); `--help` shows [`ROAD_HELP`].
+pub const ROAD_SHORT_HELP: &str = "Road: step, ramp, bump, cosine, pothole, iso8608:..., csv:PATH (--help: shapes, parameters, defaults)";
+
 /// The state a run starts from, as a flag (`--initial`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum InitialArg {

@@ -32,7 +32,10 @@ use crate::vehicle::VehicleArgs;
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 an eigensolver failed or a file
 /// could not be written.
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Modal analysis: natural frequencies, damping ratios and mode shapes"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,

@@ -50,15 +50,18 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 the constraints cannot be met
 /// (the report is still written), a QP failed, or a file could not be written.
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Optimise the per-axle damping for the least peak bounce, pitch or acceleration"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", value_parser = speed_kmh, allow_hyphen_values = true, conflicts_with = "speeds")]
     pub speed: Option<f64>,
-    /// Several speeds in km/h, comma-separated: the objective is the worst case over them.
-    /// Default: 40.
+    /// Several speeds in km/h, comma-separated: the objective is the worst case over them
+    /// [default: 40, or --speed].
     #[arg(long, value_name = "KM/H,..")]
     pub speeds: Option<String>,
     /// What to minimise: bounce, pitch, accel, or weighted peaks like bounce=1,pitch=10 (the
@@ -82,7 +85,8 @@ pub struct Args {
     )]
     pub c_max: f64,
     /// Tie axles: one label per axle, front to rear; axles with the same label share one value,
-    /// label 0 keeps the vehicle's damping (e.g. 1,1,2,2: front pair and rear pair).
+    /// label 0 keeps the vehicle's damping (e.g. 1,1,2,2: front pair and rear pair) [default:
+    /// every axle its own damper].
     #[arg(long, value_name = "L,L,..", conflicts_with = "symmetric")]
     pub groups: Option<String>,
     /// Tie each axle to its mirror image about the centre of gravity (l_j = -l_i), nothing else.

@@ -28,7 +28,10 @@ use crate::paper::{self, Settings, sweep};
 /// Example:
 ///   halfcar paper --out paper-output
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Reproduce the paper (CNMAC 2017): nine cases, Figures 1-6, its claims, a speed sweep"
+)]
 pub struct Args {
     /// Output folder.
     #[arg(long, short, value_name = "DIR", default_value = "paper-output")]

@@ -37,14 +37,15 @@ use crate::vehicle::VehicleArgs;
 ///   halfcar ride --vehicle 4x4 --road iso8608:D --speed 40 --seat 1.2 --out ride-4x4
 ///   halfcar ride --road pothole:depth=0.08,length=0.6,t=1 --speed 30 --format json
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Road: iso8608:A..H (ISO 8608 class), iso8608:gd=M3,w=W or iso8608:rms=M (random roads,
-    /// with optional seed=, length=, dx=, nmin=, nmax=, lead=), or an obstacle: step, ramp,
-    /// bump, cosine, pothole, csv:PATH (see `halfcar simulate --help`).
-    #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road)]
+    #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
+        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_hyphen_values = true)]

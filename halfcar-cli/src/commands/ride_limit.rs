@@ -30,10 +30,13 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// DIR/report.md (or .json) and the plot to DIR/ride-limit.svg.
 ///
 /// Examples:
-///   halfcar ride-limit --vehicle 8x8 --roughness 0.5,1,2,3
-///   halfcar ride-limit --vehicle 4x4 --roughness 1,2 --seat 1.5 --format json
+///   halfcar ride-limit --vehicle 8x8 --roughness 5,8,12
+///   halfcar ride-limit --vehicle 4x4 --roughness 5,8 --seat 1.5 --format json > limits-4x4.json
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Ride-limited speed per terrain roughness (absorbed power at the seat reaching 6 W)"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,

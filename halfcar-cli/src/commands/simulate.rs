@@ -28,22 +28,23 @@ use crate::vehicle::VehicleArgs;
 /// Examples:
 ///   halfcar simulate --vehicle 8x8 --speed 40 > run.csv
 ///   halfcar simulate --vehicle 4x4 --speed 10 --format summary
-///   halfcar simulate --axles=2.4,0.8,-0.8,-2.4 --road bump:h=0.08,length=1.5,t=1 --plot run.svg
+///   halfcar simulate --axles=2.4,-2.4 --road bump:h=0.08,length=1.5 --plot run.svg > run.csv
 ///
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file, a road); 1 the run failed (the
 /// state stopped being finite, dopri5 could not meet its tolerance, a file could not be written).
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
-    /// Road, as a kind with optional parameters: step (the paper's 0.1 m step met by the front
-    /// wheel at t = 1 s), step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1.
-    /// Positions: x= in m of front-wheel travel, or t= in s.
-    #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road)]
+    #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road,
+        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
     /// End time in s.
     #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
@@ -70,7 +71,7 @@ pub struct Args {
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout). A regular file is replaced
+    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
     /// atomically and keeps its permissions; a device or FIFO is written in place.
     #[arg(long, short, value_name = "FILE")]
     pub output: Option<PathBuf>,

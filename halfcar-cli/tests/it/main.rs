@@ -10,6 +10,7 @@ mod errors_macro;
 mod errors_numeric;
 mod errors_toml;
 mod errors_validity;
+mod examples;
 mod fuzz;
 mod initial;
 mod interrupt;

@@ -241,3 +241,92 @@ pub fn not_warnings(stderr: &[u8]) -> String {
         .map(|l| format!("{l}\n"))
         .collect()
 }
+
+/// The `halfcar ...` command lines of the README's `sh` blocks, as written (a trailing `# ...`
+/// comment removed).
+pub fn readme_examples() -> Vec<String> {
+    let text = std::fs::read_to_string(workspace_root().join("README.md")).expect("README.md");
+    let mut lines = Vec::new();
+    let mut in_sh = false;
+    for line in text.lines() {
+        let t = line.trim();
+        if t.starts_with("```") {
+            in_sh = !in_sh && t == "```sh";
+            continue;
+        }
+        if in_sh && t.starts_with("halfcar ") {
+            lines.push(strip_comment(t));
+        }
+    }
+    lines
+}
+
+/// The example lines (`  halfcar ...` after `Examples:` or `Example:`) of `halfcar command
+/// --help`.
+pub fn help_examples(command: &str) -> Vec<String> {
+    let help = halfcar_ok(&[command, "--help"]);
+    let mut lines = Vec::new();
+    let mut in_examples = false;
+    for line in help.lines() {
+        if line.starts_with("Examples:") || line.starts_with("Example:") {
+            in_examples = true;
+        } else if in_examples && line.trim().is_empty() {
+            in_examples = false;
+        } else if in_examples {
+            // A line of the block that is not a command is an example wrapped by the help's
+            // width: it would not run as typed.
+            assert!(
+                line.trim_start().starts_with("halfcar "),
+                "`halfcar {command} --help`: an example is wrapped at `{line}`"
+            );
+            lines.push(strip_comment(line.trim()));
+        }
+    }
+    lines
+}
+
+fn strip_comment(line: &str) -> String {
+    line.split(" #").next().unwrap_or(line).trim().to_string()
+}
+
+/// What an example wrote: its outcome and the folder it ran in (removed when dropped).
+pub struct ExampleRun {
+    /// The command line, as written.
+    pub line: String,
+    /// Exit code, stdout and stderr.
+    pub outcome: Outcome,
+    /// Where it ran: a copy of the inputs at the repository root (`vehicles/`), so that every
+    /// relative path means what it means there, while the files it writes land here and not in
+    /// the checkout.
+    pub dir: tempfile::TempDir,
+}
+
+/// Runs an example line through `sh -c` exactly as written, with this build's `halfcar` first
+/// on `PATH`, in a folder laid out like the repository root (see [`ExampleRun::dir`]).
+pub fn run_example(line: &str) -> ExampleRun {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let vehicles = workspace_root().join("vehicles");
+    std::fs::create_dir(dir.path().join("vehicles")).expect("vehicles/");
+    for entry in std::fs::read_dir(&vehicles).expect("vehicles/ is readable") {
+        let entry = entry.expect("entry");
+        std::fs::copy(
+            entry.path(),
+            dir.path().join("vehicles").join(entry.file_name()),
+        )
+        .expect("copy a vehicle file");
+    }
+    let bin_dir = halfcar_bin().parent().expect("the binary sits in a folder");
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    let mut paths = vec![bin_dir.to_path_buf()];
+    paths.extend(std::env::split_paths(&path));
+    let mut cmd = Command::new("sh");
+    cmd.arg("-c")
+        .arg(line)
+        .env("PATH", std::env::join_paths(paths).expect("PATH"));
+    let outcome = run_command(cmd, dir.path(), Duration::from_secs(120));
+    ExampleRun {
+        line: line.to_string(),
+        outcome,
+        dir,
+    }
+}
