@@ -157,11 +157,9 @@ fn compute<M: Model>(model: &M, options: &FrfOptions) -> CliResult<Computed> {
 fn write_csv(w: &mut dyn Write, frf: &Frf) -> io::Result<()> {
     let mut out = csv::Writer::from_writer(w);
     out.write_record(frf.header()).map_err(csv_io)?;
-    for mut row in frf.rows() {
-        for v in &mut row {
-            *v += 0.0; // -0.0 reads as a sign where there is none
-        }
-        out.serialize(&row[..]).map_err(csv_io)?;
+    let mut buf = String::new();
+    for row in frf.rows() {
+        crate::output::csv_numbers(&mut out, &row, &mut buf).map_err(csv_io)?;
     }
     out.flush()
 }

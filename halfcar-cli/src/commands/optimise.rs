@@ -307,7 +307,8 @@ fn check_memory(s: &Settings, axles: usize) -> CliResult {
         samples * per_sample as f64,
         &format!(
             "optimise keeps every sample's response and sensitivities in memory: {} samples x {per_sample} values (quantities {quantities}, x{} with their derivatives, x{} speeds, x{evaluations} evaluations held at once)",
-            Num(samples),
+            // A count, written whole (it is an integer however large).
+            format_args!("{samples:.0}"),
             1 + axles,
             s.speeds.len()
         ),

@@ -366,7 +366,7 @@ fn markdown(r: &RideReport) -> String {
             .unwrap_or_default()
     };
     let pred = |f: &dyn Fn(&halfcar_modal::RandomRms) -> f64| {
-        fd.map(|p| format!("{:.4e}", f(&p.rms)))
+        fd.map(|p| Num::sig(f(&p.rms), 5).to_string())
             .unwrap_or_else(|| "-".into())
     };
     let _ = writeln!(s, "## Ride\n");
@@ -486,7 +486,7 @@ fn markdown(r: &RideReport) -> String {
             .map(|p| {
                 (
                     format!("{:.4}", p.rms.tyre_load_ratio[i]),
-                    format!("{:.4e}", p.rms.deflection[i]),
+                    Num::sig(p.rms.deflection[i], 5).to_string(),
                 )
             })
             .unwrap_or(("-".into(), "-".into()));
@@ -496,14 +496,14 @@ fn markdown(r: &RideReport) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {:.0} | {:.4} | {pl} | {:.4} | {:.4} | {lift} | {:.4e} | {pd} | {:.4e} |",
+            "| {} | {:.0} | {:.4} | {pl} | {:.4} | {:.4} | {lift} | {} | {pd} | {} |",
             a.axle,
             a.static_load,
             a.load_ratio_rms,
             a.load_ratio_peak,
             a.min_load_ratio,
-            a.deflection_rms,
-            a.deflection_peak
+            Num::sig(a.deflection_rms, 5),
+            Num::sig(a.deflection_peak, 5)
         );
     }
     s
@@ -577,7 +577,7 @@ fn write_plots(
     crate::output::write_atomic(&dir.join("ride.csv"), |w| {
         writeln!(w, "t,accel_seat,accel_seat_wk")?;
         for ((t, a), aw) in rec.t.iter().zip(&rec.accel_seat).zip(&weighted) {
-            writeln!(w, "{t},{a},{aw}")?;
+            writeln!(w, "{},{},{}", Num(*t), Num(*a + 0.0), Num(*aw + 0.0))?;
         }
         Ok(())
     })

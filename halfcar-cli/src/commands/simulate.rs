@@ -315,6 +315,8 @@ fn run_model<M: Model>(
 struct CsvRows<'w> {
     out: csv::Writer<&'w mut dyn Write>,
     row: Vec<f64>,
+    /// Scratch space for one number's text.
+    buf: String,
     names: Vec<String>,
     error: Option<io::Error>,
     /// A value that is not finite (an output beyond f64 where the state is not): the run
@@ -330,6 +332,7 @@ impl<'w> CsvRows<'w> {
         Ok(CsvRows {
             out,
             row: vec![0.0; names.len()],
+            buf: String::new(),
             names,
             error: None,
             non_finite: None,
@@ -364,7 +367,7 @@ impl Observer for CsvRows<'_> {
             });
             return;
         }
-        if let Err(e) = self.out.serialize(&self.row[..]) {
+        if let Err(e) = crate::output::csv_numbers(&mut self.out, &self.row, &mut self.buf) {
             self.error = Some(match e.into_kind() {
                 csv::ErrorKind::Io(io) => io,
                 other => io::Error::other(format!("{other:?}")),
@@ -378,6 +381,12 @@ impl Observer for CsvRows<'_> {
     }
 }
 
+/// A summary value: six significant digits, written as every number is (see [`Num`]).
+fn sig(v: f64) -> String {
+    // + 0.0: -0.0 reads as a sign where there is none.
+    Num::sig(v + 0.0, 6).to_string()
+}
+
 fn summary(header: &str, m: &Metrics) -> String {
     let mut s = format!("{header} ({} samples)\n", m.samples);
     s.push_str(&format!(
@@ -386,16 +395,15 @@ fn summary(header: &str, m: &Metrics) -> String {
     ));
     for c in &m.channels {
         s.push_str(&format!(
-            "{:<14} {:<8} {:>13.6e} {:>9.4} {:>13.6e} {:>9.4} {:>13.6e} {:>13.6e}\n",
-            // + 0.0: -0.0 reads as a sign where there is none.
+            "{:<14} {:<8} {:>13} {:>9.4} {:>13} {:>9.4} {:>13} {:>13}\n",
             c.name,
             c.unit,
-            c.max + 0.0,
+            sig(c.max),
             c.t_max,
-            c.min + 0.0,
+            sig(c.min),
             c.t_min,
-            c.rms,
-            c.last + 0.0
+            sig(c.rms),
+            sig(c.last)
         ));
     }
     s

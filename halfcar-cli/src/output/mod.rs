@@ -25,6 +25,33 @@ pub use dir::{MARKER, OutDir};
 pub use file::{Target, write_atomic};
 pub use paths::check_apart;
 
+/// Writes one CSV record of numbers, each as [`halfcar_core::error::Num`] writes every number
+/// (plain decimals from 1e-3 to 1e6, exponent form outside, always the shortest text that reads
+/// back as the same `f64`, and never `-0`); `buf` is scratch space kept between rows, so that a
+/// long run formats without allocating.
+///
+/// ```
+/// let mut out = csv::Writer::from_writer(Vec::new());
+/// let mut buf = String::new();
+/// halfcar_cli::output::csv_numbers(&mut out, &[0.1, 2.5e-4, -0.0, 125000.0], &mut buf).unwrap();
+/// let text = String::from_utf8(out.into_inner().unwrap()).unwrap();
+/// assert_eq!(text, "0.1,2.5e-4,0,125000\n");
+/// ```
+pub fn csv_numbers<W: Write>(
+    out: &mut csv::Writer<W>,
+    row: &[f64],
+    buf: &mut String,
+) -> csv::Result<()> {
+    use std::fmt::Write as _;
+    for v in row {
+        buf.clear();
+        // + 0.0: -0.0 reads as a sign where there is none.
+        let _ = write!(buf, "{}", halfcar_core::error::Num(*v + 0.0));
+        out.write_field(buf.as_bytes())?;
+    }
+    out.write_record(None::<&[u8]>)
+}
+
 /// Writes `bytes` to `path` (see [`write_atomic`]).
 pub fn write_file(path: &Path, bytes: &[u8]) -> CliResult {
     write_atomic(path, |w| w.write_all(bytes))

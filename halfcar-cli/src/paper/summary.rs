@@ -3,6 +3,8 @@
 
 use std::fmt::Write;
 
+use halfcar_core::error::Num;
+
 use serde_json::{Value, json};
 
 use super::Reproduction;
@@ -75,13 +77,13 @@ pub fn sweep_csv(r: &Reproduction) -> String {
         for p in &series.points {
             let _ = writeln!(
                 s,
-                "{},{},{:e},{:e},{},{:e}",
+                "{},{},{},{},{},{}",
                 series.vehicle,
-                p.speed_kmh,
-                p.max_bounce,
-                p.max_abs_pitch,
-                p.t_max_abs_pitch,
-                p.wheelbase_delay
+                Num(p.speed_kmh),
+                Num(p.max_bounce),
+                Num(p.max_abs_pitch),
+                Num(p.t_max_abs_pitch),
+                Num(p.wheelbase_delay)
             );
         }
     }
@@ -101,8 +103,8 @@ pub fn case_cells(c: &CaseRun) -> Vec<String> {
         format!("{:.5}", m.max_abs_pitch),
         format!("{:.3}", m.t_max_abs_pitch),
         format!("{:.3}", m.max_bounce_accel),
-        format!("{:.1e}", c.rk4_exact_bounce),
-        format!("{:.1e}", c.rk4_exact_pitch),
+        Num::sig(c.rk4_exact_bounce, 2).to_string(),
+        Num::sig(c.rk4_exact_pitch, 2).to_string(),
     ]
 }
 

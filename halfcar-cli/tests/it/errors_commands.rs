@@ -312,7 +312,7 @@ const CASES: &[Case] = &[
         "ride: random road too long",
         &["ride", "--length", "1e7"],
         2,
-        "halfcar: --length 10000000 m: road length = 10000000: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
+        "halfcar: --length 1e7 m: road length = 1e7: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
     ),
     case(
         "ride-kept-too-many",

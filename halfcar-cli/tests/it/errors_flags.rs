@@ -86,7 +86,7 @@ const CASES: &[Case] = &[
         "more than 1e10 steps (t-end / dt)",
         &["simulate", "--t-end", "1e6", "--dt", "1e-6"],
         2,
-        "halfcar: --dt = 1e-6: allowed range is t-end / dt <= 1e10 steps, i.e. dt >= 0.0001 s for t-end = 1000000 s",
+        "halfcar: --dt = 1e-6: allowed range is t-end / dt <= 1e10 steps, i.e. dt >= 1e-4 s for t-end = 1e6 s",
     ),
     case(
         "t-end-zero",
@@ -123,7 +123,7 @@ const CASES: &[Case] = &[
         "`--method exact` on a road that is not piecewise linear",
         &["simulate", "--road", "bump", "--method", "exact"],
         2,
-        "halfcar: --method exact needs a piecewise-linear road (step, ramp, sampled); road `bump(h=0.1 m, length=0.5 m, x=11.11111111111111 m)` is not: use rk4 or dopri5",
+        "halfcar: --method exact needs a piecewise-linear road (step, ramp, sampled); road `bump(h=0.1 m, length=0.5 m, x=11.1 m)` is not: use rk4 or dopri5",
     ),
     case(
         "rtol-negative",

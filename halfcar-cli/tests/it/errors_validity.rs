@@ -24,7 +24,7 @@ const CASES: &[Case] = &[
         files: &[],
         shown: "",
         code: 2,
-        message: "halfcar: --axles: wheelbase 1e-9 m gives a pitch stiffness 1.96e-22 of the model's stiffest (below 1e-10 its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about 0.00071 m or more for these parameters",
+        message: "halfcar: --axles: wheelbase 1e-9 m gives a pitch stiffness 1.96e-22 of the model's stiffest (below 1e-10 its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about 7.1e-4 m or more for these parameters",
     },
     Case {
         id: "rtol-too-large",
@@ -42,7 +42,7 @@ const CASES: &[Case] = &[
         files: &[],
         shown: "",
         code: 2,
-        message: "halfcar: invalid value '1e10' for '--atol <ATOL>': 10000000000: allowed is > 0 and <= 0.1 (see --help)",
+        message: "halfcar: invalid value '1e10' for '--atol <ATOL>': 1e10: allowed is > 0 and <= 0.1 (see --help)",
     },
     Case {
         id: "iso-band-above-nyquist",
@@ -51,7 +51,7 @@ const CASES: &[Case] = &[
         files: &[],
         shown: "",
         code: 2,
-        message: "halfcar: --road: road nmax = 10: allowed range is <= 1/(2 dx) = 0.0005 cycle/m, the shortest wavelength that samples dx = 1000 m apart can hold (lower dx to 0.05 m or less, or nmax)",
+        message: "halfcar: --road: road nmax = 10: allowed range is <= 1/(2 dx) = 5e-4 cycle/m, the shortest wavelength that samples dx = 1000 m apart can hold (lower dx to 0.05 m or less, or nmax)",
     },
     Case {
         id: "iso-band-longer-than-road",

@@ -17,6 +17,7 @@ mod interrupt;
 mod interrupts;
 mod memory;
 mod modes;
+mod numbers;
 mod optimise;
 mod output_dirs;
 mod output_files;

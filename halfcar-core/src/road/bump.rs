@@ -1,4 +1,5 @@
 use super::{Road, RoadError, finite, positive};
+use crate::error::Num;
 
 /// A half-sine bump of `height` m and `length` m starting at `x0` m: `h sin(π (x - x0) / L)`.
 ///
@@ -35,7 +36,9 @@ impl Road for HalfSineBump {
     fn name(&self) -> String {
         format!(
             "bump(h={} m, length={} m, x={} m)",
-            self.height, self.length, self.at[0]
+            Num(self.height),
+            Num(self.length),
+            Num::sig(self.at[0], 3)
         )
     }
     fn breakpoints(&self) -> &[f64] {

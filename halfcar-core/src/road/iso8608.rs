@@ -3,6 +3,8 @@
 //! of harmonics (random phases, amplitudes from the PSD) and sampled on a fine grid, linear between
 //! samples (so every integrator, `exact` included, can run on it).
 
+use crate::error::Num;
+
 use core::f64::consts::PI;
 
 use nalgebra::Complex;
@@ -384,8 +386,11 @@ impl Road for Iso8608Road {
             .map(|c| format!("class {c:?}, "))
             .unwrap_or_default();
         format!(
-            "iso8608({class}Gd(n0)={:e} m^3, w={}, {} m, seed {})",
-            self.psd.gd_n0, self.psd.w, self.options.length, self.options.seed
+            "iso8608({class}Gd(n0)={} m^3, w={}, {} m, seed {})",
+            Num::sig(self.psd.gd_n0, 4),
+            Num(self.psd.w),
+            Num(self.options.length),
+            self.options.seed
         )
     }
     fn breakpoints(&self) -> &[f64] {

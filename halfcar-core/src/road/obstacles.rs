@@ -1,6 +1,8 @@
 //! Discrete obstacles: a cosine bump (smooth at both ends) and a pothole (a pit with sloped or
 //! vertical walls).
 
+use crate::error::Num;
+
 use core::f64::consts::PI;
 
 use super::{Road, RoadError, finite, positive};
@@ -42,7 +44,9 @@ impl Road for CosineBump {
     fn name(&self) -> String {
         format!(
             "cosine(h={} m, length={} m, x={} m)",
-            self.height, self.length, self.at[0]
+            Num(self.height),
+            Num(self.length),
+            Num::sig(self.at[0], 3)
         )
     }
     fn breakpoints(&self) -> &[f64] {
@@ -119,7 +123,10 @@ impl Road for Pothole {
     fn name(&self) -> String {
         format!(
             "pothole(depth={} m, length={} m, edge={} m, x={} m)",
-            self.depth, self.length, self.edge, self.at[0]
+            Num(self.depth),
+            Num(self.length),
+            Num(self.edge),
+            Num::sig(self.at[0], 3)
         )
     }
     fn breakpoints(&self) -> &[f64] {

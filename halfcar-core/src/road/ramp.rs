@@ -1,4 +1,5 @@
 use super::{Road, RoadError, finite, positive};
+use crate::error::Num;
 
 /// A ramp rising (or falling) by `height` m over `length` m from `x0` m, flat after.
 ///
@@ -35,7 +36,9 @@ impl Road for Ramp {
     fn name(&self) -> String {
         format!(
             "ramp(h={} m, length={} m, x={} m)",
-            self.height, self.length, self.at[0]
+            Num(self.height),
+            Num(self.length),
+            Num::sig(self.at[0], 3)
         )
     }
     fn breakpoints(&self) -> &[f64] {

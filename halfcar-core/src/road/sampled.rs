@@ -1,4 +1,5 @@
 use super::{Road, RoadError};
+use crate::error::Num;
 
 /// A measured profile: heights at strictly increasing positions, linear between them, held flat
 /// at the first height before the first point and at the last height after the last.
@@ -65,8 +66,8 @@ impl Road for Sampled {
         format!(
             "sampled({} points, x={}..{} m)",
             self.x.len(),
-            self.x[0],
-            self.x[self.x.len() - 1]
+            Num::sig(self.x[0], 4),
+            Num::sig(self.x[self.x.len() - 1], 4)
         )
     }
     fn breakpoints(&self) -> &[f64] {

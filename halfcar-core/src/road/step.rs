@@ -1,4 +1,5 @@
 use super::{Road, RoadError, finite};
+use crate::error::Num;
 
 /// A step of height `h` (m) at `x0` (m): the paper's bump, eq. 5.
 ///
@@ -27,7 +28,11 @@ impl Step {
 
 impl Road for Step {
     fn name(&self) -> String {
-        format!("step(h={} m, x={} m)", self.height, self.at[0])
+        format!(
+            "step(h={} m, x={} m)",
+            Num(self.height),
+            Num::sig(self.at[0], 3)
+        )
     }
     fn breakpoints(&self) -> &[f64] {
         &self.at
