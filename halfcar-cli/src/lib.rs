@@ -124,7 +124,14 @@ mod tests {
             (
                 "ride-limit",
                 &[
-                    "--limit", "--w", "--nmin", "--nmax", "--vmin", "--vmax", "--step",
+                    "--limit",
+                    "--w",
+                    "--nmin",
+                    "--nmax",
+                    "--vmin",
+                    "--vmax",
+                    "--step",
+                    "--baseline",
                 ],
             ),
             ("paper", &["--dt", "--sweep-max", "--sweep-step"]),

@@ -6,6 +6,7 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use halfcar_core::error::Num;
 use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
 use halfcar_core::{Model, kmh, with_vehicle};
@@ -21,17 +22,22 @@ use crate::vehicle::{VehicleArgs, parse_list};
 
 /// The ride-limited speed per terrain roughness: the speed at which the absorbed power at the
 /// seat (Pradko-Lee/Lins vertical weighting) reaches the limit, 6 W by default, on a random road
-/// whose profile has the given RMS height.
+/// whose profile has the given RMS roughness.
 ///
-/// The terrain PSD is Gd(n) = Gd(n0)·(n/n0)^-w (ISO 8608 form, n0 = 0.1 cycle/m) on the band
-/// nmin..nmax, scaled so that the RMS height over the band is the roughness. Absorbed power comes
-/// from the frequency-domain random response at each speed of the sweep (vmin to vmax every
-/// step km/h), the crossing refined by bisection. With --out DIR the report goes to
-/// DIR/report.md (or .json) and the plot to DIR/ride-limit.svg.
+/// Roughness is measured as the field measures it (US Army ride tests, NRMM): the RMS elevation
+/// of the profile after its trend, a centred moving average over --baseline m (default 10), is
+/// removed, so that swells the vehicle follows do not count as roughness; --measure band takes
+/// the RMS over every wavelength of the band instead. The terrain PSD is
+/// Gd(n) = Gd(n0)·(n/n0)^-w (ISO 8608 form, n0 = 0.1 cycle/m) on the band nmin..nmax, scaled so
+/// that its roughness is the one given. Absorbed power comes from the frequency-domain random
+/// response at each speed of the sweep (vmin to vmax every step km/h), the crossing refined by
+/// bisection. With --out DIR the report goes to DIR/report.md (or .json) and the plot to
+/// DIR/ride-limit.svg.
 ///
 /// Examples:
-///   halfcar ride-limit --vehicle 8x8 --roughness 5,8,12
-///   halfcar ride-limit --vehicle 4x4 --roughness 5,8 --seat 1.5 --format json > limits-4x4.json
+///   halfcar ride-limit --vehicle 8x8 --roughness 1,2,3,5
+///   halfcar ride-limit --vehicle 4x4 --roughness 2,3 --seat 1.5 --format json > limits-4x4.json
+///   halfcar ride-limit --vehicle 8x8 --measure band --roughness 5,8,12
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
@@ -40,14 +46,22 @@ use crate::vehicle::{VehicleArgs, parse_list};
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Terrain RMS roughness values, cm, comma-separated (each > 0).
+    /// Terrain RMS roughness values, cm, comma-separated (each > 0), as --measure defines them.
     #[arg(
         long,
         value_name = "CM,CM,..",
-        default_value = "0.5,1,2,3",
+        default_value = "1,2,3,5",
         allow_hyphen_values = true
     )]
     pub roughness: String,
+    /// What the roughness measures: detrended (RMS elevation after removing the moving average
+    /// over --baseline, the field's definition) or band (RMS over every wavelength of
+    /// nmin..nmax, the ISO 8608 profile's own RMS).
+    #[arg(long, value_parser = crate::error::OneOf::<Measure>::new(), default_value = "detrended")]
+    pub measure: Measure,
+    /// Detrending baseline of --measure detrended, m: the length of the moving average removed.
+    #[arg(long, value_name = "M", default_value_t = halfcar_core::road::DETREND_BASELINE, value_parser = positive, allow_hyphen_values = true)]
+    pub baseline: f64,
     /// Seat position, m ahead of the centre of gravity.
     #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
     pub seat: f64,
@@ -84,6 +98,16 @@ pub struct Args {
     pub force: bool,
 }
 
+/// How `--roughness` is measured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Measure {
+    /// RMS elevation after removing a centred moving average over the baseline.
+    Detrended,
+    /// RMS elevation over the whole band.
+    Band,
+}
+
 fn positive(text: &str) -> Result<f64, String> {
     super::finite_positive(text, "a finite number > 0")
 }
@@ -91,8 +115,10 @@ fn positive(text: &str) -> Result<f64, String> {
 /// One roughness and its ride-limited speed.
 #[derive(Clone, Debug, Serialize)]
 pub struct Limit {
-    /// RMS roughness, cm.
+    /// RMS roughness, cm, as the report's `measure` defines it.
     pub roughness_cm: f64,
+    /// The same terrain's RMS height over the whole band, cm.
+    pub band_rms_cm: f64,
     /// Gd(n0) of the terrain PSD, m³.
     pub gd_n0: f64,
     /// The ISO 8608 class whose range holds Gd(n0), if any.
@@ -115,7 +141,11 @@ pub struct LimitReport {
     pub seat: f64,
     /// Limit, W.
     pub limit_w: f64,
-    /// Terrain waviness and band, cycle/m.
+    /// What the roughness measures: `detrended` or `band`.
+    pub measure: Measure,
+    /// The detrending baseline, m (`None` for `band`).
+    pub baseline_m: Option<f64>,
+    /// Terrain waviness.
     pub w: f64,
     /// Band, cycle/m.
     pub band: (f64, f64),
@@ -123,8 +153,8 @@ pub struct LimitReport {
     pub limits: Vec<Limit>,
     /// Sweep speeds, km/h.
     pub sweep_kmh: Vec<f64>,
-    /// Absorbed power at the seat per m² of roughness variance at each sweep speed, W/m²
-    /// (absorbed power scales with the roughness squared).
+    /// Absorbed power at the seat per m² of the terrain's band variance (`band_rms_cm` squared,
+    /// in m²) at each sweep speed, W/m² (absorbed power scales with the roughness squared).
     pub power_per_m2: Vec<f64>,
 }
 
@@ -212,9 +242,14 @@ fn sweep<M: Model>(
     for &v in &speeds {
         power_per_m2.push(power(v).map_err(modal)?);
     }
+    // The unit PSD has a band RMS of 1 m; `per_m` is its roughness as measured, m.
+    let per_m = match args.measure {
+        Measure::Band => 1.0,
+        Measure::Detrended => unit.detrended_rms(args.baseline),
+    };
     let mut limits = Vec::new();
     for &cm in roughness {
-        let s2 = (cm / 100.0).powi(2);
+        let s2 = (cm / 100.0 / per_m).powi(2);
         let found =
             ride_limited_speed(|v| power(v).map(|p| p * s2), &speeds, args.limit).map_err(modal)?;
         let mut again: Vec<(f64, f64)> = Vec::new();
@@ -236,6 +271,7 @@ fn sweep<M: Model>(
         let psd = RoadPsd { gd_n0: gd, ..*unit };
         limits.push(Limit {
             roughness_cm: cm,
+            band_rms_cm: 100.0 * s2.sqrt(),
             gd_n0: gd,
             iso_class: psd.nearest_class().map(|c| format!("{c:?}")),
             below_sweep: found == Some(speeds[0]),
@@ -247,6 +283,8 @@ fn sweep<M: Model>(
         vehicle: label.to_string(),
         seat: args.seat,
         limit_w: args.limit,
+        measure: args.measure,
+        baseline_m: (args.measure == Measure::Detrended).then_some(args.baseline),
         w: unit.w,
         band: (unit.n_min, unit.n_max),
         limits,
@@ -255,37 +293,56 @@ fn sweep<M: Model>(
     })
 }
 
+/// What the roughness column means, in words, for the report.
+fn measure_words(r: &LimitReport) -> String {
+    match r.baseline_m {
+        Some(l) => format!(
+            "RMS elevation after removing a centred moving average over {} m (the field's detrended roughness, as in US Army / NRMM ride-limited speed curves)",
+            Num(l)
+        ),
+        None => format!(
+            "RMS elevation over every wavelength of {}..{} cycle/m (no detrending)",
+            Num(r.band.0),
+            Num(r.band.1)
+        ),
+    }
+}
+
 fn markdown(r: &LimitReport) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
         "# Ride-limited speed: {} (absorbed power {} W at the seat, {} m ahead of the CG)\n",
-        r.vehicle, r.limit_w, r.seat
+        r.vehicle,
+        Num(r.limit_w),
+        Num(r.seat)
+    );
+    let _ = writeln!(s, "Roughness: {}.\n", measure_words(r));
+    let _ = writeln!(
+        s,
+        "Terrain: Gd(n) = Gd(n0)·(n/0.1)^-{} on {}..{} cycle/m, scaled to each roughness. Sweep {}..{} km/h.\n",
+        Num(r.w),
+        Num(r.band.0),
+        Num(r.band.1),
+        Num(r.sweep_kmh[0]),
+        Num(r.sweep_kmh[r.sweep_kmh.len() - 1])
     );
     let _ = writeln!(
         s,
-        "Terrain: Gd(n) = Gd(n0)·(n/0.1)^-{} on {}..{} cycle/m, scaled to each RMS roughness. Sweep {}..{} km/h.\n",
-        r.w,
-        r.band.0,
-        r.band.1,
-        r.sweep_kmh[0],
-        r.sweep_kmh[r.sweep_kmh.len() - 1]
-    );
-    let _ = writeln!(
-        s,
-        "| roughness RMS (cm) | Gd(n0) (1e-6 m³) | ISO 8608 class | ride-limited speed (km/h) |\n|---:|---:|---|---:|"
+        "| roughness RMS (cm) | band RMS (cm) | Gd(n0) (1e-6 m³) | ISO 8608 class | ride-limited speed (km/h) |\n|---:|---:|---:|---|---:|"
     );
     let top = r.sweep_kmh[r.sweep_kmh.len() - 1];
     for l in &r.limits {
         let speed = match (l.speed_kmh, l.below_sweep) {
-            (Some(_), true) => format!("<= {}", r.sweep_kmh[0]),
+            (Some(_), true) => format!("<= {}", Num(r.sweep_kmh[0])),
             (Some(v), false) => format!("{v:.1}"),
-            (None, _) => format!("> {top} (not ride-limited)"),
+            (None, _) => format!("> {} (not ride-limited)", Num(top)),
         };
         let _ = writeln!(
             s,
-            "| {} | {:.1} | {} | {speed} |",
-            l.roughness_cm,
+            "| {} | {} | {:.1} | {} | {speed} |",
+            Num(l.roughness_cm),
+            Num::sig(l.band_rms_cm, 3),
             l.gd_n0 * 1e6,
             l.iso_class.as_deref().unwrap_or("outside A..H")
         );
@@ -294,20 +351,27 @@ fn markdown(r: &LimitReport) -> String {
         let runs: Vec<String> = l
             .below_limit_again
             .iter()
-            .map(|(a, b)| format!("{a}..{b} km/h"))
+            .map(|(a, b)| format!("{}..{} km/h", Num(*a), Num(*b)))
             .collect();
         let _ = writeln!(
             s,
             "\nAt {} cm the absorbed power falls below {} W again at {} (wheelbase filtering): the limit is first reached at the speed in the table.",
-            l.roughness_cm,
-            r.limit_w,
+            Num(l.roughness_cm),
+            Num(r.limit_w),
             runs.join(", ")
         );
     }
+    let other = match r.measure {
+        Measure::Detrended => "--measure band takes the RMS over the whole band instead",
+        Measure::Band => {
+            "--measure detrended (the default) removes the trend first, as the field does"
+        }
+    };
     let _ = writeln!(
         s,
-        "\nRoughness is the RMS height over {}..{} cycle/m. Terrain RMS values that were detrended (long wavelengths removed) correspond to a larger --nmin.",
-        r.band.0, r.band.1
+        "\nThe band RMS is the same terrain's RMS over {}..{} cycle/m; {other}.",
+        Num(r.band.0),
+        Num(r.band.1)
     );
     s
 }
@@ -330,14 +394,14 @@ fn plot(r: &LimitReport) -> Vec<Panel> {
         "absorbed power (W)",
     );
     for l in &r.limits {
-        let s2 = (l.roughness_cm / 100.0).powi(2);
+        let s2 = (l.band_rms_cm / 100.0).powi(2);
         let p: Vec<f64> = r
             .power_per_m2
             .iter()
             .map(|p| (p * s2).min(4.0 * r.limit_w))
             .collect();
         power = power.with(Series::new(
-            format!("{} cm", l.roughness_cm),
+            format!("{} cm", Num(l.roughness_cm)),
             &r.sweep_kmh,
             &p,
         ));

@@ -27,6 +27,7 @@ mod paper;
 #[path = "../../../halfcar-core/tests/it/rel.rs"]
 mod rel;
 mod ride;
+mod ride_limit;
 mod roads;
 mod simulate;
 mod support;

@@ -11,6 +11,7 @@
 
 mod bump;
 mod csv_profile;
+mod detrend;
 mod excitation;
 mod iso8608;
 mod obstacles;
@@ -21,6 +22,7 @@ mod step;
 
 pub use bump::HalfSineBump;
 pub use csv_profile::{parse_csv, read_csv};
+pub use detrend::{DETREND_BASELINE, detrended_rms};
 pub use excitation::Excitation;
 pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
 pub use obstacles::{CosineBump, Pothole};

@@ -1,0 +1,83 @@
+//! `ride-limit` measures roughness as the field does (RMS elevation after detrending), says so,
+//! and keeps the band RMS by a flag.
+
+use crate::support::halfcar_ok;
+
+fn report(extra: &[&str]) -> serde_json::Value {
+    let args = [&["ride-limit", "--format", "json"][..], extra].concat();
+    serde_json::from_str(&halfcar_ok(&args)).expect("JSON")
+}
+
+fn first(r: &serde_json::Value, key: &str) -> f64 {
+    r["limits"][0][key].as_f64().unwrap_or(f64::NAN)
+}
+
+/// For w = 2 the detrended variance over 0..∞ is `Gd(n0) n0² π² L / 6` and the band variance
+/// `Gd(n0) n0² (1/nmin - 1/nmax)`; above nmax (10 cycle/m, 100 baselines of oscillation) the
+/// detrending gain is 1 to a fraction of a percent, so the band cuts `1/nmax` from the first.
+#[test]
+fn the_detrended_roughness_stands_for_the_band_rms_the_closed_form_gives() {
+    let r = report(&["--roughness", "3"]);
+    assert_eq!(r["measure"], "detrended");
+    assert_eq!(r["baseline_m"], 10.0);
+    let (nmin, nmax, l) = (0.011, 10.0, 10.0);
+    let pi2 = std::f64::consts::PI.powi(2);
+    let ratio = ((1.0 / nmin - 1.0 / nmax) / (pi2 * l / 6.0 - 1.0 / nmax)).sqrt();
+    let band = first(&r, "band_rms_cm");
+    assert!(
+        (band / 3.0 / ratio - 1.0).abs() < 0.01,
+        "band RMS {band} cm for 3 cm detrended; closed form {} cm",
+        3.0 * ratio
+    );
+}
+
+#[test]
+fn the_same_terrain_gives_the_same_speed_by_either_measure() {
+    let detrended = report(&["--roughness", "3"]);
+    let band = first(&detrended, "band_rms_cm");
+    let v = first(&detrended, "speed_kmh");
+    assert!(v.is_finite() && v > 1.0 && v < 150.0, "{v}");
+    let by_band = report(&["--measure", "band", "--roughness", &band.to_string()]);
+    assert_eq!(by_band["measure"], "band");
+    assert!(by_band["baseline_m"].is_null());
+    assert!(
+        (first(&by_band, "speed_kmh") - v).abs() < 0.05,
+        "{} vs {v}",
+        first(&by_band, "speed_kmh")
+    );
+    let gd = first(&detrended, "gd_n0");
+    assert!((first(&by_band, "gd_n0") / gd - 1.0).abs() < 1e-9);
+}
+
+/// A longer baseline leaves more of the terrain in the RMS, so the same number means a
+/// smoother terrain and a higher ride-limited speed.
+#[test]
+fn a_longer_baseline_means_smoother_terrain_for_the_same_roughness() {
+    let short = first(
+        &report(&["--roughness", "3", "--baseline", "5"]),
+        "speed_kmh",
+    );
+    let long = first(
+        &report(&["--roughness", "3", "--baseline", "20"]),
+        "speed_kmh",
+    );
+    assert!(short < long, "{short} km/h at 5 m, {long} km/h at 20 m");
+}
+
+#[test]
+fn the_report_and_help_say_which_roughness_was_used() {
+    let md = halfcar_ok(&["ride-limit", "--roughness", "3"]);
+    assert!(md.contains("moving average over 10 m"), "{md}");
+    let md = halfcar_ok(&["ride-limit", "--roughness", "3", "--measure", "band"]);
+    assert!(md.contains("no detrending"), "{md}");
+    let help = halfcar_ok(&["ride-limit", "--help"]);
+    for says in [
+        "--measure",
+        "--baseline",
+        "NRMM",
+        "[default: detrended]",
+        "[default: 10]",
+    ] {
+        assert!(help.contains(says), "no {says:?} in {help}");
+    }
+}
