@@ -528,11 +528,8 @@ fn write_plots(
     );
     let weighted = rec.weighted_seat();
     // PSD of the seat acceleration: the simulation's (Welch) and the prediction.
-    let mut psd_panel = Panel::new(
-        format!("Seat acceleration PSD: {title}"),
-        "f (Hz)",
-        "PSD ((m/s²)²/Hz)",
-    );
+    let mut psd_panel = Panel::new("Seat acceleration PSD", "f (Hz)", "PSD ((m/s²)²/Hz)")
+        .with_subtitle(title.clone());
     psd_panel.x_scale = Scale::Log;
     psd_panel.y_scale = Scale::Log;
     let n = rec.accel_seat.len();
@@ -559,19 +556,19 @@ fn write_plots(
         psd_panel = psd_panel.with(Series::new("random response |H|²·G", &f, &y));
     }
     draw(&[psd_panel], "psd.svg")?;
-    let step = (weighted.len() / 20_000).max(1);
-    let t: Vec<f64> = rec.t.iter().step_by(step).copied().collect();
-    let aw: Vec<f64> = weighted.iter().step_by(step).copied().collect();
     let m = &r.time_domain;
-    let mut accel = Panel::new(
-        format!(
-            "Wk-weighted seat acceleration: {title}; a_w = {:.3} m/s², {}",
-            m.seat_wk.a_w, r.verdict
-        ),
-        "t (s)",
-        "a_w(t) (m/s²)",
-    )
-    .with(Series::new("Wk-weighted", &t, &aw));
+    // Bucket minima and maxima: every peak of the record stays at a few points per pixel.
+    let mut accel = Panel::new("Wk-weighted seat acceleration", "t (s)", "a_w(t) (m/s²)")
+        .with_subtitle(format!(
+            "{title}; a_w = {} m/s², {}",
+            Num::sig(m.seat_wk.a_w, 3),
+            r.verdict
+        ))
+        .with(crate::paper::figures::decimate(
+            "Wk-weighted",
+            &rec.t,
+            &weighted,
+        ));
     accel.markers.push((m.settle, "metrics from here".into()));
     draw(&[accel], "accel.svg")?;
     crate::output::write_atomic(&dir.join("ride.csv"), |w| {

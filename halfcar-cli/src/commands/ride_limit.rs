@@ -382,24 +382,28 @@ fn plot(r: &LimitReport) -> Vec<Panel> {
         .iter()
         .filter_map(|l| l.speed_kmh.map(|v| (l.roughness_cm, v)))
         .unzip();
+    let measure = match r.baseline_m {
+        Some(l) => format!("roughness: RMS elevation detrended over {} m", Num(l)),
+        None => "roughness: RMS elevation over the whole band".to_string(),
+    };
     let limits = Panel::new(
-        format!("Ride-limited speed ({} W): {}", r.limit_w, r.vehicle),
+        format!("Ride-limited speed ({} W): {}", Num(r.limit_w), r.vehicle),
         "RMS roughness (cm)",
         "speed (km/h)",
     )
+    .with_subtitle(measure.clone())
     .with(Series::new("ride-limited speed", &x, &y));
+    // Log power: every roughness's curve whole, the limit a level line across them.
     let mut power = Panel::new(
         "Absorbed power at the seat against speed",
         "speed (km/h)",
         "absorbed power (W)",
-    );
+    )
+    .with_subtitle(measure);
+    power.y_scale = crate::plot::Scale::Log;
     for l in &r.limits {
         let s2 = (l.band_rms_cm / 100.0).powi(2);
-        let p: Vec<f64> = r
-            .power_per_m2
-            .iter()
-            .map(|p| (p * s2).min(4.0 * r.limit_w))
-            .collect();
+        let p: Vec<f64> = r.power_per_m2.iter().map(|p| p * s2).collect();
         power = power.with(Series::new(
             format!("{} cm", Num(l.roughness_cm)),
             &r.sweep_kmh,
@@ -408,7 +412,7 @@ fn plot(r: &LimitReport) -> Vec<Panel> {
     }
     let ends = [r.sweep_kmh[0], r.sweep_kmh[r.sweep_kmh.len() - 1]];
     power = power.with(Series::new(
-        format!("{} W", r.limit_w),
+        format!("{} W", Num(r.limit_w)),
         &ends,
         &[r.limit_w; 2],
     ));

@@ -13,7 +13,8 @@ use halfcar_core::{
 use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{check_apart, emit, interrupt, write_file};
-use crate::plot::{Panel, Series, svg, svg_to_png};
+use crate::paper::figures::decimate;
+use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
 
@@ -286,15 +287,15 @@ fn run_model<M: Model>(
     }
     if let (Some(path), Some(r)) = (&args.plot, &response) {
         let t = r.column("t").unwrap_or_default();
-        let panels =
-            [
-                Panel::new(format!("Bounce: {}", header()), "t (s)", "bounce Zb (m)").with(
-                    Series::new("bounce", &t, &r.column("bounce").unwrap_or_default()),
-                ),
-                Panel::new(format!("Pitch: {}", header()), "t (s)", "pitch θ (rad)").with(
-                    Series::new("pitch", &t, &r.column("pitch").unwrap_or_default()),
-                ),
-            ];
+        // The run's description is the subtitle (it is wider than any title can be); the
+        // curves keep every extreme at a few points per pixel (bucket minima and maxima).
+        let curve = |name: &str| decimate(name, &t, &r.column(name).unwrap_or_default());
+        let panels = [
+            Panel::new("Bounce against time", "t (s)", "bounce Zb (m)")
+                .with_subtitle(header())
+                .with(curve("bounce")),
+            Panel::new("Pitch against time", "t (s)", "pitch θ (rad)").with(curve("pitch")),
+        ];
         let doc =
             svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
         if plot_format(path)? == "png" {

@@ -30,15 +30,9 @@ pub struct Figure {
 }
 
 impl Figure {
-    /// The figure as an SVG document. Lines get round joins: plotters writes whole-pixel
-    /// coordinates, and the default mitre joins would draw spikes where a line turns back by a
-    /// pixel.
+    /// The figure as an SVG document.
     pub fn svg(&self) -> Result<String, String> {
-        let doc = svg_sized(&self.panels, WIDTH, PANEL_HEIGHT)?;
-        Ok(doc.replace(
-            "<polyline fill=\"none\"",
-            "<polyline stroke-linejoin=\"round\" fill=\"none\"",
-        ))
+        svg_sized(&self.panels, WIDTH, PANEL_HEIGHT)
     }
 }
 

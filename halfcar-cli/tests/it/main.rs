@@ -24,6 +24,7 @@ mod output_files;
 mod output_inputs;
 mod output_stdout;
 mod paper;
+mod plots;
 #[path = "../../../halfcar-core/tests/it/rel.rs"]
 mod rel;
 mod ride;

@@ -1,0 +1,367 @@
+//! Every chart the CLI draws, parsed back (roxmltree): titles and legends inside the canvas and
+//! off the data, every series inside its plot area, marker labels clear of marker lines, tick
+//! labels readable (>= 14 px) with one number of decimals per linear axis, log axes labelled at
+//! every decade. `HALFCAR_BLESS_GALLERY=1` also renders them to `docs/gallery/*.png`.
+
+use std::path::Path;
+
+use halfcar_cli::plot::{TICK_PX, svg_to_png, text_width};
+
+use crate::support::{halfcar_in, workspace_root};
+
+/// A box, px: left, top, right, bottom.
+#[derive(Clone, Copy, Debug)]
+struct Bounds(f64, f64, f64, f64);
+
+impl Bounds {
+    fn overlaps(&self, o: &Bounds) -> bool {
+        self.0 < o.2 && o.0 < self.2 && self.1 < o.3 && o.1 < self.3
+    }
+    fn inside(&self, o: &Bounds, slack: f64) -> bool {
+        self.0 >= o.0 - slack
+            && self.1 >= o.1 - slack
+            && self.2 <= o.2 + slack
+            && self.3 <= o.3 + slack
+    }
+}
+
+fn num(n: roxmltree::Node, attr: &str) -> f64 {
+    n.attribute(attr)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("{attr} of {n:?}"))
+}
+
+/// The box of a text element, from its anchor, size and [`text_width`] (the estimate the
+/// layout used; DejaVu Sans is narrower).
+fn text_bounds(t: roxmltree::Node) -> Bounds {
+    let (x, y, px) = (num(t, "x"), num(t, "y"), num(t, "font-size"));
+    let w = text_width(t.text().unwrap_or(""), px);
+    let left = match t.attribute("text-anchor") {
+        Some("middle") => x - w / 2.0,
+        Some("end") => x - w,
+        _ => x,
+    };
+    Bounds(left, y - px, left + w, y + 0.25 * px)
+}
+
+fn class_is(n: &roxmltree::Node, class: &str) -> bool {
+    n.attribute("class")
+        .is_some_and(|c| c.split(' ').any(|c| c == class))
+}
+
+/// Every chart's SVG: (name, document), from one run of each plotting command in `dir`.
+fn charts(dir: &Path) -> Vec<(String, String)> {
+    let runs: &[&[&str]] = &[
+        &[
+            "simulate",
+            "--vehicle",
+            "vehicles/6x6.toml",
+            "--road",
+            "bump:h=0.08,length=1.5,t=1",
+            "--plot",
+            "simulate.svg",
+            "-o",
+            "run.csv",
+        ],
+        &[
+            "frf",
+            "--vehicle",
+            "8x8",
+            "--speed",
+            "40",
+            "--plot",
+            "frf.svg",
+            "-o",
+            "frf.csv",
+        ],
+        &[
+            "ride",
+            "--vehicle",
+            "4x4",
+            "--road",
+            "iso8608:D",
+            "--speed",
+            "40",
+            "--seat",
+            "1.2",
+            "--length",
+            "400",
+            "--out",
+            "ride",
+        ],
+        &["ride-limit", "--vehicle", "8x8", "--out", "ride-limit"],
+        &[
+            "optimise",
+            "--vehicle",
+            "4x4",
+            "--starts",
+            "2",
+            "--out",
+            "optimise",
+        ],
+        &["paper", "--out", "paper", "--no-png"],
+        &["modes", "--vehicle", "8x8", "--out", "modes"],
+    ];
+    std::fs::create_dir(dir.join("vehicles")).expect("vehicles/");
+    std::fs::copy(
+        workspace_root().join("vehicles/6x6.toml"),
+        dir.join("vehicles/6x6.toml"),
+    )
+    .expect("6x6.toml");
+    for args in runs {
+        let o = halfcar_in(dir, args);
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let mut found = Vec::new();
+    let mut visit = vec![dir.to_path_buf()];
+    while let Some(d) = visit.pop() {
+        for e in std::fs::read_dir(&d).expect("read dir") {
+            let p = e.expect("entry").path();
+            if p.is_dir() {
+                visit.push(p);
+            } else if p.extension().is_some_and(|e| e == "svg") {
+                let name = p
+                    .strip_prefix(dir)
+                    .expect("under dir")
+                    .to_string_lossy()
+                    .replace(['/', '.'], "-")
+                    .trim_end_matches("-svg")
+                    .to_string();
+                found.push((name, std::fs::read_to_string(&p).expect("svg")));
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
+#[track_caller]
+fn check_chart(name: &str, doc: &str) {
+    let svg = roxmltree::Document::parse(doc).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let root = svg.root_element();
+    let canvas = Bounds(0.0, 0.0, num(root, "width"), num(root, "height"));
+    let panels: Vec<_> = root.children().filter(|n| class_is(n, "panel")).collect();
+    assert!(!panels.is_empty(), "{name}: no panel");
+    for (k, panel) in panels.iter().enumerate() {
+        let at = format!("{name}, panel {}", k + 1);
+        let area = panel
+            .descendants()
+            .find(|n| class_is(n, "plot-area"))
+            .unwrap_or_else(|| panic!("{at}: no plot area"));
+        let plot = Bounds(
+            num(area, "x"),
+            num(area, "y"),
+            num(area, "x") + num(area, "width"),
+            num(area, "y") + num(area, "height"),
+        );
+        // The data: every point inside the plot area (to the 0.1 px the coordinates keep).
+        let mut data = Bounds(f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        let mut series = 0;
+        for line in panel.descendants().filter(|n| class_is(n, "series")) {
+            series += 1;
+            for pair in line.attribute("points").unwrap_or("").split(' ') {
+                let (x, y) = pair.split_once(',').expect("x,y");
+                let (x, y): (f64, f64) = (x.parse().expect("x"), y.parse().expect("y"));
+                let point = Bounds(x, y, x, y);
+                assert!(
+                    point.inside(&plot, 0.1),
+                    "{at}: point {x},{y} outside {plot:?}"
+                );
+                data = Bounds(data.0.min(x), data.1.min(y), data.2.max(x), data.3.max(y));
+            }
+        }
+        assert!(series > 0, "{at}: no data");
+        // Titles, subtitles and the legend: inside the canvas, off the data.
+        for t in panel
+            .descendants()
+            .filter(|n| class_is(n, "title") || class_is(n, "subtitle"))
+        {
+            let b = text_bounds(t);
+            assert!(
+                b.inside(&canvas, 0.0),
+                "{at}: {:?} leaves the canvas {b:?}",
+                t.text()
+            );
+            assert!(!b.overlaps(&data), "{at}: {:?} on the data", t.text());
+        }
+        if let Some(legend) = panel.descendants().find(|n| class_is(n, "legend")) {
+            let r = legend
+                .children()
+                .find(|n| n.has_tag_name("rect"))
+                .expect("legend box");
+            let b = Bounds(
+                num(r, "x"),
+                num(r, "y"),
+                num(r, "x") + num(r, "width"),
+                num(r, "y") + num(r, "height"),
+            );
+            assert!(
+                b.inside(&canvas, 0.0),
+                "{at}: legend {b:?} leaves the canvas"
+            );
+            assert!(
+                !b.overlaps(&data),
+                "{at}: legend {b:?} on the data {data:?}"
+            );
+            for text in legend.children().filter(|n| n.has_tag_name("text")) {
+                assert!(
+                    text_bounds(text).inside(&b, 1.0),
+                    "{at}: legend text {:?} outside its box",
+                    text.text()
+                );
+            }
+        }
+        // Marker labels never cross a marker line.
+        let lines: Vec<Bounds> = panel
+            .descendants()
+            .filter(|n| class_is(n, "marker"))
+            .map(|l| Bounds(num(l, "x1"), num(l, "y1"), num(l, "x2"), num(l, "y2")))
+            .collect();
+        for label in panel.descendants().filter(|n| class_is(n, "marker-label")) {
+            let b = text_bounds(label);
+            assert!(
+                b.inside(&canvas, 0.0),
+                "{at}: marker label leaves the canvas"
+            );
+            for l in &lines {
+                let widened = Bounds(l.0 - 1.0, l.1, l.2 + 1.0, l.3);
+                assert!(
+                    !b.overlaps(&widened),
+                    "{at}: {:?} crosses a marker line",
+                    label.text()
+                );
+            }
+        }
+        // Ticks: readable; one number of decimals per linear axis; every decade on a log axis.
+        for (axis, range_attr, scale_attr) in [
+            ("x", "data-x-range", "data-x-scale"),
+            ("y", "data-y-range", "data-y-scale"),
+        ] {
+            let labels: Vec<roxmltree::Node> = panel
+                .descendants()
+                .filter(|n| class_is(n, "tick-label") && class_is(n, axis))
+                .collect();
+            assert!(
+                labels.len() >= 2,
+                "{at}: {} {axis} tick labels",
+                labels.len()
+            );
+            for l in &labels {
+                assert!(
+                    num(*l, "font-size") >= TICK_PX.max(14.0),
+                    "{at}: small tick label"
+                );
+                assert!(
+                    text_bounds(*l).inside(&canvas, 0.0),
+                    "{at}: tick label {:?} leaves the canvas",
+                    l.text()
+                );
+            }
+            let texts: Vec<&str> = labels.iter().map(|l| l.text().unwrap_or("")).collect();
+            let (lo, hi) = area
+                .attribute(range_attr)
+                .and_then(|r| r.split_once(' '))
+                .map(|(a, b)| (a.parse::<f64>().expect("lo"), b.parse::<f64>().expect("hi")))
+                .expect("range");
+            if area.attribute(scale_attr) == Some("log") {
+                let values: Vec<f64> = labels.iter().map(|l| num(*l, "data-value")).collect();
+                for k in (lo.log10().floor() as i32)..=(hi.log10().ceil() as i32) {
+                    let decade = 10f64.powi(k);
+                    if (lo..=hi).contains(&decade) {
+                        assert!(
+                            values.iter().any(|v| (v / decade - 1.0).abs() < 1e-9),
+                            "{at}: decade {decade} of the {axis} axis has no label: {texts:?}"
+                        );
+                    }
+                }
+                for t in &texts {
+                    assert!(t.len() <= 6, "{at}: long log label {t}");
+                }
+            } else {
+                let decimals = |t: &str| {
+                    t.split_once('.').map_or(0, |(_, d)| {
+                        d.trim_end_matches(|c: char| !c.is_ascii_digit()).len()
+                    })
+                };
+                let shown: Vec<usize> = texts
+                    .iter()
+                    .filter(|t| **t != "0")
+                    .map(|t| decimals(t))
+                    .collect();
+                assert!(
+                    shown.windows(2).all(|w| w[0] == w[1]),
+                    "{at}: {axis} tick decimals differ: {texts:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_chart_keeps_titles_legends_and_labels_off_the_data() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let charts = charts(dir.path());
+    let names: Vec<&str> = charts.iter().map(|(n, _)| n.as_str()).collect();
+    for want in [
+        "simulate",
+        "frf",
+        "ride-psd",
+        "ride-accel",
+        "ride-limit-ride-limit",
+        "optimise-history",
+        "optimise-response",
+        "paper-figure1",
+        "paper-sweep",
+    ] {
+        assert!(names.contains(&want), "no chart {want} in {names:?}");
+    }
+    // The mode-shape pictures are drawings of the vehicle, not charts (no axes, no series).
+    for (name, doc) in charts.iter().filter(|(n, _)| !n.starts_with("modes-")) {
+        check_chart(name, doc);
+    }
+    if std::env::var_os("HALFCAR_BLESS_GALLERY").is_some() {
+        let gallery = workspace_root().join("docs/gallery");
+        std::fs::create_dir_all(&gallery).expect("docs/gallery");
+        for (name, doc) in &charts {
+            let keep = [
+                "simulate",
+                "frf",
+                "ride-psd",
+                "ride-accel",
+                "ride-limit-ride-limit",
+                "optimise-history",
+                "optimise-response",
+                "paper-figure1",
+                "paper-figure2",
+                "paper-sweep",
+                "modes-mode-1",
+                "modes-mode-2",
+            ];
+            if keep.contains(&name.as_str()) {
+                let png = svg_to_png(doc, 1.0).expect("png");
+                std::fs::write(gallery.join(format!("{name}.png")), png).expect("write png");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_gallery_shows_every_chart_it_names() {
+    let text =
+        std::fs::read_to_string(workspace_root().join("docs/gallery.md")).expect("docs/gallery.md");
+    let mut images = 0;
+    for part in text.split("](").skip(1) {
+        let path = part.split(')').next().unwrap_or("");
+        if path.ends_with(".png") {
+            images += 1;
+            let file = workspace_root().join("docs").join(path);
+            let bytes = std::fs::read(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+            assert!(bytes.starts_with(b"\x89PNG"), "{path}");
+        }
+    }
+    assert!(images >= 7, "{images} images in docs/gallery.md");
+}
