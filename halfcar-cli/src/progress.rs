@@ -5,19 +5,44 @@ use std::io::IsTerminal;
 use halfcar_core::{Observer, Sample};
 use indicatif::{ProgressBar, ProgressStyle};
 
-/// A bar of `len` units with a message, hidden when stderr is not a terminal.
+/// A bar of `len` units with a message, hidden when stderr is not a terminal. Its time estimate
+/// appears only once a tenth of the work is done (see [`advance`]): before that the rate is
+/// mostly start-up and the estimate is far off.
 pub fn bar(len: u64, message: &str) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(len);
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
+    bar.set_style(style("{msg} [{bar:40}] {pos}/{len}"));
     bar.set_message(message.to_string());
     bar
+}
+
+fn style(template: &str) -> ProgressStyle {
+    ProgressStyle::with_template(template)
+        .expect("valid template")
+        .progress_chars("=> ")
+}
+
+/// Adds `n` units of work to `bar`; from a tenth of its length on, the bar shows its estimate of
+/// the time left. Safe from several threads (the switch is idempotent; the prefix, which the
+/// template does not show, records it).
+///
+/// ```
+/// let bar = indicatif::ProgressBar::hidden();
+/// bar.set_length(100);
+/// halfcar_cli::progress::advance(&bar, 5);
+/// assert!(bar.prefix().is_empty());
+/// halfcar_cli::progress::advance(&bar, 5);
+/// assert_eq!(bar.prefix(), "eta");
+/// ```
+pub fn advance(bar: &ProgressBar, n: u64) {
+    bar.inc(n);
+    let len = bar.length().unwrap_or(0);
+    if len > 0 && bar.position().saturating_mul(10) >= len && bar.prefix().is_empty() {
+        bar.set_prefix("eta");
+        bar.set_style(style("{msg} [{bar:40}] {pos}/{len} ({eta} left)"));
+    }
 }
 
 /// Passes samples on to `inner`, advancing `bar` every `chunk` samples; ends the run (through
@@ -49,7 +74,7 @@ impl<O: Observer> Observer for Counting<'_, O> {
     fn observe(&mut self, s: &Sample<'_>) {
         self.inner.observe(s);
         if self.left <= 1 {
-            self.bar.inc(self.chunk);
+            advance(self.bar, self.chunk);
             self.left = self.chunk.max(1);
         } else {
             self.left -= 1;

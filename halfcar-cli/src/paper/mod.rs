@@ -100,10 +100,16 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
     }
     check_memory(settings)?;
     let bar = if settings.progress {
-        crate::progress::bar(
-            (PAPER_LAYOUTS.len() * settings.sweep_speeds.len()) as u64,
-            "paper: speed sweep",
-        )
+        let work = PAPER_LAYOUTS
+            .iter()
+            .flat_map(|v| {
+                settings
+                    .sweep_speeds
+                    .iter()
+                    .map(|s| sweep::work(v, *s, settings.dt))
+            })
+            .sum();
+        crate::progress::bar(work, "paper: speed sweep (RK4 steps)")
     } else {
         ProgressBar::hidden()
     };

@@ -124,8 +124,19 @@ pub fn count(from: f64, to: f64, step: f64) -> f64 {
     ((to - from) / step + 1e-9).floor() + 1.0
 }
 
+/// The RK4 steps of one sweep run (the `t_end` of [`peaks`] over `dt`): the unit of the sweep's
+/// progress bar. A run at 1 km/h lasts 18 s of simulated time and one at 120 km/h 4.1 s, and the
+/// slow runs come first, so a bar counting runs would first estimate several times the time the
+/// sweep takes.
+pub fn work(vehicle: &str, speed_kmh: f64, dt: f64) -> u64 {
+    let l = halfcar_core::cases::layout(vehicle).unwrap_or(&[0.0]);
+    let delay = (l[0] - l[l.len() - 1]) / halfcar_core::kmh(speed_kmh);
+    ((PAPER_STEP_TIME + delay + SETTLE_TIME) / dt).ceil() as u64
+}
+
 /// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
-/// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances once per run.
+/// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances by each run's
+/// [`work`].
 pub fn run_sweep(
     speeds_kmh: &[f64],
     dt: f64,
@@ -143,7 +154,7 @@ pub fn run_sweep(
                 return Err(SimError::ObserverDone);
             }
             let point = peaks(vehicle, speed_kmh, dt);
-            bar.inc(1);
+            crate::progress::advance(bar, work(vehicle, speed_kmh, dt));
             point
         })
         .collect::<Result<_, _>>()?;
@@ -228,5 +239,57 @@ impl Observer for Peaks {
             self.max_abs_pitch = p;
             self.t_max_abs_pitch = s.t;
         }
+    }
+}
+
+#[cfg(test)]
+mod progress_tests {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::time::Duration;
+
+    use halfcar_core::cases::PAPER_LAYOUTS;
+    use indicatif::{ProgressBar, ProgressDrawTarget};
+
+    use super::{run_sweep, work};
+
+    /// The bar counts RK4 steps, so its estimate of the whole sweep, read once a tenth is done
+    /// (when [`crate::progress::advance`] first shows it), is within a factor 2 of the time the
+    /// sweep takes (the paper's sweep: 1 to 120 km/h, 360 runs).
+    #[test]
+    fn the_sweep_estimate_settles_by_a_tenth_of_the_work() {
+        let speeds: Vec<f64> = (1..=120).map(f64::from).collect();
+        let dt = 1e-3;
+        let total: u64 = PAPER_LAYOUTS
+            .iter()
+            .flat_map(|v| speeds.iter().map(|s| work(v, *s, dt)))
+            .sum();
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
+        let done = AtomicBool::new(false);
+        let (samples, elapsed) = std::thread::scope(|s| {
+            let sampler = s.spawn(|| {
+                let mut seen = Vec::new();
+                while !done.load(Ordering::Relaxed) {
+                    seen.push((bar.position(), bar.elapsed(), bar.eta(), bar.prefix()));
+                    std::thread::sleep(Duration::from_millis(2));
+                }
+                seen
+            });
+            run_sweep(&speeds, dt, &bar).expect("sweep");
+            let elapsed = bar.elapsed();
+            done.store(true, Ordering::Relaxed);
+            (sampler.join().expect("sampler"), elapsed)
+        });
+        let shown = samples
+            .iter()
+            .find(|(_, _, _, prefix)| !prefix.is_empty())
+            .expect("the estimate is shown during the sweep");
+        assert!(shown.0 * 10 >= total, "shown at {} of {total}", shown.0);
+        let predicted = (shown.1 + shown.2).as_secs_f64();
+        let actual = elapsed.as_secs_f64();
+        assert!(
+            (0.5..=2.0).contains(&(predicted / actual)),
+            "at {:.0} % done the estimate is {predicted:.2} s for a sweep of {actual:.2} s",
+            100.0 * shown.0 as f64 / total as f64
+        );
     }
 }
