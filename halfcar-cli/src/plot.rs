@@ -216,7 +216,7 @@ fn linear_ticks(lo: f64, hi: f64) -> Vec<Tick> {
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
     let big = lo.abs().max(hi.abs());
-    let exponent_form = big >= Num::PLAIN_MAX || big < Num::PLAIN_MIN;
+    let exponent_form = !(Num::PLAIN_MIN..Num::PLAIN_MAX).contains(&big);
     let e = big.log10().floor();
     let decimals = |s: f64| (-(s.log10() + 1e-9).floor()).max(0.0) as usize;
     let first = (lo / step).ceil() as i64;
