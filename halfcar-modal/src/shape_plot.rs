@@ -94,22 +94,25 @@ fn draw(
     root.fill(&WHITE)?;
     let title = format!("Mode {index}: {:.3} Hz, {}", mode.frequency_hz, mode.kind);
     let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
+        .caption(title, ("sans-serif", 20))
         .margin(12)
-        .x_label_area_size(36)
-        .build_cartesian_2d(rear..front, (ROAD - 0.25)..(HULL + 0.6))?;
+        .x_label_area_size(44)
+        // A margin beyond the hull's ends, so that the beam (thick, and tilted in pitch) ends
+        // inside the frame.
+        .build_cartesian_2d((rear - 0.4)..(front + 0.4), (ROAD - 0.25)..(HULL + 0.6))?;
     chart
         .configure_mesh()
         .disable_y_axis()
         .disable_mesh()
         .x_desc("l (m), front to the right")
-        .label_style(("sans-serif", 12))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 14))
         .draw()?;
     let grey = RGBColor(170, 170, 170);
     let ink = RGBColor(0, 114, 178);
     let road = RGBColor(90, 90, 90);
     chart.draw_series(std::iter::once(PathElement::new(
-        vec![(rear, ROAD), (front, ROAD)],
+        vec![(rear - 0.4, ROAD), (front + 0.4, ROAD)],
         road.stroke_width(2),
     )))?;
     for (shape_scale, colour, width) in [(0.0, grey, 2), (scale, ink, 3)] {
@@ -138,8 +141,8 @@ fn draw(
     for (i, &l) in positions.iter().enumerate() {
         chart.draw_series(std::iter::once(Text::new(
             format!("axle {}", i + 1),
-            (l - 0.2, ROAD - 0.08),
-            ("sans-serif", 12).into_font().color(&road),
+            (l - 0.25, ROAD - 0.06),
+            ("sans-serif", 14).into_font().color(&road),
         )))?;
     }
     chart.draw_series(std::iter::once(Text::new(
@@ -149,8 +152,8 @@ fn draw(
             100.0 * mode.energy.pitch,
             100.0 * mode.energy.wheels_total()
         ),
-        (rear + 0.1, HULL + 0.5),
-        ("sans-serif", 12).into_font().color(&road),
+        (rear - 0.3, HULL + 0.55),
+        ("sans-serif", 14).into_font().color(&road),
     )))?;
     root.present()?;
     Ok(())
