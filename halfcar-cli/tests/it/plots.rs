@@ -365,3 +365,30 @@ fn the_gallery_shows_every_chart_it_names() {
     }
     assert!(images >= 7, "{images} images in docs/gallery.md");
 }
+
+/// The checks above fail on what they are there to catch: a legend moved onto the data, a
+/// point outside the plot area, a title wider than the canvas.
+#[test]
+fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let o = halfcar_in(dir.path(), &["paper", "--out", "paper", "--no-png"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc = std::fs::read_to_string(dir.path().join("paper/figure1.svg")).expect("figure1");
+    check_chart("figure1", &doc);
+    let legend_at = doc.find("<g class=\"legend\"><rect x=\"").expect("legend") + 26;
+    let legend_x_end = legend_at + doc[legend_at..].find('"').expect("x");
+    let spoilt = [
+        format!("{}300.0{}", &doc[..legend_at], &doc[legend_x_end..]),
+        doc.replacen("points=\"", "points=\"5.0,5.0 ", 1),
+        doc.replacen(
+            "Figure 1: Bounce (10 km/h)</text>",
+            &format!("{}</text>", "Figure 1: Bounce ".repeat(8)),
+            1,
+        ),
+    ];
+    for (k, bad) in spoilt.iter().enumerate() {
+        assert_ne!(bad, &doc, "spoilt version {k} is the original");
+        let caught = std::panic::catch_unwind(|| check_chart("spoilt", bad));
+        assert!(caught.is_err(), "spoilt version {k} passed the checks");
+    }
+}
