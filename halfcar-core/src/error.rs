@@ -154,8 +154,10 @@ pub enum SimError {
     },
     /// An RK4 step past the stability limit of the model: the numbers would grow without bound.
     #[error(
-        "dt = {} s is above the RK4 stability limit of this model, {limit:.4e} s (from its fastest eigenvalue): allowed is dt <= {limit:.4e} s",
-        Num(*dt)
+        "dt = {} s is above the RK4 stability limit of this model, {} s (from its fastest eigenvalue): allowed is dt <= {} s",
+        Num(*dt),
+        Num::sig(*limit, 5),
+        Num::sig(*limit, 5)
     )]
     StepAboveStabilityLimit {
         /// The step asked for, s.

@@ -197,7 +197,8 @@ impl ModalAnalysis {
             let p = &self.params;
             let kl: f64 = self.positions.iter().zip(&p.kb).map(|(l, k)| l * k).sum();
             notes.push(format!(
-                "The layout is not symmetric front to rear: Σ Kb_i l_i = {kl:.4e} N couples bounce and pitch through the springs, so hull modes mix both."
+                "The layout is not symmetric front to rear: Σ Kb_i l_i = {} N couples bounce and pitch through the springs, so hull modes mix both.",
+                halfcar_core::error::Num::sig(kl, 5)
             ));
         }
         let omegas: Vec<nalgebra::Complex<f64>> =

@@ -183,7 +183,7 @@ impl ModalReport {
                 .shape
                 .wheels
                 .iter()
-                .map(|w| format!(" {w:.3e} |"))
+                .map(|w| format!(" {} |", sci(*w)))
                 .collect();
             let _ = writeln!(
                 s,
@@ -316,13 +316,10 @@ pub fn equations_text(positions: &[f64]) -> String {
     out
 }
 
-/// `1.234e-3`, or `0` for an exact zero.
+/// Four significant digits, written as every number halfcar writes (`0.009531`, `125000`,
+/// `2.8e-17`: see `halfcar_core::error::Num`), `0` for an exact zero.
 fn sci(x: f64) -> String {
-    if x == 0.0 {
-        "0".into()
-    } else {
-        format!("{x:.3e}")
-    }
+    halfcar_core::error::Num::sig(x + 0.0, 4).to_string()
 }
 
 fn list(values: &[f64]) -> String {

@@ -375,7 +375,7 @@ fn markdown(r: &RideReport) -> String {
         "| metric | unit | simulation | random response | spread of the record (1σ) |\n|---|---|---:|---:|---:|"
     );
     let mut row = |name: &str, unit: &str, td: f64, fd: String, sp: String| {
-        let _ = writeln!(s, "| {name} | {unit} | {td:.4e} | {fd} | {sp} |");
+        let _ = writeln!(s, "| {name} | {unit} | {} | {fd} | {sp} |", Num::sig(td, 5));
     };
     row(
         "bounce RMS",

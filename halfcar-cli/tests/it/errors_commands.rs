@@ -30,7 +30,7 @@ const CASES: &[Case] = &[
         "paper: RK4 step above the stability limit",
         &["paper", "--dt", "0.05"],
         2,
-        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 3.3962e-2 s (from its fastest eigenvalue): allowed is dt <= 3.3962e-2 s",
+        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 0.033962 s (from its fastest eigenvalue): allowed is dt <= 0.033962 s",
     ),
     case(
         "paper-dt-zero",
@@ -273,7 +273,7 @@ const CASES: &[Case] = &[
         "optimise: RK4 step above the stability limit at a box corner",
         &["optimise", "--dt", "0.05"],
         2,
-        "halfcar: --dt = 0.05: allowed is <= 3.3876e-2 s, the RK4 stability limit with the optimised dampers at c-min = 5000 N·s/m",
+        "halfcar: --dt = 0.05: allowed is <= 0.033876 s, the RK4 stability limit with the optimised dampers at c-min = 5000 N·s/m",
     ),
     case(
         "optimise-infeasible",

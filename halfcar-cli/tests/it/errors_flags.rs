@@ -79,7 +79,7 @@ const CASES: &[Case] = &[
         "RK4 step above the model's stability limit (the limit quoted)",
         &["simulate", "--dt", "0.05"],
         2,
-        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 3.2352e-2 s (from its fastest eigenvalue): allowed is dt <= 3.2352e-2 s",
+        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 0.032352 s (from its fastest eigenvalue): allowed is dt <= 0.032352 s",
     ),
     case(
         "dt-too-many-steps",

@@ -214,7 +214,8 @@ fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), Optimis
                 field: "dt",
                 value: dt.to_string(),
                 allowed: format!(
-                    "<= {limit:.4e} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m"
+                    "<= {} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m",
+                    halfcar_core::error::Num::sig(limit, 5)
                 ),
             },
             e => e.into(),
