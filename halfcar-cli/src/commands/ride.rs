@@ -37,14 +37,15 @@ use crate::vehicle::VehicleArgs;
 ///   halfcar ride --vehicle 4x4 --road iso8608:D --speed 40 --seat 1.2 --out ride-4x4
 ///   halfcar ride --road pothole:depth=0.08,length=0.6,t=1 --speed 30 --format json
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Road: iso8608:A..H (ISO 8608 class), iso8608:gd=M3,w=W or iso8608:rms=M (random roads,
-    /// with optional seed=, length=, dx=, nmin=, nmax=, lead=), or an obstacle: step, ramp,
-    /// bump, cosine, pothole, csv:PATH (see `halfcar simulate --help`).
-    #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road)]
+    #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
+        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_hyphen_values = true)]
@@ -367,7 +368,7 @@ fn markdown(r: &RideReport) -> String {
             .unwrap_or_default()
     };
     let pred = |f: &dyn Fn(&halfcar_modal::RandomRms) -> f64| {
-        fd.map(|p| format!("{:.4e}", f(&p.rms)))
+        fd.map(|p| Num::sig(f(&p.rms), 5).to_string())
             .unwrap_or_else(|| "-".into())
     };
     let _ = writeln!(s, "## Ride\n");
@@ -376,7 +377,7 @@ fn markdown(r: &RideReport) -> String {
         "| metric | unit | simulation | random response | spread of the record (1σ) |\n|---|---|---:|---:|---:|"
     );
     let mut row = |name: &str, unit: &str, td: f64, fd: String, sp: String| {
-        let _ = writeln!(s, "| {name} | {unit} | {td:.4e} | {fd} | {sp} |");
+        let _ = writeln!(s, "| {name} | {unit} | {} | {fd} | {sp} |", Num::sig(td, 5));
     };
     row(
         "bounce RMS",
@@ -487,7 +488,7 @@ fn markdown(r: &RideReport) -> String {
             .map(|p| {
                 (
                     format!("{:.4}", p.rms.tyre_load_ratio[i]),
-                    format!("{:.4e}", p.rms.deflection[i]),
+                    Num::sig(p.rms.deflection[i], 5).to_string(),
                 )
             })
             .unwrap_or(("-".into(), "-".into()));
@@ -497,14 +498,14 @@ fn markdown(r: &RideReport) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {:.0} | {:.4} | {pl} | {:.4} | {:.4} | {lift} | {:.4e} | {pd} | {:.4e} |",
+            "| {} | {:.0} | {:.4} | {pl} | {:.4} | {:.4} | {lift} | {} | {pd} | {} |",
             a.axle,
             a.static_load,
             a.load_ratio_rms,
             a.load_ratio_peak,
             a.min_load_ratio,
-            a.deflection_rms,
-            a.deflection_peak
+            Num::sig(a.deflection_rms, 5),
+            Num::sig(a.deflection_peak, 5)
         );
     }
     s
@@ -529,11 +530,8 @@ fn write_plots(
     );
     let weighted = rec.weighted_seat();
     // PSD of the seat acceleration: the simulation's (Welch) and the prediction.
-    let mut psd_panel = Panel::new(
-        format!("Seat acceleration PSD: {title}"),
-        "f (Hz)",
-        "PSD ((m/s²)²/Hz)",
-    );
+    let mut psd_panel = Panel::new("Seat acceleration PSD", "f (Hz)", "PSD ((m/s²)²/Hz)")
+        .with_subtitle(title.clone());
     psd_panel.x_scale = Scale::Log;
     psd_panel.y_scale = Scale::Log;
     let n = rec.accel_seat.len();
@@ -560,25 +558,25 @@ fn write_plots(
         psd_panel = psd_panel.with(Series::new("random response |H|²·G", &f, &y));
     }
     draw(&[psd_panel], "psd.svg")?;
-    let step = (weighted.len() / 20_000).max(1);
-    let t: Vec<f64> = rec.t.iter().step_by(step).copied().collect();
-    let aw: Vec<f64> = weighted.iter().step_by(step).copied().collect();
     let m = &r.time_domain;
-    let mut accel = Panel::new(
-        format!(
-            "Wk-weighted seat acceleration: {title}; a_w = {:.3} m/s², {}",
-            m.seat_wk.a_w, r.verdict
-        ),
-        "t (s)",
-        "a_w(t) (m/s²)",
-    )
-    .with(Series::new("Wk-weighted", &t, &aw));
+    // Bucket minima and maxima: every peak of the record stays at a few points per pixel.
+    let mut accel = Panel::new("Wk-weighted seat acceleration", "t (s)", "a_w(t) (m/s²)")
+        .with_subtitle(format!(
+            "{title}; a_w = {} m/s², {}",
+            Num::sig(m.seat_wk.a_w, 3),
+            r.verdict
+        ))
+        .with(crate::paper::figures::decimate(
+            "Wk-weighted",
+            &rec.t,
+            &weighted,
+        ));
     accel.markers.push((m.settle, "metrics from here".into()));
     draw(&[accel], "accel.svg")?;
     crate::output::write_atomic(&dir.join("ride.csv"), |w| {
         writeln!(w, "t,accel_seat,accel_seat_wk")?;
         for ((t, a), aw) in rec.t.iter().zip(&rec.accel_seat).zip(&weighted) {
-            writeln!(w, "{t},{a},{aw}")?;
+            writeln!(w, "{},{},{}", Num(*t), Num(*a + 0.0), Num(*aw + 0.0))?;
         }
         Ok(())
     })

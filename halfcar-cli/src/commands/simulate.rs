@@ -13,7 +13,8 @@ use halfcar_core::{
 use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{check_apart, emit, interrupt, write_file};
-use crate::plot::{Panel, Series, svg, svg_to_png};
+use crate::paper::figures::decimate;
+use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
 
@@ -28,22 +29,23 @@ use crate::vehicle::VehicleArgs;
 /// Examples:
 ///   halfcar simulate --vehicle 8x8 --speed 40 > run.csv
 ///   halfcar simulate --vehicle 4x4 --speed 10 --format summary
-///   halfcar simulate --axles=2.4,0.8,-0.8,-2.4 --road bump:h=0.08,length=1.5,t=1 --plot run.svg
+///   halfcar simulate --axles=2.4,-2.4 --road bump:h=0.08,length=1.5 --plot run.svg > run.csv
 ///
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file, a road); 1 the run failed (the
 /// state stopped being finite, dopri5 could not meet its tolerance, a file could not be written).
 #[derive(Clone, Debug, clap::Args)]
-#[command(verbatim_doc_comment)]
+#[command(
+    verbatim_doc_comment,
+    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)"
+)]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
-    /// Road, as a kind with optional parameters: step (the paper's 0.1 m step met by the front
-    /// wheel at t = 1 s), step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1.
-    /// Positions: x= in m of front-wheel travel, or t= in s.
-    #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road)]
+    #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road,
+        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
     /// End time in s.
     #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
@@ -70,7 +72,7 @@ pub struct Args {
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout). A regular file is replaced
+    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
     /// atomically and keeps its permissions; a device or FIFO is written in place.
     #[arg(long, short, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -285,15 +287,15 @@ fn run_model<M: Model>(
     }
     if let (Some(path), Some(r)) = (&args.plot, &response) {
         let t = r.column("t").unwrap_or_default();
-        let panels =
-            [
-                Panel::new(format!("Bounce: {}", header()), "t (s)", "bounce Zb (m)").with(
-                    Series::new("bounce", &t, &r.column("bounce").unwrap_or_default()),
-                ),
-                Panel::new(format!("Pitch: {}", header()), "t (s)", "pitch θ (rad)").with(
-                    Series::new("pitch", &t, &r.column("pitch").unwrap_or_default()),
-                ),
-            ];
+        // The run's description is the subtitle (it is wider than any title can be); the
+        // curves keep every extreme at a few points per pixel (bucket minima and maxima).
+        let curve = |name: &str| decimate(name, &t, &r.column(name).unwrap_or_default());
+        let panels = [
+            Panel::new("Bounce against time", "t (s)", "bounce Zb (m)")
+                .with_subtitle(header())
+                .with(curve("bounce")),
+            Panel::new("Pitch against time", "t (s)", "pitch θ (rad)").with(curve("pitch")),
+        ];
         let doc =
             svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
         if plot_format(path)? == "png" {
@@ -314,6 +316,8 @@ fn run_model<M: Model>(
 struct CsvRows<'w> {
     out: csv::Writer<&'w mut dyn Write>,
     row: Vec<f64>,
+    /// Scratch space for one number's text.
+    buf: String,
     names: Vec<String>,
     error: Option<io::Error>,
     /// A value that is not finite (an output beyond f64 where the state is not): the run
@@ -329,6 +333,7 @@ impl<'w> CsvRows<'w> {
         Ok(CsvRows {
             out,
             row: vec![0.0; names.len()],
+            buf: String::new(),
             names,
             error: None,
             non_finite: None,
@@ -363,7 +368,7 @@ impl Observer for CsvRows<'_> {
             });
             return;
         }
-        if let Err(e) = self.out.serialize(&self.row[..]) {
+        if let Err(e) = crate::output::csv_numbers(&mut self.out, &self.row, &mut self.buf) {
             self.error = Some(match e.into_kind() {
                 csv::ErrorKind::Io(io) => io,
                 other => io::Error::other(format!("{other:?}")),
@@ -377,6 +382,12 @@ impl Observer for CsvRows<'_> {
     }
 }
 
+/// A summary value: six significant digits, written as every number is (see [`Num`]).
+fn sig(v: f64) -> String {
+    // + 0.0: -0.0 reads as a sign where there is none.
+    Num::sig(v + 0.0, 6).to_string()
+}
+
 fn summary(header: &str, m: &Metrics) -> String {
     let mut s = format!("{header} ({} samples)\n", m.samples);
     s.push_str(&format!(
@@ -385,16 +396,15 @@ fn summary(header: &str, m: &Metrics) -> String {
     ));
     for c in &m.channels {
         s.push_str(&format!(
-            "{:<14} {:<8} {:>13.6e} {:>9.4} {:>13.6e} {:>9.4} {:>13.6e} {:>13.6e}\n",
-            // + 0.0: -0.0 reads as a sign where there is none.
+            "{:<14} {:<8} {:>13} {:>9.4} {:>13} {:>9.4} {:>13} {:>13}\n",
             c.name,
             c.unit,
-            c.max + 0.0,
+            sig(c.max),
             c.t_max,
-            c.min + 0.0,
+            sig(c.min),
             c.t_min,
-            c.rms,
-            c.last + 0.0
+            sig(c.rms),
+            sig(c.last)
         ));
     }
     s
