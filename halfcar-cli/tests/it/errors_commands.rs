@@ -420,7 +420,7 @@ const CASES: &[Case] = &[
         "fmu: substep above the RK4 stability limit",
         &["fmu", "--dt", "0.05", "-o", "a.fmu"],
         2,
-        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 3.2352e-2 s (from its fastest eigenvalue): allowed is dt <= 3.2352e-2 s",
+        "halfcar: --dt = 0.05 s is above the RK4 stability limit of this model, 0.032352 s (from its fastest eigenvalue): allowed is dt <= 0.032352 s",
     ),
 ];
 

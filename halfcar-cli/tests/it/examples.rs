@@ -15,6 +15,7 @@ const COMMANDS: &[&str] = &[
     "modes",
     "frf",
     "optimise",
+    "fmu",
 ];
 
 /// Runs `lines` two at a time (the examples take 0.1 to 1.5 s each) and checks each.
@@ -144,6 +145,21 @@ fn check_file(line: &str, path: &Path) -> String {
         assert!(
             bytes.starts_with(b"\x89PNG"),
             "`{line}`: {}",
+            path.display()
+        );
+        return String::new();
+    }
+    if ext == "fmu" {
+        // A zip (local file header first) holding the model's description.
+        assert!(
+            bytes.starts_with(b"PK\x03\x04"),
+            "`{line}`: {}",
+            path.display()
+        );
+        let name = b"modelDescription.xml";
+        assert!(
+            bytes.windows(name.len()).any(|w| w == name),
+            "`{line}`: {} has no modelDescription.xml",
             path.display()
         );
         return String::new();

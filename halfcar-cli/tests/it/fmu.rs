@@ -12,20 +12,7 @@ use std::process::Command;
 #[path = "../../../halfcar-fmi/tests/fmpy/python.rs"]
 mod fmpy;
 
-use crate::support::{halfcar_bin, halfcar_ok, workspace_root};
-
-/// The runtime FMI library of this build: cargo builds it for this test (a dev-dependency)
-/// beside the test binary, in `target/<profile>/deps/`.
-fn runtime_library() -> PathBuf {
-    let exe = std::env::current_exe().expect("test path");
-    let lib = exe.with_file_name("libhalfcar_fmi_runtime.so");
-    assert!(
-        lib.exists(),
-        "{} missing: cargo builds it for the tests",
-        lib.display()
-    );
-    lib
-}
+use crate::support::{halfcar_bin, halfcar_ok, runtime_library, workspace_root};
 
 /// `halfcar fmu args...` with this build's library; must succeed.
 #[track_caller]

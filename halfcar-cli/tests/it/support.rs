@@ -301,6 +301,19 @@ pub struct ExampleRun {
     pub dir: tempfile::TempDir,
 }
 
+/// The runtime FMI library of this build: cargo builds it for the CLI's tests (a
+/// dev-dependency) beside the test binary, in `target/<profile>/deps/`.
+pub fn runtime_library() -> PathBuf {
+    let exe = std::env::current_exe().expect("test path");
+    let lib = exe.with_file_name("libhalfcar_fmi_runtime.so");
+    assert!(
+        lib.exists(),
+        "{} missing: cargo builds it for the tests",
+        lib.display()
+    );
+    lib
+}
+
 /// Runs an example line through `sh -c` exactly as written, with this build's `halfcar` first
 /// on `PATH`, in a folder laid out like the repository root (see [`ExampleRun::dir`]).
 pub fn run_example(line: &str) -> ExampleRun {
@@ -322,7 +335,9 @@ pub fn run_example(line: &str) -> ExampleRun {
     let mut cmd = Command::new("sh");
     cmd.arg("-c")
         .arg(line)
-        .env("PATH", std::env::join_paths(paths).expect("PATH"));
+        .env("PATH", std::env::join_paths(paths).expect("PATH"))
+        // `halfcar fmu` as after the README's build, with this build's library.
+        .env("HALFCAR_FMI_LIB", runtime_library());
     let outcome = run_command(cmd, dir.path(), Duration::from_secs(120));
     ExampleRun {
         line: line.to_string(),

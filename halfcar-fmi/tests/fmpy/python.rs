@@ -38,8 +38,13 @@ fn make_venv(venv: &Path) -> Result<(), String> {
         }
     };
     let made = run(Command::new("python3").arg("-m").arg("venv").arg(&staging)).and_then(|()| {
-        run(Command::new(staging.join("bin/python"))
-            .args(["-m", "pip", "install", "--quiet", "fmpy==0.3.32"]))
+        run(Command::new(staging.join("bin/python")).args([
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "fmpy==0.3.32",
+        ]))
     });
     if let Err(e) = made {
         let _ = std::fs::remove_dir_all(&staging);
