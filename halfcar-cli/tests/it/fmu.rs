@@ -6,7 +6,7 @@
 //! FMPy runs in the Python that `HALFCAR_FMPY_PYTHON` names, else in `target/fmpy-venv`
 //! (which `.ci/run` makes); without either these tests fail and say what to run.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 #[path = "../../../halfcar-fmi/tests/fmpy/python.rs"]
