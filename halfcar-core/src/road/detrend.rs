@@ -76,7 +76,8 @@ pub fn detrended_rms(heights: &[f64], dx: f64, baseline: f64) -> Result<f64, Roa
 impl RoadPsd {
     /// The variance, m², that a profile of this PSD keeps after a centred moving average over
     /// `baseline` m (> 0) is removed: `∫ Gd(n) (1 - sinc(n baseline))² dn` over the band
-    /// (see the [module](self) notes), by Simpson's rule in `ln n`.
+    /// (the moving average passes `sinc(n baseline)` of each wavenumber; see [`detrended_rms`]),
+    /// by Simpson's rule in `ln n`.
     ///
     /// ```
     /// use halfcar_core::road::RoadPsd;
