@@ -23,12 +23,11 @@ fn has_fmpy(python: &Path) -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-/// Makes the virtual environment `venv` with FMPy in it: built beside it and renamed into
-/// place, so that an interrupted install leaves no half-made `venv` behind and two test
-/// binaries racing end with one.
+/// Makes the virtual environment `venv` with FMPy in it, in place (a venv's scripts name its
+/// own path, so it cannot be built elsewhere and moved). One that an interrupted install left
+/// without FMPy is found by [`has_fmpy`] next time and made again; test binaries run one after
+/// another, and the tests of one binary share one [`fmpy_python`] call.
 fn make_venv(venv: &Path) -> Result<(), String> {
-    let staging = venv.with_file_name(format!("fmpy-venv.tmp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&staging);
     let run = |cmd: &mut Command| -> Result<(), String> {
         let out = cmd.output().map_err(|e| format!("{cmd:?}: {e}"))?;
         if out.status.success() {
@@ -37,24 +36,14 @@ fn make_venv(venv: &Path) -> Result<(), String> {
             Err(format!("{cmd:?}: {}", String::from_utf8_lossy(&out.stderr)))
         }
     };
-    let made = run(Command::new("python3").arg("-m").arg("venv").arg(&staging)).and_then(|()| {
-        run(Command::new(staging.join("bin/python")).args([
-            "-m",
-            "pip",
-            "install",
-            "--quiet",
-            "fmpy==0.3.32",
-        ]))
-    });
-    if let Err(e) = made {
-        let _ = std::fs::remove_dir_all(&staging);
-        return Err(e);
-    }
-    if std::fs::rename(&staging, venv).is_err() {
-        // Another test binary made it first: use that one.
-        let _ = std::fs::remove_dir_all(&staging);
-    }
-    Ok(())
+    run(Command::new("python3").arg("-m").arg("venv").arg(venv))?;
+    run(Command::new(venv.join("bin/python")).args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "fmpy==0.3.32",
+    ]))
 }
 
 /// The Python with FMPy in it, for the workspace at `root`.
