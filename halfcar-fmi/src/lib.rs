@@ -645,3 +645,9 @@ macro_rules! export_fmu {
         }
     };
 }
+
+// The README's Rust blocks are doctests of this crate, the one that depends on everything they
+// use (core for the tour, this crate for `export_fmu!`): they must compile as pasted.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeDoctests;
