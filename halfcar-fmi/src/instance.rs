@@ -425,33 +425,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// One classic RK4 step of `h` s with the road held.
+    /// One classic RK4 step of `h` s with the road held: core's stage arithmetic, so the FMU
+    /// steps as `simulate` does to the bit.
     fn rk4(&mut self, h: f64) {
+        use halfcar_core::integrate::{rk4_axpy as axpy, rk4_combine};
         let [k1, k2, k3, k4, tmp] = &mut self.scratch;
         let (m, x, zr) = (&self.model, &mut self.x, &self.zr);
-        let axpy = |out: &mut M::State, x: &M::State, a: f64, k: &M::State| {
-            for ((o, xi), ki) in out.as_mut().iter_mut().zip(x.as_ref()).zip(k.as_ref()) {
-                *o = xi + a * ki;
-            }
-        };
         m.derivative(x, zr, k1);
-        axpy(tmp, x, 0.5 * h, k1);
+        axpy(tmp.as_mut(), x.as_ref(), 0.5 * h, k1.as_ref());
         m.derivative(tmp, zr, k2);
-        axpy(tmp, x, 0.5 * h, k2);
+        axpy(tmp.as_mut(), x.as_ref(), 0.5 * h, k2.as_ref());
         m.derivative(tmp, zr, k3);
-        axpy(tmp, x, h, k3);
+        axpy(tmp.as_mut(), x.as_ref(), h, k3.as_ref());
         m.derivative(tmp, zr, k4);
-        let h6 = h / 6.0;
-        for ((((xi, a1), a2), a3), a4) in x
-            .as_mut()
-            .iter_mut()
-            .zip(k1.as_ref())
-            .zip(k2.as_ref())
-            .zip(k3.as_ref())
-            .zip(k4.as_ref())
-        {
-            *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
-        }
+        rk4_combine(
+            x.as_mut(),
+            h,
+            [k1.as_ref(), k2.as_ref(), k3.as_ref(), k4.as_ref()],
+        );
     }
 
     /// `fmi2GetFMUstate`.

@@ -8,6 +8,7 @@ pub use drive::SUBSTEPS;
 mod exact;
 mod initial;
 pub(crate) mod rk4;
+pub use rk4::{axpy as rk4_axpy, combine as rk4_combine};
 mod validity;
 
 pub use initial::{Initial, equilibrium, initial_state, road_at_start};

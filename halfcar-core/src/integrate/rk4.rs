@@ -54,10 +54,16 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     d.emit_at(d.time(steps), &x, &mut k1, observer)
 }
 
-/// `out = x + h k`, over flat slices: shared with the batched lanes, whose states are flat
-/// `f64`s too.
+/// `out = x + h k`, over flat slices: the stage state of RK4, shared by the single run, the
+/// batched lanes (whose states are flat `f64`s too) and the FMU's Co-Simulation.
+///
+/// ```
+/// let mut out = [0.0; 2];
+/// halfcar_core::integrate::rk4_axpy(&mut out, &[1.0, 2.0], 0.5, &[2.0, -2.0]);
+/// assert_eq!(out, [2.0, 1.0]);
+/// ```
 #[inline(always)]
-pub(crate) fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
+pub fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
     for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
         *o = xi + h * ki;
     }
@@ -65,8 +71,15 @@ pub(crate) fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
 
 /// The RK4 update `x += h/6 (k1 + 2 k2 + 2 k3 + k4)` over flat slices, for one vehicle and for
 /// lanes of them alike (over `Lanes` the vectoriser would pair components, not lanes).
+///
+/// ```
+/// // y' = 1: every stage is 1, and one step of h adds h.
+/// let mut x = [0.0];
+/// halfcar_core::integrate::rk4_combine(&mut x, 0.1, [&[1.0], &[1.0], &[1.0], &[1.0]]);
+/// assert!((x[0] - 0.1).abs() < 1e-15);
+/// ```
 #[inline(always)]
-pub(crate) fn combine(x: &mut [f64], h: f64, [k1, k2, k3, k4]: [&[f64]; 4]) {
+pub fn combine(x: &mut [f64], h: f64, [k1, k2, k3, k4]: [&[f64]; 4]) {
     let h6 = h / 6.0;
     for ((((xi, a1), a2), a3), a4) in x.iter_mut().zip(k1).zip(k2).zip(k3).zip(k4) {
         *xi += h6 * (a1 + 2.0 * (a2 + a3) + a4);
