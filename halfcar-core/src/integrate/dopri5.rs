@@ -91,7 +91,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
         d.eval(t, &x, &mut k0[0]);
         if s > 0.0 && !on_grid {
             // A breakpoint between output times: the peaks should see the road just after it.
-            d.emit_between(s, &x, &k0[0], observer)?;
+            d.emit(s, &x, &k0[0], observer, false)?;
         }
         while t < stretch {
             if stretch - t < 1e-9 * dt {
@@ -146,7 +146,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                     let theta = ((tk - t) / h).clamp(0.0, 1.0);
                     interpolate(&mut dense, &x, &y, &k, h, theta);
                     d.eval(tk, &dense, &mut rate);
-                    d.emit(tk, &dense, &rate, observer)?;
+                    d.emit(tk, &dense, &rate, observer, true)?;
                     next += 1;
                 }
                 t += h;
@@ -157,7 +157,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
                     // An accepted step's end inside the stretch, off the output grid: its
                     // state and rate (the last stage) are known, and the peaks should see them.
                     d.road_at(t);
-                    d.emit_between(t, &x, &first[0], observer)?;
+                    d.emit(t, &x, &first[0], observer, false)?;
                 }
                 h *= fac;
             } else {

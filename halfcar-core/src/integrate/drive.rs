@@ -228,32 +228,12 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         self.model.derivative(x, &self.road, dx);
     }
 
-    /// Hands the sample at output time `t` to the observer after checking that the state and
-    /// its rate (whence the accelerations and tyre forces) are finite. `self.road` must hold the
-    /// heights at `t` that `rate` was computed with.
-    pub fn emit<O: Observer>(
-        &self,
-        t: f64,
-        x: &M::State,
-        rate: &M::State,
-        observer: &mut O,
-    ) -> Result<(), SimError> {
-        self.hand_over(t, x, rate, observer, true)
-    }
-
-    /// [`Drive::emit`] for a state between output times ([`Observer::observe_between`]).
-    pub fn emit_between<O: Observer>(
-        &self,
-        t: f64,
-        x: &M::State,
-        rate: &M::State,
-        observer: &mut O,
-    ) -> Result<(), SimError> {
-        self.hand_over(t, x, rate, observer, false)
-    }
-
+    /// Hands the state at `t` to the observer after checking that it and its rate (whence the
+    /// accelerations and tyre forces) are finite: as a sample of the output grid (`on_grid`), or
+    /// as a state between output times ([`Observer::observe_between`]). `self.road` must hold
+    /// the heights at `t` that `rate` was computed with.
     #[inline]
-    fn hand_over<O: Observer>(
+    pub fn emit<O: Observer>(
         &self,
         t: f64,
         x: &M::State,
@@ -324,6 +304,6 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         let e = self.stretch_end(t, t + self.opts.dt);
         self.enter(t, e);
         self.eval(t, x, rate);
-        self.emit(t, x, rate, observer)
+        self.emit(t, x, rate, observer, true)
     }
 }

@@ -76,12 +76,8 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             let e = d.stretch_end(s, t1);
             d.enter(s, e);
             d.eval(s, &x, &mut rate);
-            if s == t0 {
-                d.emit(t0, &x, &rate, observer)?;
-            } else {
-                // A breakpoint between output times: the peaks should see the road after it.
-                d.emit_between(s, &x, &rate, observer)?;
-            }
+            // Off the grid at a breakpoint: the peaks should see the road after it.
+            d.emit(s, &x, &rate, observer, s == t0)?;
             u.copy_from_slice(d.road.as_ref());
             u.add_scalar_mut(-datum);
             d.road_at(e);

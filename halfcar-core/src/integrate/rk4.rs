@@ -26,13 +26,9 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             d.enter(s, e);
             let e = d.substep_end(s, e);
             d.eval(s, &x, &mut k1);
-            if s == a {
-                d.emit(a, &x, &k1, observer)?;
-            } else {
-                // A breakpoint, or a step's end inside a short curved feature: its state is
-                // computed anyway, and the peaks should see it.
-                d.emit_between(s, &x, &k1, observer)?;
-            }
+            // Off the grid: a breakpoint, or a step's end inside a short curved feature; its
+            // state is computed anyway, and the peaks should see it.
+            d.emit(s, &x, &k1, observer, s == a)?;
             let h = e - s;
             axpy(tmp.as_mut(), x.as_ref(), 0.5 * h, k1.as_ref());
             d.eval(s + 0.5 * h, &tmp, &mut k2);
