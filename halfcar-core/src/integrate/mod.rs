@@ -4,6 +4,7 @@
 
 mod dopri5;
 pub(crate) mod drive;
+mod erased;
 pub use drive::SUBSTEPS;
 mod exact;
 mod initial;
@@ -250,11 +251,15 @@ pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
             return Err(SimError::ExactNeedsStateSpace { matrix, state });
         }
     }
-    let mut drive = Drive::new(model, road, opts);
     let run = match opts.method {
-        Method::Rk4 => rk4::run(&mut drive, observer),
-        Method::Dopri5 => dopri5::run(&mut drive, observer),
-        Method::Exact => exact::run(&mut drive, observer),
+        Method::Rk4 => rk4::run(&mut Drive::new(model, road, opts), observer),
+        Method::Dopri5 => dopri5::run(&mut Drive::new(model, road, opts), observer),
+        // Compiled once for all models, not once per layout: its cost is matrix algebra, and
+        // the view calls the model's own right-hand side (the same bits).
+        Method::Exact => {
+            let view = erased::Erased(model);
+            exact::run(&mut Drive::new(&view, road, opts), observer)
+        }
     };
     match run {
         Ok(()) | Err(SimError::ObserverDone) => {}
