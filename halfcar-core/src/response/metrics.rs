@@ -153,8 +153,10 @@ impl Accumulators {
         if turning && !self.prev[0].is_nan() {
             self.refine();
         }
-        self.prev.copy_from_slice(&self.row);
-        self.prev_slope.copy_from_slice(&self.slope);
+        // Swapped, not copied: the next sample writes every entry of `row` and `slope`
+        // (small copies of run-time length are a call to memmove each, per sample).
+        core::mem::swap(&mut self.prev, &mut self.row);
+        core::mem::swap(&mut self.prev_slope, &mut self.slope);
     }
 
     fn add_squares(&mut self) {
@@ -290,9 +292,16 @@ impl Metrics {
         // Rates of bounce, pitch and the wheels (the first N + 2 entries of the state's
         // derivative) and of the deflections, in channel order.
         let (head, defl) = self.acc.slope.split_at_mut(2 + n);
-        head.copy_from_slice(&s.rate[..2 + n]);
+        let (hull, wheels) = head.split_at_mut(2);
         let (vb, vp) = (s.rate[0], s.rate[1]);
-        for ((d, &l), &vw) in defl.iter_mut().zip(s.positions).zip(&s.rate[2..2 + n]) {
+        hull.copy_from_slice(&[vb, vp]);
+        // One loop writes both (a loop that only copies becomes a call to memmove).
+        for ((w, d), (&l, &vw)) in wheels
+            .iter_mut()
+            .zip(defl.iter_mut())
+            .zip(s.positions.iter().zip(&s.rate[2..2 + n]))
+        {
+            *w = vw;
             *d = vb + l * vp - vw;
         }
         self.acc.update(on_grid);
@@ -321,7 +330,8 @@ impl Observer for Metrics {
             c.min = a.min[i];
             c.t_min = a.t_min[i];
             c.rms = (a.sum_sq[i] / n).sqrt() / a.inv_scale[i];
-            c.last = a.row[i + 1];
+            // The last row taken is `prev` once `update` has swapped.
+            c.last = a.prev[i + 1];
         }
     }
 }

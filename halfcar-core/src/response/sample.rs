@@ -84,16 +84,18 @@ impl Sample<'_> {
         let (zb, theta) = (self.bounce(), self.pitch());
         head.copy_from_slice(&[self.t, zb, theta]);
         let wheels = &self.state[2..2 + n];
-        zw.copy_from_slice(wheels);
-        zr.copy_from_slice(&self.road[..n]);
-        for (((d, f), (&w, &l)), (&k, &r)) in defl
+        // One loop writes all four (a loop that only copies becomes a call to memmove).
+        for ((((z, d), (f, zro)), (&w, &l)), (&k, &r)) in zw
             .iter_mut()
-            .zip(ftyre.iter_mut())
+            .zip(defl.iter_mut())
+            .zip(ftyre.iter_mut().zip(zr.iter_mut()))
             .zip(wheels.iter().zip(&self.positions[..n]))
             .zip(self.tyre_stiffness[..n].iter().zip(&self.road[..n]))
         {
+            *z = w;
             *d = zb + l * theta - w;
             *f = k * (r - w);
+            *zro = r;
         }
         tail.copy_from_slice(&[self.bounce_accel(), self.pitch_accel()]);
     }
