@@ -69,10 +69,4 @@ pub enum ModalError {
         /// The band, Hz.
         band: (f64, f64),
     },
-    /// A picture could not be drawn.
-    #[error("cannot draw the picture: {reason}")]
-    Plot {
-        /// The drawing backend's message.
-        reason: String,
-    },
 }

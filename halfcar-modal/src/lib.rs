@@ -12,7 +12,6 @@
 //!   delayed by `(l_1 - l_i)/v`.
 //! - [`ModalAnalysis`] and [`ModalReport`]: both eigenproblems, residual warnings and notes, as
 //!   JSON (the keys of the issue's contract) or markdown.
-//! - [`mode_shape_svg`]: a mode drawn as the hull beam over its deformed springs and wheels.
 //!
 //! ```
 //! use halfcar_core::RuntimeModel;
@@ -31,7 +30,6 @@ pub mod modes;
 pub mod optimise;
 pub mod random;
 pub mod report;
-pub mod shape_plot;
 
 pub use analysis::{ModalAnalysis, RESIDUAL_WARNING, STILL_WHEEL};
 pub use damped::{
@@ -45,4 +43,3 @@ pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 pub use nalgebra::Complex;
 pub use random::{RandomOptions, RandomResponse, RandomRms, random_response};
 pub use report::{DampedEntry, ModalReport, UndampedEntry, equations_text};
-pub use shape_plot::{ShapePlotOptions, mode_shape_svg};

@@ -3,11 +3,12 @@
 use std::path::PathBuf;
 
 use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
-use halfcar_modal::{ModalAnalysis, ModalReport, ShapePlotOptions, mode_shape_svg};
+use halfcar_modal::{ModalAnalysis, ModalReport};
 
 use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::write_file;
+use crate::plot::shape::{ShapePlotOptions, mode_shape_svg};
 use crate::vehicle::VehicleArgs;
 
 /// Modal analysis: the undamped modes (K φ = ω² M φ: natural frequency in Hz, mass-normalised
