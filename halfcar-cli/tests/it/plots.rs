@@ -31,22 +31,115 @@ fn num(n: roxmltree::Node, attr: &str) -> f64 {
         .unwrap_or_else(|| panic!("{attr} of {n:?}"))
 }
 
-/// The box of a text element, from its anchor, size and [`text_width`] (the estimate the
-/// layout used; DejaVu Sans is narrower).
+/// The box of a text element, from its anchor, size, baseline shift (`dy`, as plotters writes
+/// it) and [`text_width`] (the estimate the layout used; DejaVu Sans is narrower).
 fn text_bounds(t: roxmltree::Node) -> Bounds {
     let (x, y, px) = (num(t, "x"), num(t, "y"), num(t, "font-size"));
-    let w = text_width(t.text().unwrap_or(""), px);
+    let dy = t.attribute("dy").map_or(0.0, |d| {
+        let (v, unit_px) = if let Some(v) = d.strip_suffix("em") {
+            (v, px)
+        } else if let Some(v) = d.strip_suffix("ex") {
+            (v, px / 2.0) // as resvg reads it
+        } else {
+            (d, 1.0)
+        };
+        v.parse::<f64>().unwrap_or_else(|_| panic!("dy {d}")) * unit_px
+    });
+    let w = text_width(text_of(t), px);
     let left = match t.attribute("text-anchor") {
         Some("middle") => x - w / 2.0,
         Some("end") => x - w,
         _ => x,
     };
-    Bounds(left, y - px, left + w, y + 0.25 * px)
+    let baseline = y + dy;
+    Bounds(left, baseline - px, left + w, baseline + 0.25 * px)
+}
+
+/// The text of a text element, without the line breaks plotters writes around it.
+fn text_of<'a>(t: roxmltree::Node<'a, '_>) -> &'a str {
+    t.text().unwrap_or("").trim()
+}
+
+/// The points of a `polyline`, scaled by the `scale(k)` transforms of its groups.
+fn points(line: roxmltree::Node) -> Vec<(f64, f64)> {
+    let k: f64 = line
+        .ancestors()
+        .filter_map(|a| a.attribute("transform"))
+        .map(|t| {
+            t.strip_prefix("scale(")
+                .and_then(|t| t.strip_suffix(')'))
+                .and_then(|t| t.parse::<f64>().ok())
+                .unwrap_or_else(|| panic!("transform {t}"))
+        })
+        .product();
+    line.attribute("points")
+        .unwrap_or("")
+        .split_whitespace()
+        .map(|pair| {
+            let (x, y) = pair.split_once(',').expect("x,y");
+            (
+                k * x.parse::<f64>().expect("x"),
+                k * y.parse::<f64>().expect("y"),
+            )
+        })
+        .collect()
+}
+
+/// The box of a `rect`.
+fn rect_bounds(r: roxmltree::Node) -> Bounds {
+    Bounds(
+        num(r, "x"),
+        num(r, "y"),
+        num(r, "x") + num(r, "width"),
+        num(r, "y") + num(r, "height"),
+    )
+}
+
+/// The box around every line, polyline and circle under `n` (texts left out).
+fn shapes_bounds(n: roxmltree::Node) -> Bounds {
+    let mut b = Bounds(f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    let mut add = |x: f64, y: f64, r: f64| {
+        b = Bounds(
+            b.0.min(x - r),
+            b.1.min(y - r),
+            b.2.max(x + r),
+            b.3.max(y + r),
+        );
+    };
+    for d in n.descendants() {
+        match d.tag_name().name() {
+            "polyline" => points(d).into_iter().for_each(|(x, y)| add(x, y, 0.0)),
+            "line" => {
+                add(num(d, "x1"), num(d, "y1"), 0.0);
+                add(num(d, "x2"), num(d, "y2"), 0.0);
+            }
+            "circle" => add(num(d, "cx"), num(d, "cy"), num(d, "r")),
+            _ => {}
+        }
+    }
+    b
 }
 
 fn class_is(n: &roxmltree::Node, class: &str) -> bool {
     n.attribute("class")
         .is_some_and(|c| c.split(' ').any(|c| c == class))
+}
+
+/// The groups of class `class` under `n`.
+fn parts<'a, 'i>(
+    n: roxmltree::Node<'a, 'i>,
+    class: &'a str,
+) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
+    n.descendants()
+        .filter(move |d| d.has_tag_name("g") && class_is(d, class))
+}
+
+/// The texts in the groups of class `class` under `n`.
+fn texts<'a, 'i>(
+    n: roxmltree::Node<'a, 'i>,
+    class: &'a str,
+) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
+    parts(n, class).flat_map(|g| g.descendants().filter(|t| t.has_tag_name("text")))
 }
 
 /// Every chart's SVG: (name, document), from one run of each plotting command in `dir`.
@@ -148,24 +241,23 @@ fn check_chart(name: &str, doc: &str) {
     assert!(!panels.is_empty(), "{name}: no panel");
     for (k, panel) in panels.iter().enumerate() {
         let at = format!("{name}, panel {}", k + 1);
-        let area = panel
-            .descendants()
-            .find(|n| class_is(n, "plot-area"))
+        let area = parts(*panel, "plot-area")
+            .next()
             .unwrap_or_else(|| panic!("{at}: no plot area"));
-        let plot = Bounds(
-            num(area, "x"),
-            num(area, "y"),
-            num(area, "x") + num(area, "width"),
-            num(area, "y") + num(area, "height"),
-        );
+        let frame = area
+            .descendants()
+            .find(|n| n.has_tag_name("rect"))
+            .unwrap_or_else(|| panic!("{at}: no plot frame"));
+        let plot = rect_bounds(frame);
         // The data: every point inside the plot area (to the 0.1 px the coordinates keep).
         let mut data = Bounds(f64::MAX, f64::MAX, f64::MIN, f64::MIN);
         let mut series = 0;
-        for line in panel.descendants().filter(|n| class_is(n, "series")) {
+        for line in parts(*panel, "series").flat_map(|g| g.descendants()) {
+            if !line.has_tag_name("polyline") {
+                continue;
+            }
             series += 1;
-            for pair in line.attribute("points").unwrap_or("").split(' ') {
-                let (x, y) = pair.split_once(',').expect("x,y");
-                let (x, y): (f64, f64) = (x.parse().expect("x"), y.parse().expect("y"));
+            for (x, y) in points(line) {
                 let point = Bounds(x, y, x, y);
                 assert!(
                     point.inside(&plot, 0.1),
@@ -176,28 +268,22 @@ fn check_chart(name: &str, doc: &str) {
         }
         assert!(series > 0, "{at}: no data");
         // Titles, subtitles and the legend: inside the canvas, off the data.
-        for t in panel
-            .descendants()
-            .filter(|n| class_is(n, "title") || class_is(n, "subtitle"))
-        {
+        for t in texts(*panel, "title").chain(texts(*panel, "subtitle")) {
             let b = text_bounds(t);
             assert!(
                 b.inside(&canvas, 0.0),
                 "{at}: {:?} leaves the canvas {b:?}",
-                t.text()
+                text_of(t)
             );
-            assert!(!b.overlaps(&data), "{at}: {:?} on the data", t.text());
+            assert!(!b.overlaps(&data), "{at}: {:?} on the data", text_of(t));
         }
-        if let Some(legend) = panel.descendants().find(|n| class_is(n, "legend")) {
-            let r = legend
-                .children()
-                .find(|n| n.has_tag_name("rect"))
-                .expect("legend box");
-            let b = Bounds(
-                num(r, "x"),
-                num(r, "y"),
-                num(r, "x") + num(r, "width"),
-                num(r, "y") + num(r, "height"),
+        assert!(texts(*panel, "title").count() == 1, "{at}: no title");
+        if let Some(legend) = parts(*panel, "legend").next() {
+            let b = rect_bounds(
+                legend
+                    .children()
+                    .find(|n| n.has_tag_name("rect"))
+                    .expect("legend box"),
             );
             assert!(
                 b.inside(&canvas, 0.0),
@@ -211,17 +297,13 @@ fn check_chart(name: &str, doc: &str) {
                 assert!(
                     text_bounds(text).inside(&b, 1.0),
                     "{at}: legend text {:?} outside its box",
-                    text.text()
+                    text_of(text)
                 );
             }
         }
         // Marker labels never cross a marker line.
-        let lines: Vec<Bounds> = panel
-            .descendants()
-            .filter(|n| class_is(n, "marker"))
-            .map(|l| Bounds(num(l, "x1"), num(l, "y1"), num(l, "x2"), num(l, "y2")))
-            .collect();
-        for label in panel.descendants().filter(|n| class_is(n, "marker-label")) {
+        let lines: Vec<Bounds> = parts(*panel, "marker").map(shapes_bounds).collect();
+        for label in texts(*panel, "marker-label") {
             let b = text_bounds(label);
             assert!(
                 b.inside(&canvas, 0.0),
@@ -232,7 +314,7 @@ fn check_chart(name: &str, doc: &str) {
                 assert!(
                     !b.overlaps(&widened),
                     "{at}: {:?} crosses a marker line",
-                    label.text()
+                    text_of(label)
                 );
             }
         }
@@ -241,9 +323,9 @@ fn check_chart(name: &str, doc: &str) {
             ("x", "data-x-range", "data-x-scale"),
             ("y", "data-y-range", "data-y-scale"),
         ] {
-            let labels: Vec<roxmltree::Node> = panel
-                .descendants()
-                .filter(|n| class_is(n, "tick-label") && class_is(n, axis))
+            let labels: Vec<roxmltree::Node> = parts(*panel, "axis")
+                .filter(|g| class_is(g, axis))
+                .flat_map(|g| g.descendants().filter(|t| t.has_tag_name("text")))
                 .collect();
             assert!(
                 labels.len() >= 2,
@@ -258,17 +340,21 @@ fn check_chart(name: &str, doc: &str) {
                 assert!(
                     text_bounds(*l).inside(&canvas, 0.0),
                     "{at}: tick label {:?} leaves the canvas",
-                    l.text()
+                    text_of(*l)
                 );
             }
-            let texts: Vec<&str> = labels.iter().map(|l| l.text().unwrap_or("")).collect();
+            let texts: Vec<&str> = labels.iter().map(|l| text_of(*l)).collect();
             let (lo, hi) = area
                 .attribute(range_attr)
                 .and_then(|r| r.split_once(' '))
                 .map(|(a, b)| (a.parse::<f64>().expect("lo"), b.parse::<f64>().expect("hi")))
                 .expect("range");
             if area.attribute(scale_attr) == Some("log") {
-                let values: Vec<f64> = labels.iter().map(|l| num(*l, "data-value")).collect();
+                // What a reader sees: the labels' own numbers.
+                let values: Vec<f64> = texts
+                    .iter()
+                    .map(|t| t.parse().unwrap_or_else(|_| panic!("{at}: label {t}")))
+                    .collect();
                 for k in (lo.log10().floor() as i32)..=(hi.log10().ceil() as i32) {
                     let decade = 10f64.powi(k);
                     if (lo..=hi).contains(&decade) {
@@ -301,6 +387,44 @@ fn check_chart(name: &str, doc: &str) {
     }
 }
 
+/// A mode-shape picture: title, subtitle and legend inside the canvas and off the drawing.
+#[track_caller]
+fn check_picture(name: &str, doc: &str) {
+    let svg = roxmltree::Document::parse(doc).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let root = svg.root_element();
+    let canvas = Bounds(0.0, 0.0, num(root, "width"), num(root, "height"));
+    let drawing = shapes_bounds(parts(root, "drawing").next().expect("drawing"));
+    assert!(
+        drawing.inside(&canvas, 0.0),
+        "{name}: drawing {drawing:?} leaves the canvas"
+    );
+    let mut boxes: Vec<(String, Bounds)> = texts(root, "title")
+        .chain(texts(root, "subtitle"))
+        .map(|t| (text_of(t).to_string(), text_bounds(t)))
+        .collect();
+    assert_eq!(texts(root, "title").count(), 1, "{name}: no title");
+    let legend = parts(root, "legend").next().expect("legend");
+    boxes.push((
+        "legend".to_string(),
+        rect_bounds(
+            legend
+                .children()
+                .find(|n| n.has_tag_name("rect"))
+                .expect("box"),
+        ),
+    ));
+    for (what, b) in boxes {
+        assert!(
+            b.inside(&canvas, 0.0),
+            "{name}: {what:?} leaves the canvas {b:?}"
+        );
+        assert!(
+            !b.overlaps(&drawing),
+            "{name}: {what:?} on the drawing {drawing:?}"
+        );
+    }
+}
+
 #[test]
 fn every_chart_keeps_titles_legends_and_labels_off_the_data() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -320,8 +444,12 @@ fn every_chart_keeps_titles_legends_and_labels_off_the_data() {
         assert!(names.contains(&want), "no chart {want} in {names:?}");
     }
     // The mode-shape pictures are drawings of the vehicle, not charts (no axes, no series).
-    for (name, doc) in charts.iter().filter(|(n, _)| !n.starts_with("modes-")) {
-        check_chart(name, doc);
+    for (name, doc) in &charts {
+        if name.starts_with("modes-mode") {
+            check_picture(name, doc);
+        } else {
+            check_chart(name, doc);
+        }
     }
     if std::env::var_os("HALFCAR_BLESS_GALLERY").is_some() {
         let gallery = workspace_root().join("docs/gallery");
@@ -367,7 +495,8 @@ fn the_gallery_shows_every_chart_it_names() {
 }
 
 /// The checks above fail on what they are there to catch: a legend moved onto the data, a
-/// point outside the plot area, a title wider than the canvas.
+/// point outside the plot area (5 px from the corner, at the series' tenth-of-a-pixel scale), a
+/// title wider than the canvas.
 #[test]
 fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -375,14 +504,19 @@ fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title()
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let doc = std::fs::read_to_string(dir.path().join("paper/figure1.svg")).expect("figure1");
     check_chart("figure1", &doc);
-    let legend_at = doc.find("<g class=\"legend\"><rect x=\"").expect("legend") + 26;
+    let legend_at = doc
+        .find("<g class=\"legend\">\n<rect x=\"")
+        .expect("legend")
+        + 27;
     let legend_x_end = legend_at + doc[legend_at..].find('"').expect("x");
+    let series_at = doc.find("class=\"series\"").expect("series");
+    let points_at = series_at + doc[series_at..].find("points=\"").expect("points") + 8;
     let spoilt = [
-        format!("{}300.0{}", &doc[..legend_at], &doc[legend_x_end..]),
-        doc.replacen("points=\"", "points=\"5.0,5.0 ", 1),
+        format!("{}300{}", &doc[..legend_at], &doc[legend_x_end..]),
+        format!("{}50,50 {}", &doc[..points_at], &doc[points_at..]),
         doc.replacen(
-            "Figure 1: Bounce (10 km/h)</text>",
-            &format!("{}</text>", "Figure 1: Bounce ".repeat(8)),
+            "\nFigure 1: Bounce (10 km/h)\n</text>",
+            &format!("\n{}\n</text>", "Figure 1: Bounce ".repeat(8)),
             1,
         ),
     ];
