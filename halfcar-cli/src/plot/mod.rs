@@ -2,13 +2,13 @@
 //! and optional vertical markers. Shared by every command that draws; [`shape`] draws mode shapes
 //! with the same fonts and legend.
 //!
-//! plotters draws; the layout is ours to decide ([`layout`]): the title (shrunk or cut to fit)
-//! and an optional subtitle above the chart, marker labels in a strip between the title and the
-//! plot (stacked in rows, so they neither overprint nor cross a marker line), the legend in a
+//! plotters draws; the layout is ours to decide (module `layout`): the title (shrunk or cut to
+//! fit) and an optional subtitle above the chart, marker labels in a strip between the title and
+//! the plot (stacked in rows, so they neither overprint nor cross a marker line), the legend in a
 //! column right of the plot (never on the data), the axis ranges from the data with a margin
 //! (nothing clipped), ticks at 1-2-5 steps with one number of decimals per axis, log axes
-//! labelled at every decade ([`axis`]: plotters' linear and log mappings with our ticks as key
-//! points), and curves drawn at a tenth of a pixel with round joins (smooth curves). Every part
+//! labelled at every decade (module `axis`: plotters' linear and log mappings, our ticks as their
+//! key points), and curves drawn at a tenth of a pixel with round joins (smooth curves). Every part
 //! is a `<g>` with a `class` (`panel`, `plot-area`, `grid`, `title`, `subtitle`, `legend`,
 //! `series`, `marker`, `marker-label`, `axis x`, `axis y`, `axis-label`) so that tests can check
 //! the layout.
