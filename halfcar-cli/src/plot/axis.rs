@@ -209,3 +209,29 @@ impl Ranged for AxisCoord {
         self.range.clone()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linear_ticks_share_their_decimals_and_log_ticks_label_every_decade() {
+        // 0..0.12 with its margin: a step of 0.05, shown as 0.05 and 0.10, not 0.1.
+        let a = Axis::of([0.0, 0.12].into_iter(), false);
+        let labels: Vec<&str> = a.ticks.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(labels, ["0", "0.05", "0.10"]);
+        let a = Axis::of([1e-4, 1.0].into_iter(), true);
+        let labelled: Vec<&str> = a
+            .ticks
+            .iter()
+            .map(|t| t.label.as_str())
+            .filter(|l| !l.is_empty())
+            .collect();
+        assert_eq!(labelled, ["1e-4", "0.001", "0.01", "0.1", "1"]);
+        // plotters is handed the labelled ticks as bold key points, the others as light ones.
+        let c = a.coord();
+        assert_eq!(c.bold.len(), 5);
+        assert_eq!(c.bold.len() + c.light.len(), a.ticks.len());
+        assert_eq!(a.label(0.01), "0.01");
+    }
+}

@@ -200,3 +200,22 @@ pub(super) fn draw(out: &mut String, p: &Panel, l: &Layout) -> Result<(), String
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_part_is_the_backends_drawing_inside_one_group() {
+        let g = part("class=\"x\"", (50, 40), |root| {
+            root.draw(&Rectangle::new([(1, 2), (3, 4)], BLACK))?;
+            Ok(())
+        })
+        .unwrap();
+        assert!(
+            g.starts_with("<g class=\"x\">\n<rect x=\"1\" y=\"2\""),
+            "{g}"
+        );
+        assert!(g.ends_with("/>\n</g>\n") && !g.contains("<svg"), "{g}");
+    }
+}

@@ -92,3 +92,29 @@ pub(crate) fn wrap(text: &str, room: f64, px: f64) -> Vec<String> {
     }
     lines
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fonts_come_out_at_the_size_asked_for() {
+        for px in [14.0, 16.0, 20.0, 17.0] {
+            let size = font(px).get_size();
+            assert!(
+                size / 1.24 >= px && (size / 1.24 - px) < 1e-12,
+                "{px}: {size}"
+            );
+        }
+    }
+
+    #[test]
+    fn long_titles_shrink_then_are_cut_and_subtitles_wrap() {
+        assert_eq!(fit_title("Bounce", 500.0), ("Bounce".to_string(), TITLE_PX));
+        let (cut, px) = fit_title(&"Bounce ".repeat(20), 300.0);
+        assert_eq!(px, 14.0);
+        assert!(cut.ends_with('…') && text_width(&cut, px) <= 300.0, "{cut}");
+        let lines = wrap("a bb ccc dddd", text_width("a bb", 10.0), 10.0);
+        assert_eq!(lines, ["a bb", "ccc", "dddd"]);
+    }
+}

@@ -526,3 +526,30 @@ fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title()
         assert!(caught.is_err(), "spoilt version {k} passed the checks");
     }
 }
+
+/// The mode-shape check fails on a legend moved onto the drawing and on a title wider than the
+/// picture.
+#[test]
+fn the_picture_checks_refuse_a_legend_on_the_drawing_and_a_wide_title() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let o = halfcar_in(dir.path(), &["modes", "--vehicle", "4x4", "--out", "modes"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc = std::fs::read_to_string(dir.path().join("modes/mode-1.svg")).expect("mode-1");
+    check_picture("mode-1", &doc);
+    let legend_at = doc
+        .find("<g class=\"legend\">\n<rect x=\"")
+        .expect("legend")
+        + 27;
+    let legend_x_end = legend_at + doc[legend_at..].find('"').expect("x");
+    let title_at = doc.find("<g class=\"title\">").expect("title");
+    let text_at = title_at + doc[title_at..].find(">\nMode 1").expect("title text") + 2;
+    let spoilt = [
+        format!("{}300{}", &doc[..legend_at], &doc[legend_x_end..]),
+        format!("{}{}", &doc[..text_at], "Mode 1 ".repeat(12)) + &doc[text_at..],
+    ];
+    for (k, bad) in spoilt.iter().enumerate() {
+        assert_ne!(bad, &doc, "spoilt version {k} is the original");
+        let caught = std::panic::catch_unwind(|| check_picture("spoilt", bad));
+        assert!(caught.is_err(), "spoilt version {k} passed the checks");
+    }
+}
