@@ -152,7 +152,7 @@ fn draw(
         .x_label_area_size(44)
         // A margin beyond the hull's ends, so that the beam (thick, and tilted in pitch) ends
         // inside the frame.
-        .build_cartesian_2d((rear - 0.4)..(front + 0.4), (ROAD - 0.25)..(HULL + 0.4))?;
+        .build_cartesian_2d((rear - 0.4)..(front + 0.4), (ROAD - 0.25)..(HULL + 0.5))?;
     chart
         .configure_mesh()
         .disable_y_axis()
