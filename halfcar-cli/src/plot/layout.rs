@@ -22,8 +22,9 @@ pub(super) struct Layout {
     pub title: (String, f64, i32),
     /// Subtitle lines with the top of each.
     pub subtitle: Vec<(String, i32)>,
-    /// Marker lines' x (data) and their labels: text, left x, top y.
+    /// Marker lines' x (data units), the ones inside the x range.
     pub markers: Vec<f64>,
+    /// Marker labels: text, left x, top y of the line box, px.
     pub labels: Vec<(String, i32, i32)>,
     /// The plotting pixels: left, top, right, bottom (right and bottom exclusive).
     pub plot: [i32; 4],
@@ -31,6 +32,7 @@ pub(super) struct Layout {
     pub y_area: i32,
     /// The legend box's top-left corner and width, with two series or more.
     pub legend: Option<(i32, i32, i32)>,
+    /// The axes: ranges and ticks.
     pub x: Axis,
     pub y: Axis,
 }
