@@ -496,9 +496,9 @@ fn the_gallery_shows_every_chart_it_names() {
 
 /// The checks above fail on what they are there to catch: a legend moved onto the data, a
 /// point outside the plot area (5 px from the corner, at the series' tenth-of-a-pixel scale), a
-/// title wider than the canvas.
+/// tick label set at 12 px, a title wider than the canvas.
 #[test]
-fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title() {
+fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_a_small_tick_and_a_wide_title() {
     let dir = tempfile::tempdir().expect("temp dir");
     let o = halfcar_in(dir.path(), &["paper", "--out", "paper", "--no-png"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -511,9 +511,12 @@ fn the_chart_checks_refuse_a_legend_on_the_data_a_stray_point_and_a_wide_title()
     let legend_x_end = legend_at + doc[legend_at..].find('"').expect("x");
     let series_at = doc.find("class=\"series\"").expect("series");
     let points_at = series_at + doc[series_at..].find("points=\"").expect("points") + 8;
+    let axis_at = doc.find("class=\"axis x\"").expect("x axis");
+    let tick_px_at = axis_at + doc[axis_at..].find("font-size=\"14\"").expect("tick size") + 11;
     let spoilt = [
         format!("{}300{}", &doc[..legend_at], &doc[legend_x_end..]),
         format!("{}50,50 {}", &doc[..points_at], &doc[points_at..]),
+        format!("{}12{}", &doc[..tick_px_at], &doc[tick_px_at + 2..]),
         doc.replacen(
             "\nFigure 1: Bounce (10 km/h)\n</text>",
             &format!("\n{}\n</text>", "Figure 1: Bounce ".repeat(8)),
