@@ -130,24 +130,43 @@ impl Accumulators {
 
     /// Takes the current row; `on_grid` rows count for the RMS, the others for peaks only.
     fn update(&mut self, on_grid: bool) {
-        let values = &self.row[1..];
+        let (len, refined) = (self.max.len(), self.slope.len());
+        self.update_sized(len, refined, on_grid);
+    }
+
+    /// [`Accumulators::update`] over `len` channels of which the first `refined` are refined:
+    /// inlined where the caller knows them as constants, so that the loops are unrolled.
+    #[inline(always)]
+    fn update_sized(&mut self, len: usize, refined: usize, on_grid: bool) {
+        let values = &self.row[1..1 + len];
         // New extremes grow rare as a run goes on (a step response settles, a random record's
         // record highs come ever later): one compare pass finds whether there is any, and only
         // then are times (and the scales of the sums) updated channel by channel.
         let mut newer = false;
-        for ((&v, &hi), &lo) in values.iter().zip(&self.max).zip(&self.min) {
+        for ((&v, &hi), &lo) in values.iter().zip(&self.max[..len]).zip(&self.min[..len]) {
             newer |= (v > hi) | (v < lo);
         }
         if newer {
             self.record_extremes();
         }
         if on_grid {
-            self.add_squares();
+            let values = &self.row[1..1 + len];
+            for ((q, &v), &inv) in self.sum_sq[..len]
+                .iter_mut()
+                .zip(values)
+                .zip(&self.inv_scale[..len])
+            {
+                let w = v * inv;
+                *q += w * w;
+            }
         }
         // A rate that changes sign between two samples brackets a turning point of its channel
         // that the samples may cut short: found by the cubic Hermite through both samples.
         let mut turning = false;
-        for (&a, &b) in self.slope.iter().zip(&self.prev_slope) {
+        for (&a, &b) in self.slope[..refined]
+            .iter()
+            .zip(&self.prev_slope[..refined])
+        {
             turning |= opposite(a, b);
         }
         if turning && !self.prev[0].is_nan() {
@@ -157,18 +176,6 @@ impl Accumulators {
         // (small copies of run-time length are a call to memmove each, per sample).
         core::mem::swap(&mut self.prev, &mut self.row);
         core::mem::swap(&mut self.prev_slope, &mut self.slope);
-    }
-
-    fn add_squares(&mut self) {
-        for ((q, &v), &inv) in self
-            .sum_sq
-            .iter_mut()
-            .zip(&self.row[1..])
-            .zip(&self.inv_scale)
-        {
-            let w = v * inv;
-            *q += w * w;
-        }
     }
 
     /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
@@ -270,7 +277,19 @@ impl Metrics {
     /// Takes sample `s` into the accumulators; `on_grid` samples count for the RMS too.
     #[inline]
     fn take(&mut self, s: &Sample<'_>, on_grid: bool) {
-        let n = s.axles();
+        // The common layouts with their sizes as constants: a long run spends as long here as
+        // in its integration, and loops of known length are unrolled (no remainder, no calls).
+        match s.axles() {
+            2 => self.take_sized(s, 2, on_grid),
+            3 => self.take_sized(s, 3, on_grid),
+            4 => self.take_sized(s, 4, on_grid),
+            n => self.take_sized(s, n, on_grid),
+        }
+    }
+
+    /// [`Metrics::take`] of an `n`-axle sample.
+    #[inline(always)]
+    fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
         if self.acc.row.is_empty() {
             let all = channels(n);
             self.acc = Accumulators::new(all.len() - 1, 2 + 2 * n);
@@ -288,7 +307,7 @@ impl Metrics {
                 })
                 .collect();
         }
-        s.write_row(&mut self.acc.row);
+        s.write_row_sized(&mut self.acc.row, n);
         // Rates of bounce, pitch and the wheels (the first N + 2 entries of the state's
         // derivative) and of the deflections, in channel order.
         let (head, defl) = self.acc.slope.split_at_mut(2 + n);
@@ -304,7 +323,7 @@ impl Metrics {
             *w = vw;
             *d = vb + l * vp - vw;
         }
-        self.acc.update(on_grid);
+        self.acc.update_sized(4 + 4 * n, 2 + 2 * n, on_grid);
     }
 }
 

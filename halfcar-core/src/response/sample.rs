@@ -72,7 +72,13 @@ impl Sample<'_> {
     /// Writes the values of [`channels`] in their order into `row`.
     #[track_caller]
     pub fn write_row(&self, row: &mut [f64]) {
-        let n = self.axles();
+        self.write_row_sized(row, self.axles());
+    }
+
+    /// [`Sample::write_row`] of an `n`-axle sample, inlined where `n` is a constant.
+    #[inline(always)]
+    #[track_caller]
+    pub(crate) fn write_row_sized(&self, row: &mut [f64], n: usize) {
         assert_eq!(row.len(), 5 + 4 * n, "one value per channel");
         // Split once so the per-axle loop runs on equal-length slices, free of index checks
         // (this runs once per output sample: 10^7 times in a long summary run).
