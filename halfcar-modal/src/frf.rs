@@ -236,6 +236,24 @@ pub fn frequency_response_at(
     speed: f64,
     f_hz: &[f64],
 ) -> Result<Frf, ModalError> {
+    Ok(frequency_response_with_derivatives(matrices, positions, speed, f_hz, &[])?.0)
+}
+
+/// The frequency response as [`frequency_response_at`] computes it, with its derivatives by the
+/// damping parameters `groups` (each a list of 0-based axles whose damper coefficients move
+/// together), from the same factorisations: with `A = K - ω²M + iωC`,
+/// `dX/dc = -A⁻¹ (iω ∂C/∂c) X`, and a damper `c_i` between the hull point above axle `i` and its
+/// wheel adds `c_i v_i v_iᵀ` to `C` (`v_i = e_bounce + l_i e_pitch - e_wheel_i`), so
+/// `(∂C/∂c_i) X = v_i · (deflection i)`. The derivatives are returned as one [`Frf`] per group,
+/// per N·s/m; a tyre force's derivative is `-Kw dZw` (the road does not depend on the damping).
+#[track_caller]
+pub(crate) fn frequency_response_with_derivatives(
+    matrices: &SystemMatrices,
+    positions: &[f64],
+    speed: f64,
+    f_hz: &[f64],
+    groups: &[Vec<usize>],
+) -> Result<(Frf, Vec<Frf>), ModalError> {
     let n = matrices.dofs();
     let axles = positions.len();
     assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
@@ -257,7 +275,7 @@ pub fn frequency_response_at(
         .map(|l| (positions[0] - l) / speed)
         .collect();
     let kw: Vec<f64> = (0..axles).map(|i| b[(2 + i, i)]).collect();
-    let mut frf = Frf {
+    let empty = || Frf {
         speed,
         f_hz: f_hz.to_vec(),
         bounce: Vec::with_capacity(f_hz.len()),
@@ -265,6 +283,18 @@ pub fn frequency_response_at(
         acceleration: Vec::with_capacity(f_hz.len()),
         deflection: vec![Vec::with_capacity(f_hz.len()); axles],
         tyre_force: vec![Vec::with_capacity(f_hz.len()); axles],
+    };
+    let mut frf = empty();
+    let mut dfrf: Vec<Frf> = groups.iter().map(|_| empty()).collect();
+    let push = |out: &mut Frf, x: &[Complex<f64>], w: f64, road: Option<&[Complex<f64>]>| {
+        out.bounce.push(x[0]);
+        out.pitch.push(x[1]);
+        out.acceleration.push(x[0] * (-w * w));
+        for (i, &l) in positions.iter().enumerate() {
+            out.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
+            let d = road.map_or(Complex::from(0.0), |d| d[i]);
+            out.tyre_force[i].push((d - x[2 + i]) * kw[i]);
+        }
     };
     for &f in f_hz {
         let w = 2.0 * PI * f;
@@ -277,20 +307,43 @@ pub fn frequency_response_at(
             .collect();
         let rhs =
             Mat::<Complex<f64>>::from_fn(n, 1, |r, _| (0..axles).map(|i| d[i] * b[(r, i)]).sum());
-        let x = z.partial_piv_lu().solve(&rhs);
+        let lu = z.partial_piv_lu();
+        let x = lu.solve(&rhs);
         let x: Vec<Complex<f64>> = (0..n).map(|r| x[(r, 0)]).collect();
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(ModalError::Singular { f_hz: f });
         }
-        frf.bounce.push(x[0]);
-        frf.pitch.push(x[1]);
-        frf.acceleration.push(x[0] * (-w * w));
-        for (i, &l) in positions.iter().enumerate() {
-            frf.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
-            frf.tyre_force[i].push((d[i] - x[2 + i]) * kw[i]);
+        push(&mut frf, &x, w, Some(&d));
+        if groups.is_empty() {
+            continue;
+        }
+        // -(iω ∂C/∂c_g) X per group, one column each, solved with the same factors.
+        let defl: Vec<Complex<f64>> = positions
+            .iter()
+            .enumerate()
+            .map(|(i, &l)| x[0] + x[1] * l - x[2 + i])
+            .collect();
+        let drhs = Mat::<Complex<f64>>::from_fn(n, groups.len(), |r, g| {
+            groups[g]
+                .iter()
+                .map(|&i| {
+                    let v = match r {
+                        0 => 1.0,
+                        1 => positions[i],
+                        r if r == 2 + i => -1.0,
+                        _ => 0.0,
+                    };
+                    defl[i] * Complex::new(0.0, -w * v)
+                })
+                .sum()
+        });
+        let dx = lu.solve(&drhs);
+        for (g, out) in dfrf.iter_mut().enumerate() {
+            let col: Vec<Complex<f64>> = (0..n).map(|r| dx[(r, g)]).collect();
+            push(out, &col, w, None);
         }
     }
-    Ok(frf)
+    Ok((frf, dfrf))
 }
 
 #[cfg(test)]
@@ -306,6 +359,32 @@ mod tests {
         assert!(frf.pitch[0].norm() < 1e-12);
         for i in 0..3 {
             assert!(frf.deflection[i][0].norm() < 1e-12 && frf.tyre_force[i][0].norm() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn each_damper_adds_its_outer_product_to_the_damping_matrix() {
+        // What the derivatives assume: C = C(0) + Σ c_i v_i v_iᵀ, v_i = e_0 + l_i e_1 - e_{2+i}.
+        let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+        let mut zero = car.clone();
+        zero.set_damping(&[0.0; 4]).unwrap();
+        let (c, c0) = (car.matrices().damping, zero.matrices().damping);
+        let cb = car.params().cb;
+        let l = car.positions();
+        for r in 0..6 {
+            for s in 0..6 {
+                let v = |i: usize, q: usize| match q {
+                    0 => 1.0,
+                    1 => l[i],
+                    q if q == 2 + i => -1.0,
+                    _ => 0.0,
+                };
+                let sum: f64 = (0..4).map(|i| cb[i] * v(i, r) * v(i, s)).sum();
+                assert!(
+                    (c[(r, s)] - c0[(r, s)] - sum).abs() <= 1e-9 * cb[0],
+                    "C[{r},{s}]"
+                );
+            }
         }
     }
 

@@ -19,7 +19,9 @@ use halfcar_core::road::RoadPsd;
 use serde::Serialize;
 
 use crate::error::ModalError;
-use crate::frf::{FrfOptions, frequency_response_at};
+use nalgebra::Complex;
+
+use crate::frf::{Frf, FrfOptions, frequency_response_at};
 
 /// What to compute a random response for.
 ///
@@ -193,9 +195,157 @@ impl RandomResponse {
     /// assert!((r.rms_spread(&r.accel_seat, 40.0) - short / 2.0).abs() < 1e-12);
     /// ```
     pub fn rms_spread(&self, psd: &[f64], duration: f64) -> f64 {
-        let ms = self.mean_square(psd);
-        let sq: Vec<f64> = psd.iter().map(|g| g * g).collect();
-        0.5 * (trapezoid(&self.f_hz, &sq) / duration).sqrt() / ms
+        rms_spread(&self.f_hz, psd, duration)
+    }
+}
+
+/// The relative 1 σ spread of the RMS of a record `duration` s long of a Gaussian process of
+/// one-sided PSD `psd` on the grid `f_hz` (see [`RandomResponse::rms_spread`]).
+pub(crate) fn rms_spread(f_hz: &[f64], psd: &[f64], duration: f64) -> f64 {
+    let ms = trapezoid(f_hz, psd);
+    let sq: Vec<f64> = psd.iter().map(|g| g * g).collect();
+    0.5 * (trapezoid(f_hz, &sq) / duration).sqrt() / ms
+}
+
+/// The band of a random response: its log-spaced grid over the road's band at the speed (Hz),
+/// and the road PSD in time under the front wheel on it (m²/Hz). What [`random_response`] and the
+/// damping optimiser's RMS objectives both integrate over.
+#[derive(Clone, Debug)]
+pub(crate) struct Band {
+    /// The validated road.
+    pub road: RoadPsd,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Seat, m ahead of the centre of gravity.
+    pub seat: f64,
+    /// Frequencies, Hz.
+    pub f_hz: Vec<f64>,
+    /// Road PSD in time, m²/Hz.
+    pub g: Vec<f64>,
+}
+
+impl Band {
+    /// Checks `options` and `road` and lays out the grid.
+    pub fn new(road: &RoadPsd, options: &RandomOptions) -> Result<Band, ModalError> {
+        let bad = |field, value, allowed: &str| ModalError::InvalidOption {
+            field,
+            value,
+            allowed: allowed.into(),
+        };
+        let v = options.speed;
+        if !(v.is_finite() && v > 0.0) {
+            return Err(bad("speed", v, "finite and > 0 m/s"));
+        }
+        if !options.seat.is_finite() {
+            return Err(bad(
+                "seat",
+                options.seat,
+                "finite, m ahead of the centre of gravity",
+            ));
+        }
+        if !(16..=100_000).contains(&options.points) {
+            return Err(bad("points", options.points as f64, "16 to 100000"));
+        }
+        let road = road.validated().map_err(|e| ModalError::InvalidOption {
+            field: "road",
+            value: e.value,
+            allowed: e.to_string(),
+        })?;
+        let f_hz = FrfOptions {
+            speed: v,
+            f_min_hz: road.n_min * v,
+            f_max_hz: road.n_max * v,
+            points: options.points,
+        }
+        .grid()?;
+        let g = f_hz.iter().map(|&f| road.temporal(f, v)).collect();
+        Ok(Band {
+            road,
+            speed: v,
+            seat: options.seat,
+            f_hz,
+            g,
+        })
+    }
+
+    /// `(lo, hi)`, Hz.
+    pub fn limits(&self) -> (f64, f64) {
+        (self.f_hz[0], self.f_hz[self.f_hz.len() - 1])
+    }
+
+    /// The PSD of `channel` (its unit² per Hz) on this band.
+    pub fn psd(&self, frf: &Frf, channel: Channel) -> Vec<f64> {
+        (0..self.f_hz.len())
+            .map(|k| channel.at(frf, k, self.seat).norm_sqr() * self.g[k])
+            .collect()
+    }
+
+    /// The mean square of `channel` weighted by `gain` (|W(f)|² per grid point, or none), and
+    /// its derivative by each parameter whose response derivative is in `dfrf`: the integral of
+    /// `2 Re(H* dH) G gain`.
+    pub fn mean_square(
+        &self,
+        frf: &Frf,
+        dfrf: &[Frf],
+        channel: Channel,
+        gain: Option<&[f64]>,
+    ) -> (f64, Vec<f64>) {
+        let weigh = |k: usize, p: f64| gain.map_or(p, |w| p * w[k]);
+        let psd: Vec<f64> = (0..self.f_hz.len())
+            .map(|k| weigh(k, channel.at(frf, k, self.seat).norm_sqr() * self.g[k]))
+            .collect();
+        let grads = dfrf
+            .iter()
+            .map(|d| {
+                let y: Vec<f64> = (0..self.f_hz.len())
+                    .map(|k| {
+                        let h = channel.at(frf, k, self.seat);
+                        let dh = channel.at(d, k, self.seat);
+                        weigh(k, 2.0 * (h.conj() * dh).re * self.g[k])
+                    })
+                    .collect();
+                trapezoid(&self.f_hz, &y)
+            })
+            .collect();
+        (trapezoid(&self.f_hz, &psd), grads)
+    }
+}
+
+/// `|Wk(f)|²` on a grid, Hz.
+pub(crate) fn wk_gain(f_hz: &[f64]) -> Vec<f64> {
+    f_hz.iter().map(|&f| WK.magnitude(f).powi(2)).collect()
+}
+
+/// One output of a frequency response, as the random response integrates it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Channel {
+    Bounce,
+    Pitch,
+    /// Vertical acceleration at the centre of gravity.
+    AccelCg,
+    /// Vertical acceleration at the seat.
+    AccelSeat,
+    PitchAccel,
+    /// Suspension deflection of an axle (0-based).
+    Deflection(usize),
+    /// Tyre force of a wheel (0-based).
+    TyreForce(usize),
+}
+
+impl Channel {
+    /// Its complex value at grid point `k` of `frf`, the seat `seat` m ahead of the CG.
+    #[inline]
+    pub fn at(self, frf: &Frf, k: usize, seat: f64) -> Complex<f64> {
+        let w2 = || (2.0 * PI * frf.f_hz[k]).powi(2);
+        match self {
+            Channel::Bounce => frf.bounce[k],
+            Channel::Pitch => frf.pitch[k],
+            Channel::AccelCg => frf.acceleration[k],
+            Channel::AccelSeat => (frf.bounce[k] + frf.pitch[k] * seat) * w2(),
+            Channel::PitchAccel => frf.pitch[k] * w2(),
+            Channel::Deflection(i) => frf.deflection[i][k],
+            Channel::TyreForce(i) => frf.tyre_force[i][k],
+        }
     }
 }
 
@@ -205,64 +355,27 @@ pub fn random_response(
     road: &RoadPsd,
     options: &RandomOptions,
 ) -> Result<RandomResponse, ModalError> {
-    let bad = |field, value, allowed: &str| ModalError::InvalidOption {
-        field,
-        value,
-        allowed: allowed.into(),
-    };
-    let v = options.speed;
-    if !(v.is_finite() && v > 0.0) {
-        return Err(bad("speed", v, "finite and > 0 m/s"));
-    }
-    if !options.seat.is_finite() {
-        return Err(bad(
-            "seat",
-            options.seat,
-            "finite, m ahead of the centre of gravity",
-        ));
-    }
-    if !(16..=100_000).contains(&options.points) {
-        return Err(bad("points", options.points as f64, "16 to 100000"));
-    }
-    let road = road.validated().map_err(|e| ModalError::InvalidOption {
-        field: "road",
-        value: e.value,
-        allowed: e.to_string(),
-    })?;
-    let (lo, hi) = (road.n_min * v, road.n_max * v);
-    let f_hz = FrfOptions {
-        speed: v,
-        f_min_hz: lo,
-        f_max_hz: hi,
-        points: options.points,
-    }
-    .grid()?;
+    let band = Band::new(road, options)?;
+    let (lo, hi) = band.limits();
     let warnings = resonances(model, lo, hi, options.points)?;
-    let frf = frequency_response_at(&model.matrices(), model.positions(), v, &f_hz)?;
-    let g: Vec<f64> = f_hz.iter().map(|&f| road.temporal(f, v)).collect();
-    let psd_of =
-        |h: &dyn Fn(usize) -> f64| -> Vec<f64> { (0..f_hz.len()).map(|k| h(k) * g[k]).collect() };
-    let w2 = |k: usize| (2.0 * PI * f_hz[k]).powi(2);
-    let x = options.seat;
-    let bounce = psd_of(&|k| frf.bounce[k].norm_sqr());
-    let pitch = psd_of(&|k| frf.pitch[k].norm_sqr());
-    let accel_cg = psd_of(&|k| frf.acceleration[k].norm_sqr());
-    let accel_seat = psd_of(&|k| ((frf.bounce[k] + frf.pitch[k] * x) * w2(k)).norm_sqr());
-    let pitch_accel = psd_of(&|k| (frf.pitch[k] * w2(k)).norm_sqr());
+    let frf = frequency_response_at(&model.matrices(), model.positions(), band.speed, &band.f_hz)?;
+    let psd_of = |c: Channel| band.psd(&frf, c);
+    let f_hz = &band.f_hz;
+    let bounce = psd_of(Channel::Bounce);
+    let pitch = psd_of(Channel::Pitch);
+    let accel_cg = psd_of(Channel::AccelCg);
+    let accel_seat = psd_of(Channel::AccelSeat);
+    let pitch_accel = psd_of(Channel::PitchAccel);
     let axles = model.axles();
-    let deflection: Vec<Vec<f64>> = (0..axles)
-        .map(|i| psd_of(&|k| frf.deflection[i][k].norm_sqr()))
-        .collect();
-    let tyre_force: Vec<Vec<f64>> = (0..axles)
-        .map(|i| psd_of(&|k| frf.tyre_force[i][k].norm_sqr()))
-        .collect();
-    let weighted = |psd: &[f64], gain: &dyn Fn(f64) -> f64| -> f64 {
-        let y: Vec<f64> = psd.iter().zip(&f_hz).map(|(p, &f)| p * gain(f)).collect();
-        trapezoid(&f_hz, &y)
+    let deflection: Vec<Vec<f64>> = (0..axles).map(|i| psd_of(Channel::Deflection(i))).collect();
+    let tyre_force: Vec<Vec<f64>> = (0..axles).map(|i| psd_of(Channel::TyreForce(i))).collect();
+    let weighted = |psd: &[f64], gain: &[f64]| -> f64 {
+        let y: Vec<f64> = psd.iter().zip(gain).map(|(p, w)| p * w).collect();
+        trapezoid(f_hz, &y)
     };
-    let rms = |psd: &[f64]| trapezoid(&f_hz, psd).sqrt();
-    let wk2 = |f: f64| WK.magnitude(f).powi(2);
-    let we2 = |f: f64| WE.magnitude(f).powi(2);
+    let rms = |psd: &[f64]| trapezoid(f_hz, psd).sqrt();
+    let wk2 = wk_gain(f_hz);
+    let we2: Vec<f64> = f_hz.iter().map(|&f| WE.magnitude(f).powi(2)).collect();
     let static_load = static_loads(model.positions(), &model.params(), GRAVITY);
     let accel_seat_wk = weighted(&accel_seat, &wk2).sqrt();
     let pitch_accel_we = weighted(&pitch_accel, &we2).sqrt();
@@ -277,8 +390,8 @@ pub fn random_response(
         accel_seat_wk,
         pitch_accel_we,
         seat_total: (accel_seat_wk.powi(2) + (PITCH_FACTOR * pitch_accel_we).powi(2)).sqrt(),
-        absorbed_power_seat: absorbed_power_of_psd(&f_hz, &accel_seat),
-        absorbed_power_cg: absorbed_power_of_psd(&f_hz, &accel_cg),
+        absorbed_power_seat: absorbed_power_of_psd(f_hz, &accel_seat),
+        absorbed_power_cg: absorbed_power_of_psd(f_hz, &accel_cg),
         deflection: deflection.iter().map(|p| rms(p)).collect(),
         tyre_load_ratio: tyre_rms
             .iter()
@@ -288,11 +401,11 @@ pub fn random_response(
         tyre_force: tyre_rms,
     };
     Ok(RandomResponse {
-        speed: v,
-        seat: x,
-        road_psd: road,
-        f_hz,
-        road: g,
+        speed: band.speed,
+        seat: band.seat,
+        road_psd: band.road,
+        f_hz: band.f_hz.clone(),
+        road: band.g.clone(),
         bounce,
         pitch,
         accel_cg,

@@ -36,15 +36,23 @@ mod peak;
 mod problem;
 mod qp;
 mod report;
+mod rms;
+mod rms_report;
 mod solve;
 mod trust;
+mod verify;
 
 pub use error::OptimiseError;
-pub use problem::{MAX_ITERATIONS, MAX_STARTS, Objective, Output, Settings, Term};
+pub use problem::{
+    MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Output, Over, Settings, Term,
+};
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
 };
+pub use rms::RMS_POINTS;
+pub use rms_report::{RmsReport, SpeedValue};
 pub use solve::Progress;
+pub use verify::{AGREE_SIGMAS, Verified, VerifiedTerm};
 
 use std::ops::ControlFlow;
 
@@ -54,7 +62,7 @@ use halfcar_core::{Metrics, Model, SimError, simulate};
 use multistart::{best, start_points};
 use peak::{Evaluation, Layout, evaluate_damping};
 use problem::Problem;
-use solve::{StartRun, run_start, violation};
+use solve::{Evaluator, StartRun, run_start, violation};
 
 /// Optimises the damping of `model` as `settings` say; see the [module](self) documentation.
 ///
@@ -118,31 +126,20 @@ pub fn optimise_until<M: Model>(
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<Report, OptimiseError> {
+    if settings.objective.is_rms() {
+        return Err(OptimiseError::InvalidSetting {
+            field: "objective",
+            value: settings.objective.to_string(),
+            allowed: "a peak (bounce, pitch, accel); RMS objectives run with optimise_rms".into(),
+        });
+    }
     let mut problem = settings.resolve(model)?;
     check_stability(&problem, model)?;
     let sens = Sensitivity::new(model.clone(), problem.groups.clone())?;
     let layout = Layout::new(&problem, model.axles());
-    let points = start_points(&problem.nominal_point(), settings.starts, settings.seed);
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let workers = cores.min(points.len());
-    // One level of threads only: across starts when there are several, else across speeds.
-    problem.parallel_speeds = workers <= 1 && cores > 1;
-    let runs = if workers <= 1 {
-        let mut runs = Vec::with_capacity(points.len());
-        for (k, u0) in points.iter().enumerate() {
-            runs.push(run_start(
-                &problem,
-                &layout,
-                &sens,
-                (k + 1, points.len()),
-                u0,
-                progress,
-            )?);
-        }
-        runs
-    } else {
-        run_parallel(&problem, &layout, &sens, &points, workers, progress)?
-    };
+    let (points, workers) = plan_starts(&mut problem);
+    let evaluate = |u: &[f64]| peak::evaluate(&problem, &layout, &sens, u);
+    let runs = run_starts(&problem, &layout, &evaluate, &points, workers, progress)?;
     let (b, reached) = best(&problem, &runs);
     // The reference is the vehicle as given; start 1 is that point clamped into the box.
     let initial = if problem.damping(&runs[0].first.u) == problem.nominal {
@@ -153,12 +150,236 @@ pub fn optimise_until<M: Model>(
     build_report(&problem, model, &runs, &initial, b, reached)
 }
 
-/// Runs the starts on `workers` threads, each taking the next start not yet taken; returns them
-/// in start order (or the error of the first start that failed).
-fn run_parallel<M: Model>(
+/// Optimises the damping of `model` for an RMS objective on a random road
+/// ([`OptimiseRoad::Random`]), in the frequency domain with analytic gradients, by the same
+/// trust-region SQP as [`optimise`]; the optimum is then verified on a simulated record of the
+/// road ([`Verified`]).
+///
+/// ```
+/// use halfcar_core::Paper4x4;
+/// use halfcar_modal::optimise::{optimise_rms, OptimiseRoad, Settings};
+/// let s = Settings {
+///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
+///     objective: "accel_wk_rms".parse().unwrap(),
+///     speeds: vec![60.0],
+///     starts: 2,
+///     ..Default::default()
+/// };
+/// let r = optimise_rms(&Paper4x4::paper(), &s).unwrap();
+/// assert!(r.value <= r.initial_value);
+/// assert!(r.verified.agrees, "{:?}", r.verified);
+/// ```
+pub fn optimise_rms<M: Model>(model: &M, settings: &Settings) -> Result<RmsReport, OptimiseError> {
+    optimise_rms_until(model, settings, &mut |_| ControlFlow::Continue(()))
+}
+
+/// [`optimise_rms`] with a callback after every iteration that may stop the run, as
+/// [`optimise_until`].
+pub fn optimise_rms_until<M: Model>(
+    model: &M,
+    settings: &Settings,
+    progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
+) -> Result<RmsReport, OptimiseError> {
+    let (problem, setup, runs, b, reached) = rms_runs(model, settings, progress)?;
+    let initial = rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?;
+    let damping = problem.damping(&runs[b].last.u);
+    let verified = verify::verify(&problem, &setup, model, &damping)?;
+    Ok(build_rms_report(
+        &problem, model, &runs, &initial, b, reached, verified,
+    ))
+}
+
+/// The starts of an RMS run: the resolved problem, its bands, the runs, the best and how many
+/// reached it.
+pub(crate) fn rms_runs<M: Model>(
+    model: &M,
+    settings: &Settings,
+    progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
+) -> Result<(Problem, rms::RmsSetup, Vec<StartRun>, usize, usize), OptimiseError> {
+    if !settings.objective.is_rms() {
+        return Err(OptimiseError::InvalidSetting {
+            field: "objective",
+            value: settings.objective.to_string(),
+            allowed: "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms); peaks run with optimise".into(),
+        });
+    }
+    let mut problem = settings.resolve(model)?;
+    let setup = rms::RmsSetup::new(&problem, model)?;
+    let layout = Layout::new(&problem, model.axles());
+    let (points, workers) = plan_starts(&mut problem);
+    let evaluate = |u: &[f64]| rms::evaluate_rms(&problem, &setup, model, u, &problem.damping(u));
+    let runs = run_starts(&problem, &layout, &evaluate, &points, workers, progress)?;
+    let (b, reached) = best(&problem, &runs);
+    Ok((problem, setup, runs, b, reached))
+}
+
+fn build_rms_report<M: Model>(
+    problem: &Problem,
+    model: &M,
+    runs: &[StartRun],
+    first: &Evaluation,
+    b: usize,
+    reached: usize,
+    verified: Verified,
+) -> RmsReport {
+    let s = &problem.settings;
+    let run = &runs[b];
+    let constraints = constraint_checks(problem, &run.last, first);
+    let infeasible: Vec<String> = constraints
+        .iter()
+        .filter(|c| !c.holds)
+        .map(|c| c.name.clone())
+        .collect();
+    RmsReport {
+        damping: problem.damping(&run.last.u),
+        value: run.last.objective,
+        initial_value: first.objective,
+        objective: s.objective.to_string(),
+        per_speed: s
+            .speeds
+            .iter()
+            .enumerate()
+            .map(|(k, &v)| SpeedValue {
+                speed_kmh: v,
+                value: run.last.per_speed[k],
+                initial_value: first.per_speed[k],
+            })
+            .collect(),
+        constraints,
+        verified,
+        iterations: run.iterations,
+        stop_reason: run.stop_reason.clone(),
+        starts: StartsSummary {
+            count: runs.len(),
+            reached_best: reached,
+            best: run.start,
+        },
+        per_start: start_summaries(problem, runs),
+        unit: s.objective.unit().into(),
+        over: match s.over {
+            Over::Worst => "worst".into(),
+            Over::Mean => "mean".into(),
+        },
+        road: match &s.road_input {
+            OptimiseRoad::Random(spec) => spec
+                .psd()
+                .map(|p| format!("ISO 8608 random road, Gd(n0) = {} m³, w = {}", p.gd_n0, p.w))
+                .unwrap_or_default(),
+            _ => String::new(),
+        },
+        seat: s.seat,
+        feasible: infeasible.is_empty(),
+        infeasible,
+        initial_damping: problem.nominal.clone(),
+        reduction_pct: if first.objective > 0.0 {
+            100.0 * (first.objective - run.last.objective) / first.objective
+        } else {
+            0.0
+        },
+        positions: model.positions().to_vec(),
+        groups: problem
+            .groups
+            .iter()
+            .map(|g| g.iter().map(|i| i + 1).collect())
+            .collect(),
+        c_min: s.c_min,
+        c_max: s.c_max,
+        history: history(run),
+    }
+}
+
+fn constraint_checks(
+    problem: &Problem,
+    last: &Evaluation,
+    first: &Evaluation,
+) -> Vec<ConstraintCheck> {
+    problem
+        .limits
+        .iter()
+        .enumerate()
+        .map(|(c, &(limit, value))| ConstraintCheck {
+            name: limit.name().into(),
+            unit: limit.unit().into(),
+            limit: value,
+            value: last.limits[c],
+            holds: last.limits[c] <= value,
+            initial_value: first.limits[c],
+        })
+        .collect()
+}
+
+fn start_summaries(problem: &Problem, runs: &[StartRun]) -> Vec<StartSummary> {
+    runs.iter()
+        .map(|r| StartSummary {
+            start: r.start,
+            from: problem.damping(&r.first.u),
+            damping: problem.damping(&r.last.u),
+            peak: r.last.objective,
+            feasible: violation(problem, &r.last, 1.0) <= 0.0,
+            iterations: r.iterations,
+            stop_reason: r.stop_reason.clone(),
+        })
+        .collect()
+}
+
+fn history(run: &StartRun) -> Vec<HistoryEntry> {
+    run.history
+        .iter()
+        .map(|h| HistoryEntry {
+            iteration: h.iteration,
+            peak: h.peak,
+            step: h.step,
+            radius: h.radius,
+            accepted: h.accepted,
+        })
+        .collect()
+}
+
+/// The starting points of `problem` and the threads to run them on (one per core, at most one
+/// per start); with one, `problem.parallel_speeds` lets an evaluation share its speeds.
+pub(crate) fn plan_starts(problem: &mut Problem) -> (Vec<Vec<f64>>, usize) {
+    let s = &problem.settings;
+    let points = start_points(&problem.nominal_point(), s.starts, s.seed);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let workers = cores.min(points.len());
+    // One level of threads only: across starts when there are several, else across speeds.
+    problem.parallel_speeds = workers <= 1 && cores > 1;
+    (points, workers)
+}
+
+/// Runs a start from each of `points` with `evaluate` on `workers` threads (in turn with one).
+pub(crate) fn run_starts(
     problem: &Problem,
     layout: &Layout,
-    sens: &Sensitivity<M>,
+    evaluate: &Evaluator<'_>,
+    points: &[Vec<f64>],
+    workers: usize,
+    progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
+) -> Result<Vec<StartRun>, OptimiseError> {
+    if workers <= 1 {
+        let mut runs = Vec::with_capacity(points.len());
+        for (k, u0) in points.iter().enumerate() {
+            runs.push(run_start(
+                problem,
+                layout,
+                evaluate,
+                (k + 1, points.len()),
+                u0,
+                progress,
+            )?);
+        }
+        Ok(runs)
+    } else {
+        run_parallel(problem, layout, evaluate, points, workers, progress)
+    }
+}
+
+/// Runs the starts on `workers` threads, each taking the next start not yet taken; returns them
+/// in start order (or the error of the first start that failed).
+fn run_parallel(
+    problem: &Problem,
+    layout: &Layout,
+    evaluate: &Evaluator<'_>,
     points: &[Vec<f64>],
     workers: usize,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
@@ -184,7 +405,7 @@ fn run_parallel<M: Model>(
                     let run = run_start(
                         problem,
                         layout,
-                        sens,
+                        evaluate,
                         (k + 1, points.len()),
                         &points[k],
                         &mut report,
@@ -236,7 +457,7 @@ fn peaks<M: Model>(
     let mut m = model.clone();
     m.set_damping(cb)?;
     let mut metrics = Metrics::default();
-    simulate(&m, &s.road(speed)?, &s.sim_options(speed), &mut metrics)?;
+    simulate(&m, &*s.road(speed)?, &s.sim_options(speed), &mut metrics)?;
     let peak = |name: &str| metrics.get(name).map(|c| c.max_abs()).unwrap_or(0.0);
     let worst = |prefix: &str| {
         (1..=model.axles())
@@ -263,19 +484,7 @@ fn build_report<M: Model>(
     let s = &problem.settings;
     let run = &runs[b];
     let damping = problem.damping(&run.last.u);
-    let constraints: Vec<ConstraintCheck> = problem
-        .limits
-        .iter()
-        .enumerate()
-        .map(|(c, &(limit, value))| ConstraintCheck {
-            name: limit.name().into(),
-            unit: limit.unit().into(),
-            limit: value,
-            value: run.last.limits[c],
-            holds: run.last.limits[c] <= value,
-            initial_value: first.limits[c],
-        })
-        .collect();
+    let constraints = constraint_checks(problem, &run.last, first);
     let infeasible: Vec<String> = constraints
         .iter()
         .filter(|c| !c.holds)
@@ -316,17 +525,7 @@ fn build_report<M: Model>(
                 initial_peak: first.per_speed[k],
             })
             .collect(),
-        history: run
-            .history
-            .iter()
-            .map(|h| HistoryEntry {
-                iteration: h.iteration,
-                peak: h.peak,
-                step: h.step,
-                radius: h.radius,
-                accepted: h.accepted,
-            })
-            .collect(),
+        history: history(run),
         feasible: infeasible.is_empty(),
         infeasible,
         constraints,
@@ -354,18 +553,7 @@ fn build_report<M: Model>(
             reached_best: reached,
             best: run.start,
         },
-        per_start: runs
-            .iter()
-            .map(|r| StartSummary {
-                start: r.start,
-                from: problem.damping(&r.first.u),
-                damping: problem.damping(&r.last.u),
-                peak: r.last.objective,
-                feasible: violation(problem, &r.last, 1.0) <= 0.0,
-                iterations: r.iterations,
-                stop_reason: r.stop_reason.clone(),
-            })
-            .collect(),
+        per_start: start_summaries(problem, runs),
         tradeoff,
     })
 }

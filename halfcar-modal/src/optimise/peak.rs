@@ -25,6 +25,7 @@ impl Quantity {
             Quantity::Output(Output::Bounce) => s.bounce(),
             Quantity::Output(Output::Pitch) => s.pitch(),
             Quantity::Output(Output::Accel) => s.bounce_accel(),
+            Quantity::Output(o) => unreachable!("{} is an RMS output: never sampled", o.name()),
             Quantity::Travel(i) => s.deflection(i),
             Quantity::TyreForce(i) => s.tyre_force(i),
         }
@@ -38,7 +39,7 @@ impl Quantity {
             Quantity::Output(Output::Bounce) => Some(s.rate[0]),
             Quantity::Output(Output::Pitch) => Some(s.rate[1]),
             Quantity::Travel(i) => Some(s.rate[0] + s.positions[i] * s.rate[1] - s.rate[2 + i]),
-            Quantity::Output(Output::Accel) | Quantity::TyreForce(_) => None,
+            Quantity::Output(_) | Quantity::TyreForce(_) => None,
         }
     }
 }
@@ -68,6 +69,8 @@ impl Layout {
                 Limit::Travel => quantities.extend((0..axles).map(Quantity::Travel)),
                 Limit::TyreForce => quantities.extend((0..axles).map(Quantity::TyreForce)),
                 Limit::Accel => quantities.push(Quantity::Output(Output::Accel)),
+                // Evaluated in the frequency domain (`rms`), not sampled.
+                Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio => {}
             }
             limits.push((first..quantities.len()).collect());
         }
@@ -149,8 +152,38 @@ impl<M: Model> Observer for Recorder<'_, M> {
 pub(crate) struct Row {
     pub value: f64,
     pub grad: Vec<f64>,
-    /// The lobe it linearises, to find the same lobe at another point.
-    pub lobe: Option<Lobe>,
+    /// The lobe (or smooth piece) it linearises, to find the same one at another point.
+    pub lobe: Option<Origin>,
+}
+
+/// Where a row comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Origin {
+    /// A lobe of a sampled series.
+    Lobe(Lobe),
+    /// Piece `index` of a smooth evaluation's objective (or, `limit`, constraint) pieces, scaled
+    /// by `factor`.
+    Smooth {
+        limit: bool,
+        index: usize,
+        factor: f64,
+    },
+}
+
+/// A smooth function of the damping: its value and its gradient per N·s/m of each parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Piece {
+    pub value: f64,
+    pub grad: Vec<f64>,
+}
+
+/// The pieces of a smooth evaluation (the RMS objectives): the objective is the largest of
+/// `objective` (an epigraph, as the peaks' lobes), each constraint the largest of its pieces.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub(crate) struct Smooth {
+    pub objective: Vec<Piece>,
+    /// The constraint's index and the piece.
+    pub limits: Vec<(usize, Piece)>,
 }
 
 /// A lobe of `a = factor · v` (one sign of one series at one speed) around sample `k`.
@@ -176,7 +209,9 @@ pub(crate) struct Evaluation {
     pub per_speed: Vec<f64>,
     /// The peak of each constraint's quantity, over speeds and axles.
     pub limits: Vec<f64>,
-    params: usize,
+    pub params: usize,
+    /// The pieces of a smooth (RMS) evaluation; `series` is then empty.
+    pub smooth: Option<Smooth>,
 }
 
 /// Simulates `sens` (with its damping set from `u`) at every speed of `problem`.
@@ -218,7 +253,7 @@ pub(crate) fn evaluate_damping<M: Model>(
                 layout.quantities.len()
             ],
         };
-        simulate(&model, &s.road(v)?, &opts, &mut rec)?;
+        simulate(&model, &*s.road(v)?, &opts, &mut rec)?;
         Ok(rec.series)
     };
     // Speeds are independent runs: share them between threads when the starts do not.
@@ -268,6 +303,7 @@ pub(crate) fn evaluate_damping<M: Model>(
         limits,
         series,
         params: model.parameters(),
+        smooth: None,
     })
 }
 
@@ -285,6 +321,16 @@ impl Evaluation {
         fraction: f64,
     ) -> Vec<Row> {
         let threshold = (1.0 - fraction) * self.objective / scale;
+        if let Some(sm) = &self.smooth {
+            return smooth_rows(
+                sm.objective.iter().enumerate(),
+                false,
+                |_| 1.0 / scale,
+                0.0,
+                threshold,
+                width,
+            );
+        }
         let mut rows = Vec::new();
         for (speed, at) in self.series.iter().enumerate() {
             for &(quantity, w) in &layout.terms {
@@ -315,6 +361,16 @@ impl Evaluation {
         fraction: f64,
     ) -> Vec<Row> {
         let threshold = (1.0 - fraction) * target;
+        if let Some(sm) = &self.smooth {
+            return smooth_rows(
+                sm.limits.iter().map(|(_, p)| p).enumerate(),
+                true,
+                |k| 1.0 / limits[sm.limits[k].0],
+                target,
+                threshold,
+                width,
+            );
+        }
         let mut rows = Vec::new();
         for (qs, &limit) in layout.limits.iter().zip(limits) {
             for (speed, at) in self.series.iter().enumerate() {
@@ -366,14 +422,29 @@ impl Evaluation {
         Row {
             value: value - offset,
             grad,
-            lobe: Some(lobe),
+            lobe: Some(Origin::Lobe(lobe)),
         }
     }
 
     /// The gradient, at this point, of the lobe that `row` linearises (found by climbing from
     /// the row's sample to the nearest maximum of the same signed series).
     pub fn gradient_like(&self, row: &Row, width: f64) -> Option<Vec<f64>> {
-        let mut lobe = row.lobe?;
+        let mut lobe = match row.lobe? {
+            Origin::Lobe(lobe) => lobe,
+            Origin::Smooth {
+                limit,
+                index,
+                factor,
+            } => {
+                let sm = self.smooth.as_ref()?;
+                let piece = if limit {
+                    &sm.limits.get(index)?.1
+                } else {
+                    sm.objective.get(index)?
+                };
+                return Some(piece.grad.iter().map(|g| g * factor * width).collect());
+            }
+        };
         let v = &self.series[lobe.speed][lobe.quantity].values;
         let a = |j: usize| lobe.factor * v[j];
         let mut k = lobe.k.min(v.len() - 1);
@@ -389,6 +460,32 @@ impl Evaluation {
         lobe.k = k;
         Some(self.lobe_row(lobe, 0.0, width).grad)
     }
+}
+
+/// Rows `factor(k) · value_k - offset` of the pieces whose scaled value reaches `threshold`, with
+/// gradients per scaled unit (`width` N·s/m).
+fn smooth_rows<'a>(
+    pieces: impl Iterator<Item = (usize, &'a Piece)>,
+    limit: bool,
+    factor: impl Fn(usize) -> f64,
+    offset: f64,
+    threshold: f64,
+    width: f64,
+) -> Vec<Row> {
+    pieces
+        .filter_map(|(index, p)| {
+            let f = factor(index);
+            (f * p.value >= threshold).then(|| Row {
+                value: f * p.value - offset,
+                grad: p.grad.iter().map(|g| g * f * width).collect(),
+                lobe: Some(Origin::Smooth {
+                    limit,
+                    index,
+                    factor: f,
+                }),
+            })
+        })
+        .collect()
 }
 
 /// The vertex of the parabola through `(-1, am)`, `(0, a0)`, `(1, ap)` with `a0` the largest:

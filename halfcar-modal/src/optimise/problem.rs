@@ -3,7 +3,7 @@
 use core::fmt;
 use core::str::FromStr;
 
-use halfcar_core::road::Step;
+use halfcar_core::road::{Road, RoadPsd, RoadSpec, Step};
 use halfcar_core::{Method, Model, SimOptions, kmh};
 use serde::Serialize;
 
@@ -37,27 +37,84 @@ pub enum Output {
     Pitch,
     /// Hull vertical acceleration at the centre of gravity, m/s².
     Accel,
+    /// RMS hull bounce on a random road, m.
+    BounceRms,
+    /// RMS hull pitch on a random road, rad.
+    PitchRms,
+    /// RMS hull vertical acceleration at the centre of gravity on a random road, m/s².
+    AccelRms,
+    /// RMS ISO 2631-1 Wk-weighted vertical acceleration at the seat on a random road, m/s².
+    AccelWkRms,
+    /// The largest wheel's RMS dynamic tyre force on a random road, N.
+    TyreLoadRms,
+    /// The largest axle's RMS suspension deflection on a random road, m.
+    TravelRms,
 }
 
+/// Every output with its CLI name, peaks first.
+const OUTPUTS: [Output; 9] = [
+    Output::Bounce,
+    Output::Pitch,
+    Output::Accel,
+    Output::BounceRms,
+    Output::PitchRms,
+    Output::AccelRms,
+    Output::AccelWkRms,
+    Output::TyreLoadRms,
+    Output::TravelRms,
+];
+
 impl Output {
-    /// The name the CLI uses: `bounce`, `pitch`, `accel`.
+    /// The name the CLI uses: `bounce`, `pitch`, `accel`, `bounce_rms`, `pitch_rms`,
+    /// `accel_rms`, `accel_wk_rms`, `tyre_load_rms`, `travel_rms`.
     pub fn name(self) -> &'static str {
         match self {
             Output::Bounce => "bounce",
             Output::Pitch => "pitch",
             Output::Accel => "accel",
+            Output::BounceRms => "bounce_rms",
+            Output::PitchRms => "pitch_rms",
+            Output::AccelRms => "accel_rms",
+            Output::AccelWkRms => "accel_wk_rms",
+            Output::TyreLoadRms => "tyre_load_rms",
+            Output::TravelRms => "travel_rms",
         }
     }
 
     /// SI unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Output::Bounce => "m",
-            Output::Pitch => "rad",
-            Output::Accel => "m/s^2",
+            Output::Bounce | Output::BounceRms | Output::TravelRms => "m",
+            Output::Pitch | Output::PitchRms => "rad",
+            Output::Accel | Output::AccelRms | Output::AccelWkRms => "m/s^2",
+            Output::TyreLoadRms => "N",
         }
     }
+
+    /// Whether it is an RMS on a random road (else a peak on an obstacle or profile road).
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::Output;
+    /// assert!(Output::AccelWkRms.is_rms() && !Output::Accel.is_rms());
+    /// ```
+    pub fn is_rms(self) -> bool {
+        !matches!(self, Output::Bounce | Output::Pitch | Output::Accel)
+    }
+
+    /// The output named `name` (as [`Output::name`] spells it).
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::Output;
+    /// assert_eq!(Output::from_name("tyre_load_rms"), Some(Output::TyreLoadRms));
+    /// assert_eq!(Output::from_name("roll"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Output> {
+        OUTPUTS.into_iter().find(|o| o.name() == name)
+    }
 }
+
+/// The names the objective accepts, for messages.
+const OBJECTIVE_NAMES: &str = "bounce, pitch, accel (peaks), bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms (RMS on a random road)";
 
 /// One weighted output of the objective.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -110,14 +167,25 @@ impl Objective {
         }
     }
 
-    fn check(&self) -> Result<(), OptimiseError> {
+    /// Whether its terms are RMS values on a random road (they are all of one kind).
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::Objective;
+    /// assert!("accel_wk_rms=1,tyre_load_rms=1e-4".parse::<Objective>().unwrap().is_rms());
+    /// assert!("bounce,pitch_rms".parse::<Objective>().is_err()); // peaks and RMS do not mix
+    /// ```
+    pub fn is_rms(&self) -> bool {
+        self.terms.first().is_some_and(|t| t.output.is_rms())
+    }
+
+    pub(crate) fn check(&self) -> Result<(), OptimiseError> {
         let bad = |allowed: &str| OptimiseError::InvalidSetting {
             field: "objective",
             value: self.to_string(),
             allowed: allowed.into(),
         };
         if self.terms.is_empty() {
-            return Err(bad("at least one of bounce, pitch, accel"));
+            return Err(bad(&format!("at least one of {OBJECTIVE_NAMES}")));
         }
         for (k, t) in self.terms.iter().enumerate() {
             if !(t.weight.is_finite() && t.weight > 0.0) {
@@ -125,6 +193,11 @@ impl Objective {
             }
             if self.terms[..k].iter().any(|u| u.output == t.output) {
                 return Err(bad("each output at most once"));
+            }
+            if t.output.is_rms() != self.terms[0].output.is_rms() {
+                return Err(bad(
+                    "peaks (bounce, pitch, accel) or RMS values (the _rms names), not both",
+                ));
             }
         }
         Ok(())
@@ -174,29 +247,102 @@ impl FromStr for Objective {
                 ),
                 None => (part.trim(), 1.0),
             };
-            let output = match name {
-                "bounce" => Output::Bounce,
-                "pitch" => Output::Pitch,
-                "accel" => Output::Accel,
-                _ => {
-                    return Err(bad(
-                        "bounce, pitch, accel, or a list like bounce=1,pitch=10",
-                    ));
-                }
+            let Some(output) = Output::from_name(name) else {
+                return Err(bad(&format!(
+                    "{OBJECTIVE_NAMES}, or a list like bounce=1,pitch=10"
+                )));
             };
             terms.push(Term { output, weight });
         }
         let o = Objective { terms };
-        o.check().map_err(|_| {
-            bad("each of bounce, pitch, accel at most once, weights finite and > 0")
+        o.check().map_err(|e| match e {
+            OptimiseError::InvalidSetting { allowed, .. } if allowed.starts_with("peaks") => {
+                bad(&allowed)
+            }
+            _ => bad("each of bounce, pitch, accel at most once, weights finite and > 0"),
         })?;
         Ok(o)
     }
 }
 
+/// The road an optimisation drives.
+///
+/// ```
+/// use halfcar_modal::optimise::OptimiseRoad;
+/// let r = OptimiseRoad::from_spec("iso8608:C".parse().unwrap());
+/// assert!(r.psd().is_some());
+/// assert!(OptimiseRoad::from_spec("bump:h=0.05,length=1".parse().unwrap()).psd().is_none());
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum OptimiseRoad {
+    /// The paper's step: [`Settings::step_height`] m, met by the front wheel at
+    /// [`Settings::step_time`] s.
+    #[default]
+    PaperStep,
+    /// An obstacle or a profile (any [`RoadSpec`] but a random one): peak objectives.
+    Deterministic(RoadSpec),
+    /// An ISO 8608 random road: RMS objectives in the frequency domain over its band; the spec's
+    /// generated profile is the record the optimum is verified on.
+    Random(RoadSpec),
+}
+
+impl OptimiseRoad {
+    /// A random spec as [`OptimiseRoad::Random`], any other as [`OptimiseRoad::Deterministic`].
+    pub fn from_spec(spec: RoadSpec) -> Self {
+        if spec.psd().is_some() {
+            OptimiseRoad::Random(spec)
+        } else {
+            OptimiseRoad::Deterministic(spec)
+        }
+    }
+
+    /// The displacement PSD of a random road.
+    pub fn psd(&self) -> Option<RoadPsd> {
+        match self {
+            OptimiseRoad::Random(spec) => spec.psd(),
+            _ => None,
+        }
+    }
+}
+
+/// Over which speeds an objective counts.
+///
+/// ```
+/// use halfcar_modal::optimise::Over;
+/// assert_eq!("mean".parse::<Over>().unwrap(), Over::Mean);
+/// assert!("median".parse::<Over>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Over {
+    /// The worst speed.
+    #[default]
+    Worst,
+    /// The mean over the speeds (RMS objectives only).
+    Mean,
+}
+
+impl FromStr for Over {
+    type Err = OptimiseError;
+
+    fn from_str(s: &str) -> Result<Self, OptimiseError> {
+        match s {
+            "worst" => Ok(Over::Worst),
+            "mean" => Ok(Over::Mean),
+            _ => Err(OptimiseError::InvalidSetting {
+                field: "over",
+                value: s.into(),
+                allowed: "worst or mean".into(),
+            }),
+        }
+    }
+}
+
 /// Everything an optimisation run needs besides the model; SI units except speeds (km/h).
 ///
-/// The road is the paper's step: `step_height` m, met by the front wheel at `step_time` s.
+/// The road is [`Settings::road`]: the paper's step by default (`step_height` m, met by the
+/// front wheel at `step_time` s), any obstacle or profile, or an ISO 8608 random road for the RMS
+/// objectives.
 ///
 /// ```
 /// use halfcar_modal::optimise::Settings;
@@ -235,6 +381,19 @@ pub struct Settings {
     pub max_tyre_force: Option<f64>,
     /// Bound on the peak hull vertical acceleration at the centre of gravity, m/s².
     pub max_accel: Option<f64>,
+    /// The road driven (not serialised: the report names it).
+    #[serde(skip)]
+    pub road_input: OptimiseRoad,
+    /// Worst case or mean over the speeds (the mean for RMS objectives only).
+    pub over: Over,
+    /// Seat position for `accel_wk_rms`, m ahead of the centre of gravity.
+    pub seat: f64,
+    /// Bound on the RMS suspension deflection of every axle on a random road, m.
+    pub max_travel_rms: Option<f64>,
+    /// Bound on the RMS dynamic tyre force of every wheel on a random road, N.
+    pub max_tyre_load_rms: Option<f64>,
+    /// Bound on every wheel's RMS dynamic tyre force over its static load on a random road.
+    pub max_tyre_load_ratio: Option<f64>,
     /// Number of starting points (>= 1): the model's damping, then mixes of the box corners,
     /// then a seeded spread.
     pub starts: usize,
@@ -267,6 +426,12 @@ impl Default for Settings {
             max_travel: None,
             max_tyre_force: None,
             max_accel: None,
+            road_input: OptimiseRoad::PaperStep,
+            over: Over::Worst,
+            seat: 0.0,
+            max_travel_rms: None,
+            max_tyre_load_rms: None,
+            max_tyre_load_ratio: None,
             starts: 4,
             seed: 1,
             max_iterations: 50,
@@ -283,6 +448,9 @@ pub(crate) enum Limit {
     Travel,
     TyreForce,
     Accel,
+    TravelRms,
+    TyreLoadRms,
+    TyreLoadRatio,
 }
 
 impl Limit {
@@ -291,14 +459,18 @@ impl Limit {
             Limit::Travel => "max-travel",
             Limit::TyreForce => "max-tyre-force",
             Limit::Accel => "max-accel",
+            Limit::TravelRms => "max-travel-rms",
+            Limit::TyreLoadRms => "max-tyre-load-rms",
+            Limit::TyreLoadRatio => "max-tyre-load-ratio",
         }
     }
 
     pub(crate) fn unit(self) -> &'static str {
         match self {
-            Limit::Travel => "m",
-            Limit::TyreForce => "N",
+            Limit::Travel | Limit::TravelRms => "m",
+            Limit::TyreForce | Limit::TyreLoadRms => "N",
             Limit::Accel => "m/s^2",
+            Limit::TyreLoadRatio => "1",
         }
     }
 }
@@ -367,23 +539,38 @@ impl Settings {
         }
     }
 
-    /// The road of one run at `speed` m/s: the step of `step_height` m that the front wheel
-    /// meets at `step_time` s.
+    /// The road of one run at `speed` m/s, the single place the optimiser takes it from: the
+    /// paper's step of `step_height` m that the front wheel meets at `step_time` s, or the
+    /// [`road_input`](Settings::road_input) spec built at that speed (a random road's generated
+    /// profile: the record its optimum is verified on).
     ///
     /// ```
     /// use halfcar_core::road::Road;
-    /// use halfcar_modal::optimise::Settings;
+    /// use halfcar_modal::optimise::{OptimiseRoad, Settings};
     /// let road = Settings::default().road(10.0).unwrap();
     /// assert_eq!((road.breakpoints(), road.height(20.0)), (&[10.0][..], 0.1));
+    /// let bump = Settings { road_input: OptimiseRoad::from_spec("bump:h=0.05,length=1,x=5".parse().unwrap()), ..Default::default() };
+    /// assert_eq!(bump.road(10.0).unwrap().breakpoints(), &[5.0, 6.0]);
     /// ```
-    pub fn road(&self, speed: f64) -> Result<Step, OptimiseError> {
-        Step::new(self.step_height, speed * self.step_time).map_err(|e| {
-            OptimiseError::InvalidSetting {
-                field: "step-height",
-                value: self.step_height.to_string(),
-                allowed: e.to_string(),
-            }
-        })
+    pub fn road(&self, speed: f64) -> Result<Box<dyn Road>, OptimiseError> {
+        match &self.road_input {
+            OptimiseRoad::PaperStep => Ok(Box::new(
+                Step::new(self.step_height, speed * self.step_time).map_err(|e| {
+                    OptimiseError::InvalidSetting {
+                        field: "step-height",
+                        value: self.step_height.to_string(),
+                        allowed: e.to_string(),
+                    }
+                })?,
+            )),
+            OptimiseRoad::Deterministic(spec) | OptimiseRoad::Random(spec) => spec
+                .build(speed)
+                .map_err(|e| OptimiseError::InvalidSetting {
+                    field: "road",
+                    value: e.value.to_string(),
+                    allowed: e.to_string(),
+                }),
+        }
     }
 
     /// Checks the settings against `model` and resolves them.
@@ -421,30 +608,7 @@ impl Settings {
         if !(s.dt.is_finite() && s.dt > 0.0) {
             return bad("dt", s.dt.to_string(), "finite and > 0 s".into());
         }
-        if !(s.step_time.is_finite() && s.step_time >= 0.0) {
-            return bad(
-                "step-time",
-                s.step_time.to_string(),
-                "finite and >= 0 s".into(),
-            );
-        }
-        if !(s.t_end.is_finite() && s.t_end > s.step_time + s.dt) {
-            return bad(
-                "t-end",
-                s.t_end.to_string(),
-                format!(
-                    "finite and past the step at {} s by more than dt",
-                    s.step_time
-                ),
-            );
-        }
-        if !(s.step_height.is_finite() && s.step_height != 0.0) {
-            return bad(
-                "step-height",
-                s.step_height.to_string(),
-                "finite and non-zero m".into(),
-            );
-        }
+        self.check_road()?;
         if s.method == Method::Exact {
             return bad(
                 "method",
@@ -453,12 +617,31 @@ impl Settings {
             );
         }
         let mut limits = Vec::new();
+        let rms = s.objective.is_rms();
         for (limit, value) in [
             (Limit::Travel, s.max_travel),
             (Limit::TyreForce, s.max_tyre_force),
             (Limit::Accel, s.max_accel),
+            (Limit::TravelRms, s.max_travel_rms),
+            (Limit::TyreLoadRms, s.max_tyre_load_rms),
+            (Limit::TyreLoadRatio, s.max_tyre_load_ratio),
         ] {
             if let Some(v) = value {
+                let is_rms_limit = matches!(
+                    limit,
+                    Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio
+                );
+                if is_rms_limit != rms {
+                    return bad(
+                        limit.name(),
+                        v.to_string(),
+                        if rms {
+                            "not with an RMS objective (its limits: --max-travel-rms, --max-tyre-load-rms, --max-tyre-load-ratio)".into()
+                        } else {
+                            "only with an RMS objective on a random road (bounce_rms, accel_wk_rms, ...)".into()
+                        },
+                    );
+                }
                 if !(v.is_finite() && v > 0.0) {
                     return bad(
                         limit.name(),
@@ -499,6 +682,81 @@ impl Settings {
             nominal: model.params().cb,
             parallel_speeds: false,
         })
+    }
+
+    /// Checks the road against the objective: peaks on the paper's step or another obstacle or
+    /// profile, RMS values on a random road.
+    fn check_road(&self) -> Result<(), OptimiseError> {
+        let s = self;
+        let bad = |field: &'static str, value: String, allowed: &str| {
+            Err(OptimiseError::InvalidSetting {
+                field,
+                value,
+                allowed: allowed.into(),
+            })
+        };
+        let rms = s.objective.is_rms();
+        match (&s.road_input, rms) {
+            (OptimiseRoad::Random(_), false) => {
+                return bad(
+                    "objective",
+                    s.objective.to_string(),
+                    "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms) on a random road: peaks need an obstacle or profile road",
+                );
+            }
+            (OptimiseRoad::PaperStep | OptimiseRoad::Deterministic(_), true) => {
+                return bad(
+                    "objective",
+                    s.objective.to_string(),
+                    "a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (--road iso8608:CLASS)",
+                );
+            }
+            _ => {}
+        }
+        if !rms && s.over == Over::Mean {
+            return bad(
+                "over",
+                "mean".into(),
+                "worst for peak objectives (mean is for RMS objectives on a random road)",
+            );
+        }
+        if !s.seat.is_finite() {
+            return bad(
+                "seat",
+                s.seat.to_string(),
+                "finite, m ahead of the centre of gravity",
+            );
+        }
+        if rms {
+            return Ok(());
+        }
+        if s.road_input != OptimiseRoad::PaperStep {
+            if !(s.t_end.is_finite() && s.t_end > s.dt) {
+                return bad("t-end", s.t_end.to_string(), "finite and > dt");
+            }
+            return Ok(());
+        }
+        if !(s.step_time.is_finite() && s.step_time >= 0.0) {
+            return bad("step-time", s.step_time.to_string(), "finite and >= 0 s");
+        }
+        if !(s.t_end.is_finite() && s.t_end > s.step_time + s.dt) {
+            return bad(
+                "t-end",
+                s.t_end.to_string(),
+                &format!(
+                    "finite and past the step at {} s by more than dt",
+                    s.step_time
+                ),
+            );
+        }
+        if !(s.step_height.is_finite() && s.step_height != 0.0) {
+            return bad(
+                "step-height",
+                s.step_height.to_string(),
+                "finite and non-zero m",
+            );
+        }
+        Ok(())
     }
 
     fn resolve_groups(&self, positions: &[f64]) -> Result<Vec<Vec<usize>>, OptimiseError> {

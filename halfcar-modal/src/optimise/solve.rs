@@ -9,12 +9,9 @@
 
 use std::ops::ControlFlow;
 
-use halfcar_core::Model;
-use halfcar_core::sensitivity::Sensitivity;
-
 use super::OptimiseError;
 use super::bfgs::Bfgs;
-use super::peak::{Evaluation, Layout, Row, evaluate};
+use super::peak::{Evaluation, Layout, Row};
 use super::problem::Problem;
 use super::qp::{Subproblem, solve};
 use super::trust::{TrustRegion, Verdict};
@@ -123,11 +120,15 @@ fn lagrangian_change(
     dg
 }
 
+/// Evaluates the objective and the constraints at a scaled point: by simulation with
+/// sensitivities (peaks) or in the frequency domain (RMS values).
+pub(crate) type Evaluator<'a> = dyn Fn(&[f64]) -> Result<Evaluation, OptimiseError> + Sync + 'a;
+
 /// Runs start number `start` (1-based) from the scaled point `u0`.
-pub(crate) fn run_start<M: Model>(
+pub(crate) fn run_start(
     problem: &Problem,
     layout: &Layout,
-    sens: &Sensitivity<M>,
+    evaluate: &Evaluator<'_>,
     (start, starts): (usize, usize),
     u0: &[f64],
     progress: &mut dyn FnMut(&Progress) -> ControlFlow<()>,
@@ -136,7 +137,7 @@ pub(crate) fn run_start<M: Model>(
     let width = problem.width();
     let limits: Vec<f64> = problem.limits.iter().map(|&(_, l)| l).collect();
     let target = 1.0 - MARGIN;
-    let first = evaluate(problem, layout, sens, u0)?;
+    let first = evaluate(u0)?;
     let scale = if first.objective > 0.0 {
         first.objective
     } else {
@@ -213,7 +214,7 @@ pub(crate) fn run_start<M: Model>(
                 .zip(&step.du)
                 .map(|(u, d)| snap(u + d))
                 .collect();
-            let trial = evaluate(problem, layout, sens, &trial_u)?;
+            let trial = evaluate(&trial_u)?;
             let actual = phi - merit(&trial, rho);
             // Curvature from the step, accepted or not: the change of the gradient of the
             // Lagrangian over the same lobes, weighed by the QP's multipliers.

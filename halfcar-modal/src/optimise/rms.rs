@@ -1,0 +1,346 @@
+//! RMS objectives on a random road, in the frequency domain, with their analytic gradients.
+//!
+//! At each speed the response and its derivatives by the damping parameters come from the same
+//! complex factorisations ([`frequency_response_with_derivatives`]); each RMS value is the root
+//! of the mean square that [`random_response`](crate::random_response) integrates (its band,
+//! PSD and grid: [`Band`]), and its gradient `∂(ms)/∂c / (2 rms)`. A term over wheels (the
+//! largest tyre load, the largest travel) and the worst speed are maxima of smooth pieces: each
+//! piece becomes a row of the epigraph QP, as a peak's lobes do.
+
+use halfcar_core::Model;
+use halfcar_core::ride::{GRAVITY, static_loads};
+
+use super::OptimiseError;
+use super::peak::{Evaluation, Piece, Smooth};
+use super::problem::{Limit, Output, Over, Problem};
+use crate::RandomOptions;
+use crate::frf::{Frf, frequency_response_with_derivatives};
+use crate::random::{Band, Channel, wk_gain};
+
+/// Grid points of the band: those of `halfcar ride`'s random response.
+pub const RMS_POINTS: usize = 4000;
+
+/// The bands of every speed, and what every evaluation reuses.
+#[derive(Clone, Debug)]
+pub(crate) struct RmsSetup {
+    pub bands: Vec<Band>,
+    /// `|Wk|²` on each band's grid (empty without `accel_wk_rms`).
+    wk: Vec<Vec<f64>>,
+    /// Static tyre load per wheel, N.
+    pub static_load: Vec<f64>,
+}
+
+/// One scalar or per-wheel RMS value and its gradient, per N·s/m of each parameter.
+type Valued = (f64, Vec<f64>);
+
+impl RmsSetup {
+    pub fn new<M: Model>(problem: &Problem, model: &M) -> Result<Self, OptimiseError> {
+        let s = &problem.settings;
+        let psd = s
+            .road_input
+            .psd()
+            .expect("resolve keeps RMS objectives to random roads");
+        let bands = problem
+            .speeds
+            .iter()
+            .map(|&v| {
+                Band::new(
+                    &psd,
+                    &RandomOptions {
+                        speed: v,
+                        seat: s.seat,
+                        points: RMS_POINTS,
+                    },
+                )
+                .map_err(|e| OptimiseError::InvalidSetting {
+                    field: "road",
+                    value: format!("{psd:?}"),
+                    allowed: e.to_string(),
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let wants_wk = s
+            .objective
+            .terms
+            .iter()
+            .any(|t| t.output == Output::AccelWkRms);
+        let wk = if wants_wk {
+            bands.iter().map(|b| wk_gain(&b.f_hz)).collect()
+        } else {
+            Vec::new()
+        };
+        Ok(RmsSetup {
+            bands,
+            wk,
+            static_load: static_loads(model.positions(), &model.params(), GRAVITY),
+        })
+    }
+}
+
+/// RMS and its gradient from a mean square and its gradient.
+fn root((ms, dms): (f64, Vec<f64>)) -> Valued {
+    let rms = ms.max(0.0).sqrt();
+    let d = if rms > 0.0 {
+        dms.iter().map(|g| g / (2.0 * rms)).collect()
+    } else {
+        vec![0.0; dms.len()]
+    };
+    (rms, d)
+}
+
+/// Per speed: each term's values (one, or one per wheel) and each limit's (one per wheel).
+struct AtSpeed {
+    terms: Vec<Vec<Valued>>,
+    limits: Vec<Vec<Valued>>,
+}
+
+fn at_speed(
+    problem: &Problem,
+    setup: &RmsSetup,
+    band: &Band,
+    wk: Option<&[f64]>,
+    frf: &Frf,
+    dfrf: &[Frf],
+) -> AtSpeed {
+    let axles = setup.static_load.len();
+    let ms = |c: Channel, gain: Option<&[f64]>| root(band.mean_square(frf, dfrf, c, gain));
+    let per_wheel = |f: &dyn Fn(usize) -> Channel| (0..axles).map(|i| ms(f(i), None)).collect();
+    let terms = problem
+        .settings
+        .objective
+        .terms
+        .iter()
+        .map(|t| match t.output {
+            Output::BounceRms => vec![ms(Channel::Bounce, None)],
+            Output::PitchRms => vec![ms(Channel::Pitch, None)],
+            Output::AccelRms => vec![ms(Channel::AccelCg, None)],
+            Output::AccelWkRms => vec![ms(Channel::AccelSeat, wk)],
+            Output::TyreLoadRms => per_wheel(&Channel::TyreForce),
+            Output::TravelRms => per_wheel(&Channel::Deflection),
+            Output::Bounce | Output::Pitch | Output::Accel => {
+                unreachable!("resolve keeps peaks off random roads")
+            }
+        })
+        .collect();
+    let limits = problem
+        .limits
+        .iter()
+        .map(|&(limit, _)| match limit {
+            Limit::TravelRms => per_wheel(&Channel::Deflection),
+            Limit::TyreLoadRms => per_wheel(&Channel::TyreForce),
+            Limit::TyreLoadRatio => (0..axles)
+                .map(|i| {
+                    let (v, g) = ms(Channel::TyreForce(i), None);
+                    let p = setup.static_load[i];
+                    (v / p, g.iter().map(|d| d / p).collect())
+                })
+                .collect(),
+            Limit::Travel | Limit::TyreForce | Limit::Accel => {
+                unreachable!("resolve keeps peak limits off RMS objectives")
+            }
+        })
+        .collect();
+    AtSpeed { terms, limits }
+}
+
+/// Every choice of one wheel per term (a term with one value has one choice), as the pieces of
+/// the weighted sum `Σ w_t q_t` whose largest is the objective at a speed.
+fn pieces(weights: &[f64], terms: &[Vec<Valued>], m: usize) -> Vec<Piece> {
+    let mut out = vec![Piece {
+        value: 0.0,
+        grad: vec![0.0; m],
+    }];
+    for (w, values) in weights.iter().zip(terms) {
+        out = out
+            .iter()
+            .flat_map(|p| {
+                values.iter().map(move |(v, g)| Piece {
+                    value: p.value + w * v,
+                    grad: p.grad.iter().zip(g).map(|(a, b)| a + w * b).collect(),
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+/// The RMS objective and constraints of `model` with damping `cb` (N·s/m per axle), `u` the
+/// scaled point it stands for.
+pub(crate) fn evaluate_rms<M: Model>(
+    problem: &Problem,
+    setup: &RmsSetup,
+    model: &M,
+    u: &[f64],
+    cb: &[f64],
+) -> Result<Evaluation, OptimiseError> {
+    let mut m = model.clone();
+    m.set_damping(cb)?;
+    let matrices = m.matrices();
+    let params = problem.groups.len();
+    let weights: Vec<f64> = problem
+        .settings
+        .objective
+        .terms
+        .iter()
+        .map(|t| t.weight)
+        .collect();
+    let mut objective_pieces: Vec<Vec<Piece>> = Vec::new();
+    let mut limit_pieces: Vec<(usize, Piece)> = Vec::new();
+    let mut limits = vec![0.0f64; problem.limits.len()];
+    for (k, band) in setup.bands.iter().enumerate() {
+        let (frf, dfrf) = frequency_response_with_derivatives(
+            &matrices,
+            m.positions(),
+            band.speed,
+            &band.f_hz,
+            &problem.groups,
+        )
+        .map_err(|e| OptimiseError::InvalidSetting {
+            field: "c-min",
+            value: problem.settings.c_min.to_string(),
+            allowed: format!("damping that keeps the random response defined ({e})"),
+        })?;
+        let wk = setup.wk.get(k).map(Vec::as_slice);
+        let at = at_speed(problem, setup, band, wk, &frf, &dfrf);
+        objective_pieces.push(pieces(&weights, &at.terms, params));
+        for (c, values) in at.limits.into_iter().enumerate() {
+            for (v, g) in values {
+                limits[c] = limits[c].max(v);
+                limit_pieces.push((c, Piece { value: v, grad: g }));
+            }
+        }
+    }
+    let per_speed: Vec<f64> = objective_pieces
+        .iter()
+        .map(|ps| ps.iter().map(|p| p.value).fold(0.0, f64::max))
+        .collect();
+    let (objective, pieces) = match problem.settings.over {
+        Over::Worst => (
+            per_speed.iter().copied().fold(0.0, f64::max),
+            objective_pieces.into_iter().flatten().collect(),
+        ),
+        Over::Mean => {
+            // The mean of the speeds' largest pieces: one piece, each speed's active choice.
+            let n = per_speed.len() as f64;
+            let mut grad = vec![0.0; params];
+            for ps in &objective_pieces {
+                let top = ps
+                    .iter()
+                    .max_by(|a, b| a.value.total_cmp(&b.value))
+                    .expect("at least one piece");
+                for (g, d) in grad.iter_mut().zip(&top.grad) {
+                    *g += d / n;
+                }
+            }
+            let mean = per_speed.iter().sum::<f64>() / n;
+            (mean, vec![Piece { value: mean, grad }])
+        }
+    };
+    Ok(Evaluation {
+        u: u.to_vec(),
+        series: Vec::new(),
+        objective,
+        per_speed,
+        limits,
+        params,
+        smooth: Some(Smooth {
+            objective: pieces,
+            limits: limit_pieces,
+        }),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optimise::{OptimiseRoad, Settings};
+    use crate::random_response;
+    use halfcar_core::RuntimeModel;
+
+    fn setup(positions: &[f64], objective: &str) -> (RuntimeModel, Problem, RmsSetup) {
+        let car = RuntimeModel::paper(positions).unwrap();
+        let s = Settings {
+            road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()),
+            objective: objective.parse().unwrap(),
+            speeds: vec![60.0, 90.0],
+            seat: 1.1,
+            max_travel_rms: Some(0.02),
+            max_tyre_load_ratio: Some(0.3),
+            ..Default::default()
+        };
+        let p = s.resolve(&car).unwrap();
+        let setup = RmsSetup::new(&p, &car).unwrap();
+        (car, p, setup)
+    }
+
+    #[test]
+    fn values_are_those_of_the_random_response() {
+        let (car, p, setup) = setup(&[2.38, 0.79, -0.79, -2.38], "accel_wk_rms");
+        let e = evaluate_rms(&p, &setup, &car, &p.nominal_point(), &p.nominal).unwrap();
+        let psd = p.settings.road_input.psd().unwrap();
+        for (k, &v) in p.speeds.iter().enumerate() {
+            let opts = RandomOptions {
+                speed: v,
+                seat: 1.1,
+                points: RMS_POINTS,
+            };
+            let r = random_response(&car, &psd, &opts).unwrap();
+            assert!((e.per_speed[k] - r.rms.accel_seat_wk).abs() <= 1e-12 * r.rms.accel_seat_wk);
+        }
+        let r = random_response(
+            &car,
+            &psd,
+            &RandomOptions {
+                speed: p.speeds[1],
+                seat: 1.1,
+                points: RMS_POINTS,
+            },
+        )
+        .unwrap();
+        let worst_travel = r.rms.deflection.iter().copied().fold(0.0, f64::max);
+        assert!(e.limits[0] >= worst_travel * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn gradients_match_central_differences() {
+        for (positions, objective) in [
+            (&[2.38, -2.38][..], "accel_wk_rms=1,tyre_load_rms=1e-4"),
+            (
+                &[2.38, 0.79, -0.79, -2.38][..],
+                "bounce_rms=10,pitch_rms=10,accel_rms=1,travel_rms=30",
+            ),
+        ] {
+            let (car, p, setup) = setup(positions, objective);
+            let cb0 = p.nominal.clone();
+            let at = |cb: &[f64]| evaluate_rms(&p, &setup, &car, &vec![0.5; cb.len()], cb).unwrap();
+            let e = at(&cb0);
+            let sm = e.smooth.as_ref().unwrap();
+            for j in 0..cb0.len() {
+                let h = 1.0; // N·s/m, on values near 2e4
+                let shifted = |d: f64| {
+                    let mut cb = cb0.clone();
+                    cb[j] += d;
+                    at(&cb)
+                };
+                let (up, down) = (shifted(h), shifted(-h));
+                let (su, sd) = (up.smooth.unwrap(), down.smooth.unwrap());
+                let all = |s: &Smooth| -> Vec<(f64, Vec<f64>)> {
+                    s.objective
+                        .iter()
+                        .chain(s.limits.iter().map(|(_, p)| p))
+                        .map(|p| (p.value, p.grad.clone()))
+                        .collect()
+                };
+                for ((p0, pu), pd) in all(sm).iter().zip(all(&su)).zip(all(&sd)) {
+                    let fd = (pu.0 - pd.0) / (2.0 * h);
+                    let scale = p0.1.iter().fold(0.0f64, |a, g| a.max(g.abs()));
+                    assert!(
+                        (p0.1[j] - fd).abs() <= 1e-6 * scale,
+                        "{objective}: d/dc{j} analytic {} vs {fd}",
+                        p0.1[j]
+                    );
+                }
+            }
+        }
+    }
+}

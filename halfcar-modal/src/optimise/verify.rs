@@ -1,0 +1,190 @@
+//! The RMS optimum checked in the time domain: a simulated record of the same random road (its
+//! generated profile), its RMS values as `halfcar ride` takes them, beside the frequency-domain
+//! values, with the statistical spread of a record that long.
+
+use halfcar_core::ride::RideRecorder;
+use halfcar_core::{Model, simulate};
+use serde::Serialize;
+
+use super::OptimiseError;
+use super::problem::{OptimiseRoad, Output, Over, Problem};
+use super::rms::RmsSetup;
+use crate::frf::frequency_response_at;
+use crate::random::{Band, Channel, rms_spread, wk_gain};
+
+/// Seconds after the rear wheel leaves the road's fade-in before the record starts (as `ride`).
+pub const SETTLE_EXTRA: f64 = 2.0;
+/// The shortest record, s.
+pub const MIN_RECORD: f64 = 10.0;
+/// Time- and frequency-domain values agree when they differ by at most this many spreads.
+pub const AGREE_SIGMAS: f64 = 3.0;
+
+/// One term of the objective at one speed, both ways.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct VerifiedTerm {
+    /// Objective name, e.g. `accel_wk_rms`.
+    pub name: String,
+    /// Speed, km/h.
+    pub speed_kmh: f64,
+    /// From the frequency domain, in the output's unit.
+    pub frequency_domain: f64,
+    /// From the simulated record.
+    pub time_domain: f64,
+    /// 1 σ of the record's estimate, in the output's unit.
+    pub spread: f64,
+}
+
+/// The objective at the optimum from a simulated record beside its frequency-domain value.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Verified {
+    /// The objective from the records (worst or mean over the speeds, as the objective).
+    pub time_domain: f64,
+    /// 1 σ of that estimate (absolute, the objective's unit).
+    pub spread: f64,
+    /// The objective from the frequency domain.
+    pub frequency_domain: f64,
+    /// Whether they differ by at most [`AGREE_SIGMAS`] spreads.
+    pub agrees: bool,
+    /// Record length used per speed, s (after settling).
+    pub record_s: f64,
+    /// Each term at each speed.
+    pub terms: Vec<VerifiedTerm>,
+}
+
+/// Simulates `model` with damping `cb` on the random road of `problem` at every speed and
+/// compares each objective term with its frequency-domain value.
+pub(crate) fn verify<M: Model>(
+    problem: &Problem,
+    setup: &RmsSetup,
+    model: &M,
+    cb: &[f64],
+) -> Result<Verified, OptimiseError> {
+    let s = &problem.settings;
+    let OptimiseRoad::Random(spec) = &s.road_input else {
+        unreachable!("verify runs for RMS objectives, on random roads")
+    };
+    let o = spec.profile_options().expect("a random spec has a layout");
+    let mut m = model.clone();
+    m.set_damping(cb)?;
+    let positions = m.positions().to_vec();
+    let wheelbase = positions[0] - positions[positions.len() - 1];
+    let mut terms = Vec::new();
+    let mut per_speed = Vec::new();
+    let mut record_s: f64 = f64::INFINITY;
+    for (band, (&v, &v_kmh)) in setup.bands.iter().zip(problem.speeds.iter().zip(&s.speeds)) {
+        let t_end = o.length / v;
+        let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
+        if t_end < settle + MIN_RECORD {
+            return Err(OptimiseError::InvalidSetting {
+                field: "road",
+                value: format!("length={}", o.length),
+                allowed: format!(
+                    "a random road long enough for {MIN_RECORD} s of record after {settle:.1} s of settling at {v_kmh} km/h (>= {:.0} m), to verify the optimum on",
+                    (settle + MIN_RECORD) * v
+                ),
+            });
+        }
+        let mut opts = s.sim_options(v);
+        opts.t_end = t_end;
+        let mut rec = RideRecorder::new(s.seat, settle, setup.static_load.clone());
+        simulate(&m, &*s.road(v)?, &opts, &mut rec)?;
+        let metrics = rec.metrics();
+        record_s = record_s.min(metrics.duration);
+        let frf = frequency_response_at(&m.matrices(), &positions, v, &band.f_hz).map_err(|e| {
+            OptimiseError::InvalidSetting {
+                field: "c-min",
+                value: s.c_min.to_string(),
+                allowed: format!("damping that keeps the random response defined ({e})"),
+            }
+        })?;
+        let wk = wk_gain(&band.f_hz);
+        // (rms, relative 1σ) of a channel, as `ride` takes the spread of a record that long.
+        let fd = |c: Channel, gain: Option<&[f64]>| {
+            spread_of(band, &band.psd(&frf, c), gain, metrics.duration)
+        };
+        let mut value = (0.0, 0.0, 0.0); // (fd, td, spread) of the weighted sum
+        for t in &s.objective.terms {
+            let axles = 0..positions.len();
+            let (f, rel, td) = match t.output {
+                Output::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
+                Output::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
+                Output::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
+                Output::AccelWkRms => with(fd(Channel::AccelSeat, Some(&wk)), metrics.seat_wk.a_w),
+                Output::TyreLoadRms => worst(axles.map(|i| {
+                    let a = &metrics.axles[i];
+                    with(
+                        fd(Channel::TyreForce(i), None),
+                        a.load_ratio_rms * a.static_load,
+                    )
+                })),
+                Output::TravelRms => worst(axles.map(|i| {
+                    with(
+                        fd(Channel::Deflection(i), None),
+                        metrics.axles[i].deflection_rms,
+                    )
+                })),
+                Output::Bounce | Output::Pitch | Output::Accel => {
+                    unreachable!("peaks are not verified on random roads")
+                }
+            };
+            terms.push(VerifiedTerm {
+                name: t.output.name().into(),
+                speed_kmh: v_kmh,
+                frequency_domain: f,
+                time_domain: td,
+                spread: rel * f,
+            });
+            value.0 += t.weight * f;
+            value.1 += t.weight * td;
+            value.2 += t.weight * rel * f;
+        }
+        per_speed.push(value);
+    }
+    let (frequency_domain, time_domain, spread) = match s.over {
+        Over::Worst => per_speed
+            .iter()
+            .copied()
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .expect("at least one speed"),
+        Over::Mean => {
+            let n = per_speed.len() as f64;
+            let sum = |f: &dyn Fn(&(f64, f64, f64)) -> f64| per_speed.iter().map(f).sum::<f64>();
+            (
+                sum(&|p| p.0) / n,
+                sum(&|p| p.1) / n,
+                sum(&|p| p.2 * p.2).sqrt() / n,
+            )
+        }
+    };
+    Ok(Verified {
+        time_domain,
+        spread,
+        frequency_domain,
+        agrees: (time_domain - frequency_domain).abs() <= AGREE_SIGMAS * spread,
+        record_s,
+        terms,
+    })
+}
+
+/// `(rms, relative 1σ)` of a PSD (weighted by `gain`) for a record `duration` s long: the mean
+/// square of a Gaussian record of length T has variance `(1/T) ∫ G² df`.
+fn spread_of(band: &Band, psd: &[f64], gain: Option<&[f64]>, duration: f64) -> (f64, f64) {
+    let g: Vec<f64> = match gain {
+        Some(w) => psd.iter().zip(w).map(|(p, w)| p * w).collect(),
+        None => psd.to_vec(),
+    };
+    let ms = halfcar_core::ride::trapezoid(&band.f_hz, &g);
+    (ms.sqrt(), rms_spread(&band.f_hz, &g, duration))
+}
+
+fn with((f, rel): (f64, f64), td: f64) -> (f64, f64, f64) {
+    (f, rel, td)
+}
+
+/// The wheel with the largest frequency-domain value; the records' largest beside it.
+fn worst(values: impl Iterator<Item = (f64, f64, f64)>) -> (f64, f64, f64) {
+    values.fold((0.0, 0.0, 0.0), |a, b| {
+        let top = if b.0 > a.0 { (b.0, b.1) } else { (a.0, a.1) };
+        (top.0, top.1, a.2.max(b.2))
+    })
+}
