@@ -5,13 +5,15 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
 
+use halfcar_core::road::RoadSpec;
 use halfcar_core::{Model, Response, kmh, record, with_vehicle};
 use halfcar_modal::optimise::{
-    Objective, OptimiseError, Progress, Report, Settings, optimise_until,
+    HistoryEntry, Objective, OptimiseError, OptimiseRoad, Output, Over, Progress, Report, Settings,
+    optimise_until,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{ReportFormat, seconds, speed_kmh, write_report};
+use super::{ReportFormat, road, seconds, speed_kmh, write_report};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
@@ -63,10 +65,31 @@ pub struct Args {
     /// [default: 40, or --speed].
     #[arg(long, value_name = "KM/H,..")]
     pub speeds: Option<String>,
-    /// What to minimise: bounce, pitch, accel, or weighted peaks like bounce=1,pitch=10 (the
-    /// largest weighted peak counts).
-    #[arg(long, value_name = "SPEC", default_value = "bounce", value_parser = objective)]
-    pub objective: Objective,
+    /// The road: the paper's step (default), any obstacle or profile `simulate` takes (peak
+    /// objectives), or an ISO 8608 random road iso8608:CLASS (RMS objectives in the frequency
+    /// domain; its generated profile is the record the optimum is verified on). Kinds:
+    /// step, ramp, bump, cosine, pothole, iso8608, csv:PATH.
+    #[arg(long, value_name = "SPEC", value_parser = road)]
+    pub road: Option<RoadSpec>,
+    /// What to minimise. Peaks (obstacle roads): bounce, pitch, accel, or weighted peaks like
+    /// bounce=1,pitch=10 (the largest weighted peak counts). RMS values (random roads):
+    /// bounce_rms (m), pitch_rms (rad), accel_rms (m/s^2 at the CG), accel_wk_rms (ISO 2631-1
+    /// Wk-weighted, m/s^2 at --seat), tyre_load_rms (largest wheel's, N), travel_rms (largest
+    /// axle's, m), or weighted sums like accel_wk_rms=1,tyre_load_rms=1e-4 [default: bounce, or
+    /// accel_wk_rms on a random road].
+    #[arg(long, value_name = "SPEC", value_parser = objective)]
+    pub objective: Option<Objective>,
+    /// Over several --speeds: the worst case, or the mean (RMS objectives only).
+    #[arg(long, value_name = "HOW", default_value = "worst", value_parser = over)]
+    pub over: Over,
+    /// Seat position for accel_wk_rms, m ahead of the centre of gravity.
+    #[arg(
+        long,
+        value_name = "M",
+        default_value = "0",
+        allow_hyphen_values = true
+    )]
+    pub seat: f64,
     /// Lower bound of every damping coefficient, N·s/m (>= 0).
     #[arg(
         long,
@@ -102,6 +125,23 @@ pub struct Args {
     /// Limit on the peak hull vertical acceleration at the centre of gravity, m/s^2.
     #[arg(long, value_name = "M/S^2", allow_hyphen_values = true)]
     pub max_accel: Option<f64>,
+    /// Limit on the RMS suspension deflection of every axle on a random road, m.
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub max_travel_rms: Option<f64>,
+    /// Limit on the RMS dynamic tyre force of every wheel on a random road, N.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub max_tyre_load_rms: Option<f64>,
+    /// Limit on every wheel's RMS dynamic tyre force over its static load on a random road.
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
+    pub max_tyre_load_ratio: Option<f64>,
+    /// The Pareto front between two RMS objectives on a random road, e.g.
+    /// accel_wk_rms,tyre_load_rms: the first minimised with the second bounded, swept between the
+    /// two single-objective optima (epsilon-constraint).
+    #[arg(long, value_name = "A,B")]
+    pub front: Option<String>,
+    /// Points of the --front (2 to 200).
+    #[arg(long, value_name = "N", default_value = "21", requires = "front")]
+    pub points: usize,
     /// Number of starting points (1 to 1000).
     #[arg(long, default_value = "4")]
     pub starts: usize,
@@ -130,6 +170,13 @@ pub struct Args {
     pub force: bool,
 }
 
+fn over(text: &str) -> Result<Over, String> {
+    text.parse::<Over>().map_err(|e| {
+        let msg = e.to_string();
+        msg.strip_prefix("over = ").unwrap_or(&msg).to_string()
+    })
+}
+
 fn objective(text: &str) -> Result<Objective, String> {
     text.parse::<Objective>().map_err(|e| {
         let msg = e.to_string();
@@ -139,7 +186,7 @@ fn objective(text: &str) -> Result<Objective, String> {
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
 /// failure is not (exit 1).
-fn optimise_error(e: OptimiseError) -> CliError {
+pub(super) fn optimise_error(e: OptimiseError) -> CliError {
     match e {
         OptimiseError::InvalidSetting { .. } => CliError::Input(format!("--{e}")),
         OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
@@ -175,12 +222,27 @@ impl Args {
                     .collect::<CliResult<Vec<usize>>>()?,
             ),
         };
+        let road_input = match &self.road {
+            None => OptimiseRoad::PaperStep,
+            Some(spec) => OptimiseRoad::from_spec(spec.clone()),
+        };
+        let objective = match (&self.objective, road_input.psd()) {
+            (Some(o), _) => o.clone(),
+            (None, Some(_)) => Objective::single(Output::AccelWkRms),
+            (None, None) => Objective::default(),
+        };
         Ok(Settings {
             c_min: self.c_min,
             c_max: self.c_max,
             groups,
             symmetric: self.symmetric,
-            objective: self.objective.clone(),
+            objective,
+            road_input,
+            over: self.over,
+            seat: self.seat,
+            max_travel_rms: self.max_travel_rms,
+            max_tyre_load_rms: self.max_tyre_load_rms,
+            max_tyre_load_ratio: self.max_tyre_load_ratio,
             speeds,
             dt: self.dt,
             t_end: self.t_end,
@@ -197,7 +259,7 @@ impl Args {
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
-fn spinner(unit: &str) -> ProgressBar {
+pub(super) fn spinner(unit: &str) -> ProgressBar {
     if !crate::output::stderr_is_terminal() {
         return ProgressBar::hidden();
     }
@@ -214,13 +276,19 @@ fn spinner(unit: &str) -> ProgressBar {
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    let out = super::out_dir(
-        args.out.as_deref(),
-        "optimise",
-        args.force,
-        &args.vehicle.inputs(),
-    )?;
+    let mut inputs = args.vehicle.inputs();
+    if let Some(r) = &args.road {
+        inputs.extend(r.csv_path().map(|p| ("--road", p)));
+    }
+    let out = super::out_dir(args.out.as_deref(), "optimise", args.force, &inputs)?;
     let settings = args.settings()?;
+    if let Some(pair) = &args.front {
+        return super::optimise_rms::run_front(&args, &loaded, out, &settings, pair);
+
+    }
+    if settings.objective.is_rms() {
+        return super::optimise_rms::run(&args, &loaded, out, &settings);
+    }
     check_memory(&settings, loaded.vehicle.positions().len())?;
     let unit = settings.objective.unit();
     let bar = spinner(unit);
@@ -317,24 +385,32 @@ fn check_memory(s: &Settings, axles: usize) -> CliResult {
 
 /// Peak per iteration; accepted steps and the trust radius (N·s/m, log scale) per iteration.
 fn history_svg(r: &Report) -> CliResult<String> {
-    let it: Vec<f64> = r.history.iter().map(|h| h.iteration as f64).collect();
-    let peak: Vec<f64> = r.history.iter().map(|h| h.peak).collect();
-    let radius: Vec<f64> = r.history.iter().map(|h| h.radius).collect();
-    let steps: Vec<(f64, f64)> = r
-        .history
+    history_chart(&r.history, "Peak", &r.objective, &r.unit, r.starts.best)
+}
+
+/// The history figure of a run: its objective (`what`: `Peak`, `RMS`) per iteration, then the
+/// accepted steps and the trust radius.
+pub(super) fn history_chart(
+    history: &[HistoryEntry],
+    what: &str,
+    objective: &str,
+    unit: &str,
+    best: usize,
+) -> CliResult<String> {
+    let it: Vec<f64> = history.iter().map(|h| h.iteration as f64).collect();
+    let peak: Vec<f64> = history.iter().map(|h| h.peak).collect();
+    let radius: Vec<f64> = history.iter().map(|h| h.radius).collect();
+    let steps: Vec<(f64, f64)> = history
         .iter()
         .filter(|h| h.accepted && h.step > 0.0)
         .map(|h| (h.iteration as f64, h.step))
         .collect();
     let top = Panel::new(
-        format!(
-            "Peak {} per iteration (start {})",
-            r.objective, r.starts.best
-        ),
+        format!("{what} {objective} per iteration (start {best})"),
         "iteration",
-        format!("peak ({})", r.unit),
+        format!("{} ({unit})", what.to_lowercase()),
     )
-    .with(Series::new("peak", &it, &peak));
+    .with(Series::new(what.to_lowercase(), &it, &peak));
     let mut bottom = Panel::new("Step and trust radius", "iteration", "N·s/m")
         .with(Series {
             name: "accepted step".into(),
@@ -359,7 +435,7 @@ fn response_svg<M: Model>(model: &M, s: &Settings, r: &Report) -> CliResult<Stri
         // The optimiser's own run (its method too), so the figure shows what it optimised.
         let v = kmh(worst);
         let road = s.road(v).map_err(|e| CliError::Failed(e.to_string()))?;
-        Ok(record(&m, &road, &s.sim_options(v))?)
+        Ok(record(&m, &*road, &s.sim_options(v))?)
     };
     let (before, after) = (run(&r.initial_damping)?, run(&r.damping)?);
     let col = |resp: &Response, name: &str| resp.column(name).unwrap_or_default();

@@ -31,6 +31,7 @@
 
 mod bfgs;
 mod error;
+mod front;
 mod multistart;
 mod peak;
 mod problem;
@@ -43,6 +44,7 @@ mod trust;
 mod verify;
 
 pub use error::OptimiseError;
+pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{
     MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Output, Over, Settings, Term,
 };
@@ -180,7 +182,7 @@ pub fn optimise_rms_until<M: Model>(
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<RmsReport, OptimiseError> {
-    let (problem, setup, runs, b, reached) = rms_runs(model, settings, progress)?;
+    let (problem, setup, runs, b, reached) = rms_runs(model, settings, None, None, progress)?;
     let initial = rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?;
     let damping = problem.damping(&runs[b].last.u);
     let verified = verify::verify(&problem, &setup, model, &damping)?;
@@ -189,13 +191,19 @@ pub fn optimise_rms_until<M: Model>(
     ))
 }
 
-/// The starts of an RMS run: the resolved problem, its bands, the runs, the best and how many
+/// What an RMS run gives: the resolved problem, its bands, the runs, the best and how many
 /// reached it.
+pub(crate) type RmsRuns = (Problem, rms::RmsSetup, Vec<StartRun>, usize, usize);
+
+/// The starts of an RMS run, with `bound` (an output and its limit) added to the constraints,
+/// and from `starts` (scaled points) instead of the multistart's when given.
 pub(crate) fn rms_runs<M: Model>(
     model: &M,
     settings: &Settings,
+    bound: Option<(Output, f64)>,
+    starts: Option<Vec<Vec<f64>>>,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
-) -> Result<(Problem, rms::RmsSetup, Vec<StartRun>, usize, usize), OptimiseError> {
+) -> Result<RmsRuns, OptimiseError> {
     if !settings.objective.is_rms() {
         return Err(OptimiseError::InvalidSetting {
             field: "objective",
@@ -204,9 +212,18 @@ pub(crate) fn rms_runs<M: Model>(
         });
     }
     let mut problem = settings.resolve(model)?;
+    if let Some((output, limit)) = bound {
+        problem.limits.push((problem::Limit::Bound(output), limit));
+    }
     let setup = rms::RmsSetup::new(&problem, model)?;
     let layout = Layout::new(&problem, model.axles());
-    let (points, workers) = plan_starts(&mut problem);
+    let (mut points, mut workers) = plan_starts(&mut problem);
+    if let Some(starts) = starts {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        workers = cores.min(starts.len());
+        problem.parallel_speeds = workers <= 1 && cores > 1;
+        points = starts;
+    }
     let evaluate = |u: &[f64]| rms::evaluate_rms(&problem, &setup, model, u, &problem.damping(u));
     let runs = run_starts(&problem, &layout, &evaluate, &points, workers, progress)?;
     let (b, reached) = best(&problem, &runs);

@@ -70,7 +70,7 @@ impl Layout {
                 Limit::TyreForce => quantities.extend((0..axles).map(Quantity::TyreForce)),
                 Limit::Accel => quantities.push(Quantity::Output(Output::Accel)),
                 // Evaluated in the frequency domain (`rms`), not sampled.
-                Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio => {}
+                Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio | Limit::Bound(_) => {}
             }
             limits.push((first..quantities.len()).collect());
         }

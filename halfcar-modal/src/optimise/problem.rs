@@ -451,6 +451,8 @@ pub(crate) enum Limit {
     TravelRms,
     TyreLoadRms,
     TyreLoadRatio,
+    /// An RMS output bounded (a Pareto front's second objective).
+    Bound(Output),
 }
 
 impl Limit {
@@ -462,6 +464,7 @@ impl Limit {
             Limit::TravelRms => "max-travel-rms",
             Limit::TyreLoadRms => "max-tyre-load-rms",
             Limit::TyreLoadRatio => "max-tyre-load-ratio",
+            Limit::Bound(o) => o.name(),
         }
     }
 
@@ -471,6 +474,7 @@ impl Limit {
             Limit::TyreForce | Limit::TyreLoadRms => "N",
             Limit::Accel => "m/s^2",
             Limit::TyreLoadRatio => "1",
+            Limit::Bound(o) => o.unit(),
         }
     }
 }

@@ -63,7 +63,11 @@ impl RmsSetup {
             .objective
             .terms
             .iter()
-            .any(|t| t.output == Output::AccelWkRms);
+            .any(|t| t.output == Output::AccelWkRms)
+            || problem
+                .limits
+                .iter()
+                .any(|l| l.0 == Limit::Bound(Output::AccelWkRms));
         let wk = if wants_wk {
             bands.iter().map(|b| wk_gain(&b.f_hz)).collect()
         } else {
@@ -105,22 +109,23 @@ fn at_speed(
     let axles = setup.static_load.len();
     let ms = |c: Channel, gain: Option<&[f64]>| root(band.mean_square(frf, dfrf, c, gain));
     let per_wheel = |f: &dyn Fn(usize) -> Channel| (0..axles).map(|i| ms(f(i), None)).collect();
+    let output = |o: Output| match o {
+        Output::BounceRms => vec![ms(Channel::Bounce, None)],
+        Output::PitchRms => vec![ms(Channel::Pitch, None)],
+        Output::AccelRms => vec![ms(Channel::AccelCg, None)],
+        Output::AccelWkRms => vec![ms(Channel::AccelSeat, wk)],
+        Output::TyreLoadRms => per_wheel(&Channel::TyreForce),
+        Output::TravelRms => per_wheel(&Channel::Deflection),
+        Output::Bounce | Output::Pitch | Output::Accel => {
+            unreachable!("resolve keeps peaks off random roads")
+        }
+    };
     let terms = problem
         .settings
         .objective
         .terms
         .iter()
-        .map(|t| match t.output {
-            Output::BounceRms => vec![ms(Channel::Bounce, None)],
-            Output::PitchRms => vec![ms(Channel::Pitch, None)],
-            Output::AccelRms => vec![ms(Channel::AccelCg, None)],
-            Output::AccelWkRms => vec![ms(Channel::AccelSeat, wk)],
-            Output::TyreLoadRms => per_wheel(&Channel::TyreForce),
-            Output::TravelRms => per_wheel(&Channel::Deflection),
-            Output::Bounce | Output::Pitch | Output::Accel => {
-                unreachable!("resolve keeps peaks off random roads")
-            }
-        })
+        .map(|t| output(t.output))
         .collect();
     let limits = problem
         .limits
@@ -135,6 +140,7 @@ fn at_speed(
                     (v / p, g.iter().map(|d| d / p).collect())
                 })
                 .collect(),
+            Limit::Bound(o) => output(o),
             Limit::Travel | Limit::TyreForce | Limit::Accel => {
                 unreachable!("resolve keeps peak limits off RMS objectives")
             }

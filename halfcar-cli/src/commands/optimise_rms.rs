@@ -1,0 +1,245 @@
+//! `halfcar optimise` on a random road: RMS objectives in the frequency domain, their report and
+//! figures, and the Pareto front between two of them.
+
+use std::ops::ControlFlow;
+
+use halfcar_core::error::Num;
+use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_modal::optimise::{
+    Front, Output, Progress, RmsReport, Settings, optimise_rms_until, pareto_front,
+};
+use halfcar_modal::{RandomOptions, random_response};
+
+use super::optimise::{Args, history_chart, optimise_error, spinner};
+use super::write_report;
+use crate::error::{CliError, CliResult};
+use crate::output::{OutDir, write_file};
+use crate::plot::{Panel, Scale, Series, svg};
+use crate::vehicle::Loaded;
+
+/// Runs an RMS optimisation: the report, and exit 1 if a constraint cannot be met or the
+/// time-domain check disagrees with the frequency domain.
+pub(super) fn run(
+    args: &Args,
+    loaded: &Loaded,
+    out: Option<OutDir<'_>>,
+    settings: &Settings,
+) -> CliResult {
+    let unit = settings.objective.unit();
+    let bar = spinner(unit);
+    let mut show = |p: &Progress| {
+        bar.set_message(format!(
+            "start {}/{} · iteration {} · RMS {:.6} {unit} · trust radius {:.0} N·s/m",
+            p.start, p.starts, p.iteration, p.peak, p.radius
+        ));
+        if crate::output::interrupt::interrupted() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    };
+    let result = with_vehicle!(&loaded.vehicle, m => optimise_rms_until(m, settings, &mut show));
+    bar.finish_and_clear();
+    let report = result.map_err(optimise_error)?;
+    let text = args.format.render(&report, || {
+        let mut md = report.to_markdown();
+        if args.out.is_some() {
+            md.push_str(
+                "\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n",
+            );
+        }
+        md.replace(
+            "# Damping optimisation on a random road",
+            &format!("# Damping optimisation on a random road: {}", loaded.label),
+        )
+    })?;
+    let figures = match &args.out {
+        Some(_) => Some((
+            history_chart(
+                &report.history,
+                "RMS",
+                &report.objective,
+                &report.unit,
+                report.starts.best,
+            )?,
+            with_vehicle!(&loaded.vehicle, m => psd_svg(m, settings, &report))?,
+        )),
+        None => None,
+    };
+    write_report(out, args.format, &text, |d| {
+        let (history, psd) = figures.as_ref().expect("drawn when there is a folder");
+        write_file(&d.join("history.svg"), history.as_bytes())?;
+        write_file(&d.join("psd.svg"), psd.as_bytes())
+    })?;
+    let mut failures: Vec<String> = report
+        .constraints
+        .iter()
+        .filter(|c| !c.holds)
+        .map(|c| {
+            format!(
+                "--{} {} {unit} cannot be met (the best point found reaches {} {unit})",
+                c.name,
+                Num(c.limit),
+                Num::sig(c.value, 4),
+                unit = c.unit
+            )
+        })
+        .collect();
+    let v = &report.verified;
+    if !v.agrees {
+        failures.push(format!(
+            "the simulated record gives {} {unit} against {} {unit} in the frequency domain, more than {} spreads ({} {unit}) apart",
+            Num::sig(v.time_domain, 5),
+            Num::sig(v.frequency_domain, 5),
+            halfcar_modal::optimise::AGREE_SIGMAS,
+            Num::sig(v.spread, 2),
+            unit = report.unit
+        ));
+    }
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "{}; the report gives the best point found",
+            failures.join("; ")
+        )))
+    }
+}
+
+/// Seat acceleration and the worst wheel's tyre force PSDs before and after, at the speed where
+/// the optimum is worst.
+fn psd_svg<M: Model>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<String> {
+    let worst = r
+        .per_speed
+        .iter()
+        .max_by(|a, b| a.value.total_cmp(&b.value))
+        .map_or(60.0, |p| p.speed_kmh);
+    let psd = s
+        .road_input
+        .psd()
+        .expect("RMS objectives run on random roads");
+    let response = |cb: &[f64]| {
+        let mut m = model.clone();
+        m.set_damping(cb)
+            .map_err(|e| CliError::Failed(e.to_string()))?;
+        let opts = RandomOptions {
+            speed: kmh(worst),
+            seat: s.seat,
+            points: halfcar_modal::optimise::RMS_POINTS,
+        };
+        random_response(&m, &psd, &opts).map_err(|e| CliError::Failed(e.to_string()))
+    };
+    let (before, after) = (response(&r.initial_damping)?, response(&r.damping)?);
+    let wheel = (0..after.tyre_force.len())
+        .max_by(|&i, &j| after.rms.tyre_force[i].total_cmp(&after.rms.tyre_force[j]))
+        .unwrap_or(0);
+    let f = &before.f_hz;
+    let mut seat = Panel::new(
+        format!(
+            "Vertical acceleration PSD at the seat ({} m) at {worst} km/h",
+            s.seat
+        ),
+        "f (Hz)",
+        "PSD ((m/s^2)^2/Hz)",
+    )
+    .with(Series::new("before", f, &before.accel_seat))
+    .with(Series::new("after", f, &after.accel_seat));
+    let mut tyre = Panel::new(
+        format!("Tyre force PSD of wheel {} at {worst} km/h", wheel + 1),
+        "f (Hz)",
+        "PSD (N^2/Hz)",
+    )
+    .with(Series::new("before", f, &before.tyre_force[wheel]))
+    .with(Series::new("after", f, &after.tyre_force[wheel]));
+    for p in [&mut seat, &mut tyre] {
+        p.x_scale = Scale::Log;
+        p.y_scale = Scale::Log;
+    }
+    svg(&[seat, tyre], 900).map_err(|e| CliError::Io(format!("cannot draw psd.svg: {e}")))
+}
+
+/// Most points a --front takes.
+const MAX_POINTS: usize = 200;
+
+/// Runs `--front A,B`: the Pareto front, as JSON or markdown, with front.csv and front.svg
+/// under --out.
+pub(super) fn run_front(
+    args: &Args,
+    loaded: &Loaded,
+    out: Option<OutDir<'_>>,
+    settings: &Settings,
+    pair: &str,
+) -> CliResult {
+    let names: Vec<&str> = pair.split(',').map(str::trim).collect();
+    let allowed = "two different RMS objectives, e.g. accel_wk_rms,tyre_load_rms (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms)";
+    let outputs: Vec<Output> = names
+        .iter()
+        .filter_map(|n| Output::from_name(n))
+        .filter(|o| o.is_rms())
+        .collect();
+    if names.len() != 2 || outputs.len() != 2 || outputs[0] == outputs[1] {
+        return Err(CliError::input(format!(
+            "--front {pair}: allowed is {allowed}"
+        )));
+    }
+    if settings.road_input.psd().is_none() {
+        return Err(CliError::input(format!(
+            "--front {pair}: allowed only on a random road (--road iso8608:CLASS)"
+        )));
+    }
+    if args.objective.is_some() {
+        return Err(CliError::input(
+            "--objective: not with --front (the front's objectives are its two names)",
+        ));
+    }
+    if !(2..=MAX_POINTS).contains(&args.points) {
+        return Err(CliError::input(format!(
+            "--points {}: allowed is 2 to {MAX_POINTS}",
+            args.points
+        )));
+    }
+    let pair = [outputs[0], outputs[1]];
+    let front = with_vehicle!(&loaded.vehicle, m => pareto_front(m, settings, pair, args.points))
+        .map_err(optimise_error)?;
+    let text = args.format.render(&front, || {
+        let mut md = front.to_markdown().replace(
+            "# Pareto front",
+            &format!("# Pareto front: {}", loaded.label),
+        );
+        if args.out.is_some() {
+            md.push_str("\n## Figure\n\n![The front](front.svg)\n\nThe points: front.csv.\n");
+        }
+        md
+    })?;
+    let figure = match &args.out {
+        Some(_) => Some(front_svg(&front)?),
+        None => None,
+    };
+    write_report(out, args.format, &text, |d| {
+        write_file(&d.join("front.csv"), front.to_csv().as_bytes())?;
+        write_file(
+            &d.join("front.svg"),
+            figure.as_ref().expect("drawn with a folder").as_bytes(),
+        )
+    })
+}
+
+/// The front with the vehicle's own damping marked.
+fn front_svg(f: &Front) -> CliResult<String> {
+    let (a, b) = (&f.names[0], &f.names[1]);
+    let point = |p: &halfcar_modal::optimise::FrontPoint| (p.values[0], p.values[1]);
+    let panel = Panel::new(
+        format!("Pareto front: {a} against {b}"),
+        format!("{a} ({})", f.units[0]),
+        format!("{b} ({})", f.units[1]),
+    )
+    .with(Series {
+        name: "front".into(),
+        points: f.front.iter().map(point).collect(),
+    })
+    .with(Series {
+        name: "the vehicle's damping".into(),
+        points: vec![point(&f.vehicle)],
+    });
+    svg(&[panel], 900).map_err(|e| CliError::Io(format!("cannot draw front.svg: {e}")))
+}

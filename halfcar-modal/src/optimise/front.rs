@@ -1,0 +1,235 @@
+//! The Pareto front between two RMS objectives on a random road, by the epsilon-constraint
+//! method: minimise the first with the second bounded, the bound swept from the second's value at
+//! the first's optimum down to its own optimum.
+
+use std::collections::BTreeMap;
+use std::ops::ControlFlow;
+
+use halfcar_core::Model;
+use halfcar_core::error::Num;
+use serde::Serialize;
+
+use super::problem::{Objective, Output, Problem};
+use super::{OptimiseError, Settings, rms, rms_runs};
+
+/// One point of a front.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FrontPoint {
+    /// Damping per axle, N·s/m.
+    pub damping: Vec<f64>,
+    /// Each objective's value by name, in its unit.
+    pub objectives: BTreeMap<String, f64>,
+    /// The two values, in the order of [`Front::names`].
+    #[serde(skip)]
+    pub values: [f64; 2],
+}
+
+/// A Pareto front between two RMS objectives.
+///
+/// ```
+/// use halfcar_core::Paper4x4;
+/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
+/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![60.0], ..Default::default() };
+/// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 5).unwrap();
+/// assert!(f.front.windows(2).all(|w| w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]));
+/// ```
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Front {
+    /// The two objectives: the first minimised, the second bounded.
+    pub names: [String; 2],
+    /// Their units.
+    pub units: [String; 2],
+    /// Speeds, km/h (worst case or mean over them, as the settings say).
+    pub speeds_kmh: Vec<f64>,
+    /// The points, first objective rising, second falling: each feasible and non-dominated.
+    pub front: Vec<FrontPoint>,
+    /// The vehicle's own damping, for comparison.
+    pub vehicle: FrontPoint,
+    /// Points of the sweep left out: dominated by another (a local optimum of a bounded run),
+    /// or not meeting their bound.
+    pub dropped: usize,
+}
+
+/// Relative headroom of the last bound over the second objective's minimum, so that the
+/// constraint's margin can be met there.
+const END_HEADROOM: f64 = 1e-3;
+
+/// The front of `pair` (two distinct RMS outputs) with `points` (>= 2) bounds; `settings`
+/// supplies the road, speeds, box, groups and any other constraint (its objective is replaced).
+pub fn pareto_front<M: Model>(
+    model: &M,
+    settings: &Settings,
+    pair: [Output; 2],
+    points: usize,
+) -> Result<Front, OptimiseError> {
+    if !(pair[0].is_rms() && pair[1].is_rms() && pair[0] != pair[1]) {
+        return Err(OptimiseError::InvalidSetting {
+            field: "front",
+            value: format!("{},{}", pair[0].name(), pair[1].name()),
+            allowed: "two different RMS objectives (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms)".into(),
+        });
+    }
+    if points < 2 {
+        return Err(OptimiseError::InvalidSetting {
+            field: "points",
+            value: points.to_string(),
+            allowed: "at least 2".into(),
+        });
+    }
+    let single = |o: Output| Settings {
+        objective: Objective::single(o),
+        ..settings.clone()
+    };
+    let mut quiet = |_: &super::Progress| ControlFlow::Continue(());
+    // The two single-objective optima.
+    let (_, _, ra, ba, _) = rms_runs(model, &single(pair[0]), None, None, &mut quiet)?;
+    let (_, _, rb, bb, _) = rms_runs(model, &single(pair[1]), None, None, &mut quiet)?;
+    let (ua, ub) = (ra[ba].last.u.clone(), rb[bb].last.u.clone());
+    // Both values at a scaled point: the first as objective, the second as an unbounded limit.
+    let (p, setup) = two_valued(model, settings, pair)?;
+    let both = |u: &[f64]| -> Result<[f64; 2], OptimiseError> {
+        let e = rms::evaluate_rms(&p, &setup, model, u, &p.damping(u))?;
+        Ok([e.objective, *e.limits.last().expect("the bound")])
+    };
+    let (at_a, at_b) = (both(&ua)?, both(&ub)?);
+    let (hi, lo) = (at_a[1], at_b[1] * (1.0 + END_HEADROOM));
+    let mut sweep: Vec<(Vec<f64>, [f64; 2])> = vec![(ua.clone(), at_a)];
+    let mut previous = ua;
+    for k in 1..points {
+        let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
+        let starts = vec![previous.clone(), ub.clone()];
+        let (_, _, runs, b, _) = rms_runs(
+            model,
+            &single(pair[0]),
+            Some((pair[1], eps)),
+            Some(starts),
+            &mut quiet,
+        )?;
+        let u = runs[b].last.u.clone();
+        let values = [
+            runs[b].last.objective,
+            *runs[b].last.limits.last().expect("the bound"),
+        ];
+        if values[1] <= eps * (1.0 + 1e-9) {
+            previous = u.clone();
+            sweep.push((u, values));
+        }
+    }
+    let total = points;
+    let kept = non_dominated(sweep);
+    let point = |u: &[f64], values: [f64; 2], p: &Problem| FrontPoint {
+        damping: p.damping(u),
+        objectives: pair
+            .iter()
+            .zip(values)
+            .map(|(o, v)| (o.name().to_string(), v))
+            .collect(),
+        values,
+    };
+    let own = rms::evaluate_rms(&p, &setup, model, &p.nominal_point(), &p.nominal)?;
+    let own_values = [own.objective, *own.limits.last().expect("the bound")];
+    Ok(Front {
+        names: pair.map(|o| o.name().to_string()),
+        units: pair.map(|o| o.unit().to_string()),
+        speeds_kmh: settings.speeds.clone(),
+        dropped: total - kept.len(),
+        front: kept.iter().map(|(u, v)| point(u, *v, &p)).collect(),
+        vehicle: FrontPoint {
+            damping: p.nominal.clone(),
+            ..point(&p.nominal_point(), own_values, &p)
+        },
+    })
+}
+
+/// A problem whose objective is the first output and whose last limit is the second, unbounded.
+fn two_valued<M: Model>(
+    model: &M,
+    settings: &Settings,
+    pair: [Output; 2],
+) -> Result<(Problem, rms::RmsSetup), OptimiseError> {
+    let s = Settings {
+        objective: Objective::single(pair[0]),
+        ..settings.clone()
+    };
+    let mut p = s.resolve(model)?;
+    p.limits
+        .push((super::problem::Limit::Bound(pair[1]), f64::INFINITY));
+    let setup = rms::RmsSetup::new(&p, model)?;
+    Ok((p, setup))
+}
+
+/// The points no other point dominates (no worse in both, better in one), first value rising.
+fn non_dominated(mut points: Vec<(Vec<f64>, [f64; 2])>) -> Vec<(Vec<f64>, [f64; 2])> {
+    points.sort_by(|a, b| a.1[0].total_cmp(&b.1[0]).then(a.1[1].total_cmp(&b.1[1])));
+    let mut kept: Vec<(Vec<f64>, [f64; 2])> = Vec::new();
+    for p in points {
+        if kept
+            .last()
+            .is_none_or(|q| p.1[1] < q.1[1] && p.1[0] > q.1[0])
+        {
+            kept.push(p);
+        }
+    }
+    kept
+}
+
+impl Front {
+    /// One row per point: the damping per axle (N·s/m), then the two objectives.
+    pub fn to_csv(&self) -> String {
+        let axles = self.vehicle.damping.len();
+        let mut s: Vec<String> = (1..=axles).map(|i| format!("c{i}_ns_per_m")).collect();
+        for (n, u) in self.names.iter().zip(&self.units) {
+            s.push(format!("{n}_{}", u.replace('/', "_per_").replace('^', "")));
+        }
+        let mut out = s.join(",") + "\n";
+        for p in &self.front {
+            let row: Vec<String> = p
+                .damping
+                .iter()
+                .chain(&p.values)
+                .map(|v| format!("{v}"))
+                .collect();
+            out.push_str(&row.join(","));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The front as a markdown table, the vehicle's own damping first.
+    pub fn to_markdown(&self) -> String {
+        use core::fmt::Write;
+        let (a, b) = (&self.names[0], &self.names[1]);
+        let (ua, ub) = (&self.units[0], &self.units[1]);
+        let mut s = format!(
+            "# Pareto front\n\n{a} ({ua}) minimised with {b} ({ub}) bounded, {} points (epsilon-constraint; {} of the sweep dropped as dominated or over their bound).\n\n| point | damping (N·s/m) | {a} ({ua}) | {b} ({ub}) |\n|---|---|---:|---:|\n",
+            self.front.len(),
+            self.dropped
+        );
+        let damping = |p: &FrontPoint| {
+            p.damping
+                .iter()
+                .map(|c| Num::sig(*c, 5).to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let v = &self.vehicle;
+        let _ = writeln!(
+            s,
+            "| the vehicle's | {} | {} | {} |",
+            damping(v),
+            Num::sig(v.values[0], 5),
+            Num::sig(v.values[1], 5)
+        );
+        for (k, p) in self.front.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} |",
+                k + 1,
+                damping(p),
+                Num::sig(p.values[0], 5),
+                Num::sig(p.values[1], 5)
+            );
+        }
+        s
+    }
+}
