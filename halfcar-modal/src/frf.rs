@@ -8,8 +8,6 @@
 
 use core::f64::consts::PI;
 
-use faer::Mat;
-use faer::prelude::Solve;
 use halfcar_core::{Model, SystemMatrices};
 use nalgebra::Complex;
 use serde::Serialize;
@@ -296,54 +294,123 @@ pub(crate) fn frequency_response_with_derivatives(
             out.tyre_force[i].push((d - x[2 + i]) * kw[i]);
         }
     };
+    // One factorisation per frequency, in buffers kept across frequencies (row-major).
+    let ng = groups.len();
+    let mut z = vec![Complex::from(0.0); n * n];
+    let mut piv = vec![0usize; n];
+    let mut x = vec![Complex::from(0.0); n];
+    let mut dx = vec![Complex::from(0.0); n * ng];
+    let mut col = vec![Complex::from(0.0); n];
     for &f in f_hz {
         let w = 2.0 * PI * f;
-        let z = Mat::<Complex<f64>>::from_fn(n, n, |r, s| {
-            Complex::new(k[(r, s)] - w * w * m[(r, s)], w * c[(r, s)])
-        });
+        for r in 0..n {
+            for s in 0..n {
+                z[r * n + s] = Complex::new(k[(r, s)] - w * w * m[(r, s)], w * c[(r, s)]);
+            }
+        }
         let d: Vec<Complex<f64>> = delay
             .iter()
             .map(|t| Complex::from_polar(1.0, -w * t))
             .collect();
-        let rhs =
-            Mat::<Complex<f64>>::from_fn(n, 1, |r, _| (0..axles).map(|i| d[i] * b[(r, i)]).sum());
-        let lu = z.partial_piv_lu();
-        let x = lu.solve(&rhs);
-        let x: Vec<Complex<f64>> = (0..n).map(|r| x[(r, 0)]).collect();
+        for (r, xr) in x.iter_mut().enumerate() {
+            *xr = (0..axles).map(|i| d[i] * b[(r, i)]).sum();
+        }
+        lu::factor(&mut z, n, &mut piv);
+        lu::solve(&z, n, &piv, &mut x, 1);
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(ModalError::Singular { f_hz: f });
         }
         push(&mut frf, &x, w, Some(&d));
-        if groups.is_empty() {
+        if ng == 0 {
             continue;
         }
         // -(iω ∂C/∂c_g) X per group, one column each, solved with the same factors.
-        let defl: Vec<Complex<f64>> = positions
-            .iter()
-            .enumerate()
-            .map(|(i, &l)| x[0] + x[1] * l - x[2 + i])
-            .collect();
-        let drhs = Mat::<Complex<f64>>::from_fn(n, groups.len(), |r, g| {
-            groups[g]
-                .iter()
-                .map(|&i| {
-                    let v = match r {
-                        0 => 1.0,
-                        1 => positions[i],
-                        r if r == 2 + i => -1.0,
-                        _ => 0.0,
-                    };
-                    defl[i] * Complex::new(0.0, -w * v)
-                })
-                .sum()
-        });
-        let dx = lu.solve(&drhs);
+        dx.fill(Complex::from(0.0));
+        for (g, axles_g) in groups.iter().enumerate() {
+            for &i in axles_g {
+                let defl = x[0] + x[1] * positions[i] - x[2 + i];
+                let a = defl * Complex::new(0.0, -w);
+                dx[g] += a;
+                dx[ng + g] += a * positions[i];
+                dx[(2 + i) * ng + g] -= a;
+            }
+        }
+        lu::solve(&z, n, &piv, &mut dx, ng);
         for (g, out) in dfrf.iter_mut().enumerate() {
-            let col: Vec<Complex<f64>> = (0..n).map(|r| dx[(r, g)]).collect();
+            for (r, cr) in col.iter_mut().enumerate() {
+                *cr = dx[r * ng + g];
+            }
             push(out, &col, w, None);
         }
     }
     Ok((frf, dfrf))
+}
+
+/// Dense LU with partial pivoting of a small complex matrix in a row-major buffer: no
+/// allocation per frequency, which is what the optimiser's thousands of solves per evaluation
+/// spend most on with a general-purpose solver.
+mod lu {
+    use nalgebra::Complex;
+
+    /// Factors `a` (n×n) in place, `L` below the diagonal (unit diagonal), `U` on and above;
+    /// `piv[k]` is the row swapped into row `k`. A zero pivot is left in place: the solve then
+    /// gives non-finite values, which the caller reports as a singular system.
+    pub fn factor(a: &mut [Complex<f64>], n: usize, piv: &mut [usize]) {
+        for k in 0..n {
+            let p = (k..n)
+                .max_by(|&i, &j| a[i * n + k].norm_sqr().total_cmp(&a[j * n + k].norm_sqr()))
+                .unwrap_or(k);
+            piv[k] = p;
+            if p != k {
+                for s in 0..n {
+                    a.swap(k * n + s, p * n + s);
+                }
+            }
+            let pivot = a[k * n + k];
+            for i in k + 1..n {
+                let l = a[i * n + k] / pivot;
+                a[i * n + k] = l;
+                for s in k + 1..n {
+                    let u = a[k * n + s];
+                    a[i * n + s] -= l * u;
+                }
+            }
+        }
+    }
+
+    /// Solves `A X = B` in place for `nrhs` right-hand sides (`b` row-major, n×nrhs), `a` and
+    /// `piv` from [`factor`].
+    pub fn solve(a: &[Complex<f64>], n: usize, piv: &[usize], b: &mut [Complex<f64>], nrhs: usize) {
+        for k in 0..n {
+            if piv[k] != k {
+                for j in 0..nrhs {
+                    b.swap(k * nrhs + j, piv[k] * nrhs + j);
+                }
+            }
+        }
+        for i in 0..n {
+            for k in 0..i {
+                let l = a[i * n + k];
+                for j in 0..nrhs {
+                    let v = b[k * nrhs + j];
+                    b[i * nrhs + j] -= l * v;
+                }
+            }
+        }
+        for i in (0..n).rev() {
+            for k in i + 1..n {
+                let u = a[i * n + k];
+                for j in 0..nrhs {
+                    let v = b[k * nrhs + j];
+                    b[i * nrhs + j] -= u * v;
+                }
+            }
+            let d = a[i * n + i];
+            for j in 0..nrhs {
+                b[i * nrhs + j] /= d;
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -291,23 +291,35 @@ impl Band {
         gain: Option<&[f64]>,
     ) -> (f64, Vec<f64>) {
         let weigh = |k: usize, p: f64| gain.map_or(p, |w| p * w[k]);
-        let psd: Vec<f64> = (0..self.f_hz.len())
-            .map(|k| weigh(k, channel.at(frf, k, self.seat).norm_sqr() * self.g[k]))
-            .collect();
-        let grads = dfrf
-            .iter()
-            .map(|d| {
-                let y: Vec<f64> = (0..self.f_hz.len())
-                    .map(|k| {
-                        let h = channel.at(frf, k, self.seat);
-                        let dh = channel.at(d, k, self.seat);
-                        weigh(k, 2.0 * (h.conj() * dh).re * self.g[k])
-                    })
-                    .collect();
-                trapezoid(&self.f_hz, &y)
-            })
-            .collect();
-        (trapezoid(&self.f_hz, &psd), grads)
+        let f = &self.f_hz;
+        // The trapezoid rule of `trapezoid`, fused over the value and the derivatives.
+        let mut ms = 0.0;
+        let mut grads = vec![0.0; dfrf.len()];
+        let mut prev: Option<(f64, Vec<f64>)> = None;
+        let mut here = vec![0.0; dfrf.len()];
+        for k in 0..f.len() {
+            let h = channel.at(frf, k, self.seat);
+            let y = weigh(k, h.norm_sqr() * self.g[k]);
+            for (d, slot) in dfrf.iter().zip(here.iter_mut()) {
+                let dh = channel.at(d, k, self.seat);
+                *slot = weigh(k, 2.0 * (h.conj() * dh).re * self.g[k]);
+            }
+            if let Some((y0, d0)) = &prev {
+                let df = f[k] - f[k - 1];
+                ms += 0.5 * df * (y0 + y);
+                for ((g, a), b) in grads.iter_mut().zip(d0).zip(&here) {
+                    *g += 0.5 * df * (a + b);
+                }
+            }
+            match &mut prev {
+                Some((y0, d0)) => {
+                    *y0 = y;
+                    d0.copy_from_slice(&here);
+                }
+                None => prev = Some((y, here.clone())),
+            }
+        }
+        (ms, grads)
     }
 }
 

@@ -284,7 +284,6 @@ pub fn run(args: Args) -> CliResult {
     let settings = args.settings()?;
     if let Some(pair) = &args.front {
         return super::optimise_rms::run_front(&args, &loaded, out, &settings, pair);
-
     }
     if settings.objective.is_rms() {
         return super::optimise_rms::run(&args, &loaded, out, &settings);
