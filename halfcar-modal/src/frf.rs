@@ -301,22 +301,35 @@ pub(crate) fn frequency_response_with_derivatives(
     let mut x = vec![Complex::from(0.0); n];
     let mut dx = vec![Complex::from(0.0); n * ng];
     let mut col = vec![Complex::from(0.0); n];
+    // Wheels coupled only through the hull (the half-car's arrowhead): eliminate them exactly.
+    let arrow = (2..n).all(|r| {
+        (2..n).all(|s| r == s || (m[(r, s)] == 0.0 && c[(r, s)] == 0.0 && k[(r, s)] == 0.0))
+    });
+    let mut schur = lu::Arrow::new(n);
+    let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
+        (0..n * n).map(|q| a[(q / n, q % n)]).collect()
+    };
+    let (mf, cf, kf) = (flat(m), flat(c), flat(k));
+    let bf: Vec<f64> = (0..n * axles).map(|q| b[(q / axles, q % axles)]).collect();
+    let mut d = vec![Complex::from(0.0); axles];
     for &f in f_hz {
         let w = 2.0 * PI * f;
-        for r in 0..n {
-            for s in 0..n {
-                z[r * n + s] = Complex::new(k[(r, s)] - w * w * m[(r, s)], w * c[(r, s)]);
-            }
+        for (q, zq) in z.iter_mut().enumerate() {
+            *zq = Complex::new(kf[q] - w * w * mf[q], w * cf[q]);
         }
-        let d: Vec<Complex<f64>> = delay
-            .iter()
-            .map(|t| Complex::from_polar(1.0, -w * t))
-            .collect();
+        for (di, t) in d.iter_mut().zip(&delay) {
+            *di = Complex::from_polar(1.0, -w * t);
+        }
         for (r, xr) in x.iter_mut().enumerate() {
-            *xr = (0..axles).map(|i| d[i] * b[(r, i)]).sum();
+            *xr = (0..axles).map(|i| d[i] * bf[r * axles + i]).sum();
         }
-        lu::factor(&mut z, n, &mut piv);
-        lu::solve(&z, n, &piv, &mut x, 1);
+        if arrow {
+            schur.factor(&z);
+            schur.solve(&z, &mut x, 1);
+        } else {
+            lu::factor(&mut z, n, &mut piv);
+            lu::solve(&z, n, &piv, &mut x, 1);
+        }
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(ModalError::Singular { f_hz: f });
         }
@@ -335,7 +348,11 @@ pub(crate) fn frequency_response_with_derivatives(
                 dx[(2 + i) * ng + g] -= a;
             }
         }
-        lu::solve(&z, n, &piv, &mut dx, ng);
+        if arrow {
+            schur.solve(&z, &mut dx, ng);
+        } else {
+            lu::solve(&z, n, &piv, &mut dx, ng);
+        }
         for (g, out) in dfrf.iter_mut().enumerate() {
             for (r, cr) in col.iter_mut().enumerate() {
                 *cr = dx[r * ng + g];
@@ -373,6 +390,67 @@ mod lu {
                 for s in k + 1..n {
                     let u = a[k * n + s];
                     a[i * n + s] -= l * u;
+                }
+            }
+        }
+    }
+
+    /// The solve of an arrowhead matrix (two hull rows and columns full, the wheels' block
+    /// diagonal) by the Schur complement on the hull: `S = A_hh - A_hw D⁻¹ A_wh` (2×2).
+    pub struct Arrow {
+        n: usize,
+        /// `1 / a_ii` per wheel.
+        inv: Vec<Complex<f64>>,
+        /// `S⁻¹`, row-major.
+        s_inv: [Complex<f64>; 4],
+    }
+
+    impl Arrow {
+        pub fn new(n: usize) -> Self {
+            Arrow {
+                n,
+                inv: vec![Complex::from(0.0); n],
+                s_inv: [Complex::from(0.0); 4],
+            }
+        }
+
+        /// Prepares the solves with `a` (n×n row-major, arrowhead). A singular matrix gives
+        /// non-finite solutions.
+        pub fn factor(&mut self, a: &[Complex<f64>]) {
+            let n = self.n;
+            let mut s = [a[0], a[1], a[n], a[n + 1]];
+            for i in 2..n {
+                let inv = a[i * n + i].inv();
+                self.inv[i] = inv;
+                let (a0, a1) = (a[i], a[n + i]); // A_h,i
+                let (b0, b1) = (a[i * n] * inv, a[i * n + 1] * inv); // A_i,h / a_ii
+                s[0] -= a0 * b0;
+                s[1] -= a0 * b1;
+                s[2] -= a1 * b0;
+                s[3] -= a1 * b1;
+            }
+            let det = s[0] * s[3] - s[1] * s[2];
+            let id = det.inv();
+            self.s_inv = [s[3] * id, -s[1] * id, -s[2] * id, s[0] * id];
+        }
+
+        /// Solves `A X = B` in place, `b` row-major n×nrhs.
+        pub fn solve(&self, a: &[Complex<f64>], b: &mut [Complex<f64>], nrhs: usize) {
+            let n = self.n;
+            for j in 0..nrhs {
+                let (mut r0, mut r1) = (b[j], b[nrhs + j]);
+                for i in 2..n {
+                    let y = b[i * nrhs + j] * self.inv[i];
+                    r0 -= a[i] * y;
+                    r1 -= a[n + i] * y;
+                }
+                let x0 = self.s_inv[0] * r0 + self.s_inv[1] * r1;
+                let x1 = self.s_inv[2] * r0 + self.s_inv[3] * r1;
+                b[j] = x0;
+                b[nrhs + j] = x1;
+                for i in 2..n {
+                    let v = b[i * nrhs + j] - a[i * n] * x0 - a[i * n + 1] * x1;
+                    b[i * nrhs + j] = v * self.inv[i];
                 }
             }
         }
@@ -490,6 +568,45 @@ mod tests {
         for (o, flag) in bad {
             let msg = o.validate().unwrap_err().to_string();
             assert!(msg.starts_with(flag), "{msg}");
+        }
+    }
+
+    #[test]
+    fn the_arrowhead_solve_is_the_dense_one() {
+        // A coupled wheel block takes the dense path: the same matrices with one wheel-wheel
+        // entry, solved both ways, agree with a direct residual check.
+        let n = 6;
+        let a: Vec<Complex<f64>> = (0..n * n)
+            .map(|q| {
+                let (r, s) = (q / n, q % n);
+                if r >= 2 && s >= 2 && r != s {
+                    Complex::from(0.0)
+                } else {
+                    Complex::new(
+                        1.0 + (r * 7 + s * 3) as f64 % 5.0 + if r == s { 10.0 } else { 0.0 },
+                        0.3 * s as f64 - 0.1 * r as f64,
+                    )
+                }
+            })
+            .collect();
+        let b: Vec<Complex<f64>> = (0..n * 2)
+            .map(|q| Complex::new(q as f64, 1.0 - q as f64))
+            .collect();
+        let mut arrow = lu::Arrow::new(n);
+        arrow.factor(&a);
+        let mut x1 = b.clone();
+        arrow.solve(&a, &mut x1, 2);
+        let (mut lu_a, mut piv, mut x2) = (a.clone(), vec![0; n], b.clone());
+        lu::factor(&mut lu_a, n, &mut piv);
+        lu::solve(&lu_a, n, &piv, &mut x2, 2);
+        for q in 0..n * 2 {
+            assert!((x1[q] - x2[q]).norm() < 1e-12 * (1.0 + x2[q].norm()), "{q}");
+        }
+        for r in 0..n {
+            for j in 0..2 {
+                let ax: Complex<f64> = (0..n).map(|s| a[r * n + s] * x2[s * 2 + j]).sum();
+                assert!((ax - b[r * 2 + j]).norm() < 1e-10);
+            }
         }
     }
 
