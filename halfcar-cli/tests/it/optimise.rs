@@ -107,3 +107,271 @@ fn cli_out_dir_has_the_report_and_its_figures() {
         assert!(words.iter().all(|w| text.contains(w)), "{svg}");
     }
 }
+
+/// `optimise` of the 4x4 on a class C random road at 60 km/h (a short road: 600 m), then `extra`.
+fn rms_args<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![
+        "optimise",
+        "--vehicle",
+        "4x4",
+        "--road",
+        "iso8608:C,length=600",
+        "--speed",
+        "60",
+    ];
+    args.extend_from_slice(extra);
+    args
+}
+
+#[test]
+fn rms_objectives_give_their_json_contract_and_a_verified_optimum() {
+    let out = halfcar_ok(&rms_args(&[
+        "--objective",
+        "accel_wk_rms=1,tyre_load_rms=1e-4",
+        "--max-travel-rms",
+        "0.02",
+        "--max-tyre-load-ratio",
+        "0.3",
+        "--format",
+        "json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "damping",
+        "value",
+        "initial_value",
+        "objective",
+        "per_speed",
+        "constraints",
+        "verified",
+        "iterations",
+        "stop_reason",
+        "starts",
+        "per_start",
+    ] {
+        assert!(v.get(key).is_some(), "no {key} in {out}");
+    }
+    assert_eq!(v["objective"], "accel_wk_rms=1,tyre_load_rms=0.0001");
+    assert!(v["value"].as_f64().unwrap() <= v["initial_value"].as_f64().unwrap());
+    assert_eq!(v["per_speed"][0]["speed_kmh"], 60.0);
+    let c = &v["constraints"];
+    assert_eq!(
+        (c[0]["name"].as_str(), c[1]["name"].as_str()),
+        (Some("max-travel-rms"), Some("max-tyre-load-ratio"))
+    );
+    assert!(
+        c.as_array()
+            .unwrap()
+            .iter()
+            .all(|c| c["holds"] == true && c["value"].as_f64() <= c["limit"].as_f64())
+    );
+    // The record of the same road agrees with the frequency domain within its spread.
+    let (td, fd, spread) = (
+        v["verified"]["time_domain"].as_f64().unwrap(),
+        v["value"].as_f64().unwrap(),
+        v["verified"]["spread"].as_f64().unwrap(),
+    );
+    assert!(
+        spread > 0.0 && (td - fd).abs() <= 3.0 * spread,
+        "{td} vs {fd} ± {spread}"
+    );
+    // The default objective on a random road is accel_wk_rms; the markdown names it.
+    let md = halfcar_ok(&rms_args(&["--starts", "1"]));
+    assert!(
+        md.contains("accel_wk_rms") && md.contains("Verified on a simulated record"),
+        "{md}"
+    );
+}
+
+#[test]
+fn mean_over_speeds_is_between_the_speeds() {
+    let out = halfcar_ok(&[
+        "optimise",
+        "--vehicle",
+        "4x4",
+        "--road",
+        "iso8608:C,length=1200",
+        "--speeds",
+        "40,80",
+        "--over",
+        "mean",
+        "--starts",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let per: Vec<f64> = v["per_speed"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .collect();
+    let mean = v["value"].as_f64().unwrap();
+    assert!(
+        (mean - (per[0] + per[1]) / 2.0).abs() < 1e-12 * mean,
+        "{mean} {per:?}"
+    );
+}
+
+#[test]
+fn peak_objectives_run_on_any_deterministic_road() {
+    let out = halfcar_ok(&cli_args(&[
+        "--road",
+        "bump:h=0.05,length=1,t=0.5",
+        "--starts",
+        "1",
+        "--format",
+        "json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    // A 5 cm bump lifts the hull by a few centimetres at most, not the 10 cm step's ~13.
+    let peak = v["peak"].as_f64().unwrap();
+    assert!(peak > 0.005 && peak < 0.08, "{peak}");
+    assert!(peak <= v["initial_peak"].as_f64().unwrap());
+}
+
+#[test]
+fn road_and_rms_flags_are_refused_where_they_mean_nothing() {
+    for (extra, needle) in [
+        (&["--max-travel-rms", "0"][..], "--max-travel-rms = 0"),
+        (&["--max-travel-rms", "-1"][..], "--max-travel-rms = -1"),
+        (
+            &["--max-tyre-load-rms", "nan"][..],
+            "--max-tyre-load-rms = NaN",
+        ),
+        (
+            &["--max-tyre-load-ratio", "inf"][..],
+            "--max-tyre-load-ratio = inf",
+        ),
+        (
+            &["--objective", "bounce"][..],
+            "peaks need an obstacle or profile road",
+        ),
+        (
+            &["--max-travel", "0.1"][..],
+            "--max-travel = 0.1: allowed is not with an RMS objective",
+        ),
+        (
+            &["--front", "accel_wk_rms,roll"][..],
+            "--front accel_wk_rms,roll: allowed is two different RMS objectives",
+        ),
+        (
+            &["--front", "accel_wk_rms,bounce"][..],
+            "allowed is two different RMS objectives",
+        ),
+        (
+            &["--front", "accel_wk_rms,accel_wk_rms"][..],
+            "allowed is two different RMS objectives",
+        ),
+        (
+            &["--front", "accel_wk_rms,tyre_load_rms", "--points", "1"][..],
+            "--points 1: allowed is 2 to 200",
+        ),
+        (
+            &["--front", "accel_wk_rms,tyre_load_rms", "--points", "0"][..],
+            "--points 0: allowed is 2 to 200",
+        ),
+        (
+            &[
+                "--front",
+                "accel_wk_rms,tyre_load_rms",
+                "--points",
+                "100000",
+            ][..],
+            "--points 100000: allowed is 2 to 200",
+        ),
+        (&["--over", "median"][..], "worst or mean"),
+        (&["--seat", "inf"][..], "--seat = inf"),
+    ] {
+        assert_refused(&rms_args(extra), needle);
+    }
+    // RMS objectives and --front need a random road; --over mean needs an RMS objective.
+    assert_refused(
+        &cli_args(&["--objective", "accel_wk_rms"]),
+        "the _rms objectives need a random road",
+    );
+    assert_refused(
+        &cli_args(&[
+            "--road",
+            "bump:h=0.05,length=1",
+            "--objective",
+            "travel_rms",
+        ]),
+        "the _rms objectives need a random road",
+    );
+    assert_refused(
+        &cli_args(&["--front", "accel_wk_rms,tyre_load_rms"]),
+        "allowed only on a random road",
+    );
+    assert_refused(&cli_args(&["--over", "mean"]), "--over = mean");
+    assert_refused(
+        &cli_args(&["--max-travel-rms", "0.02"]),
+        "only with an RMS objective",
+    );
+    assert_refused(&cli_args(&["--road", "nowhere"]), "--road");
+}
+
+#[test]
+fn the_front_is_feasible_non_dominated_and_spans_the_two_optima() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("front");
+    let out = halfcar_ok(&rms_args(&[
+        "--front",
+        "accel_wk_rms,tyre_load_rms",
+        "--points",
+        "9",
+        "--format",
+        "json",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]));
+    assert!(out.is_empty());
+    let text = std::fs::read_to_string(out_dir.join("report.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let pts: Vec<(f64, f64)> = v["front"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            assert_eq!(p["damping"].as_array().unwrap().len(), 2);
+            let o = &p["objectives"];
+            (
+                o["accel_wk_rms"].as_f64().unwrap(),
+                o["tyre_load_rms"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert!(pts.len() >= 5, "{pts:?}");
+    for (i, a) in pts.iter().enumerate() {
+        for (j, b) in pts.iter().enumerate() {
+            let dominates = b.0 <= a.0 && b.1 <= a.1 && (b.0 < a.0 || b.1 < a.1);
+            assert!(i == j || !dominates, "{b:?} dominates {a:?}");
+        }
+    }
+    // The comfort end is the accel_wk_rms optimum of a plain run.
+    let single = halfcar_ok(&rms_args(&[
+        "--objective",
+        "accel_wk_rms",
+        "--format",
+        "json",
+    ]));
+    let s: serde_json::Value = serde_json::from_str(&single).unwrap();
+    let best = s["value"].as_f64().unwrap();
+    assert!(
+        (pts[0].0 - best).abs() <= 1e-4 * best,
+        "{} vs {best}",
+        pts[0].0
+    );
+    let csv = std::fs::read_to_string(out_dir.join("front.csv")).unwrap();
+    assert_eq!(csv.lines().count(), pts.len() + 1, "{csv}");
+    assert!(
+        csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N\n"),
+        "{csv}"
+    );
+    assert!(
+        std::fs::read_to_string(out_dir.join("front.svg"))
+            .unwrap()
+            .contains("the vehicle's damping")
+    );
+}
