@@ -97,20 +97,25 @@ pub fn pareto_front<M: Model>(
     let mut previous = ua;
     for k in 1..points {
         let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
-        let starts = vec![previous.clone(), ub.clone()];
-        let (_, _, runs, b, _) = rms_runs(
-            model,
-            &single(pair[0]),
-            Some((pair[1], eps)),
-            Some(starts),
-            &mut quiet,
-        )?;
-        let u = runs[b].last.u.clone();
-        let values = [
-            runs[b].last.objective,
-            *runs[b].last.limits.last().expect("the bound"),
-        ];
-        if values[1] <= eps * (1.0 + 1e-9) {
+        // Continuation: from the previous point of the sweep; from the second's optimum only
+        // when that does not meet the bound.
+        let mut found = None;
+        for from in [&previous, &ub] {
+            let (_, _, runs, b, _) = rms_runs(
+                model,
+                &single(pair[0]),
+                Some((pair[1], eps)),
+                Some(vec![from.clone()]),
+                &mut quiet,
+            )?;
+            let last = &runs[b].last;
+            let values = [last.objective, *last.limits.last().expect("the bound")];
+            if values[1] <= eps * (1.0 + 1e-9) {
+                found = Some((last.u.clone(), values));
+                break;
+            }
+        }
+        if let Some((u, values)) = found {
             previous = u.clone();
             sweep.push((u, values));
         }
