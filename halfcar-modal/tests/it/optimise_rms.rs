@@ -1,0 +1,159 @@
+//! RMS damping optimisation on random roads: the optimum against a brute-force grid of the
+//! frequency-domain random response, and the Pareto front.
+
+use halfcar_core::road::{RoadClass, RoadPsd};
+use halfcar_core::{Model, Paper4x4};
+use halfcar_modal::optimise::{
+    OptimiseRoad, Output, Settings, optimise, optimise_rms, pareto_front,
+};
+use halfcar_modal::{RandomOptions, random_response};
+
+fn class_c() -> Settings {
+    Settings {
+        road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
+        speeds: vec![60.0],
+        ..Default::default()
+    }
+}
+
+/// `random_response`'s seat Wk RMS and worst travel RMS of the 4x4 with damping `cb`.
+fn response(cb: [f64; 2]) -> (f64, f64) {
+    let mut car = Paper4x4::paper();
+    car.set_damping(&cb).unwrap();
+    let r = random_response(
+        &car,
+        &RoadPsd::class(RoadClass::C),
+        &RandomOptions {
+            speed: 60.0 / 3.6,
+            seat: 0.0,
+            points: 4000,
+        },
+    )
+    .unwrap();
+    (
+        r.rms.accel_seat_wk,
+        r.rms.deflection.iter().copied().fold(0.0, f64::max),
+    )
+}
+
+#[test]
+fn the_rms_optimum_of_the_4x4_beats_a_brute_force_grid() {
+    // Comfort with the travel bounded: softer is better for a_w until the travel limit bites.
+    let limit = 0.0125;
+    let s = Settings {
+        objective: "accel_wk_rms".parse().unwrap(),
+        max_travel_rms: Some(limit),
+        ..class_c()
+    };
+    let r = optimise_rms(&Paper4x4::paper(), &s).unwrap();
+    assert!(r.feasible, "{:?}", r.constraints);
+    let (aw, travel) = response([r.damping[0], r.damping[1]]);
+    assert!((aw - r.value).abs() <= 1e-9 * aw, "{aw} vs {}", r.value);
+    assert!(travel <= limit * (1.0 + 1e-9));
+    // The best feasible point of a 31 x 31 grid over the box is no better (the grid's own
+    // resolution aside: it comes within 1 % of the optimum).
+    let mut grid_best = f64::INFINITY;
+    for i in 0..31 {
+        for j in 0..31 {
+            let c = |k: usize| 5000.0 + 75_000.0 * k as f64 / 30.0;
+            let (a, t) = response([c(i), c(j)]);
+            if t <= limit {
+                grid_best = grid_best.min(a);
+            }
+        }
+    }
+    assert!(
+        r.value <= grid_best * (1.0 + 1e-9),
+        "{} > grid {grid_best}",
+        r.value
+    );
+    // And no feasible point of a fine 21 x 21 grid around it (±1500 N·s/m, 150 N·s/m apart)
+    // beats it by more than the tolerance of the stop.
+    let mut fine_best = f64::INFINITY;
+    for i in 0..21 {
+        for j in 0..21 {
+            let c = |k: usize, c0: f64| (c0 + 150.0 * (k as f64 - 10.0)).clamp(5000.0, 80_000.0);
+            let (a, t) = response([c(i, r.damping[0]), c(j, r.damping[1])]);
+            if t <= limit {
+                fine_best = fine_best.min(a);
+            }
+        }
+    }
+    assert!(
+        r.value <= fine_best * (1.0 + 1e-5),
+        "{} > fine grid {fine_best}",
+        r.value
+    );
+    // The constraint is active: the optimum sits on the travel limit.
+    assert!(travel >= limit * 0.999, "{travel}");
+}
+
+#[test]
+fn peaks_and_rms_values_keep_to_their_roads() {
+    let car = Paper4x4::paper();
+    // A peak objective on a random road and an RMS one on the paper's step are refused, naming
+    // the objective; the peak optimiser refuses RMS objectives.
+    for s in [
+        Settings {
+            objective: "bounce".parse().unwrap(),
+            ..class_c()
+        },
+        Settings {
+            objective: "bounce_rms".parse().unwrap(),
+            ..Default::default()
+        },
+    ] {
+        let e = optimise_rms(&car, &s).unwrap_err().to_string();
+        assert!(e.starts_with("objective = "), "{e}");
+    }
+    let e = optimise(
+        &car,
+        &Settings {
+            objective: "accel_rms".parse().unwrap(),
+            ..class_c()
+        },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("optimise_rms"), "{e}");
+}
+
+#[test]
+fn the_front_of_the_4x4_is_non_dominated_and_ends_at_the_single_optima() {
+    let car = Paper4x4::paper();
+    let s = class_c();
+    let f = pareto_front(&car, &s, [Output::AccelWkRms, Output::TyreLoadRms], 7).unwrap();
+    assert!(f.front.len() >= 5, "{} points", f.front.len());
+    for w in f.front.windows(2) {
+        assert!(w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]);
+    }
+    let alone = |o: &str| {
+        optimise_rms(
+            &car,
+            &Settings {
+                objective: o.parse().unwrap(),
+                ..class_c()
+            },
+        )
+        .unwrap()
+        .value
+    };
+    let (a, b) = (alone("accel_wk_rms"), alone("tyre_load_rms"));
+    let (first, last) = (&f.front[0], &f.front[f.front.len() - 1]);
+    assert!(
+        (first.values[0] - a).abs() <= 1e-4 * a,
+        "{} vs {a}",
+        first.values[0]
+    );
+    assert!(
+        (last.values[1] - b).abs() <= 2e-3 * b,
+        "{} vs {b}",
+        last.values[1]
+    );
+    // The vehicle's own damping is not better than the front in both.
+    let v = &f.vehicle;
+    assert!(
+        !f.front
+            .iter()
+            .any(|p| p.values[0] > v.values[0] && p.values[1] > v.values[1])
+    );
+}
