@@ -47,9 +47,26 @@ use crate::vehicle::{VehicleArgs, parse_list};
 ///   halfcar optimise --vehicle 4x4 --speed 40 --objective bounce --c-min 5000 --c-max 80000
 ///   halfcar optimise --vehicle 8x8 --speeds 10,40,60 --groups 1,1,2,2 --out opt-8x8
 ///   halfcar optimise --vehicle 6x6 --objective bounce=1,pitch=10 --max-travel 0.08 --format json
+///   halfcar optimise --vehicle 4x4 --road bump:h=0.05,length=1,t=1 --objective accel
+///   halfcar optimise --vehicle 8x8 --road iso8608:C --speed 60 --max-travel-rms 0.015
+///   halfcar optimise --road iso8608:C --speed 60 --front accel_wk_rms,tyre_load_rms --points 21
+///
+/// On a random road (--road iso8608:...) the objectives are RMS values in the frequency domain
+/// (|H(f)|^2 times the road PSD in time over the road's band, each wheel's delay included, on
+/// the grid of `halfcar ride`), with analytic gradients with respect to each damping value from
+/// the same complex solves; the same SQP minimises them (a max over wheels and speeds is an
+/// epigraph, as a peak's lobes). The optimum is then simulated on the road's generated profile
+/// and its RMS from the record (with the record's 1σ statistical spread) reported beside the
+/// frequency-domain value. Peak objectives are refused on a random road, RMS ones elsewhere.
+/// RMS JSON keys: damping[], value, initial_value, objective, per_speed[].{speed_kmh, value},
+/// constraints[].{name, limit, value, holds}, verified.{time_domain, spread}, iterations,
+/// stop_reason, starts, per_start[]; --out DIR adds history.svg and psd.svg (seat acceleration
+/// and worst tyre force PSDs before and after). --front A,B writes front[].{damping[],
+/// objectives{A, B}} and, with --out, front.csv and front.svg.
 ///
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 the constraints cannot be met
-/// (the report is still written), a QP failed, or a file could not be written.
+/// (the report is still written), the simulated record disagrees with the frequency domain by
+/// more than 3 spreads, a QP failed, or a file could not be written.
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,

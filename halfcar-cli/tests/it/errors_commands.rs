@@ -231,7 +231,7 @@ const CASES: &[Case] = &[
         "optimise: unknown objective",
         &["optimise", "--objective", "x"],
         2,
-        "halfcar: invalid value 'x' for '--objective <SPEC>': x: allowed is bounce, pitch, accel, or a list like bounce=1,pitch=10 (see --help)",
+        "halfcar: invalid value 'x' for '--objective <SPEC>': x: allowed is bounce, pitch, accel (peaks), bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms (RMS on a random road), or a list like bounce=1,pitch=10 (see --help)",
     ),
     case(
         "optimise-weight",
