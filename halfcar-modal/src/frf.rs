@@ -459,10 +459,10 @@ mod lu {
     /// Solves `A X = B` in place for `nrhs` right-hand sides (`b` row-major, n×nrhs), `a` and
     /// `piv` from [`factor`].
     pub fn solve(a: &[Complex<f64>], n: usize, piv: &[usize], b: &mut [Complex<f64>], nrhs: usize) {
-        for k in 0..n {
-            if piv[k] != k {
+        for (k, &p) in piv.iter().enumerate().take(n) {
+            if p != k {
                 for j in 0..nrhs {
-                    b.swap(k * nrhs + j, piv[k] * nrhs + j);
+                    b.swap(k * nrhs + j, p * nrhs + j);
                 }
             }
         }

@@ -86,8 +86,8 @@ pub struct Args {
     /// objectives), or an ISO 8608 random road iso8608:CLASS (RMS objectives in the frequency
     /// domain; its generated profile is the record the optimum is verified on). Kinds:
     /// step, ramp, bump, cosine, pothole, iso8608, csv:PATH.
-    #[arg(long, value_name = "SPEC", value_parser = road)]
-    pub road: Option<RoadSpec>,
+    #[arg(long, value_name = "SPEC", value_parser = boxed_road)]
+    pub road: Option<Box<RoadSpec>>,
     /// What to minimise. Peaks (obstacle roads): bounce, pitch, accel, or weighted peaks like
     /// bounce=1,pitch=10 (the largest weighted peak counts). RMS values (random roads):
     /// bounce_rms (m), pitch_rms (rad), accel_rms (m/s^2 at the CG), accel_wk_rms (ISO 2631-1
@@ -187,6 +187,11 @@ pub struct Args {
     pub force: bool,
 }
 
+/// A road spec, boxed: it is large beside the other flags.
+fn boxed_road(text: &str) -> Result<Box<RoadSpec>, String> {
+    road(text).map(Box::new)
+}
+
 fn over(text: &str) -> Result<Over, String> {
     text.parse::<Over>().map_err(|e| {
         let msg = e.to_string();
@@ -241,7 +246,7 @@ impl Args {
         };
         let road_input = match &self.road {
             None => OptimiseRoad::PaperStep,
-            Some(spec) => OptimiseRoad::from_spec(spec.clone()),
+            Some(spec) => OptimiseRoad::from_spec((**spec).clone()),
         };
         let objective = match (&self.objective, road_input.psd()) {
             (Some(o), _) => o.clone(),
