@@ -183,7 +183,11 @@ pub fn optimise_rms_until<M: Model>(
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<RmsReport, OptimiseError> {
     let (problem, setup, runs, b, reached) = rms_runs(model, settings, None, None, progress)?;
-    let initial = rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?;
+    let initial = if problem.damping(&runs[0].first.u) == problem.nominal {
+        runs[0].first.clone()
+    } else {
+        rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?
+    };
     let damping = problem.damping(&runs[b].last.u);
     let verified = verify::verify(&problem, &setup, model, &damping)?;
     Ok(build_rms_report(

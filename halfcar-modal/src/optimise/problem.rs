@@ -29,7 +29,7 @@ pub const MAX_ITERATIONS: usize = 10_000;
 /// assert_eq!((Output::Accel.name(), Output::Accel.unit()), ("accel", "m/s^2"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Output {
     /// Hull bounce at the centre of gravity, m.
     Bounce,

@@ -75,6 +75,21 @@ pub struct SpeedValue {
 
 impl RmsReport {
     /// The report as markdown: damping, objective, verification, constraints, starts.
+    ///
+    /// ```
+    /// use halfcar_modal::optimise::{optimise_rms, OptimiseRoad, Settings};
+    /// let s = Settings {
+    ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
+    ///     objective: "travel_rms".parse().unwrap(),
+    ///     max_tyre_load_ratio: Some(0.2),
+    ///     speeds: vec![60.0],
+    ///     starts: 1,
+    ///     ..Default::default()
+    /// };
+    /// let r = optimise_rms(&halfcar_core::Paper4x4::paper(), &s).unwrap();
+    /// let md = r.to_markdown();
+    /// assert!(md.contains("travel_rms") && md.contains("| --max-tyre-load-ratio | 0.2 1 |"));
+    /// ```
     pub fn to_markdown(&self) -> String {
         let mut s = String::new();
         let u = &self.unit;

@@ -35,6 +35,20 @@ pub struct VerifiedTerm {
 }
 
 /// The objective at the optimum from a simulated record beside its frequency-domain value.
+///
+/// ```
+/// use halfcar_modal::optimise::{optimise_rms, OptimiseRoad, Settings, AGREE_SIGMAS};
+/// let s = Settings {
+///     road_input: OptimiseRoad::from_spec("iso8608:D,length=600".parse().unwrap()),
+///     objective: "bounce_rms".parse().unwrap(),
+///     speeds: vec![40.0],
+///     starts: 1,
+///     ..Default::default()
+/// };
+/// let v = optimise_rms(&halfcar_core::Paper4x4::paper(), &s).unwrap().verified;
+/// assert!((v.time_domain - v.frequency_domain).abs() <= AGREE_SIGMAS * v.spread);
+/// assert_eq!(v.terms[0].name, "bounce_rms");
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Verified {
     /// The objective from the records (worst or mean over the speeds, as the objective).
