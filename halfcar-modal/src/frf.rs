@@ -8,8 +8,6 @@
 
 use core::f64::consts::PI;
 
-use faer::Mat;
-use faer::prelude::Solve;
 use halfcar_core::{Model, SystemMatrices};
 use nalgebra::Complex;
 use serde::Serialize;
@@ -236,6 +234,24 @@ pub fn frequency_response_at(
     speed: f64,
     f_hz: &[f64],
 ) -> Result<Frf, ModalError> {
+    Ok(frequency_response_with_derivatives(matrices, positions, speed, f_hz, &[])?.0)
+}
+
+/// The frequency response as [`frequency_response_at`] computes it, with its derivatives by the
+/// damping parameters `groups` (each a list of 0-based axles whose damper coefficients move
+/// together), from the same factorisations: with `A = K - ω²M + iωC`,
+/// `dX/dc = -A⁻¹ (iω ∂C/∂c) X`, and a damper `c_i` between the hull point above axle `i` and its
+/// wheel adds `c_i v_i v_iᵀ` to `C` (`v_i = e_bounce + l_i e_pitch - e_wheel_i`), so
+/// `(∂C/∂c_i) X = v_i · (deflection i)`. The derivatives are returned as one [`Frf`] per group,
+/// per N·s/m; a tyre force's derivative is `-Kw dZw` (the road does not depend on the damping).
+#[track_caller]
+pub(crate) fn frequency_response_with_derivatives(
+    matrices: &SystemMatrices,
+    positions: &[f64],
+    speed: f64,
+    f_hz: &[f64],
+    groups: &[Vec<usize>],
+) -> Result<(Frf, Vec<Frf>), ModalError> {
     let n = matrices.dofs();
     let axles = positions.len();
     assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
@@ -257,7 +273,7 @@ pub fn frequency_response_at(
         .map(|l| (positions[0] - l) / speed)
         .collect();
     let kw: Vec<f64> = (0..axles).map(|i| b[(2 + i, i)]).collect();
-    let mut frf = Frf {
+    let empty = || Frf {
         speed,
         f_hz: f_hz.to_vec(),
         bounce: Vec::with_capacity(f_hz.len()),
@@ -266,31 +282,213 @@ pub fn frequency_response_at(
         deflection: vec![Vec::with_capacity(f_hz.len()); axles],
         tyre_force: vec![Vec::with_capacity(f_hz.len()); axles],
     };
+    let mut frf = empty();
+    let mut dfrf: Vec<Frf> = groups.iter().map(|_| empty()).collect();
+    let push = |out: &mut Frf, x: &[Complex<f64>], w: f64, road: Option<&[Complex<f64>]>| {
+        out.bounce.push(x[0]);
+        out.pitch.push(x[1]);
+        out.acceleration.push(x[0] * (-w * w));
+        for (i, &l) in positions.iter().enumerate() {
+            out.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
+            let d = road.map_or(Complex::from(0.0), |d| d[i]);
+            out.tyre_force[i].push((d - x[2 + i]) * kw[i]);
+        }
+    };
+    // One factorisation per frequency, in buffers kept across frequencies (row-major).
+    let ng = groups.len();
+    let mut z = vec![Complex::from(0.0); n * n];
+    let mut piv = vec![0usize; n];
+    let mut x = vec![Complex::from(0.0); n];
+    let mut dx = vec![Complex::from(0.0); n * ng];
+    let mut col = vec![Complex::from(0.0); n];
+    // Wheels coupled only through the hull (the half-car's arrowhead): eliminate them exactly.
+    let arrow = (2..n).all(|r| {
+        (2..n).all(|s| r == s || (m[(r, s)] == 0.0 && c[(r, s)] == 0.0 && k[(r, s)] == 0.0))
+    });
+    let mut schur = lu::Arrow::new(n);
+    let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
+        (0..n * n).map(|q| a[(q / n, q % n)]).collect()
+    };
+    let (mf, cf, kf) = (flat(m), flat(c), flat(k));
+    let bf: Vec<f64> = (0..n * axles).map(|q| b[(q / axles, q % axles)]).collect();
+    let mut d = vec![Complex::from(0.0); axles];
     for &f in f_hz {
         let w = 2.0 * PI * f;
-        let z = Mat::<Complex<f64>>::from_fn(n, n, |r, s| {
-            Complex::new(k[(r, s)] - w * w * m[(r, s)], w * c[(r, s)])
-        });
-        let d: Vec<Complex<f64>> = delay
-            .iter()
-            .map(|t| Complex::from_polar(1.0, -w * t))
-            .collect();
-        let rhs =
-            Mat::<Complex<f64>>::from_fn(n, 1, |r, _| (0..axles).map(|i| d[i] * b[(r, i)]).sum());
-        let x = z.partial_piv_lu().solve(&rhs);
-        let x: Vec<Complex<f64>> = (0..n).map(|r| x[(r, 0)]).collect();
+        for (q, zq) in z.iter_mut().enumerate() {
+            *zq = Complex::new(kf[q] - w * w * mf[q], w * cf[q]);
+        }
+        for (di, t) in d.iter_mut().zip(&delay) {
+            *di = Complex::from_polar(1.0, -w * t);
+        }
+        for (r, xr) in x.iter_mut().enumerate() {
+            *xr = (0..axles).map(|i| d[i] * bf[r * axles + i]).sum();
+        }
+        if arrow {
+            schur.factor(&z);
+            schur.solve(&z, &mut x, 1);
+        } else {
+            lu::factor(&mut z, n, &mut piv);
+            lu::solve(&z, n, &piv, &mut x, 1);
+        }
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(ModalError::Singular { f_hz: f });
         }
-        frf.bounce.push(x[0]);
-        frf.pitch.push(x[1]);
-        frf.acceleration.push(x[0] * (-w * w));
-        for (i, &l) in positions.iter().enumerate() {
-            frf.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
-            frf.tyre_force[i].push((d[i] - x[2 + i]) * kw[i]);
+        push(&mut frf, &x, w, Some(&d));
+        if ng == 0 {
+            continue;
+        }
+        // -(iω ∂C/∂c_g) X per group, one column each, solved with the same factors.
+        dx.fill(Complex::from(0.0));
+        for (g, axles_g) in groups.iter().enumerate() {
+            for &i in axles_g {
+                let defl = x[0] + x[1] * positions[i] - x[2 + i];
+                let a = defl * Complex::new(0.0, -w);
+                dx[g] += a;
+                dx[ng + g] += a * positions[i];
+                dx[(2 + i) * ng + g] -= a;
+            }
+        }
+        if arrow {
+            schur.solve(&z, &mut dx, ng);
+        } else {
+            lu::solve(&z, n, &piv, &mut dx, ng);
+        }
+        for (g, out) in dfrf.iter_mut().enumerate() {
+            for (r, cr) in col.iter_mut().enumerate() {
+                *cr = dx[r * ng + g];
+            }
+            push(out, &col, w, None);
         }
     }
-    Ok(frf)
+    Ok((frf, dfrf))
+}
+
+/// Dense LU with partial pivoting of a small complex matrix in a row-major buffer: no
+/// allocation per frequency, which is what the optimiser's thousands of solves per evaluation
+/// spend most on with a general-purpose solver.
+mod lu {
+    use nalgebra::Complex;
+
+    /// Factors `a` (n×n) in place, `L` below the diagonal (unit diagonal), `U` on and above;
+    /// `piv[k]` is the row swapped into row `k`. A zero pivot is left in place: the solve then
+    /// gives non-finite values, which the caller reports as a singular system.
+    pub fn factor(a: &mut [Complex<f64>], n: usize, piv: &mut [usize]) {
+        for k in 0..n {
+            let p = (k..n)
+                .max_by(|&i, &j| a[i * n + k].norm_sqr().total_cmp(&a[j * n + k].norm_sqr()))
+                .unwrap_or(k);
+            piv[k] = p;
+            if p != k {
+                for s in 0..n {
+                    a.swap(k * n + s, p * n + s);
+                }
+            }
+            let pivot = a[k * n + k];
+            for i in k + 1..n {
+                let l = a[i * n + k] / pivot;
+                a[i * n + k] = l;
+                for s in k + 1..n {
+                    let u = a[k * n + s];
+                    a[i * n + s] -= l * u;
+                }
+            }
+        }
+    }
+
+    /// The solve of an arrowhead matrix (two hull rows and columns full, the wheels' block
+    /// diagonal) by the Schur complement on the hull: `S = A_hh - A_hw D⁻¹ A_wh` (2×2).
+    pub struct Arrow {
+        n: usize,
+        /// `1 / a_ii` per wheel.
+        inv: Vec<Complex<f64>>,
+        /// `S⁻¹`, row-major.
+        s_inv: [Complex<f64>; 4],
+    }
+
+    impl Arrow {
+        pub fn new(n: usize) -> Self {
+            Arrow {
+                n,
+                inv: vec![Complex::from(0.0); n],
+                s_inv: [Complex::from(0.0); 4],
+            }
+        }
+
+        /// Prepares the solves with `a` (n×n row-major, arrowhead). A singular matrix gives
+        /// non-finite solutions.
+        pub fn factor(&mut self, a: &[Complex<f64>]) {
+            let n = self.n;
+            let mut s = [a[0], a[1], a[n], a[n + 1]];
+            for i in 2..n {
+                let inv = a[i * n + i].inv();
+                self.inv[i] = inv;
+                let (a0, a1) = (a[i], a[n + i]); // A_h,i
+                let (b0, b1) = (a[i * n] * inv, a[i * n + 1] * inv); // A_i,h / a_ii
+                s[0] -= a0 * b0;
+                s[1] -= a0 * b1;
+                s[2] -= a1 * b0;
+                s[3] -= a1 * b1;
+            }
+            let det = s[0] * s[3] - s[1] * s[2];
+            let id = det.inv();
+            self.s_inv = [s[3] * id, -s[1] * id, -s[2] * id, s[0] * id];
+        }
+
+        /// Solves `A X = B` in place, `b` row-major n×nrhs.
+        pub fn solve(&self, a: &[Complex<f64>], b: &mut [Complex<f64>], nrhs: usize) {
+            let n = self.n;
+            for j in 0..nrhs {
+                let (mut r0, mut r1) = (b[j], b[nrhs + j]);
+                for i in 2..n {
+                    let y = b[i * nrhs + j] * self.inv[i];
+                    r0 -= a[i] * y;
+                    r1 -= a[n + i] * y;
+                }
+                let x0 = self.s_inv[0] * r0 + self.s_inv[1] * r1;
+                let x1 = self.s_inv[2] * r0 + self.s_inv[3] * r1;
+                b[j] = x0;
+                b[nrhs + j] = x1;
+                for i in 2..n {
+                    let v = b[i * nrhs + j] - a[i * n] * x0 - a[i * n + 1] * x1;
+                    b[i * nrhs + j] = v * self.inv[i];
+                }
+            }
+        }
+    }
+
+    /// Solves `A X = B` in place for `nrhs` right-hand sides (`b` row-major, n×nrhs), `a` and
+    /// `piv` from [`factor`].
+    pub fn solve(a: &[Complex<f64>], n: usize, piv: &[usize], b: &mut [Complex<f64>], nrhs: usize) {
+        for (k, &p) in piv.iter().enumerate().take(n) {
+            if p != k {
+                for j in 0..nrhs {
+                    b.swap(k * nrhs + j, p * nrhs + j);
+                }
+            }
+        }
+        for i in 0..n {
+            for k in 0..i {
+                let l = a[i * n + k];
+                for j in 0..nrhs {
+                    let v = b[k * nrhs + j];
+                    b[i * nrhs + j] -= l * v;
+                }
+            }
+        }
+        for i in (0..n).rev() {
+            for k in i + 1..n {
+                let u = a[i * n + k];
+                for j in 0..nrhs {
+                    let v = b[k * nrhs + j];
+                    b[i * nrhs + j] -= u * v;
+                }
+            }
+            let d = a[i * n + i];
+            for j in 0..nrhs {
+                b[i * nrhs + j] /= d;
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -306,6 +504,32 @@ mod tests {
         assert!(frf.pitch[0].norm() < 1e-12);
         for i in 0..3 {
             assert!(frf.deflection[i][0].norm() < 1e-12 && frf.tyre_force[i][0].norm() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn each_damper_adds_its_outer_product_to_the_damping_matrix() {
+        // What the derivatives assume: C = C(0) + Σ c_i v_i v_iᵀ, v_i = e_0 + l_i e_1 - e_{2+i}.
+        let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+        let mut zero = car.clone();
+        zero.set_damping(&[0.0; 4]).unwrap();
+        let (c, c0) = (car.matrices().damping, zero.matrices().damping);
+        let cb = car.params().cb;
+        let l = car.positions();
+        for r in 0..6 {
+            for s in 0..6 {
+                let v = |i: usize, q: usize| match q {
+                    0 => 1.0,
+                    1 => l[i],
+                    q if q == 2 + i => -1.0,
+                    _ => 0.0,
+                };
+                let sum: f64 = (0..4).map(|i| cb[i] * v(i, r) * v(i, s)).sum();
+                assert!(
+                    (c[(r, s)] - c0[(r, s)] - sum).abs() <= 1e-9 * cb[0],
+                    "C[{r},{s}]"
+                );
+            }
         }
     }
 
@@ -344,6 +568,45 @@ mod tests {
         for (o, flag) in bad {
             let msg = o.validate().unwrap_err().to_string();
             assert!(msg.starts_with(flag), "{msg}");
+        }
+    }
+
+    #[test]
+    fn the_arrowhead_solve_is_the_dense_one() {
+        // A coupled wheel block takes the dense path: the same matrices with one wheel-wheel
+        // entry, solved both ways, agree with a direct residual check.
+        let n = 6;
+        let a: Vec<Complex<f64>> = (0..n * n)
+            .map(|q| {
+                let (r, s) = (q / n, q % n);
+                if r >= 2 && s >= 2 && r != s {
+                    Complex::from(0.0)
+                } else {
+                    Complex::new(
+                        1.0 + (r * 7 + s * 3) as f64 % 5.0 + if r == s { 10.0 } else { 0.0 },
+                        0.3 * s as f64 - 0.1 * r as f64,
+                    )
+                }
+            })
+            .collect();
+        let b: Vec<Complex<f64>> = (0..n * 2)
+            .map(|q| Complex::new(q as f64, 1.0 - q as f64))
+            .collect();
+        let mut arrow = lu::Arrow::new(n);
+        arrow.factor(&a);
+        let mut x1 = b.clone();
+        arrow.solve(&a, &mut x1, 2);
+        let (mut lu_a, mut piv, mut x2) = (a.clone(), vec![0; n], b.clone());
+        lu::factor(&mut lu_a, n, &mut piv);
+        lu::solve(&lu_a, n, &piv, &mut x2, 2);
+        for q in 0..n * 2 {
+            assert!((x1[q] - x2[q]).norm() < 1e-12 * (1.0 + x2[q].norm()), "{q}");
+        }
+        for r in 0..n {
+            for j in 0..2 {
+                let ax: Complex<f64> = (0..n).map(|s| a[r * n + s] * x2[s * 2 + j]).sum();
+                assert!((ax - b[r * 2 + j]).norm() < 1e-10);
+            }
         }
     }
 
