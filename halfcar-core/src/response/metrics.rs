@@ -129,13 +129,16 @@ impl Accumulators {
     }
 
     /// Takes the current row; `on_grid` rows count for the RMS, the others for peaks only.
+    #[cfg(test)]
     fn update(&mut self, on_grid: bool) {
         let (len, refined) = (self.max.len(), self.slope.len());
         self.update_sized(len, refined, on_grid);
     }
 
-    /// [`Accumulators::update`] over `len` channels of which the first `refined` are refined:
-    /// inlined where the caller knows them as constants, so that the loops are unrolled.
+    /// Takes the current row of `len` channels of which the first `refined` are refined:
+    /// (bounce, pitch, wheels, deflections); `on_grid` rows count for the RMS, the others for
+    /// peaks only. Inlined where the caller knows the sizes as constants, so that the loops are
+    /// unrolled.
     #[inline(always)]
     fn update_sized(&mut self, len: usize, refined: usize, on_grid: bool) {
         let values = &self.row[1..1 + len];
