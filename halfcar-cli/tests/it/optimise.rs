@@ -369,9 +369,11 @@ fn the_front_is_feasible_non_dominated_and_spans_the_two_optima() {
         csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N\n"),
         "{csv}"
     );
+    // Read as XML: the SVG writer may escape the apostrophe.
+    let svg = std::fs::read_to_string(out_dir.join("front.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
     assert!(
-        std::fs::read_to_string(out_dir.join("front.svg"))
-            .unwrap()
-            .contains("the vehicle's damping")
+        doc.descendants()
+            .any(|n| n.text().map(str::trim) == Some("the vehicle's damping"))
     );
 }
