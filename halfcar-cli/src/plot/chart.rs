@@ -110,9 +110,21 @@ pub(super) fn draw(out: &mut String, p: &Panel, l: &Layout) -> Result<(), String
         let colour = PALETTE[j % PALETTE.len()];
         out.push_str(&part(&attrs, fine, |root| {
             let mut c = chart(root, l, FINE)?;
+            let drawable = |&(x, y): &(f64, f64)| l.x.drawable(x) && l.y.drawable(y);
+            // A series of one point (a design marked on a front) has no line: it is a dot.
+            if let [p] = s.points.as_slice() {
+                if drawable(p) {
+                    c.draw_series(std::iter::once(Circle::new(
+                        *p,
+                        legend::DOT * FINE,
+                        colour.filled(),
+                    )))?;
+                }
+                return Ok(());
+            }
             let runs = s
                 .points
-                .split(|&(x, y)| !(l.x.drawable(x) && l.y.drawable(y)))
+                .split(|p| !drawable(p))
                 .filter(|run| run.len() >= 2);
             for run in runs {
                 c.draw_series(LineSeries::new(
@@ -168,11 +180,18 @@ pub(super) fn draw(out: &mut String, p: &Panel, l: &Layout) -> Result<(), String
         })?);
     }
     if let Some((x, y, w)) = l.legend {
-        let entries: Vec<(&str, RGBColor, u32)> = p
+        let entries: Vec<(&str, RGBColor, legend::Mark)> = p
             .series
             .iter()
             .enumerate()
-            .map(|(j, s)| (s.name.as_str(), PALETTE[j % PALETTE.len()], 2))
+            .map(|(j, s)| {
+                let mark = if s.points.len() == 1 {
+                    legend::Mark::Dot
+                } else {
+                    legend::Mark::Line(2)
+                };
+                (s.name.as_str(), PALETTE[j % PALETTE.len()], mark)
+            })
             .collect();
         out.push_str(&part("class=\"legend\"", size, |root| {
             legend::draw(root, (x, y), w, &entries)

@@ -112,7 +112,10 @@ pub fn mode_shape_svg(
             root,
             (right + 12, top),
             legend_w,
-            &[(&names[0], REST, 2), (&names[1], INK, 3)],
+            &[
+                (&names[0], REST, legend::Mark::Line(2)),
+                (&names[1], INK, legend::Mark::Line(3)),
+            ],
         )
     })?);
     out.push_str("</svg>\n");

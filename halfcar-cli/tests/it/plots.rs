@@ -494,6 +494,8 @@ fn every_chart_keeps_titles_legends_and_labels_off_the_data() {
                 "ride-limit-ride-limit",
                 "optimise-history",
                 "optimise-response",
+                "optimise-rms-psd",
+                "optimise-front-front",
                 "paper-figure1",
                 "paper-figure2",
                 "paper-sweep",
