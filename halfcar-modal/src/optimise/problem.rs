@@ -647,10 +647,15 @@ impl Settings {
                     );
                 }
                 if !(v.is_finite() && v > 0.0) {
+                    // A ratio's unit "1" would read as a number after "> 0".
+                    let unit = match limit {
+                        Limit::TyreLoadRatio => "(a fraction of each wheel's static load)",
+                        _ => limit.unit(),
+                    };
                     return bad(
                         limit.name(),
                         v.to_string(),
-                        format!("finite and > 0 {}", limit.unit()),
+                        format!("finite and > 0 {unit}"),
                     );
                 }
                 limits.push((limit, v));
