@@ -281,7 +281,7 @@ impl Args {
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
-pub(super) fn spinner(unit: &str) -> ProgressBar {
+pub(super) fn spinner(what: &str, unit: &str) -> ProgressBar {
     if !crate::output::stderr_is_terminal() {
         return ProgressBar::hidden();
     }
@@ -291,8 +291,28 @@ pub(super) fn spinner(unit: &str) -> ProgressBar {
             .expect("valid template"),
     );
     bar.enable_steady_tick(Duration::from_millis(120));
-    bar.set_message(format!("starting (peak in {unit})"));
+    bar.set_message(format!("starting ({what} in {unit})"));
     bar
+}
+
+/// The progress callback of a run: shows start, iteration, the objective (`what`, in `unit`) and
+/// the trust radius on `bar`, and stops every start at its next iteration after SIGINT.
+pub(super) fn show_progress<'a>(
+    bar: &'a ProgressBar,
+    what: &'a str,
+    unit: &'a str,
+) -> impl FnMut(&Progress) -> ControlFlow<()> + Send + 'a {
+    move |p: &Progress| {
+        bar.set_message(format!(
+            "start {}/{} · iteration {} · {what} {:.6} {unit} · trust radius {:.0} N·s/m",
+            p.start, p.starts, p.iteration, p.peak, p.radius
+        ));
+        if crate::output::interrupt::interrupted() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
 }
 
 /// Runs the command.
@@ -311,19 +331,8 @@ pub fn run(args: Args) -> CliResult {
         return super::optimise_rms::run(&args, &loaded, out, &settings);
     }
     check_memory(&settings, loaded.vehicle.positions().len())?;
-    let unit = settings.objective.unit();
-    let bar = spinner(unit);
-    let mut show = |p: &Progress| {
-        bar.set_message(format!(
-            "start {}/{} · iteration {} · peak {:.6} {unit} · trust radius {:.0} N·s/m",
-            p.start, p.starts, p.iteration, p.peak, p.radius
-        ));
-        if crate::output::interrupt::interrupted() {
-            ControlFlow::Break(())
-        } else {
-            ControlFlow::Continue(())
-        }
-    };
+    let bar = spinner("peak", settings.objective.unit());
+    let mut show = show_progress(&bar, "peak", settings.objective.unit());
     let result = with_vehicle!(&loaded.vehicle, m => optimise_until(m, &settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;

@@ -1,16 +1,14 @@
 //! `halfcar optimise` on a random road: RMS objectives in the frequency domain, their report and
 //! figures, and the Pareto front between two of them.
 
-use std::ops::ControlFlow;
-
 use halfcar_core::error::Num;
 use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::optimise::{
-    Front, Output, Progress, RmsReport, Settings, optimise_rms_until, pareto_front,
+    Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
 use halfcar_modal::{RandomOptions, random_response};
 
-use super::optimise::{Args, history_chart, optimise_error, spinner};
+use super::optimise::{Args, history_chart, optimise_error, show_progress, spinner};
 use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, write_file};
@@ -25,19 +23,8 @@ pub(super) fn run(
     out: Option<OutDir<'_>>,
     settings: &Settings,
 ) -> CliResult {
-    let unit = settings.objective.unit();
-    let bar = spinner(unit);
-    let mut show = |p: &Progress| {
-        bar.set_message(format!(
-            "start {}/{} · iteration {} · RMS {:.6} {unit} · trust radius {:.0} N·s/m",
-            p.start, p.starts, p.iteration, p.peak, p.radius
-        ));
-        if crate::output::interrupt::interrupted() {
-            ControlFlow::Break(())
-        } else {
-            ControlFlow::Continue(())
-        }
-    };
+    let bar = spinner("RMS", settings.objective.unit());
+    let mut show = show_progress(&bar, "RMS", settings.objective.unit());
     let result = with_vehicle!(&loaded.vehicle, m => optimise_rms_until(m, settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
