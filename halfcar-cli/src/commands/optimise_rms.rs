@@ -8,7 +8,9 @@ use halfcar_modal::optimise::{
 };
 use halfcar_modal::{RandomOptions, random_response};
 
-use super::optimise::{Args, history_chart, optimise_error, show_progress, spinner};
+use super::optimise::{
+    Args, history_chart, optimise_error, report_markdown, show_progress, spinner,
+};
 use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, write_file};
@@ -29,15 +31,13 @@ pub(super) fn run(
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
-        let mut md = report.to_markdown();
-        if args.out.is_some() {
-            md.push_str(
-                "\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n",
-            );
-        }
-        md.replace(
+        report_markdown(
+            report.to_markdown(),
             "# Damping optimisation on a random road",
-            &format!("# Damping optimisation on a random road: {}", loaded.label),
+            &loaded.label,
+            args.out.is_some().then_some(
+                "\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n",
+            ),
         )
     })?;
     let figures = match &args.out {

@@ -105,7 +105,8 @@ impl Model for Erased<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Paper8x8, Response, SimOptions, integrate::Method, record, road::Ramp};
+    use crate::integrate::drive::Drive;
+    use crate::{Observer, Paper8x8, Response, SimOptions, integrate::Method, record, road::Ramp};
 
     #[test]
     fn the_view_gives_the_models_own_bits() {
@@ -123,7 +124,8 @@ mod tests {
         );
         assert_eq!(dx, want.to_vec());
         assert_eq!(view.matrices(), car.matrices());
-        // And a whole exact run through `simulate` (which takes the view) is the same.
+        // And a whole exact run through `simulate` (which takes the view) is the run of the
+        // exact integrator on the generated model itself.
         let opts = SimOptions {
             speed: 10.0,
             t_end: 2.0,
@@ -131,8 +133,10 @@ mod tests {
             ..SimOptions::default()
         };
         let road = Ramp::new(0.1, 5.0, 2.0).unwrap();
-        let a: Response = record(&car, &road, &opts).unwrap();
-        let b: Response = record(&view, &road, &opts).unwrap();
-        assert_eq!(a, b);
+        let through_view: Response = record(&car, &road, &opts).unwrap();
+        let mut direct = Response::new(car.axles());
+        crate::integrate::exact::run(&mut Drive::new(&car, &road, &opts), &mut direct).unwrap();
+        direct.finish();
+        assert_eq!(through_view, direct);
     }
 }
