@@ -32,11 +32,10 @@ pub struct Loaded {
 /// whose parameters overflow in their ratios is refused here, for every command.
 pub fn load(vehicle: Option<&str>, axles: Option<&str>, kind: ModelKind) -> CliResult<Loaded> {
     let loaded = load_unchecked(vehicle, axles, kind)?;
-    halfcar_core::with_vehicle!(&loaded.vehicle, m => halfcar_core::integrate::check_model(m))
-        .map_err(|e| match vehicle {
-            Some(v) if axles.is_none() => CliError::input(format!("--vehicle {v}: {e}")),
-            _ => CliError::input(format!("--axles: {e}")),
-        })?;
+    halfcar_core::integrate::check_model(&loaded.vehicle).map_err(|e| match vehicle {
+        Some(v) if axles.is_none() => CliError::input(format!("--vehicle {v}: {e}")),
+        _ => CliError::input(format!("--axles: {e}")),
+    })?;
     Ok(loaded)
 }
 

@@ -14,8 +14,12 @@
 //! assert_eq!(with_vehicle!(v, m => tyre_total(m)), 3.0 * 1_250_000.0);
 //! ```
 
+use core::fmt::Debug;
+
 use crate::error::LayoutError;
+use crate::matrices::SystemMatrices;
 use crate::model::Model;
+use crate::params::Params;
 use crate::runtime::RuntimeModel;
 
 crate::halfcar! {
@@ -144,6 +148,79 @@ impl Vehicle {
     }
 }
 
+/// A [`Vehicle`] is itself a [`Model`], with `Vec` states, for code that gains nothing from
+/// being compiled once per layout: a modal analysis, an optimiser's outer loop, a report. Each
+/// right-hand side is the held model's own (a generated one borrows the `Vec` as its array), so
+/// results are bit for bit those of the held model; what is lost is only the fixed-size
+/// unrolling of the integrator's vector arithmetic. Hot loops use
+/// [`with_vehicle!`](crate::with_vehicle) instead.
+///
+/// ```
+/// use halfcar_core::{SimOptions, Vehicle, record, road::Step, with_vehicle};
+/// let road = Step::new(0.1, 10.0).unwrap();
+/// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..SimOptions::default() };
+/// let v = Vehicle::preset("8x8").unwrap();
+/// let through_enum = record(&v, &road, &opts).unwrap();
+/// let direct = with_vehicle!(&v, m => record(m, &road, &opts)).unwrap();
+/// assert_eq!(through_enum.column("bounce").unwrap(), direct.column("bounce").unwrap());
+/// assert_eq!(through_enum.column("ftyre4").unwrap(), direct.column("ftyre4").unwrap());
+/// ```
+impl Model for Vehicle {
+    type State = Vec<f64>;
+    type Wheels<T: Copy + Default + Debug + Send + Sync + 'static> = Vec<T>;
+
+    fn positions(&self) -> &[f64] {
+        crate::with_vehicle!(self, m => m.positions())
+    }
+
+    fn params(&self) -> Params {
+        crate::with_vehicle!(self, m => m.params())
+    }
+
+    fn set_params(&mut self, params: &Params) -> Result<(), LayoutError> {
+        match self {
+            Vehicle::Paper4x4(m) => m.set_params(params),
+            Vehicle::Paper6x6(m) => m.set_params(params),
+            Vehicle::Paper8x8(m) => m.set_params(params),
+            Vehicle::Runtime(m) => m.set_params(params),
+        }
+    }
+
+    fn tyre_stiffness(&self) -> &[f64] {
+        crate::with_vehicle!(self, m => m.tyre_stiffness())
+    }
+
+    fn zero_state(&self) -> Vec<f64> {
+        vec![0.0; crate::model::states(self.axles())]
+    }
+
+    fn zero_wheels<T: Copy + Default + Debug + Send + Sync + 'static>(&self) -> Vec<T> {
+        vec![T::default(); self.axles()]
+    }
+
+    #[inline]
+    fn derivative(&self, x: &Vec<f64>, road: &Vec<f64>, dx: &mut Vec<f64>) {
+        // The lengths are the model's own (the integrators allocate through `zero_state`), so a
+        // failed conversion is a broken invariant, not an input error.
+        fn fixed<const N: usize>(v: &[f64]) -> &[f64; N] {
+            v.try_into().expect("state length matches the layout")
+        }
+        fn fixed_mut<const N: usize>(v: &mut [f64]) -> &mut [f64; N] {
+            v.try_into().expect("state length matches the layout")
+        }
+        match self {
+            Vehicle::Paper4x4(m) => m.derivative(fixed(x), fixed(road), fixed_mut(dx)),
+            Vehicle::Paper6x6(m) => m.derivative(fixed(x), fixed(road), fixed_mut(dx)),
+            Vehicle::Paper8x8(m) => m.derivative(fixed(x), fixed(road), fixed_mut(dx)),
+            Vehicle::Runtime(m) => m.derivative(x, road, dx),
+        }
+    }
+
+    fn matrices(&self) -> SystemMatrices {
+        crate::with_vehicle!(self, m => m.matrices())
+    }
+}
+
 /// Runs `body` with `m` bound to a reference to the concrete model inside a [`Vehicle`], so that
 /// generic code (`fn f<M: Model>(m: &M)`) runs on whichever model the vehicle holds, monomorphised
 /// for each.
@@ -189,5 +266,53 @@ mod tests {
             assert_eq!(params(&generated), crate::Params::paper(generated.axles()));
         }
         assert!(Vehicle::runtime_preset("2x2").is_none());
+    }
+
+    #[test]
+    fn a_vehicle_as_a_model_gives_the_held_models_numbers_bit_for_bit() {
+        use crate::integrate::{Method, SimOptions, record};
+        use crate::road::{HalfSineBump, Step};
+        let bump = HalfSineBump::new(0.08, 1.5, 5.0).unwrap();
+        let step = Step::new(0.1, 10.0).unwrap();
+        let mut vehicles: Vec<Vehicle> = Vehicle::PRESETS
+            .iter()
+            .flat_map(|n| {
+                [
+                    Vehicle::preset(n).unwrap(),
+                    Vehicle::runtime_preset(n).unwrap(),
+                ]
+            })
+            .collect();
+        let mut firm = Vehicle::preset("8x8").unwrap();
+        firm.set_damping(&[41e3, 33e3, 27e3, 19e3]).unwrap();
+        vehicles.push(firm);
+        for v in &vehicles {
+            for method in [Method::Rk4, Method::Dopri5, Method::Exact] {
+                let opts = SimOptions {
+                    speed: 10.0,
+                    t_end: 2.0,
+                    method,
+                    ..SimOptions::default()
+                };
+                let (through_enum, direct) = if method == Method::Exact {
+                    (
+                        record(v, &step, &opts),
+                        with_vehicle!(v, m => record(m, &step, &opts)),
+                    )
+                } else {
+                    (
+                        record(v, &bump, &opts),
+                        with_vehicle!(v, m => record(m, &bump, &opts)),
+                    )
+                };
+                let (a, b) = (through_enum.unwrap(), direct.unwrap());
+                assert_eq!(a.names(), b.names());
+                for name in a.names() {
+                    let (x, y) = (a.column(name).unwrap(), b.column(name).unwrap());
+                    let same = x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits());
+                    assert!(same && x.len() == y.len(), "{v:?} {method:?} {name}");
+                }
+            }
+        }
     }
 }

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use halfcar_core::{Method, SimOptions, with_vehicle};
+use halfcar_core::{Method, SimOptions};
 use halfcar_fmi::Fmu;
 
 use super::seconds;
@@ -112,10 +112,10 @@ pub fn run(args: Args) -> CliResult {
         method: Method::Rk4,
         ..Default::default()
     };
-    with_vehicle!(&loaded.vehicle, m => check.validate(m))?;
+    check.validate(&loaded.vehicle)?;
     let path = library()?;
     let library = std::fs::read(&path)
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
-    let fmu = with_vehicle!(&loaded.vehicle, m => Fmu::new(&loaded.label, m, args.dt, IDENTIFIER, library));
+    let fmu = Fmu::new(&loaded.label, &loaded.vehicle, args.dt, IDENTIFIER, library);
     emit(Some(output), |w| fmu.write(w))
 }

@@ -3,7 +3,7 @@
 use std::io::{self, Write};
 use std::path::PathBuf;
 
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{Model, kmh};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
 use super::{plot_format, speed_kmh};
@@ -120,7 +120,7 @@ pub fn run(args: Args) -> CliResult {
         "frf",
         "lower --points",
     )?;
-    let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
+    let (frf, modes, positions) = compute(&loaded.vehicle, &options)?;
     match args.format {
         Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
         Format::Json => {

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
+use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle};
 use halfcar_modal::{ModalAnalysis, ModalReport};
 
 use super::{ReportFormat, write_report};
@@ -72,7 +72,7 @@ pub fn run(args: Args) -> CliResult {
         args.force,
         &args.vehicle.inputs(),
     )?;
-    let analysis = with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m))?;
+    let analysis = ModalAnalysis::of(&loaded.vehicle)?;
     let report = ModalReport::new(
         &loaded.label,
         &analysis,

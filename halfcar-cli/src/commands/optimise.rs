@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use halfcar_core::road::RoadSpec;
-use halfcar_core::{Model, Response, kmh, record, with_vehicle};
+use halfcar_core::{Model, Response, kmh, record};
 use halfcar_modal::optimise::{
     HistoryEntry, Objective, OptimiseError, OptimiseRoad, Output, Over, Progress, Report, Settings,
     optimise_until,
@@ -347,7 +347,7 @@ pub fn run(args: Args) -> CliResult {
     check_memory(&settings, loaded.vehicle.positions().len())?;
     let bar = spinner("peak", settings.objective.unit());
     let mut show = show_progress(&bar, "peak", settings.objective.unit());
-    let result = with_vehicle!(&loaded.vehicle, m => optimise_until(m, &settings, &mut show));
+    let result = optimise_until(&loaded.vehicle, &settings, &mut show);
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
@@ -364,7 +364,7 @@ pub fn run(args: Args) -> CliResult {
     let figures = match &args.out {
         Some(_) => Some((
             history_svg(&report)?,
-            with_vehicle!(&loaded.vehicle, m => response_svg(m, &settings, &report))?,
+            response_svg(&loaded.vehicle, &settings, &report)?,
         )),
         None => None,
     };

@@ -2,7 +2,7 @@
 //! figures, and the Pareto front between two of them.
 
 use halfcar_core::error::Num;
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{Model, kmh};
 use halfcar_modal::optimise::{
     Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
@@ -27,7 +27,7 @@ pub(super) fn run(
 ) -> CliResult {
     let bar = spinner("RMS", settings.objective.unit());
     let mut show = show_progress(&bar, "RMS", settings.objective.unit());
-    let result = with_vehicle!(&loaded.vehicle, m => optimise_rms_until(m, settings, &mut show));
+    let result = optimise_rms_until(&loaded.vehicle, settings, &mut show);
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
@@ -49,7 +49,7 @@ pub(super) fn run(
                 &report.unit,
                 report.starts.best,
             )?,
-            with_vehicle!(&loaded.vehicle, m => psd_svg(m, settings, &report))?,
+            psd_svg(&loaded.vehicle, settings, &report)?,
         )),
         None => None,
     };
@@ -186,8 +186,8 @@ pub(super) fn run_front(
         )));
     }
     let pair = [outputs[0], outputs[1]];
-    let front = with_vehicle!(&loaded.vehicle, m => pareto_front(m, settings, pair, args.points))
-        .map_err(optimise_error)?;
+    let front =
+        pareto_front(&loaded.vehicle, settings, pair, args.points).map_err(optimise_error)?;
     let text = args.format.render(&front, || {
         let mut md = front.to_markdown().replace(
             "# Pareto front",

@@ -10,7 +10,7 @@ use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
 use halfcar_core::road::{Road, RoadSpec};
-use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
+use halfcar_core::{Model, SimOptions, kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
@@ -227,7 +227,15 @@ pub fn run(args: Args) -> CliResult {
             args.dt
         )));
     }
-    let report = with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &spec, &opts, settle, &args))?;
+    let report = run_model(
+        &loaded.vehicle,
+        &loaded.label,
+        road.as_ref(),
+        &spec,
+        &opts,
+        settle,
+        &args,
+    )?;
     let (report, rec, prediction) = report;
     for w in &report.warnings {
         crate::output::warn(w);

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use halfcar_core::error::Num;
 use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{Model, kmh};
 use halfcar_modal::{RandomOptions, random_response};
 use serde::Serialize;
 
@@ -201,8 +201,7 @@ pub fn run(args: Args) -> CliResult {
             e.allowed
         ))
     })?;
-    let report =
-        with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
+    let report = sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, &args)?;
     let text = args.format.render(&report, || markdown(&report))?;
     write_report(out, args.format, &text, |d| {
         let doc = svg(&plot(&report), 900)
