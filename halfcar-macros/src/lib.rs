@@ -18,6 +18,7 @@
 //! mistake becomes a `compile_error!` at its token, next to a well-typed stand-in model so that no
 //! secondary errors follow.
 
+mod attrs;
 mod equations;
 mod errors;
 mod expand;

@@ -16,6 +16,7 @@ use quote::{ToTokens, quote};
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Error, Ident, Lit, Token, Visibility, token};
 
+use crate::attrs;
 use crate::errors::Errors;
 
 /// The syntax the messages quote.
@@ -110,9 +111,11 @@ fn parse_item(input: ParseStream) -> syn::Result<Input> {
             "expected `{{ axles: [...] }}` after the struct name: the item form is {ITEM}"
         )));
     }
+    let mut clashes = Errors::default();
+    let attrs = attrs::without_provided(attrs, &ident, &mut clashes);
     let content;
     syn::braced!(content in input);
-    let layout = recover(&content);
+    let layout = with_errors(recover(&content), clashes);
     if !input.is_empty() {
         let rest: TokenStream = input.parse()?;
         return Err(Error::new_spanned(
@@ -124,6 +127,25 @@ fn parse_item(input: ParseStream) -> syn::Result<Input> {
         form: Form::Item { attrs, vis, ident },
         layout,
     })
+}
+
+/// `layout` with `more` errors added: to its recoverable ones, or to the fatal one.
+fn with_errors(layout: syn::Result<Layout>, more: Errors) -> syn::Result<Layout> {
+    let Err(more) = more.finish(()) else {
+        return layout;
+    };
+    match layout {
+        Ok(mut layout) => {
+            let mut all = Errors::from(layout.syntax.take());
+            all.push(more);
+            layout.syntax = all.finish(()).err();
+            Ok(layout)
+        }
+        Err(mut fatal) => {
+            fatal.combine(more);
+            Err(fatal)
+        }
+    }
 }
 
 /// Parses a layout from all of `input`; on a fatal error, skips the rest so the enclosing parse
@@ -242,10 +264,20 @@ fn number(element: &[TokenTree], errors: &mut Errors) -> Option<Axle> {
         }
         _ => {
             let tokens: TokenStream = element.iter().cloned().collect();
+            // A name (a const, a path, an expression over them) cannot be read by a proc macro,
+            // which sees tokens, not values: say where a computed layout goes instead.
+            let named = element.iter().any(|t| matches!(t, TokenTree::Ident(_)));
+            let hint = if named {
+                ": the macro folds the positions into the equations at compile time, so they \
+                 must be written as numbers; for a layout computed or read at run time, use \
+                 `halfcar_core::RuntimeModel::paper(&positions)`"
+            } else {
+                ""
+            };
             errors.push(Error::new_spanned(
                 &tokens,
                 format!(
-                    "expected an axle position (a number such as `2.38` or `-0.79`), found `{tokens}`"
+                    "expected an axle position (a number such as `2.38` or `-0.79`), found `{tokens}`{hint}"
                 ),
             ));
             None
