@@ -12,7 +12,7 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, simulate_lanes};
 use halfcar_core::road::Step;
-use halfcar_core::{Model, SimOptions, simulate};
+use halfcar_core::{SimOptions, simulate};
 use rayon::prelude::*;
 
 /// The sweep: speeds 10 .. 80 km/h, damping 14 .. 42 kN·s/m on every axle.
@@ -22,8 +22,7 @@ fn sweep() -> Vec<(common::Gen4, Step, f64)> {
         let speed = (10.0 + 10.0 * s as f64) / 3.6;
         for d in 0..8 {
             let mut car = common::Gen4::paper();
-            car.set_damping(&[14_000.0 + 4_000.0 * d as f64; 4])
-                .unwrap();
+            car.set_damping([14_000.0 + 4_000.0 * d as f64; 4]).unwrap();
             runs.push((car, Step::new(0.1, speed).unwrap(), speed));
         }
     }

@@ -29,7 +29,7 @@ impl Observer for FrontTravel {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut car = Carrier6x6::paper();
-    car.set_damping(&[32e3, 28e3, 30e3])?; // N·s/m, front to rear
+    car.set_damping([32e3, 28e3, 30e3])?; // N·s/m, front to rear
     let speed = 30.0 / 3.6; // m/s
     // 8 cm high, 1.5 m long, starting 10 m ahead of the front wheel.
     let bump = HalfSineBump::new(0.08, 1.5, 10.0)?;

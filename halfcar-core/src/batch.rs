@@ -729,7 +729,7 @@ mod tests {
         let road = Step::new(0.1, 10.0).unwrap();
         let cars: [Paper8x8; 4] = core::array::from_fn(|j| {
             let mut car = Paper8x8::paper();
-            car.set_damping(&[10_000.0 * (j + 1) as f64, 20_000.0, 30_000.0, 5_000.0])
+            car.set_damping([10_000.0 * (j + 1) as f64, 20_000.0, 30_000.0, 5_000.0])
                 .unwrap();
             car
         });
@@ -760,7 +760,7 @@ mod tests {
         let road = Step::new(0.1, 10.0).unwrap();
         let cars: [Paper8x8; 4] = core::array::from_fn(|j| {
             let mut car = Paper8x8::paper();
-            car.set_damping(&[8_000.0 * (j + 1) as f64; 4]).unwrap();
+            car.set_damping([8_000.0 * (j + 1) as f64; 4]).unwrap();
             car
         });
         let lanes: [Scenario<'_, Paper8x8, Step>; 4] = core::array::from_fn(|j| Scenario {

@@ -81,7 +81,8 @@ pub fn kmh(speed_kmh: f64) -> f64 {
 /// ```
 ///
 /// **Item form**, a struct you can name; outer attributes (doc comments, extra derives) and the
-/// visibility are passed through, and `Clone`, `Debug` and `PartialEq` are always derived:
+/// visibility are passed through, and `Clone`, `Debug` and `PartialEq` are always derived and
+/// `Default` implemented (deriving any of them again is an error that says so):
 ///
 /// ```
 /// halfcar_core::halfcar! {
@@ -91,10 +92,15 @@ pub fn kmh(speed_kmh: f64) -> f64 {
 /// }
 /// assert_eq!(Apc8x8::POSITIONS, [2.38, 0.79, -0.79, -2.38]);
 /// assert!(Apc8x8::equations().contains("Kw4"));
+/// let mut firm = Apc8x8::paper();
+/// firm.set_damping([41e3, 33e3, 27e3, 19e3]).unwrap(); // exactly AXLES values, or no compile
 /// ```
 ///
+/// The list holds numbers, not names: a `const` or an expression is an error pointing to
+/// [`RuntimeModel`], the model for a layout computed or read at run time.
+///
 /// The struct gets `AXLES`, `POSITIONS`, `STATES` and `DOFS` constants; `paper()`, `new()`,
-/// `with_params(&Params)`, `fixed_params()`, `mass_matrix()`, `damping_matrix()`,
+/// `with_params(&Params)`, `set_damping([f64; AXLES])`, `fixed_params()`, `mass_matrix()`, `damping_matrix()`,
 /// `stiffness_matrix()`, `road_matrix()` (fixed-size copies of `Model::matrices`) and
 /// `equations()` (the text of the generated equations); `Default`; and [`Model`], with
 /// `State = [f64; 2(N+2)]`, `Wheels<T> = [T; N]` and a straight-line `derivative`.

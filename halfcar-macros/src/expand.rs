@@ -170,6 +170,16 @@ fn definition(
                 ::core::result::Result::Ok(Self { params: #private::FixedParams::from_params(#params)? })
             }
 
+            /// Replaces the damping coefficients, N·s/m, one per axle from front to rear, after
+            /// checking them: an array of exactly `AXLES` (by value or by reference), so a wrong
+            /// count does not compile. Generic code has `Model::set_damping`, over a slice.
+            pub fn set_damping(
+                &mut self,
+                #cb: impl ::core::borrow::Borrow<[#f64_; #axles]>,
+            ) -> #result<(), #private::LayoutError> {
+                <Self as #private::Model>::set_damping(self, ::core::borrow::Borrow::borrow(&#cb))
+            }
+
             /// The parameters as stored: arrays and precomputed reciprocals.
             pub fn fixed_params(&self) -> &#fixed {
                 &self.params

@@ -31,11 +31,11 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
             let cb = Paper8x8::paper().params().cb[0];
             let mut car8 = Paper8x8::paper();
             let cb8 = cb * 2.0 / 4.0;
-            car8.set_damping(&[cb8; 4])
+            car8.set_damping([cb8; 4])
                 .expect("positive damping, one per axle");
             let mut car4 = Paper4x4::paper();
             let cb4 = cb * 4.0 / 2.0;
-            car4.set_damping(&[cb4; 2])
+            car4.set_damping([cb4; 2])
                 .expect("positive damping, one per axle");
             Ok(DampingPoint {
                 speed_kmh,

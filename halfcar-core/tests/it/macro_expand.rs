@@ -242,7 +242,7 @@ fn parameters_round_trip_and_are_checked() {
     car.set_params(&p).unwrap();
     assert_eq!(car.params(), p);
     assert_eq!(car.fixed_params().kb(), &[150_000.0, 250_000.0]);
-    car.set_damping(&[1_000.0, 2_000.0]).unwrap();
+    car.set_damping([1_000.0, 2_000.0]).unwrap();
     assert_eq!(car.params().cb, [1_000.0, 2_000.0]);
     assert_eq!(car.tyre_stiffness(), &[1_250_000.0; 2]);
     assert!(matches!(
@@ -252,7 +252,7 @@ fn parameters_round_trip_and_are_checked() {
             params: 3
         })
     ));
-    assert!(car.set_damping(&[-1.0, 0.0]).is_err());
+    assert!(car.set_damping([-1.0, 0.0]).is_err());
     assert!(Paper4x4::with_params(&Params::paper(4)).is_err());
     assert_eq!(
         car.params().cb,
@@ -357,7 +357,7 @@ mod hygiene {
         p.mw[0] *= 1.5;
         tuned.set_params(&p).unwrap();
         assert_eq!(tuned.params(), p);
-        tuned.set_damping(&[1.0, 2.0]).unwrap();
+        tuned.set_damping([1.0, 2.0]).unwrap();
         assert_eq!(tuned.params().cb, vec![1.0, 2.0]);
         assert_eq!(tuned.params().kb, p.kb, "set_damping leaves the springs");
     }

@@ -131,7 +131,7 @@ fn sensitivities_match_central_differences_on_generated_and_runtime_models() {
 /// The peak |bounce| as `Metrics` gives it: refined between samples.
 fn peak_bounce(cb: [f64; 2], opts: &SimOptions) -> f64 {
     let mut car = Paper4x4::paper();
-    car.set_damping(&cb).unwrap();
+    car.set_damping(cb).unwrap();
     let mut m = Metrics::default();
     simulate(&car, &step_at(opts.speed), opts, &mut m).unwrap();
     m.get("bounce").unwrap().max_abs()
@@ -210,7 +210,7 @@ fn optimum_of_the_4x4_at_40_kmh_beats_a_dense_grid_and_the_start() {
 /// Peaks of the true response of the 4x4 at `damping`: (max |travel|, max |tyre force|, max |accel|).
 fn true_peaks(damping: &[f64], settings: &Settings, speed_kmh: f64) -> (f64, f64, f64) {
     let mut car = Paper4x4::paper();
-    car.set_damping(damping).unwrap();
+    Model::set_damping(&mut car, damping).unwrap();
     let opts = SimOptions {
         speed: kmh(speed_kmh),
         t_end: settings.t_end,

@@ -1,8 +1,8 @@
 //! RMS damping optimisation on random roads: the optimum against a brute-force grid of the
 //! frequency-domain random response, and the Pareto front.
 
+use halfcar_core::Paper4x4;
 use halfcar_core::road::{RoadClass, RoadPsd};
-use halfcar_core::{Model, Paper4x4};
 use halfcar_modal::optimise::{
     OptimiseRoad, Output, Settings, optimise, optimise_rms, pareto_front,
 };
@@ -19,7 +19,7 @@ fn class_c() -> Settings {
 /// `random_response`'s seat Wk RMS and worst travel RMS of the 4x4 with damping `cb`.
 fn response(cb: [f64; 2]) -> (f64, f64) {
     let mut car = Paper4x4::paper();
-    car.set_damping(&cb).unwrap();
+    car.set_damping(cb).unwrap();
     let r = random_response(
         &car,
         &RoadPsd::class(RoadClass::C),
