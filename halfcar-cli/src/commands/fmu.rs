@@ -51,6 +51,7 @@ pub const IDENTIFIER: &str = "halfcar";
 // `--model`, which chooses between the two, has nothing to choose here.
 #[command(mut_arg("model", |a| a.hide(true)))]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// The FMU to write, e.g. apc.fmu (needed; replaced atomically; `-`: stdout).

@@ -39,6 +39,7 @@ use crate::vehicle::VehicleArgs;
     about = "Frequency response from the road to the hull, suspensions and tyres at one speed"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).

@@ -38,6 +38,7 @@ use crate::vehicle::VehicleArgs;
     about = "Modal analysis: natural frequencies, damping ratios and mode shapes"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Report format: md (tables for people) or json (for programs).

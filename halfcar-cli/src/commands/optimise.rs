@@ -73,6 +73,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
     about = "Optimise the per-axle damping for the least peak bounce, pitch or acceleration"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).

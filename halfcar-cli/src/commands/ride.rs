@@ -42,8 +42,10 @@ use crate::vehicle::VehicleArgs;
     about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
+    /// The road (its help text is `ROAD_SHORT_HELP` and `ROAD_HELP`).
     #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
         help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,

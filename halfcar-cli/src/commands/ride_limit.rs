@@ -44,6 +44,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
     about = "Ride-limited speed per terrain roughness (absorbed power at the seat reaching 6 W)"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Terrain RMS roughness values, cm, comma-separated (each > 0), as --measure defines them.

@@ -39,11 +39,13 @@ use crate::vehicle::VehicleArgs;
     about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
+    /// The road (its help text is `ROAD_SHORT_HELP` and `ROAD_HELP`).
     #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road,
         help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
