@@ -6,12 +6,14 @@ use std::marker::PhantomData;
 
 use clap::builder::{PossibleValue, TypedValueParser};
 use clap::{Arg, Command, ValueEnum};
+use halfcar_core::check::OutOfRange;
 
 /// A failure of a command. `Input` (exit 2) is the user's to fix; `Failed` (exit 1) is a result
 /// that is not what was asked for (e.g. an infeasible optimisation); `Io` (exit 1) is the system's.
 /// `ClosedPipe` and `Interrupted` end a run early on the user's word: `main` exits 0 silently for
 /// the first (the reader has what it wanted) and 130 for the second.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum CliError {
     /// Bad input: a flag, a file, a value out of range.
     Input(String),
@@ -59,13 +61,124 @@ impl fmt::Display for CliError {
     }
 }
 
+/// The libraries name a setting by its struct field (`t_end`, `f_min_hz`, `road_input`); the
+/// command line by its flag. The fields whose flag is not the field with `-` for `_`:
+const FLAG_OF_FIELD: &[(&str, &str)] = &[
+    ("f_min_hz", "f-min"),
+    ("f_max_hz", "f-max"),
+    ("road_input", "road"),
+];
+
+/// The fields with an `_` that library messages mention besides the one at fault ("<= t_end =
+/// 1 s"): those, and only those, are rewritten in the text, so that names such as the objective
+/// `accel_wk_rms` or the CSV column `x_m` stay as they are.
+const FIELDS_IN_TEXT: &[&str] = &[
+    "t_end",
+    "c_min",
+    "c_max",
+    "step_time",
+    "step_height",
+    "f_min_hz",
+    "f_max_hz",
+    "road_input",
+    "max_travel",
+    "max_tyre_force",
+    "max_accel",
+    "max_travel_rms",
+    "max_tyre_load_rms",
+    "max_tyre_load_ratio",
+    "initial_radius",
+    "step_tolerance",
+    "decrease_tolerance",
+    "max_iterations",
+];
+
+/// The flag (without `--`) that sets the library field `field`.
+///
+/// ```
+/// use halfcar_cli::error::flag_of;
+/// assert_eq!(flag_of("t_end"), "t-end");
+/// assert_eq!(flag_of("f_max_hz"), "f-max");
+/// assert_eq!(flag_of("dt"), "dt");
+/// ```
+pub fn flag_of(field: &str) -> String {
+    FLAG_OF_FIELD
+        .iter()
+        .find(|(f, _)| *f == field)
+        .map_or_else(|| field.replace('_', "-"), |(_, flag)| flag.to_string())
+}
+
+/// A library message's text with its field names as flags: `` `field` `` (a setting named as
+/// one to set) becomes `--flag`, and a bare field of [`FIELDS_IN_TEXT`] (a setting whose value
+/// the text quotes) becomes `flag`.
+///
+/// ```
+/// use halfcar_cli::error::flags_in;
+/// assert_eq!(flags_in("<= t_end = 1 s"), "<= t-end = 1 s");
+/// assert_eq!(flags_in("either `groups` or `symmetric`, not both"), "either --groups or --symmetric, not both");
+/// assert_eq!(flags_in("bounce_rms, accel_wk_rms"), "bounce_rms, accel_wk_rms");
+/// ```
+pub fn flags_in(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_alphanumeric() || c == '_' || c == '`') {
+        out.push_str(&rest[..start]);
+        rest = &rest[start..];
+        if let Some(quoted) = rest.strip_prefix('`')
+            && let Some(end) = quoted.find('`')
+            && is_field(&quoted[..end])
+        {
+            out.push_str("--");
+            out.push_str(&flag_of(&quoted[..end]));
+            rest = &quoted[end + 1..];
+            continue;
+        }
+        let end = rest[1..]
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .map_or(rest.len(), |e| e + 1);
+        let word = &rest[..end];
+        if FIELDS_IN_TEXT.contains(&word) {
+            out.push_str(&flag_of(word));
+        } else {
+            out.push_str(word);
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A snake_case identifier, as struct fields are.
+fn is_field(text: &str) -> bool {
+    !text.is_empty() && text.chars().all(|c| c.is_ascii_lowercase() || c == '_')
+}
+
+/// An out-of-range setting as the user reads it: named by its flag, other fields too.
+///
+/// ```
+/// use halfcar_core::check::OutOfRange;
+/// let e = OutOfRange::new("dt", 2.0, "<= t_end = 1 s");
+/// assert_eq!(halfcar_cli::error::flag_message(&e), "--dt = 2: allowed range is <= t-end = 1 s");
+/// ```
+pub fn flag_message(e: &OutOfRange) -> String {
+    let flagged = OutOfRange {
+        allowed: flags_in(&e.allowed).into(),
+        ..e.clone()
+    };
+    flagged
+        .named(&format!("--{}", flag_of(e.field)))
+        .to_string()
+}
+
 /// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
 /// is not (exit 1).
 impl From<halfcar_modal::ModalError> for CliError {
     fn from(e: halfcar_modal::ModalError) -> Self {
+        use halfcar_modal::ModalError as E;
         match e {
-            halfcar_modal::ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
-            halfcar_modal::ModalError::Undamped { .. } => CliError::Input(e.to_string()),
+            E::InvalidOption(r) => CliError::Input(flag_message(&r)),
+            E::Road(r) => r.into(),
+            E::Undamped { .. } => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }
@@ -75,10 +188,11 @@ impl From<halfcar_core::SimError> for CliError {
     fn from(e: halfcar_core::SimError) -> Self {
         use halfcar_core::SimError as E;
         match &e {
-            E::InvalidOption { .. }
-            | E::StepAboveStabilityLimit { .. }
-            | E::NotPiecewiseLinear { .. }
-            | E::Param(_) => CliError::Input(format!("--{e}")),
+            E::InvalidOption(r) => CliError::Input(flag_message(r)),
+            // Their messages start with the name of the field at fault, which is its flag's.
+            E::StepAboveStabilityLimit { .. } | E::NotPiecewiseLinear { .. } => {
+                CliError::Input(format!("--{e}"))
+            }
             E::NonFiniteModel { .. } | E::IllConditionedPitch { .. } | E::AxleLoad { .. } => {
                 CliError::Input(e.to_string())
             }

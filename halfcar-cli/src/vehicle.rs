@@ -173,7 +173,7 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
     let model = RuntimeModel::new(positions, params).map_err(|e| {
         let field = match &e {
             halfcar_core::LayoutError::Param(halfcar_core::ParamError::OutOfRange {
-                field,
+                range: halfcar_core::check::OutOfRange { field, .. },
                 ..
             })
             | halfcar_core::LayoutError::Param(halfcar_core::ParamError::Length {

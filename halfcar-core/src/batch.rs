@@ -202,11 +202,9 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
     observer: &mut O,
 ) -> Result<(), SimError> {
     if opts.method != Method::Rk4 {
-        return Err(SimError::InvalidOption {
-            field: "method",
-            value: f64::NAN,
-            allowed: "rk4 for batched lanes".into(),
-        });
+        return Err(
+            crate::check::OutOfRange::without_value("method", "rk4 for batched lanes").into(),
+        );
     }
     for lane in &lanes {
         let own = SimOptions {
@@ -858,10 +856,10 @@ mod tests {
         let mut out = [Response::default()];
         assert!(matches!(
             simulate_lanes(lanes, &opts, &mut out),
-            Err(SimError::InvalidOption {
+            Err(SimError::InvalidOption(crate::check::OutOfRange {
                 field: "method",
                 ..
-            })
+            }))
         ));
     }
 }

@@ -1,8 +1,11 @@
-//! Typed errors of the runtime: each names the field or flag at fault and what is allowed.
+//! Typed errors of the runtime: each names the field at fault (as its struct spells it) and what
+//! is allowed, so that a caller can match it and a front end can name it its own way.
 
 use core::fmt;
 
 use thiserror::Error;
+
+use crate::check::OutOfRange;
 
 /// A number as halfcar writes it in every text output (messages, CSV, Markdown, summaries,
 /// plot labels): plain decimals for `1e-3 <= |v| < 1e6` (`0.001`, `-2.38`, `125000`), exponent
@@ -66,18 +69,15 @@ impl fmt::Display for Num {
 ///
 /// Axles are reported 1-based, as in the paper and in every report.
 #[derive(Clone, Debug, Error, PartialEq)]
+#[non_exhaustive]
 pub enum ParamError {
-    /// A value outside its physical range.
-    #[error("{}{} = {}: allowed range is {allowed}", field, axle.map(|i| format!("[{}]", i + 1)).unwrap_or_default(), Num(*value))]
+    /// A value outside its physical range; `range.field` is `mb`, `iy`, `kb`, `cb`, `kw` or `mw`.
+    #[error("{}", range.named(&match axle { Some(i) => format!("{}[{}]", range.field, i + 1), None => range.field.to_string() }))]
     OutOfRange {
-        /// Field name (`mb`, `iy`, `kb`, `cb`, `kw`, `mw`).
-        field: &'static str,
         /// 0-based axle, for per-axle fields.
         axle: Option<usize>,
-        /// The offending value.
-        value: f64,
-        /// The allowed range, with its unit.
-        allowed: String,
+        /// The field, its value and its allowed range (with its unit).
+        range: OutOfRange,
     },
     /// A per-axle list whose length is not the number of axles.
     #[error("{field} has {found} values: allowed is exactly one per axle ({expected})")]
@@ -93,6 +93,7 @@ pub enum ParamError {
 
 /// An axle layout that does not define a half-car.
 #[derive(Clone, Debug, Error, PartialEq)]
+#[non_exhaustive]
 pub enum LayoutError {
     /// Fewer than two axles: the pitch of the hull would be unrestrained.
     #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::MAX_AXLES)]
@@ -141,17 +142,12 @@ pub enum LayoutError {
 
 /// Why a simulation could not run, or stopped.
 #[derive(Clone, Debug, Error, PartialEq)]
+#[non_exhaustive]
 pub enum SimError {
-    /// An option outside its range.
-    #[error("{field} = {}: allowed range is {allowed}", Num(*value))]
-    InvalidOption {
-        /// Option name, as the CLI flag names it (`speed`, `dt`, `t-end`, ...).
-        field: &'static str,
-        /// The value.
-        value: f64,
-        /// The allowed range with its unit.
-        allowed: String,
-    },
+    /// An option outside its range, named as its [`SimOptions`](crate::SimOptions) field
+    /// (`speed`, `dt`, `t_end`, `rtol`, ...).
+    #[error(transparent)]
+    InvalidOption(#[from] OutOfRange),
     /// An RK4 step past the stability limit of the model: the numbers would grow without bound.
     #[error(
         "dt = {} s is above the RK4 stability limit of this model, {} s (from its fastest eigenvalue): allowed is dt <= {} s",
@@ -261,7 +257,4 @@ pub enum SimError {
         /// The value.
         value: f64,
     },
-    /// The model's parameters are not physical.
-    #[error(transparent)]
-    Param(#[from] ParamError),
 }

@@ -31,6 +31,7 @@ extern crate self as halfcar_core;
 
 pub mod batch;
 pub mod cases;
+pub mod check;
 pub mod error;
 mod fixed;
 pub mod integrate;

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::check::{OutOfRange, non_negative, positive};
 use crate::error::ParamError;
 
 /// Hull mass of Table 1 of the paper (kg).
@@ -100,8 +101,8 @@ impl Params {
     /// assert_eq!(e.to_string(), "cb[2] = -1: allowed range is finite and >= 0 N·s/m");
     /// ```
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("mb", None, self.mb, "kg")?;
-        positive("iy", None, self.iy, "kg·m²")?;
+        checked(positive, "mb", None, self.mb, "kg")?;
+        checked(positive, "iy", None, self.iy, "kg·m²")?;
         let n = self.axles();
         for (field, values) in [("cb", &self.cb), ("kw", &self.kw), ("mw", &self.mw)] {
             if values.len() != n {
@@ -113,10 +114,10 @@ impl Params {
             }
         }
         for i in 0..n {
-            positive("kb", Some(i), self.kb[i], "N/m")?;
-            non_negative("cb", Some(i), self.cb[i], "N·s/m")?;
-            positive("kw", Some(i), self.kw[i], "N/m")?;
-            positive("mw", Some(i), self.mw[i], "kg")?;
+            checked(positive, "kb", Some(i), self.kb[i], "N/m")?;
+            checked(non_negative, "cb", Some(i), self.cb[i], "N·s/m")?;
+            checked(positive, "kw", Some(i), self.kw[i], "N/m")?;
+            checked(positive, "mw", Some(i), self.mw[i], "kg")?;
         }
         Ok(())
     }
@@ -172,40 +173,17 @@ impl AxleParams {
     }
 }
 
-fn positive(
+/// `check(field, value, unit)` for one field, with the axle for per-axle fields.
+fn checked(
+    check: fn(&'static str, f64, &str) -> Result<f64, OutOfRange>,
     field: &'static str,
     axle: Option<usize>,
     value: f64,
-    unit: &'static str,
+    unit: &str,
 ) -> Result<(), ParamError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::OutOfRange {
-            field,
-            axle,
-            value,
-            allowed: format!("finite and > 0 {unit}"),
-        })
-    }
-}
-
-fn non_negative(
-    field: &'static str,
-    axle: Option<usize>,
-    value: f64,
-    unit: &'static str,
-) -> Result<(), ParamError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::OutOfRange {
-            field,
-            axle,
-            value,
-            allowed: format!("finite and >= 0 {unit}"),
-        })
-    }
+    check(field, value, unit)
+        .map(drop)
+        .map_err(|range| ParamError::OutOfRange { axle, range })
 }
 
 #[cfg(test)]

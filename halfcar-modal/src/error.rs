@@ -1,15 +1,20 @@
 //! Typed errors of modal analysis and frequency response.
 
+use halfcar_core::check::OutOfRange;
+use halfcar_core::road::RoadError;
 use thiserror::Error;
 
 /// Why a modal analysis or a frequency response could not be computed.
 ///
 /// ```
-/// use halfcar_modal::ModalError;
-/// let e = ModalError::InvalidOption { field: "speed", value: -1.0, allowed: "finite and > 0 m/s".into() };
+/// use halfcar_core::check::OutOfRange;
+/// use halfcar_modal::{FrfOptions, ModalError};
+/// let e = FrfOptions { speed: -1.0, ..Default::default() }.validate().unwrap_err();
+/// assert!(matches!(e, ModalError::InvalidOption(OutOfRange { field: "speed", .. })));
 /// assert_eq!(e.to_string(), "speed = -1: allowed range is finite and > 0 m/s");
 /// ```
 #[derive(Clone, Debug, Error, PartialEq)]
+#[non_exhaustive]
 pub enum ModalError {
     /// An eigensolver reached its iteration limit.
     #[error("the {problem} eigensolver did not converge")]
@@ -36,16 +41,13 @@ pub enum ModalError {
         /// The entry.
         value: f64,
     },
-    /// An option outside its range; `field` is spelled as the CLI flag.
-    #[error("{field} = {value}: allowed range is {allowed}")]
-    InvalidOption {
-        /// Option name (`speed`, `f-min`, `f-max`, `points`).
-        field: &'static str,
-        /// The value.
-        value: f64,
-        /// The allowed range, with its unit.
-        allowed: String,
-    },
+    /// An option outside its range, named as its options struct's field (`speed`,
+    /// `f_min_hz`, `f_max_hz`, `points`, `seat`).
+    #[error(transparent)]
+    InvalidOption(#[from] OutOfRange),
+    /// The road's spectral density is not one a profile can have.
+    #[error(transparent)]
+    Road(#[from] RoadError),
     /// The dynamic stiffness `K - ω²M + iωC` was singular (undamped resonance hit exactly).
     #[error(
         "the dynamic stiffness is singular at f = {f_hz} Hz (an undamped resonance on the grid): move the grid or add damping"

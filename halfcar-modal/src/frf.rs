@@ -8,6 +8,7 @@
 
 use core::f64::consts::PI;
 
+use halfcar_core::check::{above, count_in, positive};
 use halfcar_core::{Model, SystemMatrices};
 use nalgebra::Complex;
 use serde::Serialize;
@@ -47,33 +48,18 @@ impl Default for FrfOptions {
 }
 
 impl FrfOptions {
-    /// Checks every option; the error names the CLI flag and its allowed range.
+    /// Checks every option; the error names the field and its allowed range.
     ///
     /// ```
     /// let o = halfcar_modal::FrfOptions { f_max_hz: 0.05, ..Default::default() };
-    /// assert_eq!(o.validate().unwrap_err().to_string(), "f-max = 0.05: allowed range is finite and > f-min (0.1 Hz)");
+    /// assert_eq!(o.validate().unwrap_err().to_string(), "f_max_hz = 0.05: allowed range is finite and > f_min_hz (0.1 Hz)");
     /// ```
     pub fn validate(&self) -> Result<(), ModalError> {
-        let bad = |field, value, allowed: String| {
-            Err(ModalError::InvalidOption {
-                field,
-                value,
-                allowed,
-            })
-        };
-        if !(self.speed.is_finite() && self.speed > 0.0) {
-            return bad("speed", self.speed, "finite and > 0 m/s".into());
-        }
-        if !(self.f_min_hz.is_finite() && self.f_min_hz > 0.0) {
-            return bad("f-min", self.f_min_hz, "finite and > 0 Hz".into());
-        }
-        if !(self.f_max_hz.is_finite() && self.f_max_hz > self.f_min_hz) {
-            let allowed = format!("finite and > f-min ({} Hz)", self.f_min_hz);
-            return bad("f-max", self.f_max_hz, allowed);
-        }
-        if !(2..=100_000).contains(&self.points) {
-            return bad("points", self.points as f64, "2 to 100000".into());
-        }
+        positive("speed", self.speed, "m/s")?;
+        positive("f_min_hz", self.f_min_hz, "Hz")?;
+        let allowed = format!("finite and > f_min_hz ({} Hz)", self.f_min_hz);
+        above("f_max_hz", self.f_max_hz, self.f_min_hz, allowed)?;
+        count_in("points", self.points, 2, 100_000)?;
         Ok(())
     }
 
@@ -255,13 +241,7 @@ pub(crate) fn frequency_response_with_derivatives(
     let n = matrices.dofs();
     let axles = positions.len();
     assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
-    if !(speed.is_finite() && speed > 0.0) {
-        return Err(ModalError::InvalidOption {
-            field: "speed",
-            value: speed,
-            allowed: "finite and > 0 m/s".into(),
-        });
-    }
+    positive("speed", speed, "m/s")?;
     let (m, c, k, b) = (
         &matrices.mass,
         &matrices.damping,
@@ -534,7 +514,7 @@ mod tests {
     }
 
     #[test]
-    fn options_are_checked_by_flag_name() {
+    fn options_are_checked_by_field_name() {
         let bad = [
             (
                 FrfOptions {
@@ -548,14 +528,14 @@ mod tests {
                     f_min_hz: -1.0,
                     ..Default::default()
                 },
-                "f-min",
+                "f_min_hz",
             ),
             (
                 FrfOptions {
                     f_max_hz: f64::NAN,
                     ..Default::default()
                 },
-                "f-max",
+                "f_max_hz",
             ),
             (
                 FrfOptions {

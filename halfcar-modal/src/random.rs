@@ -12,6 +12,7 @@
 use core::f64::consts::PI;
 
 use halfcar_core::Model;
+use halfcar_core::check::{OutOfRange, count_in, positive};
 use halfcar_core::ride::{
     GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_of_psd, static_loads, trapezoid,
 };
@@ -227,30 +228,13 @@ pub(crate) struct Band {
 impl Band {
     /// Checks `options` and `road` and lays out the grid.
     pub fn new(road: &RoadPsd, options: &RandomOptions) -> Result<Band, ModalError> {
-        let bad = |field, value, allowed: &str| ModalError::InvalidOption {
-            field,
-            value,
-            allowed: allowed.into(),
-        };
-        let v = options.speed;
-        if !(v.is_finite() && v > 0.0) {
-            return Err(bad("speed", v, "finite and > 0 m/s"));
-        }
+        let v = positive("speed", options.speed, "m/s")?;
         if !options.seat.is_finite() {
-            return Err(bad(
-                "seat",
-                options.seat,
-                "finite, m ahead of the centre of gravity",
-            ));
+            let allowed = "finite, m ahead of the centre of gravity";
+            return Err(OutOfRange::new("seat", options.seat, allowed).into());
         }
-        if !(16..=100_000).contains(&options.points) {
-            return Err(bad("points", options.points as f64, "16 to 100000"));
-        }
-        let road = road.validated().map_err(|e| ModalError::InvalidOption {
-            field: "road",
-            value: e.value,
-            allowed: e.to_string(),
-        })?;
+        count_in("points", options.points, 16, 100_000)?;
+        let road = road.validated()?;
         let f_hz = FrfOptions {
             speed: v,
             f_min_hz: road.n_min * v,

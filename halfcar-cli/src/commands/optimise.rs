@@ -211,11 +211,23 @@ fn objective(text: &str) -> Result<Objective, String> {
 /// failure is not (exit 1).
 pub(super) fn optimise_error(e: OptimiseError) -> CliError {
     match e {
-        OptimiseError::InvalidSetting { .. } => CliError::Input(format!("--{e}")),
+        OptimiseError::OutOfRange(r) => CliError::Input(crate::error::flag_message(&r)),
+        OptimiseError::InvalidSetting {
+            field,
+            value,
+            allowed,
+        } => CliError::Input(format!(
+            "--{} = {value}: allowed is {}",
+            crate::error::flag_of(field),
+            crate::error::flags_in(&allowed)
+        )),
         OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
         OptimiseError::Sim(s) => s.into(),
+        OptimiseError::Road(r) => r.into(),
+        OptimiseError::Modal(m) => m.into(),
         OptimiseError::Qp { .. } => CliError::Failed(e.to_string()),
         OptimiseError::Stopped => CliError::Interrupted,
+        _ => CliError::Failed(e.to_string()),
     }
 }
 

@@ -9,7 +9,7 @@ use halfcar_core::error::Num;
 use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
-use halfcar_core::road::{Road, RoadSpec};
+use halfcar_core::road::{Road, RoadError, RoadSpec};
 use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
@@ -169,8 +169,10 @@ pub fn run(args: Args) -> CliResult {
         spec = spec.with_length(len)?;
     }
     // A random road too short for its band was asked for by --length when that was given.
-    let road = spec.build(v).map_err(|e| match args.length {
-        Some(len) if spec.psd().is_some() && (e.field == "nmin" || e.field == "length") => {
+    let road = spec.build(v).map_err(|e| match (&e, args.length) {
+        (RoadError::OutOfRange(r), Some(len))
+            if spec.psd().is_some() && (r.field == "nmin" || r.field == "length") =>
+        {
             CliError::input(format!("--length {} m: {e}", Num(len)))
         }
         _ => e.into(),

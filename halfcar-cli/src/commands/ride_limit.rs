@@ -194,13 +194,9 @@ pub fn run(args: Args) -> CliResult {
         "raise --step or give fewer --roughness values",
     )?;
     // The band and waviness are flags here, not parts of a --road spec.
-    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| {
-        CliError::input(format!(
-            "--{} = {}: allowed range is {}",
-            e.field,
-            halfcar_core::error::Num(e.value),
-            e.allowed
-        ))
+    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| match e {
+        halfcar_core::road::RoadError::OutOfRange(r) => CliError::input(format!("--{r}")),
+        e => e.into(),
     })?;
     let report =
         with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;

@@ -62,7 +62,7 @@ fn cli_json_report_and_exit_codes() {
     for (flags, start) in [
         (
             &["--c-min", "90000"][..],
-            "halfcar: --c-min = 90000: allowed is < c-max",
+            "halfcar: --c-min = 90000: allowed range is < c-max",
         ),
         (&["--groups", "1,1,2"][..], "halfcar: --groups = 1,1,2"),
         (

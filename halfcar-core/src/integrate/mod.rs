@@ -20,6 +20,7 @@ pub use validity::{
 
 use serde::{Deserialize, Serialize};
 
+use crate::check::{OutOfRange, in_range, positive};
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
 use crate::model::{Model, dofs, state_names};
@@ -27,7 +28,7 @@ use crate::response::{Observer, Response};
 use crate::road::Road;
 use drive::Drive;
 
-/// The most output intervals a run may have (`t-end / dt`): more would not finish in any useful
+/// The most output intervals a run may have (`t_end / dt`): more would not finish in any useful
 /// time, and past `usize::MAX` the count itself would overflow.
 pub const MAX_STEPS: f64 = 1e10;
 
@@ -121,47 +122,31 @@ impl SimOptions {
         (ratio + 1e-9 + 1e-12 * ratio).floor() as usize
     }
 
-    /// Checks the options against `model`: speed, dt and t-end positive and finite, dt <= t-end,
+    /// Checks the options against `model`: speed, dt and t_end positive and finite, dt <= t_end,
     /// tolerances in (0, 0.1], the model's matrices finite, and for RK4 dt within the model's
     /// stability limit. Whether the hull can stand on the layout is [`check_model`]'s (and
     /// [`check_statics`]') question; what is allowed but inaccurate is in [`warnings`].
     pub fn validate<M: Model>(&self, model: &M) -> Result<(), SimError> {
-        let bad = |field, value, allowed: &str| SimError::InvalidOption {
-            field,
-            value,
-            allowed: allowed.into(),
-        };
-        if !(self.speed.is_finite() && self.speed > 0.0) {
-            return Err(bad("speed", self.speed, "finite and > 0 m/s"));
-        }
-        if !(self.t_end.is_finite() && self.t_end > 0.0) {
-            return Err(bad("t-end", self.t_end, "finite and > 0 s"));
-        }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
-            return Err(bad("dt", self.dt, "finite and > 0 s"));
-        }
+        positive("speed", self.speed, "m/s")?;
+        positive("t_end", self.t_end, "s")?;
+        positive("dt", self.dt, "s")?;
         if self.dt > self.t_end {
-            return Err(bad("dt", self.dt, &format!("<= t-end = {} s", self.t_end)));
+            let allowed = format!("<= t_end = {} s", self.t_end);
+            return Err(OutOfRange::new("dt", self.dt, allowed).into());
         }
         if self.t_end / self.dt > MAX_STEPS {
-            return Err(bad(
-                "dt",
-                self.dt,
-                &format!(
-                    "t-end / dt <= {MAX_STEPS:e} steps, i.e. dt >= {} s for t-end = {} s",
-                    Num(self.t_end / MAX_STEPS),
-                    Num(self.t_end)
-                ),
-            ));
+            let allowed = format!(
+                "t_end / dt <= {MAX_STEPS:e} steps, i.e. dt >= {} s for t_end = {} s",
+                Num(self.t_end / MAX_STEPS),
+                Num(self.t_end)
+            );
+            return Err(OutOfRange::new("dt", self.dt, allowed).into());
         }
         if self.method == Method::Dopri5 {
             // Above 0.1 the error control controls nothing: rtol = atol = 1 gave 36 m of bounce
             // on a 0.1 m step.
-            for (field, value) in [("rtol", self.rtol), ("atol", self.atol)] {
-                if !(value > 0.0 && value <= MAX_TOLERANCE) {
-                    return Err(bad(field, value, TOLERANCE_RANGE));
-                }
-            }
+            in_range("rtol", self.rtol, 0.0, MAX_TOLERANCE, TOLERANCE_RANGE)?;
+            in_range("atol", self.atol, 0.0, MAX_TOLERANCE, TOLERANCE_RANGE)?;
         }
         let m = model.matrices();
         // Not `check_statics`: the equations of motion are well posed for any layout (the

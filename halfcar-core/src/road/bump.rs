@@ -1,4 +1,5 @@
-use super::{Road, RoadError, finite, positive};
+use super::{Road, RoadError};
+use crate::check::{finite, positive};
 use crate::error::Num;
 
 /// A half-sine bump of `height` m and `length` m starting at `x0` m: `h sin(π (x - x0) / L)`.

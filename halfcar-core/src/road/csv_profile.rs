@@ -5,13 +5,13 @@
 use std::path::Path;
 
 use super::{RoadError, Sampled};
+use crate::check::OutOfRange;
 
 /// Reads the profile in the CSV file `path` (see [`parse_csv`]).
 pub fn read_csv(path: &Path) -> Result<Sampled, RoadError> {
-    let text = std::fs::read_to_string(path).map_err(|e| RoadError {
-        field: format!("csv `{}`", path.display()),
-        value: f64::NAN,
-        allowed: format!("a readable file ({e})"),
+    let text = std::fs::read_to_string(path).map_err(|e| RoadError::Unreadable {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
     })?;
     parse_csv(&text, &path.display().to_string())
 }
@@ -28,7 +28,11 @@ pub fn read_csv(path: &Path) -> Result<Sampled, RoadError> {
 /// assert!(parse_csv("\u{feff}x_m,z_m\n0,0\n1,0\n", "p.csv").is_ok());
 /// ```
 pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
-    let at = |line: usize, what: &str| format!("csv `{source}` line {line}: {what}");
+    let at = |line: usize, range: OutOfRange| RoadError::CsvValue {
+        file: source.to_string(),
+        line,
+        range,
+    };
     // Spreadsheets save UTF-8 CSV with a byte-order mark; it is not part of the first field.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let (mut x, mut z) = (Vec::new(), Vec::new());
@@ -51,14 +55,10 @@ pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
         }
         seen_data = true;
         if fields.len() != 2 {
-            let n = fields.len();
-            return Err(RoadError {
-                field: at(
-                    line,
-                    &format!("row of {n} field{}", if n == 1 { "" } else { "s" }),
-                ),
-                value: f64::NAN,
-                allowed: "exactly 2 fields, x_m,z_m".into(),
+            return Err(RoadError::CsvRow {
+                file: source.to_string(),
+                line,
+                fields: fields.len(),
             });
         }
         let mut values = [0.0; 2];
@@ -66,41 +66,29 @@ pub fn parse_csv(text: &str, source: &str) -> Result<Sampled, RoadError> {
             .into_iter()
             .enumerate()
         {
-            let v: f64 = fields[k].parse().map_err(|_| RoadError {
-                field: at(line, name),
-                value: f64::NAN,
-                allowed: format!("a number (got `{}`)", fields[k]),
+            let v: f64 = fields[k].parse().map_err(|_| {
+                let allowed = format!("a number (got `{}`)", fields[k]);
+                at(line, OutOfRange::without_value(name, allowed))
             })?;
             if !v.is_finite() {
-                return Err(RoadError {
-                    field: at(line, name),
-                    value: v,
-                    allowed: format!("a finite {unit} in m"),
-                });
+                let allowed = format!("a finite {unit} in m");
+                return Err(at(line, OutOfRange::new(name, v, allowed)));
             }
             values[k] = v;
         }
         if let Some(&prev) = x.last()
             && values[0] <= prev
         {
-            return Err(RoadError {
-                field: at(line, "x_m"),
-                value: values[0],
-                allowed: format!("strictly greater than the previous row's x_m = {prev} m"),
-            });
+            let allowed = format!("strictly greater than the previous row's x_m = {prev} m");
+            return Err(at(line, OutOfRange::new("x_m", values[0], allowed)));
         }
         x.push(values[0]);
         z.push(values[1]);
     }
     if x.len() < 2 {
-        return Err(RoadError {
-            field: format!(
-                "csv `{source}` with {} row{}",
-                x.len(),
-                if x.len() == 1 { "" } else { "s" }
-            ),
-            value: f64::NAN,
-            allowed: "at least 2 rows of x_m,z_m".into(),
+        return Err(RoadError::CsvTooShort {
+            file: source.to_string(),
+            rows: x.len(),
         });
     }
     Sampled::new(x, z)

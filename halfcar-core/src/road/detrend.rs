@@ -11,6 +11,7 @@
 //! `Gd(n0) n0² π² L / 6`.
 
 use super::{RoadError, RoadPsd};
+use crate::check::{OutOfRange, positive};
 
 /// The baseline over which halfcar removes the trend by default, m. A choice, stated wherever it
 /// is used: the NRMM practice removes the long-wavelength trend before taking the RMS, and 10 m
@@ -45,19 +46,16 @@ fn one_minus_sinc(y: f64) -> f64 {
 /// assert!(detrended_rms(&slope, 0.1, 5.0).unwrap() < 1e-12);
 /// ```
 pub fn detrended_rms(heights: &[f64], dx: f64, baseline: f64) -> Result<f64, RoadError> {
-    let dx = super::positive("dx", dx, "m")?;
-    let baseline = super::positive("baseline", baseline, "m")?;
+    let dx = positive("dx", dx, "m")?;
+    let baseline = positive("baseline", baseline, "m")?;
     let m = (baseline / (2.0 * dx)).round().max(1.0) as usize;
     let window = 2 * m + 1;
     if heights.len() < window + 1 {
-        return Err(RoadError {
-            field: "profile length".into(),
-            value: heights.len() as f64 * dx,
-            allowed: format!(
-                "longer than the detrending baseline of {} samples (m)",
-                window + 1
-            ),
-        });
+        let allowed = format!(
+            "longer than the detrending baseline of {} samples (m)",
+            window + 1
+        );
+        return Err(OutOfRange::new("profile length", heights.len() as f64 * dx, allowed).into());
     }
     // A running sum over the window: O(n), and the residual stays small against the heights.
     let mut sum: f64 = heights[..window].iter().sum();

@@ -10,7 +10,8 @@ use core::f64::consts::PI;
 use nalgebra::Complex;
 use serde::Serialize;
 
-use super::{Road, RoadError, Sampled, positive};
+use super::{Road, RoadError, Sampled};
+use crate::check::{OutOfRange, above, in_range, non_negative, positive};
 use crate::ride::fft::{Direction, fft};
 
 /// The reference spatial frequency of ISO 8608, cycle/m.
@@ -129,14 +130,11 @@ impl RoadPsd {
         let rms = positive("rms", rms, "m")?;
         let variance = unit.variance();
         if !(variance.is_finite() && variance > 0.0) {
-            return Err(RoadError {
-                field: "nmin".into(),
-                value: n_min,
-                allowed: format!(
-                    "a band nmin..nmax whose unit-PSD variance is finite and > 0 (here {})",
-                    crate::error::Num(variance)
-                ),
-            });
+            let allowed = format!(
+                "a band nmin..nmax whose unit-PSD variance is finite and > 0 (here {})",
+                crate::error::Num(variance)
+            );
+            return Err(OutOfRange::new("nmin", n_min, allowed).into());
         }
         Ok(RoadPsd {
             gd_n0: rms * rms / variance,
@@ -149,21 +147,10 @@ impl RoadPsd {
         positive("gd", self.gd_n0, "m^3")?;
         // Measured terrain has w from about 1.5 to 3.5 (ISO 8608: 2); far outside, the band's
         // variance over- or underflows and the road is silently flat or infinite.
-        if !(self.w > 0.0 && self.w <= 10.0) {
-            return Err(RoadError {
-                field: "w".into(),
-                value: self.w,
-                allowed: "0 < w <= 10 (ISO 8608: 2)".into(),
-            });
-        }
+        in_range("w", self.w, 0.0, 10.0, "0 < w <= 10 (ISO 8608: 2)")?;
         positive("nmin", self.n_min, "cycle/m")?;
-        if !(self.n_max.is_finite() && self.n_max > self.n_min) {
-            return Err(RoadError {
-                field: "nmax".into(),
-                value: self.n_max,
-                allowed: format!("finite and > nmin = {} cycle/m", self.n_min),
-            });
-        }
+        let allowed = format!("finite and > nmin = {} cycle/m", self.n_min);
+        above("nmax", self.n_max, self.n_min, allowed)?;
         Ok(self)
     }
 
@@ -268,26 +255,21 @@ impl Iso8608Road {
         let psd = psd.validated()?;
         let length = positive("length", options.length, "m")?;
         let dx = positive("dx", options.dx, "m")?;
-        if options.lead_in < 0.0 || !options.lead_in.is_finite() {
-            return Err(RoadError {
-                field: "lead".into(),
-                value: options.lead_in,
-                allowed: "finite and >= 0 m".into(),
-            });
-        }
+        non_negative("lead", options.lead_in, "m")?;
         // Compared as f64: length / dx can be far past usize (length=1e300 or dx=1e-300).
         let intervals = (length / dx).ceil();
         if intervals.is_nan() || intervals >= MAX_SAMPLES as f64 {
-            return Err(RoadError {
-                field: "length".into(),
-                value: length,
-                allowed: format!(
+            return Err(OutOfRange::new(
+                "length",
+                length,
+                format!(
                     "at most {} samples of dx = {} m, i.e. length <= {} m",
                     MAX_SAMPLES,
                     crate::error::Num(dx),
                     crate::error::Num((MAX_SAMPLES - 1) as f64 * dx)
                 ),
-            });
+            )
+            .into());
         }
         // The band must be one the profile can hold: wavelengths down to 1/nmax need at least
         // two samples each (Nyquist), and the longest, 1/nmin, must fit in the record. Past
@@ -295,28 +277,30 @@ impl Iso8608Road {
         // still called class C).
         let nyquist = 0.5 / dx;
         if psd.n_max > nyquist {
-            return Err(RoadError {
-                field: "nmax".into(),
-                value: psd.n_max,
-                allowed: format!(
+            return Err(OutOfRange::new(
+                "nmax",
+                psd.n_max,
+                format!(
                     "<= 1/(2 dx) = {} cycle/m, the shortest wavelength that samples dx = {} m apart can hold (lower dx to {} m or less, or nmax)",
                     crate::error::Num::sig(nyquist, 4),
                     crate::error::Num(dx),
                     crate::error::Num::sig(0.5 / psd.n_max, 4)
                 ),
-            });
+            )
+            .into());
         }
         if psd.n_min * length < 1.0 {
-            return Err(RoadError {
-                field: "nmin".into(),
-                value: psd.n_min,
-                allowed: format!(
+            return Err(OutOfRange::new(
+                "nmin",
+                psd.n_min,
+                format!(
                     ">= 1/length = {} cycle/m, the longest wavelength a road of length = {} m holds (raise length to {} m or more, or nmin)",
                     crate::error::Num::sig(1.0 / length, 4),
                     crate::error::Num(length),
                     crate::error::Num::sig(1.0 / psd.n_min, 4)
                 ),
-            });
+            )
+            .into());
         }
         let samples = intervals as usize + 1;
         let n = samples.next_power_of_two().max(16);

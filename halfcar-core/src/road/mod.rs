@@ -12,6 +12,7 @@
 mod bump;
 mod csv_profile;
 mod detrend;
+mod error;
 mod excitation;
 mod iso8608;
 mod obstacles;
@@ -23,6 +24,7 @@ mod step;
 pub use bump::HalfSineBump;
 pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
+pub use error::RoadError;
 pub use excitation::Excitation;
 pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
 pub use obstacles::{CosineBump, Pothole};
@@ -153,69 +155,3 @@ macro_rules! forward_road {
     )*};
 }
 forward_road!(&R, Box<R>);
-
-/// A road parameter outside its range, or road text that does not parse.
-///
-/// Shown as `road {field} = {value}: allowed range is {allowed}`. A NaN `value` with an
-/// `allowed` that is not about finiteness stands for "no number at all" (text that did not
-/// parse: an unknown kind, a missing `=`, a file that cannot be read), and is shown as
-/// `road {field}: allowed is {allowed}`.
-///
-/// ```
-/// use halfcar_core::road::RoadSpec;
-/// let e = "step:h=nan".parse::<RoadSpec>().unwrap_err();
-/// assert_eq!(e.to_string(), "road h = NaN: allowed range is finite, in m");
-/// let e = "puddle".parse::<RoadSpec>().unwrap_err();
-/// assert!(e.to_string().starts_with("road kind `puddle`: allowed is one of step"));
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-pub struct RoadError {
-    /// Parameter name.
-    pub field: String,
-    /// The value.
-    pub value: f64,
-    /// The allowed range, with unit.
-    pub allowed: String,
-}
-
-impl core::fmt::Display for RoadError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        if self.value.is_nan() && !self.allowed.contains("finite") {
-            write!(f, "road {}: allowed is {}", self.field, self.allowed)
-        } else {
-            write!(
-                f,
-                "road {} = {}: allowed range is {}",
-                self.field,
-                crate::error::Num(self.value),
-                self.allowed
-            )
-        }
-    }
-}
-
-impl std::error::Error for RoadError {}
-
-pub(crate) fn finite(field: &str, value: f64, unit: &str) -> Result<f64, RoadError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(RoadError {
-            field: field.into(),
-            value,
-            allowed: format!("finite, in {unit}"),
-        })
-    }
-}
-
-pub(crate) fn positive(field: &str, value: f64, unit: &str) -> Result<f64, RoadError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(RoadError {
-            field: field.into(),
-            value,
-            allowed: format!("finite and > 0 {unit}"),
-        })
-    }
-}

@@ -5,7 +5,8 @@ use crate::error::Num;
 
 use core::f64::consts::PI;
 
-use super::{Road, RoadError, finite, positive};
+use super::{Road, RoadError};
+use crate::check::{OutOfRange, finite, positive};
 
 /// A cosine (haversine) bump of `height` m over `length` m from `x0` m:
 /// `h/2 (1 - cos(2π (x - x0)/L))`, whose slope is zero where it starts and ends.
@@ -94,11 +95,8 @@ impl Pothole {
         let length = positive("length", length, "m")?;
         let x0 = finite("x", x0, "m")?;
         if !(edge.is_finite() && edge >= 0.0 && 2.0 * edge <= length) {
-            return Err(RoadError {
-                field: "edge".into(),
-                value: edge,
-                allowed: format!("0 to length/2 = {} m", length / 2.0),
-            });
+            let allowed = format!("0 to length/2 = {} m", length / 2.0);
+            return Err(OutOfRange::new("edge", edge, allowed).into());
         }
         let at = if edge > 0.0 && 2.0 * edge < length {
             vec![x0, x0 + edge, x0 + length - edge, x0 + length]

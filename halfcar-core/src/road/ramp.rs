@@ -1,4 +1,5 @@
-use super::{Road, RoadError, finite, positive};
+use super::{Road, RoadError};
+use crate::check::{finite, positive};
 use crate::error::Num;
 
 /// A ramp rising (or falling) by `height` m over `length` m from `x0` m, flat after.

@@ -1,4 +1,5 @@
 use super::{Road, RoadError};
+use crate::check::{OutOfRange, finite};
 use crate::error::Num;
 
 /// A measured profile: heights at strictly increasing positions, linear between them, held flat
@@ -20,31 +21,17 @@ pub struct Sampled {
 impl Sampled {
     /// A profile through the points `(x[k], z[k])` (m): at least two, finite, x strictly increasing.
     pub fn new(x: Vec<f64>, z: Vec<f64>) -> Result<Self, RoadError> {
-        let bad = |field: String, value: f64, allowed: &str| RoadError {
-            field,
-            value,
-            allowed: allowed.into(),
-        };
         if x.len() != z.len() || x.len() < 2 {
-            return Err(bad(
-                "points".into(),
-                x.len().min(z.len()) as f64,
-                "at least 2 (x, z) pairs",
-            ));
+            let found = x.len().min(z.len()) as f64;
+            return Err(OutOfRange::new("points", found, "at least 2 (x, z) pairs").into());
         }
+        let point = |index, range| RoadError::Point { index, range };
         for k in 0..x.len() {
-            if !x[k].is_finite() {
-                return Err(bad(format!("x[{}]", k + 1), x[k], "finite, in m"));
-            }
-            if !z[k].is_finite() {
-                return Err(bad(format!("z[{}]", k + 1), z[k], "finite, in m"));
-            }
+            finite("x", x[k], "m").map_err(|r| point(k, r))?;
+            finite("z", z[k], "m").map_err(|r| point(k, r))?;
             if k > 0 && x[k] <= x[k - 1] {
-                return Err(bad(
-                    format!("x[{}]", k + 1),
-                    x[k],
-                    &format!("strictly greater than x[{}] = {} m", k, x[k - 1]),
-                ));
+                let allowed = format!("strictly greater than x[{}] = {} m", k, x[k - 1]);
+                return Err(point(k, OutOfRange::new("x", x[k], allowed)));
             }
         }
         Ok(Sampled { x, z })

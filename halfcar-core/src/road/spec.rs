@@ -9,6 +9,7 @@ use super::{
     CosineBump, HalfSineBump, Iso8608Road, Pothole, ProfileOptions, Ramp, Road, RoadClass,
     RoadError, RoadPsd, Sampled, Step, read_csv,
 };
+use crate::check::{OutOfRange, finite, non_negative, positive};
 
 /// A road described by a kind and `key=value` parameters (SI units: m, s).
 ///
@@ -66,28 +67,21 @@ enum At {
 /// The kinds [`RoadSpec`] knows, for help texts and messages.
 pub const ROAD_KINDS: &str = "step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH";
 
-fn bad(field: impl Into<String>, value: f64, allowed: impl Into<String>) -> RoadError {
-    RoadError {
-        field: field.into(),
-        value,
-        allowed: allowed.into(),
-    }
-}
-
 fn number(key: &str, text: &str) -> Result<f64, RoadError> {
-    text.trim()
-        .parse()
-        .map_err(|_| bad(key, f64::NAN, format!("a number (got `{}`)", text.trim())))
+    text.trim().parse().map_err(|_| RoadError::NotANumber {
+        key: key.into(),
+        text: text.trim().into(),
+    })
 }
 
 fn seed(text: &str) -> Result<u64, RoadError> {
-    text.trim().parse().map_err(|_| {
-        bad(
-            "seed",
-            f64::NAN,
-            format!("an integer 0 to 2^64-1 (got `{}`)", text.trim()),
-        )
+    text.trim().parse().map_err(|_| RoadError::NotASeed {
+        text: text.trim().into(),
     })
+}
+
+fn key_value(text: &str) -> RoadError {
+    RoadError::NotKeyValue { text: text.into() }
 }
 
 impl core::str::FromStr for RoadSpec {
@@ -105,11 +99,7 @@ impl core::str::FromStr for RoadSpec {
             "csv" => {
                 let path = PathBuf::from(rest.trim());
                 if rest.trim().is_empty() {
-                    return Err(bad(
-                        "csv path",
-                        f64::NAN,
-                        "csv:PATH to a file of x_m,z_m rows",
-                    ));
+                    return Err(RoadError::MissingPath);
                 }
                 let profile = read_csv(&path)?;
                 return Ok(RoadSpec {
@@ -120,13 +110,7 @@ impl core::str::FromStr for RoadSpec {
                     at: At::Distance(0.0),
                 });
             }
-            other => {
-                return Err(bad(
-                    format!("kind `{other}`"),
-                    f64::NAN,
-                    format!("one of {ROAD_KINDS}"),
-                ));
-            }
+            other => return Err(RoadError::UnknownKind { kind: other.into() }),
         };
         let mut spec = RoadSpec {
             h: 0.1,
@@ -139,32 +123,29 @@ impl core::str::FromStr for RoadSpec {
             kind,
         };
         for pair in rest.split(',').filter(|p| !p.trim().is_empty()) {
-            let (key, value) = pair
-                .split_once('=')
-                .ok_or_else(|| bad(format!("parameter `{pair}`"), f64::NAN, "key=value"))?;
+            let (key, value) = pair.split_once('=').ok_or_else(|| key_value(pair))?;
             let key = key.trim();
             let v = number(key, value)?;
             let is_pothole = spec.kind == Kind::Pothole;
             match key {
-                "h" if !is_pothole => spec.h = super::finite("h", v, "m")?,
-                "depth" if is_pothole => spec.h = super::positive("depth", v, "m")?,
-                "length" if spec.kind != Kind::Step => {
-                    spec.length = super::positive("length", v, "m")?
-                }
-                "edge" if is_pothole => spec.edge = super::finite("edge", v, "m")?,
-                "x" => spec.at = At::Distance(super::finite("x", v, "m")?),
-                "t" => spec.at = At::Time(super::finite("t", v, "s")?),
+                "h" if !is_pothole => spec.h = finite("h", v, "m")?,
+                "depth" if is_pothole => spec.h = positive("depth", v, "m")?,
+                "length" if spec.kind != Kind::Step => spec.length = positive("length", v, "m")?,
+                "edge" if is_pothole => spec.edge = finite("edge", v, "m")?,
+                "x" => spec.at = At::Distance(finite("x", v, "m")?),
+                "t" => spec.at = At::Time(finite("t", v, "s")?),
                 other => {
                     let keys = match spec.kind {
                         Kind::Step => "h, t or x",
                         Kind::Pothole => "depth, length, edge, t or x",
                         _ => "h, length, t or x",
                     };
-                    return Err(bad(
-                        format!("parameter `{other}` of {}", kind_text.trim()),
-                        f64::NAN,
-                        format!("{keys} for {}", kind_text.trim()),
-                    ));
+                    let kind = kind_text.trim();
+                    return Err(RoadError::UnknownParameter {
+                        kind: kind.into(),
+                        key: other.into(),
+                        allowed: format!("{keys} for {kind}"),
+                    });
                 }
             }
         }
@@ -188,40 +169,31 @@ fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
         }
         let Some((key, value)) = pair.split_once('=') else {
             if index == 0 {
-                class = Some(RoadClass::from_letter(pair).ok_or_else(|| {
-                    bad(
-                        format!("iso8608 class `{pair}`"),
-                        f64::NAN,
-                        "a class letter A to H, or gd=M3,w=W, or rms=M",
-                    )
-                })?);
+                class = Some(
+                    RoadClass::from_letter(pair)
+                        .ok_or_else(|| RoadError::UnknownClass { text: pair.into() })?,
+                );
                 continue;
             }
-            return Err(bad(format!("parameter `{pair}`"), f64::NAN, "key=value"));
+            return Err(key_value(pair));
         };
         let key = key.trim();
         match key {
             "seed" => opts.seed = seed(value)?,
-            "gd" => gd = Some(super::positive("gd", number(key, value)?, "m^3")?),
-            "rms" => rms = Some(super::positive("rms", number(key, value)?, "m")?),
-            "w" => w = super::positive("w", number(key, value)?, "")?,
-            "length" => opts.length = super::positive("length", number(key, value)?, "m")?,
-            "dx" => opts.dx = super::positive("dx", number(key, value)?, "m")?,
-            "nmin" => nmin = super::positive("nmin", number(key, value)?, "cycle/m")?,
-            "nmax" => nmax = super::positive("nmax", number(key, value)?, "cycle/m")?,
-            "lead" => {
-                let v = number(key, value)?;
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(bad("lead", v, "finite and >= 0 m"));
-                }
-                opts.lead_in = v;
-            }
+            "gd" => gd = Some(positive("gd", number(key, value)?, "m^3")?),
+            "rms" => rms = Some(positive("rms", number(key, value)?, "m")?),
+            "w" => w = positive("w", number(key, value)?, "")?,
+            "length" => opts.length = positive("length", number(key, value)?, "m")?,
+            "dx" => opts.dx = positive("dx", number(key, value)?, "m")?,
+            "nmin" => nmin = positive("nmin", number(key, value)?, "cycle/m")?,
+            "nmax" => nmax = positive("nmax", number(key, value)?, "cycle/m")?,
+            "lead" => opts.lead_in = non_negative("lead", number(key, value)?, "m")?,
             other => {
-                return Err(bad(
-                    format!("parameter `{other}` of iso8608"),
-                    f64::NAN,
-                    "one of seed, gd, w, rms, length, dx, nmin, nmax, lead",
-                ));
+                return Err(RoadError::UnknownParameter {
+                    kind: "iso8608".into(),
+                    key: other.into(),
+                    allowed: "one of seed, gd, w, rms, length, dx, nmin, nmax, lead".into(),
+                });
             }
         }
     }
@@ -230,11 +202,7 @@ fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
         .filter(|g| **g)
         .count();
     if given != 1 {
-        return Err(bad(
-            "iso8608 roughness",
-            given as f64,
-            "exactly one of a class letter A to H, gd=M3 or rms=M",
-        ));
+        return Err(RoadError::Roughness { given });
     }
     let psd = match (class, gd, rms) {
         (Some(c), _, _) => RoadPsd {
@@ -320,7 +288,7 @@ impl RoadSpec {
 
     /// The same random road generated over `length` m (> 0; other kinds are returned unchanged).
     pub fn with_length(mut self, length: f64) -> Result<Self, RoadError> {
-        let length = super::positive("length", length, "m")?;
+        let length = positive("length", length, "m")?;
         if let Kind::Iso8608(_, o) = &mut self.kind {
             o.length = length;
             self.length = length;
@@ -333,14 +301,11 @@ impl RoadSpec {
         let x0 = match self.at {
             At::Distance(x) => x,
             At::Time(t) if !(speed * t).is_finite() => {
-                return Err(bad(
-                    "t",
-                    t,
-                    format!(
-                        "finite, with speed·t finite (here speed = {} m/s)",
-                        crate::error::Num(speed)
-                    ),
-                ));
+                let allowed = format!(
+                    "finite, with speed·t finite (here speed = {} m/s)",
+                    crate::error::Num(speed)
+                );
+                return Err(OutOfRange::new("t", t, allowed).into());
             }
             At::Time(t) => speed * t,
         };

@@ -1,4 +1,5 @@
-use super::{Road, RoadError, finite};
+use super::{Road, RoadError};
+use crate::check::finite;
 use crate::error::Num;
 
 /// A step of height `h` (m) at `x0` (m): the paper's bump, eq. 5.

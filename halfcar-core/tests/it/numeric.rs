@@ -4,6 +4,7 @@
 //! meet its tolerance says so. The binary's cases are in `docs/errors.md` (section
 //! `errors_numeric`, rendered from the CLI tests' `errors_numeric.rs`).
 
+use halfcar_core::check::OutOfRange;
 use halfcar_core::road::Step;
 use halfcar_core::{
     Method, Observer, Params, RuntimeModel, Sample, SimError, SimOptions, Vehicle,
@@ -123,7 +124,7 @@ fn too_many_steps_are_refused() {
         };
         let e = opts.validate(&car).unwrap_err();
         assert!(
-            matches!(e, SimError::InvalidOption { field: "dt", .. }),
+            matches!(e, SimError::InvalidOption(OutOfRange { field: "dt", .. })),
             "{t_end}/{dt}: {e}"
         );
         assert!(e.to_string().contains("1e10 steps"), "{e}");
@@ -141,7 +142,7 @@ fn too_many_steps_are_refused() {
     };
     let e = over.validate(&car).unwrap_err();
     assert!(
-        matches!(e, SimError::InvalidOption { field: "dt", .. }),
+        matches!(e, SimError::InvalidOption(OutOfRange { field: "dt", .. })),
         "{e}"
     );
 }

@@ -1,8 +1,11 @@
 //! What the model can answer: layouts the hull cannot stand on, tolerances and bands that
 //! cannot be met, and warnings about accuracy; robust statistics and refined peaks.
 
+use halfcar_core::check::OutOfRange;
 use halfcar_core::integrate::{Initial, MIN_PITCH_RATIO, check_model, check_statics, warnings};
-use halfcar_core::road::{CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadPsd, Step};
+use halfcar_core::road::{
+    CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadError, RoadPsd, Step,
+};
 use halfcar_core::{
     Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError, SimOptions, record,
     simulate,
@@ -91,13 +94,19 @@ fn a_random_road_band_the_profile_cannot_hold_is_refused() {
         ..ProfileOptions::default()
     };
     let e = Iso8608Road::generate(psd, coarse).unwrap_err();
-    assert_eq!(e.field, "nmax", "{e}");
+    assert!(
+        matches!(e, RoadError::OutOfRange(OutOfRange { field: "nmax", .. })),
+        "{e}"
+    );
     let short = ProfileOptions {
         length: 50.0,
         ..ProfileOptions::default()
     };
     let e = Iso8608Road::generate(psd, short).unwrap_err();
-    assert_eq!(e.field, "nmin", "{e}");
+    assert!(
+        matches!(e, RoadError::OutOfRange(OutOfRange { field: "nmin", .. })),
+        "{e}"
+    );
     Iso8608Road::generate(
         psd,
         ProfileOptions {

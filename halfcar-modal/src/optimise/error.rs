@@ -1,23 +1,37 @@
 //! Typed errors of the damping optimisation.
 
+use halfcar_core::check::OutOfRange;
+use halfcar_core::road::RoadError;
 use halfcar_core::sensitivity::GroupError;
 use halfcar_core::{LayoutError, SimError};
 use thiserror::Error;
+
+use crate::ModalError;
 
 /// Why an optimisation could not run. An infeasible constraint set is *not* an error: the
 /// [`Report`](super::Report) says which constraint cannot be met, at the best point found.
 ///
 /// ```
-/// use halfcar_modal::optimise::OptimiseError;
-/// let e = OptimiseError::InvalidSetting { field: "c-min", value: "9e4".into(), allowed: "< c-max = 80000 N·s/m".into() };
-/// assert_eq!(e.to_string(), "c-min = 9e4: allowed is < c-max = 80000 N·s/m");
+/// use halfcar_core::check::OutOfRange;
+/// use halfcar_modal::optimise::{OptimiseError, Settings, optimise};
+/// let car = halfcar_core::Paper4x4::paper();
+/// let e = optimise(&car, &Settings { c_min: 9e4, ..Default::default() }).unwrap_err();
+/// assert!(matches!(e, OptimiseError::OutOfRange(OutOfRange { field: "c_min", .. })));
+/// assert_eq!(e.to_string(), "c_min = 90000: allowed range is < c_max = 80000 N·s/m");
 /// ```
 #[derive(Clone, Debug, Error, PartialEq)]
+#[non_exhaustive]
 pub enum OptimiseError {
-    /// A setting outside its range; `field` is spelled as the CLI flag.
+    /// A numeric setting outside its range, named as its [`Settings`](super::Settings) field
+    /// (`c_min`, `t_end`, `max_travel`, `starts`, ...).
+    #[error(transparent)]
+    OutOfRange(#[from] OutOfRange),
+    /// A setting that is not a number (an objective, groups, a method) and is not allowed,
+    /// named as its [`Settings`](super::Settings) field. Other settings that `allowed` names
+    /// are in backticks (`` `symmetric` ``).
     #[error("{field} = {value}: allowed is {allowed}")]
     InvalidSetting {
-        /// Setting name (`c-min`, `speeds`, `objective`, `groups`, ...).
+        /// Setting name (`objective`, `groups`, `symmetric`, `method`, `over`, ...).
         field: &'static str,
         /// The value as given.
         value: String,
@@ -30,6 +44,12 @@ pub enum OptimiseError {
     /// A damping value the model refused.
     #[error(transparent)]
     Layout(#[from] LayoutError),
+    /// The road could not be built at one of the speeds.
+    #[error(transparent)]
+    Road(#[from] RoadError),
+    /// The random response of a road at one of the speeds could not be set up.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
     /// A simulation failed.
     #[error(transparent)]
     Sim(#[from] SimError),

@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 
 use halfcar_core::Model;
+use halfcar_core::check::OutOfRange;
 use halfcar_core::error::Num;
 use serde::Serialize;
 
@@ -70,11 +71,7 @@ pub fn pareto_front<M: Model>(
         });
     }
     if points < 2 {
-        return Err(OptimiseError::InvalidSetting {
-            field: "points",
-            value: points.to_string(),
-            allowed: "at least 2".into(),
-        });
+        return Err(OutOfRange::new("points", points as f64, "at least 2").into());
     }
     let single = |o: Output| Settings {
         objective: Objective::single(o),

@@ -58,6 +58,7 @@ pub use verify::{AGREE_SIGMAS, Verified, VerifiedTerm};
 
 use std::ops::ControlFlow;
 
+use halfcar_core::check::OutOfRange;
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{Metrics, Model, SimError, simulate};
 
@@ -448,18 +449,17 @@ fn run_parallel(
 /// naming the bound where it fails (the limit falls as damping grows: a faster real eigenvalue).
 fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), OptimiseError> {
     let s = &problem.settings;
-    for (u, bound, value) in [(0.0, "c-min", s.c_min), (1.0, "c-max", s.c_max)] {
+    for (u, bound, value) in [(0.0, "c_min", s.c_min), (1.0, "c_max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
         s.sim_options(problem.speeds[0]).validate(&m).map_err(|e| match e {
-            SimError::StepAboveStabilityLimit { dt, limit } => OptimiseError::InvalidSetting {
-                field: "dt",
-                value: dt.to_string(),
-                allowed: format!(
+            SimError::StepAboveStabilityLimit { dt, limit } => {
+                let allowed = format!(
                     "<= {} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m",
                     halfcar_core::error::Num::sig(limit, 5)
-                ),
-            },
+                );
+                OptimiseError::OutOfRange(OutOfRange::new("dt", dt, allowed))
+            }
             e => e.into(),
         })?;
     }

@@ -3,7 +3,9 @@
 use core::fmt;
 use core::str::FromStr;
 
-use halfcar_core::road::{Road, RoadPsd, RoadSpec, Step};
+use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_negative, positive};
+use halfcar_core::error::Num;
+use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
 use halfcar_core::{Method, Model, SimOptions, kmh};
 use serde::Serialize;
 
@@ -16,7 +18,7 @@ use super::OptimiseError;
 /// let too_many = Settings { starts: MAX_STARTS + 1, ..Settings::default() };
 /// let car = halfcar_core::Paper4x4::paper();
 /// let e = halfcar_modal::optimise::optimise(&car, &too_many).unwrap_err();
-/// assert_eq!(e.to_string(), "starts = 1001: allowed is 1 to 1000");
+/// assert_eq!(e.to_string(), "starts = 1001: allowed range is 1 to 1000");
 /// ```
 pub const MAX_STARTS: usize = 1000;
 /// The most QP iterations a start takes.
@@ -456,6 +458,19 @@ pub(crate) enum Limit {
 }
 
 impl Limit {
+    /// The [`Settings`] field that sets it (the bound of a front has none: `front`).
+    pub(crate) fn field(self) -> &'static str {
+        match self {
+            Limit::Travel => "max_travel",
+            Limit::TyreForce => "max_tyre_force",
+            Limit::Accel => "max_accel",
+            Limit::TravelRms => "max_travel_rms",
+            Limit::TyreLoadRms => "max_tyre_load_rms",
+            Limit::TyreLoadRatio => "max_tyre_load_ratio",
+            Limit::Bound(_) => "front",
+        }
+    }
+
     pub(crate) fn name(self) -> &'static str {
         match self {
             Limit::Travel => "max-travel",
@@ -559,66 +574,50 @@ impl Settings {
     pub fn road(&self, speed: f64) -> Result<Box<dyn Road>, OptimiseError> {
         match &self.road_input {
             OptimiseRoad::PaperStep => Ok(Box::new(
-                Step::new(self.step_height, speed * self.step_time).map_err(|e| {
-                    OptimiseError::InvalidSetting {
-                        field: "step-height",
-                        value: self.step_height.to_string(),
-                        allowed: e.to_string(),
-                    }
+                Step::new(self.step_height, speed * self.step_time).map_err(|e| match e {
+                    // The step's own fields are the settings' `step_height` and `step_time`.
+                    RoadError::OutOfRange(r) => OptimiseError::OutOfRange(OutOfRange {
+                        field: if r.field == "x" {
+                            "step_time"
+                        } else {
+                            "step_height"
+                        },
+                        ..r
+                    }),
+                    e => e.into(),
                 })?,
             )),
-            OptimiseRoad::Deterministic(spec) | OptimiseRoad::Random(spec) => spec
-                .build(speed)
-                .map_err(|e| OptimiseError::InvalidSetting {
-                    field: "road",
-                    value: e.value.to_string(),
-                    allowed: e.to_string(),
-                }),
+            OptimiseRoad::Deterministic(spec) | OptimiseRoad::Random(spec) => {
+                Ok(spec.build(speed)?)
+            }
         }
     }
 
     /// Checks the settings against `model` and resolves them.
     pub(crate) fn resolve<M: Model>(&self, model: &M) -> Result<Problem, OptimiseError> {
-        let bad = |field: &'static str, value: String, allowed: String| {
-            Err(OptimiseError::InvalidSetting {
-                field,
-                value,
-                allowed,
-            })
-        };
         let s = self;
-        if !(s.c_min.is_finite() && s.c_min >= 0.0) {
-            return bad("c-min", s.c_min.to_string(), "finite and >= 0 N·s/m".into());
-        }
-        if !s.c_max.is_finite() {
-            return bad("c-max", s.c_max.to_string(), "finite, in N·s/m".into());
-        }
+        non_negative("c_min", s.c_min, "N·s/m")?;
+        finite("c_max", s.c_max, "N·s/m")?;
         if s.c_min >= s.c_max {
-            return bad(
-                "c-min",
-                s.c_min.to_string(),
-                format!("< c-max = {} N·s/m", s.c_max),
-            );
+            let allowed = format!("< c_max = {} N·s/m", s.c_max);
+            return Err(OutOfRange::new("c_min", s.c_min, allowed).into());
         }
         self.objective.check()?;
         if s.speeds.is_empty() {
-            return bad("speeds", "[]".into(), "at least one speed in km/h".into());
+            let allowed = "at least one speed in km/h";
+            return Err(OutOfRange::without_value("speeds", allowed).into());
         }
         for &v in &s.speeds {
-            if !(v.is_finite() && v > 0.0) {
-                return bad("speed", v.to_string(), "finite and > 0 km/h".into());
-            }
+            positive("speeds", v, "km/h")?;
         }
-        if !(s.dt.is_finite() && s.dt > 0.0) {
-            return bad("dt", s.dt.to_string(), "finite and > 0 s".into());
-        }
+        positive("dt", s.dt, "s")?;
         self.check_road()?;
         if s.method == Method::Exact {
-            return bad(
-                "method",
-                "exact".into(),
-                "rk4 or dopri5 (sensitivities need a Runge-Kutta integrator)".into(),
-            );
+            return Err(OptimiseError::InvalidSetting {
+                field: "method",
+                value: "exact".into(),
+                allowed: "rk4 or dopri5 (sensitivities need a Runge-Kutta integrator)".into(),
+            });
         }
         let mut limits = Vec::new();
         let rms = s.objective.is_rms();
@@ -636,52 +635,38 @@ impl Settings {
                     Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio
                 );
                 if is_rms_limit != rms {
-                    return bad(
-                        limit.name(),
-                        v.to_string(),
-                        if rms {
-                            "not with an RMS objective (its limits: --max-travel-rms, --max-tyre-load-rms, --max-tyre-load-ratio)".into()
-                        } else {
-                            "only with an RMS objective on a random road (bounce_rms, accel_wk_rms, ...)".into()
-                        },
-                    );
-                }
-                if !(v.is_finite() && v > 0.0) {
-                    // A ratio's unit "1" would read as a number after "> 0".
-                    let unit = match limit {
-                        Limit::TyreLoadRatio => "(a fraction of each wheel's static load)",
-                        _ => limit.unit(),
+                    let allowed = if rms {
+                        "not with an RMS objective (its limits: `max_travel_rms`, `max_tyre_load_rms`, `max_tyre_load_ratio`)"
+                    } else {
+                        "only with an RMS objective on a random road (bounce_rms, accel_wk_rms, ...)"
                     };
-                    return bad(
-                        limit.name(),
-                        v.to_string(),
-                        format!("finite and > 0 {unit}"),
-                    );
+                    // Not a range: the setting conflicts with the objective, whatever its value.
+                    return Err(OptimiseError::InvalidSetting {
+                        field: limit.field(),
+                        value: Num(v).to_string(),
+                        allowed: allowed.into(),
+                    });
                 }
+                // A ratio's unit "1" would read as a number after "> 0".
+                let unit = match limit {
+                    Limit::TyreLoadRatio => "(a fraction of each wheel's static load)",
+                    _ => limit.unit(),
+                };
+                positive(limit.field(), v, unit)?;
                 limits.push((limit, v));
             }
         }
         // Each start is a whole optimisation: past these counts a run takes hours, not a typo's
         // worth of extra work.
-        if !(1..=MAX_STARTS).contains(&s.starts) {
-            return bad("starts", s.starts.to_string(), format!("1 to {MAX_STARTS}"));
-        }
+        count_in("starts", s.starts, 1, MAX_STARTS)?;
         for (field, v) in [
-            ("initial-radius", s.initial_radius),
-            ("step-tolerance", s.step_tolerance),
-            ("decrease-tolerance", s.decrease_tolerance),
+            ("initial_radius", s.initial_radius),
+            ("step_tolerance", s.step_tolerance),
+            ("decrease_tolerance", s.decrease_tolerance),
         ] {
-            if !(v.is_finite() && v > 0.0 && v <= 1.0) {
-                return bad(field, v.to_string(), "in (0, 1]".into());
-            }
+            in_range(field, v, 0.0, 1.0, "in (0, 1]")?;
         }
-        if !(1..=MAX_ITERATIONS).contains(&s.max_iterations) {
-            return bad(
-                "max-iterations",
-                s.max_iterations.to_string(),
-                format!("1 to {MAX_ITERATIONS}"),
-            );
-        }
+        count_in("max_iterations", s.max_iterations, 1, MAX_ITERATIONS)?;
         let groups = self.resolve_groups(model.positions())?;
         Ok(Problem {
             settings: s.clone(),
@@ -717,7 +702,7 @@ impl Settings {
                 return bad(
                     "objective",
                     s.objective.to_string(),
-                    "a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (--road iso8608:CLASS)",
+                    "a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (`road_input` iso8608:CLASS)",
                 );
             }
             _ => {}
@@ -730,40 +715,25 @@ impl Settings {
             );
         }
         if !s.seat.is_finite() {
-            return bad(
-                "seat",
-                s.seat.to_string(),
-                "finite, m ahead of the centre of gravity",
-            );
+            let allowed = "finite, m ahead of the centre of gravity";
+            return Err(OutOfRange::new("seat", s.seat, allowed).into());
         }
         if rms {
             return Ok(());
         }
         if s.road_input != OptimiseRoad::PaperStep {
-            if !(s.t_end.is_finite() && s.t_end > s.dt) {
-                return bad("t-end", s.t_end.to_string(), "finite and > dt");
-            }
+            above("t_end", s.t_end, s.dt, "finite and > dt")?;
             return Ok(());
         }
-        if !(s.step_time.is_finite() && s.step_time >= 0.0) {
-            return bad("step-time", s.step_time.to_string(), "finite and >= 0 s");
-        }
-        if !(s.t_end.is_finite() && s.t_end > s.step_time + s.dt) {
-            return bad(
-                "t-end",
-                s.t_end.to_string(),
-                &format!(
-                    "finite and past the step at {} s by more than dt",
-                    s.step_time
-                ),
-            );
-        }
+        non_negative("step_time", s.step_time, "s")?;
+        let allowed = format!(
+            "finite and past the step at {} s by more than dt",
+            s.step_time
+        );
+        above("t_end", s.t_end, s.step_time + s.dt, allowed)?;
         if !(s.step_height.is_finite() && s.step_height != 0.0) {
-            return bad(
-                "step-height",
-                s.step_height.to_string(),
-                "finite and non-zero m",
-            );
+            let allowed = "finite and non-zero m";
+            return Err(OutOfRange::new("step_height", s.step_height, allowed).into());
         }
         Ok(())
     }
@@ -774,7 +744,7 @@ impl Settings {
             (Some(_), true) => Err(OptimiseError::InvalidSetting {
                 field: "symmetric",
                 value: "true".into(),
-                allowed: "either --groups or --symmetric, not both".into(),
+                allowed: "either `groups` or `symmetric`, not both".into(),
             }),
             (Some(labels), false) => {
                 let shown = || {
@@ -870,7 +840,7 @@ mod tests {
     }
 
     #[test]
-    fn bad_settings_name_their_flag() {
+    fn bad_settings_name_their_field() {
         let c = car(&[2.38, -2.38]);
         let cases: [(Settings, &str); 6] = [
             (
@@ -878,21 +848,21 @@ mod tests {
                     c_min: 9e4,
                     ..Default::default()
                 },
-                "c-min",
+                "c_min",
             ),
             (
                 Settings {
                     c_min: -1.0,
                     ..Default::default()
                 },
-                "c-min",
+                "c_min",
             ),
             (
                 Settings {
                     speeds: vec![40.0, 0.0],
                     ..Default::default()
                 },
-                "speed",
+                "speeds",
             ),
             (
                 Settings {
@@ -906,19 +876,22 @@ mod tests {
                     max_travel: Some(-0.1),
                     ..Default::default()
                 },
-                "max-travel",
+                "max_travel",
             ),
             (
                 Settings {
                     t_end: 0.5,
                     ..Default::default()
                 },
-                "t-end",
+                "t_end",
             ),
         ];
         for (s, field) in cases {
             match s.resolve(&c) {
-                Err(OptimiseError::InvalidSetting { field: f, .. }) => assert_eq!(f, field),
+                Err(OptimiseError::InvalidSetting { field: f, .. })
+                | Err(OptimiseError::OutOfRange(OutOfRange { field: f, .. })) => {
+                    assert_eq!(f, field)
+                }
                 other => panic!("{field}: {other:?}"),
             }
         }

@@ -8,6 +8,7 @@
 //! piece becomes a row of the epigraph QP, as a peak's lobes do.
 
 use halfcar_core::Model;
+use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::{GRAVITY, static_loads};
 
 use super::OptimiseError;
@@ -52,11 +53,6 @@ impl RmsSetup {
                         points: RMS_POINTS,
                     },
                 )
-                .map_err(|e| OptimiseError::InvalidSetting {
-                    field: "road",
-                    value: format!("{psd:?}"),
-                    allowed: e.to_string(),
-                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let wants_wk = s
@@ -201,10 +197,9 @@ pub(crate) fn evaluate_rms<M: Model>(
             &band.f_hz,
             &problem.groups,
         )
-        .map_err(|e| OptimiseError::InvalidSetting {
-            field: "c-min",
-            value: problem.settings.c_min.to_string(),
-            allowed: format!("damping that keeps the random response defined ({e})"),
+        .map_err(|e| {
+            let allowed = format!("damping that keeps the random response defined ({e})");
+            OutOfRange::new("c_min", problem.settings.c_min, allowed)
         })?;
         let wk = setup.wk.get(k).map(Vec::as_slice);
         let at = at_speed(problem, setup, band, wk, &frf, &dfrf);

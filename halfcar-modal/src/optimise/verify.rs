@@ -2,6 +2,7 @@
 //! generated profile), its RMS values as `halfcar ride` takes them, beside the frequency-domain
 //! values, with the statistical spread of a record that long.
 
+use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
 use halfcar_core::{Model, simulate};
 use serde::Serialize;
@@ -90,7 +91,7 @@ pub(crate) fn verify<M: Model>(
         let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
         if t_end < settle + MIN_RECORD {
             return Err(OptimiseError::InvalidSetting {
-                field: "road",
+                field: "road_input",
                 value: format!("length={}", o.length),
                 allowed: format!(
                     "a random road long enough for {MIN_RECORD} s of record after {settle:.1} s of settling at {v_kmh} km/h (>= {:.0} m), to verify the optimum on",
@@ -105,11 +106,8 @@ pub(crate) fn verify<M: Model>(
         let metrics = rec.metrics();
         record_s = record_s.min(metrics.duration);
         let frf = frequency_response_at(&m.matrices(), &positions, v, &band.f_hz).map_err(|e| {
-            OptimiseError::InvalidSetting {
-                field: "c-min",
-                value: s.c_min.to_string(),
-                allowed: format!("damping that keeps the random response defined ({e})"),
-            }
+            let allowed = format!("damping that keeps the random response defined ({e})");
+            OutOfRange::new("c_min", s.c_min, allowed)
         })?;
         let wk = wk_gain(&band.f_hz);
         // (rms, relative 1σ) of a channel, as `ride` takes the spread of a record that long.

@@ -339,7 +339,7 @@ fn bad_settings_are_errors_naming_the_setting() {
             c_min: 9e4,
             ..short()
         })
-        .starts_with("c-min = 90000: allowed is < c-max = 80000")
+        .starts_with("c_min = 90000: allowed range is < c_max = 80000")
     );
     assert!(
         bad(Settings {
@@ -353,7 +353,7 @@ fn bad_settings_are_errors_naming_the_setting() {
             dt: 0.05,
             ..short()
         })
-        .contains("stability limit with the optimised dampers at c-min")
+        .contains("stability limit with the optimised dampers at c_min")
     );
     // 10 ms is stable with soft dampers, not with stiff ones.
     assert!(
@@ -361,7 +361,7 @@ fn bad_settings_are_errors_naming_the_setting() {
             dt: 0.01,
             ..short()
         })
-        .contains("at c-max = 80000")
+        .contains("at c_max = 80000")
     );
     assert!("pitch=-1".parse::<Objective>().is_err());
 }
