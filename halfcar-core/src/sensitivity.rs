@@ -55,6 +55,7 @@ impl<S> AsMut<[f64]> for AugmentedState<S> {
 
 /// A groups list that does not partition (part of) the axles.
 #[derive(Clone, Debug, thiserror::Error, PartialEq)]
+#[non_exhaustive]
 pub enum GroupError {
     /// No parameter at all.
     #[error("groups: none given: allowed is at least one group of axles")]

@@ -9,6 +9,7 @@
 /// assert_eq!(e.to_string(), "fmi2GetReal: no Real variable has value reference 9999");
 /// ```
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum FmiError {
     /// A value reference that names no variable of that type.
     #[error("{function}: no {kind} variable has value reference {vr}")]

@@ -394,12 +394,12 @@ impl<M: Model> Instance<M> {
                 ),
             });
         }
-        if !(h.is_finite() && h >= 0.0) {
-            return Err(FmiError::Argument {
+        halfcar_core::check::non_negative("communicationStepSize", h, "s").map_err(|e| {
+            FmiError::Argument {
                 function: F,
-                message: format!("communicationStepSize = {h}: allowed is a step >= 0 s"),
-            });
-        }
+                message: e.to_string(),
+            }
+        })?;
         // Equal substeps, as few as keep each at most dt (a step of exactly dt is one).
         let count = ((h / self.dt) * (1.0 - 1e-12)).ceil().max(1.0);
         if count > 1e9 {

@@ -96,12 +96,10 @@ impl Vehicle {
             path: path.to_string(),
             message: e.message().to_string(),
         })?;
-        if !(v.dt.is_finite() && v.dt > 0.0) {
-            return Err(FmiError::Resources {
-                path: path.to_string(),
-                message: format!("dt = {}: allowed is a number of seconds > 0", v.dt),
-            });
-        }
+        halfcar_core::check::positive("dt", v.dt, "s").map_err(|e| FmiError::Resources {
+            path: path.to_string(),
+            message: e.to_string(),
+        })?;
         Ok(v)
     }
 
