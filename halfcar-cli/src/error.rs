@@ -285,3 +285,50 @@ impl<T: ValueEnum + Clone + Send + Sync + 'static> TypedValueParser for OneOf<T>
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The names the translation knows are fields of the settings the libraries check: a field
+    /// renamed there fails here, not as a message that names a field no flag has.
+    #[test]
+    fn the_translated_names_are_fields_of_the_library_settings() {
+        // `Settings::road_input` is a field that its JSON skips (a road is given as its spec).
+        let mut fields: Vec<String> = vec!["road_input".into()];
+        for value in [
+            serde_json::to_value(halfcar_modal::optimise::Settings::default()),
+            serde_json::to_value(halfcar_core::SimOptions::default()),
+            serde_json::to_value(halfcar_modal::FrfOptions::default()),
+        ] {
+            let value = value.expect("settings serialize");
+            fields.extend(value.as_object().expect("a struct").keys().cloned());
+        }
+        for name in FIELDS_IN_TEXT
+            .iter()
+            .chain(FLAG_OF_FIELD.iter().map(|(f, _)| f))
+        {
+            assert!(fields.iter().any(|f| f == name), "{name} is not a field");
+        }
+    }
+
+    #[test]
+    fn messages_name_flags_and_leave_other_names_alone() {
+        let e = OutOfRange::new(
+            "max_travel",
+            0.1,
+            "not with `objective` accel_wk_rms (its limits: `max_travel_rms`); t_end = 2 s, x_m",
+        );
+        assert_eq!(
+            flag_message(&e),
+            "--max-travel = 0.1: allowed range is not with --objective accel_wk_rms (its limits: --max-travel-rms); t-end = 2 s, x_m"
+        );
+        let none = OutOfRange::without_value("speeds", "at least one speed in km/h");
+        assert_eq!(
+            flag_message(&none),
+            "--speeds: allowed is at least one speed in km/h"
+        );
+        // A backticked word that is not a field name stays as written.
+        assert_eq!(flags_in("`x=1` or `Q`"), "`x=1` or `Q`");
+    }
+}
