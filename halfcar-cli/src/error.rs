@@ -109,8 +109,8 @@ pub fn flag_of(field: &str) -> String {
 }
 
 /// A library message's text with its field names as flags: `` `field` `` (a setting named as
-/// one to set) becomes `--flag`, and a bare field of [`FIELDS_IN_TEXT`] (a setting whose value
-/// the text quotes) becomes `flag`.
+/// one to set) becomes `--flag`, and a bare field name the CLI knows (`t_end`, `c_max`, ...: a
+/// setting whose value the text quotes) becomes `flag`.
 ///
 /// ```
 /// use halfcar_cli::error::flags_in;
