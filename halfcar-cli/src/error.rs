@@ -6,12 +6,14 @@ use std::marker::PhantomData;
 
 use clap::builder::{PossibleValue, TypedValueParser};
 use clap::{Arg, Command, ValueEnum};
+use halfcar_core::check::OutOfRange;
 
 /// A failure of a command. `Input` (exit 2) is the user's to fix; `Failed` (exit 1) is a result
 /// that is not what was asked for (e.g. an infeasible optimisation); `Io` (exit 1) is the system's.
 /// `ClosedPipe` and `Interrupted` end a run early on the user's word: `main` exits 0 silently for
 /// the first (the reader has what it wanted) and 130 for the second.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum CliError {
     /// Bad input: a flag, a file, a value out of range.
     Input(String),
@@ -59,13 +61,124 @@ impl fmt::Display for CliError {
     }
 }
 
+/// The libraries name a setting by its struct field (`t_end`, `f_min_hz`, `road_input`); the
+/// command line by its flag. The fields whose flag is not the field with `-` for `_`:
+const FLAG_OF_FIELD: &[(&str, &str)] = &[
+    ("f_min_hz", "f-min"),
+    ("f_max_hz", "f-max"),
+    ("road_input", "road"),
+];
+
+/// The fields with an `_` that library messages mention besides the one at fault ("<= t_end =
+/// 1 s"): those, and only those, are rewritten in the text, so that names such as the objective
+/// `accel_wk_rms` or the CSV column `x_m` stay as they are.
+const FIELDS_IN_TEXT: &[&str] = &[
+    "t_end",
+    "c_min",
+    "c_max",
+    "step_time",
+    "step_height",
+    "f_min_hz",
+    "f_max_hz",
+    "road_input",
+    "max_travel",
+    "max_tyre_force",
+    "max_accel",
+    "max_travel_rms",
+    "max_tyre_load_rms",
+    "max_tyre_load_ratio",
+    "initial_radius",
+    "step_tolerance",
+    "decrease_tolerance",
+    "max_iterations",
+];
+
+/// The flag (without `--`) that sets the library field `field`.
+///
+/// ```
+/// use halfcar_cli::error::flag_of;
+/// assert_eq!(flag_of("t_end"), "t-end");
+/// assert_eq!(flag_of("f_max_hz"), "f-max");
+/// assert_eq!(flag_of("dt"), "dt");
+/// ```
+pub fn flag_of(field: &str) -> String {
+    FLAG_OF_FIELD
+        .iter()
+        .find(|(f, _)| *f == field)
+        .map_or_else(|| field.replace('_', "-"), |(_, flag)| flag.to_string())
+}
+
+/// A library message's text with its field names as flags: `` `field` `` (a setting named as
+/// one to set) becomes `--flag`, and a bare field name the CLI knows (`t_end`, `c_max`, ...: a
+/// setting whose value the text quotes) becomes `flag`.
+///
+/// ```
+/// use halfcar_cli::error::flags_in;
+/// assert_eq!(flags_in("<= t_end = 1 s"), "<= t-end = 1 s");
+/// assert_eq!(flags_in("either `groups` or `symmetric`, not both"), "either --groups or --symmetric, not both");
+/// assert_eq!(flags_in("bounce_rms, accel_wk_rms"), "bounce_rms, accel_wk_rms");
+/// ```
+pub fn flags_in(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_alphanumeric() || c == '_' || c == '`') {
+        out.push_str(&rest[..start]);
+        rest = &rest[start..];
+        if let Some(quoted) = rest.strip_prefix('`')
+            && let Some(end) = quoted.find('`')
+            && is_field(&quoted[..end])
+        {
+            out.push_str("--");
+            out.push_str(&flag_of(&quoted[..end]));
+            rest = &quoted[end + 1..];
+            continue;
+        }
+        let end = rest[1..]
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .map_or(rest.len(), |e| e + 1);
+        let word = &rest[..end];
+        if FIELDS_IN_TEXT.contains(&word) {
+            out.push_str(&flag_of(word));
+        } else {
+            out.push_str(word);
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A snake_case identifier, as struct fields are.
+fn is_field(text: &str) -> bool {
+    !text.is_empty() && text.chars().all(|c| c.is_ascii_lowercase() || c == '_')
+}
+
+/// An out-of-range setting as the user reads it: named by its flag, other fields too.
+///
+/// ```
+/// use halfcar_core::check::OutOfRange;
+/// let e = OutOfRange::new("dt", 2.0, "<= t_end = 1 s");
+/// assert_eq!(halfcar_cli::error::flag_message(&e), "--dt = 2: allowed range is <= t-end = 1 s");
+/// ```
+pub fn flag_message(e: &OutOfRange) -> String {
+    let flagged = OutOfRange {
+        allowed: flags_in(&e.allowed).into(),
+        ..e.clone()
+    };
+    flagged
+        .named(&format!("--{}", flag_of(e.field)))
+        .to_string()
+}
+
 /// How a modal failure reaches the user: an option is theirs to fix (exit 2), a solver failure
 /// is not (exit 1).
 impl From<halfcar_modal::ModalError> for CliError {
     fn from(e: halfcar_modal::ModalError) -> Self {
+        use halfcar_modal::ModalError as E;
         match e {
-            halfcar_modal::ModalError::InvalidOption { .. } => CliError::Input(format!("--{e}")),
-            halfcar_modal::ModalError::Undamped { .. } => CliError::Input(e.to_string()),
+            E::InvalidOption(r) => CliError::Input(flag_message(&r)),
+            E::Road(r) => r.into(),
+            E::Undamped { .. } => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }
@@ -75,10 +188,11 @@ impl From<halfcar_core::SimError> for CliError {
     fn from(e: halfcar_core::SimError) -> Self {
         use halfcar_core::SimError as E;
         match &e {
-            E::InvalidOption { .. }
-            | E::StepAboveStabilityLimit { .. }
-            | E::NotPiecewiseLinear { .. }
-            | E::Param(_) => CliError::Input(format!("--{e}")),
+            E::InvalidOption(r) => CliError::Input(flag_message(r)),
+            // Their messages start with the name of the field at fault, which is its flag's.
+            E::StepAboveStabilityLimit { .. } | E::NotPiecewiseLinear { .. } => {
+                CliError::Input(format!("--{e}"))
+            }
             E::NonFiniteModel { .. } | E::IllConditionedPitch { .. } | E::AxleLoad { .. } => {
                 CliError::Input(e.to_string())
             }
@@ -169,5 +283,52 @@ impl<T: ValueEnum + Clone + Send + Sync + 'static> TypedValueParser for OneOf<T>
                 .iter()
                 .filter_map(ValueEnum::to_possible_value),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The names the translation knows are fields of the settings the libraries check: a field
+    /// renamed there fails here, not as a message that names a field no flag has.
+    #[test]
+    fn the_translated_names_are_fields_of_the_library_settings() {
+        // `Settings::road_input` is a field that its JSON skips (a road is given as its spec).
+        let mut fields: Vec<String> = vec!["road_input".into()];
+        for value in [
+            serde_json::to_value(halfcar_modal::optimise::Settings::default()),
+            serde_json::to_value(halfcar_core::SimOptions::default()),
+            serde_json::to_value(halfcar_modal::FrfOptions::default()),
+        ] {
+            let value = value.expect("settings serialize");
+            fields.extend(value.as_object().expect("a struct").keys().cloned());
+        }
+        for name in FIELDS_IN_TEXT
+            .iter()
+            .chain(FLAG_OF_FIELD.iter().map(|(f, _)| f))
+        {
+            assert!(fields.iter().any(|f| f == name), "{name} is not a field");
+        }
+    }
+
+    #[test]
+    fn messages_name_flags_and_leave_other_names_alone() {
+        let e = OutOfRange::new(
+            "max_travel",
+            0.1,
+            "not with `objective` accel_wk_rms (its limits: `max_travel_rms`); t_end = 2 s, x_m",
+        );
+        assert_eq!(
+            flag_message(&e),
+            "--max-travel = 0.1: allowed range is not with --objective accel_wk_rms (its limits: --max-travel-rms); t-end = 2 s, x_m"
+        );
+        let none = OutOfRange::without_value("speeds", "at least one speed in km/h");
+        assert_eq!(
+            flag_message(&none),
+            "--speeds: allowed is at least one speed in km/h"
+        );
+        // A backticked word that is not a field name stays as written.
+        assert_eq!(flags_in("`x=1` or `Q`"), "`x=1` or `Q`");
     }
 }

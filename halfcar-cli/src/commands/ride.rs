@@ -9,7 +9,7 @@ use halfcar_core::error::Num;
 use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
-use halfcar_core::road::{Road, RoadSpec};
+use halfcar_core::road::{Road, RoadError, RoadSpec};
 use halfcar_core::{Model, SimOptions, kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
@@ -42,8 +42,10 @@ use crate::vehicle::VehicleArgs;
     about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
+    /// The road (its help text is `ROAD_SHORT_HELP` and `ROAD_HELP`).
     #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
         help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
     pub road: RoadSpec,
@@ -167,8 +169,10 @@ pub fn run(args: Args) -> CliResult {
         spec = spec.with_length(len)?;
     }
     // A random road too short for its band was asked for by --length when that was given.
-    let road = spec.build(v).map_err(|e| match args.length {
-        Some(len) if spec.psd().is_some() && (e.field == "nmin" || e.field == "length") => {
+    let road = spec.build(v).map_err(|e| match (&e, args.length) {
+        (RoadError::OutOfRange(r), Some(len))
+            if spec.psd().is_some() && (r.field == "nmin" || r.field == "length") =>
+        {
             CliError::input(format!("--length {} m: {e}", Num(len)))
         }
         _ => e.into(),

@@ -44,6 +44,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
     about = "Ride-limited speed per terrain roughness (absorbed power at the seat reaching 6 W)"
 )]
 pub struct Args {
+    /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// Terrain RMS roughness values, cm, comma-separated (each > 0), as --measure defines them.
@@ -193,13 +194,9 @@ pub fn run(args: Args) -> CliResult {
         "raise --step or give fewer --roughness values",
     )?;
     // The band and waviness are flags here, not parts of a --road spec.
-    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| {
-        CliError::input(format!(
-            "--{} = {}: allowed range is {}",
-            e.field,
-            halfcar_core::error::Num(e.value),
-            e.allowed
-        ))
+    let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| match e {
+        halfcar_core::road::RoadError::OutOfRange(r) => CliError::input(format!("--{r}")),
+        e => e.into(),
     })?;
     let report = sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, &args)?;
     let text = args.format.render(&report, || markdown(&report))?;
