@@ -24,7 +24,7 @@ pub struct FixedParams<const N: usize> {
 }
 
 /// What the equations of motion read: stiffness, damping and reciprocal masses, in a number type
-/// `T` that is `f64` for one vehicle or a SIMD lane type ([`Lanes`](crate::batch::Lanes)) for
+/// `T` that is `f64` for one vehicle or a SIMD lane type ([`Lanes`](crate::lanes::Lanes)) for
 /// several advanced together, one per lane.
 ///
 /// ```
@@ -84,8 +84,8 @@ impl<const N: usize> Coefficients<f64, N> {
     /// The coefficients of `L` vehicles side by side: lane `j` of every value is vehicle `j`'s.
     pub fn gather<const L: usize>(
         parts: [&Coefficients<f64, N>; L],
-    ) -> Coefficients<crate::batch::Lanes<L>, N> {
-        use crate::batch::Lanes;
+    ) -> Coefficients<crate::lanes::Lanes<L>, N> {
+        use crate::lanes::Lanes;
         let per_axle = |get: fn(&Coefficients<f64, N>) -> &[f64; N]| -> [Lanes<L>; N] {
             core::array::from_fn(|i| Lanes(parts.map(|p| get(p)[i])))
         };

@@ -15,8 +15,10 @@
 //! paper's initial condition.
 
 use core::fmt::Debug;
+use core::ops::Mul;
 
 use crate::error::{LayoutError, ParamError};
+use crate::lanes::{Lane, Lanes};
 use crate::matrices::SystemMatrices;
 use crate::params::Params;
 
@@ -113,6 +115,31 @@ pub trait Model: Clone + Debug + Send + Sync {
     fn matrices(&self) -> SystemMatrices {
         SystemMatrices::assemble(self.positions(), &self.params())
     }
+}
+
+/// A generated model whose right-hand side runs on any [`Lane`] type. `halfcar!` implements it,
+/// and its `Model::derivative` is `lane_derivative::<f64>`: one expansion of the equations serves
+/// both.
+pub trait LaneModel: Model {
+    /// The state vector in lanes: `[T; 2(N+2)]`.
+    type LaneState<T: Lane>: AsRef<[T]> + AsMut<[T]> + Copy + Debug + Send + Sync;
+    /// The coefficients the equations read: [`Coefficients<T, N>`](crate::batch::Coefficients).
+    type LaneCoefficients<T: Lane>: Copy + Debug + Send + Sync;
+
+    /// The zero (equilibrium) state.
+    fn lane_zero<T: Lane>() -> Self::LaneState<T>;
+
+    /// The coefficients of `models` side by side, lane `j` from `models[j]`.
+    fn lane_coefficients<const L: usize>(models: [&Self; L]) -> Self::LaneCoefficients<Lanes<L>>;
+
+    /// The equations of motion: `ẋ` for state `x` and road heights `zr` (m), in lanes.
+    fn lane_derivative<T: Lane>(
+        c: &Self::LaneCoefficients<T>,
+        x: &Self::LaneState<T>,
+        zr: &Self::Wheels<T>,
+        dx: &mut Self::LaneState<T>,
+    ) where
+        f64: Mul<T, Output = T>;
 }
 
 /// Checks an axle layout: 2 to [`MAX_AXLES`] finite, distinct positions, strictly decreasing.

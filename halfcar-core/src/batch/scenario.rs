@@ -1,0 +1,65 @@
+//! The batch API: a [`Scenario`] per lane and [`simulate_lanes`], which runs `L` of them
+//! together and hands the samples to a [`LaneObserver`].
+
+use super::engine::Batch;
+use super::observer::LaneObserver;
+use crate::error::SimError;
+use crate::integrate::{Method, SimOptions};
+use crate::model::LaneModel;
+use crate::road::Road;
+
+/// One lane of a batch: a vehicle (its layout is the batch's, its parameters its own), its road
+/// and its speed (m/s; replaces [`SimOptions::speed`]).
+#[derive(Debug)]
+pub struct Scenario<'a, M, R: ?Sized> {
+    /// The vehicle.
+    pub model: &'a M,
+    /// The road it drives over.
+    pub road: &'a R,
+    /// Speed, m/s.
+    pub speed: f64,
+}
+
+impl<M, R: ?Sized> Clone for Scenario<'_, M, R> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M, R: ?Sized> Copy for Scenario<'_, M, R> {}
+
+/// Simulates `L` scenarios together with classic RK4 (`opts.method` must be [`Method::Rk4`];
+/// `opts.speed` is ignored for each lane's own) and hands the samples, at `t = k dt`, to
+/// `observer`: an array `[O; L]` of ordinary [`Observer`](crate::Observer)s (lane `j`'s samples to `O[j]`), or a
+/// [`LaneObserver`] that reads all lanes at once (such as [`LanePeaks`](super::LanePeaks), which keeps them in
+/// SIMD lanes too). Allocates only before the time loop.
+///
+/// Errors as [`simulate`](crate::simulate) would for the first lane that fails validation, or
+/// the first non-finite state.
+pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const L: usize>(
+    lanes: [Scenario<'_, M, R>; L],
+    opts: &SimOptions,
+    observer: &mut O,
+) -> Result<(), SimError> {
+    if opts.method != Method::Rk4 {
+        return Err(SimError::InvalidOption {
+            field: "method",
+            value: f64::NAN,
+            allowed: "rk4 for batched lanes".into(),
+        });
+    }
+    for lane in &lanes {
+        let own = SimOptions {
+            speed: lane.speed,
+            ..opts.clone()
+        };
+        own.validate(lane.model)?;
+    }
+    let mut run = Batch::new(&lanes, opts);
+    match run.rk4_dispatch(observer) {
+        Ok(()) | Err(SimError::ObserverDone) => {}
+        Err(e) => return Err(e),
+    }
+    observer.finish();
+    Ok(())
+}
