@@ -173,11 +173,15 @@ pub enum SimError {
         /// The road's name.
         road: String,
     },
-    /// The observer needs no more samples ([`crate::Observer::done`]). Internal: the
-    /// integrators stop on it and [`crate::simulate`] returns `Ok` instead.
-    #[doc(hidden)]
-    #[error("the observer needs no more samples")]
-    ObserverDone,
+    /// A method or setting that is valid elsewhere but that this entry point does not offer
+    /// (a method other than RK4 in batched lanes): what was asked and why it cannot be.
+    #[error("{what}: {why}")]
+    Unsupported {
+        /// What was asked (`method dopri5 in batched lanes`).
+        what: String,
+        /// Why not, and what to use instead.
+        why: &'static str,
+    },
     /// The exact method was asked of a model whose state is not the `[q, q']` of its matrices
     /// (an augmented system such as [`crate::sensitivity::Sensitivity`]).
     #[error(

@@ -8,6 +8,8 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::error::CliResult;
+
 /// Time the sweep runs on after the rear wheel meets the step, s. The peaks come within about a
 /// second of the last wheel's step; with the hull damping ratios of Table 1 (0.35 to 0.5) what
 /// is left 3 s later is under 1% of them.
@@ -137,11 +139,7 @@ pub fn work(vehicle: &str, speed_kmh: f64, dt: f64) -> u64 {
 /// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
 /// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances by each run's
 /// [`work`].
-pub fn run_sweep(
-    speeds_kmh: &[f64],
-    dt: f64,
-    bar: &ProgressBar,
-) -> Result<Vec<SweepSeries>, SimError> {
+pub fn run_sweep(speeds_kmh: &[f64], dt: f64, bar: &ProgressBar) -> CliResult<Vec<SweepSeries>> {
     let jobs: Vec<(&'static str, f64)> = PAPER_LAYOUTS
         .iter()
         .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
@@ -150,14 +148,12 @@ pub fn run_sweep(
         .par_iter()
         .map(|&(vehicle, speed_kmh)| {
             // After SIGINT the remaining points are skipped; `compute` reports the interrupt.
-            if crate::output::interrupt::interrupted() {
-                return Err(SimError::ObserverDone);
-            }
+            crate::output::interrupt::check()?;
             let point = peaks(vehicle, speed_kmh, dt);
             crate::progress::advance(bar, work(vehicle, speed_kmh, dt));
-            point
+            Ok(point?)
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<CliResult<_>>()?;
     bar.finish_and_clear();
     Ok(PAPER_LAYOUTS
         .iter()

@@ -7,6 +7,7 @@ use crate::error::SimError;
 use crate::integrate::SimOptions;
 use crate::integrate::drive::{HeightCache, Stretches};
 use crate::integrate::rk4::{axpy, combine};
+use crate::integrate::stop::Stop;
 use crate::lanes::{Lanes, flat, flat_mut};
 use crate::model::{LaneModel, state_names};
 use crate::road::{Excitation, Road};
@@ -129,10 +130,10 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         rate: &M::LaneState<Lanes<L>>,
         observer: &mut O,
         on_grid: bool,
-    ) -> Result<(), SimError> {
+    ) -> Result<(), Stop> {
         let all_finite = |v: &[Lanes<L>]| flat(v).iter().fold(true, |ok, c| ok & c.is_finite());
         if !(all_finite(x.as_ref()) & all_finite(rate.as_ref())) {
-            return Err(self.non_finite(t, x.as_ref(), rate.as_ref()));
+            return Err(self.non_finite(t, x.as_ref(), rate.as_ref()).into());
         }
         let sample = LaneSample {
             t,
@@ -148,7 +149,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             observer.observe_lanes_between(&sample);
         }
         if observer.done() {
-            return Err(SimError::ObserverDone);
+            return Err(Stop::Done);
         }
         Ok(())
     }
@@ -190,7 +191,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
     pub(super) fn rk4_dispatch<O: LaneObserver<L>>(
         &mut self,
         observer: &mut O,
-    ) -> Result<(), SimError> {
+    ) -> Result<(), Stop> {
         // Two lanes fill an SSE2 register already (and measured slower as AVX2 code: 51 against
         // 43 ms for the benchmark sweep).
         #[cfg(target_arch = "x86_64")]
@@ -205,12 +206,12 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
     /// arithmetic are all `inline(always)`, so they are compiled for AVX2 here.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn rk4_avx2<O: LaneObserver<L>>(&mut self, observer: &mut O) -> Result<(), SimError> {
+    unsafe fn rk4_avx2<O: LaneObserver<L>>(&mut self, observer: &mut O) -> Result<(), Stop> {
         self.rk4(observer)
     }
 
     #[inline(always)]
-    fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), SimError> {
+    fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), Stop> {
         let mut x = self.start;
         let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (x, x, x, x, x);
         for k in 0..self.steps {

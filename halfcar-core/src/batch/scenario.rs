@@ -4,6 +4,7 @@
 use super::engine::Batch;
 use super::observer::LaneObserver;
 use crate::error::SimError;
+use crate::integrate::stop::outcome;
 use crate::integrate::{Method, SimOptions};
 use crate::model::LaneModel;
 use crate::road::Road;
@@ -42,10 +43,9 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
     observer: &mut O,
 ) -> Result<(), SimError> {
     if opts.method != Method::Rk4 {
-        return Err(SimError::InvalidOption {
-            field: "method",
-            value: f64::NAN,
-            allowed: "rk4 for batched lanes".into(),
+        return Err(SimError::Unsupported {
+            what: format!("method {} in batched lanes", opts.method.name()),
+            why: "lanes step by rk4 only: run other methods one at a time with simulate",
         });
     }
     for lane in &lanes {
@@ -56,10 +56,7 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
         own.validate(lane.model)?;
     }
     let mut run = Batch::new(&lanes, opts);
-    match run.rk4_dispatch(observer) {
-        Ok(()) | Err(SimError::ObserverDone) => {}
-        Err(e) => return Err(e),
-    }
+    outcome(run.rk4_dispatch(observer))?;
     observer.finish();
     Ok(())
 }

@@ -136,16 +136,18 @@ fn only_rk4_is_batched() {
         road: &road,
         speed: 10.0,
     }];
-    let opts = SimOptions {
-        method: Method::Exact,
-        ..opts()
-    };
-    let mut out = [Response::default()];
-    assert!(matches!(
-        simulate_lanes(lanes, &opts, &mut out),
-        Err(SimError::InvalidOption {
-            field: "method",
-            ..
-        })
-    ));
+    for method in [Method::Exact, Method::Dopri5] {
+        let opts = SimOptions { method, ..opts() };
+        let mut out = [Response::default()];
+        let e = simulate_lanes(lanes, &opts, &mut out).unwrap_err();
+        assert!(matches!(e, SimError::Unsupported { .. }), "{e:?}");
+        // The message names the method asked for, not a number.
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "method {} in batched lanes: lanes step by rk4 only: run other methods one at a time with simulate",
+                method.name()
+            )
+        );
+    }
 }

@@ -3,6 +3,7 @@
 //! error control never sees a jump in the road.
 
 use super::Drive;
+use super::stop::Stop;
 use crate::error::SimError;
 use crate::model::Model;
 use crate::response::Observer;
@@ -63,7 +64,7 @@ const D: [f64; 7] = [
 pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
-) -> Result<(), SimError> {
+) -> Result<(), Stop> {
     let model = d.model;
     let (rtol, atol, dt) = (d.opts.rtol, d.opts.atol, d.opts.dt);
     let steps = d.opts.steps();
@@ -163,7 +164,7 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
             } else {
                 h *= fac;
                 if h < 1e-14 * t.max(1.0) {
-                    return Err(SimError::StepSizeUnderflow { t, h });
+                    return Err(SimError::StepSizeUnderflow { t, h }.into());
                 }
             }
         }

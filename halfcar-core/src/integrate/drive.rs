@@ -1,6 +1,7 @@
 //! What every integrator shares: the output grid, the breakpoints it must not step across, the
 //! road under each wheel, and the hand-over of samples to the observer.
 
+use super::stop::Stop;
 use crate::error::SimError;
 use crate::integrate::SimOptions;
 use crate::model::{Model, state_names};
@@ -240,14 +241,14 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         rate: &M::State,
         observer: &mut O,
         on_grid: bool,
-    ) -> Result<(), SimError> {
+    ) -> Result<(), Stop> {
         let state = x.as_ref();
         // One pass without early exit (it vectorises; this runs once per output sample); the
         // component is looked for only when something is not finite.
         let all_finite = |v: &[f64]| v.iter().fold(true, |ok, v| ok & v.is_finite());
         let finite = all_finite(state) & all_finite(rate.as_ref());
         if !finite {
-            return Err(self.non_finite(t, state, rate.as_ref()));
+            return Err(self.non_finite(t, state, rate.as_ref()).into());
         }
         let sample = Sample {
             t,
@@ -263,7 +264,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             observer.observe_between(&sample);
         }
         if observer.done() {
-            return Err(SimError::ObserverDone);
+            return Err(Stop::Done);
         }
         Ok(())
     }
@@ -300,7 +301,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         x: &M::State,
         rate: &mut M::State,
         observer: &mut O,
-    ) -> Result<(), SimError> {
+    ) -> Result<(), Stop> {
         let e = self.stretch_end(t, t + self.opts.dt);
         self.enter(t, e);
         self.eval(t, x, rate);

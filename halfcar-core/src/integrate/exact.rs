@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::Drive;
-use crate::error::SimError;
+use super::stop::Stop;
 use crate::model::Model;
 use crate::response::Observer;
 use crate::road::Road;
@@ -45,7 +45,7 @@ impl Transition {
 pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
-) -> Result<(), SimError> {
+) -> Result<(), Stop> {
     let model = d.model;
     let (a, b) = model.matrices().state_space();
     let full = Transition::new(&a, &b, d.opts.dt);

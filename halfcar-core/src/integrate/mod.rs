@@ -9,6 +9,7 @@ pub use drive::SUBSTEPS;
 mod exact;
 mod initial;
 pub(crate) mod rk4;
+pub(crate) mod stop;
 pub use rk4::{axpy as rk4_axpy, combine as rk4_combine};
 mod validity;
 
@@ -261,10 +262,7 @@ pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
             exact::run(&mut Drive::new(&view, road, opts), observer)
         }
     };
-    match run {
-        Ok(()) | Err(SimError::ObserverDone) => {}
-        Err(e) => return Err(e),
-    }
+    stop::outcome(run)?;
     observer.finish();
     Ok(())
 }

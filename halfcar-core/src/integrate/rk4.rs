@@ -1,7 +1,7 @@
 //! Classic fourth-order Runge-Kutta at a fixed step, split where a wheel meets a breakpoint.
 
 use super::Drive;
-use crate::error::SimError;
+use super::stop::Stop;
 use crate::model::Model;
 use crate::response::Observer;
 use crate::road::Road;
@@ -9,7 +9,7 @@ use crate::road::Road;
 pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
-) -> Result<(), SimError> {
+) -> Result<(), Stop> {
     let model = d.model;
     let mut x = d.initial();
     let mut k1 = model.zero_state();
