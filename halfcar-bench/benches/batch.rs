@@ -1,6 +1,8 @@
 //! A sweep of the paper's 8x8 (N = 4) over 8 speeds x 8 damping sets, 64 runs of 2 s at
 //! dt = 1e-4, each keeping its peak bounce and pitch: one run at a time through `simulate`, then
-//! `L` runs at a time in SIMD lanes (`batch::simulate_lanes`), then lanes on both cores (rayon).
+//! `L` runs at a time in SIMD lanes (`batch::simulate_lanes`), then lanes on both cores (rayon);
+//! then the library's own `batch::sweep` and `batch::par_sweep` over the same 64 scenarios, and
+//! the runtime (loop) model of the layout one at a time and through `sweep`.
 //!
 //! `cargo bench -p halfcar-bench --bench batch`. Single-thread cases are timed in thread CPU time
 //! (throughput per core); the rayon cases in wall time (their point is the second core).
@@ -10,13 +12,13 @@ mod common;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, simulate_lanes};
+use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, par_sweep, simulate_lanes, sweep};
 use halfcar_core::road::Step;
-use halfcar_core::{Model, SimOptions, simulate};
+use halfcar_core::{Model, RuntimeModel, SimOptions, simulate};
 use rayon::prelude::*;
 
 /// The sweep: speeds 10 .. 80 km/h, damping 14 .. 42 kN·s/m on every axle.
-fn sweep() -> Vec<(common::Gen4, Step, f64)> {
+fn runs() -> Vec<(common::Gen4, Step, f64)> {
     let mut runs = Vec::new();
     for s in 0..8 {
         let speed = (10.0 + 10.0 * s as f64) / 3.6;
@@ -38,7 +40,29 @@ fn opts() -> SimOptions {
     }
 }
 
-fn one_at_a_time(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::Peaks> {
+/// The same sweep on the runtime model of the layout.
+fn runtime_sweep(runs: &[(common::Gen4, Step, f64)]) -> Vec<(RuntimeModel, Step, f64)> {
+    runs.iter()
+        .map(|(car, road, speed)| {
+            let mut runtime = RuntimeModel::paper(car.positions()).unwrap();
+            runtime.set_params(&car.params()).unwrap();
+            (runtime, road.clone(), *speed)
+        })
+        .collect()
+}
+
+/// The sweep as the library's `sweep` takes it.
+fn as_scenarios<M>(runs: &[(M, Step, f64)]) -> Vec<Scenario<'_, M, Step>> {
+    runs.iter()
+        .map(|(model, road, speed)| Scenario {
+            model,
+            road,
+            speed: *speed,
+        })
+        .collect()
+}
+
+fn one_at_a_time<M: Model>(runs: &[(M, Step, f64)]) -> Vec<common::Peaks> {
     runs.iter()
         .map(|(car, road, speed)| {
             let mut peaks = common::Peaks::default();
@@ -89,7 +113,7 @@ fn parallel<const L: usize>(runs: &[(common::Gen4, Step, f64)]) -> Vec<common::P
 }
 
 fn bench(c: &mut Criterion) {
-    let runs = sweep();
+    let runs = runs();
     let mut g = c.benchmark_group("sweep64_n4");
     g.sample_size(10)
         .warm_up_time(Duration::from_millis(300))
@@ -129,7 +153,27 @@ fn bench(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("lanes_rayon", 8), |b| {
         b.iter(|| parallel::<8>(&runs))
     });
+    let scenarios = as_scenarios(&runs);
+    g.bench_function("sweep", |b| {
+        b.iter_custom(|n| common::cpu(n, || sweep(&scenarios, &opts()).unwrap()))
+    });
+    g.bench_function("par_sweep", |b| {
+        b.iter(|| par_sweep(&scenarios, &opts()).unwrap())
+    });
+    let runtime = runtime_sweep(&runs);
+    let runtime_scenarios = as_scenarios(&runtime);
+    g.bench_function("runtime_one_at_a_time", |b| {
+        b.iter_custom(|n| common::cpu(n, || one_at_a_time(&runtime)))
+    });
+    g.bench_function("runtime_sweep", |b| {
+        b.iter_custom(|n| common::cpu(n, || sweep(&runtime_scenarios, &opts()).unwrap()))
+    });
     g.finish();
+    // The library's sweep is the hand-made batches of four.
+    let swept = sweep(&scenarios, &opts()).unwrap();
+    for (a, b) in swept.iter().zip(&batched::<4>(&runs)) {
+        assert!(a.max_bounce == b.bounce && a.max_abs_pitch == b.pitch);
+    }
     // The lanes give the numbers of one-at-a-time runs (to the method's local error where the
     // lanes' breakpoints differ).
     let (one, four) = (one_at_a_time(&runs), batched::<4>(&runs));

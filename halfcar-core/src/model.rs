@@ -117,19 +117,27 @@ pub trait Model: Clone + Debug + Send + Sync {
     }
 }
 
-/// A generated model whose right-hand side runs on any [`Lane`] type. `halfcar!` implements it,
-/// and its `Model::derivative` is `lane_derivative::<f64>`: one expansion of the equations serves
-/// both.
+/// A model whose right-hand side runs on any [`Lane`] type, so that
+/// [`simulate_lanes`](crate::batch::simulate_lanes) can step `L` vehicles of its layout at once.
+/// `halfcar!` implements it (its `Model::derivative` is `lane_derivative::<f64>`: one expansion
+/// of the equations serves both), and so does [`RuntimeModel`](crate::RuntimeModel) (its loops,
+/// generic over the number type in the same way).
+///
+/// The lanes of one batch share one axle layout: the coefficients of
+/// [`LaneModel::lane_coefficients`] hold every lane's parameters but the positions of the first.
 pub trait LaneModel: Model {
-    /// The state vector in lanes: `[T; 2(N+2)]`.
-    type LaneState<T: Lane>: AsRef<[T]> + AsMut<[T]> + Copy + Debug + Send + Sync;
-    /// The coefficients the equations read: [`Coefficients<T, N>`](crate::batch::Coefficients).
-    type LaneCoefficients<T: Lane>: Copy + Debug + Send + Sync;
+    /// The state vector in lanes: `[T; 2(N+2)]` for generated models, `Vec<T>` for the runtime
+    /// one.
+    type LaneState<T: Lane>: AsRef<[T]> + AsMut<[T]> + Clone + Debug + Send + Sync;
+    /// The coefficients the equations read: [`Coefficients<T, N>`](crate::batch::Coefficients)
+    /// for generated models.
+    type LaneCoefficients<T: Lane>: Clone + Debug + Send + Sync;
 
-    /// The zero (equilibrium) state.
-    fn lane_zero<T: Lane>() -> Self::LaneState<T>;
+    /// The zero (equilibrium) state, in lanes.
+    fn lane_zero<T: Lane>(&self) -> Self::LaneState<T>;
 
-    /// The coefficients of `models` side by side, lane `j` from `models[j]`.
+    /// The coefficients of `models` side by side, lane `j` from `models[j]`; the layout is that
+    /// of `models[0]` (callers check that the others share it).
     fn lane_coefficients<const L: usize>(models: [&Self; L]) -> Self::LaneCoefficients<Lanes<L>>;
 
     /// The equations of motion: `ẋ` for state `x` and road heights `zr` (m), in lanes.

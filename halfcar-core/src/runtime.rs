@@ -1,7 +1,12 @@
-//! A model of any number of axles, built at run time (from a TOML file, a flag, a sweep).
+//! A model of any number of axles, built at run time (from a TOML file, a flag, a sweep): its
+//! equations as loops over the axles, generic over the number type so that one copy serves a
+//! single vehicle (`f64`) and batched lanes ([`Lanes<L>`]).
+
+use core::ops::Mul;
 
 use crate::error::LayoutError;
-use crate::model::{Model, check_layout, states};
+use crate::lanes::{Lane, Lanes};
+use crate::model::{LaneModel, Model, check_layout, states};
 use crate::params::Params;
 
 /// An N-axle half-car whose layout is known only at run time: the same equations as the
@@ -83,20 +88,133 @@ impl Model for RuntimeModel {
     }
 
     fn derivative(&self, x: &Vec<f64>, road: &Vec<f64>, dx: &mut Vec<f64>) {
-        let n = self.positions.len();
         let p = &self.params;
+        let c = Parts {
+            positions: &self.positions,
+            kb: &p.kb,
+            cb: &p.cb,
+            kw: &p.kw,
+            inv_mw: &self.inv_mw,
+            mb: p.mb,
+            iy: p.iy,
+        };
+        c.derivative(x, road, dx);
+    }
+}
+
+/// What the runtime equations read, borrowed: the model's own values (`f64`) or a batch's
+/// [`RuntimeCoefficients`] (lanes).
+struct Parts<'a, T> {
+    positions: &'a [f64],
+    kb: &'a [T],
+    cb: &'a [T],
+    kw: &'a [T],
+    inv_mw: &'a [T],
+    mb: T,
+    iy: T,
+}
+
+impl<T: Lane> Parts<'_, T>
+where
+    f64: Mul<T, Output = T>,
+{
+    /// The equations of motion over slices. For `f64` these are the operations, in the order,
+    /// that this model has always evaluated (divisions by `mb` and `iy`, not products with
+    /// reciprocals), so its numbers are those of earlier releases to the bit.
+    #[inline(always)]
+    fn derivative(&self, x: &[T], road: &[T], dx: &mut [T]) {
+        let n = self.positions.len();
         let (q, v) = x.split_at(n + 2);
         let (dq, dv) = dx.split_at_mut(n + 2);
         dq.copy_from_slice(v);
-        let (mut force, mut moment) = (0.0, 0.0);
+        let (mut force, mut moment) = (T::default(), T::default());
         for (i, &l) in self.positions.iter().enumerate() {
             // Suspension force on the hull, up positive: spring and damper on the deflection.
-            let f = p.kb[i] * (q[0] + l * q[1] - q[2 + i]) + p.cb[i] * (v[0] + l * v[1] - v[2 + i]);
-            force += f;
-            moment += l * f;
-            dv[2 + i] = (f - p.kw[i] * (q[2 + i] - road[i])) * self.inv_mw[i];
+            let f = self.kb[i] * (q[0] + l * q[1] - q[2 + i])
+                + self.cb[i] * (v[0] + l * v[1] - v[2 + i]);
+            force = force + f;
+            moment = moment + l * f;
+            dv[2 + i] = (f - self.kw[i] * (q[2 + i] - road[i])) * self.inv_mw[i];
         }
-        dv[0] = -force / p.mb;
-        dv[1] = -moment / p.iy;
+        dv[0] = -force / self.mb;
+        dv[1] = -moment / self.iy;
+    }
+}
+
+/// The coefficients of a batch of [`RuntimeModel`]s, lane `j` of each value from vehicle `j`, on
+/// the layout they share.
+#[derive(Clone, Debug)]
+pub struct RuntimeCoefficients<T> {
+    positions: Vec<f64>,
+    kb: Vec<T>,
+    cb: Vec<T>,
+    kw: Vec<T>,
+    inv_mw: Vec<T>,
+    mb: T,
+    iy: T,
+}
+
+impl<T: Lane> RuntimeCoefficients<T> {
+    #[inline(always)]
+    fn parts(&self) -> Parts<'_, T> {
+        Parts {
+            positions: &self.positions,
+            kb: &self.kb,
+            cb: &self.cb,
+            kw: &self.kw,
+            inv_mw: &self.inv_mw,
+            mb: self.mb,
+            iy: self.iy,
+        }
+    }
+}
+
+/// Batched lanes of a runtime layout: [`simulate_lanes`](crate::batch::simulate_lanes) takes
+/// `RuntimeModel`s as it takes generated ones (all lanes of one batch on one layout).
+///
+/// ```
+/// use halfcar_core::batch::{LanePeaks, Scenario, simulate_lanes};
+/// use halfcar_core::{RuntimeModel, SimOptions, road::Step};
+/// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
+/// let road = Step::new(0.1, 10.0).unwrap();
+/// let lanes = [8.0, 16.0].map(|speed| Scenario { model: &car, road: &road, speed });
+/// let mut peaks = LanePeaks::default();
+/// simulate_lanes(lanes, &SimOptions { t_end: 4.0, ..SimOptions::default() }, &mut peaks).unwrap();
+/// assert!(peaks.max_bounce.0.iter().all(|&b| b > 0.1));
+/// ```
+impl LaneModel for RuntimeModel {
+    type LaneState<T: Lane> = Vec<T>;
+    type LaneCoefficients<T: Lane> = RuntimeCoefficients<T>;
+
+    fn lane_zero<T: Lane>(&self) -> Vec<T> {
+        vec![T::default(); states(self.positions.len())]
+    }
+
+    fn lane_coefficients<const L: usize>(models: [&Self; L]) -> RuntimeCoefficients<Lanes<L>> {
+        let n = models[0].positions.len();
+        let per_axle = |get: fn(&RuntimeModel) -> &[f64]| -> Vec<Lanes<L>> {
+            (0..n).map(|i| Lanes(models.map(|m| get(m)[i]))).collect()
+        };
+        RuntimeCoefficients {
+            positions: models[0].positions.clone(),
+            kb: per_axle(|m| &m.params.kb),
+            cb: per_axle(|m| &m.params.cb),
+            kw: per_axle(|m| &m.params.kw),
+            inv_mw: per_axle(|m| &m.inv_mw),
+            mb: Lanes(models.map(|m| m.params.mb)),
+            iy: Lanes(models.map(|m| m.params.iy)),
+        }
+    }
+
+    #[inline(always)]
+    fn lane_derivative<T: Lane>(
+        c: &RuntimeCoefficients<T>,
+        x: &Vec<T>,
+        zr: &Vec<T>,
+        dx: &mut Vec<T>,
+    ) where
+        f64: Mul<T, Output = T>,
+    {
+        c.parts().derivative(x, zr, dx);
     }
 }

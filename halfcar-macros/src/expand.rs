@@ -265,7 +265,7 @@ fn definition(
             type LaneCoefficients<T: #private::Lane> = #private::Coefficients<T, #axles>;
 
             #[inline]
-            fn lane_zero<T: #private::Lane>() -> [T; #states] {
+            fn lane_zero<T: #private::Lane>(&self) -> [T; #states] {
                 [<T as ::core::default::Default>::default(); #states]
             }
 

@@ -46,7 +46,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
         breakpoints.sort_by(f64::total_cmp);
         breakpoints.dedup();
         let models = lanes.each_ref().map(|s| s.model);
-        let mut start = M::lane_zero::<Lanes<L>>();
+        let mut start = model.lane_zero::<Lanes<L>>();
         for (j, lane) in lanes.iter().enumerate() {
             let x =
                 crate::integrate::initial_state(lane.model, lane.road, lane.speed, opts.initial);
@@ -212,8 +212,9 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
 
     #[inline(always)]
     fn rk4<O: LaneObserver<L>>(&mut self, observers: &mut O) -> Result<(), Stop> {
-        let mut x = self.start;
-        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (x, x, x, x, x);
+        let mut x = self.start.clone();
+        let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+            (x.clone(), x.clone(), x.clone(), x.clone(), x.clone());
         for k in 0..self.steps {
             let (a, b) = (self.time(k), self.time(k + 1));
             let mut s = a;

@@ -29,20 +29,26 @@
 //!
 //! The module is split by concept: the number type [`Lanes`] and [`Lane`] (a leaf module of the
 //! crate, re-exported here), the model contract [`LaneModel`] (beside [`Model`](crate::Model)),
-//! the API ([`Scenario`], [`simulate_lanes`]), the observers ([`LaneSample`], [`LaneObserver`],
+//! the API ([`Scenario`], [`simulate_lanes`], and [`sweep`] over any number of scenarios), the
+//! observers ([`LaneSample`], [`LaneObserver`],
 //! [`LanePeaks`]) and the engine that steps them.
 
 mod engine;
 mod observer;
 mod peaks;
 mod scenario;
+mod sweep;
 
 pub use crate::fixed::Coefficients;
 pub use crate::lanes::{Lane, Lanes};
 pub use crate::model::LaneModel;
+pub use crate::runtime::RuntimeCoefficients;
 pub use observer::{LaneObserver, LaneSample};
 pub use peaks::LanePeaks;
 pub use scenario::{Scenario, simulate_lanes};
+#[cfg(feature = "rayon")]
+pub use sweep::par_sweep;
+pub use sweep::{Peaks, SWEEP_LANES, sweep};
 
 #[cfg(test)]
 mod tests;

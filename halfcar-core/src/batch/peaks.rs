@@ -1,6 +1,7 @@
 //! [`LanePeaks`]: peak bounce and |pitch| of every lane, kept in lanes.
 
 use super::observer::{LaneObserver, LaneSample};
+use super::sweep::Peaks;
 use crate::lanes::Lanes;
 use crate::response::hermite::{hermite_turning_point, opposite};
 
@@ -43,6 +44,19 @@ impl<const L: usize> Default for LanePeaks<L> {
 }
 
 impl<const L: usize> LanePeaks<L> {
+    /// The peaks of lane `j`.
+    ///
+    /// # Panics
+    /// If `j >= L`.
+    #[track_caller]
+    pub fn lane(&self, j: usize) -> Peaks {
+        Peaks {
+            max_bounce: self.max_bounce.0[j],
+            max_abs_pitch: self.max_abs_pitch.0[j],
+            t_max_abs_pitch: self.t_max_abs_pitch.0[j],
+        }
+    }
+
     /// Takes the turning points of the cubic Hermite between the previous sample and `now`
     /// (bounce, pitch and their rates) where a rate changed sign and the point beats the peak.
     #[cold]

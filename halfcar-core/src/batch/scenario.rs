@@ -36,7 +36,9 @@ impl<M, R: ?Sized> Copy for Scenario<'_, M, R> {}
 /// SIMD lanes too). Allocates only before the time loop.
 ///
 /// Errors as [`simulate`](crate::simulate) would for the first lane that fails validation, or
-/// the first non-finite state.
+/// the first non-finite state; [`SimError::Unsupported`] for a method other than RK4, or for
+/// lanes whose axle layouts differ (possible with [`RuntimeModel`](crate::RuntimeModel)s: one
+/// batch runs one layout).
 pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const L: usize>(
     lanes: [Scenario<'_, M, R>; L],
     opts: &SimOptions,
@@ -46,6 +48,21 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
         return Err(SimError::Unsupported {
             what: format!("method {} in batched lanes", opts.method.name()),
             why: "lanes step by rk4 only: run other methods one at a time with simulate",
+        });
+    }
+    let layout = lanes.first().map(|s| s.model.positions());
+    if let Some(j) = lanes
+        .iter()
+        .position(|s| Some(s.model.positions()) != layout)
+    {
+        return Err(SimError::Unsupported {
+            what: format!(
+                "lane {} with axles {:?} in a batch whose lane 1 has axles {:?}",
+                j + 1,
+                lanes[j].model.positions(),
+                layout.unwrap_or_default()
+            ),
+            why: "the lanes of a batch share one axle layout: run other layouts in batches of their own",
         });
     }
     for lane in &lanes {

@@ -5,7 +5,7 @@ use crate::error::SimError;
 use crate::integrate::{Method, SimOptions};
 use crate::road::Road;
 use crate::road::{HalfSineBump, Step};
-use crate::{Model, Paper4x4, Paper8x8, Response, record, simulate};
+use crate::{Model, Paper4x4, Paper8x8, Response, RuntimeModel, record, simulate};
 
 fn opts() -> SimOptions {
     SimOptions {
@@ -150,4 +150,247 @@ fn only_rk4_is_batched() {
             )
         );
     }
+}
+
+/// `simulate`'s peaks of one scenario, through `Metrics`.
+fn metrics_peaks<M: Model, R: Road + ?Sized>(s: &Scenario<'_, M, R>, opts: &SimOptions) -> Peaks {
+    let mut m = crate::Metrics::default();
+    let own = SimOptions {
+        speed: s.speed,
+        ..opts.clone()
+    };
+    simulate(s.model, s.road, &own, &mut m).unwrap();
+    let (bounce, pitch) = (m.get("bounce").unwrap(), m.get("pitch").unwrap());
+    Peaks {
+        max_bounce: bounce.max,
+        max_abs_pitch: pitch.max_abs(),
+        t_max_abs_pitch: pitch.t_max_abs(),
+    }
+}
+
+/// Seven 8x8s of seven damping sets, one road, one speed.
+fn damping_set(k: usize) -> [f64; 4] {
+    [
+        6_000.0 * (k + 1) as f64,
+        20_000.0,
+        30_000.0 - 2_000.0 * k as f64,
+        5_000.0,
+    ]
+}
+
+#[test]
+fn a_sweep_of_seven_is_seven_simulate_runs_where_the_breakpoints_coincide() {
+    let road = Step::new(0.1, 10.0).unwrap();
+    let cars: Vec<Paper8x8> = (0..7)
+        .map(|k| {
+            let mut car = Paper8x8::paper();
+            car.set_damping(&damping_set(k)).unwrap();
+            car
+        })
+        .collect();
+    let runs: Vec<_> = cars
+        .iter()
+        .map(|model| Scenario {
+            model,
+            road: &road,
+            speed: 10.0,
+        })
+        .collect();
+    let got = sweep(&runs, &opts()).unwrap();
+    assert_eq!(got.len(), 7);
+    for (s, p) in runs.iter().zip(&got) {
+        let want = metrics_peaks(s, &opts());
+        assert!(
+            (p.max_bounce - want.max_bounce).abs() <= 1e-12,
+            "{p:?} {want:?}"
+        );
+        assert!(
+            (p.max_abs_pitch - want.max_abs_pitch).abs() <= 1e-12,
+            "{p:?} {want:?}"
+        );
+        assert!(
+            (p.t_max_abs_pitch - want.t_max_abs_pitch).abs() <= 1e-12,
+            "{p:?} {want:?}"
+        );
+    }
+    // The damping matters: the seven runs are not one run seven times.
+    assert!(got.windows(2).all(|w| w[0] != w[1]));
+}
+
+#[test]
+fn a_speed_sweep_of_seven_matches_simulate_to_the_error_of_the_method() {
+    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let car = Paper4x4::paper();
+    let runs: Vec<_> = [5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0]
+        .map(|speed| Scenario {
+            model: &car,
+            road: &road,
+            speed,
+        })
+        .to_vec();
+    let got = sweep(&runs, &opts()).unwrap();
+    for (k, (s, p)) in runs.iter().zip(&got).enumerate() {
+        let want = metrics_peaks(s, &opts());
+        let d = (p.max_bounce - want.max_bounce)
+            .abs()
+            .max((p.max_abs_pitch - want.max_abs_pitch).abs());
+        if k < 4 {
+            assert!(d < 1e-9, "lane {k}: {d}"); // split at the other lanes' breakpoints
+        } else {
+            assert_eq!(*p, want, "the remainder runs alone"); // lanes of one are simulate's
+        }
+    }
+}
+
+#[test]
+fn runtime_models_in_lanes_are_the_generated_model_in_lanes() {
+    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let mut generated: [Paper8x8; 4] = Default::default();
+    let mut runtime: [RuntimeModel; 4] =
+        core::array::from_fn(|_| RuntimeModel::paper(&Paper8x8::POSITIONS).unwrap());
+    for k in 0..4 {
+        generated[k].set_damping(&damping_set(k)).unwrap();
+        runtime[k].set_damping(&damping_set(k)).unwrap();
+    }
+    let speeds = [7.0, 11.0, 19.0, 23.0];
+    let mut a: [Response; 4] = Default::default();
+    let mut b: [Response; 4] = Default::default();
+    let lanes = |k: usize| (k, speeds[k]);
+    simulate_lanes(
+        core::array::from_fn(|k| {
+            let (k, speed) = lanes(k);
+            Scenario {
+                model: &generated[k],
+                road: &road,
+                speed,
+            }
+        }),
+        &opts(),
+        &mut a,
+    )
+    .unwrap();
+    simulate_lanes(
+        core::array::from_fn(|k| {
+            let (k, speed) = lanes(k);
+            Scenario {
+                model: &runtime[k],
+                road: &road,
+                speed,
+            }
+        }),
+        &opts(),
+        &mut b,
+    )
+    .unwrap();
+    // Each channel to its own scale over the run (a tyre force is a stiffness times a small
+    // difference, so its rounding is not relative to its value), as the generated and the
+    // runtime model are compared one at a time (tests/it/properties.rs).
+    let mut worst = 0.0f64;
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.len(), y.len());
+        let mut scale = vec![0.0f64; x.names().len()];
+        for r in x.rows() {
+            for (m, v) in scale.iter_mut().zip(r) {
+                *m = m.max(v.abs());
+            }
+        }
+        for (r, s) in x.rows().zip(y.rows()) {
+            for ((u, v), m) in r.iter().zip(s).zip(&scale) {
+                worst = worst.max((u - v).abs() / m.max(1e-300));
+            }
+        }
+    }
+    // The two evaluate one set of equations; the generated one multiplies by 1/mb where the
+    // runtime one divides by mb, so they agree to rounding, not to the bit.
+    assert!(worst < 1e-12, "{worst}");
+}
+
+#[test]
+fn runtime_lanes_sharing_their_breakpoints_give_simulates_numbers_exactly() {
+    let road = Step::new(0.1, 10.0).unwrap();
+    let cars: [RuntimeModel; 4] = core::array::from_fn(|k| {
+        let mut car = RuntimeModel::paper(&[2.38, 0.4, -2.38]).unwrap();
+        car.set_damping(&damping_set(k)[..3]).unwrap();
+        car
+    });
+    let lanes: [Scenario<'_, RuntimeModel, Step>; 4] = core::array::from_fn(|k| Scenario {
+        model: &cars[k],
+        road: &road,
+        speed: 10.0,
+    });
+    assert_eq!(worst(lanes), 0.0);
+}
+
+#[test]
+fn lanes_of_two_layouts_are_refused_and_a_sweep_runs_them_alone() {
+    let road = Step::new(0.1, 10.0).unwrap();
+    let (four, six) = (
+        RuntimeModel::paper(&[2.38, -2.38]).unwrap(),
+        RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap(),
+    );
+    let at = |model| Scenario {
+        model,
+        road: &road,
+        speed: 10.0,
+    };
+    let mut out: [Response; 2] = Default::default();
+    let e = simulate_lanes([at(&four), at(&six)], &opts(), &mut out).unwrap_err();
+    assert!(matches!(e, SimError::Unsupported { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "lane 2 with axles [2.38, 0.0, -2.38] in a batch whose lane 1 has axles [2.38, -2.38]: \
+         the lanes of a batch share one axle layout: run other layouts in batches of their own"
+    );
+    let runs = [at(&four), at(&six), at(&four), at(&six), at(&four)];
+    let got = sweep(&runs, &opts()).unwrap();
+    for (s, p) in runs.iter().zip(&got) {
+        assert_eq!(*p, metrics_peaks(s, &opts()));
+    }
+}
+
+#[test]
+fn a_sweep_refuses_what_lanes_do_not_run_and_takes_no_scenarios() {
+    let road = Step::new(0.1, 10.0).unwrap();
+    let car = Paper4x4::paper();
+    let runs = [Scenario {
+        model: &car,
+        road: &road,
+        speed: 10.0,
+    }];
+    let dopri5 = SimOptions {
+        method: Method::Dopri5,
+        ..opts()
+    };
+    assert!(matches!(
+        sweep(&runs, &dopri5),
+        Err(SimError::Unsupported { .. })
+    ));
+    let bad_speed = [Scenario {
+        speed: -1.0,
+        ..runs[0]
+    }];
+    assert!(matches!(
+        sweep(&bad_speed, &opts()),
+        Err(SimError::InvalidOption { field: "speed", .. })
+    ));
+    let none: [Scenario<'_, Paper4x4, Step>; 0] = [];
+    assert_eq!(sweep(&none, &opts()).unwrap(), []);
+}
+
+#[test]
+#[cfg(feature = "rayon")]
+fn the_parallel_sweep_gives_the_serial_numbers() {
+    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let car = Paper8x8::paper();
+    let runs: Vec<_> = (1..=11)
+        .map(|k| Scenario {
+            model: &car,
+            road: &road,
+            speed: 2.0 * k as f64,
+        })
+        .collect();
+    assert_eq!(
+        par_sweep(&runs, &opts()).unwrap(),
+        sweep(&runs, &opts()).unwrap()
+    );
 }
