@@ -14,7 +14,7 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, par_sweep, simulate_lanes, sweep};
 use halfcar_core::road::Step;
-use halfcar_core::{Model, RuntimeModel, SimOptions, simulate};
+use halfcar_core::{LinearModel, Metrics, Model, RuntimeModel, SimOptions, simulate};
 use rayon::prelude::*;
 
 /// The sweep: speeds 10 .. 80 km/h, damping 14 .. 42 kN·s/m on every axle.
@@ -62,7 +62,7 @@ fn as_scenarios<M>(runs: &[(M, Step, f64)]) -> Vec<Scenario<'_, M, Step>> {
         .collect()
 }
 
-fn one_at_a_time<M: Model>(runs: &[(M, Step, f64)]) -> Vec<common::Peaks> {
+fn one_at_a_time<M: LinearModel>(runs: &[(M, Step, f64)]) -> Vec<common::Peaks> {
     runs.iter()
         .map(|(car, road, speed)| {
             let mut peaks = common::Peaks::default();
@@ -174,12 +174,19 @@ fn bench(c: &mut Criterion) {
     for (a, b) in swept.iter().zip(&batched::<4>(&runs)) {
         assert!(a.max_bounce == b.bounce && a.max_abs_pitch == b.pitch);
     }
-    // The lanes give the numbers of one-at-a-time runs (to the method's local error where the
-    // lanes' breakpoints differ).
-    let (one, four) = (one_at_a_time(&runs), batched::<4>(&runs));
-    for (a, b) in one.iter().zip(&four) {
-        // Peaks is max |bounce|, LanePeaks the signed max: the same after a 0.1 m step up.
-        assert!((a.bounce - b.bounce).abs() < 1e-9 && (a.pitch - b.pitch).abs() < 1e-9);
+    // The lanes give the peaks of one-at-a-time runs as `Metrics` refines them between samples
+    // (`common::Peaks` keeps the samples' only, up to max|y''| dt^2 / 8 ~ 1e-8 lower); each
+    // batch of four shares one speed, so its lanes share their breakpoints.
+    for (p, (car, road, speed)) in swept.iter().zip(&runs) {
+        let mut m = Metrics::default();
+        let opts = SimOptions {
+            speed: *speed,
+            ..opts()
+        };
+        simulate(car, road, &opts, &mut m).unwrap();
+        let (bounce, pitch) = (m.get("bounce").unwrap(), m.get("pitch").unwrap());
+        assert!((p.max_bounce - bounce.max).abs() < 1e-12);
+        assert!((p.max_abs_pitch - pitch.max_abs()).abs() < 1e-12);
     }
 }
 

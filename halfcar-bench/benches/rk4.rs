@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use halfcar_core::road::Road;
-use halfcar_core::{Model, RuntimeModel, SimOptions, simulate};
+use halfcar_core::{LinearModel, Model, RuntimeModel, SimOptions, simulate};
 use nalgebra::{SMatrix, SVector};
 
 const DT: f64 = 1e-4;
@@ -24,7 +24,7 @@ struct StateSpace<const S: usize, const N: usize> {
 }
 
 impl<const S: usize, const N: usize> StateSpace<S, N> {
-    fn of<M: Model>(model: &M) -> Box<Self> {
+    fn of<M: LinearModel>(model: &M) -> Box<Self> {
         let (a, b) = model.matrices().state_space();
         Box::new(StateSpace {
             a: SMatrix::from_column_slice(a.as_slice()),

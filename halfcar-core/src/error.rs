@@ -182,17 +182,6 @@ pub enum SimError {
         /// Why not, and what to use instead.
         why: &'static str,
     },
-    /// The exact method was asked of a model whose state is not the `[q, q']` of its matrices
-    /// (an augmented system such as [`crate::sensitivity::Sensitivity`]).
-    #[error(
-        "method exact needs a model whose state is that of its state-space matrices ({matrix} components); this one has {state}: use rk4 or dopri5"
-    )]
-    ExactNeedsStateSpace {
-        /// Rows of the state matrix.
-        matrix: usize,
-        /// Components of the model's state.
-        state: usize,
-    },
     /// The adaptive integrator could not meet its tolerance.
     #[error("dopri5 step size fell to {} s at t = {} s: the tolerance cannot be met", Num::sig(*h, 4), Num(*t))]
     StepSizeUnderflow {

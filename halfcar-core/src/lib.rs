@@ -50,7 +50,7 @@ pub use error::{LayoutError, ParamError, SimError};
 pub use fixed::FixedParams;
 pub use integrate::{Method, SimOptions, record, simulate};
 pub use matrices::SystemMatrices;
-pub use model::{MAX_AXLES, Model, check_layout, dofs, state_names, states};
+pub use model::{LinearModel, MAX_AXLES, Model, check_layout, dofs, state_names, states};
 pub use params::{AxleParams, Params};
 pub use presets::{Paper4x4, Paper6x6, Paper8x8, Vehicle};
 pub use response::{Channel, ChannelMetrics, Metrics, Observer, Response, Sample, channels};
@@ -124,7 +124,7 @@ pub mod __private {
     pub use crate::fixed::FixedParams;
     pub use crate::lanes::{Lane, Lanes};
     pub use crate::model::LaneModel;
-    pub use crate::{LayoutError, Model, Params, SystemMatrices};
+    pub use crate::{LayoutError, LinearModel, Model, Params, SystemMatrices};
     pub use ::core;
     pub use halfcar_macros::halfcar_impl;
     pub use nalgebra::SMatrix;

@@ -110,8 +110,28 @@ pub trait Model: Clone + Debug + Send + Sync {
     /// The equations of motion: writes `ẋ` for state `x` and road heights `road` (m, one per
     /// wheel, under that wheel now).
     fn derivative(&self, x: &Self::State, road: &Self::Wheels<f64>, dx: &mut Self::State);
+}
 
-    /// Mass, damping, stiffness and road-input matrices of `M q̈ + C q̇ + K q = B z_r`.
+/// A model whose state is the `[q, q̇]` of its matrices: `derivative` evaluates
+/// `ẋ = A x + B z_r` with `A`, `B` the [`SystemMatrices::state_space`] of
+/// [`LinearModel::matrices`]. What the exact (matrix-exponential) method and the modal analyses
+/// need. The generated models and [`RuntimeModel`](crate::RuntimeModel) are linear models; a
+/// model with more state than its matrices describe (the sensitivity system of
+/// [`Sensitivity`](crate::sensitivity::Sensitivity)) is not, so [`simulate`](crate::simulate),
+/// which offers the exact method, does not take it (it runs through
+/// [`simulate_explicit`](crate::integrate::simulate_explicit)).
+///
+/// ```
+/// use halfcar_core::{LinearModel, Paper4x4};
+/// let m = Paper4x4::paper().matrices();
+/// assert_eq!(m.mass[(0, 0)], 11_000.0); // the hull's mass, kg
+/// let (a, b) = m.state_space();
+/// assert_eq!((a.nrows(), b.ncols()), (8, 2)); // [q, q̇] of 4 DOFs, 2 wheels
+/// ```
+pub trait LinearModel: Model {
+    /// Mass, damping, stiffness and road-input matrices of `M q̈ + C q̇ + K q = B z_r`, over the
+    /// model's `q`. Implementations keep the provided one (assembled from
+    /// [`Model::positions`] and [`Model::params`], as the options' checks assemble them).
     fn matrices(&self) -> SystemMatrices {
         SystemMatrices::assemble(self.positions(), &self.params())
     }

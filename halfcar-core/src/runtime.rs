@@ -6,7 +6,7 @@ use core::ops::Mul;
 
 use crate::error::LayoutError;
 use crate::lanes::{Lane, Lanes};
-use crate::model::{LaneModel, Model, check_layout, states};
+use crate::model::{LaneModel, LinearModel, Model, check_layout, states};
 use crate::params::Params;
 
 /// An N-axle half-car whose layout is known only at run time: the same equations as the
@@ -101,6 +101,8 @@ impl Model for RuntimeModel {
         c.derivative(x, road, dx);
     }
 }
+
+impl LinearModel for RuntimeModel {}
 
 /// What the runtime equations read, borrowed: the model's own values (`f64`) or a batch's
 /// [`RuntimeCoefficients`] (lanes).

@@ -13,7 +13,7 @@
 //! `+δ_i / mw_i`. A parameter may tie several axles (a group): its sensitivity is the sum over them.
 //!
 //! [`Sensitivity`] integrates the augmented state `[x, s_1 .. s_m]` with the very integrators of
-//! [`simulate`](crate::simulate), reusing the base model's `derivative` (with zero road) for each
+//! [`simulate_explicit`](crate::integrate::simulate_explicit), reusing the base model's `derivative` (with zero road) for each
 //! `A s_j`. Since the state comes first, every [`Observer`](crate::Observer) written for the base
 //! model (peaks, records) reads the same values from the wrapper; [`Sensitivity::derivative_sample`]
 //! gives the sensitivities of every output channel through the same [`Sample`] methods.
@@ -25,7 +25,6 @@
 use core::fmt::Debug;
 
 use crate::error::{LayoutError, ParamError};
-use crate::matrices::SystemMatrices;
 use crate::model::{Model, states};
 use crate::params::Params;
 use crate::response::Sample;
@@ -92,20 +91,27 @@ pub enum GroupError {
 /// What the [`Model`] methods mean here:
 /// - `positions`, `params`, `set_params`, `tyre_stiffness`, `zero_wheels`: those of the base.
 /// - `derivative`: of the augmented state, road acting on `x` only.
-/// - `matrices`: those of the *base* model. The augmented state matrix is block lower-triangular
-///   with the base `A` in every diagonal block, so it has the same eigenvalues and
-///   [`SystemMatrices::rk4_stability_limit`] of the base is the limit of the wrapper too (an
-///   eigen-solve of the augmented matrix, with its repeated eigenvalues, would only blur it).
 ///
-/// Integrate it with [`Method::Rk4`](crate::Method::Rk4) or [`Method::Dopri5`](crate::Method::Dopri5).
-/// [`Method::Exact`](crate::Method::Exact) cannot serve it: the exact integrator builds its transition
-/// matrix from `matrices()` in the `[q, q̇]` layout, which no ordering of `[x, s_1 ..]` that keeps
-/// `x` first can match; [`simulate`](crate::simulate) refuses it with
-/// [`SimError::ExactNeedsStateSpace`](crate::SimError::ExactNeedsStateSpace).
+/// It is not a [`LinearModel`](crate::LinearModel): its state is longer than the `[q, q̇]` of any
+/// [`SystemMatrices`](crate::SystemMatrices), and no ordering of `[x, s_1 ..]` that keeps `x` first matches that layout,
+/// so the exact method cannot serve it and [`simulate`](crate::simulate) does not take it.
+/// Integrate it with [`simulate_explicit`](crate::integrate::simulate_explicit) by
+/// [`Method::Rk4`](crate::Method::Rk4) or [`Method::Dopri5`](crate::Method::Dopri5). The options'
+/// checks read the base's positions and parameters: the augmented state matrix is block
+/// lower-triangular with the base `A` in every diagonal block, so it has the base's eigenvalues,
+/// and the base's [`SystemMatrices::rk4_stability_limit`](crate::SystemMatrices::rk4_stability_limit) is the wrapper's too (an eigen-solve of
+/// the augmented matrix, with its repeated eigenvalues, would only blur it).
+///
+/// ```compile_fail,E0277
+/// # use halfcar_core::{sensitivity::Sensitivity, simulate, Metrics, RuntimeModel, SimOptions, road::Step};
+/// let sens = Sensitivity::per_axle(RuntimeModel::paper(&[2.38, -2.38]).unwrap());
+/// // error[E0277]: the trait bound `Sensitivity<RuntimeModel>: LinearModel` is not satisfied
+/// simulate(&sens, &Step::new(0.1, 10.0).unwrap(), &SimOptions::default(), &mut Metrics::default());
+/// ```
 ///
 /// ```
 /// use halfcar_core::sensitivity::Sensitivity;
-/// use halfcar_core::{simulate, kmh, Observer, RuntimeModel, Sample, SimOptions, road::Step};
+/// use halfcar_core::{integrate::simulate_explicit, kmh, Observer, RuntimeModel, Sample, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let sens = Sensitivity::per_axle(car); // one parameter per axle
 /// let v = kmh(40.0);
@@ -118,7 +124,7 @@ pub enum GroupError {
 /// }
 /// let mut last = Last(0.0, 0.0);
 /// let opts = SimOptions { speed: v, t_end: 2.0, ..Default::default() };
-/// simulate(&sens, &Step::new(0.1, v * 1.0).unwrap(), &opts, &mut last).unwrap();
+/// simulate_explicit(&sens, &Step::new(0.1, v * 1.0).unwrap(), &opts, &mut last).unwrap();
 /// assert!(last.0 > 0.05 && last.1.abs() < 1e-4);
 /// ```
 #[derive(Clone, Debug)]
@@ -252,7 +258,7 @@ impl<M: Model> Sensitivity<M> {
     ///
     /// ```
     /// use halfcar_core::sensitivity::Sensitivity;
-    /// use halfcar_core::{simulate, Observer, RuntimeModel, Sample, SimOptions, road::Step};
+    /// use halfcar_core::{integrate::simulate_explicit, Observer, RuntimeModel, Sample, SimOptions, road::Step};
     /// let sens = Sensitivity::per_axle(RuntimeModel::paper(&[2.38, -2.38]).unwrap());
     /// struct Peak<'m>(&'m Sensitivity<RuntimeModel>, f64, [f64; 2]);
     /// impl Observer for Peak<'_> {
@@ -265,7 +271,7 @@ impl<M: Model> Sensitivity<M> {
     /// }
     /// let mut p = Peak(&sens, 0.0, [0.0; 2]);
     /// let opts = SimOptions { speed: 10.0, t_end: 4.0, ..Default::default() };
-    /// simulate(&sens, &Step::new(0.1, 10.0).unwrap(), &opts, &mut p).unwrap();
+    /// simulate_explicit(&sens, &Step::new(0.1, 10.0).unwrap(), &opts, &mut p).unwrap();
     /// assert!(p.2[1] < 0.0); // more rear damping, lower overshoot at the peak
     /// ```
     #[track_caller]
@@ -348,17 +354,14 @@ impl<M: Model> Model for Sensitivity<M> {
             }
         }
     }
-
-    fn matrices(&self) -> SystemMatrices {
-        self.base.matrices()
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::integrate::simulate_explicit;
     use crate::road::Step;
-    use crate::{Method, Observer, RuntimeModel, SimOptions, kmh, simulate};
+    use crate::{LinearModel, Method, Observer, RuntimeModel, SimError, SimOptions, kmh};
 
     /// Keeps every sample's state and rate.
     struct Keep(Vec<Vec<f64>>, Vec<Vec<f64>>);
@@ -372,7 +375,7 @@ mod tests {
     fn run<M: Model>(m: &M, opts: &SimOptions) -> Keep {
         let mut k = Keep(Vec::new(), Vec::new());
         let road = Step::new(0.1, opts.speed).unwrap();
-        simulate(m, &road, opts, &mut k).unwrap();
+        simulate_explicit(m, &road, opts, &mut k).unwrap();
         k
     }
 
@@ -386,13 +389,14 @@ mod tests {
             ..Default::default()
         };
         let road = crate::road::Step::new(0.1, 1.0).unwrap();
-        let e = simulate(&sens, &road, &opts, &mut crate::Metrics::default()).unwrap_err();
-        assert_eq!(
-            e,
-            crate::SimError::ExactNeedsStateSpace {
-                matrix: 8,
-                state: 16
-            }
+        // `simulate` does not take it (a compile error: see the type's docs); the explicit
+        // methods' entry point says why not.
+        let e = simulate_explicit(&sens, &road, &opts, &mut crate::Metrics::default()).unwrap_err();
+        assert!(matches!(e, SimError::Unsupported { .. }), "{e:?}");
+        assert!(
+            e.to_string()
+                .starts_with("method exact in simulate_explicit: "),
+            "{e}"
         );
     }
 
@@ -498,9 +502,23 @@ mod tests {
                 .fold(f64::INFINITY, f64::min);
             assert!(nearest < 1e-5 * l.norm().max(1.0), "{l}");
         }
+        // And the options' check holds the wrapper to the base's RK4 limit.
+        let limit = car.matrices().rk4_stability_limit();
+        let above = SimOptions {
+            dt: 1.01 * limit,
+            ..Default::default()
+        };
         assert_eq!(
-            s.matrices().rk4_stability_limit(),
-            car.matrices().rk4_stability_limit()
+            above.validate(&s),
+            Err(SimError::StepAboveStabilityLimit {
+                dt: 1.01 * limit,
+                limit
+            })
         );
+        let below = SimOptions {
+            dt: 0.99 * limit,
+            ..above
+        };
+        assert_eq!(below.validate(&s), Ok(()));
     }
 }

@@ -177,22 +177,22 @@ fn definition(
 
             /// Mass matrix over `[Zb, θ, Zw_1..Zw_N]` (kg, kg·m²).
             pub fn mass_matrix(&self) -> #square {
-                <#square>::from_column_slice(<Self as #private::Model>::matrices(self).mass.as_slice())
+                <#square>::from_column_slice(<Self as #private::LinearModel>::matrices(self).mass.as_slice())
             }
 
             /// Damping matrix over `[Zb, θ, Zw_1..Zw_N]` (N·s/m and its rotational forms).
             pub fn damping_matrix(&self) -> #square {
-                <#square>::from_column_slice(<Self as #private::Model>::matrices(self).damping.as_slice())
+                <#square>::from_column_slice(<Self as #private::LinearModel>::matrices(self).damping.as_slice())
             }
 
             /// Stiffness matrix over `[Zb, θ, Zw_1..Zw_N]` (N/m and its rotational forms).
             pub fn stiffness_matrix(&self) -> #square {
-                <#square>::from_column_slice(<Self as #private::Model>::matrices(self).stiffness.as_slice())
+                <#square>::from_column_slice(<Self as #private::LinearModel>::matrices(self).stiffness.as_slice())
             }
 
             /// Road-input matrix (N/m): generalised forces from the road heights under the wheels.
             pub fn road_matrix(&self) -> #road {
-                <#road>::from_column_slice(<Self as #private::Model>::matrices(self).road.as_slice())
+                <#road>::from_column_slice(<Self as #private::LinearModel>::matrices(self).road.as_slice())
             }
 
             /// The equations of motion that `derivative` evaluates, as text (axles 1-based).
@@ -257,6 +257,9 @@ fn definition(
                 <Self as #private::LaneModel>::lane_derivative::<#f64_>(self.params.coefficients(), #x, #zr, #dx)
             }
         }
+
+        #[automatically_derived]
+        impl #private::LinearModel for #ident {}
 
         #[automatically_derived]
         #[allow(clippy::approx_constant)]

@@ -8,10 +8,10 @@
 //! Prints the markdown report (equations, undamped and damped tables, notes, residuals), then
 //! the frequency response at 40 km/h at the undamped bounce and pitch frequencies.
 
-use halfcar_core::{Model, Paper4x4, Paper6x6, Paper8x8, kmh};
+use halfcar_core::{LinearModel, Paper4x4, Paper6x6, Paper8x8, kmh};
 use halfcar_modal::{FrfOptions, ModalAnalysis, ModalReport, ModeKind, frequency_response_at};
 
-fn report<M: Model>(
+fn report<M: LinearModel>(
     name: &str,
     car: &M,
     equations: &str,

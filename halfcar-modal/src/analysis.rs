@@ -1,7 +1,7 @@
 //! A complete modal analysis of one model: undamped and damped modes, residual warnings, and the
 //! notes a vehicle engineer reads off them.
 
-use halfcar_core::{Model, Params};
+use halfcar_core::{LinearModel, Params};
 use serde::Serialize;
 
 use crate::cluster::{CLUSTER_TOLERANCE, Mirror};
@@ -42,7 +42,7 @@ pub struct ModalAnalysis {
 
 impl ModalAnalysis {
     /// Runs both eigenproblems on `model`.
-    pub fn of(model: &impl Model) -> Result<Self, ModalError> {
+    pub fn of(model: &impl LinearModel) -> Result<Self, ModalError> {
         let matrices = model.matrices();
         Ok(ModalAnalysis {
             positions: model.positions().to_vec(),

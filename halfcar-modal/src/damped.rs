@@ -4,7 +4,7 @@
 use core::f64::consts::PI;
 
 use faer::Mat;
-use halfcar_core::{Model, SystemMatrices};
+use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
@@ -100,7 +100,7 @@ pub struct DampedModes {
 /// let bounce = d.pairs.iter().find(|m| m.kind.to_string() == "bounce").unwrap();
 /// assert!(bounce.damping_ratio > 0.2 && bounce.damped_frequency_hz < bounce.natural_frequency_hz);
 /// ```
-pub fn damped_modes(model: &impl Model) -> Result<DampedModes, ModalError> {
+pub fn damped_modes(model: &impl LinearModel) -> Result<DampedModes, ModalError> {
     damped_modes_of(&model.matrices())
 }
 

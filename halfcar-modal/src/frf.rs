@@ -8,7 +8,7 @@
 
 use core::f64::consts::PI;
 
-use halfcar_core::{Model, SystemMatrices};
+use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::Complex;
 use serde::Serialize;
 
@@ -220,7 +220,10 @@ pub fn phase_deg(z: Complex<f64>) -> f64 {
 }
 
 /// The frequency response of `model` on the grid and at the speed of `options`.
-pub fn frequency_response(model: &impl Model, options: &FrfOptions) -> Result<Frf, ModalError> {
+pub fn frequency_response(
+    model: &impl LinearModel,
+    options: &FrfOptions,
+) -> Result<Frf, ModalError> {
     let grid = options.grid()?;
     frequency_response_at(&model.matrices(), model.positions(), options.speed, &grid)
 }
@@ -494,7 +497,7 @@ mod lu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use halfcar_core::RuntimeModel;
+    use halfcar_core::{Model, RuntimeModel};
 
     #[test]
     fn the_static_response_lifts_everything_by_the_road() {

@@ -4,7 +4,7 @@
 use core::f64::consts::PI;
 
 use faer::{Mat, Side};
-use halfcar_core::{Model, SystemMatrices};
+use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
@@ -95,7 +95,7 @@ pub(crate) const ROUNDING_ZERO: f64 = 1e-13;
 /// assert!((modes[1].frequency_hz - 1.26).abs() < 0.01);
 /// assert!(modes.iter().all(|m| m.residual < 1e-12));
 /// ```
-pub fn undamped_modes(model: &impl Model) -> Result<Vec<UndampedMode>, ModalError> {
+pub fn undamped_modes(model: &impl LinearModel) -> Result<Vec<UndampedMode>, ModalError> {
     undamped_modes_of(&model.matrices())
 }
 

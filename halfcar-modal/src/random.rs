@@ -11,7 +11,7 @@
 
 use core::f64::consts::PI;
 
-use halfcar_core::Model;
+use halfcar_core::LinearModel;
 use halfcar_core::ride::{
     GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_of_psd, static_loads, trapezoid,
 };
@@ -137,7 +137,7 @@ pub const MIN_POINTS_PER_PEAK: f64 = 4.0;
 /// Checks the modes of `model` against a log-spaced grid of `points` over `lo..hi` Hz: an
 /// undamped one in the band is an error, one too sharp for the grid a warning.
 fn resonances(
-    model: &impl Model,
+    model: &impl LinearModel,
     lo: f64,
     hi: f64,
     points: usize,
@@ -363,7 +363,7 @@ impl Channel {
 
 /// The random response of `model` on a road of PSD `road` at `options.speed`.
 pub fn random_response(
-    model: &impl Model,
+    model: &impl LinearModel,
     road: &RoadPsd,
     options: &RandomOptions,
 ) -> Result<RandomResponse, ModalError> {

@@ -1,7 +1,7 @@
 //! A user's crate with one `halfcar!` layout (or ten, `--features ten`), each simulated with a
 //! method chosen at run time: what `measure.sh` times.
 
-use halfcar_core::{Method, Model, Response, SimOptions, road::Step, simulate};
+use halfcar_core::{LinearModel, Method, Response, SimOptions, road::Step, simulate};
 
 halfcar_core::halfcar! { pub struct L0 { axles: [-0.30, -1.28] } }
 #[cfg(feature = "ten")]
@@ -23,7 +23,7 @@ halfcar_core::halfcar! { pub struct L8 { axles: [1.52, -1.21] } }
 #[cfg(feature = "ten")]
 halfcar_core::halfcar! { pub struct L9 { axles: [0.82, -1.56, -2.12] } }
 
-fn run<M: Model>(m: &M, method: Method) -> f64 {
+fn run<M: LinearModel>(m: &M, method: Method) -> f64 {
     let opts = SimOptions {
         speed: 10.0,
         t_end: 2.0,

@@ -3,7 +3,7 @@
 use std::io::{self, Write};
 use std::path::PathBuf;
 
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{LinearModel, kmh, with_vehicle};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
 use super::{plot_format, speed_kmh};
@@ -148,7 +148,7 @@ pub fn run(args: Args) -> CliResult {
 
 type Computed = (Frf, Vec<UndampedMode>, Vec<f64>);
 
-fn compute<M: Model>(model: &M, options: &FrfOptions) -> CliResult<Computed> {
+fn compute<M: LinearModel>(model: &M, options: &FrfOptions) -> CliResult<Computed> {
     let frf = frequency_response(model, options)?;
     let modes = undamped_modes(model)?;
     Ok((frf, modes, model.positions().to_vec()))

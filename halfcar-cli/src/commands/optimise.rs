@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use halfcar_core::road::RoadSpec;
-use halfcar_core::{Model, Response, kmh, record, with_vehicle};
+use halfcar_core::{LinearModel, Response, kmh, record, with_vehicle};
 use halfcar_modal::optimise::{
     HistoryEntry, Objective, OptimiseError, OptimiseRoad, Output, Over, Progress, Report, Settings,
     optimise_until,
@@ -464,7 +464,7 @@ pub(super) fn history_chart(
 }
 
 /// Bounce, pitch and acceleration before and after at the speed where the optimum is worst.
-fn response_svg<M: Model>(model: &M, s: &Settings, r: &Report) -> CliResult<String> {
+fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResult<String> {
     let worst = r
         .per_speed
         .iter()

@@ -2,7 +2,7 @@
 //! figures, and the Pareto front between two of them.
 
 use halfcar_core::error::Num;
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{LinearModel, kmh, with_vehicle};
 use halfcar_modal::optimise::{
     Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
@@ -95,7 +95,7 @@ pub(super) fn run(
 
 /// Seat acceleration and the worst wheel's tyre force PSDs before and after, at the speed where
 /// the optimum is worst.
-fn psd_svg<M: Model>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<String> {
+fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<String> {
     let worst = r
         .per_speed
         .iter()

@@ -10,7 +10,7 @@ use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
 use halfcar_core::road::{Road, RoadSpec};
-use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
+use halfcar_core::{LinearModel, SimOptions, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
@@ -241,7 +241,7 @@ pub fn run(args: Args) -> CliResult {
 
 type Outcome = (RideReport, RideRecorder, Option<RandomResponse>);
 
-fn run_model<M: Model>(
+fn run_model<M: LinearModel>(
     model: &M,
     label: &str,
     road: &dyn Road,

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use halfcar_core::error::Num;
 use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
-use halfcar_core::{Model, kmh, with_vehicle};
+use halfcar_core::{LinearModel, kmh, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 use serde::Serialize;
 
@@ -211,7 +211,7 @@ pub fn run(args: Args) -> CliResult {
     })
 }
 
-fn sweep<M: Model>(
+fn sweep<M: LinearModel>(
     model: &M,
     label: &str,
     unit: &RoadPsd,

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
-    Method, Metrics, Model, Observer, Response, Sample, SimOptions, channels, kmh, simulate,
+    LinearModel, Method, Metrics, Observer, Response, Sample, SimOptions, channels, kmh, simulate,
     with_vehicle,
 };
 
@@ -175,7 +175,7 @@ pub fn run(args: Args) -> CliResult {
     with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &opts, &args))
 }
 
-fn run_model<M: Model>(
+fn run_model<M: LinearModel>(
     model: &M,
     label: &str,
     road: &dyn Road,
@@ -410,7 +410,7 @@ fn summary(header: &str, m: &Metrics) -> String {
     s
 }
 
-fn json<M: Model>(
+fn json<M: LinearModel>(
     model: &M,
     label: &str,
     args: &Args,

@@ -8,7 +8,9 @@
 //! which on a decimal `dt` is most steps).
 
 use halfcar_core::cases::{Case, paper_cases};
-use halfcar_core::{Method, Metrics, Model, Response, SimError, Vehicle, simulate, with_vehicle};
+use halfcar_core::{
+    LinearModel, Method, Metrics, Response, SimError, Vehicle, simulate, with_vehicle,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -110,7 +112,7 @@ pub fn run_case(case: Case, dt: f64) -> Result<CaseRun, SimError> {
     with_vehicle!(&vehicle, m => run_model(m, case.clone(), dt))
 }
 
-fn run_model<M: Model>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimError> {
+fn run_model<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimError> {
     let road = case.road();
     let (rk4, exact) = rayon::join(
         || -> Result<_, SimError> {

@@ -4,7 +4,7 @@
 //! damping than the 4x4.
 
 use halfcar_core::cases::{Case, PAPER_SPEEDS_KMH};
-use halfcar_core::{Method, Metrics, Model, Paper4x4, Paper8x8, SimError, simulate};
+use halfcar_core::{LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, SimError, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -48,7 +48,7 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
         .collect()
 }
 
-fn peak_bounce<M: Model>(
+fn peak_bounce<M: LinearModel>(
     model: &M,
     vehicle: &'static str,
     speed_kmh: f64,

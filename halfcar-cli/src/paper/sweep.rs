@@ -3,7 +3,9 @@
 
 use halfcar_core::cases::{Case, PAPER_LAYOUTS, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
-use halfcar_core::{Method, Model, Observer, Sample, SimError, Vehicle, simulate, with_vehicle};
+use halfcar_core::{
+    LinearModel, Method, Observer, Sample, SimError, Vehicle, simulate, with_vehicle,
+};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -172,7 +174,7 @@ pub fn peaks(vehicle: &'static str, speed_kmh: f64, dt: f64) -> Result<SweepPoin
     with_vehicle!(&model, m => peaks_of(m, Case { vehicle, speed_kmh }, dt))
 }
 
-fn peaks_of<M: Model>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
+fn peaks_of<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
     let l = model.positions();
     let delay = (l[0] - l[l.len() - 1]) / case.speed();
     let mut opts = case.options(Method::Rk4, dt);

@@ -3,7 +3,7 @@
 //! delays `(l_1 - l_i)/v` of the road input.
 
 use halfcar_core::cases::Case;
-use halfcar_core::{Method, Metrics, Model, Vehicle, simulate, with_vehicle};
+use halfcar_core::{LinearModel, Method, Metrics, Vehicle, simulate, with_vehicle};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
@@ -64,7 +64,7 @@ pub fn timescales(vehicle: &'static str, dt: f64) -> CliResult<Timescales> {
     with_vehicle!(&v, m => of_model(vehicle, m, dt))
 }
 
-fn of_model<M: Model>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Timescales> {
+fn of_model<M: LinearModel>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Timescales> {
     let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("modal analysis: {e}"));
     let l = model.positions();
     let wheelbase = l[0] - l[l.len() - 1];

@@ -5,7 +5,7 @@ use crate::error::SimError;
 use crate::integrate::{Method, SimOptions};
 use crate::road::Road;
 use crate::road::{HalfSineBump, Step};
-use crate::{Model, Paper4x4, Paper8x8, Response, RuntimeModel, record, simulate};
+use crate::{LinearModel, Model, Paper4x4, Paper8x8, Response, RuntimeModel, record, simulate};
 
 fn opts() -> SimOptions {
     SimOptions {
@@ -17,7 +17,9 @@ fn opts() -> SimOptions {
 
 /// Runs `lanes` batched and one by one; returns the largest difference over every channel
 /// and sample.
-fn worst<M: LaneModel, R: Road + ?Sized, const L: usize>(lanes: [Scenario<'_, M, R>; L]) -> f64 {
+fn worst<M: LaneModel + LinearModel, R: Road + ?Sized, const L: usize>(
+    lanes: [Scenario<'_, M, R>; L],
+) -> f64 {
     let mut batched: [Response; L] = core::array::from_fn(|_| Response::default());
     simulate_lanes(lanes, &opts(), &mut batched).unwrap();
     let mut worst = 0.0f64;
@@ -153,7 +155,10 @@ fn only_rk4_is_batched() {
 }
 
 /// `simulate`'s peaks of one scenario, through `Metrics`.
-fn metrics_peaks<M: Model, R: Road + ?Sized>(s: &Scenario<'_, M, R>, opts: &SimOptions) -> Peaks {
+fn metrics_peaks<M: LinearModel, R: Road + ?Sized>(
+    s: &Scenario<'_, M, R>,
+    opts: &SimOptions,
+) -> Peaks {
     let mut m = crate::Metrics::default();
     let own = SimOptions {
         speed: s.speed,

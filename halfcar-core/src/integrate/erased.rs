@@ -8,7 +8,7 @@ use core::fmt;
 
 use crate::error::LayoutError;
 use crate::matrices::SystemMatrices;
-use crate::model::Model;
+use crate::model::{LinearModel, Model};
 use crate::params::Params;
 
 /// What the exact method needs of a model, over slices (object safe).
@@ -21,7 +21,7 @@ pub(crate) trait SliceModel: Sync {
     fn slice_derivative(&self, x: &[f64], road: &[f64], dx: &mut [f64]);
 }
 
-impl<M: Model> SliceModel for M {
+impl<M: LinearModel> SliceModel for M {
     fn slice_positions(&self) -> &[f64] {
         self.positions()
     }
@@ -96,7 +96,9 @@ impl Model for Erased<'_> {
     fn derivative(&self, x: &Vec<f64>, road: &Vec<f64>, dx: &mut Vec<f64>) {
         self.0.slice_derivative(x, road, dx);
     }
+}
 
+impl LinearModel for Erased<'_> {
     fn matrices(&self) -> SystemMatrices {
         self.0.slice_matrices()
     }

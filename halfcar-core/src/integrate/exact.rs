@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::Drive;
 use super::stop::Stop;
-use crate::model::Model;
+use crate::model::LinearModel;
 use crate::response::Observer;
 use crate::road::Road;
 
@@ -42,7 +42,7 @@ impl Transition {
     }
 }
 
-pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
+pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
 ) -> Result<(), Stop> {

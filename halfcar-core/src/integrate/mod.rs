@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
-use crate::model::{Model, dofs, state_names};
+use crate::model::{LinearModel, Model, state_names};
 use crate::response::{Observer, Response};
 use crate::road::Road;
 use drive::Drive;
@@ -164,7 +164,7 @@ impl SimOptions {
                 }
             }
         }
-        let m = model.matrices();
+        let m = vehicle_matrices(model);
         // Not `check_statics`: the equations of motion are well posed for any layout (the
         // generated-model tests use layouts wholly ahead of the centre of gravity); whether a
         // hull can stand on it is `check_model`'s question, which every CLI command asks.
@@ -196,8 +196,16 @@ impl SimOptions {
 /// assert!(matches!(e, SimError::NonFiniteModel { .. }));
 /// ```
 pub fn check_model<M: Model>(model: &M) -> Result<(), SimError> {
-    check_matrices(&model.matrices(), model.axles())?;
+    check_matrices(&vehicle_matrices(model), model.axles())?;
     check_statics(model.positions(), &model.params())
+}
+
+/// The matrices of the half-car that `model`'s positions and parameters describe: what the
+/// checks of options and models read. For a [`LinearModel`] its own
+/// [`matrices`](LinearModel::matrices); for a sensitivity system, those of its base vehicle,
+/// whose eigenvalues (and so RK4 stability limit) the augmented system shares.
+fn vehicle_matrices<M: Model>(model: &M) -> SystemMatrices {
+    SystemMatrices::assemble(model.positions(), &model.params())
 }
 
 /// [`check_model`] on matrices already assembled, of an `axles`-axle model.
@@ -225,7 +233,9 @@ fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
 }
 
 /// Simulates `model` from equilibrium over `road` and hands each output sample, at `t = k dt`, to
-/// `observer`.
+/// `observer`, by any [`Method`]. The exact method steps the `[q, q̇]` of the model's matrices,
+/// which is what [`LinearModel`] promises; a model that is not one (a sensitivity system) runs
+/// through [`simulate_explicit`].
 ///
 /// ```
 /// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
@@ -234,33 +244,63 @@ fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
 /// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
 /// assert!(peaks.get("bounce").unwrap().max > 0.1);
 /// ```
-pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
+pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
     model: &M,
     road: &R,
     opts: &SimOptions,
     observer: &mut O,
 ) -> Result<(), SimError> {
-    opts.validate(model)?;
-    if opts.method == Method::Exact {
-        if !road.is_piecewise_linear() {
-            return Err(SimError::NotPiecewiseLinear { road: road.name() });
-        }
-        // The exact method steps `[q, q']` with the model's matrices: an augmented state
-        // (sensitivities) has more components than they describe.
-        let (state, matrix) = (model.zero_state().as_ref().len(), 2 * dofs(model.axles()));
-        if state != matrix {
-            return Err(SimError::ExactNeedsStateSpace { matrix, state });
-        }
+    if opts.method != Method::Exact {
+        return simulate_explicit(model, road, opts, observer);
     }
-    let run = match opts.method {
-        Method::Rk4 => rk4::run(&mut Drive::new(model, road, opts), observer),
-        Method::Dopri5 => dopri5::run(&mut Drive::new(model, road, opts), observer),
-        // Compiled once for all models, not once per layout: its cost is matrix algebra, and
-        // the view calls the model's own right-hand side (the same bits).
-        Method::Exact => {
-            let view = erased::Erased(model);
-            exact::run(&mut Drive::new(&view, road, opts), observer)
-        }
+    opts.validate(model)?;
+    if !road.is_piecewise_linear() {
+        return Err(SimError::NotPiecewiseLinear { road: road.name() });
+    }
+    // Compiled once for all models, not once per layout: its cost is matrix algebra, and the
+    // view calls the model's own right-hand side (the same bits).
+    let view = erased::Erased(model);
+    stop::outcome(exact::run(&mut Drive::new(&view, road, opts), observer))?;
+    observer.finish();
+    Ok(())
+}
+
+/// [`simulate`] by the methods that need nothing of a model but its right-hand side, RK4 and
+/// Dopri5: for any [`Model`], such as the augmented state of a
+/// [`Sensitivity`](crate::sensitivity::Sensitivity), which is not a [`LinearModel`].
+///
+/// ```
+/// use halfcar_core::integrate::simulate_explicit;
+/// use halfcar_core::sensitivity::Sensitivity;
+/// use halfcar_core::{Method, Metrics, RuntimeModel, SimError, SimOptions, road::Step};
+/// let sens = Sensitivity::per_axle(RuntimeModel::paper(&[2.38, -2.38]).unwrap());
+/// let road = Step::new(0.1, 10.0).unwrap();
+/// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..Default::default() };
+/// simulate_explicit(&sens, &road, &opts, &mut Metrics::default()).unwrap();
+/// let exact = SimOptions { method: Method::Exact, ..opts };
+/// let e = simulate_explicit(&sens, &road, &exact, &mut Metrics::default()).unwrap_err();
+/// assert!(matches!(e, SimError::Unsupported { .. }));
+/// ```
+///
+/// Errors as [`simulate`] does, and [`SimError::Unsupported`] for [`Method::Exact`].
+pub fn simulate_explicit<M: Model, R: Road + ?Sized, O: Observer>(
+    model: &M,
+    road: &R,
+    opts: &SimOptions,
+    observer: &mut O,
+) -> Result<(), SimError> {
+    if opts.method == Method::Exact {
+        return Err(SimError::Unsupported {
+            what: "method exact in simulate_explicit".into(),
+            why: "the exact method steps the [q, q'] of a LinearModel's matrices: call simulate with a linear model, or use rk4 or dopri5",
+        });
+    }
+    opts.validate(model)?;
+    let mut drive = Drive::new(model, road, opts);
+    let run = if opts.method == Method::Dopri5 {
+        dopri5::run(&mut drive, observer)
+    } else {
+        rk4::run(&mut drive, observer)
     };
     stop::outcome(run)?;
     observer.finish();
@@ -275,7 +315,7 @@ pub fn simulate<M: Model, R: Road + ?Sized, O: Observer>(
 /// let r = record(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, t_end: 1.0, ..Default::default() }).unwrap();
 /// assert_eq!(r.len(), 1001);
 /// ```
-pub fn record<M: Model, R: Road + ?Sized>(
+pub fn record<M: LinearModel, R: Road + ?Sized>(
     model: &M,
     road: &R,
     opts: &SimOptions,

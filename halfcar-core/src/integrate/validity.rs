@@ -110,7 +110,7 @@ pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
 pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptions) -> Vec<String> {
     let mut out = Vec::new();
     if opts.method == Method::Rk4 {
-        let m = model.matrices();
+        let m = super::vehicle_matrices(model);
         if opts.dt > RK4_WARN_FRACTION * m.rk4_stability_bound() {
             let limit = m.rk4_stability_limit();
             if opts.dt > RK4_WARN_FRACTION * limit

@@ -7,7 +7,9 @@ use std::cell::Cell;
 
 use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::road::{HalfSineBump, Road, RoadSpec, Step};
-use halfcar_core::{Method, Model, Observer, Paper8x8, Sample, SimOptions, halfcar, simulate};
+use halfcar_core::{
+    LinearModel, Method, Observer, Paper8x8, Sample, SimOptions, halfcar, simulate,
+};
 
 struct Counting;
 
@@ -76,7 +78,7 @@ impl Observer for Bracket {
     }
 }
 
-fn during<M: Model, R: Road + ?Sized>(model: &M, road: &R, method: Method) -> (u64, usize) {
+fn during<M: LinearModel, R: Road + ?Sized>(model: &M, road: &R, method: Method) -> (u64, usize) {
     let opts = SimOptions {
         speed: 10.0,
         t_end: 3.0,

@@ -5,8 +5,8 @@ use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::integrate::{Initial, equilibrium, road_at_start};
 use halfcar_core::road::{HalfSineBump, Road, Sampled, Step};
 use halfcar_core::{
-    AxleParams, Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params, Response,
-    RuntimeModel, SimOptions, SystemMatrices, record,
+    AxleParams, LinearModel, Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params,
+    Response, RuntimeModel, SimOptions, SystemMatrices, record,
 };
 use nalgebra::DVector;
 use proptest::prelude::*;
@@ -92,7 +92,7 @@ fn the_equilibrium_solves_the_static_equations() {
 fn the_paper_cases_start_at_zero_exactly_and_give_the_same_numbers() {
     // The paper's step is met at t = 1 s: the road is 0 under every wheel at t = 0, so the
     // equilibrium start is the zero start bit for bit, for every method.
-    fn same<M: Model>(car: &M) {
+    fn same<M: LinearModel>(car: &M) {
         for kmh in [10.0, 40.0, 60.0] {
             let v = kmh / 3.6;
             let step = Step::new(0.1, v).unwrap();

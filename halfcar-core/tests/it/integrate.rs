@@ -3,7 +3,7 @@
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
 use halfcar_core::{
-    Method, Model, Response, RuntimeModel, SimOptions, Vehicle, record, with_vehicle,
+    LinearModel, Method, Model, Response, RuntimeModel, SimOptions, Vehicle, record, with_vehicle,
 };
 
 fn runtime(case: &Case) -> RuntimeModel {

@@ -6,7 +6,7 @@
 use crate::lcg::Lcg;
 use halfcar_core::road::Step;
 use halfcar_core::{
-    MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions,
+    LinearModel, MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions,
     SystemMatrices, halfcar, record,
 };
 
@@ -53,7 +53,7 @@ fn assert_close(a: &[f64], b: &[f64], what: &str) {
 
 /// The generated model and a runtime model of the same layout and parameters agree on `ẋ` for
 /// random states and road heights.
-fn agrees_with_runtime<M: Model>(mut generated: M, seed: u64) {
+fn agrees_with_runtime<M: LinearModel>(mut generated: M, seed: u64) {
     let mut rng = Lcg(seed);
     let positions = generated.positions().to_vec();
     let n = positions.len();

@@ -19,8 +19,8 @@ use crate::layouts::*;
 use crate::lcg::Lcg;
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Step};
 use halfcar_core::{
-    Method, Model, Observer, Params, Response, RuntimeModel, Sample, SimOptions, SystemMatrices,
-    record, simulate,
+    LinearModel, Method, Model, Observer, Params, Response, RuntimeModel, Sample, SimOptions,
+    SystemMatrices, record, simulate,
 };
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
@@ -214,7 +214,7 @@ impl Road for Combo {
 // Running and comparing.
 
 /// An output step for `method` on `car`: `want`, or half the RK4 stability limit if lower.
-fn step_for<M: Model>(car: &M, method: Method, want: f64) -> f64 {
+fn step_for<M: LinearModel>(car: &M, method: Method, want: f64) -> f64 {
     if method == Method::Rk4 {
         want.min(0.5 * car.matrices().rk4_stability_limit())
     } else {
@@ -222,7 +222,14 @@ fn step_for<M: Model>(car: &M, method: Method, want: f64) -> f64 {
     }
 }
 
-fn run<M: Model>(car: &M, road: &dyn Road, speed: f64, t_end: f64, dt: f64, m: Method) -> Response {
+fn run<M: LinearModel>(
+    car: &M,
+    road: &dyn Road,
+    speed: f64,
+    t_end: f64,
+    dt: f64,
+    m: Method,
+) -> Response {
     let opts = SimOptions {
         speed,
         t_end,
@@ -689,7 +696,7 @@ fn close(a: &[f64], b: &[f64], rel: f64) -> bool {
 
 /// The generated model with parameters `p` against a runtime model of its layout: right-hand
 /// sides on random states and roads, matrices, and a whole RK4 run over a bump.
-fn generated_matches_runtime<M: Model>(
+fn generated_matches_runtime<M: LinearModel>(
     mut generated: M,
     p: &Params,
     seed: u64,

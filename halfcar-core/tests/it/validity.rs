@@ -4,8 +4,8 @@
 use halfcar_core::integrate::{Initial, MIN_PITCH_RATIO, check_model, check_statics, warnings};
 use halfcar_core::road::{CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadPsd, Step};
 use halfcar_core::{
-    Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError, SimOptions, record,
-    simulate,
+    LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError,
+    SimOptions, record, simulate,
 };
 
 #[test]

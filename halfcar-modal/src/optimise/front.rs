@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 
-use halfcar_core::Model;
+use halfcar_core::LinearModel;
 use halfcar_core::error::Num;
 use serde::Serialize;
 
@@ -56,7 +56,7 @@ const END_HEADROOM: f64 = 1e-3;
 
 /// The front of `pair` (two distinct RMS outputs) with `points` (>= 2) bounds; `settings`
 /// supplies the road, speeds, box, groups and any other constraint (its objective is replaced).
-pub fn pareto_front<M: Model>(
+pub fn pareto_front<M: LinearModel>(
     model: &M,
     settings: &Settings,
     pair: [Output; 2],
@@ -147,7 +147,7 @@ pub fn pareto_front<M: Model>(
 }
 
 /// A problem whose objective is the first output and whose last limit is the second, unbounded.
-fn two_valued<M: Model>(
+fn two_valued<M: LinearModel>(
     model: &M,
     settings: &Settings,
     pair: [Output; 2],

@@ -59,7 +59,7 @@ pub use verify::{AGREE_SIGMAS, Verified, VerifiedTerm};
 use std::ops::ControlFlow;
 
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Metrics, Model, SimError, simulate};
+use halfcar_core::{LinearModel, Metrics, SimError, simulate};
 
 use multistart::{best, start_points};
 use peak::{Evaluation, Layout, evaluate_damping};
@@ -81,7 +81,7 @@ use solve::{Evaluator, StartRun, run_start, violation};
 /// assert_eq!(r.damping[0], r.damping[1]);
 /// assert!(r.feasible && r.constraints[0].value <= 0.065);
 /// ```
-pub fn optimise<M: Model>(model: &M, settings: &Settings) -> Result<Report, OptimiseError> {
+pub fn optimise<M: LinearModel>(model: &M, settings: &Settings) -> Result<Report, OptimiseError> {
     optimise_with_progress(model, settings, &mut |_| {})
 }
 
@@ -98,7 +98,7 @@ pub fn optimise<M: Model>(model: &M, settings: &Settings) -> Result<Report, Opti
 /// optimise_with_progress(&car, &s, &mut |p| seen = seen.max(p.iteration)).unwrap();
 /// assert!(seen >= 1);
 /// ```
-pub fn optimise_with_progress<M: Model>(
+pub fn optimise_with_progress<M: LinearModel>(
     model: &M,
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) + Send),
@@ -123,7 +123,7 @@ pub fn optimise_with_progress<M: Model>(
 /// });
 /// assert_eq!(stopped.unwrap_err(), OptimiseError::Stopped);
 /// ```
-pub fn optimise_until<M: Model>(
+pub fn optimise_until<M: LinearModel>(
     model: &M,
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
@@ -171,13 +171,16 @@ pub fn optimise_until<M: Model>(
 /// assert!(r.value <= r.initial_value);
 /// assert!(r.verified.agrees, "{:?}", r.verified);
 /// ```
-pub fn optimise_rms<M: Model>(model: &M, settings: &Settings) -> Result<RmsReport, OptimiseError> {
+pub fn optimise_rms<M: LinearModel>(
+    model: &M,
+    settings: &Settings,
+) -> Result<RmsReport, OptimiseError> {
     optimise_rms_until(model, settings, &mut |_| ControlFlow::Continue(()))
 }
 
 /// [`optimise_rms`] with a callback after every iteration that may stop the run, as
 /// [`optimise_until`].
-pub fn optimise_rms_until<M: Model>(
+pub fn optimise_rms_until<M: LinearModel>(
     model: &M,
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
@@ -201,7 +204,7 @@ pub(crate) type RmsRuns = (Problem, rms::RmsSetup, Vec<StartRun>, usize, usize);
 
 /// The starts of an RMS run, with `bound` (an output and its limit) added to the constraints,
 /// and from `starts` (scaled points) instead of the multistart's when given.
-pub(crate) fn rms_runs<M: Model>(
+pub(crate) fn rms_runs<M: LinearModel>(
     model: &M,
     settings: &Settings,
     bound: Option<(Output, f64)>,
@@ -234,7 +237,7 @@ pub(crate) fn rms_runs<M: Model>(
     Ok((problem, setup, runs, b, reached))
 }
 
-fn build_rms_report<M: Model>(
+fn build_rms_report<M: LinearModel>(
     problem: &Problem,
     model: &M,
     runs: &[StartRun],
@@ -446,7 +449,7 @@ fn run_parallel(
 
 /// Refuses an RK4 step above the stability limit at either end of the box, before any work,
 /// naming the bound where it fails (the limit falls as damping grows: a faster real eigenvalue).
-fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), OptimiseError> {
+fn check_stability<M: LinearModel>(problem: &Problem, model: &M) -> Result<(), OptimiseError> {
     let s = &problem.settings;
     for (u, bound, value) in [(0.0, "c-min", s.c_min), (1.0, "c-max", s.c_max)] {
         let mut m = model.clone();
@@ -468,7 +471,7 @@ fn check_stability<M: Model>(problem: &Problem, model: &M) -> Result<(), Optimis
 
 /// Peaks of the hull and suspension quantities of `model` with damping `cb`, at `speed` (m/s):
 /// bounce, pitch, accel, worst travel, worst tyre force.
-fn peaks<M: Model>(
+fn peaks<M: LinearModel>(
     problem: &Problem,
     model: &M,
     cb: &[f64],
@@ -494,7 +497,7 @@ fn peaks<M: Model>(
     ])
 }
 
-fn build_report<M: Model>(
+fn build_report<M: LinearModel>(
     problem: &Problem,
     model: &M,
     runs: &[StartRun],

@@ -1,9 +1,10 @@
 //! Sampled responses with their damping sensitivities, their peaks, and the active set: the
 //! samples near the peaks that the QP linearises.
 
+use halfcar_core::integrate::simulate_explicit;
 use halfcar_core::response::turning_point;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Model, Observer, Sample, simulate};
+use halfcar_core::{Model, Observer, Sample};
 
 use super::OptimiseError;
 use super::problem::{Limit, Output, Problem};
@@ -253,7 +254,7 @@ pub(crate) fn evaluate_damping<M: Model>(
                 layout.quantities.len()
             ],
         };
-        simulate(&model, &*s.road(v)?, &opts, &mut rec)?;
+        simulate_explicit(&model, &*s.road(v)?, &opts, &mut rec)?;
         Ok(rec.series)
     };
     // Speeds are independent runs: share them between threads when the starts do not.

@@ -4,7 +4,7 @@ use core::fmt;
 use core::str::FromStr;
 
 use halfcar_core::road::{Road, RoadPsd, RoadSpec, Step};
-use halfcar_core::{Method, Model, SimOptions, kmh};
+use halfcar_core::{LinearModel, Method, SimOptions, kmh};
 use serde::Serialize;
 
 use super::OptimiseError;
@@ -578,7 +578,7 @@ impl Settings {
     }
 
     /// Checks the settings against `model` and resolves them.
-    pub(crate) fn resolve<M: Model>(&self, model: &M) -> Result<Problem, OptimiseError> {
+    pub(crate) fn resolve<M: LinearModel>(&self, model: &M) -> Result<Problem, OptimiseError> {
         let bad = |field: &'static str, value: String, allowed: String| {
             Err(OptimiseError::InvalidSetting {
                 field,

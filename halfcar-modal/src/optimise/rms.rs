@@ -7,7 +7,7 @@
 //! largest tyre load, the largest travel) and the worst speed are maxima of smooth pieces: each
 //! piece becomes a row of the epigraph QP, as a peak's lobes do.
 
-use halfcar_core::Model;
+use halfcar_core::LinearModel;
 use halfcar_core::ride::{GRAVITY, static_loads};
 
 use super::OptimiseError;
@@ -34,7 +34,7 @@ pub(crate) struct RmsSetup {
 type Valued = (f64, Vec<f64>);
 
 impl RmsSetup {
-    pub fn new<M: Model>(problem: &Problem, model: &M) -> Result<Self, OptimiseError> {
+    pub fn new<M: LinearModel>(problem: &Problem, model: &M) -> Result<Self, OptimiseError> {
         let s = &problem.settings;
         let psd = s
             .road_input
@@ -172,7 +172,7 @@ fn pieces(weights: &[f64], terms: &[Vec<Valued>], m: usize) -> Vec<Piece> {
 
 /// The RMS objective and constraints of `model` with damping `cb` (N·s/m per axle), `u` the
 /// scaled point it stands for.
-pub(crate) fn evaluate_rms<M: Model>(
+pub(crate) fn evaluate_rms<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,

@@ -3,7 +3,7 @@
 //! values, with the statistical spread of a record that long.
 
 use halfcar_core::ride::RideRecorder;
-use halfcar_core::{Model, simulate};
+use halfcar_core::{LinearModel, simulate};
 use serde::Serialize;
 
 use super::OptimiseError;
@@ -67,7 +67,7 @@ pub struct Verified {
 
 /// Simulates `model` with damping `cb` on the random road of `problem` at every speed and
 /// compares each objective term with its frequency-domain value.
-pub(crate) fn verify<M: Model>(
+pub(crate) fn verify<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,

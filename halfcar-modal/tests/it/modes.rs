@@ -15,7 +15,9 @@
 
 use std::f64::consts::PI;
 
-use halfcar_core::{AxleParams, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, kmh};
+use halfcar_core::{
+    AxleParams, LinearModel, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, kmh,
+};
 use halfcar_modal::{
     FrfOptions, ModalAnalysis, ModalReport, ModeKind, damped_modes, frequency_response,
     frequency_response_at, undamped_modes,
@@ -238,7 +240,7 @@ fn residuals_are_below_1e_9_everywhere() {
 
 #[test]
 fn generated_and_runtime_models_agree() {
-    fn freqs(model: &impl Model) -> (Vec<f64>, Vec<f64>) {
+    fn freqs(model: &impl LinearModel) -> (Vec<f64>, Vec<f64>) {
         let u = undamped_modes(model)
             .unwrap()
             .iter()

@@ -11,8 +11,8 @@
 
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{
-    Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample, SimOptions, kmh,
-    road::Step, simulate,
+    LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample, SimOptions,
+    integrate::simulate_explicit, kmh, road::Step, simulate,
 };
 use halfcar_modal::optimise::{Objective, Output, Report, Settings, optimise};
 
@@ -32,7 +32,7 @@ fn step_at(v: f64) -> Step {
 
 fn run<M: Model>(m: &M, opts: &SimOptions) -> Keep {
     let mut k = Keep(Vec::new(), Vec::new());
-    simulate(m, &step_at(opts.speed), opts, &mut k).unwrap();
+    simulate_explicit(m, &step_at(opts.speed), opts, &mut k).unwrap();
     k
 }
 
@@ -52,7 +52,7 @@ fn outputs(positions: &[f64], kw: &[f64], x: &[f64], dx: &[f64]) -> Vec<f64> {
 /// Sensitivities of every output at every sample against central differences of the same
 /// (RK4-sampled) response. The sensitivities are the exact derivatives of the discrete solution,
 /// so the only error is the differences' own, O(h²) (h = 1 N·s/m on ~3e4) and rounding.
-fn check_gradients<M: Model>(base: M, groups: Vec<Vec<usize>>, speed_kmh: f64) {
+fn check_gradients<M: LinearModel>(base: M, groups: Vec<Vec<usize>>, speed_kmh: f64) {
     let opts = SimOptions {
         speed: kmh(speed_kmh),
         t_end: 3.0,
