@@ -95,7 +95,7 @@ pub enum ParamError {
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum LayoutError {
     /// Fewer than two axles: the pitch of the hull would be unrestrained.
-    #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::MAX_AXLES)]
+    #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::limits::MAX_AXLES)]
     Count {
         /// Number of axles given.
         found: usize,
@@ -207,7 +207,7 @@ pub enum SimError {
     /// stiffness is below the rounding of the model's matrices: any pitch figure would be noise.
     #[error(
         "wheelbase {} m gives a pitch stiffness {} of the model's stiffest (below {:e} its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about {} m or more for these parameters",
-        Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::integrate::MIN_PITCH_RATIO, Num::sig(*needed, 2)
+        Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::limits::MIN_PITCH_RATIO, Num::sig(*needed, 2)
     )]
     IllConditionedPitch {
         /// Front to rear axle, m.

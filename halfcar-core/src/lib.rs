@@ -35,6 +35,7 @@ pub mod error;
 mod fixed;
 pub mod integrate;
 mod lanes;
+mod limits;
 mod matrices;
 pub mod model;
 mod params;

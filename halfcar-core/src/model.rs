@@ -22,8 +22,7 @@ use crate::lanes::{Lane, Lanes};
 use crate::matrices::SystemMatrices;
 use crate::params::Params;
 
-/// The largest number of axles a layout may have.
-pub const MAX_AXLES: usize = 64;
+pub use crate::limits::MAX_AXLES;
 
 /// Number of mechanical degrees of freedom of an N-axle half-car: bounce, pitch and N wheels.
 ///

@@ -11,10 +11,7 @@ use crate::params::Params;
 use crate::ride::{GRAVITY, static_loads};
 use crate::road::Road;
 
-/// Below this ratio of the pitch stiffness (about the elastic centre, over the pitch inertia) to
-/// the largest stiffness-to-mass ratio of the model, rounding in any eigenvalue or linear solve
-/// is larger than 1e-6 of the pitch stiffness: its frequency would be noise.
-pub const MIN_PITCH_RATIO: f64 = 1e-10;
+pub use crate::limits::MIN_PITCH_RATIO;
 
 /// RK4 steps above this fraction of the stability limit get a warning with the accuracy lost.
 pub const RK4_WARN_FRACTION: f64 = 0.5;

@@ -1,0 +1,11 @@
+//! The bounds the checks enforce and their messages quote: the largest layout and the smallest
+//! pitch conditioning. A leaf, so that the error types (which print them) and the modules that
+//! check them (`model`, `integrate`) share them without depending on each other.
+
+/// The largest number of axles a layout may have.
+pub const MAX_AXLES: usize = 64;
+
+/// Below this ratio of the pitch stiffness (about the elastic centre, over the pitch inertia) to
+/// the largest stiffness-to-mass ratio of the model, rounding in any eigenvalue or linear solve
+/// is larger than 1e-6 of the pitch stiffness: its frequency would be noise.
+pub const MIN_PITCH_RATIO: f64 = 1e-10;
