@@ -97,8 +97,9 @@ pub fn kmh(speed_kmh: f64) -> f64 {
 ///
 /// The struct gets `AXLES`, `POSITIONS`, `STATES` and `DOFS` constants; `paper()`, `new()`,
 /// `with_params(&Params)`, `fixed_params()`, `mass_matrix()`, `damping_matrix()`,
-/// `stiffness_matrix()`, `road_matrix()` (fixed-size copies of `Model::matrices`) and
-/// `equations()` (the text of the generated equations); `Default`; and [`Model`], with
+/// `stiffness_matrix()`, `road_matrix()` (fixed-size copies of `LinearModel::matrices`) and
+/// `equations()` (the text of the generated equations); `Default`; [`LinearModel`] and
+/// [`LaneModel`](crate::batch::LaneModel) (lanes); and [`Model`], with
 /// `State = [f64; 2(N+2)]`, `Wheels<T> = [T; N]` and a straight-line `derivative`.
 ///
 /// A mistake in the invocation is a compile error at the offending token; next to it the macro

@@ -2,7 +2,7 @@
 //!
 //! Modal analysis and frequency response of halfcar models, with faer doing the linear algebra.
 //! Everything is written once against [`halfcar_core::Model`] and reads the model's
-//! `M q̈ + C q̇ + K q = B z_r` from [`Model::matrices`](halfcar_core::Model::matrices).
+//! `M q̈ + C q̇ + K q = B z_r` from [`LinearModel::matrices`](halfcar_core::LinearModel::matrices).
 //!
 //! - [`undamped_modes`]: natural frequencies (Hz, ascending), mass-normalised shapes and their kind
 //!   (bounce, pitch, wheel-hop, coupled) from `K φ = ω² M φ`.
