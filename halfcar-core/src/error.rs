@@ -96,7 +96,7 @@ pub enum ParamError {
 #[non_exhaustive]
 pub enum LayoutError {
     /// Fewer than two axles: the pitch of the hull would be unrestrained.
-    #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::MAX_AXLES)]
+    #[error("axles: {found} given, allowed is 2 to {max} (one axle leaves the pitch unrestrained)", max = crate::limits::MAX_AXLES)]
     Count {
         /// Number of axles given.
         found: usize,
@@ -169,21 +169,14 @@ pub enum SimError {
         /// The road's name.
         road: String,
     },
-    /// The observer needs no more samples ([`crate::Observer::done`]). Internal: the
-    /// integrators stop on it and [`crate::simulate`] returns `Ok` instead.
-    #[doc(hidden)]
-    #[error("the observer needs no more samples")]
-    ObserverDone,
-    /// The exact method was asked of a model whose state is not the `[q, q']` of its matrices
-    /// (an augmented system such as [`crate::sensitivity::Sensitivity`]).
-    #[error(
-        "method exact needs a model whose state is that of its state-space matrices ({matrix} components); this one has {state}: use rk4 or dopri5"
-    )]
-    ExactNeedsStateSpace {
-        /// Rows of the state matrix.
-        matrix: usize,
-        /// Components of the model's state.
-        state: usize,
+    /// A method or setting that is valid elsewhere but that this entry point does not offer
+    /// (a method other than RK4 in batched lanes): what was asked and why it cannot be.
+    #[error("{what}: {why}")]
+    Unsupported {
+        /// What was asked (`method dopri5 in batched lanes`).
+        what: String,
+        /// Why not, and what to use instead.
+        why: &'static str,
     },
     /// The adaptive integrator could not meet its tolerance.
     #[error("dopri5 step size fell to {} s at t = {} s: the tolerance cannot be met", Num::sig(*h, 4), Num(*t))]
@@ -210,7 +203,7 @@ pub enum SimError {
     /// stiffness is below the rounding of the model's matrices: any pitch figure would be noise.
     #[error(
         "wheelbase {} m gives a pitch stiffness {} of the model's stiffest (below {:e} its pitch frequency is rounding noise): allowed is axles further apart, a wheelbase of about {} m or more for these parameters",
-        Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::integrate::MIN_PITCH_RATIO, Num::sig(*needed, 2)
+        Num::sig(*wheelbase, 4), Num::sig(*ratio, 3), crate::limits::MIN_PITCH_RATIO, Num::sig(*needed, 2)
     )]
     IllConditionedPitch {
         /// Front to rear axle, m.

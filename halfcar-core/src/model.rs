@@ -15,13 +15,14 @@
 //! paper's initial condition.
 
 use core::fmt::Debug;
+use core::ops::Mul;
 
 use crate::error::{LayoutError, ParamError};
+use crate::lanes::{Lane, Lanes};
 use crate::matrices::SystemMatrices;
 use crate::params::Params;
 
-/// The largest number of axles a layout may have.
-pub const MAX_AXLES: usize = 64;
+pub use crate::limits::MAX_AXLES;
 
 /// Number of mechanical degrees of freedom of an N-axle half-car: bounce, pitch and N wheels.
 ///
@@ -108,11 +109,64 @@ pub trait Model: Clone + Debug + Send + Sync {
     /// The equations of motion: writes `ẋ` for state `x` and road heights `road` (m, one per
     /// wheel, under that wheel now).
     fn derivative(&self, x: &Self::State, road: &Self::Wheels<f64>, dx: &mut Self::State);
+}
 
-    /// Mass, damping, stiffness and road-input matrices of `M q̈ + C q̇ + K q = B z_r`.
+/// A model whose state is the `[q, q̇]` of its matrices: `derivative` evaluates
+/// `ẋ = A x + B z_r` with `A`, `B` the [`SystemMatrices::state_space`] of
+/// [`LinearModel::matrices`]. What the exact (matrix-exponential) method and the modal analyses
+/// need. The generated models and [`RuntimeModel`](crate::RuntimeModel) are linear models; a
+/// model with more state than its matrices describe (the sensitivity system of
+/// [`Sensitivity`](crate::sensitivity::Sensitivity)) is not, so [`simulate`](crate::simulate),
+/// which offers the exact method, does not take it (it runs through
+/// [`simulate_explicit`](crate::integrate::simulate_explicit)).
+///
+/// ```
+/// use halfcar_core::{LinearModel, Paper4x4};
+/// let m = Paper4x4::paper().matrices();
+/// assert_eq!(m.mass[(0, 0)], 11_000.0); // the hull's mass, kg
+/// let (a, b) = m.state_space();
+/// assert_eq!((a.nrows(), b.ncols()), (8, 2)); // [q, q̇] of 4 DOFs, 2 wheels
+/// ```
+pub trait LinearModel: Model {
+    /// Mass, damping, stiffness and road-input matrices of `M q̈ + C q̇ + K q = B z_r`, over the
+    /// model's `q`. Implementations keep the provided one (assembled from
+    /// [`Model::positions`] and [`Model::params`], as the options' checks assemble them).
     fn matrices(&self) -> SystemMatrices {
         SystemMatrices::assemble(self.positions(), &self.params())
     }
+}
+
+/// A model whose right-hand side runs on any [`Lane`] type, so that
+/// [`simulate_lanes`](crate::batch::simulate_lanes) can step `L` vehicles of its layout at once.
+/// `halfcar!` implements it (its `Model::derivative` is `lane_derivative::<f64>`: one expansion
+/// of the equations serves both), and so does [`RuntimeModel`](crate::RuntimeModel) (its loops,
+/// generic over the number type in the same way).
+///
+/// The lanes of one batch share one axle layout: the coefficients of
+/// [`LaneModel::lane_coefficients`] hold every lane's parameters but the positions of the first.
+pub trait LaneModel: Model {
+    /// The state vector in lanes: `[T; 2(N+2)]` for generated models, `Vec<T>` for the runtime
+    /// one.
+    type LaneState<T: Lane>: AsRef<[T]> + AsMut<[T]> + Clone + Debug + Send + Sync;
+    /// The coefficients the equations read: [`Coefficients<T, N>`](crate::batch::Coefficients)
+    /// for generated models.
+    type LaneCoefficients<T: Lane>: Clone + Debug + Send + Sync;
+
+    /// The zero (equilibrium) state, in lanes.
+    fn lane_zero<T: Lane>(&self) -> Self::LaneState<T>;
+
+    /// The coefficients of `models` side by side, lane `j` from `models[j]`; the layout is that
+    /// of `models[0]` (callers check that the others share it).
+    fn lane_coefficients<const L: usize>(models: [&Self; L]) -> Self::LaneCoefficients<Lanes<L>>;
+
+    /// The equations of motion: `ẋ` for state `x` and road heights `zr` (m), in lanes.
+    fn lane_derivative<T: Lane>(
+        c: &Self::LaneCoefficients<T>,
+        x: &Self::LaneState<T>,
+        zr: &Self::Wheels<T>,
+        dx: &mut Self::LaneState<T>,
+    ) where
+        f64: Mul<T, Output = T>;
 }
 
 /// Checks an axle layout: 2 to [`MAX_AXLES`] finite, distinct positions, strictly decreasing.

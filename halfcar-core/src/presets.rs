@@ -18,7 +18,7 @@ use core::fmt::Debug;
 
 use crate::error::LayoutError;
 use crate::matrices::SystemMatrices;
-use crate::model::Model;
+use crate::model::{LinearModel, Model};
 use crate::params::Params;
 use crate::runtime::RuntimeModel;
 
@@ -215,7 +215,10 @@ impl Model for Vehicle {
             Vehicle::Runtime(m) => m.derivative(x, road, dx),
         }
     }
+}
 
+/// The held model's matrices: a vehicle is as linear as every model it can hold.
+impl LinearModel for Vehicle {
     fn matrices(&self) -> SystemMatrices {
         crate::with_vehicle!(self, m => m.matrices())
     }

@@ -3,10 +3,14 @@
 
 use halfcar_core::cases::{Case, PAPER_LAYOUTS, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
-use halfcar_core::{Method, Model, Observer, Sample, SimError, Vehicle, simulate, with_vehicle};
+use halfcar_core::{
+    LinearModel, Method, Observer, Sample, SimError, Vehicle, simulate, with_vehicle,
+};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
+
+use crate::error::CliResult;
 
 /// Time the sweep runs on after the rear wheel meets the step, s. The peaks come within about a
 /// second of the last wheel's step; with the hull damping ratios of Table 1 (0.35 to 0.5) what
@@ -137,11 +141,7 @@ pub fn work(vehicle: &str, speed_kmh: f64, dt: f64) -> u64 {
 /// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
 /// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances by each run's
 /// [`work`].
-pub fn run_sweep(
-    speeds_kmh: &[f64],
-    dt: f64,
-    bar: &ProgressBar,
-) -> Result<Vec<SweepSeries>, SimError> {
+pub fn run_sweep(speeds_kmh: &[f64], dt: f64, bar: &ProgressBar) -> CliResult<Vec<SweepSeries>> {
     let jobs: Vec<(&'static str, f64)> = PAPER_LAYOUTS
         .iter()
         .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
@@ -150,14 +150,12 @@ pub fn run_sweep(
         .par_iter()
         .map(|&(vehicle, speed_kmh)| {
             // After SIGINT the remaining points are skipped; `compute` reports the interrupt.
-            if crate::output::interrupt::interrupted() {
-                return Err(SimError::ObserverDone);
-            }
+            crate::output::interrupt::check()?;
             let point = peaks(vehicle, speed_kmh, dt);
             crate::progress::advance(bar, work(vehicle, speed_kmh, dt));
-            point
+            Ok(point?)
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<CliResult<_>>()?;
     bar.finish_and_clear();
     Ok(PAPER_LAYOUTS
         .iter()
@@ -176,7 +174,7 @@ pub fn peaks(vehicle: &'static str, speed_kmh: f64, dt: f64) -> Result<SweepPoin
     with_vehicle!(&model, m => peaks_of(m, Case { vehicle, speed_kmh }, dt))
 }
 
-fn peaks_of<M: Model>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
+fn peaks_of<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
     let l = model.positions();
     let delay = (l[0] - l[l.len() - 1]) / case.speed();
     let mut opts = case.options(Method::Rk4, dt);

@@ -6,8 +6,8 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::Drive;
-use crate::error::SimError;
-use crate::model::Model;
+use super::stop::Stop;
+use crate::model::LinearModel;
 use crate::response::Observer;
 use crate::road::Road;
 
@@ -42,10 +42,10 @@ impl Transition {
     }
 }
 
-pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
+pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
-) -> Result<(), SimError> {
+) -> Result<(), Stop> {
     let model = d.model;
     let (a, b) = model.matrices().state_space();
     let full = Transition::new(&a, &b, d.opts.dt);

@@ -7,8 +7,8 @@ use halfcar_core::road::{
     CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadError, RoadPsd, Step,
 };
 use halfcar_core::{
-    Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError, SimOptions, record,
-    simulate,
+    LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError,
+    SimOptions, record, simulate,
 };
 
 #[test]

@@ -6,7 +6,7 @@ use core::str::FromStr;
 use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_negative, positive};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
-use halfcar_core::{Method, Model, SimOptions, kmh};
+use halfcar_core::{LinearModel, Method, SimOptions, kmh};
 use serde::Serialize;
 
 use super::OptimiseError;
@@ -594,7 +594,7 @@ impl Settings {
     }
 
     /// Checks the settings against `model` and resolves them.
-    pub(crate) fn resolve<M: Model>(&self, model: &M) -> Result<Problem, OptimiseError> {
+    pub(crate) fn resolve<M: LinearModel>(&self, model: &M) -> Result<Problem, OptimiseError> {
         let s = self;
         non_negative("c_min", s.c_min, "N·s/m")?;
         finite("c_max", s.c_max, "N·s/m")?;

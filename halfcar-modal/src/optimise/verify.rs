@@ -4,7 +4,7 @@
 
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
-use halfcar_core::{Model, simulate};
+use halfcar_core::{LinearModel, simulate};
 use serde::Serialize;
 
 use super::OptimiseError;
@@ -68,7 +68,7 @@ pub struct Verified {
 
 /// Simulates `model` with damping `cb` on the random road of `problem` at every speed and
 /// compares each objective term with its frequency-domain value.
-pub(crate) fn verify<M: Model>(
+pub(crate) fn verify<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,
