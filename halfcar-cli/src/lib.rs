@@ -12,6 +12,7 @@ pub mod output;
 pub mod paper;
 pub mod plot;
 pub mod progress;
+pub mod report;
 pub mod vehicle;
 
 use clap::{Parser, Subcommand};

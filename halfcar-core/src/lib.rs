@@ -31,6 +31,9 @@ extern crate self as halfcar_core;
 
 pub mod batch;
 pub mod cases;
+/// The equations of motion of a layout as an IR and as text: the one renderer behind the
+/// generated models' `equations()`, [`RuntimeModel::equations`] and [`Vehicle::equations`].
+pub use halfcar_equations as equations;
 pub mod error;
 mod fixed;
 pub mod integrate;

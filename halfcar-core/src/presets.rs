@@ -125,6 +125,25 @@ impl Vehicle {
         ))
     }
 
+    /// The equations of motion of the vehicle, as text: a preset's generated `equations()`, a
+    /// runtime model's [`RuntimeModel::equations`]; one renderer, so the same layout prints the
+    /// same text either way.
+    ///
+    /// ```
+    /// use halfcar_core::Vehicle;
+    /// let generated = Vehicle::preset("8x8").unwrap().equations();
+    /// assert_eq!(generated, Vehicle::runtime_preset("8x8").unwrap().equations());
+    /// assert!(generated.contains("Iy·θ'' = −(2.38·F1 + 0.79·F2 − 0.79·F3 − 2.38·F4)"));
+    /// ```
+    pub fn equations(&self) -> String {
+        match self {
+            Vehicle::Paper4x4(_) => Paper4x4::equations().to_string(),
+            Vehicle::Paper6x6(_) => Paper6x6::equations().to_string(),
+            Vehicle::Paper8x8(_) => Paper8x8::equations().to_string(),
+            Vehicle::Runtime(m) => m.equations(),
+        }
+    }
+
     /// Number of axles.
     ///
     /// ```

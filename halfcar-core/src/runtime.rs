@@ -43,6 +43,20 @@ impl RuntimeModel {
     pub fn paper(positions: &[f64]) -> Result<Self, LayoutError> {
         Self::new(positions.to_vec(), Params::paper(positions.len()))
     }
+
+    /// The equations of motion that `derivative` evaluates, as text (axles 1-based): the text
+    /// the generated model of the same layout returns from its `equations()`, from the same
+    /// renderer ([`crate::equations::System::text`]).
+    ///
+    /// ```
+    /// use halfcar_core::{Paper6x6, RuntimeModel};
+    /// let car = RuntimeModel::paper(&Paper6x6::POSITIONS).unwrap();
+    /// assert_eq!(car.equations(), Paper6x6::equations());
+    /// assert!(car.equations().contains("F2 = Kb2·(Zb − Zw2) + Cb2·(Zb' − Zw2')"));
+    /// ```
+    pub fn equations(&self) -> String {
+        crate::equations::System::new(&self.positions).text()
+    }
 }
 
 impl Model for RuntimeModel {

@@ -8,8 +8,9 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::equations::{Names, System};
+use crate::equations::{Names, tokens};
 use crate::parse::Form;
+use halfcar_equations::System;
 
 /// The model of the valid layout `positions` (m), in the form it was asked for.
 /// `krate` is the path of the runtime crate (`$crate` of `halfcar_core::halfcar!`).
@@ -130,7 +131,7 @@ fn definition(
     // user's `static __params` would make a plain `__params` a pattern that cannot bind).
     let arg = |name: &str| proc_macro2::Ident::new(name, proc_macro2::Span::mixed_site());
     let (params, cb) = (arg("__halfcar_params"), arg("__halfcar_cb"));
-    let body = system.tokens(&names);
+    let body = tokens(system, &names);
     let text = system.text();
     let positions_doc =
         format!(" Axle positions, m from the centre of gravity, front positive: `{positions:?}`.");

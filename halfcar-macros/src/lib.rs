@@ -13,8 +13,9 @@
 //! ```
 //!
 //! Pipeline: `parse` (grammar into a `Layout` with spans) -> `validate` (2..=64 finite,
-//! distinct, strictly decreasing positions) -> `expand` (tokens), with the equations held once in
-//! `equations` and rendered both to code and to the text of the generated `equations()`. Every
+//! distinct, strictly decreasing positions) -> `expand` (tokens), with the equations held once as
+//! the IR of the `halfcar-equations` crate and rendered both to code (`equations`) and to the text
+//! of the generated `equations()` (that crate's, which `halfcar_core` uses for the runtime model). Every
 //! mistake becomes a `compile_error!` at its token, next to a well-typed stand-in model so that no
 //! secondary errors follow.
 

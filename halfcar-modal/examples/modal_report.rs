@@ -5,8 +5,9 @@
 //! cargo run -p halfcar-modal --example modal_report -- 6x6     # 4x4, 6x6 or 8x8
 //! ```
 //!
-//! Prints the markdown report (equations, undamped and damped tables, notes, residuals), then
-//! the frequency response at 40 km/h at the undamped bounce and pitch frequencies.
+//! Prints the report as `halfcar modes --format json` does (equations, undamped and damped modes,
+//! notes, residuals; the markdown tables are the CLI's), then the frequency response at 40 km/h
+//! at the undamped bounce and pitch frequencies.
 
 use halfcar_core::{Model, Paper4x4, Paper6x6, Paper8x8, kmh};
 use halfcar_modal::{FrfOptions, ModalAnalysis, ModalReport, ModeKind, frequency_response_at};
@@ -17,10 +18,9 @@ fn report<M: Model>(
     equations: &str,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let analysis = ModalAnalysis::of(car)?;
-    print!(
-        "{}",
-        ModalReport::new(name, &analysis, Some(equations)).to_markdown(&[])
-    );
+    let report = ModalReport::new(name, &analysis);
+    assert_eq!(report.equations, equations, "one renderer for every model");
+    println!("{}", serde_json::to_string_pretty(&report)?);
 
     let speed = kmh(40.0);
     println!("\n## Frequency response at 40 km/h\n");

@@ -5,8 +5,8 @@
 //! cargo run --release -p halfcar-modal --example optimise_damping [4x4|6x6|8x8] [speed km/h ...]
 //! ```
 //!
-//! Prints the markdown report on stdout and the progress (start, iteration, peak, trust radius)
-//! on stderr.
+//! Prints the report on stdout as `halfcar optimise --format json` does (the markdown is the
+//! CLI's), and the progress (start, iteration, peak, trust radius) on stderr.
 
 use std::time::Instant;
 
@@ -38,5 +38,8 @@ fn main() {
     }))
     .expect("the example's settings are valid");
     eprintln!("optimised in {:.3} s", t0.elapsed().as_secs_f64());
-    println!("{}", report.to_markdown());
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&report).expect("a report serialises")
+    );
 }

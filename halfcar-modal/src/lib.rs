@@ -11,7 +11,7 @@
 //! - [`frequency_response`]: road-to-response transfer functions at a speed, each wheel's input
 //!   delayed by `(l_1 - l_i)/v`.
 //! - [`ModalAnalysis`] and [`ModalReport`]: both eigenproblems, residual warnings and notes, as
-//!   JSON (the keys of the issue's contract) or markdown.
+//!   typed and serialisable (the JSON keys of the issue's contract; the markdown is the CLI's).
 //!
 //! ```
 //! use halfcar_core::RuntimeModel;
@@ -42,4 +42,4 @@ pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 /// The complex numbers of [`Frf`] and [`ComplexShape`] (nalgebra's, i.e. `num_complex::Complex`).
 pub use nalgebra::Complex;
 pub use random::{RandomOptions, RandomResponse, RandomRms, random_response};
-pub use report::{DampedEntry, ModalReport, UndampedEntry, equations_text};
+pub use report::{DampedEntry, ModalReport, UndampedEntry};

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use halfcar_core::{Paper4x4, Paper6x6, Paper8x8, Vehicle, with_vehicle};
+use halfcar_core::with_vehicle;
 use halfcar_modal::{ModalAnalysis, ModalReport};
 
 use super::{ReportFormat, write_report};
@@ -53,16 +53,6 @@ pub struct Args {
     pub force: bool,
 }
 
-/// The generated model's own equations of motion, for the presets.
-fn generated_equations(vehicle: &Vehicle) -> Option<&'static str> {
-    match vehicle {
-        Vehicle::Paper4x4(_) => Some(Paper4x4::equations()),
-        Vehicle::Paper6x6(_) => Some(Paper6x6::equations()),
-        Vehicle::Paper8x8(_) => Some(Paper8x8::equations()),
-        Vehicle::Runtime(_) => None,
-    }
-}
-
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
@@ -73,11 +63,7 @@ pub fn run(args: Args) -> CliResult {
         &args.vehicle.inputs(),
     )?;
     let analysis = with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m))?;
-    let report = ModalReport::new(
-        &loaded.label,
-        &analysis,
-        generated_equations(&loaded.vehicle),
-    );
+    let report = ModalReport::new(&loaded.label, &analysis);
     let name = |k: usize| format!("mode-{}.svg", k + 1);
     let images: Vec<String> = match args.out {
         Some(_) => (0..analysis.undamped.len()).map(name).collect(),
@@ -85,7 +71,7 @@ pub fn run(args: Args) -> CliResult {
     };
     let text = args
         .format
-        .render(&report, || report.to_markdown(&images))?;
+        .render(&report, || crate::report::modes::markdown(&report, &images))?;
     write_report(out, args.format, &text, |d| {
         for (k, mode) in analysis.undamped.iter().enumerate() {
             let svg = mode_shape_svg(

@@ -295,20 +295,6 @@ pub(super) fn spinner(what: &str, unit: &str) -> ProgressBar {
     bar
 }
 
-/// A report's markdown with its `heading` naming the vehicle `label`, and `figures` (the
-/// section linking them) when the figures are written beside it.
-pub(super) fn report_markdown(
-    mut md: String,
-    heading: &str,
-    label: &str,
-    figures: Option<&str>,
-) -> String {
-    if let Some(f) = figures {
-        md.push_str(f);
-    }
-    md.replace(heading, &format!("{heading}: {label}"))
-}
-
 /// The progress callback of a run: shows start, iteration, the objective (`what`, in `unit`) and
 /// the trust radius on `bar`, and stops every start at its next iteration after SIGINT.
 pub(super) fn show_progress<'a>(
@@ -351,14 +337,11 @@ pub fn run(args: Args) -> CliResult {
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
-        report_markdown(
-            report.to_markdown(),
-            "# Damping optimisation",
-            &loaded.label,
-            args.out.is_some().then_some(
-                "\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n",
-            ),
-        )
+        let mut md = crate::report::optimise::markdown(&report, &loaded.label);
+        if args.out.is_some() {
+            md.push_str("\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n");
+        }
+        md
     })?;
     // The figures are drawn before the folder is touched.
     let figures = match &args.out {

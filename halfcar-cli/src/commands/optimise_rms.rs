@@ -8,9 +8,7 @@ use halfcar_modal::optimise::{
 };
 use halfcar_modal::{RandomOptions, random_response};
 
-use super::optimise::{
-    Args, history_chart, optimise_error, report_markdown, show_progress, spinner,
-};
+use super::optimise::{Args, history_chart, optimise_error, show_progress, spinner};
 use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, write_file};
@@ -31,14 +29,11 @@ pub(super) fn run(
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
     let text = args.format.render(&report, || {
-        report_markdown(
-            report.to_markdown(),
-            "# Damping optimisation on a random road",
-            &loaded.label,
-            args.out.is_some().then_some(
-                "\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n",
-            ),
-        )
+        let mut md = crate::report::rms::markdown(&report, &loaded.label);
+        if args.out.is_some() {
+            md.push_str("\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n");
+        }
+        md
     })?;
     let figures = match &args.out {
         Some(_) => Some((
@@ -189,10 +184,7 @@ pub(super) fn run_front(
     let front = with_vehicle!(&loaded.vehicle, m => pareto_front(m, settings, pair, args.points))
         .map_err(optimise_error)?;
     let text = args.format.render(&front, || {
-        let mut md = front.to_markdown().replace(
-            "# Pareto front",
-            &format!("# Pareto front: {}", loaded.label),
-        );
+        let mut md = crate::report::front::markdown(&front, &loaded.label);
         if args.out.is_some() {
             md.push_str("\n## Figure\n\n![The front](front.svg)\n\nThe points: front.csv.\n");
         }

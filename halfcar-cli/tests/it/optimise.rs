@@ -77,6 +77,29 @@ fn cli_json_report_and_exit_codes() {
 }
 
 #[test]
+fn markdown_says_when_the_vehicle_lies_outside_the_box_or_a_limit_cannot_be_met() {
+    // The 4x4's own 28000 N·s/m lies above a box ending at 20000.
+    let md = cli_ok(&["--c-min", "5000", "--c-max", "20000", "--starts", "1"]);
+    assert!(md.starts_with("# Damping optimisation: 4x4\n"), "{md}");
+    assert!(
+        md.contains("The vehicle's own damping lies outside [5000, 20000] N·s/m"),
+        "{md}"
+    );
+    assert!(md.contains("| 1 | 2.38 | 28000 |"), "{md}");
+    let out = cli(&["--max-travel", "0.001", "--starts", "1"]);
+    assert_eq!(out.status.code(), Some(1));
+    let md = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        md.contains("**Infeasible: max-travel = 0.001 m cannot be met**"),
+        "{md}"
+    );
+    assert!(
+        md.contains("| max-travel | 0.001 |") && md.contains("| **no** |"),
+        "{md}"
+    );
+}
+
+#[test]
 fn cli_out_dir_has_the_report_and_its_figures() {
     let dir = tempfile::tempdir().unwrap();
     let out_dir = dir.path().join("opt");

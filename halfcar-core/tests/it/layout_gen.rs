@@ -107,7 +107,8 @@ fn render() -> String {
     )
     .expect("write to a String");
     code.push_str(
-        "/// Runs `$body` with `$m` bound to the Table 1 model of generated layout `$index`.\n\
+        "/// Runs `$body` with `$m` bound to the Table 1 model of generated layout `$index`, or with\n\
+         /// the type `$t` naming that layout's generated type (for its associated items).\n\
          macro_rules! with_generated {\n    ($index:expr, $m:ident => $body:expr) => {\n        match $index {\n",
     );
     for k in 0..layouts.len() {
@@ -116,6 +117,14 @@ fn render() -> String {
             "            {k} => {{ let $m = Gen{k}::paper(); $body }}"
         )
         .expect("write to a String");
+    }
+    code.push_str(
+        "            other => panic!(\"no generated layout {other}\"),\n        }\n    };\n    \
+         ($index:expr, type $t:ident => $body:expr) => {\n        match $index {\n",
+    );
+    for k in 0..layouts.len() {
+        writeln!(code, "            {k} => {{ type $t = Gen{k}; $body }}")
+            .expect("write to a String");
     }
     code.push_str(
         "            other => panic!(\"no generated layout {other}\"),\n        }\n    };\n}\n",

@@ -113,7 +113,8 @@ halfcar_core::halfcar! {
 /// Number of generated layouts.
 pub const GENERATED: usize = 22;
 
-/// Runs `$body` with `$m` bound to the Table 1 model of generated layout `$index`.
+/// Runs `$body` with `$m` bound to the Table 1 model of generated layout `$index`, or with
+/// the type `$t` naming that layout's generated type (for its associated items).
 macro_rules! with_generated {
     ($index:expr, $m:ident => $body:expr) => {
         match $index {
@@ -139,6 +140,33 @@ macro_rules! with_generated {
             19 => { let $m = Gen19::paper(); $body }
             20 => { let $m = Gen20::paper(); $body }
             21 => { let $m = Gen21::paper(); $body }
+            other => panic!("no generated layout {other}"),
+        }
+    };
+    ($index:expr, type $t:ident => $body:expr) => {
+        match $index {
+            0 => { type $t = Gen0; $body }
+            1 => { type $t = Gen1; $body }
+            2 => { type $t = Gen2; $body }
+            3 => { type $t = Gen3; $body }
+            4 => { type $t = Gen4; $body }
+            5 => { type $t = Gen5; $body }
+            6 => { type $t = Gen6; $body }
+            7 => { type $t = Gen7; $body }
+            8 => { type $t = Gen8; $body }
+            9 => { type $t = Gen9; $body }
+            10 => { type $t = Gen10; $body }
+            11 => { type $t = Gen11; $body }
+            12 => { type $t = Gen12; $body }
+            13 => { type $t = Gen13; $body }
+            14 => { type $t = Gen14; $body }
+            15 => { type $t = Gen15; $body }
+            16 => { type $t = Gen16; $body }
+            17 => { type $t = Gen17; $body }
+            18 => { type $t = Gen18; $body }
+            19 => { type $t = Gen19; $body }
+            20 => { type $t = Gen20; $body }
+            21 => { type $t = Gen21; $body }
             other => panic!("no generated layout {other}"),
         }
     };

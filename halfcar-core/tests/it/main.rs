@@ -10,6 +10,8 @@ mod layout_gen;
 #[macro_use]
 #[rustfmt::skip]
 mod layouts;
+// After `layouts`: it uses `with_generated!`, which is in scope only below its module.
+mod equations;
 mod lcg;
 mod macro_expand;
 mod numeric;

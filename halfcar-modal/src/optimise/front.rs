@@ -6,7 +6,6 @@ use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 
 use halfcar_core::Model;
-use halfcar_core::error::Num;
 use serde::Serialize;
 
 use super::problem::{Objective, Output, Problem};
@@ -198,43 +197,5 @@ impl Front {
             out.push('\n');
         }
         out
-    }
-
-    /// The front as a markdown table, the vehicle's own damping first.
-    pub fn to_markdown(&self) -> String {
-        use core::fmt::Write;
-        let (a, b) = (&self.names[0], &self.names[1]);
-        let (ua, ub) = (&self.units[0], &self.units[1]);
-        let mut s = format!(
-            "# Pareto front\n\n{a} ({ua}) minimised with {b} ({ub}) bounded, {} points (epsilon-constraint; {} of the sweep dropped as dominated or over their bound).\n\n| point | damping (N·s/m) | {a} ({ua}) | {b} ({ub}) |\n|---|---|---:|---:|\n",
-            self.front.len(),
-            self.dropped
-        );
-        let damping = |p: &FrontPoint| {
-            p.damping
-                .iter()
-                .map(|c| Num::sig(*c, 5).to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let v = &self.vehicle;
-        let _ = writeln!(
-            s,
-            "| the vehicle's | {} | {} | {} |",
-            damping(v),
-            Num::sig(v.values[0], 5),
-            Num::sig(v.values[1], 5)
-        );
-        for (k, p) in self.front.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} |",
-                k + 1,
-                damping(p),
-                Num::sig(p.values[0], 5),
-                Num::sig(p.values[1], 5)
-            );
-        }
-        s
     }
 }

@@ -50,6 +50,7 @@ pub use problem::{
 };
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
+    change_pct,
 };
 pub use rms::RMS_POINTS;
 pub use rms_report::{RmsReport, SpeedValue};

@@ -1,8 +1,5 @@
-//! What an optimisation returns: a serialisable report (the CLI's JSON contract) and its
-//! markdown form.
-
-use core::fmt::Write;
-use halfcar_core::error::Num;
+//! What an optimisation returns: a typed, serialisable report (the CLI's JSON contract); its
+//! markdown is the CLI's.
 
 use serde::Serialize;
 
@@ -156,233 +153,19 @@ pub struct Tradeoff {
     pub change_pct: f64,
 }
 
-fn pct(before: f64, after: f64) -> f64 {
+/// The change from `before` to `after` in percent of `before`, `100 (after - before) / before`;
+/// 0 when `before` is 0.
+///
+/// ```
+/// use halfcar_modal::optimise::change_pct;
+/// assert_eq!(change_pct(200.0, 150.0), -25.0);
+/// assert_eq!(change_pct(0.0, 1.0), 0.0);
+/// ```
+pub fn change_pct(before: f64, after: f64) -> f64 {
     if before == 0.0 {
         0.0
     } else {
         100.0 * (after - before) / before
-    }
-}
-
-impl Report {
-    /// The trade-off in one sentence, from the worst case over the speeds of each quantity:
-    /// what went down and what went up (changes under 0.5 % are left out).
-    ///
-    /// ```
-    /// use halfcar_modal::optimise::{optimise, Settings};
-    /// let car = halfcar_core::RuntimeModel::paper(&[2.38, -2.38]).unwrap();
-    /// let s = Settings { t_end: 4.0, dt: 2e-3, starts: 1, ..Default::default() };
-    /// let r = optimise(&car, &s).unwrap();
-    /// assert!(r.tradeoff_sentence().contains("bounce"));
-    /// ```
-    pub fn tradeoff_sentence(&self) -> String {
-        let mut names: Vec<&str> = Vec::new();
-        for t in &self.tradeoff {
-            if !names.contains(&t.quantity.as_str()) {
-                names.push(&t.quantity);
-            }
-        }
-        let (mut down, mut up) = (Vec::new(), Vec::new());
-        for name in names {
-            let worst = |f: fn(&Tradeoff) -> f64| {
-                self.tradeoff
-                    .iter()
-                    .filter(|t| t.quantity == name)
-                    .map(f)
-                    .fold(0.0, f64::max)
-            };
-            let change = pct(worst(|t| t.before), worst(|t| t.after));
-            let text = format!("{} {:+.1} %", label(name), change);
-            if change <= -0.5 {
-                down.push(text);
-            } else if change >= 0.5 {
-                up.push(text);
-            }
-        }
-        match (down.is_empty(), up.is_empty()) {
-            (true, true) => "No quantity changed by 0.5 % or more.".into(),
-            (false, true) => format!("Lower {} with nothing higher.", down.join(", ")),
-            (true, false) => format!("Higher {} with nothing lower.", up.join(", ")),
-            (false, false) => format!(
-                "Lower {} against higher {}.",
-                down.join(", "),
-                up.join(", ")
-            ),
-        }
-    }
-
-    /// The report as markdown: result, damping before and after, peaks per speed, constraints,
-    /// trade-off, history and starts. Figures are the caller's to append.
-    ///
-    /// ```
-    /// use halfcar_modal::optimise::{optimise, Settings};
-    /// let car = halfcar_core::Paper4x4::paper();
-    /// let s = Settings { t_end: 4.0, dt: 2e-3, starts: 1, max_accel: Some(1.0), ..Default::default() };
-    /// let md = optimise(&car, &s).unwrap().to_markdown();
-    /// assert!(md.contains("**Infeasible: max-accel = 1 m/s^2 cannot be met**"));
-    /// ```
-    pub fn to_markdown(&self) -> String {
-        let mut md = String::new();
-        let u = &self.unit;
-        let _ = writeln!(md, "# Damping optimisation\n");
-        let speeds: Vec<String> = self
-            .per_speed
-            .iter()
-            .map(|s| format!("{}", s.speed_kmh))
-            .collect();
-        let _ = writeln!(
-            md,
-            "Objective: peak `{}` ({u}), worst case over {} km/h, after the paper's step; damping in [{}, {}] N·s/m; {} ({}, dt = {} s, T = {} s).\n",
-            self.objective,
-            speeds.join(", "),
-            self.c_min,
-            self.c_max,
-            groups_text(&self.groups),
-            self.method,
-            self.dt,
-            self.t_end,
-        );
-        let change = if self.reduction_pct >= 0.0 {
-            format!("{:.2} % lower", self.reduction_pct)
-        } else {
-            format!("{:.2} % higher", -self.reduction_pct)
-        };
-        let _ = writeln!(
-            md,
-            "**Peak {:.6} {u} -> {:.6} {u} ({change}).** Stop: {}. Best of {} starts reached by {}.\n",
-            self.initial_peak,
-            self.peak,
-            self.stop_reason,
-            self.starts.count,
-            self.starts.reached_best
-        );
-        if self
-            .initial_damping
-            .iter()
-            .any(|&c| c < self.c_min || c > self.c_max)
-        {
-            let _ = writeln!(
-                md,
-                "The vehicle's own damping lies outside [{}, {}] N·s/m: \"before\" is the vehicle as given, start 1 that point clamped into the box.\n",
-                self.c_min, self.c_max
-            );
-        }
-        if !self.feasible {
-            for c in self.constraints.iter().filter(|c| !c.holds) {
-                let _ = writeln!(
-                    md,
-                    "**Infeasible: {} = {} {unit} cannot be met**; the best point found reaches {} {unit}.\n",
-                    c.name,
-                    Num(c.limit),
-                    Num::sig(c.value, 4),
-                    unit = c.unit
-                );
-            }
-        }
-        let _ = writeln!(md, "## Damping (N·s/m)\n");
-        let _ = writeln!(
-            md,
-            "| axle | position (m) | before | after | change |\n|---|---|---|---|---|"
-        );
-        for (i, (b, a)) in self.initial_damping.iter().zip(&self.damping).enumerate() {
-            let _ = writeln!(
-                md,
-                "| {} | {} | {:.0} | {:.0} | {:+.1} % |",
-                i + 1,
-                self.positions[i],
-                b,
-                a,
-                pct(*b, *a)
-            );
-        }
-        let _ = writeln!(md, "\n## Peak per speed ({u})\n");
-        let _ = writeln!(
-            md,
-            "| speed (km/h) | before | after | change |\n|---|---|---|---|"
-        );
-        for s in &self.per_speed {
-            let _ = writeln!(
-                md,
-                "| {} | {:.6} | {:.6} | {:+.2} % |",
-                s.speed_kmh,
-                s.initial_peak,
-                s.peak,
-                pct(s.initial_peak, s.peak)
-            );
-        }
-        let _ = writeln!(md, "\n## Constraints\n");
-        if self.constraints.is_empty() {
-            let _ = writeln!(md, "None.");
-        } else {
-            let _ = writeln!(
-                md,
-                "| constraint | limit | before | after | holds |\n|---|---|---|---|---|"
-            );
-            for c in &self.constraints {
-                let _ = writeln!(
-                    md,
-                    "| {} | {} | {:.6} | {:.6} | {} |",
-                    c.name,
-                    c.limit,
-                    c.initial_value,
-                    c.value,
-                    if c.holds { "yes" } else { "**no**" }
-                );
-            }
-        }
-        let _ = writeln!(md, "\n## Trade-off\n\n{}\n", self.tradeoff_sentence());
-        let _ = writeln!(
-            md,
-            "| quantity | speed (km/h) | before | after | change |\n|---|---|---|---|---|"
-        );
-        for t in &self.tradeoff {
-            let _ = writeln!(
-                md,
-                "| {} ({}) | {} | {:.6} | {:.6} | {:+.1} % |",
-                t.quantity, t.unit, t.speed_kmh, t.before, t.after, t.change_pct
-            );
-        }
-        let _ = writeln!(md, "\n## History (start {})\n", self.starts.best);
-        let _ = writeln!(
-            md,
-            "| iteration | peak ({u}) | step (N·s/m) | radius (N·s/m) | accepted |\n|---|---|---|---|---|"
-        );
-        for h in &self.history {
-            let _ = writeln!(
-                md,
-                "| {} | {:.6} | {:.1} | {:.1} | {} |",
-                h.iteration,
-                h.peak,
-                h.step,
-                h.radius,
-                if h.accepted { "yes" } else { "no" }
-            );
-        }
-        let _ = writeln!(md, "\n## Starts\n");
-        let _ = writeln!(
-            md,
-            "| start | from (N·s/m) | to (N·s/m) | peak ({u}) | feasible | iterations | stop |\n|---|---|---|---|---|---|---|"
-        );
-        for s in &self.per_start {
-            let list = |v: &[f64]| {
-                v.iter()
-                    .map(|c| format!("{c:.0}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
-            let _ = writeln!(
-                md,
-                "| {} | {} | {} | {:.6} | {} | {} | {} |",
-                s.start,
-                list(&s.from),
-                list(&s.damping),
-                s.peak,
-                if s.feasible { "yes" } else { "no" },
-                s.iterations,
-                s.stop_reason
-            );
-        }
-        md
     }
 }
 
@@ -399,31 +182,6 @@ pub(crate) fn tradeoff_entry(
         speed_kmh,
         before,
         after,
-        change_pct: pct(before, after),
+        change_pct: change_pct(before, after),
     }
-}
-
-fn label(quantity: &str) -> &str {
-    match quantity {
-        "bounce" => "peak bounce",
-        "accel" => "peak hull acceleration",
-        "travel" => "peak suspension travel",
-        "tyre_force" => "peak tyre force",
-        "pitch" => "peak pitch",
-        other => other,
-    }
-}
-
-fn groups_text(groups: &[Vec<usize>]) -> String {
-    if groups.iter().all(|g| g.len() == 1) {
-        return format!("{} independent dampers", groups.len());
-    }
-    let parts: Vec<String> = groups
-        .iter()
-        .map(|g| {
-            let axles: Vec<String> = g.iter().map(|a| a.to_string()).collect();
-            format!("[{}]", axles.join(" "))
-        })
-        .collect();
-    format!("tied axles {}", parts.join(", "))
 }

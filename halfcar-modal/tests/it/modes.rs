@@ -315,8 +315,9 @@ fn the_6x6_centre_axle_takes_no_part_in_pitch() {
 #[test]
 fn the_json_report_keeps_the_contract() {
     let a = ModalAnalysis::of(&Paper8x8::paper()).unwrap();
-    let json =
-        serde_json::to_value(ModalReport::new("8x8", &a, Some(Paper8x8::equations()))).unwrap();
+    let report = ModalReport::new("8x8", &a);
+    assert_eq!(report.equations, Paper8x8::equations());
+    let json = serde_json::to_value(report).unwrap();
     let undamped = json["undamped"].as_array().unwrap();
     let damped = json["damped"].as_array().unwrap();
     assert_eq!((undamped.len(), damped.len()), (6, 6));

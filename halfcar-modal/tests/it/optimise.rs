@@ -281,7 +281,6 @@ fn an_impossible_travel_limit_is_reported_infeasible_at_the_best_point() {
         travel <= stiff * 1.001,
         "travel {travel} vs {stiff} at c_max"
     );
-    assert!(r.to_markdown().contains("Infeasible: max-travel"));
 }
 
 #[test]
@@ -384,5 +383,6 @@ fn the_reference_is_the_vehicle_as_given_even_outside_the_box() {
     assert_eq!(r.initial_peak, peak_bounce([28_000.0; 2], &opts));
     assert_eq!(r.per_start[0].from, vec![20_000.0; 2]);
     assert!(r.damping.iter().all(|&c| (5000.0..=20_000.0).contains(&c)));
-    assert!(r.to_markdown().contains("lies outside [5000, 20000] N·s/m"));
+    // The vehicle as given lies outside the box (the CLI's report says so).
+    assert!(r.initial_damping.iter().all(|&c| c > r.c_max));
 }
