@@ -8,7 +8,7 @@ use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_
 
 use super::{plot_format, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, write_file};
+use crate::output::{defer_closed_pipe, emit, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::VehicleArgs;
 
@@ -121,16 +121,18 @@ pub fn run(args: Args) -> CliResult {
         "lower --points",
     )?;
     let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
-    match args.format {
-        Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
+    let written = match args.format {
+        Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf)),
         Format::Json => {
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
             emit(args.output.as_deref(), |w| {
                 serde_json::to_writer_pretty(&mut *w, &json)?;
                 writeln!(w)
-            })?
+            })
         }
-    }
+    };
+    // `frf --plot bode.svg | head -1` still gets its plot.
+    let written = defer_closed_pipe(written)?;
     if let Some(path) = &args.plot {
         let title = format!("{}, {} km/h", loaded.label, args.speed);
         let doc = svg(&bode(&title, &frf, &modes), 900)
@@ -143,7 +145,7 @@ pub fn run(args: Args) -> CliResult {
             write_file(path, doc.as_bytes())?;
         }
     }
-    Ok(())
+    written.finish()
 }
 
 type Computed = (Frf, Vec<UndampedMode>, Vec<f64>);

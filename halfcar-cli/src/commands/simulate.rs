@@ -12,7 +12,7 @@ use halfcar_core::{
 
 use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{check_apart, emit, interrupt, write_file};
+use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
 use crate::paper::figures::decimate;
 use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
@@ -219,7 +219,7 @@ fn run_model<M: Model>(
             opts.initial.name()
         )
     };
-    let mut closed = false;
+    let mut closed = Deferred::default();
     match args.format {
         Format::Csv => {
             // A failed run must not leave a file: the writer gets an error, so nothing is renamed
@@ -246,13 +246,12 @@ fn run_model<M: Model>(
             if let Some(e) = failed {
                 return Err(e.into());
             }
-            match written {
-                // The run went on for the plot (a pair of observers is done only when both
-                // are), so the plot is complete: drawn, then the closed pipe reported.
-                Err(CliError::ClosedPipe) if response.is_some() && !interrupt::interrupted() => {
-                    closed = true
-                }
-                other => other?,
+            // The run went on for the plot (a pair of observers is done only when both are), so
+            // the plot is complete: drawn, then the closed pipe reported.
+            if response.is_some() {
+                closed = defer_closed_pipe(written)?;
+            } else {
+                written?;
             }
         }
         Format::Summary | Format::Json => {
@@ -272,17 +271,19 @@ fn run_model<M: Model>(
             }
             interrupt::check()?;
             metrics.check_finite()?;
-            if args.format == Format::Summary {
+            let written = if args.format == Format::Summary {
                 let text = summary(&header(), &metrics);
-                emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))?;
+                emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))
             } else {
                 let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
                 json["warnings"] = warnings.into();
                 emit(args.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
-                })?;
-            }
+                })
+            };
+            // The run is over: the plot, if any, is drawn before the closed pipe is reported.
+            closed = defer_closed_pipe(written)?;
         }
     }
     if let (Some(path), Some(r)) = (&args.plot, &response) {
@@ -306,10 +307,7 @@ fn run_model<M: Model>(
             write_file(path, doc.as_bytes())?;
         }
     }
-    if closed {
-        return Err(CliError::ClosedPipe);
-    }
-    Ok(())
+    closed.finish()
 }
 
 /// Streams samples as CSV rows.

@@ -9,7 +9,9 @@
 //!   ([`paths::check_apart`]);
 //! - SIGINT/SIGTERM stop the run at its next check and remove its temporaries ([`interrupt`]);
 //! - a closed stdout (`| head`) is [`CliError::ClosedPipe`] (exit 0, silent) and a full disk an
-//!   I/O error (exit 1, one line), for every command the same way ([`finish`]).
+//!   I/O error (exit 1, one line), for every command the same way ([`finish`]); where other
+//!   outputs follow (`--plot`), the closed pipe waits until they are written
+//!   ([`defer_closed_pipe`]).
 
 pub mod capture;
 pub mod dir;
@@ -116,6 +118,45 @@ pub fn finish(result: io::Result<()>, what: &str) -> CliResult {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Err(CliError::ClosedPipe),
         Err(e) => Err(CliError::Io(format!("cannot write {what}: {e}"))),
+    }
+}
+
+/// The outcome of a write to stdout that other outputs follow (`simulate --plot run.svg | head
+/// -1`): the reader that closed the pipe has what it wanted, but the plot must still be written,
+/// so the closed pipe waits in [`Deferred::finish`] until after them, and `main` then exits 0.
+/// Every other failure, and a closed pipe during an interrupt, returns at once.
+///
+/// ```
+/// use halfcar_cli::{CliError, output::defer_closed_pipe};
+/// let later = defer_closed_pipe(Err(CliError::ClosedPipe)).unwrap();
+/// // ... the other outputs are written here ...
+/// assert!(matches!(later.finish(), Err(CliError::ClosedPipe)));
+/// assert!(defer_closed_pipe(Ok(())).unwrap().finish().is_ok());
+/// assert!(defer_closed_pipe(Err(CliError::input("--speed = 0"))).is_err());
+/// ```
+pub fn defer_closed_pipe(result: CliResult) -> CliResult<Deferred> {
+    match result {
+        Err(CliError::ClosedPipe) if !interrupt::interrupted() => Ok(Deferred { closed: true }),
+        other => other.map(|()| Deferred { closed: false }),
+    }
+}
+
+/// A closed stdout held back by [`defer_closed_pipe`] until the run's other outputs are written
+/// (`Default`: nothing held).
+#[must_use = "finish() reports the closed pipe once the other outputs are written"]
+#[derive(Debug, Default)]
+pub struct Deferred {
+    closed: bool,
+}
+
+impl Deferred {
+    /// The held outcome: [`CliError::ClosedPipe`] if the reader closed stdout, else `Ok`.
+    pub fn finish(self) -> CliResult {
+        if self.closed {
+            Err(CliError::ClosedPipe)
+        } else {
+            Ok(())
+        }
     }
 }
 

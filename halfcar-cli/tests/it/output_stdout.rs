@@ -86,20 +86,30 @@ fn a_reader_taking_one_line_ends_every_command_quietly() {
     }
 }
 
-/// With `--plot`, a closed stdout does not lose the plot: the run goes on for it.
+/// With `--plot`, a closed stdout does not lose the plot (`simulate --plot run.svg | head -1`):
+/// the closed pipe is reported (exit 0, silent) after the plot is written, for every command
+/// with a plot beside its stdout, in either format.
 #[test]
 fn a_closed_stdout_still_gets_the_plot_written() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut child = spawn_piped(
-        &["simulate", "--t-end", "5", "--plot", "run.svg"],
-        dir.path(),
-    );
-    drop(child.stdout.take());
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(0));
-    assert!(out.stderr.is_empty());
-    let svg = fs::read_to_string(dir.path().join("run.svg")).unwrap();
-    assert!(svg.contains("</svg>"));
+    for args in [
+        &["simulate", "--t-end", "5", "--plot", "run.svg"][..],
+        &[
+            "simulate", "--t-end", "5", "--format", "json", "--plot", "run.svg",
+        ],
+        &["frf", "--points", "2000", "--plot", "run.svg"],
+        &["frf", "--format", "json", "--plot", "run.svg"],
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut child = spawn_piped(args, dir.path());
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+        assert!(err.is_empty(), "{args:?}: {err}");
+        let svg = fs::read_to_string(dir.path().join("run.svg"))
+            .unwrap_or_else(|e| panic!("{args:?}: no run.svg ({e})"));
+        assert!(svg.contains("</svg>"), "{args:?}");
+    }
 }
 
 fn dev_full() -> Option<fs::File> {
