@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use halfcar_core::{Method, SimOptions, with_vehicle};
 use halfcar_fmi::Fmu;
 
-use super::seconds;
+use super::flags::seconds;
 use crate::error::{CliError, CliResult};
 use crate::output::{check_apart, emit};
 use crate::vehicle::VehicleArgs;

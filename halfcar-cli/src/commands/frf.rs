@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
-use super::{plot_format, speed_kmh};
+use super::flags::{hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{defer_closed_pipe, emit, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
@@ -73,22 +73,6 @@ pub enum Format {
     Csv,
     /// Column by column, with units.
     Json,
-}
-
-/// Parses a frequency in Hz: finite and > 0.
-pub fn hertz(text: &str) -> Result<f64, String> {
-    super::finite_positive(text, "a frequency in Hz, finite and > 0")
-}
-
-/// Parses a number of grid points: an integer from 2 to 100000.
-pub fn points(text: &str) -> Result<usize, String> {
-    match text.trim().parse::<i64>() {
-        Ok(n) if (2..=100_000).contains(&n) => Ok(n as usize),
-        Ok(n) => Err(format!("{n}: allowed is an integer from 2 to 100000")),
-        Err(_) => Err(format!(
-            "`{text}` is not an integer; allowed is an integer from 2 to 100000"
-        )),
-    }
 }
 
 /// Runs the command.

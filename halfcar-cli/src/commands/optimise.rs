@@ -13,7 +13,8 @@ use halfcar_modal::optimise::{
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{ReportFormat, road, seconds, speed_kmh, write_report};
+use super::flags::{boxed_road, objective, over, seconds, speed_kmh};
+use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
@@ -185,25 +186,6 @@ pub struct Args {
     /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
     #[arg(long)]
     pub force: bool,
-}
-
-/// A road spec, boxed: it is large beside the other flags.
-fn boxed_road(text: &str) -> Result<Box<RoadSpec>, String> {
-    road(text).map(Box::new)
-}
-
-fn over(text: &str) -> Result<Over, String> {
-    text.parse::<Over>().map_err(|e| {
-        let msg = e.to_string();
-        msg.strip_prefix("over = ").unwrap_or(&msg).to_string()
-    })
-}
-
-fn objective(text: &str) -> Result<Objective, String> {
-    text.parse::<Objective>().map_err(|e| {
-        let msg = e.to_string();
-        msg.strip_prefix("objective = ").unwrap_or(&msg).to_string()
-    })
 }
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver

@@ -3,7 +3,7 @@
 use halfcar_core::error::Num;
 use std::path::PathBuf;
 
-use super::speed_kmh;
+use super::flags::{seconds, speed_kmh};
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, print};
 use crate::paper::{self, Settings, sweep};
@@ -37,7 +37,7 @@ pub struct Args {
     #[arg(long, short, value_name = "DIR", default_value = "paper-output")]
     pub out: PathBuf,
     /// RK4 step in s (the paper's runs: 1e-3).
-    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = super::seconds, allow_hyphen_values = true)]
+    #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
     /// Highest speed of the sweep, km/h.
     #[arg(long, value_name = "KM/H", default_value = "120", value_parser = speed_kmh, allow_hyphen_values = true)]

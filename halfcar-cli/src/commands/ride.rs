@@ -14,8 +14,11 @@ use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
-use super::simulate::MethodArg;
-use super::{ReportFormat, check_kept, road, seconds, speed_kmh, write_report};
+use super::flags::{
+    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, finite_m, length, road, seconds, seed,
+    speed_kmh,
+};
+use super::{ReportFormat, check_kept, write_report};
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
@@ -45,7 +48,7 @@ pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
-        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
+        help = ROAD_SHORT_HELP, long_help = ROAD_HELP)]
     pub road: RoadSpec,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_hyphen_values = true)]
@@ -70,8 +73,8 @@ pub struct Args {
     #[arg(long, value_parser = crate::error::OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
     /// Initial state: equilibrium (at rest on the road under the wheels at t = 0) or zero.
-    #[arg(long, value_parser = crate::error::OneOf::<super::InitialArg>::new(), default_value = "equilibrium")]
-    pub initial: super::InitialArg,
+    #[arg(long, value_parser = crate::error::OneOf::<InitialArg>::new(), default_value = "equilibrium")]
+    pub initial: InitialArg,
     /// Report format.
     #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
     pub format: ReportFormat,
@@ -83,31 +86,6 @@ pub struct Args {
     /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
     #[arg(long)]
     pub force: bool,
-}
-
-/// Parses a length in m: finite and > 0.
-pub fn length(text: &str) -> Result<f64, String> {
-    super::finite_positive(text, "a length in m, finite and > 0")
-}
-
-/// Parses a seed: an integer 0 to 2^64 - 1.
-pub fn seed(text: &str) -> Result<u64, String> {
-    text.trim().parse().map_err(|_| {
-        format!("`{text}` is not a seed; allowed is an integer 0 to 18446744073709551615")
-    })
-}
-
-/// Parses a finite number of metres (either sign).
-pub fn finite_m(text: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is a finite position in m"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a finite position in m"))
-    }
 }
 
 /// The seconds of a run that the metrics skip: the rear wheel's travel over the random road's

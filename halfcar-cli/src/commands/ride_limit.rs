@@ -13,7 +13,7 @@ use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 use serde::Serialize;
 
-use super::ride::finite_m;
+use super::flags::{finite_m, positive};
 use super::{ReportFormat, write_report};
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
@@ -106,10 +106,6 @@ pub enum Measure {
     Detrended,
     /// RMS elevation over the whole band.
     Band,
-}
-
-fn positive(text: &str) -> Result<f64, String> {
-    super::finite_positive(text, "a finite number > 0")
 }
 
 /// One roughness and its ride-limited speed.

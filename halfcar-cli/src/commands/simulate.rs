@@ -10,7 +10,11 @@ use halfcar_core::{
     with_vehicle,
 };
 
-use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
+use super::check_kept;
+use super::flags::{
+    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road, seconds, speed_kmh,
+    tolerance,
+};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
 use crate::paper::figures::decimate;
@@ -45,7 +49,7 @@ pub struct Args {
     #[arg(long, value_name = "KM/H", default_value = "40", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub speed: f64,
     #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road,
-        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
+        help = ROAD_SHORT_HELP, long_help = ROAD_HELP)]
     pub road: RoadSpec,
     /// End time in s.
     #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
@@ -98,38 +102,6 @@ pub(crate) fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
         )));
     }
     Ok(())
-}
-
-/// Parses a tolerance: finite and > 0.
-fn tolerance(text: &str) -> Result<f64, String> {
-    let range = halfcar_core::integrate::TOLERANCE_RANGE;
-    let show = |v: f64| halfcar_core::error::Num(v).to_string();
-    let v = super::finite_positive_shown(text, range, show)?;
-    if v > halfcar_core::integrate::MAX_TOLERANCE {
-        return Err(format!("{}: allowed is {range}", show(v)));
-    }
-    Ok(v)
-}
-
-/// Integrator, as a flag.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum MethodArg {
-    /// Classic fourth-order Runge-Kutta at the fixed step dt.
-    Rk4,
-    /// Adaptive Dormand-Prince 5(4), output at dt.
-    Dopri5,
-    /// Exact matrix-exponential solution.
-    Exact,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Method {
-        match m {
-            MethodArg::Rk4 => Method::Rk4,
-            MethodArg::Dopri5 => Method::Dopri5,
-            MethodArg::Exact => Method::Exact,
-        }
-    }
 }
 
 /// Output format.
