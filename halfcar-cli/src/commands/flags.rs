@@ -1,15 +1,18 @@
 //! The flags the commands share, declared once: value parsers (each refusal one line naming
 //! what is allowed, which clap prefixes with the flag), the flag types (`--initial`, `--method`,
-//! `--format` of the reports), the help of `--road`, and the checks of a `--plot` path. A
+//! `--format` of the reports), the output flags as groups a command flattens into its own
+//! ([`ReportArgs`], [`OutputArgs`]), the help of `--road`, and the checks of a `--plot` path. A
 //! command's `Args` names these; no command parses a number of its own.
 //!
 //! Parsers return `Result<_, String>` (what clap's `value_parser` takes); their messages are the
 //! ones `docs/errors.md` lists.
 
+use std::path::PathBuf;
+
 use halfcar_core::road::RoadSpec;
 use halfcar_modal::optimise::{Objective, Over};
 
-use crate::error::{CliError, CliResult};
+use crate::error::{CliError, CliResult, OneOf};
 
 /// What `--road` accepts, one text for every command that takes a road (`simulate`, `ride`),
 /// so that each kind is described once, with its shape, where it starts and its parameters
@@ -120,6 +123,40 @@ impl ReportFormat {
             ReportFormat::Json => "report.json",
         }
     }
+}
+
+/// Where a report goes, for every command that writes one (`modes`, `optimise`, `ride`,
+/// `ride-limit`): `--format`, `--out DIR` and `--force`. A command whose folder holds more than
+/// "its figures" says what in its own help of `--out` (`mut_arg`), so the flag is declared once
+/// and its help still names the files.
+#[derive(Clone, Debug, clap::Args)]
+pub struct ReportArgs {
+    /// Report format: md (tables for people) or json (for programs).
+    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
+    pub format: ReportFormat,
+    /// Write the report and its figures into this folder instead of printing the report. The
+    /// folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file)
+    /// or it is empty, unless --force.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Where a command's data and figure go, for the commands that stream data (`simulate`,
+/// `frf`): `-o/--output FILE` and `--plot FILE.svg`; each command says what its plot shows in its
+/// own help of `--plot` (`mut_arg`).
+#[derive(Clone, Debug, clap::Args)]
+pub struct OutputArgs {
+    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
+    /// atomically and keeps its permissions; a device or FIFO is written in place.
+    #[arg(long, short, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Also draw the command's plot into this SVG (or PNG) file (`-`: SVG on stdout, with
+    /// --output FILE).
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Parses a number that is finite and > 0; refused as "`text` is not a number; allowed is

@@ -1,12 +1,11 @@
 //! `halfcar frf`: road-to-response frequency response of a vehicle at a speed.
 
 use std::io::{self, Write};
-use std::path::PathBuf;
 
 use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
-use super::flags::{hertz, plot_format, points, speed_kmh};
+use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{defer_closed_pipe, emit, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
@@ -36,7 +35,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Frequency response from the road to the hull, suspensions and tyres at one speed"
+    about = "Frequency response from the road to the hull, suspensions and tyres at one speed",
+    mut_arg("plot", |a| a.help(PLOT_HELP))
 )]
 pub struct Args {
     #[command(flatten)]
@@ -56,14 +56,8 @@ pub struct Args {
     /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
-    /// atomically and keeps its permissions; a device or FIFO is written in place.
-    #[arg(long, short, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural
-    /// frequencies marked) into this SVG (or PNG) file.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub file: OutputArgs,
 }
 
 /// Output format.
@@ -75,20 +69,23 @@ pub enum Format {
     Json,
 }
 
+/// What `--plot` draws here (the flag itself is [`OutputArgs`]'s).
+const PLOT_HELP: &str = "Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural frequencies marked) into this SVG (or PNG) file";
+
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    if let Some(p) = &args.plot {
+    if let Some(p) = &args.file.plot {
         plot_format(p)?;
     }
-    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+    for (flag, path) in [("--output", &args.file.output), ("--plot", &args.file.plot)] {
         if let Some(p) = path {
             super::simulate::writable_file(flag, p)?;
         }
     }
     let stdout = std::path::Path::new("-");
-    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
-    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    let mut outputs = vec![("--output", args.file.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     crate::output::check_apart(&args.vehicle.inputs(), &outputs, None)?;
     let options = FrfOptions {
         speed: kmh(args.speed),
@@ -106,10 +103,10 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let (frf, modes, positions) = with_vehicle!(&loaded.vehicle, m => compute(m, &options))?;
     let written = match args.format {
-        Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf)),
+        Format::Csv => emit(args.file.output.as_deref(), |w| write_csv(w, &frf)),
         Format::Json => {
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
-            emit(args.output.as_deref(), |w| {
+            emit(args.file.output.as_deref(), |w| {
                 serde_json::to_writer_pretty(&mut *w, &json)?;
                 writeln!(w)
             })
@@ -117,7 +114,7 @@ pub fn run(args: Args) -> CliResult {
     };
     // `frf --plot bode.svg | head -1` still gets its plot.
     let written = defer_closed_pipe(written)?;
-    if let Some(path) = &args.plot {
+    if let Some(path) = &args.file.plot {
         let title = format!("{}, {} km/h", loaded.label, args.speed);
         let doc = svg(&bode(&title, &frf, &modes), 900)
             .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;

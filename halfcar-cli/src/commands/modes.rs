@@ -1,12 +1,11 @@
 //! `halfcar modes`: natural frequencies, damping ratios and mode shapes of a vehicle.
 
-use std::path::PathBuf;
-
 use halfcar_core::with_vehicle;
 use halfcar_modal::{ModalAnalysis, ModalReport};
 
-use super::{ReportFormat, write_report};
-use crate::error::{CliError, CliResult, OneOf};
+use super::flags::ReportArgs;
+use super::write_report;
+use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::shape::{ShapePlotOptions, mode_shape_svg};
 use crate::vehicle::VehicleArgs;
@@ -35,44 +34,40 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Modal analysis: natural frequencies, damping ratios and mode shapes"
+    about = "Modal analysis: natural frequencies, damping ratios and mode shapes",
+    mut_arg("out", |a| a.help(OUT_HELP))
 )]
 pub struct Args {
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Report format: md (tables for people) or json (for programs).
-    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report and the mode-shape SVGs into this folder instead of printing the report.
-    /// The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output
-    /// file) or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
+
+/// What `--out` writes here (the flag itself is [`ReportArgs`]'s).
+const OUT_HELP: &str = "Write the report and the mode-shape SVGs into this folder instead of printing the report. The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force";
 
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
-        args.out.as_deref(),
+        args.report.out.as_deref(),
         "modes",
-        args.force,
+        args.report.force,
         &args.vehicle.inputs(),
     )?;
     let analysis = with_vehicle!(&loaded.vehicle, m => ModalAnalysis::of(m))?;
     let report = ModalReport::new(&loaded.label, &analysis);
     let name = |k: usize| format!("mode-{}.svg", k + 1);
-    let images: Vec<String> = match args.out {
+    let images: Vec<String> = match args.report.out {
         Some(_) => (0..analysis.undamped.len()).map(name).collect(),
         None => Vec::new(),
     };
     let text = args
+        .report
         .format
         .render(&report, || crate::report::modes::markdown(&report, &images))?;
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         for (k, mode) in analysis.undamped.iter().enumerate() {
             let svg = mode_shape_svg(
                 &analysis.positions,

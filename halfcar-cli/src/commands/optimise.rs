@@ -2,7 +2,6 @@
 
 use halfcar_core::error::Num;
 use std::ops::ControlFlow;
-use std::path::PathBuf;
 use std::time::Duration;
 
 use halfcar_core::road::RoadSpec;
@@ -13,9 +12,10 @@ use halfcar_modal::optimise::{
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::flags::ReportArgs;
 use super::flags::{boxed_road, objective, over, seconds, speed_kmh};
-use super::{ReportFormat, write_report};
-use crate::error::{CliError, CliResult, OneOf};
+use super::write_report;
+use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::{VehicleArgs, parse_list};
@@ -175,17 +175,8 @@ pub struct Args {
     /// Output step (and RK4 step) in s.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
-    /// Report format: md (tables for people) or json (for programs).
-    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report and its figures into this folder instead of printing the report. The
-    /// folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file)
-    /// or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
@@ -304,7 +295,12 @@ pub fn run(args: Args) -> CliResult {
     if let Some(r) = &args.road {
         inputs.extend(r.csv_path().map(|p| ("--road", p)));
     }
-    let out = super::out_dir(args.out.as_deref(), "optimise", args.force, &inputs)?;
+    let out = super::out_dir(
+        args.report.out.as_deref(),
+        "optimise",
+        args.report.force,
+        &inputs,
+    )?;
     let settings = args.settings()?;
     if let Some(pair) = &args.front {
         return super::optimise_rms::run_front(&args, &loaded, out, &settings, pair);
@@ -318,22 +314,22 @@ pub fn run(args: Args) -> CliResult {
     let result = with_vehicle!(&loaded.vehicle, m => optimise_until(m, &settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
-    let text = args.format.render(&report, || {
+    let text = args.report.format.render(&report, || {
         let mut md = crate::report::optimise::markdown(&report, &loaded.label);
-        if args.out.is_some() {
+        if args.report.out.is_some() {
             md.push_str("\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n");
         }
         md
     })?;
     // The figures are drawn before the folder is touched.
-    let figures = match &args.out {
+    let figures = match &args.report.out {
         Some(_) => Some((
             history_svg(&report)?,
             with_vehicle!(&loaded.vehicle, m => response_svg(m, &settings, &report))?,
         )),
         None => None,
     };
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         let (history, response) = figures.as_ref().expect("drawn when there is a folder");
         write_file(&d.join("history.svg"), history.as_bytes())?;
         write_file(&d.join("response.svg"), response.as_bytes())

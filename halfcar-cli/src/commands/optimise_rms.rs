@@ -28,14 +28,14 @@ pub(super) fn run(
     let result = with_vehicle!(&loaded.vehicle, m => optimise_rms_until(m, settings, &mut show));
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
-    let text = args.format.render(&report, || {
+    let text = args.report.format.render(&report, || {
         let mut md = crate::report::rms::markdown(&report, &loaded.label);
-        if args.out.is_some() {
+        if args.report.out.is_some() {
             md.push_str("\n## Figures\n\n![RMS, step and trust radius per iteration](history.svg)\n\n![PSDs before and after](psd.svg)\n");
         }
         md
     })?;
-    let figures = match &args.out {
+    let figures = match &args.report.out {
         Some(_) => Some((
             history_chart(
                 &report.history,
@@ -48,7 +48,7 @@ pub(super) fn run(
         )),
         None => None,
     };
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         let (history, psd) = figures.as_ref().expect("drawn when there is a folder");
         write_file(&d.join("history.svg"), history.as_bytes())?;
         write_file(&d.join("psd.svg"), psd.as_bytes())
@@ -183,18 +183,18 @@ pub(super) fn run_front(
     let pair = [outputs[0], outputs[1]];
     let front = with_vehicle!(&loaded.vehicle, m => pareto_front(m, settings, pair, args.points))
         .map_err(optimise_error)?;
-    let text = args.format.render(&front, || {
+    let text = args.report.format.render(&front, || {
         let mut md = crate::report::front::markdown(&front, &loaded.label);
-        if args.out.is_some() {
+        if args.report.out.is_some() {
             md.push_str("\n## Figure\n\n![The front](front.svg)\n\nThe points: front.csv.\n");
         }
         md
     })?;
-    let figure = match &args.out {
+    let figure = match &args.report.out {
         Some(_) => Some(front_svg(&front)?),
         None => None,
     };
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         write_file(&d.join("front.csv"), front.to_csv().as_bytes())?;
         write_file(
             &d.join("front.svg"),

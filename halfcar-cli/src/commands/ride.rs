@@ -3,7 +3,7 @@
 //! when the road is random.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use halfcar_core::error::Num;
 use halfcar_core::ride::{
@@ -14,11 +14,12 @@ use halfcar_core::{Model, SimOptions, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
+use super::flags::ReportArgs;
 use super::flags::{
     InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, finite_m, length, road, seconds, seed,
     speed_kmh,
 };
-use super::{ReportFormat, check_kept, write_report};
+use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
@@ -42,7 +43,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
+    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads",
+    mut_arg("out", |a| a.help(OUT_HELP))
 )]
 pub struct Args {
     #[command(flatten)]
@@ -75,18 +77,12 @@ pub struct Args {
     /// Initial state: equilibrium (at rest on the road under the wheels at t = 0) or zero.
     #[arg(long, value_parser = crate::error::OneOf::<InitialArg>::new(), default_value = "equilibrium")]
     pub initial: InitialArg,
-    /// Report format.
-    #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report, PSD plot, acceleration plot and time history into this folder instead
-    /// of printing the report. The folder is replaced as a whole, and only if halfcar wrote it
-    /// (its .halfcar-output file) or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
+
+/// What `--out` writes here (the flag itself is [`ReportArgs`]'s).
+const OUT_HELP: &str = "Write the report, PSD plot, acceleration plot and time history into this folder instead of printing the report. The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force";
 
 /// The seconds of a run that the metrics skip: the rear wheel's travel over the random road's
 /// fade-in, and 2 s more for the hull to forget its start.
@@ -135,7 +131,12 @@ pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
-    let out = super::out_dir(args.out.as_deref(), "ride", args.force, &inputs)?;
+    let out = super::out_dir(
+        args.report.out.as_deref(),
+        "ride",
+        args.report.force,
+        &inputs,
+    )?;
     let v = kmh(args.speed);
     let mut spec = args.road.clone();
     if let Some(seed) = args.seed {
@@ -210,9 +211,9 @@ pub fn run(args: Args) -> CliResult {
     for w in &report.warnings {
         crate::output::warn(w);
     }
-    let text = args.format.render(&report, || markdown(&report))?;
+    let text = args.report.format.render(&report, || markdown(&report))?;
     crate::output::interrupt::check()?;
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         write_plots(d, &report, &rec, prediction.as_ref())
     })
 }

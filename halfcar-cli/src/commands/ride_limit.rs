@@ -4,7 +4,6 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 use halfcar_core::error::Num;
 use halfcar_core::ride::ride_limited_speed;
@@ -13,8 +12,9 @@ use halfcar_core::{Model, kmh, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 use serde::Serialize;
 
+use super::flags::ReportArgs;
 use super::flags::{finite_m, positive};
-use super::{ReportFormat, write_report};
+use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Series, svg};
@@ -41,7 +41,8 @@ use crate::vehicle::{VehicleArgs, parse_list};
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Ride-limited speed per terrain roughness (absorbed power at the seat reaching 6 W)"
+    about = "Ride-limited speed per terrain roughness (absorbed power at the seat reaching 6 W)",
+    mut_arg("out", |a| a.help(OUT_HELP))
 )]
 pub struct Args {
     #[command(flatten)]
@@ -86,17 +87,12 @@ pub struct Args {
     /// Step of the sweep, km/h.
     #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
-    /// Report format.
-    #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report and the plot into this folder. The folder is replaced as a whole, and
-    /// only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
+
+/// What `--out` writes here (the flag itself is [`ReportArgs`]'s).
+const OUT_HELP: &str = "Write the report and the plot into this folder. The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force";
 
 /// How `--roughness` is measured.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
@@ -158,9 +154,9 @@ pub struct LimitReport {
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
-        args.out.as_deref(),
+        args.report.out.as_deref(),
         "ride-limit",
-        args.force,
+        args.report.force,
         &args.vehicle.inputs(),
     )?;
     let roughness = parse_list("--roughness", &args.roughness)?;
@@ -199,8 +195,8 @@ pub fn run(args: Args) -> CliResult {
     })?;
     let report =
         with_vehicle!(&loaded.vehicle, m => sweep(m, &loaded.label, &unit, &roughness, &args))?;
-    let text = args.format.render(&report, || markdown(&report))?;
-    write_report(out, args.format, &text, |d| {
+    let text = args.report.format.render(&report, || markdown(&report))?;
+    write_report(out, args.report.format, &text, |d| {
         let doc = svg(&plot(&report), 900)
             .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
         write_file(&d.join("ride-limit.svg"), doc.as_bytes())

@@ -1,7 +1,6 @@
 //! `halfcar simulate`: one vehicle over one road at one speed, as CSV, JSON, a summary or a plot.
 
 use std::io::{self, Write};
-use std::path::PathBuf;
 
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
@@ -12,8 +11,8 @@ use halfcar_core::{
 
 use super::check_kept;
 use super::flags::{
-    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road, seconds, speed_kmh,
-    tolerance,
+    InitialArg, MethodArg, OutputArgs, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road, seconds,
+    speed_kmh, tolerance,
 };
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
@@ -40,7 +39,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)"
+    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)",
+    mut_arg("plot", |a| a.help(PLOT_HELP))
 )]
 pub struct Args {
     #[command(flatten)]
@@ -76,14 +76,8 @@ pub struct Args {
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
-    /// atomically and keeps its permissions; a device or FIFO is written in place.
-    #[arg(long, short, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout,
-    /// with --output FILE).
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub file: OutputArgs,
 }
 
 pub use super::MAX_KEPT_VALUES;
@@ -115,15 +109,18 @@ pub enum Format {
     Summary,
 }
 
+/// What `--plot` draws here (the flag itself is [`OutputArgs`]'s).
+const PLOT_HELP: &str = "Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout, with --output FILE)";
+
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    if let Some(p) = &args.plot {
+    if let Some(p) = &args.file.plot {
         plot_format(p)?;
     }
     // Refused now rather than after the run: a result that cannot be put where it was asked,
     // or that would overwrite an input or another output.
-    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+    for (flag, path) in [("--output", &args.file.output), ("--plot", &args.file.plot)] {
         if let Some(p) = path {
             writable_file(flag, p)?;
         }
@@ -131,8 +128,8 @@ pub fn run(args: Args) -> CliResult {
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
     let stdout = std::path::Path::new("-");
-    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
-    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    let mut outputs = vec![("--output", args.file.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     check_apart(&inputs, &outputs, None)?;
     let opts = SimOptions {
         speed: kmh(args.speed),
@@ -160,7 +157,7 @@ fn run_model<M: Model>(
         return Err(halfcar_core::SimError::NotPiecewiseLinear { road: road.name() }.into());
     }
     let steps = opts.steps() as u64 + 1;
-    let keep = args.format == Format::Json || args.plot.is_some();
+    let keep = args.format == Format::Json || args.file.plot.is_some();
     if keep {
         let (flag, instead) = if args.format == Format::Json {
             (
@@ -197,7 +194,7 @@ fn run_model<M: Model>(
             // A failed run must not leave a file: the writer gets an error, so nothing is renamed
             // into place, and the run's own error is what the user sees.
             let mut failed = None;
-            let written = emit(args.output.as_deref(), |w| {
+            let written = emit(args.file.output.as_deref(), |w| {
                 let mut csv = CsvRows::new(w, model.axles())?;
                 let result = match &mut response {
                     Some(r) => simulate(
@@ -245,11 +242,13 @@ fn run_model<M: Model>(
             metrics.check_finite()?;
             let written = if args.format == Format::Summary {
                 let text = summary(&header(), &metrics);
-                emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))
+                emit(args.file.output.as_deref(), |w| {
+                    w.write_all(text.as_bytes())
+                })
             } else {
                 let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
                 json["warnings"] = warnings.into();
-                emit(args.output.as_deref(), |w| {
+                emit(args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
                 })
@@ -258,7 +257,7 @@ fn run_model<M: Model>(
             closed = defer_closed_pipe(written)?;
         }
     }
-    if let (Some(path), Some(r)) = (&args.plot, &response) {
+    if let (Some(path), Some(r)) = (&args.file.plot, &response) {
         let t = r.column("t").unwrap_or_default();
         // The run's description is the subtitle (it is wider than any title can be); the
         // curves keep every extreme at a few points per pixel (bucket minima and maxima).
