@@ -32,6 +32,9 @@ extern crate self as halfcar_core;
 pub mod batch;
 pub mod cases;
 pub mod check;
+/// The equations of motion of a layout as an IR and as text: the one renderer behind the
+/// generated models' `equations()`, [`RuntimeModel::equations`] and [`Vehicle::equations`].
+pub use halfcar_equations as equations;
 pub mod error;
 mod fixed;
 pub mod integrate;

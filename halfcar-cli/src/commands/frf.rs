@@ -1,14 +1,13 @@
 //! `halfcar frf`: road-to-response frequency response of a vehicle at a speed.
 
 use std::io::{self, Write};
-use std::path::PathBuf;
 
 use halfcar_core::{LinearModel, kmh};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
-use super::{plot_format, speed_kmh};
+use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, write_file};
+use crate::output::{defer_closed_pipe, emit, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::VehicleArgs;
 
@@ -36,7 +35,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Frequency response from the road to the hull, suspensions and tyres at one speed"
+    about = "Frequency response from the road to the hull, suspensions and tyres at one speed",
+    mut_arg("plot", |a| a.help(PLOT_HELP))
 )]
 pub struct Args {
     /// The vehicle and its model kind (`--vehicle`, `--model`).
@@ -57,14 +57,9 @@ pub struct Args {
     /// Output: csv (one row per frequency) or json (columns, units and the natural frequencies).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
-    /// atomically and keeps its permissions; a device or FIFO is written in place.
-    #[arg(long, short, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural
-    /// frequencies marked) into this SVG (or PNG) file.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
+    /// Where the table and the plot go.
+    #[command(flatten)]
+    pub file: OutputArgs,
 }
 
 /// Output format.
@@ -76,36 +71,23 @@ pub enum Format {
     Json,
 }
 
-/// Parses a frequency in Hz: finite and > 0.
-pub fn hertz(text: &str) -> Result<f64, String> {
-    super::finite_positive(text, "a frequency in Hz, finite and > 0")
-}
-
-/// Parses a number of grid points: an integer from 2 to 100000.
-pub fn points(text: &str) -> Result<usize, String> {
-    match text.trim().parse::<i64>() {
-        Ok(n) if (2..=100_000).contains(&n) => Ok(n as usize),
-        Ok(n) => Err(format!("{n}: allowed is an integer from 2 to 100000")),
-        Err(_) => Err(format!(
-            "`{text}` is not an integer; allowed is an integer from 2 to 100000"
-        )),
-    }
-}
+/// What `--plot` draws here (the flag itself is [`OutputArgs`]'s).
+const PLOT_HELP: &str = "Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural frequencies marked) into this SVG (or PNG) file";
 
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    if let Some(p) = &args.plot {
+    if let Some(p) = &args.file.plot {
         plot_format(p)?;
     }
-    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+    for (flag, path) in [("--output", &args.file.output), ("--plot", &args.file.plot)] {
         if let Some(p) = path {
             super::simulate::writable_file(flag, p)?;
         }
     }
     let stdout = std::path::Path::new("-");
-    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
-    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    let mut outputs = vec![("--output", args.file.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     crate::output::check_apart(&args.vehicle.inputs(), &outputs, None)?;
     let options = FrfOptions {
         speed: kmh(args.speed),
@@ -122,17 +104,19 @@ pub fn run(args: Args) -> CliResult {
         "lower --points",
     )?;
     let (frf, modes, positions) = compute(&loaded.vehicle, &options)?;
-    match args.format {
-        Format::Csv => emit(args.output.as_deref(), |w| write_csv(w, &frf))?,
+    let written = match args.format {
+        Format::Csv => emit(args.file.output.as_deref(), |w| write_csv(w, &frf)),
         Format::Json => {
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
-            emit(args.output.as_deref(), |w| {
+            emit(args.file.output.as_deref(), |w| {
                 serde_json::to_writer_pretty(&mut *w, &json)?;
                 writeln!(w)
-            })?
+            })
         }
-    }
-    if let Some(path) = &args.plot {
+    };
+    // `frf --plot bode.svg | head -1` still gets its plot.
+    let written = defer_closed_pipe(written)?;
+    if let Some(path) = &args.file.plot {
         let title = format!("{}, {} km/h", loaded.label, args.speed);
         let doc = svg(&bode(&title, &frf, &modes), 900)
             .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
@@ -144,7 +128,7 @@ pub fn run(args: Args) -> CliResult {
             write_file(path, doc.as_bytes())?;
         }
     }
-    Ok(())
+    written.finish()
 }
 
 type Computed = (Frf, Vec<UndampedMode>, Vec<f64>);

@@ -2,7 +2,6 @@
 
 use halfcar_core::error::Num;
 use std::ops::ControlFlow;
-use std::path::PathBuf;
 use std::time::Duration;
 
 use halfcar_core::road::RoadSpec;
@@ -13,8 +12,10 @@ use halfcar_modal::optimise::{
 };
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{ReportFormat, road, seconds, speed_kmh, write_report};
-use crate::error::{CliError, CliResult, OneOf};
+use super::flags::ReportArgs;
+use super::flags::{boxed_road, objective, over, seconds, speed_kmh};
+use super::write_report;
+use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::{VehicleArgs, parse_list};
@@ -175,36 +176,9 @@ pub struct Args {
     /// Output step (and RK4 step) in s.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
-    /// Report format: md (tables for people) or json (for programs).
-    #[arg(long, value_parser = OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report and its figures into this folder instead of printing the report. The
-    /// folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file)
-    /// or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
-}
-
-/// A road spec, boxed: it is large beside the other flags.
-fn boxed_road(text: &str) -> Result<Box<RoadSpec>, String> {
-    road(text).map(Box::new)
-}
-
-fn over(text: &str) -> Result<Over, String> {
-    text.parse::<Over>().map_err(|e| {
-        let msg = e.to_string();
-        msg.strip_prefix("over = ").unwrap_or(&msg).to_string()
-    })
-}
-
-fn objective(text: &str) -> Result<Objective, String> {
-    text.parse::<Objective>().map_err(|e| {
-        let msg = e.to_string();
-        msg.strip_prefix("objective = ").unwrap_or(&msg).to_string()
-    })
+    /// The report's format and folder.
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
@@ -308,20 +282,6 @@ pub(super) fn spinner(what: &str, unit: &str) -> ProgressBar {
     bar
 }
 
-/// A report's markdown with its `heading` naming the vehicle `label`, and `figures` (the
-/// section linking them) when the figures are written beside it.
-pub(super) fn report_markdown(
-    mut md: String,
-    heading: &str,
-    label: &str,
-    figures: Option<&str>,
-) -> String {
-    if let Some(f) = figures {
-        md.push_str(f);
-    }
-    md.replace(heading, &format!("{heading}: {label}"))
-}
-
 /// The progress callback of a run: shows start, iteration, the objective (`what`, in `unit`) and
 /// the trust radius on `bar`, and stops every start at its next iteration after SIGINT.
 pub(super) fn show_progress<'a>(
@@ -349,7 +309,12 @@ pub fn run(args: Args) -> CliResult {
     if let Some(r) = &args.road {
         inputs.extend(r.csv_path().map(|p| ("--road", p)));
     }
-    let out = super::out_dir(args.out.as_deref(), "optimise", args.force, &inputs)?;
+    let out = super::out_dir(
+        args.report.out.as_deref(),
+        "optimise",
+        args.report.force,
+        &inputs,
+    )?;
     let settings = args.settings()?;
     if let Some(pair) = &args.front {
         return super::optimise_rms::run_front(&args, &loaded, out, &settings, pair);
@@ -363,25 +328,22 @@ pub fn run(args: Args) -> CliResult {
     let result = optimise_until(&loaded.vehicle, &settings, &mut show);
     bar.finish_and_clear();
     let report = result.map_err(optimise_error)?;
-    let text = args.format.render(&report, || {
-        report_markdown(
-            report.to_markdown(),
-            "# Damping optimisation",
-            &loaded.label,
-            args.out.is_some().then_some(
-                "\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n",
-            ),
-        )
+    let text = args.report.format.render(&report, || {
+        let mut md = crate::report::optimise::markdown(&report, &loaded.label);
+        if args.report.out.is_some() {
+            md.push_str("\n## Figures\n\n![Peak, step and trust radius per iteration](history.svg)\n\n![Response before and after](response.svg)\n");
+        }
+        md
     })?;
     // The figures are drawn before the folder is touched.
-    let figures = match &args.out {
+    let figures = match &args.report.out {
         Some(_) => Some((
             history_svg(&report)?,
             response_svg(&loaded.vehicle, &settings, &report)?,
         )),
         None => None,
     };
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         let (history, response) = figures.as_ref().expect("drawn when there is a folder");
         write_file(&d.join("history.svg"), history.as_bytes())?;
         write_file(&d.join("response.svg"), response.as_bytes())

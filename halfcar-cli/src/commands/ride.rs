@@ -3,7 +3,7 @@
 //! when the road is random.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use halfcar_core::error::Num;
 use halfcar_core::ride::{
@@ -14,8 +14,12 @@ use halfcar_core::{LinearModel, SimOptions, kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
-use super::simulate::MethodArg;
-use super::{ReportFormat, check_kept, road, seconds, speed_kmh, write_report};
+use super::flags::ReportArgs;
+use super::flags::{
+    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, finite_m, length, road, seconds, seed,
+    speed_kmh,
+};
+use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Scale, Series, svg};
@@ -39,7 +43,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads"
+    about = "Ride quality and road holding: ISO 2631-1 comfort, absorbed power, tyre loads",
+    mut_arg("out", |a| a.help(OUT_HELP))
 )]
 pub struct Args {
     /// The vehicle and its model kind (`--vehicle`, `--model`).
@@ -47,7 +52,7 @@ pub struct Args {
     pub vehicle: VehicleArgs,
     /// The road (its help text is `ROAD_SHORT_HELP` and `ROAD_HELP`).
     #[arg(long, value_name = "SPEC", default_value = "iso8608:C", value_parser = road,
-        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
+        help = ROAD_SHORT_HELP, long_help = ROAD_HELP)]
     pub road: RoadSpec,
     /// Speed in km/h (> 0).
     #[arg(long, value_name = "KM/H", default_value = "60", value_parser = speed_kmh, allow_hyphen_values = true)]
@@ -72,45 +77,15 @@ pub struct Args {
     #[arg(long, value_parser = crate::error::OneOf::<MethodArg>::new(), default_value = "rk4")]
     pub method: MethodArg,
     /// Initial state: equilibrium (at rest on the road under the wheels at t = 0) or zero.
-    #[arg(long, value_parser = crate::error::OneOf::<super::InitialArg>::new(), default_value = "equilibrium")]
-    pub initial: super::InitialArg,
-    /// Report format.
-    #[arg(long, value_parser = crate::error::OneOf::<ReportFormat>::new(), default_value = "md")]
-    pub format: ReportFormat,
-    /// Write the report, PSD plot, acceleration plot and time history into this folder instead
-    /// of printing the report. The folder is replaced as a whole, and only if halfcar wrote it
-    /// (its .halfcar-output file) or it is empty, unless --force.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// With --out: replace the folder even if halfcar did not write it (everything in it is lost).
-    #[arg(long)]
-    pub force: bool,
+    #[arg(long, value_parser = crate::error::OneOf::<InitialArg>::new(), default_value = "equilibrium")]
+    pub initial: InitialArg,
+    /// The report's format and folder.
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
 
-/// Parses a length in m: finite and > 0.
-pub fn length(text: &str) -> Result<f64, String> {
-    super::finite_positive(text, "a length in m, finite and > 0")
-}
-
-/// Parses a seed: an integer 0 to 2^64 - 1.
-pub fn seed(text: &str) -> Result<u64, String> {
-    text.trim().parse().map_err(|_| {
-        format!("`{text}` is not a seed; allowed is an integer 0 to 18446744073709551615")
-    })
-}
-
-/// Parses a finite number of metres (either sign).
-pub fn finite_m(text: &str) -> Result<f64, String> {
-    let v: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is a finite position in m"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{v}: allowed is a finite position in m"))
-    }
-}
+/// What `--out` writes here (the flag itself is [`ReportArgs`]'s).
+const OUT_HELP: &str = "Write the report, PSD plot, acceleration plot and time history into this folder instead of printing the report. The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force";
 
 /// The seconds of a run that the metrics skip: the rear wheel's travel over the random road's
 /// fade-in, and 2 s more for the hull to forget its start.
@@ -159,7 +134,12 @@ pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
-    let out = super::out_dir(args.out.as_deref(), "ride", args.force, &inputs)?;
+    let out = super::out_dir(
+        args.report.out.as_deref(),
+        "ride",
+        args.report.force,
+        &inputs,
+    )?;
     let v = kmh(args.speed);
     let mut spec = args.road.clone();
     if let Some(seed) = args.seed {
@@ -244,9 +224,9 @@ pub fn run(args: Args) -> CliResult {
     for w in &report.warnings {
         crate::output::warn(w);
     }
-    let text = args.format.render(&report, || markdown(&report))?;
+    let text = args.report.format.render(&report, || markdown(&report))?;
     crate::output::interrupt::check()?;
-    write_report(out, args.format, &text, |d| {
+    write_report(out, args.report.format, &text, |d| {
         write_plots(d, &report, &rec, prediction.as_ref())
     })
 }

@@ -1,7 +1,6 @@
 //! `halfcar simulate`: one vehicle over one road at one speed, as CSV, JSON, a summary or a plot.
 
 use std::io::{self, Write};
-use std::path::PathBuf;
 
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
@@ -10,9 +9,13 @@ use halfcar_core::{
     with_vehicle,
 };
 
-use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
+use super::check_kept;
+use super::flags::{
+    InitialArg, MethodArg, OutputArgs, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road, seconds,
+    speed_kmh, tolerance,
+};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{check_apart, emit, interrupt, write_file};
+use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
 use crate::paper::figures::decimate;
 use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
@@ -36,7 +39,8 @@ use crate::vehicle::VehicleArgs;
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)"
+    about = "Simulate a vehicle crossing a road at constant speed (CSV, JSON, summary or plot)",
+    mut_arg("plot", |a| a.help(PLOT_HELP))
 )]
 pub struct Args {
     /// The vehicle and its model kind (`--vehicle`, `--model`).
@@ -47,7 +51,7 @@ pub struct Args {
     pub speed: f64,
     /// The road (its help text is `ROAD_SHORT_HELP` and `ROAD_HELP`).
     #[arg(long, value_name = "SPEC", default_value = "step", value_parser = road,
-        help = super::ROAD_SHORT_HELP, long_help = super::ROAD_HELP)]
+        help = ROAD_SHORT_HELP, long_help = ROAD_HELP)]
     pub road: RoadSpec,
     /// End time in s.
     #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
@@ -74,14 +78,9 @@ pub struct Args {
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
     pub format: Format,
-    /// Write to this file instead of stdout (`-`: stdout) [default: stdout]. A regular file is replaced
-    /// atomically and keeps its permissions; a device or FIFO is written in place.
-    #[arg(long, short, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-    /// Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout,
-    /// with --output FILE).
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
+    /// Where the output and the plot go.
+    #[command(flatten)]
+    pub file: OutputArgs,
 }
 
 pub use super::MAX_KEPT_VALUES;
@@ -102,38 +101,6 @@ pub(crate) fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {
     Ok(())
 }
 
-/// Parses a tolerance: finite and > 0.
-fn tolerance(text: &str) -> Result<f64, String> {
-    let range = halfcar_core::integrate::TOLERANCE_RANGE;
-    let show = |v: f64| halfcar_core::error::Num(v).to_string();
-    let v = super::finite_positive_shown(text, range, show)?;
-    if v > halfcar_core::integrate::MAX_TOLERANCE {
-        return Err(format!("{}: allowed is {range}", show(v)));
-    }
-    Ok(v)
-}
-
-/// Integrator, as a flag.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum MethodArg {
-    /// Classic fourth-order Runge-Kutta at the fixed step dt.
-    Rk4,
-    /// Adaptive Dormand-Prince 5(4), output at dt.
-    Dopri5,
-    /// Exact matrix-exponential solution.
-    Exact,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Method {
-        match m {
-            MethodArg::Rk4 => Method::Rk4,
-            MethodArg::Dopri5 => Method::Dopri5,
-            MethodArg::Exact => Method::Exact,
-        }
-    }
-}
-
 /// Output format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Format {
@@ -145,15 +112,18 @@ pub enum Format {
     Summary,
 }
 
+/// What `--plot` draws here (the flag itself is [`OutputArgs`]'s).
+const PLOT_HELP: &str = "Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout, with --output FILE)";
+
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
-    if let Some(p) = &args.plot {
+    if let Some(p) = &args.file.plot {
         plot_format(p)?;
     }
     // Refused now rather than after the run: a result that cannot be put where it was asked,
     // or that would overwrite an input or another output.
-    for (flag, path) in [("--output", &args.output), ("--plot", &args.plot)] {
+    for (flag, path) in [("--output", &args.file.output), ("--plot", &args.file.plot)] {
         if let Some(p) = path {
             writable_file(flag, p)?;
         }
@@ -161,8 +131,8 @@ pub fn run(args: Args) -> CliResult {
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
     let stdout = std::path::Path::new("-");
-    let mut outputs = vec![("--output", args.output.as_deref().unwrap_or(stdout))];
-    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    let mut outputs = vec![("--output", args.file.output.as_deref().unwrap_or(stdout))];
+    outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     check_apart(&inputs, &outputs, None)?;
     let opts = SimOptions {
         speed: kmh(args.speed),
@@ -190,7 +160,7 @@ fn run_model<M: LinearModel>(
         return Err(halfcar_core::SimError::NotPiecewiseLinear { road: road.name() }.into());
     }
     let steps = opts.steps() as u64 + 1;
-    let keep = args.format == Format::Json || args.plot.is_some();
+    let keep = args.format == Format::Json || args.file.plot.is_some();
     if keep {
         let (flag, instead) = if args.format == Format::Json {
             (
@@ -221,13 +191,13 @@ fn run_model<M: LinearModel>(
             opts.initial.name()
         )
     };
-    let mut closed = false;
+    let mut closed = Deferred::default();
     match args.format {
         Format::Csv => {
             // A failed run must not leave a file: the writer gets an error, so nothing is renamed
             // into place, and the run's own error is what the user sees.
             let mut failed = None;
-            let written = emit(args.output.as_deref(), |w| {
+            let written = emit(args.file.output.as_deref(), |w| {
                 let mut csv = CsvRows::new(w, model.axles())?;
                 let result = match &mut response {
                     Some(r) => simulate(
@@ -248,13 +218,12 @@ fn run_model<M: LinearModel>(
             if let Some(e) = failed {
                 return Err(e.into());
             }
-            match written {
-                // The run went on for the plot (a pair of observers is done only when both
-                // are), so the plot is complete: drawn, then the closed pipe reported.
-                Err(CliError::ClosedPipe) if response.is_some() && !interrupt::interrupted() => {
-                    closed = true
-                }
-                other => other?,
+            // The run went on for the plot (a pair of observers is done only when both are), so
+            // the plot is complete: drawn, then the closed pipe reported.
+            if response.is_some() {
+                closed = defer_closed_pipe(written)?;
+            } else {
+                written?;
             }
         }
         Format::Summary | Format::Json => {
@@ -274,20 +243,24 @@ fn run_model<M: LinearModel>(
             }
             interrupt::check()?;
             metrics.check_finite()?;
-            if args.format == Format::Summary {
+            let written = if args.format == Format::Summary {
                 let text = summary(&header(), &metrics);
-                emit(args.output.as_deref(), |w| w.write_all(text.as_bytes()))?;
+                emit(args.file.output.as_deref(), |w| {
+                    w.write_all(text.as_bytes())
+                })
             } else {
                 let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
                 json["warnings"] = warnings.into();
-                emit(args.output.as_deref(), |w| {
+                emit(args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
-                })?;
-            }
+                })
+            };
+            // The run is over: the plot, if any, is drawn before the closed pipe is reported.
+            closed = defer_closed_pipe(written)?;
         }
     }
-    if let (Some(path), Some(r)) = (&args.plot, &response) {
+    if let (Some(path), Some(r)) = (&args.file.plot, &response) {
         let t = r.column("t").unwrap_or_default();
         // The run's description is the subtitle (it is wider than any title can be); the
         // curves keep every extreme at a few points per pixel (bucket minima and maxima).
@@ -308,10 +281,7 @@ fn run_model<M: LinearModel>(
             write_file(path, doc.as_bytes())?;
         }
     }
-    if closed {
-        return Err(CliError::ClosedPipe);
-    }
-    Ok(())
+    closed.finish()
 }
 
 /// Streams samples as CSV rows.
