@@ -2,42 +2,74 @@
 //! Tests, benchmarks and `halfcar paper` all start from these.
 
 use crate::integrate::{Method, SimOptions};
+use crate::presets::PaperLayout;
 use crate::road::Step;
 
 /// The paper's step height, m (eq. 5).
 pub const PAPER_STEP_HEIGHT: f64 = 0.1;
 /// Time at which the front wheel meets the paper's step, s (eq. 5).
 pub const PAPER_STEP_TIME: f64 = 1.0;
-/// The speeds of Figures 1-6, km/h.
+/// The speeds of Figures 1-6, km/h, in [`PaperSpeed::ALL`] order.
 pub const PAPER_SPEEDS_KMH: [f64; 3] = [10.0, 40.0, 60.0];
 
-/// Axle positions of the Table 1 layouts, m from the centre of gravity, front first.
+/// One of the three speeds of Figures 1-6. With [`PaperLayout`] it indexes the nine cases, so a
+/// case is found by two enums, never by comparing speeds.
 ///
 /// ```
-/// assert_eq!(halfcar_core::cases::layout("6x6"), Some(&[2.38, 0.0, -2.38][..]));
+/// use halfcar_core::cases::PaperSpeed;
+/// assert_eq!(PaperSpeed::ALL.map(PaperSpeed::kmh), [10.0, 40.0, 60.0]);
+/// assert_eq!(PaperSpeed::Kmh40.index(), 1);
 /// ```
-pub fn layout(name: &str) -> Option<&'static [f64]> {
-    match name {
-        "4x4" => Some(&crate::Paper4x4::POSITIONS),
-        "6x6" => Some(&crate::Paper6x6::POSITIONS),
-        "8x8" => Some(&crate::Paper8x8::POSITIONS),
-        _ => None,
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum PaperSpeed {
+    /// 10 km/h (Figures 1 and 2).
+    Kmh10,
+    /// 40 km/h (Figures 3 and 4).
+    Kmh40,
+    /// 60 km/h (Figures 5 and 6).
+    Kmh60,
+}
+
+impl PaperSpeed {
+    /// The three speeds, slowest first.
+    pub const ALL: [PaperSpeed; 3] = [PaperSpeed::Kmh10, PaperSpeed::Kmh40, PaperSpeed::Kmh60];
+
+    /// Position in [`PaperSpeed::ALL`] (and in [`PAPER_SPEEDS_KMH`]).
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The speed, km/h.
+    pub const fn kmh(self) -> f64 {
+        PAPER_SPEEDS_KMH[self.index()]
     }
 }
 
-/// The layouts the paper compares, in its order.
-pub const PAPER_LAYOUTS: [&str; 3] = ["4x4", "6x6", "8x8"];
-
-/// One of the paper's nine cases.
+/// A layout of Table 1 at some speed over the paper's step: one of the nine cases
+/// ([`Case::paper`]), or any other speed (the sweep).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Case {
-    /// Layout name (`4x4`, `6x6`, `8x8`).
-    pub vehicle: &'static str,
+    /// Which layout.
+    pub layout: PaperLayout,
     /// Speed, km/h.
     pub speed_kmh: f64,
 }
 
 impl Case {
+    /// One of the paper's nine cases.
+    ///
+    /// ```
+    /// use halfcar_core::{PaperLayout, cases::{Case, PaperSpeed}};
+    /// let c = Case::paper(PaperLayout::SixBySix, PaperSpeed::Kmh60);
+    /// assert_eq!((c.layout.name(), c.speed_kmh), ("6x6", 60.0));
+    /// ```
+    pub const fn paper(layout: PaperLayout, speed: PaperSpeed) -> Case {
+        Case {
+            layout,
+            speed_kmh: speed.kmh(),
+        }
+    }
+
     /// Speed, m/s.
     pub fn speed(&self) -> f64 {
         crate::kmh(self.speed_kmh)
@@ -45,7 +77,7 @@ impl Case {
 
     /// Axle positions, m.
     pub fn positions(&self) -> &'static [f64] {
-        layout(self.vehicle).expect("paper layouts are known")
+        self.layout.positions()
     }
 
     /// The step of height `PAPER_STEP_HEIGHT` met by the front wheel at `PAPER_STEP_TIME`.
@@ -70,20 +102,21 @@ impl Case {
     }
 }
 
-/// The nine cases of Figures 1-6: each layout at each speed.
+/// The nine cases of Figures 1-6: each layout at each speed, layout by layout.
 ///
 /// ```
+/// use halfcar_core::PaperLayout;
 /// let cases = halfcar_core::cases::paper_cases();
 /// assert_eq!(cases.len(), 9);
-/// assert_eq!((cases[0].vehicle, cases[0].speed_kmh), ("4x4", 10.0));
+/// assert_eq!((cases[0].layout, cases[0].speed_kmh), (PaperLayout::FourByFour, 10.0));
 /// ```
 pub fn paper_cases() -> Vec<Case> {
-    PAPER_LAYOUTS
+    PaperLayout::ALL
         .iter()
-        .flat_map(|&vehicle| {
-            PAPER_SPEEDS_KMH
+        .flat_map(|&layout| {
+            PaperSpeed::ALL
                 .iter()
-                .map(move |&speed_kmh| Case { vehicle, speed_kmh })
+                .map(move |&speed| Case::paper(layout, speed))
         })
         .collect()
 }

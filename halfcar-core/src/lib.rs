@@ -51,7 +51,7 @@ pub use integrate::{Method, SimOptions, record, simulate};
 pub use matrices::SystemMatrices;
 pub use model::{MAX_AXLES, Model, check_layout, dofs, state_names, states};
 pub use params::{AxleParams, Params};
-pub use presets::{Paper4x4, Paper6x6, Paper8x8, Vehicle};
+pub use presets::{Paper4x4, Paper6x6, Paper8x8, PaperLayout, UnknownLayout, Vehicle};
 pub use response::{Channel, ChannelMetrics, Metrics, Observer, Response, Sample, channels};
 pub use runtime::RuntimeModel;
 

@@ -13,6 +13,13 @@
 //! let v = Vehicle::preset("6x6").unwrap();
 //! assert_eq!(with_vehicle!(v, m => tyre_total(m)), 3.0 * 1_250_000.0);
 //! ```
+//!
+//! [`PaperLayout`] names the three layouts: the one place their names and positions live.
+
+use std::fmt;
+use std::str::FromStr;
+
+use serde::Serialize;
 
 use crate::error::LayoutError;
 use crate::model::Model;
@@ -79,29 +86,129 @@ pub enum Vehicle {
     Runtime(RuntimeModel),
 }
 
-impl Vehicle {
-    /// The names [`Vehicle::preset`] and [`Vehicle::runtime_preset`] accept.
-    ///
-    /// ```
-    /// use halfcar_core::Vehicle;
-    /// assert!(Vehicle::PRESETS.iter().all(|name| Vehicle::preset(name).is_some()));
-    /// ```
-    pub const PRESETS: [&'static str; 3] = ["4x4", "6x6", "8x8"];
+/// The three layouts of the paper's Table 1, in its order. Their names (`4x4`, `6x6`, `8x8`) are
+/// what the command line and every report spell; serialised as the name.
+///
+/// ```
+/// use halfcar_core::PaperLayout;
+/// let l: PaperLayout = "6x6".parse().unwrap();
+/// assert_eq!(l, PaperLayout::SixBySix);
+/// assert_eq!((l.name(), l.axles(), l.positions()), ("6x6", 3, &[2.38, 0.0, -2.38][..]));
+/// assert_eq!(PaperLayout::ALL.map(PaperLayout::index), [0, 1, 2]);
+/// assert_eq!(
+///     "10x10".parse::<PaperLayout>().unwrap_err().to_string(),
+///     "layout `10x10`: allowed is 4x4, 6x6 or 8x8"
+/// );
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum PaperLayout {
+    /// Two axles, [`Paper4x4`].
+    #[serde(rename = "4x4")]
+    FourByFour,
+    /// Three axles, the centre one at the centre of gravity, [`Paper6x6`].
+    #[serde(rename = "6x6")]
+    SixBySix,
+    /// Four axles, [`Paper8x8`].
+    #[serde(rename = "8x8")]
+    EightByEight,
+}
 
-    /// The generated model of the Table 1 layout `name` (`"4x4"`, `"6x6"` or `"8x8"`), with the
-    /// parameters of Table 1; `None` for any other name.
+impl PaperLayout {
+    /// Every layout, in the paper's order (fewest axles first).
+    pub const ALL: [PaperLayout; 3] = [
+        PaperLayout::FourByFour,
+        PaperLayout::SixBySix,
+        PaperLayout::EightByEight,
+    ];
+
+    /// The name the paper and the command line use: `4x4`, `6x6` or `8x8`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            PaperLayout::FourByFour => "4x4",
+            PaperLayout::SixBySix => "6x6",
+            PaperLayout::EightByEight => "8x8",
+        }
+    }
+
+    /// Axle positions, m from the centre of gravity, front first.
+    pub const fn positions(self) -> &'static [f64] {
+        match self {
+            PaperLayout::FourByFour => &Paper4x4::POSITIONS,
+            PaperLayout::SixBySix => &Paper6x6::POSITIONS,
+            PaperLayout::EightByEight => &Paper8x8::POSITIONS,
+        }
+    }
+
+    /// Number of axles.
+    pub const fn axles(self) -> usize {
+        self.positions().len()
+    }
+
+    /// Position in [`PaperLayout::ALL`]: an index that is always in range for a table with one
+    /// entry per layout.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The generated model with the parameters of Table 1.
+    pub fn vehicle(self) -> Vehicle {
+        match self {
+            PaperLayout::FourByFour => Vehicle::Paper4x4(Paper4x4::paper()),
+            PaperLayout::SixBySix => Vehicle::Paper6x6(Paper6x6::paper()),
+            PaperLayout::EightByEight => Vehicle::Paper8x8(Paper8x8::paper()),
+        }
+    }
+
+    /// The same layout and parameters as [`PaperLayout::vehicle`], as a [`RuntimeModel`].
+    pub fn runtime(self) -> RuntimeModel {
+        let model: Result<RuntimeModel, LayoutError> = RuntimeModel::paper(self.positions());
+        model.expect("the Table 1 layouts are valid")
+    }
+}
+
+impl fmt::Display for PaperLayout {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is not one of the paper's layouts (see [`PaperLayout`]'s `FromStr`).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("layout `{name}`: allowed is 4x4, 6x6 or 8x8")]
+pub struct UnknownLayout {
+    /// The name given.
+    pub name: String,
+}
+
+impl FromStr for PaperLayout {
+    type Err = UnknownLayout;
+
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        PaperLayout::ALL
+            .into_iter()
+            .find(|l| l.name() == name)
+            .ok_or_else(|| UnknownLayout {
+                name: name.to_string(),
+            })
+    }
+}
+
+impl From<PaperLayout> for Vehicle {
+    fn from(layout: PaperLayout) -> Vehicle {
+        layout.vehicle()
+    }
+}
+
+impl Vehicle {
+    /// The generated model of the Table 1 layout `name` (`"4x4"`, `"6x6"` or `"8x8"`, see
+    /// [`PaperLayout`]), with the parameters of Table 1; `None` for any other name.
     ///
     /// ```
     /// use halfcar_core::Vehicle;
     /// assert_eq!(Vehicle::preset("6x6").unwrap().positions(), &[2.38, 0.0, -2.38]);
     /// ```
     pub fn preset(name: &str) -> Option<Vehicle> {
-        match name {
-            "4x4" => Some(Vehicle::Paper4x4(Paper4x4::paper())),
-            "6x6" => Some(Vehicle::Paper6x6(Paper6x6::paper())),
-            "8x8" => Some(Vehicle::Paper8x8(Paper8x8::paper())),
-            _ => None,
-        }
+        name.parse::<PaperLayout>().ok().map(PaperLayout::vehicle)
     }
 
     /// The same layouts and parameters as [`Vehicle::preset`], as a [`RuntimeModel`].
@@ -113,16 +220,8 @@ impl Vehicle {
     /// assert_eq!(runtime.positions(), Vehicle::preset("4x4").unwrap().positions());
     /// ```
     pub fn runtime_preset(name: &str) -> Option<Vehicle> {
-        let positions = match name {
-            "4x4" => &Paper4x4::POSITIONS[..],
-            "6x6" => &Paper6x6::POSITIONS[..],
-            "8x8" => &Paper8x8::POSITIONS[..],
-            _ => return None,
-        };
-        let model: Result<RuntimeModel, LayoutError> = RuntimeModel::paper(positions);
-        Some(Vehicle::Runtime(
-            model.expect("the Table 1 layouts are valid"),
-        ))
+        let layout = name.parse::<PaperLayout>().ok()?;
+        Some(Vehicle::Runtime(layout.runtime()))
     }
 
     /// Number of axles.
@@ -180,14 +279,20 @@ mod tests {
 
     #[test]
     fn generated_and_runtime_presets_hold_the_same_layout_and_parameters() {
-        for name in Vehicle::PRESETS {
+        for layout in PaperLayout::ALL {
+            let name = layout.name();
             let generated = Vehicle::preset(name).unwrap();
             let runtime = Vehicle::runtime_preset(name).unwrap();
+            assert_eq!(generated.positions(), layout.positions(), "{name}");
             assert_eq!(generated.positions(), runtime.positions(), "{name}");
             let params = |v: &Vehicle| with_vehicle!(v, m => m.params());
             assert_eq!(params(&generated), params(&runtime), "{name}");
             assert_eq!(params(&generated), crate::Params::paper(generated.axles()));
+            assert_eq!(name.parse::<PaperLayout>(), Ok(layout));
+            assert_eq!(layout.to_string(), name);
+            assert_eq!(PaperLayout::ALL[layout.index()], layout);
         }
+        assert!("4X4".parse::<PaperLayout>().is_err() && "".parse::<PaperLayout>().is_err());
         assert!(Vehicle::runtime_preset("2x2").is_none());
     }
 }

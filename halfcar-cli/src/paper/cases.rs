@@ -7,8 +7,10 @@
 //! transition matrix for any step whose floating-point length differs from `dt` in the last bit,
 //! which on a decimal `dt` is most steps).
 
-use halfcar_core::cases::{Case, paper_cases};
-use halfcar_core::{Method, Metrics, Model, Response, SimError, Vehicle, simulate, with_vehicle};
+use halfcar_core::cases::{Case, PaperSpeed, paper_cases};
+use halfcar_core::{
+    Method, Metrics, Model, PaperLayout, Response, SimError, simulate, with_vehicle,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -93,20 +95,51 @@ impl CaseRun {
     }
 }
 
+/// The nine cases, run: found by layout and speed, so a case asked for is always there.
+#[derive(Clone, Debug)]
+pub struct CaseRuns {
+    /// In [`paper_cases`] order: layout by layout, each at every [`PaperSpeed`]. Only
+    /// [`run_cases`] builds it, so `runs[layout.index() * 3 + speed.index()]` is that case.
+    runs: Vec<CaseRun>,
+}
+
+impl CaseRuns {
+    /// The run of `layout` at `speed`.
+    pub fn get(&self, layout: PaperLayout, speed: PaperSpeed) -> &CaseRun {
+        &self.runs[layout.index() * PaperSpeed::ALL.len() + speed.index()]
+    }
+
+    /// Every run, in [`paper_cases`] order.
+    pub fn iter(&self) -> std::slice::Iter<'_, CaseRun> {
+        self.runs.iter()
+    }
+}
+
+impl<'a> IntoIterator for &'a CaseRuns {
+    type Item = &'a CaseRun;
+    type IntoIter = std::slice::Iter<'a, CaseRun>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
 /// Runs the nine cases of [`paper_cases`] in parallel at step `dt` s, on the generated presets.
-pub fn run_cases(dt: f64) -> Result<Vec<CaseRun>, SimError> {
+pub fn run_cases(dt: f64) -> Result<CaseRuns, SimError> {
     // Every result first, then the first error in case order: rayon's own collect into a
     // Result returns whichever error a thread meets first, so the message changed between runs.
     let runs: Vec<Result<CaseRun, SimError>> = paper_cases()
         .into_par_iter()
         .map(|case| run_case(case, dt))
         .collect();
-    runs.into_iter().collect()
+    let runs = runs.into_iter().collect::<Result<Vec<_>, _>>()?;
+    debug_assert!(runs.iter().zip(paper_cases()).all(|(r, c)| r.case == c));
+    Ok(CaseRuns { runs })
 }
 
 /// Runs one case by RK4 and by the exact solution.
 pub fn run_case(case: Case, dt: f64) -> Result<CaseRun, SimError> {
-    let vehicle = Vehicle::preset(case.vehicle).expect("paper layouts are presets");
+    let vehicle = case.layout.vehicle();
     with_vehicle!(&vehicle, m => run_model(m, case.clone(), dt))
 }
 
@@ -153,12 +186,4 @@ fn run_model<M: Model>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimErr
         exact_samples: exact.len(),
         case,
     })
-}
-
-/// The run of `vehicle` at `speed_kmh` among `runs`.
-#[track_caller]
-pub fn find<'a>(runs: &'a [CaseRun], vehicle: &str, speed_kmh: f64) -> &'a CaseRun {
-    runs.iter()
-        .find(|r| r.case.vehicle == vehicle && r.case.speed_kmh == speed_kmh)
-        .unwrap_or_else(|| panic!("no case {vehicle} at {speed_kmh} km/h"))
 }

@@ -2,11 +2,12 @@
 //! the paper names, with the numbers that decide it. A claim the model does not bear out is
 //! reported as failing, whatever the paper says.
 
-use halfcar_core::cases::{PAPER_LAYOUTS, PAPER_SPEEDS_KMH};
+use halfcar_core::PaperLayout;
+use halfcar_core::cases::PaperSpeed;
 use serde::Serialize;
 use serde_json::{Map, Value, json};
 
-use super::cases::{CaseRun, find};
+use super::cases::{CaseRun, CaseRuns};
 use super::damping::DampingPoint;
 use super::sweep::{SweepSeries, exceeds};
 use super::timescales::Timescales;
@@ -42,9 +43,9 @@ pub fn json(claims: &[Claim]) -> Value {
 
 /// Judges every claim.
 pub fn judge(
-    cases: &[CaseRun],
-    sweep: &[SweepSeries],
-    limit: &[SweepSeries],
+    cases: &CaseRuns,
+    sweep: &[SweepSeries; 3],
+    limit: &[SweepSeries; 3],
     timescales: &[Timescales],
     damping: &[DampingPoint],
 ) -> Vec<Claim> {
@@ -103,37 +104,37 @@ fn step_of(s: &SweepSeries) -> f64 {
 }
 
 /// "holds for the 6x6 and 8x8" style lists of layout names.
-fn layouts(names: &[&str]) -> String {
+fn layouts(names: &[PaperLayout]) -> String {
     match names {
         [] => "none".into(),
         [one] => format!("the {one}"),
-        [init @ .., last] => format!("the {} and {last}", init.join(", ")),
+        [init @ .., last] => {
+            let init: Vec<&str> = init.iter().map(|l| l.name()).collect();
+            format!("the {} and {last}", init.join(", "))
+        }
     }
 }
 
 /// `{"4x4": {"10": f(run), "40": ..}, ..}` over the nine cases.
-fn table(cases: &[CaseRun], f: impl Fn(&CaseRun) -> f64) -> Value {
+fn table(cases: &CaseRuns, f: impl Fn(&CaseRun) -> f64) -> Value {
     let mut by_layout = Map::new();
-    for v in PAPER_LAYOUTS {
+    for v in PaperLayout::ALL {
         let mut by_speed = Map::new();
-        for s in PAPER_SPEEDS_KMH {
-            by_speed.insert(s.to_string(), json!(f(find(cases, v, s))));
+        for s in PaperSpeed::ALL {
+            by_speed.insert(s.kmh().to_string(), json!(f(cases.get(v, s))));
         }
         by_layout.insert(v.to_string(), Value::Object(by_speed));
     }
     Value::Object(by_layout)
 }
 
-fn series<'a>(sweep: &'a [SweepSeries], vehicle: &str) -> &'a SweepSeries {
-    sweep
-        .iter()
-        .find(|s| s.vehicle == vehicle)
-        .expect("every layout is swept")
+fn series(sweep: &[SweepSeries; 3], layout: PaperLayout) -> &SweepSeries {
+    &sweep[layout.index()]
 }
 
 /// Peaks at the paper's three speeds, `f` of the run.
-fn at_speeds(cases: &[CaseRun], vehicle: &str, f: impl Fn(&CaseRun) -> f64) -> [f64; 3] {
-    PAPER_SPEEDS_KMH.map(|s| f(find(cases, vehicle, s)))
+fn at_speeds(cases: &CaseRuns, layout: PaperLayout, f: impl Fn(&CaseRun) -> f64) -> [f64; 3] {
+    PaperSpeed::ALL.map(|s| f(cases.get(layout, s)))
 }
 
 fn list(items: &[String]) -> String {
@@ -141,9 +142,9 @@ fn list(items: &[String]) -> String {
 }
 
 fn bounce_rises_with_speed(
-    cases: &[CaseRun],
-    sweep: &[SweepSeries],
-    limit: &[SweepSeries],
+    cases: &CaseRuns,
+    sweep: &[SweepSeries; 3],
+    limit: &[SweepSeries; 3],
 ) -> Claim {
     let bounce = |c: &CaseRun| c.metrics.max_bounce;
     let (mut pass, mut fail, mut failures) = (Vec::new(), Vec::new(), Vec::new());
@@ -151,7 +152,7 @@ fn bounce_rises_with_speed(
     numbers.insert("max_bounce".into(), table(cases, bounce));
     let mut sweep_notes = Map::new();
     let mut falls_text = Vec::new();
-    for v in PAPER_LAYOUTS {
+    for v in PaperLayout::ALL {
         let [b10, b40, b60] = at_speeds(cases, v, bounce);
         if exceeds(b40, b10) && exceeds(b60, b40) {
             pass.push(v);
@@ -218,12 +219,12 @@ fn bounce_rises_with_speed(
     }
 }
 
-fn pitch_peak_at_40(cases: &[CaseRun], sweep: &[SweepSeries]) -> Claim {
+fn pitch_peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
     let pitch = |c: &CaseRun| c.metrics.max_abs_pitch;
     let (mut pass, mut fail, mut failures) = (Vec::new(), Vec::new(), Vec::new());
     let mut peaks = Map::new();
     let mut where_ = Vec::new();
-    for v in PAPER_LAYOUTS {
+    for v in PaperLayout::ALL {
         let [p10, p40, p60] = at_speeds(cases, v, pitch);
         if exceeds(p40, p10) && exceeds(p40, p60) {
             pass.push(v);
@@ -379,7 +380,7 @@ fn pitch_rises_then_falls(sweep: &[SweepSeries]) -> Claim {
     }
 }
 
-fn pitch_vanishes_at_high_speed(sweep: &[SweepSeries], limit: &[SweepSeries]) -> Claim {
+fn pitch_vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSeries; 3]) -> Claim {
     let mut failures = Vec::new();
     let mut numbers = Map::new();
     for s in sweep {
@@ -456,10 +457,11 @@ fn pitch_vanishes_at_high_speed(sweep: &[SweepSeries], limit: &[SweepSeries]) ->
     }
 }
 
-fn more_axles_less_bounce(cases: &[CaseRun]) -> Claim {
+fn more_axles_less_bounce(cases: &CaseRuns) -> Claim {
     let mut failures = Vec::new();
-    for s in PAPER_SPEEDS_KMH {
-        let b = PAPER_LAYOUTS.map(|v| find(cases, v, s).metrics.max_bounce);
+    for speed in PaperSpeed::ALL {
+        let s = speed.kmh();
+        let b = PaperLayout::ALL.map(|v| cases.get(v, speed).metrics.max_bounce);
         if !(exceeds(b[0], b[1]) && exceeds(b[1], b[2])) {
             failures.push(format!(
                 "{s} km/h: 4x4 {:.4}, 6x6 {:.4}, 8x8 {:.4} m",
@@ -484,12 +486,18 @@ fn more_axles_less_bounce(cases: &[CaseRun]) -> Claim {
     }
 }
 
-fn dampers_explain_less_bounce(cases: &[CaseRun], damping: &[DampingPoint]) -> Claim {
+fn dampers_explain_less_bounce(cases: &CaseRuns, damping: &[DampingPoint]) -> Claim {
     let (mut kept, mut lost) = (Vec::new(), Vec::new());
     let mut rows = Vec::new();
     for d in damping {
-        let b4 = find(cases, "4x4", d.speed_kmh).metrics.max_bounce;
-        let b8 = find(cases, "8x8", d.speed_kmh).metrics.max_bounce;
+        let b4 = cases
+            .get(PaperLayout::FourByFour, d.speed)
+            .metrics
+            .max_bounce;
+        let b8 = cases
+            .get(PaperLayout::EightByEight, d.speed)
+            .metrics
+            .max_bounce;
         // The explanation holds where the 8x8's advantage goes with its extra damping.
         if exceeds(b4, d.max_bounce_8x8_with_4x4_total) {
             kept.push(format!(
@@ -542,12 +550,19 @@ fn dampers_explain_less_bounce(cases: &[CaseRun], damping: &[DampingPoint]) -> C
     }
 }
 
-fn more_axles_less_pitch_4x4_vs_8x8(cases: &[CaseRun]) -> Claim {
+fn more_axles_less_pitch_4x4_vs_8x8(cases: &CaseRuns) -> Claim {
     let mut failures = Vec::new();
-    for s in PAPER_SPEEDS_KMH {
+    for speed in PaperSpeed::ALL {
+        let s = speed.kmh();
         let (p4, p8) = (
-            find(cases, "4x4", s).metrics.max_abs_pitch,
-            find(cases, "8x8", s).metrics.max_abs_pitch,
+            cases
+                .get(PaperLayout::FourByFour, speed)
+                .metrics
+                .max_abs_pitch,
+            cases
+                .get(PaperLayout::EightByEight, speed)
+                .metrics
+                .max_abs_pitch,
         );
         if !exceeds(p4, p8) {
             failures.push(format!("{s} km/h: 4x4 {p4:.5}, 8x8 {p8:.5} rad"));
@@ -576,15 +591,12 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
-fn pitch_4x4_equals_6x6(cases: &[CaseRun]) -> Claim {
+fn pitch_4x4_equals_6x6(cases: &CaseRuns) -> Claim {
     let mut by_speed = Map::new();
     let mut worst = 0.0f64;
-    for s in PAPER_SPEEDS_KMH {
-        let (c4, c6, c8) = (
-            find(cases, "4x4", s),
-            find(cases, "6x6", s),
-            find(cases, "8x8", s),
-        );
+    for speed in PaperSpeed::ALL {
+        let s = speed.kmh();
+        let [c4, c6, c8] = PaperLayout::ALL.map(|l| cases.get(l, speed));
         let d = max_diff(&c4.pitch, &c6.pitch);
         worst = worst.max(d);
         by_speed.insert(
@@ -630,12 +642,11 @@ pub fn local_maxima(t: &[f64], y: &[f64], from: f64, to: f64) -> Vec<(f64, f64)>
         .collect()
 }
 
-fn wheel_climbs_visible(cases: &[CaseRun], timescales: &[Timescales]) -> Claim {
-    let speed = PAPER_SPEEDS_KMH[0];
+fn wheel_climbs_visible(cases: &CaseRuns, timescales: &[Timescales]) -> Claim {
     let mut failures = Vec::new();
     let mut numbers = Map::new();
-    for (v, ts) in PAPER_LAYOUTS.iter().zip(timescales) {
-        let run = find(cases, v, speed);
+    for (v, ts) in PaperLayout::ALL.iter().zip(timescales) {
+        let run = cases.get(*v, PaperSpeed::Kmh10);
         let hits = run.wheel_times();
         let bounce_period = 1.0 / ts.bounce_frequency_hz;
         // Wheel i's climb shows if the bounce has a local maximum after wheel i meets the step
@@ -694,17 +705,14 @@ mod tests {
     }
 
     /// A pitch peaking at 40 km/h and falling as 1/v after it, at `speeds`.
-    fn falling(speeds: &[f64]) -> Vec<SweepSeries> {
-        PAPER_LAYOUTS
-            .iter()
-            .map(|&vehicle| SweepSeries {
-                vehicle,
-                points: speeds
-                    .iter()
-                    .map(|&v| point(v, if v <= 40.0 { v } else { 1600.0 / v }))
-                    .collect(),
-            })
-            .collect()
+    fn falling(speeds: &[f64]) -> [SweepSeries; 3] {
+        PaperLayout::ALL.map(|vehicle| SweepSeries {
+            vehicle,
+            points: speeds
+                .iter()
+                .map(|&v| point(v, if v <= 40.0 { v } else { 1600.0 / v }))
+                .collect(),
+        })
     }
 
     #[test]

@@ -3,14 +3,17 @@
 //! speeds. If the dampers explain the result, the 8x8 loses its advantage when it has no more
 //! damping than the 4x4.
 
-use halfcar_core::cases::{Case, PAPER_SPEEDS_KMH};
-use halfcar_core::{Method, Metrics, Model, Paper4x4, Paper8x8, SimError, simulate};
+use halfcar_core::cases::{Case, PaperSpeed};
+use halfcar_core::{Method, Metrics, Model, Paper4x4, Paper8x8, PaperLayout, SimError, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// Peak bounce of the two re-damped layouts at one speed, m.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct DampingPoint {
+    /// Which of the paper's speeds (`speed_kmh` in JSON).
+    #[serde(skip)]
+    pub speed: PaperSpeed,
     /// Speed, km/h.
     pub speed_kmh: f64,
     /// Damping per axle of the 8x8 given the 4x4's total, N·s/m (Table 1's C_b · 2/4).
@@ -25,9 +28,10 @@ pub struct DampingPoint {
 
 /// Runs the two re-damped layouts at 10, 40 and 60 km/h by RK4 at `dt` s, 0 to 10 s.
 pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
-    PAPER_SPEEDS_KMH
+    PaperSpeed::ALL
         .par_iter()
-        .map(|&speed_kmh| {
+        .map(|&speed| {
+            let speed_kmh = speed.kmh();
             let cb = Paper8x8::paper().params().cb[0];
             let mut car8 = Paper8x8::paper();
             let cb8 = cb * 2.0 / 4.0;
@@ -38,11 +42,22 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
             car4.set_damping(&[cb4; 2])
                 .expect("positive damping, one per axle");
             Ok(DampingPoint {
+                speed,
                 speed_kmh,
                 cb_8x8: cb8,
-                max_bounce_8x8_with_4x4_total: peak_bounce(&car8, "8x8", speed_kmh, dt)?,
+                max_bounce_8x8_with_4x4_total: peak_bounce(
+                    &car8,
+                    PaperLayout::EightByEight,
+                    speed_kmh,
+                    dt,
+                )?,
                 cb_4x4: cb4,
-                max_bounce_4x4_with_8x8_total: peak_bounce(&car4, "4x4", speed_kmh, dt)?,
+                max_bounce_4x4_with_8x8_total: peak_bounce(
+                    &car4,
+                    PaperLayout::FourByFour,
+                    speed_kmh,
+                    dt,
+                )?,
             })
         })
         .collect()
@@ -50,11 +65,11 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
 
 fn peak_bounce<M: Model>(
     model: &M,
-    vehicle: &'static str,
+    layout: PaperLayout,
     speed_kmh: f64,
     dt: f64,
 ) -> Result<f64, SimError> {
-    let case = Case { vehicle, speed_kmh };
+    let case = Case { layout, speed_kmh };
     let mut m = Metrics::default();
     simulate(model, &case.road(), &case.options(Method::Rk4, dt), &mut m)?;
     Ok(m.get("bounce").expect("bounce is a channel").max)

@@ -1,10 +1,10 @@
 //! The report's figures: the paper's Figures 1-6 (bounce or pitch against time at one speed, the
 //! three layouts overlaid, with the paper's captions) and the speed sweep.
 
-use halfcar_core::cases::{PAPER_LAYOUTS, PAPER_SPEEDS_KMH};
+use halfcar_core::PaperLayout;
+use halfcar_core::cases::PaperSpeed;
 
 use super::Reproduction;
-use super::cases::find;
 use crate::plot::{Panel, Series, svg_sized};
 
 /// Device pixels per SVG pixel of the PNGs.
@@ -37,30 +37,31 @@ impl Figure {
 }
 
 /// Legend text of a layout: `8x8 (4 axles)`.
-pub fn legend(vehicle: &str, axles: usize) -> String {
+pub fn legend(vehicle: PaperLayout, axles: usize) -> String {
     format!("{vehicle} ({axles} axles)")
 }
 
 /// Figures 1-6 in the paper's order, then the sweep.
 pub fn all(r: &Reproduction) -> Vec<Figure> {
     let mut figures = Vec::new();
-    for (k, &speed) in PAPER_SPEEDS_KMH.iter().enumerate() {
+    for (k, speed) in PaperSpeed::ALL.into_iter().enumerate() {
+        let speed_kmh = speed.kmh();
         for (j, (what, column, unit)) in [("Bounce", "bounce Zb", "m"), ("Pitch", "pitch θ", "rad")]
             .into_iter()
             .enumerate()
         {
             let number = 2 * k + j + 1;
-            let caption = format!("Figure {number}: {what} ({speed} km/h).");
+            let caption = format!("Figure {number}: {what} ({speed_kmh} km/h).");
             let mut panel = Panel::new(
                 caption.trim_end_matches('.'),
                 "t (s)",
                 format!("{column} ({unit})"),
             );
-            for vehicle in PAPER_LAYOUTS {
-                let run = find(&r.cases, vehicle, speed);
+            for vehicle in PaperLayout::ALL {
+                let run = r.cases.get(vehicle, speed);
                 let y = if j == 0 { &run.bounce } else { &run.pitch };
                 let mut name = legend(vehicle, run.axles());
-                if j == 1 && vehicle == "6x6" {
+                if j == 1 && vehicle == PaperLayout::SixBySix {
                     name.push_str(" = 4x4");
                 }
                 panel = panel.with(decimate(&name, &run.t, y));
@@ -68,7 +69,7 @@ pub fn all(r: &Reproduction) -> Vec<Figure> {
             figures.push(Figure {
                 stem: format!("figure{number}"),
                 description: format!(
-                    "Hull {} at the centre of gravity{}, 4x4, 6x6 and 8x8 at {speed} km/h; the \
+                    "Hull {} at the centre of gravity{}, 4x4, 6x6 and 8x8 at {speed_kmh} km/h; the \
                      front wheels meet the 0.1 m step at t = 1 s. RK4, dt = {} s.",
                     what.to_lowercase(),
                     if j == 0 {
@@ -99,28 +100,28 @@ fn sweep_figure(r: &Reproduction) -> Figure {
         "max |pitch θ| (rad)",
     );
     for s in &r.sweep {
-        let axles = halfcar_core::cases::layout(s.vehicle).map_or(0, <[f64]>::len);
+        let axles = s.vehicle.axles();
         let v: Vec<f64> = s.points.iter().map(|p| p.speed_kmh).collect();
         let b: Vec<f64> = s.points.iter().map(|p| p.max_bounce).collect();
         let p: Vec<f64> = s.points.iter().map(|p| p.max_abs_pitch).collect();
         let mut name = legend(s.vehicle, axles);
         bounce = bounce.with(Series::new(name.clone(), &v, &b));
-        if s.vehicle == "6x6" {
+        if s.vehicle == PaperLayout::SixBySix {
             name.push_str(" = 4x4");
         }
         pitch = pitch.with(Series::new(name, &v, &p));
     }
-    bounce.markers = PAPER_SPEEDS_KMH
+    bounce.markers = PaperSpeed::ALL
         .iter()
-        .map(|&v| (v, format!("{v} km/h")))
+        .map(|s| (s.kmh(), format!("{} km/h", s.kmh())))
         .collect();
     // Where the pitch peak is largest: one marker per distinct speed, naming the layouts.
     let mut marks: Vec<(f64, bool, Vec<&str>)> = Vec::new();
     for s in &r.sweep {
         let (lo, hi) = s.pitch_plateau();
         match marks.iter_mut().find(|m| m.0 == hi) {
-            Some(m) => m.2.push(s.vehicle),
-            None => marks.push((hi, lo < hi, vec![s.vehicle])),
+            Some(m) => m.2.push(s.vehicle.name()),
+            None => marks.push((hi, lo < hi, vec![s.vehicle.name()])),
         }
     }
     pitch.markers = marks

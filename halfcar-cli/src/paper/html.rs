@@ -161,7 +161,7 @@ fn cases(s: &mut String, r: &Reproduction) {
          (m/s²)</th><th>|RK4 − exact| bounce (m)</th><th>|RK4 − exact| pitch (rad)</th></tr>\n",
     );
     for c in &r.cases {
-        row(s, c.case.vehicle, &super::summary::case_cells(c));
+        row(s, c.case.layout.name(), &super::summary::case_cells(c));
     }
     s.push_str("</table>\n");
 }
@@ -197,7 +197,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
                 format!("{:.2}", at.wheelbase_delay / t.pitch_period),
             ],
         );
-        row(s, t.vehicle, &cells);
+        row(s, t.vehicle.name(), &cells);
     }
     s.push_str(
         "</table>\n<p>Frequencies are the undamped natural frequencies of the hull-pitch and \

@@ -20,13 +20,13 @@ pub mod timescales;
 
 use std::path::Path;
 
-use halfcar_core::cases::PAPER_LAYOUTS;
+use halfcar_core::PaperLayout;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, interrupt};
-use cases::CaseRun;
+use cases::CaseRuns;
 use claims::Claim;
 use sweep::SweepSeries;
 use timescales::Timescales;
@@ -66,11 +66,11 @@ pub struct Reproduction {
     /// The settings it was computed with.
     pub settings: Settings,
     /// The nine cases, in [`halfcar_core::cases::paper_cases`] order.
-    pub cases: Vec<CaseRun>,
+    pub cases: CaseRuns,
     /// Peaks against speed, one series per layout (4x4, 6x6, 8x8).
-    pub sweep: Vec<SweepSeries>,
+    pub sweep: [SweepSeries; 3],
     /// Peaks at [`Settings::limit_speeds`], one series per layout.
-    pub limit: Vec<SweepSeries>,
+    pub limit: [SweepSeries; 3],
     /// Modal periods of each layout.
     pub timescales: Vec<Timescales>,
     /// The equal-total-damping check of the paper's explanation of the bounce result.
@@ -100,13 +100,13 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
     }
     check_memory(settings)?;
     let bar = if settings.progress {
-        let work = PAPER_LAYOUTS
+        let work = PaperLayout::ALL
             .iter()
-            .flat_map(|v| {
+            .flat_map(|&v| {
                 settings
                     .sweep_speeds
                     .iter()
-                    .map(|s| sweep::work(v, *s, settings.dt))
+                    .map(move |s| sweep::work(v, *s, settings.dt))
             })
             .sum();
         crate::progress::bar(work, "paper: speed sweep (RK4 steps)")
@@ -125,9 +125,9 @@ pub fn compute(settings: &Settings) -> CliResult<Reproduction> {
             rayon::join(
                 || sweep::run_sweep(&settings.limit_speeds, settings.dt, &ProgressBar::hidden()),
                 || {
-                    PAPER_LAYOUTS
+                    PaperLayout::ALL
                         .par_iter()
-                        .map(|v| timescales::timescales(v, settings.dt))
+                        .map(|&v| timescales::timescales(v, settings.dt))
                         .collect::<CliResult<Vec<_>>>()
                 },
             )
@@ -215,8 +215,7 @@ fn check_memory(settings: &Settings) -> CliResult {
         .iter()
         .map(|c| {
             let samples = c.options(halfcar_core::Method::Rk4, settings.dt).steps() as f64 + 1.0;
-            let axles = halfcar_core::Vehicle::preset(c.vehicle).map_or(4, |v| v.positions().len());
-            let channels = halfcar_core::channels(axles).len() as f64;
+            let channels = halfcar_core::channels(c.layout.axles()).len() as f64;
             samples * channels * (1.0 + 1.0 / cases::EXACT_STRIDE as f64)
         })
         .sum();

@@ -17,7 +17,7 @@ use super::timescales::Timescales;
 pub fn case_json(c: &CaseRun) -> Value {
     let m = &c.metrics;
     json!({
-        "vehicle": c.case.vehicle,
+        "vehicle": c.case.layout,
         "axles": c.axles(),
         "positions": c.positions,
         "speed_kmh": c.case.speed_kmh,
@@ -137,7 +137,7 @@ pub fn cases_table(r: &Reproduction) -> String {
         let _ = writeln!(
             s,
             "| {} | {} | {} |",
-            c.case.vehicle,
+            c.case.layout,
             c.axles(),
             case_cells(c).join(" | ")
         );

@@ -1,9 +1,11 @@
 //! Beyond the paper: peak bounce and peak |pitch| of each layout against speed, over the paper's
 //! step, by RK4 at the paper's step. Runs in parallel (rayon), one progress tick per run.
 
-use halfcar_core::cases::{Case, PAPER_LAYOUTS, PAPER_STEP_TIME};
+use halfcar_core::cases::{Case, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
-use halfcar_core::{Method, Model, Observer, Sample, SimError, Vehicle, simulate, with_vehicle};
+use halfcar_core::{
+    Method, Model, Observer, PaperLayout, Sample, SimError, simulate, with_vehicle,
+};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -31,8 +33,8 @@ pub struct SweepPoint {
 /// One layout across the speeds.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SweepSeries {
-    /// Layout name (`4x4`, `6x6`, `8x8`).
-    pub vehicle: &'static str,
+    /// Which layout (serialised as its name, `4x4`, `6x6`, `8x8`).
+    pub vehicle: PaperLayout,
     /// One point per speed, in the order asked.
     pub points: Vec<SweepPoint>,
 }
@@ -128,8 +130,8 @@ pub fn count(from: f64, to: f64, step: f64) -> f64 {
 /// progress bar. A run at 1 km/h lasts 18 s of simulated time and one at 120 km/h 4.1 s, and the
 /// slow runs come first, so a bar counting runs would first estimate several times the time the
 /// sweep takes.
-pub fn work(vehicle: &str, speed_kmh: f64, dt: f64) -> u64 {
-    let l = halfcar_core::cases::layout(vehicle).unwrap_or(&[0.0]);
+pub fn work(layout: PaperLayout, speed_kmh: f64, dt: f64) -> u64 {
+    let l = layout.positions();
     let delay = (l[0] - l[l.len() - 1]) / halfcar_core::kmh(speed_kmh);
     ((PAPER_STEP_TIME + delay + SETTLE_TIME) / dt).ceil() as u64
 }
@@ -141,8 +143,8 @@ pub fn run_sweep(
     speeds_kmh: &[f64],
     dt: f64,
     bar: &ProgressBar,
-) -> Result<Vec<SweepSeries>, SimError> {
-    let jobs: Vec<(&'static str, f64)> = PAPER_LAYOUTS
+) -> Result<[SweepSeries; 3], SimError> {
+    let jobs: Vec<(PaperLayout, f64)> = PaperLayout::ALL
         .iter()
         .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
         .collect();
@@ -159,21 +161,19 @@ pub fn run_sweep(
         })
         .collect::<Result<_, _>>()?;
     bar.finish_and_clear();
-    Ok(PAPER_LAYOUTS
-        .iter()
-        .zip(points.chunks(speeds_kmh.len().max(1)))
-        .map(|(&vehicle, chunk)| SweepSeries {
-            vehicle,
-            points: chunk.to_vec(),
-        })
-        .collect())
+    // The jobs are layout by layout, so each layout's points are one run of `speeds_kmh.len()`.
+    let n = speeds_kmh.len();
+    Ok(PaperLayout::ALL.map(|vehicle| SweepSeries {
+        vehicle,
+        points: points[vehicle.index() * n..][..n].to_vec(),
+    }))
 }
 
-/// The peaks of the Table 1 layout `vehicle` at `speed_kmh` km/h over the paper's step, by RK4 at
+/// The peaks of the Table 1 layout `layout` at `speed_kmh` km/h over the paper's step, by RK4 at
 /// `dt` s, from t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step.
-pub fn peaks(vehicle: &'static str, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
-    let model = Vehicle::preset(vehicle).expect("paper layouts are presets");
-    with_vehicle!(&model, m => peaks_of(m, Case { vehicle, speed_kmh }, dt))
+pub fn peaks(layout: PaperLayout, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
+    let model = layout.vehicle();
+    with_vehicle!(&model, m => peaks_of(m, Case { layout, speed_kmh }, dt))
 }
 
 fn peaks_of<M: Model>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
@@ -247,7 +247,7 @@ mod progress_tests {
     use std::sync::atomic::{AtomicBool, Ordering};
     use std::time::Duration;
 
-    use halfcar_core::cases::PAPER_LAYOUTS;
+    use halfcar_core::PaperLayout;
     use indicatif::{ProgressBar, ProgressDrawTarget};
 
     use super::{run_sweep, work};
@@ -259,9 +259,9 @@ mod progress_tests {
     fn the_sweep_estimate_settles_by_a_tenth_of_the_work() {
         let speeds: Vec<f64> = (1..=120).map(f64::from).collect();
         let dt = 1e-3;
-        let total: u64 = PAPER_LAYOUTS
+        let total: u64 = PaperLayout::ALL
             .iter()
-            .flat_map(|v| speeds.iter().map(|s| work(v, *s, dt)))
+            .flat_map(|&v| speeds.iter().map(move |s| work(v, *s, dt)))
             .sum();
         let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
         let done = AtomicBool::new(false);

@@ -3,7 +3,7 @@
 //! delays `(l_1 - l_i)/v` of the road input.
 
 use halfcar_core::cases::Case;
-use halfcar_core::{Method, Metrics, Model, Vehicle, simulate, with_vehicle};
+use halfcar_core::{Method, Metrics, Model, PaperLayout, simulate, with_vehicle};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
@@ -18,8 +18,8 @@ pub const FRONT_ONLY_WINDOW: f64 = 5.0;
 /// Periods of one Table 1 layout.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Timescales {
-    /// Layout name.
-    pub vehicle: &'static str,
+    /// Which layout (serialised as its name).
+    pub vehicle: PaperLayout,
     /// Position of the front axle `l_1`, m.
     pub front_axle: f64,
     /// Wheelbase `l_1 - l_N`, m.
@@ -59,12 +59,12 @@ impl Timescales {
 }
 
 /// The time scales of the Table 1 layout `vehicle`; the front-wheel swing by RK4 at `dt` s.
-pub fn timescales(vehicle: &'static str, dt: f64) -> CliResult<Timescales> {
-    let v = Vehicle::preset(vehicle).expect("paper layouts are presets");
+pub fn timescales(vehicle: PaperLayout, dt: f64) -> CliResult<Timescales> {
+    let v = vehicle.vehicle();
     with_vehicle!(&v, m => of_model(vehicle, m, dt))
 }
 
-fn of_model<M: Model>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Timescales> {
+fn of_model<M: Model>(vehicle: PaperLayout, model: &M, dt: f64) -> CliResult<Timescales> {
     let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("modal analysis: {e}"));
     let l = model.positions();
     let wheelbase = l[0] - l[l.len() - 1];
@@ -88,7 +88,7 @@ fn of_model<M: Model>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Ti
     let dp = damped_hull(|e| e.pitch);
     let db = damped_hull(|e| e.bounce);
     let case = Case {
-        vehicle,
+        layout: vehicle,
         speed_kmh: FRONT_ONLY_SPEED_KMH,
     };
     let mut opts = case.options(Method::Rk4, dt);

@@ -9,7 +9,9 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use crate::support::{halfcar, halfcar_ok};
-use halfcar_cli::paper::{self, Reproduction, Settings, cases::find, claims::Claim};
+use halfcar_cli::paper::{self, Reproduction, Settings, claims::Claim};
+use halfcar_core::PaperLayout::{self, EightByEight, FourByFour, SixBySix};
+use halfcar_core::cases::PaperSpeed::{self, Kmh10, Kmh40, Kmh60};
 
 fn paper() -> &'static Reproduction {
     static R: OnceLock<Reproduction> = OnceLock::new();
@@ -30,9 +32,6 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
-const LAYOUTS: [&str; 3] = ["4x4", "6x6", "8x8"];
-const SPEEDS: [f64; 3] = [10.0, 40.0, 60.0];
-
 #[test]
 fn every_claim_of_the_contract_is_judged() {
     for id in [
@@ -52,11 +51,11 @@ fn every_claim_of_the_contract_is_judged() {
 #[test]
 fn the_pitch_of_the_4x4_and_the_6x6_is_the_same_to_1e_12() {
     let r = paper();
-    for s in SPEEDS {
-        let (c4, c6) = (find(&r.cases, "4x4", s), find(&r.cases, "6x6", s));
-        assert!(max_diff(&c4.pitch, &c6.pitch) <= 1e-12, "{s} km/h");
+    for s in PaperSpeed::ALL {
+        let (c4, c6) = (r.cases.get(FourByFour, s), r.cases.get(SixBySix, s));
+        assert!(max_diff(&c4.pitch, &c6.pitch) <= 1e-12, "{s:?}");
         // ... and the bounce is not: the centre axle carries load.
-        assert!(max_diff(&c4.bounce, &c6.bounce) > 1e-3, "{s} km/h");
+        assert!(max_diff(&c4.bounce, &c6.bounce) > 1e-3, "{s:?}");
     }
     let c = claim("pitch-4x4-equals-6x6");
     assert!(c.holds);
@@ -66,11 +65,11 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same_to_1e_12() {
 #[test]
 fn more_axles_less_bounce_at_each_speed() {
     let r = paper();
-    for s in SPEEDS {
-        let b = LAYOUTS.map(|v| find(&r.cases, v, s).metrics.max_bounce);
-        assert!(b[0] > b[1] && b[1] > b[2], "{s} km/h: {b:?}");
+    for s in PaperSpeed::ALL {
+        let b = PaperLayout::ALL.map(|v| r.cases.get(v, s).metrics.max_bounce);
+        assert!(b[0] > b[1] && b[1] > b[2], "{s:?}: {b:?}");
         // Every peak overshoots the 0.1 m step and stays within 40% of it.
-        assert!(b.iter().all(|&x| x > 0.1 && x < 0.14), "{s} km/h: {b:?}");
+        assert!(b.iter().all(|&x| x > 0.1 && x < 0.14), "{s:?}: {b:?}");
     }
     assert!(claim("more-axles-less-bounce").holds);
 }
@@ -102,8 +101,8 @@ fn the_pitch_vanishes_like_one_over_speed() {
 #[test]
 fn each_wheel_climbing_the_step_shows_as_a_local_maximum_at_10_kmh() {
     let r = paper();
-    for v in LAYOUTS {
-        let run = find(&r.cases, v, 10.0);
+    for v in PaperLayout::ALL {
+        let run = r.cases.get(v, Kmh10);
         let hits = run.wheel_times();
         assert_eq!(hits.len(), run.axles());
         // Successive maxima, one between each wheel's step and the next one's, each higher.
@@ -122,21 +121,22 @@ fn each_wheel_climbing_the_step_shows_as_a_local_maximum_at_10_kmh() {
 #[test]
 fn claims_the_model_does_not_bear_out_fail_for_the_reason_found() {
     let r = paper();
-    let pitch = |v, s| find(&r.cases, v, s).metrics.max_abs_pitch;
-    let bounce = |v, s| find(&r.cases, v, s).metrics.max_bounce;
+    let pitch = |v, s| r.cases.get(v, s).metrics.max_abs_pitch;
+    let bounce = |v, s| r.cases.get(v, s).metrics.max_bounce;
     // The 4x4's bounce at 10 km/h is above its bounce at 40 km/h.
-    assert!(bounce("4x4", 10.0) > bounce("4x4", 40.0) + 1e-3);
+    assert!(bounce(FourByFour, Kmh10) > bounce(FourByFour, Kmh40) + 1e-3);
     assert!(!claim("bounce-rises-with-speed").holds);
     // 4x4 and 6x6: the largest pitch at 10 and at 40 km/h is the same front-wheel swing, reached
     // before the rear wheel meets the step (0.4284 s after the front at 40 km/h).
-    for v in ["4x4", "6x6"] {
-        assert!((pitch(v, 10.0) - pitch(v, 40.0)).abs() < 1e-12, "{v}");
-        assert!(find(&r.cases, v, 40.0).metrics.t_max_abs_pitch < 1.0 + 4.76 / (40.0 / 3.6));
+    for v in [FourByFour, SixBySix] {
+        assert!((pitch(v, Kmh10) - pitch(v, Kmh40)).abs() < 1e-12, "{v}");
+        assert!(r.cases.get(v, Kmh40).metrics.t_max_abs_pitch < 1.0 + 4.76 / (40.0 / 3.6));
     }
-    assert!(pitch("8x8", 40.0) > pitch("8x8", 10.0) && pitch("8x8", 40.0) > pitch("8x8", 60.0));
+    let p8 = |s| pitch(EightByEight, s);
+    assert!(p8(Kmh40) > p8(Kmh10) && p8(Kmh40) > p8(Kmh60));
     assert!(!claim("pitch-peak-at-40").holds);
     // The 8x8 pitches more than the 4x4 at 40 and 60 km/h.
-    assert!(pitch("8x8", 40.0) > pitch("4x4", 40.0) && pitch("8x8", 60.0) > pitch("4x4", 60.0));
+    assert!(p8(Kmh40) > pitch(FourByFour, Kmh40) && p8(Kmh60) > pitch(FourByFour, Kmh60));
     assert!(!claim("more-axles-less-pitch-4x4-vs-8x8").holds);
 }
 
@@ -156,7 +156,7 @@ fn the_pitch_peak_sits_where_the_first_rear_wheel_meets_the_step_as_the_front_sw
         assert!(
             t.front_swing_time > 0.3 * t.pitch_period && t.front_swing_time < 0.5 * t.pitch_period
         );
-        if s.vehicle == "8x8" {
+        if s.vehicle == EightByEight {
             assert_eq!(lo, hi, "a single peak");
         } else {
             assert_eq!(
@@ -179,11 +179,8 @@ fn rk4_matches_the_exact_solution_and_the_sweep_matches_the_cases() {
         );
         assert_eq!(c.exact_samples, 1001);
         assert_eq!((c.t.len(), c.t[c.t.len() - 1]), (10_001, 10.0));
-        let s = r
-            .sweep
-            .iter()
-            .find(|s| s.vehicle == c.case.vehicle)
-            .unwrap();
+        let s = &r.sweep[c.case.layout.index()];
+        assert_eq!(s.vehicle, c.case.layout);
         let p = s.at(c.case.speed_kmh).unwrap();
         // The sweep stops 3 s after the rear wheel's step, the cases at 10 s: same peaks.
         assert_eq!(p.max_bounce, c.metrics.max_bounce, "{:?}", c.case);
@@ -211,7 +208,7 @@ fn the_report_folder_has_every_file_well_formed() {
         .chain(["sweep".into()])
     {
         let svg = well_formed_svg(&out.join(format!("{stem}.svg")));
-        for v in LAYOUTS {
+        for v in PaperLayout::ALL {
             assert!(svg.contains(&format!("{v} (")), "{stem}: legend {v}");
         }
         let lines = svg.matches("stroke-width=\"2\"").count();

@@ -3,7 +3,7 @@
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
 use halfcar_core::{
-    Method, Model, Response, RuntimeModel, SimOptions, Vehicle, record, with_vehicle,
+    Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle, record, with_vehicle,
 };
 
 fn runtime(case: &Case) -> RuntimeModel {
@@ -24,8 +24,8 @@ fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
     for case in paper_cases() {
         // Both implementations of each layout: the macro-generated preset and the runtime model.
         for vehicle in [
-            Vehicle::preset(case.vehicle).unwrap(),
-            Vehicle::runtime_preset(case.vehicle).unwrap(),
+            case.layout.vehicle(),
+            Vehicle::Runtime(case.layout.runtime()),
         ] {
             let (rk4, exact) = with_vehicle!(&vehicle, car => (
                 record(car, &case.road(), &case.options(Method::Rk4, 1e-3)).unwrap(),
@@ -48,7 +48,7 @@ fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
 #[test]
 fn rk4_error_falls_sixteenfold_when_the_step_halves() {
     let case = Case {
-        vehicle: "8x8",
+        layout: PaperLayout::EightByEight,
         speed_kmh: 40.0,
     };
     let car = runtime(&case);
@@ -125,7 +125,7 @@ fn after_the_step_the_vehicle_rests_on_it() {
 #[test]
 fn the_response_is_linear_in_the_step_height() {
     let case = Case {
-        vehicle: "6x6",
+        layout: PaperLayout::SixBySix,
         speed_kmh: 40.0,
     };
     let car = runtime(&case);
@@ -146,11 +146,11 @@ fn the_response_is_linear_in_the_step_height() {
 fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
     for speed_kmh in [10.0, 40.0, 60.0] {
         let c4 = Case {
-            vehicle: "4x4",
+            layout: PaperLayout::FourByFour,
             speed_kmh,
         };
         let c6 = Case {
-            vehicle: "6x6",
+            layout: PaperLayout::SixBySix,
             speed_kmh,
         };
         let p4 = record(&runtime(&c4), &c4.road(), &c4.options(Method::Rk4, 1e-3)).unwrap();
@@ -165,7 +165,7 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
 #[test]
 fn output_times_are_computed_on_the_grid() {
     let case = Case {
-        vehicle: "4x4",
+        layout: PaperLayout::FourByFour,
         speed_kmh: 60.0,
     };
     let mut opts = case.options(Method::Rk4, 1e-3);
@@ -182,7 +182,7 @@ fn output_times_are_computed_on_the_grid() {
 fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
     // Road under wheel i at t is z_r1(t - (l1 - li)/v): read it back from the zr columns.
     let case = Case {
-        vehicle: "8x8",
+        layout: PaperLayout::EightByEight,
         speed_kmh: 10.0,
     };
     let r = record(
@@ -270,7 +270,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
     let e = record(
         &car,
         &Case {
-            vehicle: "4x4",
+            layout: PaperLayout::FourByFour,
             speed_kmh: 40.0,
         }
         .road(),
@@ -290,7 +290,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
     let r = record(
         &car,
         &Case {
-            vehicle: "4x4",
+            layout: PaperLayout::FourByFour,
             speed_kmh: 40.0,
         }
         .road(),
