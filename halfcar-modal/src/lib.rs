@@ -30,6 +30,7 @@ pub mod modes;
 pub mod optimise;
 pub mod random;
 pub mod report;
+pub mod ride_limit;
 
 pub use analysis::{ModalAnalysis, RESIDUAL_WARNING, STILL_WHEEL};
 pub use damped::{
@@ -43,3 +44,4 @@ pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 pub use nalgebra::Complex;
 pub use random::{RandomOptions, RandomResponse, RandomRms, random_response};
 pub use report::{DampedEntry, ModalReport, UndampedEntry, equations_text};
+pub use ride_limit::{RideLimit, RideLimitOptions, RideLimits, Roughness, ride_limits};

@@ -291,21 +291,7 @@ fn run_model<M: Model>(
     if let Some(p) = &prediction {
         warnings.extend(p.warnings.iter().cloned());
     }
-    for a in metrics.axles.iter().filter(|a| a.lift_off_samples > 0) {
-        warnings.push(format!(
-            "wheel {} left the ground ({} samples from t = {:.3} s; lowest load {:.0} % of static): the linear model, whose tyre can pull, is invalid there",
-            a.axle,
-            a.lift_off_samples,
-            a.lift_off_at.unwrap_or(0.0),
-            100.0 * a.min_load_ratio
-        ));
-    }
-    if metrics.seat_wk.crest > 9.0 {
-        warnings.push(format!(
-            "crest factor {:.1} > 9: ISO 2631-1 asks for VDV or MTVV rather than a_w",
-            metrics.seat_wk.crest
-        ));
-    }
+    warnings.extend(metrics.warnings().iter().map(ToString::to_string));
     let frequency_domain = prediction.as_ref().map(|p| {
         let t = metrics.duration;
         let mut spread = vec![

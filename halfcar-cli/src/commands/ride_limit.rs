@@ -2,15 +2,13 @@
 //! random terrain of given RMS roughness, found by a speed sweep of the frequency-domain random
 //! response.
 
-use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use halfcar_core::error::Num;
-use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
-use halfcar_core::{Model, kmh, with_vehicle};
-use halfcar_modal::{RandomOptions, random_response};
+use halfcar_core::{Model, with_vehicle};
+use halfcar_modal::{RideLimit, RideLimitOptions, Roughness, ride_limits};
 use serde::Serialize;
 
 use super::ride::finite_m;
@@ -112,26 +110,6 @@ fn positive(text: &str) -> Result<f64, String> {
     super::finite_positive(text, "a finite number > 0")
 }
 
-/// One roughness and its ride-limited speed.
-#[derive(Clone, Debug, Serialize)]
-pub struct Limit {
-    /// RMS roughness, cm, as the report's `measure` defines it.
-    pub roughness_cm: f64,
-    /// The same terrain's RMS height over the whole band, cm.
-    pub band_rms_cm: f64,
-    /// Gd(n0) of the terrain PSD, m³.
-    pub gd_n0: f64,
-    /// The ISO 8608 class whose range holds Gd(n0), if any.
-    pub iso_class: Option<String>,
-    /// Ride-limited speed, km/h; `None` when the limit is not reached in the sweep.
-    pub speed_kmh: Option<f64>,
-    /// Whether the limit is already exceeded at the sweep's lowest speed.
-    pub below_sweep: bool,
-    /// Stretches of the sweep above the ride-limited speed where the absorbed power falls back
-    /// below the limit (wheelbase filtering), km/h: `(from, to)` sweep speeds.
-    pub below_limit_again: Vec<(f64, f64)>,
-}
-
 /// What `halfcar ride-limit` reports.
 #[derive(Clone, Debug, Serialize)]
 pub struct LimitReport {
@@ -150,7 +128,7 @@ pub struct LimitReport {
     /// Band, cycle/m.
     pub band: (f64, f64),
     /// One entry per roughness.
-    pub limits: Vec<Limit>,
+    pub limits: Vec<RideLimit>,
     /// Sweep speeds, km/h.
     pub sweep_kmh: Vec<f64>,
     /// Absorbed power at the seat per m² of the terrain's band variance (`band_rms_cm` squared,
@@ -218,67 +196,20 @@ fn sweep<M: Model>(
     roughness: &[f64],
     args: &Args,
 ) -> CliResult<LimitReport> {
-    let n = ((args.vmax - args.vmin) / args.step).floor() as usize;
-    let speeds: Vec<f64> = (0..=n).map(|k| args.vmin + k as f64 * args.step).collect();
-    let mut cache: HashMap<u64, f64> = HashMap::new();
-    let mut power = |v_kmh: f64| -> Result<f64, halfcar_modal::ModalError> {
-        if let Some(p) = cache.get(&v_kmh.to_bits()) {
-            return Ok(*p);
-        }
-        let r = random_response(
-            model,
-            unit,
-            &RandomOptions {
-                speed: kmh(v_kmh),
-                seat: args.seat,
-                points: 1500,
+    let options = RideLimitOptions {
+        seat: args.seat,
+        limit_w: args.limit,
+        measure: match args.measure {
+            Measure::Band => Roughness::Band,
+            Measure::Detrended => Roughness::Detrended {
+                baseline: args.baseline,
             },
-        )?;
-        cache.insert(v_kmh.to_bits(), r.rms.absorbed_power_seat);
-        Ok(r.rms.absorbed_power_seat)
+        },
+        speeds_kmh: RideLimitOptions::speeds(args.vmin, args.vmax, args.step),
+        points: 1500,
     };
-    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("random response: {e}"));
-    let mut power_per_m2 = Vec::with_capacity(speeds.len());
-    for &v in &speeds {
-        power_per_m2.push(power(v).map_err(modal)?);
-    }
-    // The unit PSD has a band RMS of 1 m; `per_m` is its roughness as measured, m.
-    let per_m = match args.measure {
-        Measure::Band => 1.0,
-        Measure::Detrended => unit.detrended_rms(args.baseline),
-    };
-    let mut limits = Vec::new();
-    for &cm in roughness {
-        let s2 = (cm / 100.0 / per_m).powi(2);
-        let found =
-            ride_limited_speed(|v| power(v).map(|p| p * s2), &speeds, args.limit).map_err(modal)?;
-        let mut again: Vec<(f64, f64)> = Vec::new();
-        if let Some(v6) = found {
-            let mut open: Option<(f64, f64)> = None;
-            for (&v, &p) in speeds.iter().zip(&power_per_m2) {
-                if v <= v6 {
-                    continue;
-                }
-                if p * s2 < args.limit {
-                    open = Some(open.map_or((v, v), |(a, _)| (a, v)));
-                } else if let Some(run) = open.take() {
-                    again.push(run);
-                }
-            }
-            again.extend(open);
-        }
-        let gd = unit.gd_n0 * s2;
-        let psd = RoadPsd { gd_n0: gd, ..*unit };
-        limits.push(Limit {
-            roughness_cm: cm,
-            band_rms_cm: 100.0 * s2.sqrt(),
-            gd_n0: gd,
-            iso_class: psd.nearest_class().map(|c| format!("{c:?}")),
-            below_sweep: found == Some(speeds[0]),
-            below_limit_again: again,
-            speed_kmh: found,
-        });
-    }
+    let found = ride_limits(model, unit, roughness, &options)
+        .map_err(|e| CliError::Failed(format!("random response: {e}")))?;
     Ok(LimitReport {
         vehicle: label.to_string(),
         seat: args.seat,
@@ -287,9 +218,9 @@ fn sweep<M: Model>(
         baseline_m: (args.measure == Measure::Detrended).then_some(args.baseline),
         w: unit.w,
         band: (unit.n_min, unit.n_max),
-        limits,
-        sweep_kmh: speeds,
-        power_per_m2,
+        limits: found.limits,
+        sweep_kmh: options.speeds_kmh,
+        power_per_m2: found.power_per_m2,
     })
 }
 
@@ -344,7 +275,8 @@ fn markdown(r: &LimitReport) -> String {
             Num(l.roughness_cm),
             Num::sig(l.band_rms_cm, 3),
             l.gd_n0 * 1e6,
-            l.iso_class.as_deref().unwrap_or("outside A..H")
+            l.iso_class
+                .map_or_else(|| "outside A..H".to_string(), |c| format!("{c:?}"))
         );
     }
     for l in r.limits.iter().filter(|l| !l.below_limit_again.is_empty()) {

@@ -1,6 +1,7 @@
 //! Ride quality and road holding: ISO 2631-1 weighted acceleration, VDV, MTVV and comfort
 //! reactions; absorbed power and the ride-limited speed; dynamic tyre loads, wheel lift-off and
-//! suspension working space; and Welch PSD estimates.
+//! suspension working space; the warnings where these numbers do not hold; and Welch PSD
+//! estimates.
 //!
 //! Everything reads the histories of a simulation ([`RideRecorder`] keeps them as it runs) or,
 //! for frequency-domain analyses, the weightings' transfer functions ([`Weighting::response`],
@@ -19,6 +20,7 @@ mod holding;
 mod iso2631;
 mod psd;
 mod record;
+mod warnings;
 
 pub use absorbed::{
     FT_PER_M, RIDE_LIMIT_W, absorbed_power, absorbed_power_filter, absorbed_power_gain,
@@ -32,3 +34,4 @@ pub use iso2631::{
 };
 pub use psd::{Psd, welch};
 pub use record::{RideMetrics, RideRecorder};
+pub use warnings::{CREST_FACTOR_LIMIT, RideWarning};
