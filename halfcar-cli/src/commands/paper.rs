@@ -1,12 +1,14 @@
 //! `halfcar paper`: the paper reproduced in one run (see [`crate::paper`]).
 
-use halfcar_core::error::Num;
 use std::path::PathBuf;
+
+use halfcar_core::error::Num;
+use halfcar_paper::{Settings, sweep};
 
 use super::speed_kmh;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, print};
-use crate::paper::{self, Settings, sweep};
+use crate::paper;
 
 /// Reproduce de Carvalho et al. (CNMAC 2017): its nine cases, Figures 1-6, its claims judged
 /// against the computation, and a speed sweep that explains the pitch result.
@@ -80,11 +82,9 @@ pub fn run(args: Args) -> CliResult {
     let settings = Settings {
         dt: args.dt,
         sweep_speeds: sweep::speeds(args.sweep_step, args.sweep_max, args.sweep_step),
-        png: !args.no_png,
-        progress: true,
         ..Settings::default()
     };
-    let r = paper::run(out, &settings)?;
+    let r = paper::run(out, &settings, !args.no_png)?;
     let mut text = format!("wrote {}\n", args.out.join("index.html").display());
     for c in &r.claims {
         text.push_str(&format!(

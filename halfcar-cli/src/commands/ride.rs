@@ -552,11 +552,7 @@ fn write_plots(
             Num::sig(m.seat_wk.a_w, 3),
             r.verdict
         ))
-        .with(crate::paper::figures::decimate(
-            "Wk-weighted",
-            &rec.t,
-            &weighted,
-        ));
+        .with(crate::plot::decimate("Wk-weighted", &rec.t, &weighted));
     accel.markers.push((m.settle, "metrics from here".into()));
     draw(&[accel], "accel.svg")?;
     crate::output::write_atomic(&dir.join("ride.csv"), |w| {

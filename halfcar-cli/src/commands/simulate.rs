@@ -13,7 +13,7 @@ use halfcar_core::{
 use super::{InitialArg, check_kept, plot_format, road, seconds, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{check_apart, emit, interrupt, write_file};
-use crate::paper::figures::decimate;
+use crate::plot::decimate;
 use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;

@@ -19,6 +19,7 @@
 
 mod axis;
 mod chart;
+mod decimate;
 mod layout;
 mod legend;
 pub mod shape;
@@ -27,6 +28,7 @@ mod text;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, RGBColor, SVGBackend};
 
+pub use decimate::{MAX_POINTS, decimate};
 pub use text::text_width;
 
 /// A plotters drawing area on the SVG backend, in document pixels.

@@ -6,20 +6,9 @@
 //! once it is shorter, the nose-down input cuts the swing before its peak, and the faster, the
 //! earlier, until at `v → ∞` all wheels rise together and the pitch vanishes like the delay.
 
-use super::Reproduction;
-use super::html::escape;
-use super::sweep::SweepSeries;
-use super::timescales::Timescales;
-
-/// Where the largest peak |pitch| of `s` is: `at 27 km/h` or `at every speed from 1 to 40 km/h`.
-pub fn where_largest(s: &SweepSeries) -> String {
-    let (lo, hi) = s.pitch_plateau();
-    if lo == hi {
-        format!("at {lo} km/h")
-    } else {
-        format!("at every speed from {lo} to {hi} km/h")
-    }
-}
+use super::words::where_largest;
+use crate::compute::sweep::SweepSeries;
+use crate::compute::timescales::Timescales;
 
 fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
     let peak = s.pitch_peak();
@@ -59,8 +48,9 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
     )
 }
 
-/// The explanation as paragraphs of plain text.
-pub fn pitch_peak(r: &Reproduction) -> Vec<String> {
+/// The explanation as paragraphs of plain text: the mechanism, then one paragraph per layout of
+/// `sweep` with its `timescales` (the same order).
+pub fn pitch_peak(sweep: &[SweepSeries], timescales: &[Timescales]) -> Vec<String> {
     let mut out = vec![
         "The front wheel's step lifts the nose, and that \
          swing peaks a fixed time t_p after the step. A wheel behind the centre of gravity \
@@ -75,16 +65,8 @@ pub fn pitch_peak(r: &Reproduction) -> Vec<String> {
          to cut the swing."
             .to_string(),
     ];
-    for (s, t) in r.sweep.iter().zip(&r.timescales) {
+    for (s, t) in sweep.iter().zip(timescales) {
         out.push(layout_paragraph(s, t));
     }
     out
-}
-
-/// [`pitch_peak`] as HTML paragraphs.
-pub fn pitch_peak_html(r: &Reproduction) -> String {
-    pitch_peak(r)
-        .iter()
-        .map(|p| format!("<p>{}</p>\n", escape(p)))
-        .collect()
 }

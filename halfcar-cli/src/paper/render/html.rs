@@ -3,13 +3,17 @@
 
 use std::fmt::Write;
 
-use super::Reproduction;
+use halfcar_paper::Reproduction;
+use halfcar_paper::cases::EXACT_STRIDE;
+use halfcar_paper::judge::explain;
+
 use super::figures::Figure;
+use super::tables::{case_cells, timescale_cells};
 
 /// Escapes `&`, `<`, `>` and `"` for HTML text and attributes.
 ///
 /// ```
-/// assert_eq!(halfcar_cli::paper::html::escape("a < b & \"c\""), "a &lt; b &amp; &quot;c&quot;");
+/// assert_eq!(halfcar_cli::paper::render::html::escape("a < b & \"c\""), "a &lt; b &amp; &quot;c&quot;");
 /// ```
 pub fn escape(text: &str) -> String {
     let mut s = String::with_capacity(text.len());
@@ -44,8 +48,9 @@ th{background:#f3f3f3}td.l,th.l{text-align:left}.holds{color:#106b21;font-weight
 height:auto}figcaption{font-style:italic}pre{background:#f7f7f7;padding:0.5em;overflow:auto;\
 font-size:0.8em}code{background:#f3f3f3}details summary{cursor:pointer}";
 
-/// The page; `figures` are the report's figures with their SVG documents, in order.
-pub fn page(r: &Reproduction, figures: &[(&Figure, &str)]) -> String {
+/// The page; `figures` are the report's figures with their SVG documents, in order, and `png`
+/// whether a PNG was written beside each.
+pub fn page(r: &Reproduction, figures: &[(&Figure, &str)], png: bool) -> String {
     let mut s = String::new();
     let _ = write!(
         s,
@@ -67,7 +72,7 @@ pub fn page(r: &Reproduction, figures: &[(&Figure, &str)]) -> String {
          the largest RK4-exact difference over the nine cases, compared every {} s, is {:.1e} m in \
          bounce and {:.1e} rad in pitch.</p>",
         r.settings.dt,
-        r.settings.dt * super::cases::EXACT_STRIDE as f64,
+        r.settings.dt * EXACT_STRIDE as f64,
         r.cases
             .iter()
             .map(|c| c.rk4_exact_bounce)
@@ -83,15 +88,15 @@ pub fn page(r: &Reproduction, figures: &[(&Figure, &str)]) -> String {
     cases(&mut s, r);
     s.push_str("<h2 id=\"figures\">Figures 1-6</h2>\n");
     for (f, doc) in figures.iter().filter(|(f, _)| f.stem != "sweep") {
-        figure(&mut s, f, doc, r.settings.png);
+        figure(&mut s, f, doc, png);
     }
     s.push_str("<h2 id=\"sweep\">Beyond the paper: speed sweep</h2>\n");
     for (f, doc) in figures.iter().filter(|(f, _)| f.stem == "sweep") {
-        figure(&mut s, f, doc, r.settings.png);
+        figure(&mut s, f, doc, png);
     }
     sweep(&mut s, r);
     model(&mut s);
-    files(&mut s, figures, r.settings.png);
+    files(&mut s, figures, png);
     s.push_str("</body>\n</html>\n");
     s
 }
@@ -161,7 +166,7 @@ fn cases(s: &mut String, r: &Reproduction) {
          (m/s²)</th><th>|RK4 − exact| bounce (m)</th><th>|RK4 − exact| pitch (rad)</th></tr>\n",
     );
     for c in &r.cases {
-        row(s, c.case.layout.name(), &super::summary::case_cells(c));
+        row(s, c.case.layout.name(), &case_cells(c));
     }
     s.push_str("</table>\n");
 }
@@ -177,7 +182,9 @@ fn row(s: &mut String, first: &str, cells: &[String]) {
 
 fn sweep(s: &mut String, r: &Reproduction) {
     s.push_str("<h3>Why the pitch peaks where it does</h3>\n");
-    s.push_str(&super::explain::pitch_peak_html(r));
+    for p in explain::pitch_peak(&r.sweep, &r.timescales) {
+        let _ = writeln!(s, "<p>{}</p>", escape(&p));
+    }
     s.push_str(
         "<table>\n<tr><th class=\"l\">vehicle</th><th>wheelbase l₁ − l_N (m)</th><th>pitch f \
          (Hz)</th><th>pitch T (s)</th><th>pitch ζ</th><th>bounce f (Hz)</th><th>bounce ζ</th>\
@@ -188,7 +195,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
         let (_, hi) = sw.pitch_plateau();
         let at = sw.at(hi).expect("the plateau is on the sweep");
-        let mut cells = super::summary::timescale_cells(t, sw);
+        let mut cells = timescale_cells(t, sw);
         // After where the pitch is largest: the wheelbase delay at its top speed, and over T.
         cells.splice(
             8..8,

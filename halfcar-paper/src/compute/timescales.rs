@@ -7,7 +7,7 @@ use halfcar_core::{Method, Metrics, Model, PaperLayout, simulate, with_vehicle};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
-use crate::error::{CliError, CliResult};
+use crate::error::PaperError;
 
 /// Speed of the front-wheel-only run, km/h: slow enough that no other wheel meets the step within
 /// [`FRONT_ONLY_WINDOW`].
@@ -59,17 +59,16 @@ impl Timescales {
 }
 
 /// The time scales of the Table 1 layout `vehicle`; the front-wheel swing by RK4 at `dt` s.
-pub fn timescales(vehicle: PaperLayout, dt: f64) -> CliResult<Timescales> {
+pub fn timescales(vehicle: PaperLayout, dt: f64) -> Result<Timescales, PaperError> {
     let v = vehicle.vehicle();
     with_vehicle!(&v, m => of_model(vehicle, m, dt))
 }
 
-fn of_model<M: Model>(vehicle: PaperLayout, model: &M, dt: f64) -> CliResult<Timescales> {
-    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("modal analysis: {e}"));
+fn of_model<M: Model>(vehicle: PaperLayout, model: &M, dt: f64) -> Result<Timescales, PaperError> {
     let l = model.positions();
     let wheelbase = l[0] - l[l.len() - 1];
     // The hull modes are the two whose kinetic energy sits most in pitch and in bounce.
-    let undamped = undamped_modes(model).map_err(modal)?;
+    let undamped = undamped_modes(model)?;
     let hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
         undamped
             .iter()
@@ -78,7 +77,7 @@ fn of_model<M: Model>(vehicle: PaperLayout, model: &M, dt: f64) -> CliResult<Tim
     };
     let pitch = hull(|e| e.pitch);
     let bounce = hull(|e| e.bounce);
-    let damped = damped_modes(model).map_err(modal)?;
+    let damped = damped_modes(model)?;
     let damped_hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
         damped
             .pairs

@@ -1,14 +1,17 @@
 //! Beyond the paper: peak bounce and peak |pitch| of each layout against speed, over the paper's
-//! step, by RK4 at the paper's step. Runs in parallel (rayon), one progress tick per run.
+//! step, by RK4 at the paper's step. Runs in parallel (rayon), telling a [`Progress`] each run's
+//! work.
 
 use halfcar_core::cases::{Case, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
 use halfcar_core::{
     Method, Model, Observer, PaperLayout, Sample, SimError, simulate, with_vehicle,
 };
-use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::Serialize;
+
+use crate::error::PaperError;
+use crate::progress::Progress;
 
 /// Time the sweep runs on after the rear wheel meets the step, s. The peaks come within about a
 /// second of the last wheel's step; with the hull damping ratios of Table 1 (0.35 to 0.5) what
@@ -95,7 +98,7 @@ pub const TIE: f64 = 1e-9;
 /// Whether `a` is larger than `b` by more than a [`TIE`].
 ///
 /// ```
-/// use halfcar_cli::paper::sweep::exceeds;
+/// use halfcar_paper::sweep::exceeds;
 /// assert!(exceeds(1.0 + 1e-6, 1.0));
 /// assert!(!exceeds(1.0 + 1e-15, 1.0) && !exceeds(1.0, 1.0 + 1e-15));
 /// ```
@@ -107,7 +110,7 @@ pub fn exceeds(a: f64, b: f64) -> bool {
 /// accumulated.
 ///
 /// ```
-/// assert_eq!(halfcar_cli::paper::sweep::speeds(1.0, 120.0, 1.0).len(), 120);
+/// assert_eq!(halfcar_paper::sweep::speeds(1.0, 120.0, 1.0).len(), 120);
 /// ```
 pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
     let n = count(from, to, step) as usize;
@@ -118,7 +121,7 @@ pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
 /// made).
 ///
 /// ```
-/// use halfcar_cli::paper::sweep::count;
+/// use halfcar_paper::sweep::count;
 /// assert_eq!(count(1.0, 120.0, 1.0), 120.0);
 /// assert_eq!(count(0.1, 0.3, 0.1), 3.0);
 /// ```
@@ -137,13 +140,13 @@ pub fn work(layout: PaperLayout, speed_kmh: f64, dt: f64) -> u64 {
 }
 
 /// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
-/// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step; `bar` advances by each run's
-/// [`work`].
+/// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step. `progress` is told each run's
+/// [`work`]; once it says stop, the remaining runs are skipped ([`PaperError::Stopped`]).
 pub fn run_sweep(
     speeds_kmh: &[f64],
     dt: f64,
-    bar: &ProgressBar,
-) -> Result<[SweepSeries; 3], SimError> {
+    progress: &dyn Progress,
+) -> Result<[SweepSeries; 3], PaperError> {
     let jobs: Vec<(PaperLayout, f64)> = PaperLayout::ALL
         .iter()
         .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
@@ -151,16 +154,14 @@ pub fn run_sweep(
     let points: Vec<SweepPoint> = jobs
         .par_iter()
         .map(|&(vehicle, speed_kmh)| {
-            // After SIGINT the remaining points are skipped; `compute` reports the interrupt.
-            if crate::output::interrupt::interrupted() {
-                return Err(SimError::ObserverDone);
+            if progress.stopped() {
+                return Err(PaperError::Stopped);
             }
-            let point = peaks(vehicle, speed_kmh, dt);
-            crate::progress::advance(bar, work(vehicle, speed_kmh, dt));
-            point
+            let point = peaks(vehicle, speed_kmh, dt)?;
+            progress.advance(work(vehicle, speed_kmh, dt));
+            Ok(point)
         })
-        .collect::<Result<_, _>>()?;
-    bar.finish_and_clear();
+        .collect::<Result<_, PaperError>>()?;
     // The jobs are layout by layout, so each layout's points are one run of `speeds_kmh.len()`.
     let n = speeds_kmh.len();
     Ok(PaperLayout::ALL.map(|vehicle| SweepSeries {
@@ -243,53 +244,29 @@ impl Observer for Peaks {
 }
 
 #[cfg(test)]
-mod progress_tests {
-    use std::sync::atomic::{AtomicBool, Ordering};
-    use std::time::Duration;
+mod tests {
+    use super::*;
 
-    use halfcar_core::PaperLayout;
-    use indicatif::{ProgressBar, ProgressDrawTarget};
+    fn series(speeds: Vec<f64>) -> SweepSeries {
+        SweepSeries {
+            vehicle: PaperLayout::FourByFour,
+            points: speeds
+                .into_iter()
+                .map(|speed_kmh| SweepPoint {
+                    speed_kmh,
+                    max_bounce: 0.0,
+                    max_abs_pitch: 0.0,
+                    t_max_abs_pitch: 0.0,
+                    wheelbase_delay: 0.0,
+                })
+                .collect(),
+        }
+    }
 
-    use super::{run_sweep, work};
-
-    /// The bar counts RK4 steps, so its estimate of the whole sweep, read once a tenth is done
-    /// (when [`crate::progress::advance`] first shows it), is within a factor 2 of the time the
-    /// sweep takes (the paper's sweep: 1 to 120 km/h, 360 runs).
     #[test]
-    fn the_sweep_estimate_settles_by_a_tenth_of_the_work() {
-        let speeds: Vec<f64> = (1..=120).map(f64::from).collect();
-        let dt = 1e-3;
-        let total: u64 = PaperLayout::ALL
-            .iter()
-            .flat_map(|&v| speeds.iter().map(move |s| work(v, *s, dt)))
-            .sum();
-        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
-        let done = AtomicBool::new(false);
-        let (samples, elapsed) = std::thread::scope(|s| {
-            let sampler = s.spawn(|| {
-                let mut seen = Vec::new();
-                while !done.load(Ordering::Relaxed) {
-                    seen.push((bar.position(), bar.elapsed(), bar.eta(), bar.prefix()));
-                    std::thread::sleep(Duration::from_millis(2));
-                }
-                seen
-            });
-            run_sweep(&speeds, dt, &bar).expect("sweep");
-            let elapsed = bar.elapsed();
-            done.store(true, Ordering::Relaxed);
-            (sampler.join().expect("sampler"), elapsed)
-        });
-        let shown = samples
-            .iter()
-            .find(|(_, _, _, prefix)| !prefix.is_empty())
-            .expect("the estimate is shown during the sweep");
-        assert!(shown.0 * 10 >= total, "shown at {} of {total}", shown.0);
-        let predicted = (shown.1 + shown.2).as_secs_f64();
-        let actual = elapsed.as_secs_f64();
-        assert!(
-            (0.5..=2.0).contains(&(predicted / actual)),
-            "at {:.0} % done the estimate is {predicted:.2} s for a sweep of {actual:.2} s",
-            100.0 * shown.0 as f64 / total as f64
-        );
+    fn speeds_off_by_rounding_are_found() {
+        let s = series(speeds(0.1, 120.0, 0.1));
+        assert!(s.at(60.0).is_some() && s.at(120.0).is_some());
+        assert!(series(speeds(7.0, 120.0, 7.0)).at(60.0).is_none());
     }
 }

@@ -1,0 +1,11 @@
+//! The numbers: simulations and modal analyses of the paper's layouts, each returning typed
+//! results that [`crate::judge`] reads. Nothing here judges or words anything.
+//!
+//! [`cases`] runs the nine cases (RK4 beside the exact solution), [`sweep`] the peaks against
+//! speed, [`timescales`] the modal periods and the front wheel's swing, [`damping`] the
+//! re-damped layouts that test the paper's explanation of the bounce result.
+
+pub mod cases;
+pub mod damping;
+pub mod sweep;
+pub mod timescales;

@@ -1,0 +1,171 @@
+//! de Carvalho, Caldeira, da Costa Neto & Campos, *Effects of the number of axles on vehicle
+//! behavior traversing bump terrain* (CNMAC 2017), reproduced: the nine cases of Figures 1-6, a
+//! speed sweep that explains the pitch result, the time scales behind it, and each of the
+//! paper's claims judged against the numbers.
+//!
+//! One way through: [`compute`] runs the simulations and modal analyses ([`compute`'s
+//! modules](crate::compute): cases, sweep, time scales, damping variants), then hands their
+//! typed results to [`judge`], which decides the claims and words the findings. Nothing here
+//! renders: tables, figures, Markdown and HTML are the caller's (`halfcar paper` writes them).
+//!
+//! ```no_run
+//! let r = halfcar_paper::compute(&halfcar_paper::Settings::default()).unwrap();
+//! for c in &r.claims {
+//!     println!("{} {}", if c.holds { "holds" } else { "fails" }, c.id);
+//! }
+//! ```
+
+pub mod compute;
+mod error;
+pub mod judge;
+mod progress;
+
+use halfcar_core::PaperLayout;
+use rayon::prelude::*;
+
+pub use compute::cases::{self, CaseRun, CaseRuns};
+pub use compute::damping::{self, DampingPoint};
+pub use compute::sweep::{self, SweepPoint, SweepSeries};
+pub use compute::timescales::{self, Timescales};
+pub use error::PaperError;
+pub use judge::Claim;
+pub use progress::{Progress, Silent};
+
+/// How to run the reproduction. [`Settings::default`] is the paper's: RK4 at 1 ms, and a sweep
+/// from 1 to 120 km/h every 1 km/h.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    /// RK4 step, and output step, s.
+    pub dt: f64,
+    /// Speeds of the sweep, km/h, ascending.
+    pub sweep_speeds: Vec<f64>,
+    /// Speeds far above the sweep, km/h, ascending, at which the limit v → ∞ of the pitch is
+    /// checked (eq. 4: the delays vanish).
+    pub limit_speeds: Vec<f64>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            dt: 1e-3,
+            sweep_speeds: sweep::speeds(1.0, 120.0, 1.0),
+            limit_speeds: vec![240.0, 480.0, 1200.0, 12_000.0],
+        }
+    }
+}
+
+impl Settings {
+    /// Refuses a step that is not finite and positive, and a speed list that is empty, not
+    /// ascending, or not finite and positive.
+    ///
+    /// ```
+    /// let s = halfcar_paper::Settings { limit_speeds: vec![480.0, 240.0], ..Default::default() };
+    /// assert_eq!(
+    ///     s.validate().unwrap_err().to_string(),
+    ///     "limit_speeds = [480.0, 240.0]: allowed is at least one speed, finite, > 0 km/h, ascending"
+    /// );
+    /// ```
+    pub fn validate(&self) -> Result<(), PaperError> {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(PaperError::InvalidSettings {
+                field: "dt",
+                value: self.dt.to_string(),
+                allowed: "finite and > 0 s",
+            });
+        }
+        for (field, speeds) in [
+            ("sweep_speeds", &self.sweep_speeds),
+            ("limit_speeds", &self.limit_speeds),
+        ] {
+            let ascending = speeds.windows(2).all(|w| w[0] < w[1]);
+            if speeds.is_empty() || !ascending || !speeds.iter().all(|v| v.is_finite() && *v > 0.0)
+            {
+                return Err(PaperError::InvalidSettings {
+                    field,
+                    value: format!("{speeds:?}"),
+                    allowed: "at least one speed, finite, > 0 km/h, ascending",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The work of the sweep, in the units [`Progress::advance`] counts (RK4 steps).
+    pub fn sweep_work(&self) -> u64 {
+        PaperLayout::ALL
+            .iter()
+            .flat_map(|&v| {
+                self.sweep_speeds
+                    .iter()
+                    .map(move |s| sweep::work(v, *s, self.dt))
+            })
+            .sum()
+    }
+}
+
+/// Everything the report shows.
+#[derive(Clone, Debug)]
+pub struct Reproduction {
+    /// The settings it was computed with.
+    pub settings: Settings,
+    /// The nine cases.
+    pub cases: CaseRuns,
+    /// Peaks against speed, one series per layout, indexed by [`PaperLayout::index`].
+    pub sweep: [SweepSeries; 3],
+    /// Peaks at [`Settings::limit_speeds`], one series per layout.
+    pub limit: [SweepSeries; 3],
+    /// Modal periods of each layout, in [`PaperLayout::ALL`] order.
+    pub timescales: Vec<Timescales>,
+    /// The equal-total-damping check of the paper's explanation of the bounce result.
+    pub damping: Vec<DampingPoint>,
+    /// The paper's claims, judged.
+    pub claims: Vec<Claim>,
+}
+
+/// Computes the nine cases, the sweep, the time scales and the claims, silently.
+pub fn compute(settings: &Settings) -> Result<Reproduction, PaperError> {
+    compute_with(settings, &Silent)
+}
+
+/// [`compute`], telling `progress` how the sweep goes and stopping when it says so.
+pub fn compute_with(
+    settings: &Settings,
+    progress: &dyn Progress,
+) -> Result<Reproduction, PaperError> {
+    settings.validate()?;
+    let limit_progress = progress::UnCounted(progress);
+    let ((cases, sweep), (limit, timescales)) = rayon::join(
+        || {
+            rayon::join(
+                || cases::run_cases(settings.dt),
+                || sweep::run_sweep(&settings.sweep_speeds, settings.dt, progress),
+            )
+        },
+        || {
+            rayon::join(
+                || sweep::run_sweep(&settings.limit_speeds, settings.dt, &limit_progress),
+                || {
+                    PaperLayout::ALL
+                        .par_iter()
+                        .map(|&v| timescales::timescales(v, settings.dt))
+                        .collect::<Result<Vec<_>, _>>()
+                },
+            )
+        },
+    );
+    if progress.stopped() {
+        return Err(PaperError::Stopped);
+    }
+    let (cases, sweep, limit, timescales) = (cases?, sweep?, limit?, timescales?);
+    let damping = damping::equal_total_damping(settings.dt)?;
+    let claims = judge::judge(&cases, &sweep, &limit, &timescales, &damping);
+    Ok(Reproduction {
+        settings: settings.clone(),
+        cases,
+        sweep,
+        limit,
+        timescales,
+        damping,
+        claims,
+    })
+}

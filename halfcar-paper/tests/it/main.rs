@@ -1,0 +1,3 @@
+//! halfcar-paper's tests, one binary: the claims and the physics behind them.
+
+mod claims;
