@@ -16,7 +16,7 @@ use super::flags::{
 };
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
-use crate::paper::figures::decimate;
+use crate::plot::decimate;
 use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;

@@ -5,7 +5,7 @@
 
 use crate::layouts::*;
 use crate::lcg::Lcg;
-use halfcar_core::{Model, Params, RuntimeModel, Vehicle};
+use halfcar_core::{Model, PaperLayout, Params, RuntimeModel, Vehicle};
 use proptest::prelude::*;
 
 /// Every layout `layout_gen.rs` generated (2 to 12 axles; wholly ahead of or behind the centre
@@ -24,12 +24,9 @@ fn generated_and_runtime_models_print_the_same_equations() {
     // written without a space after the minus, as the macro writes it.
     let rear = RuntimeModel::paper(&[-1.0, -2.0]).unwrap().equations();
     assert!(rear.contains("Iy·θ'' = −(−F1 − 2·F2)"), "{rear}");
-    for name in Vehicle::PRESETS {
-        let (generated, runtime) = (
-            Vehicle::preset(name).unwrap(),
-            Vehicle::runtime_preset(name).unwrap(),
-        );
-        assert_eq!(generated.equations(), runtime.equations(), "{name}");
+    for layout in PaperLayout::ALL {
+        let (generated, runtime) = (layout.vehicle(), Vehicle::Runtime(layout.runtime()));
+        assert_eq!(generated.equations(), runtime.equations(), "{layout}");
     }
 }
 

@@ -3,11 +3,11 @@
 //! delays `(l_1 - l_i)/v` of the road input.
 
 use halfcar_core::cases::Case;
-use halfcar_core::{LinearModel, Method, Metrics, Vehicle, simulate, with_vehicle};
+use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, simulate, with_vehicle};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
-use crate::error::{CliError, CliResult};
+use crate::error::PaperError;
 
 /// Speed of the front-wheel-only run, km/h: slow enough that no other wheel meets the step within
 /// [`FRONT_ONLY_WINDOW`].
@@ -18,8 +18,8 @@ pub const FRONT_ONLY_WINDOW: f64 = 5.0;
 /// Periods of one Table 1 layout.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Timescales {
-    /// Layout name.
-    pub vehicle: &'static str,
+    /// Which layout (serialised as its name).
+    pub vehicle: PaperLayout,
     /// Position of the front axle `l_1`, m.
     pub front_axle: f64,
     /// Wheelbase `l_1 - l_N`, m.
@@ -59,17 +59,20 @@ impl Timescales {
 }
 
 /// The time scales of the Table 1 layout `vehicle`; the front-wheel swing by RK4 at `dt` s.
-pub fn timescales(vehicle: &'static str, dt: f64) -> CliResult<Timescales> {
-    let v = Vehicle::preset(vehicle).expect("paper layouts are presets");
+pub fn timescales(vehicle: PaperLayout, dt: f64) -> Result<Timescales, PaperError> {
+    let v = vehicle.vehicle();
     with_vehicle!(&v, m => of_model(vehicle, m, dt))
 }
 
-fn of_model<M: LinearModel>(vehicle: &'static str, model: &M, dt: f64) -> CliResult<Timescales> {
-    let modal = |e: halfcar_modal::ModalError| CliError::Failed(format!("modal analysis: {e}"));
+fn of_model<M: LinearModel>(
+    vehicle: PaperLayout,
+    model: &M,
+    dt: f64,
+) -> Result<Timescales, PaperError> {
     let l = model.positions();
     let wheelbase = l[0] - l[l.len() - 1];
     // The hull modes are the two whose kinetic energy sits most in pitch and in bounce.
-    let undamped = undamped_modes(model).map_err(modal)?;
+    let undamped = undamped_modes(model)?;
     let hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
         undamped
             .iter()
@@ -78,7 +81,7 @@ fn of_model<M: LinearModel>(vehicle: &'static str, model: &M, dt: f64) -> CliRes
     };
     let pitch = hull(|e| e.pitch);
     let bounce = hull(|e| e.bounce);
-    let damped = damped_modes(model).map_err(modal)?;
+    let damped = damped_modes(model)?;
     let damped_hull = |share: fn(&halfcar_modal::EnergyFractions) -> f64| {
         damped
             .pairs
@@ -88,7 +91,7 @@ fn of_model<M: LinearModel>(vehicle: &'static str, model: &M, dt: f64) -> CliRes
     let dp = damped_hull(|e| e.pitch);
     let db = damped_hull(|e| e.bounce);
     let case = Case {
-        vehicle,
+        layout: vehicle,
         speed_kmh: FRONT_ONLY_SPEED_KMH,
     };
     let mut opts = case.options(Method::Rk4, dt);
