@@ -8,9 +8,7 @@
 //! which on a decimal `dt` is most steps).
 
 use halfcar_core::cases::{Case, PaperSpeed, paper_cases};
-use halfcar_core::{
-    LinearModel, Method, Metrics, PaperLayout, Response, SimError, simulate, with_vehicle,
-};
+use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, Response, SimError, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -140,7 +138,7 @@ pub fn run_cases(dt: f64) -> Result<CaseRuns, SimError> {
 /// Runs one case by RK4 and by the exact solution.
 pub fn run_case(case: Case, dt: f64) -> Result<CaseRun, SimError> {
     let vehicle = case.layout.vehicle();
-    with_vehicle!(&vehicle, m => run_model(m, case.clone(), dt))
+    run_model(&vehicle, case.clone(), dt)
 }
 
 fn run_model<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimError> {

@@ -4,9 +4,7 @@
 
 use halfcar_core::cases::{Case, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
-use halfcar_core::{
-    LinearModel, Method, Observer, PaperLayout, Sample, SimError, simulate, with_vehicle,
-};
+use halfcar_core::{LinearModel, Method, Observer, PaperLayout, Sample, SimError, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -173,8 +171,9 @@ pub fn run_sweep(
 /// The peaks of the Table 1 layout `layout` at `speed_kmh` km/h over the paper's step, by RK4 at
 /// `dt` s, from t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step.
 pub fn peaks(layout: PaperLayout, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
+    // Through the `Vehicle` enum: one copy of this code for the three layouts, the same bits.
     let model = layout.vehicle();
-    with_vehicle!(&model, m => peaks_of(m, Case { layout, speed_kmh }, dt))
+    peaks_of(&model, Case { layout, speed_kmh }, dt)
 }
 
 fn peaks_of<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {

@@ -3,7 +3,7 @@
 //! delays `(l_1 - l_i)/v` of the road input.
 
 use halfcar_core::cases::Case;
-use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, simulate, with_vehicle};
+use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, simulate};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
@@ -61,7 +61,7 @@ impl Timescales {
 /// The time scales of the Table 1 layout `vehicle`; the front-wheel swing by RK4 at `dt` s.
 pub fn timescales(vehicle: PaperLayout, dt: f64) -> Result<Timescales, PaperError> {
     let v = vehicle.vehicle();
-    with_vehicle!(&v, m => of_model(vehicle, m, dt))
+    of_model(vehicle, &v, dt)
 }
 
 fn of_model<M: LinearModel>(
