@@ -27,6 +27,9 @@ pub enum CliError {
     Interrupted,
 }
 
+/// The exit status of an interrupted run (128 + SIGINT, what shells report for Ctrl-C).
+pub const EXIT_INTERRUPTED: i32 = 130;
+
 impl CliError {
     /// Bad input, exit code 2.
     pub fn input(msg: impl fmt::Display) -> Self {
@@ -39,7 +42,7 @@ impl CliError {
             CliError::Input(_) => 2,
             CliError::Failed(_) | CliError::Io(_) => 1,
             CliError::ClosedPipe => 0,
-            CliError::Interrupted => crate::output::interrupt::EXIT_INTERRUPTED,
+            CliError::Interrupted => EXIT_INTERRUPTED,
         }
     }
 }

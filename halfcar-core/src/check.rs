@@ -12,7 +12,7 @@ use std::fmt;
 
 use thiserror::Error;
 
-use crate::error::Num;
+use crate::num::Num;
 
 /// A value outside what its field allows.
 ///

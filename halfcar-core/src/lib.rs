@@ -42,6 +42,7 @@ mod lanes;
 mod limits;
 mod matrices;
 pub mod model;
+mod num;
 mod params;
 pub mod presets;
 pub mod response;
@@ -99,7 +100,14 @@ pub fn kmh(speed_kmh: f64) -> f64 {
 /// assert_eq!(Apc8x8::POSITIONS, [2.38, 0.79, -0.79, -2.38]);
 /// assert!(Apc8x8::equations().contains("Kw4"));
 /// let mut firm = Apc8x8::paper();
-/// firm.set_damping([41e3, 33e3, 27e3, 19e3]).unwrap(); // exactly AXLES values, or no compile
+/// firm.set_damping([41e3, 33e3, 27e3, 19e3]).unwrap(); // exactly AXLES values
+/// ```
+///
+/// Three coefficients for four axles do not compile:
+///
+/// ```compile_fail,E0277
+/// halfcar_core::halfcar! { pub struct Apc8x8 { axles: [2.38, 0.79, -0.79, -2.38] } }
+/// Apc8x8::paper().set_damping([30e3; 3]).unwrap();
 /// ```
 ///
 /// The list holds numbers, not names: a `const` or an expression is an error pointing to

@@ -6,7 +6,6 @@ pub mod fmu;
 pub mod frf;
 pub mod modes;
 pub mod optimise;
-mod optimise_rms;
 pub mod paper;
 pub mod ride;
 pub mod ride_limit;

@@ -7,10 +7,8 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Once, OnceLock};
 
+pub use crate::error::EXIT_INTERRUPTED;
 use crate::error::{CliError, CliResult};
-
-/// The exit status of an interrupted run (128 + SIGINT, what shells report for Ctrl-C).
-pub const EXIT_INTERRUPTED: i32 = 130;
 
 static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
 static INSTALLED: Once = Once::new();

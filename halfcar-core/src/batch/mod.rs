@@ -36,6 +36,7 @@
 mod engine;
 mod observer;
 mod peaks;
+mod run;
 mod scenario;
 mod sweep;
 
@@ -45,10 +46,12 @@ pub use crate::model::LaneModel;
 pub use crate::runtime::RuntimeCoefficients;
 pub use observer::{LaneObserver, LaneSample};
 pub use peaks::LanePeaks;
-pub use scenario::{Scenario, simulate_lanes};
+pub use peaks::Peaks;
+pub use run::simulate_lanes;
+pub use scenario::Scenario;
 #[cfg(feature = "rayon")]
 pub use sweep::par_sweep;
-pub use sweep::{Peaks, SWEEP_LANES, sweep};
+pub use sweep::{SWEEP_LANES, sweep};
 
 #[cfg(test)]
 mod tests;

@@ -1,7 +1,8 @@
-//! [`LanePeaks`]: peak bounce and |pitch| of every lane, kept in lanes.
+//! [`LanePeaks`]: peak bounce and |pitch| of every lane, kept in lanes; [`Peaks`], one lane's.
+
+use serde::Serialize;
 
 use super::observer::{LaneObserver, LaneSample};
-use super::sweep::Peaks;
 use crate::lanes::Lanes;
 use crate::response::hermite::{hermite_turning_point, opposite};
 
@@ -118,4 +119,17 @@ impl<const L: usize> LaneObserver<L> for LanePeaks<L> {
             };
         }
     }
+}
+
+/// What a sweep keeps of one run: peak bounce and peak |pitch|, refined between samples as
+/// [`Metrics`](crate::Metrics) refines them (so they equal its `bounce` max and `pitch`
+/// `max_abs()` for a run of the same numbers).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Peaks {
+    /// Largest bounce, m (signed: the highest the hull rises).
+    pub max_bounce: f64,
+    /// Largest |pitch|, rad.
+    pub max_abs_pitch: f64,
+    /// Time of the first largest |pitch|, s.
+    pub t_max_abs_pitch: f64,
 }

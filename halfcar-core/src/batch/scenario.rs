@@ -1,16 +1,7 @@
-//! The batch API: a [`Scenario`] per lane and [`simulate_lanes`], which runs `L` of them
-//! together and hands the samples to a [`LaneObserver`].
-
-use super::engine::Batch;
-use super::observer::LaneObserver;
-use crate::error::SimError;
-use crate::integrate::stop::outcome;
-use crate::integrate::{Method, SimOptions};
-use crate::model::LaneModel;
-use crate::road::Road;
+//! A [`Scenario`]: what one lane of a batch runs (its vehicle, road and speed).
 
 /// One lane of a batch: a vehicle (its layout is the batch's, its parameters its own), its road
-/// and its speed (m/s; replaces [`SimOptions::speed`]).
+/// and its speed (m/s; replaces [`SimOptions::speed`](crate::SimOptions::speed)).
 #[derive(Debug)]
 pub struct Scenario<'a, M, R: ?Sized> {
     /// The vehicle.
@@ -28,52 +19,3 @@ impl<M, R: ?Sized> Clone for Scenario<'_, M, R> {
 }
 
 impl<M, R: ?Sized> Copy for Scenario<'_, M, R> {}
-
-/// Simulates `L` scenarios together with classic RK4 (`opts.method` must be [`Method::Rk4`];
-/// `opts.speed` is ignored for each lane's own) and hands the samples, at `t = k dt`, to
-/// `observer`: an array `[O; L]` of ordinary [`Observer`](crate::Observer)s (lane `j`'s samples to `O[j]`), or a
-/// [`LaneObserver`] that reads all lanes at once (such as [`LanePeaks`](super::LanePeaks), which keeps them in
-/// SIMD lanes too). Allocates only before the time loop.
-///
-/// Errors as [`simulate`](crate::simulate) would for the first lane that fails validation, or
-/// the first non-finite state; [`SimError::Unsupported`] for a method other than RK4, or for
-/// lanes whose axle layouts differ (possible with [`RuntimeModel`](crate::RuntimeModel)s: one
-/// batch runs one layout).
-pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const L: usize>(
-    lanes: [Scenario<'_, M, R>; L],
-    opts: &SimOptions,
-    observer: &mut O,
-) -> Result<(), SimError> {
-    if opts.method != Method::Rk4 {
-        return Err(SimError::Unsupported {
-            what: format!("method {} in batched lanes", opts.method.name()),
-            why: "lanes step by rk4 only: run other methods one at a time with simulate",
-        });
-    }
-    let layout = lanes.first().map(|s| s.model.positions());
-    if let Some(j) = lanes
-        .iter()
-        .position(|s| Some(s.model.positions()) != layout)
-    {
-        return Err(SimError::Unsupported {
-            what: format!(
-                "lane {} with axles {:?} in a batch whose lane 1 has axles {:?}",
-                j + 1,
-                lanes[j].model.positions(),
-                layout.unwrap_or_default()
-            ),
-            why: "the lanes of a batch share one axle layout: run other layouts in batches of their own",
-        });
-    }
-    for lane in &lanes {
-        let own = SimOptions {
-            speed: lane.speed,
-            ..opts.clone()
-        };
-        own.validate(lane.model)?;
-    }
-    let mut run = Batch::new(&lanes, opts);
-    outcome(run.rk4_dispatch(observer))?;
-    observer.finish();
-    Ok(())
-}

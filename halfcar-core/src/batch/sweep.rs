@@ -2,10 +2,9 @@
 //! and any four that do not share a layout, one lane each), keeping each run's [`Peaks`]; with
 //! the `rayon` feature, [`par_sweep`] spreads the batches over the cores.
 
-use serde::Serialize;
-
-use super::peaks::LanePeaks;
-use super::scenario::{Scenario, simulate_lanes};
+use super::peaks::{LanePeaks, Peaks};
+use super::run::simulate_lanes;
+use super::scenario::Scenario;
 use crate::error::SimError;
 use crate::integrate::SimOptions;
 use crate::model::LaneModel;
@@ -14,19 +13,6 @@ use crate::road::Road;
 /// Lanes per batch of a sweep: one AVX2 register of `f64` (the README's benchmark: 4 lanes
 /// measured faster than 2 and as fast as 8 per core).
 pub const SWEEP_LANES: usize = 4;
-
-/// What a sweep keeps of one run: peak bounce and peak |pitch|, refined between samples as
-/// [`Metrics`](crate::Metrics) refines them (so they equal its `bounce` max and `pitch`
-/// `max_abs()` for a run of the same numbers).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Peaks {
-    /// Largest bounce, m (signed: the highest the hull rises).
-    pub max_bounce: f64,
-    /// Largest |pitch|, rad.
-    pub max_abs_pitch: f64,
-    /// Time of the first largest |pitch|, s.
-    pub t_max_abs_pitch: f64,
-}
 
 /// Peak bounce and |pitch| of every scenario, in order, by RK4 (`opts.method` must be
 /// [`Method::Rk4`](crate::Method::Rk4); `opts.speed` is each scenario's own). Scenarios go four

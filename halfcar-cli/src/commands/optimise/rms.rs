@@ -8,8 +8,9 @@ use halfcar_modal::optimise::{
 };
 use halfcar_modal::{RandomOptions, random_response};
 
-use super::optimise::{Args, history_chart, optimise_error, show_progress, spinner};
-use super::write_report;
+use super::args::Args;
+use super::shared::{history_chart, optimise_error, show_progress, spinner};
+use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, write_file};
 use crate::plot::{Panel, Scale, Series, svg};

@@ -1,0 +1,36 @@
+//! `halfcar optimise`: damping coefficients that minimise the peak response to an obstacle
+//! (`peak`), or RMS responses on a random road and the front between two of them (`rms`). The
+//! flags are `args`; what both kinds share (error mapping, progress, the history figure) is
+//! `shared`.
+
+mod args;
+mod peak;
+mod rms;
+mod shared;
+
+pub use args::Args;
+
+use crate::error::CliResult;
+
+/// Runs the command.
+pub fn run(args: Args) -> CliResult {
+    let loaded = args.vehicle.load()?;
+    let mut inputs = args.vehicle.inputs();
+    if let Some(r) = &args.road {
+        inputs.extend(r.csv_path().map(|p| ("--road", p)));
+    }
+    let out = crate::commands::out_dir(
+        args.report.out.as_deref(),
+        "optimise",
+        args.report.force,
+        &inputs,
+    )?;
+    let settings = args.settings()?;
+    if let Some(pair) = &args.front {
+        return rms::run_front(&args, &loaded, out, &settings, pair);
+    }
+    if settings.objective.is_rms() {
+        return rms::run(&args, &loaded, out, &settings);
+    }
+    peak::run(&args, &loaded, out, &settings)
+}
