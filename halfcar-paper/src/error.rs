@@ -4,7 +4,7 @@ use halfcar_core::SimError;
 use halfcar_modal::ModalError;
 use thiserror::Error;
 
-/// Why [`compute`](crate::compute) gave no [`Reproduction`](crate::Reproduction).
+/// Why [`compute`](crate::compute()) gave no [`Reproduction`](crate::Reproduction).
 ///
 /// ```
 /// use halfcar_paper::{PaperError, Settings, compute};

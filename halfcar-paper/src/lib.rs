@@ -3,8 +3,8 @@
 //! speed sweep that explains the pitch result, the time scales behind it, and each of the
 //! paper's claims judged against the numbers.
 //!
-//! One way through: [`compute`] runs the simulations and modal analyses ([`compute`'s
-//! modules](crate::compute): cases, sweep, time scales, damping variants), then hands their
+//! One way through: [`compute()`] runs the simulations and modal analyses ([`compute`'s
+//! modules](mod@crate::compute): cases, sweep, time scales, damping variants), then hands their
 //! typed results to [`judge`], which decides the claims and words the findings. Nothing here
 //! renders: tables, figures, Markdown and HTML are the caller's (`halfcar paper` writes them).
 //!
@@ -127,7 +127,7 @@ pub fn compute(settings: &Settings) -> Result<Reproduction, PaperError> {
     compute_with(settings, &Silent)
 }
 
-/// [`compute`], telling `progress` how the sweep goes and stopping when it says so.
+/// [`compute()`], telling `progress` how the sweep goes and stopping when it says so.
 pub fn compute_with(
     settings: &Settings,
     progress: &dyn Progress,

@@ -6,7 +6,7 @@
 //! axles, and the dampers' part in it), [`pitch_speed`] (pitch against speed), [`pitch_layout`]
 //! (pitch against the layout), [`climbs`] (each wheel's climb in the bounce). They share the
 //! numbers' helpers of [`numbers`] and the prose helpers of [`words`]; [`explain`] words the
-//! sweep's pitch result. Everything reads the results of [`crate::compute`] and returns text
+//! sweep's pitch result. Everything reads the results of [`crate::compute()`] and returns text
 //! and JSON values, never markup.
 
 pub mod bounce;
