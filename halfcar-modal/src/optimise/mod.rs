@@ -261,16 +261,16 @@ fn build_rms_report<M: LinearModel>(
         value: run.last.objective,
         initial_value: first.objective,
         objective: s.objective.to_string(),
-        per_speed: s
-            .speeds
-            .iter()
-            .enumerate()
-            .map(|(k, &v)| SpeedValue {
+        per_speed: per_speed(
+            s,
+            &run.last.per_speed,
+            &first.per_speed,
+            |v, value, initial| SpeedValue {
                 speed_kmh: v,
-                value: run.last.per_speed[k],
-                initial_value: first.per_speed[k],
-            })
-            .collect(),
+                value,
+                initial_value: initial,
+            },
+        ),
         constraints,
         verified,
         iterations: run.iterations,
@@ -540,16 +540,16 @@ fn build_report<M: LinearModel>(
         initial_peak: first.objective,
         iterations: run.iterations,
         stop_reason: run.stop_reason.clone(),
-        per_speed: s
-            .speeds
-            .iter()
-            .enumerate()
-            .map(|(k, &v)| SpeedPeak {
+        per_speed: per_speed(
+            s,
+            &run.last.per_speed,
+            &first.per_speed,
+            |v, peak, initial| SpeedPeak {
                 speed_kmh: v,
-                peak: run.last.per_speed[k],
-                initial_peak: first.per_speed[k],
-            })
-            .collect(),
+                peak,
+                initial_peak: initial,
+            },
+        ),
         history: history(run),
         feasible: infeasible.is_empty(),
         infeasible,
@@ -581,4 +581,19 @@ fn build_report<M: LinearModel>(
         per_start: start_summaries(problem, runs),
         tradeoff,
     })
+}
+
+/// One report entry per speed of `s`: `make(speed_kmh, value at the optimum, value at the start)`
+/// (the peak and the RMS reports name the two values differently).
+fn per_speed<T>(
+    s: &Settings,
+    last: &[f64],
+    first: &[f64],
+    make: impl Fn(f64, f64, f64) -> T,
+) -> Vec<T> {
+    s.speeds
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| make(v, last[k], first[k]))
+        .collect()
 }
