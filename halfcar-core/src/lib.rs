@@ -47,6 +47,9 @@ mod params;
 pub mod presets;
 pub mod response;
 pub mod ride;
+// The generator behind the ISO 8608 phases and the optimiser's starts: public for the other
+// halfcar crates, not part of the API a user needs.
+#[doc(hidden)]
 pub mod rng;
 pub mod road;
 mod runtime;

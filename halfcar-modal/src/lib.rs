@@ -32,13 +32,19 @@ pub mod random;
 pub mod report;
 pub mod ride_limit;
 
-pub use analysis::{ModalAnalysis, RESIDUAL_WARNING, STILL_WHEEL};
-pub use damped::{
-    ComplexShape, DampedMode, DampedModes, REAL_TOLERANCE, RealMode, damped_modes, damped_modes_of,
-};
+pub use analysis::{ModalAnalysis, RESIDUAL_WARNING};
+pub use damped::{ComplexShape, DampedMode, DampedModes, RealMode, damped_modes, damped_modes_of};
 pub use error::ModalError;
 pub use frf::{Frf, FrfChannel, FrfOptions, frequency_response, frequency_response_at, phase_deg};
-pub use kind::{DOMINANT_SHARE, EnergyFractions, ModeKind, WHEEL_SHARE, WheelPhase, axle_list};
+pub use kind::{EnergyFractions, ModeKind, WheelPhase};
+// Thresholds and helpers of the classification, at the crate root for the crates that used
+// them there; their home modules document them.
+#[doc(hidden)]
+pub use analysis::STILL_WHEEL;
+#[doc(hidden)]
+pub use damped::REAL_TOLERANCE;
+#[doc(hidden)]
+pub use kind::{DOMINANT_SHARE, WHEEL_SHARE, axle_list};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 /// The complex numbers of [`Frf`] and [`ComplexShape`] (nalgebra's, i.e. `num_complex::Complex`).
 pub use nalgebra::Complex;

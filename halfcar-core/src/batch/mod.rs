@@ -40,6 +40,8 @@ mod run;
 mod scenario;
 mod sweep;
 
+// Named by the generated `LaneModel` impls (through `__private`), not by users.
+#[doc(hidden)]
 pub use crate::fixed::Coefficients;
 pub use crate::lanes::{Lane, Lanes};
 pub use crate::model::LaneModel;

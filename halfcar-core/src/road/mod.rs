@@ -98,7 +98,9 @@ pub trait Road: Send + Sync + core::fmt::Debug {
 
     /// [`Road::piece_at`] for wheels at `x_i = front - lags[i]` (m), into `out`. One call for
     /// all wheels, so that through `&dyn Road` only this call is dynamic and the loop runs on
-    /// the concrete type.
+    /// the concrete type. A speed hook of the integrators with a correct default: hidden from
+    /// the docs, as no road needs to override it.
+    #[doc(hidden)]
     #[inline]
     fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
         for (piece, &lag) in out.iter_mut().zip(lags) {
@@ -107,7 +109,8 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     }
 
     /// [`Road::piece_height`] for wheels at `x_i = front - lags[i]` (m) on `pieces`, into `out`:
-    /// one call for all wheels, as [`Road::pieces_behind`].
+    /// one call for all wheels, as `Road::pieces_behind` (hidden, as it is).
+    #[doc(hidden)]
     #[inline]
     fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
         for ((z, &piece), &lag) in out.iter_mut().zip(pieces).zip(lags) {
