@@ -6,7 +6,7 @@ use halfcar_core::{LinearModel, Response, kmh, record};
 use halfcar_modal::optimise::{Report, Settings, optimise_until};
 
 use super::args::Args;
-use super::shared::{history_chart, optimise_error, show_progress, spinner};
+use super::shared::{history_chart, optimise_error, with_progress};
 use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::OutDir;
@@ -22,10 +22,9 @@ pub(crate) fn run(
     settings: &Settings,
 ) -> CliResult {
     check_memory(settings, loaded.vehicle.positions().len())?;
-    let bar = spinner("peak", settings.objective.unit());
-    let mut show = show_progress(&bar, "peak", settings.objective.unit());
-    let result = optimise_until(&loaded.vehicle, settings, &mut show);
-    bar.finish_and_clear();
+    let result = with_progress("peak", settings.objective.unit(), |show| {
+        optimise_until(&loaded.vehicle, settings, show)
+    });
     let report = result.map_err(optimise_error)?;
     let text = args.report.format.render(&report, || {
         let mut md = crate::report::optimise::markdown(&report, &loaded.label);

@@ -9,7 +9,7 @@ use halfcar_modal::optimise::{
 use halfcar_modal::{RandomOptions, random_response};
 
 use super::args::Args;
-use super::shared::{history_chart, optimise_error, show_progress, spinner};
+use super::shared::{history_chart, optimise_error, with_progress};
 use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::{OutDir, write_file};
@@ -24,10 +24,9 @@ pub(super) fn run(
     out: Option<OutDir<'_>>,
     settings: &Settings,
 ) -> CliResult {
-    let bar = spinner("RMS", settings.objective.unit());
-    let mut show = show_progress(&bar, "RMS", settings.objective.unit());
-    let result = optimise_rms_until(&loaded.vehicle, settings, &mut show);
-    bar.finish_and_clear();
+    let result = with_progress("RMS", settings.objective.unit(), |show| {
+        optimise_rms_until(&loaded.vehicle, settings, show)
+    });
     let report = result.map_err(optimise_error)?;
     let text = args.report.format.render(&report, || {
         let mut md = crate::report::rms::markdown(&report, &loaded.label);

@@ -36,7 +36,7 @@ pub(crate) fn optimise_error(e: OptimiseError) -> CliError {
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
-pub(crate) fn spinner(what: &str, unit: &str) -> ProgressBar {
+fn spinner(what: &str, unit: &str) -> ProgressBar {
     if !crate::output::stderr_is_terminal() {
         return ProgressBar::hidden();
     }
@@ -52,7 +52,7 @@ pub(crate) fn spinner(what: &str, unit: &str) -> ProgressBar {
 
 /// The progress callback of a run: shows start, iteration, the objective (`what`, in `unit`) and
 /// the trust radius on `bar`, and stops every start at its next iteration after SIGINT.
-pub(crate) fn show_progress<'a>(
+fn show_progress<'a>(
     bar: &'a ProgressBar,
     what: &'a str,
     unit: &'a str,
@@ -101,4 +101,18 @@ pub(crate) fn history_chart(
         .with(Series::new("trust radius", &it, &radius));
     bottom.y_scale = Scale::Log;
     svg(&[top, bottom], 900).map_err(|e| CliError::Io(format!("cannot draw history.svg: {e}")))
+}
+
+/// Runs `optimise` with [`show_progress`] on a [`spinner`] as its progress callback, and clears
+/// the spinner after: what every optimisation of the command does around its run.
+pub(crate) fn with_progress<T>(
+    what: &str,
+    unit: &str,
+    optimise: impl FnOnce(&mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send)) -> T,
+) -> T {
+    let bar = spinner(what, unit);
+    let mut show = show_progress(&bar, what, unit);
+    let result = optimise(&mut show);
+    bar.finish_and_clear();
+    result
 }
