@@ -62,7 +62,10 @@ pub use matrices::SystemMatrices;
 pub use model::{LinearModel, MAX_AXLES, Model, check_layout, dofs, state_names, states};
 pub use params::{AxleParams, Params};
 pub use presets::{Paper4x4, Paper6x6, Paper8x8, PaperLayout, UnknownLayout, Vehicle};
-pub use response::{Channel, ChannelMetrics, Metrics, Observer, Response, Sample, channels};
+pub use response::{
+    Channel, ChannelInfo, ChannelMetrics, Metrics, Observer, Response, Sample, UnknownChannel,
+    channels,
+};
 pub use runtime::RuntimeModel;
 
 /// Converts a speed in km/h (as the paper and the CLI give it) to m/s.

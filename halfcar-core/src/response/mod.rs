@@ -1,15 +1,18 @@
-//! What a simulation gives: samples at each output time, the named output channels, a recorder
-//! that keeps them and streaming metrics (peaks, their times, RMS, final value).
+//! What a simulation gives: samples at each output time, the output channels (typed, with their
+//! names), a recorder that keeps them and streaming metrics (peaks, their times, RMS, final
+//! value).
 
+mod channel;
 pub(crate) mod hermite;
 mod metrics;
 mod record;
 mod sample;
 
+pub use channel::{Channel, ChannelInfo, UnknownChannel, channels};
 pub use hermite::turning_point;
 pub use metrics::{ChannelMetrics, Metrics};
 pub use record::Response;
-pub use sample::{Channel, Sample, channels};
+pub use sample::Sample;
 
 /// Receives every output sample of a simulation, in time order.
 ///

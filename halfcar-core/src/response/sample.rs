@@ -4,12 +4,12 @@
 /// step), so the accelerations jump exactly where the road does.
 ///
 /// ```
-/// use halfcar_core::{Sample, channels};
+/// use halfcar_core::{Channel, Sample};
 /// let x = [0.1, 0.0, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0];
 /// let dx = [0.0; 8];
 /// let s = Sample { t: 1.0, state: &x, rate: &dx, road: &[0.1, 0.1], positions: &[1.0, -1.0], tyre_stiffness: &[1e6, 1e6] };
 /// assert_eq!(s.deflection(0), 0.0);
-/// let mut row = vec![0.0; channels(2).len()];
+/// let mut row = vec![0.0; Channel::count(2)];
 /// s.write_row(&mut row);
 /// assert_eq!(&row[..3], &[1.0, 0.1, 0.0]);
 /// ```
@@ -69,7 +69,8 @@ impl Sample<'_> {
         self.bounce_accel() + x * self.pitch_accel()
     }
 
-    /// Writes the values of [`channels`] in their order into `row`.
+    /// Writes the value of every [`Channel`](crate::Channel) into `row`, in column order
+    /// ([`Channel::all`](crate::Channel::all)).
     #[track_caller]
     pub fn write_row(&self, row: &mut [f64]) {
         self.write_row_sized(row, self.axles());
@@ -79,7 +80,7 @@ impl Sample<'_> {
     #[inline(always)]
     #[track_caller]
     pub(crate) fn write_row_sized(&self, row: &mut [f64], n: usize) {
-        assert_eq!(row.len(), 5 + 4 * n, "one value per channel");
+        assert_eq!(row.len(), crate::Channel::count(n), "one value per channel");
         // Split once so the per-axle loop runs on equal-length slices, free of index checks
         // (this runs once per output sample: 10^7 times in a long summary run).
         let (head, rest) = row.split_at_mut(3);
@@ -105,64 +106,4 @@ impl Sample<'_> {
         }
         tail.copy_from_slice(&[self.bounce_accel(), self.pitch_accel()]);
     }
-}
-
-/// One output column: its CSV/JSON name, unit and meaning.
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
-pub struct Channel {
-    /// Column name, e.g. `bounce`, `defl2`.
-    pub name: String,
-    /// SI unit, e.g. `m`, `rad/s^2`.
-    pub unit: &'static str,
-    /// What it is.
-    pub description: String,
-}
-
-/// The output channels of an N-axle model, in CSV column order:
-/// `t` (s), `bounce` (m), `pitch` (rad), `zw1..zwN` (m), `defl1..deflN` (m), `ftyre1..ftyreN` (N),
-/// `zr1..zrN` (m), `bounce_accel` (m/s^2), `pitch_accel` (rad/s^2).
-///
-/// ```
-/// let names: Vec<String> = halfcar_core::channels(2).into_iter().map(|c| c.name).collect();
-/// assert_eq!(names, ["t", "bounce", "pitch", "zw1", "zw2", "defl1", "defl2", "ftyre1", "ftyre2", "zr1", "zr2", "bounce_accel", "pitch_accel"]);
-/// ```
-pub fn channels(axles: usize) -> Vec<Channel> {
-    let ch = |name: String, unit, description: String| Channel {
-        name,
-        unit,
-        description,
-    };
-    let mut v = vec![
-        ch("t".into(), "s", "time".into()),
-        ch("bounce".into(), "m", "hull bounce at the CG, up +".into()),
-        ch("pitch".into(), "rad", "hull pitch, nose up +".into()),
-    ];
-    let per_axle: [(&str, &'static str, &str); 4] = [
-        ("zw", "m", "displacement of wheel"),
-        (
-            "defl",
-            "m",
-            "suspension deflection Zb + l θ - Zw (extension +) of axle",
-        ),
-        (
-            "ftyre",
-            "N",
-            "tyre force change Kw (zr - Zw) (more load +) of wheel",
-        ),
-        ("zr", "m", "road height under wheel"),
-    ];
-    for (prefix, unit, what) in per_axle {
-        v.extend((1..=axles).map(|i| ch(format!("{prefix}{i}"), unit, format!("{what} {i}"))));
-    }
-    v.push(ch(
-        "bounce_accel".into(),
-        "m/s^2",
-        "hull vertical acceleration at the CG".into(),
-    ));
-    v.push(ch(
-        "pitch_accel".into(),
-        "rad/s^2",
-        "hull pitch acceleration".into(),
-    ));
-    v
 }
