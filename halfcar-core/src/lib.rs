@@ -17,11 +17,11 @@
 //! ([`simulate`]) and outputs ([`Response`], [`Metrics`]) are written once.
 //!
 //! ```
-//! use halfcar_core::{halfcar, record, road::Step, Model, SimOptions};
+//! use halfcar_core::{halfcar, record, road::Step, Channel, Model, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
 //! let v = 40.0 / 3.6; // m/s
 //! let r = record(&car, &Step::new(0.1, v * 1.0).unwrap(), &SimOptions { speed: v, ..Default::default() }).unwrap();
-//! let bounce = r.column("bounce").unwrap();
+//! let bounce = r.channel(Channel::Bounce).unwrap();
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
 //! ```
 

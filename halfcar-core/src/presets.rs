@@ -274,14 +274,14 @@ impl Vehicle {
 /// [`with_vehicle!`](crate::with_vehicle) instead.
 ///
 /// ```
-/// use halfcar_core::{SimOptions, Vehicle, record, road::Step, with_vehicle};
+/// use halfcar_core::{Channel, SimOptions, Vehicle, record, road::Step, with_vehicle};
 /// let road = Step::new(0.1, 10.0).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..SimOptions::default() };
 /// let v = Vehicle::preset("8x8").unwrap();
 /// let through_enum = record(&v, &road, &opts).unwrap();
 /// let direct = with_vehicle!(&v, m => record(m, &road, &opts)).unwrap();
-/// assert_eq!(through_enum.column("bounce").unwrap(), direct.column("bounce").unwrap());
-/// assert_eq!(through_enum.column("ftyre4").unwrap(), direct.column("ftyre4").unwrap());
+/// assert_eq!(through_enum.channel(Channel::Bounce).unwrap(), direct.channel(Channel::Bounce).unwrap());
+/// assert_eq!(through_enum.channel(Channel::TyreForce(3)).unwrap(), direct.channel(Channel::TyreForce(3)).unwrap());
 /// ```
 impl Model for Vehicle {
     type State = Vec<f64>;
@@ -429,10 +429,10 @@ mod tests {
                 };
                 let (a, b) = (through_enum.unwrap(), direct.unwrap());
                 assert_eq!(a.names(), b.names());
-                for name in a.names() {
-                    let (x, y) = (a.column(name).unwrap(), b.column(name).unwrap());
-                    let same = x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits());
-                    assert!(same && x.len() == y.len(), "{v:?} {method:?} {name}");
+                for c in a.channels() {
+                    let (x, y) = (a.channel(c).unwrap(), b.channel(c).unwrap());
+                    let same = x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+                    assert!(same && x.len() == y.len(), "{v:?} {method:?} {c}");
                 }
             }
         }

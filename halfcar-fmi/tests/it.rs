@@ -5,7 +5,9 @@
 
 use halfcar_core::integrate::equilibrium;
 use halfcar_core::road::Step;
-use halfcar_core::{Model, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions, record, states};
+use halfcar_core::{
+    Channel, Model, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions, record, states,
+};
 use halfcar_fmi::instance::{Instance, Interface, Phase};
 use halfcar_fmi::resources::{Setup, Vehicle, load_fixed};
 use halfcar_fmi::variables::{Param, Var};
@@ -33,8 +35,8 @@ fn co_simulation_is_cores_rk4() {
         },
     )
     .expect("runs");
-    let bounce = run.column("bounce").unwrap();
-    let pitch = run.column("pitch").unwrap();
+    let bounce = run.channel(Channel::Bounce).unwrap();
+    let pitch = run.channel(Channel::Pitch).unwrap();
     let l = car.positions();
     let events: Vec<f64> = l.iter().map(|li| 1.0 + (l[0] - li) / v).collect();
     let mut points: Vec<f64> = (0..=10_000).map(|k| k as f64 * 1e-3).collect();

@@ -1,7 +1,7 @@
 //! A user's crate with one `halfcar!` layout (or ten, `--features ten`), each simulated with a
 //! method chosen at run time: what `measure.sh` times.
 
-use halfcar_core::{LinearModel, Method, Response, SimOptions, road::Step, simulate};
+use halfcar_core::{Channel, LinearModel, Method, Response, SimOptions, road::Step, simulate};
 
 halfcar_core::halfcar! { pub struct L0 { axles: [-0.30, -1.28] } }
 #[cfg(feature = "ten")]
@@ -32,7 +32,7 @@ fn run<M: LinearModel>(m: &M, method: Method) -> f64 {
     };
     let mut r = Response::default();
     simulate(m, &Step::new(0.1, 5.0).unwrap(), &opts, &mut r).unwrap();
-    r.column("bounce").unwrap().iter().sum()
+    r.channel(Channel::Bounce).unwrap().iter().sum()
 }
 
 fn main() {

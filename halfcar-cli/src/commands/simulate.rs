@@ -5,8 +5,8 @@ use std::io::{self, Write};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
-    LinearModel, Method, Metrics, Observer, Response, Sample, SimOptions, channels, kmh, simulate,
-    with_vehicle,
+    Channel, LinearModel, Method, Metrics, Observer, Response, Sample, SimOptions, channels, kmh,
+    simulate, with_vehicle,
 };
 
 use super::check_kept;
@@ -261,15 +261,15 @@ fn run_model<M: LinearModel>(
         }
     }
     if let (Some(path), Some(r)) = (&args.file.plot, &response) {
-        let t = r.column("t").unwrap_or_default();
+        let t = r.channel(Channel::Time).unwrap_or_default();
         // The run's description is the subtitle (it is wider than any title can be); the
         // curves keep every extreme at a few points per pixel (bucket minima and maxima).
-        let curve = |name: &str| decimate(name, &t, &r.column(name).unwrap_or_default());
+        let curve = |c: Channel| decimate(&c.name(), t, r.channel(c).unwrap_or_default());
         let panels = [
             Panel::new("Bounce against time", "t (s)", "bounce Zb (m)")
                 .with_subtitle(header())
-                .with(curve("bounce")),
-            Panel::new("Pitch against time", "t (s)", "pitch θ (rad)").with(curve("pitch")),
+                .with(curve(Channel::Bounce)),
+            Panel::new("Pitch against time", "t (s)", "pitch θ (rad)").with(curve(Channel::Pitch)),
         ];
         let doc =
             svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
@@ -393,8 +393,8 @@ fn json<M: LinearModel>(
 ) -> serde_json::Value {
     let mut samples = serde_json::Map::new();
     if let Some(r) = response {
-        for name in r.names() {
-            samples.insert(name.clone(), r.column(name).unwrap_or_default().into());
+        for (name, c) in r.names().iter().zip(r.channels()) {
+            samples.insert(name.clone(), r.channel(c).unwrap_or_default().into());
         }
     }
     serde_json::json!({

@@ -5,7 +5,9 @@ use crate::error::SimError;
 use crate::integrate::{Method, SimOptions};
 use crate::road::Road;
 use crate::road::{HalfSineBump, Step};
-use crate::{LinearModel, Model, Paper4x4, Paper8x8, Response, RuntimeModel, record, simulate};
+use crate::{
+    Channel, LinearModel, Model, Paper4x4, Paper8x8, Response, RuntimeModel, record, simulate,
+};
 
 fn opts() -> SimOptions {
     SimOptions {
@@ -96,9 +98,9 @@ fn lane_peaks_are_the_peaks_of_each_lanes_samples() {
         )
         .unwrap();
         let (t, z, p) = (
-            r.column("t").unwrap(),
-            r.column("bounce").unwrap(),
-            r.column("pitch").unwrap(),
+            r.channel(Channel::Time).unwrap(),
+            r.channel(Channel::Bounce).unwrap(),
+            r.channel(Channel::Pitch).unwrap(),
         );
         let max_bounce = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let k = (0..p.len()).fold(0, |k, i| if p[i].abs() > p[k].abs() { i } else { k });

@@ -362,7 +362,7 @@ impl Observer for Metrics {
 mod tests {
     use super::*;
     use crate::road::HalfSineBump;
-    use crate::{Response, RuntimeModel, SimOptions, simulate};
+    use crate::{Channel, Response, RuntimeModel, SimOptions, simulate};
 
     fn refined(name: &str) -> bool {
         ["bounce", "pitch", "zw", "defl"]
@@ -423,7 +423,7 @@ mod tests {
         let (mut m, mut r) = (Metrics::default(), Response::default());
         simulate(&car, &road, &opts, &mut m).unwrap();
         simulate(&car, &road, &opts, &mut r).unwrap();
-        let t = r.column("t").unwrap();
+        let t = r.channel(Channel::Time).unwrap();
         assert_eq!(m.samples, t.len());
         for c in &m.channels {
             let v = r.column(&c.name).unwrap();

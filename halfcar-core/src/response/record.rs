@@ -1,46 +1,62 @@
-use super::{Observer, Sample, channels};
+//! A run kept in memory, one contiguous column per [`Channel`], so that a channel's history is
+//! a slice (zero-copy) and a row is gathered on demand.
 
-/// Every output sample of a run, kept in memory as rows of [`channels`].
+use super::{Channel, Observer, Sample};
+
+/// Every output sample of a run, kept in memory as one column per [`Channel`].
 ///
 /// ```
-/// use halfcar_core::{simulate, Method, RuntimeModel, SimOptions, road::Step};
+/// use halfcar_core::{simulate, Channel, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let v = 10.0;
 /// let opts = SimOptions { speed: v, t_end: 2.0, ..SimOptions::default() };
 /// let r = halfcar_core::record(&car, &Step::new(0.1, v).unwrap(), &opts).unwrap();
 /// assert_eq!(r.len(), 2001);
-/// assert_eq!(r.column("t").unwrap()[1000], 1.0);
+/// let t: &[f64] = r.channel(Channel::Time).unwrap(); // borrowed, not copied
+/// assert_eq!(t[1000], 1.0);
+/// assert!(r.channel(Channel::Wheel(2)).is_none()); // a 2-axle run has axles 0 and 1
 /// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Response {
+    /// Number of axles of the run; the columns follow [`Channel::all`] of it.
+    axles: usize,
     names: Vec<String>,
-    rows: Vec<f64>,
+    columns: Vec<Vec<f64>>,
+    /// Scratch space for one sample.
     row: Vec<f64>,
 }
 
 impl Response {
     /// An empty record for an `axles`-axle model.
     pub fn new(axles: usize) -> Self {
-        let names: Vec<String> = channels(axles).into_iter().map(|c| c.name).collect();
+        let width = Channel::count(axles);
         Response {
-            row: vec![0.0; names.len()],
-            names,
-            rows: Vec::new(),
+            axles,
+            names: Channel::all(axles).map(Channel::name).collect(),
+            columns: vec![Vec::new(); width],
+            row: vec![0.0; width],
         }
     }
 
-    /// Column names, in order.
+    /// Number of axles of the recorded model (0 before the first sample of a
+    /// [`Response::default`]).
+    pub fn axles(&self) -> usize {
+        self.axles
+    }
+
+    /// Column names, in order ([`Channel::name`] of each of [`Response::channels`]).
     pub fn names(&self) -> &[String] {
         &self.names
     }
 
+    /// The channels recorded, in column order.
+    pub fn channels(&self) -> impl ExactSizeIterator<Item = Channel> + Clone {
+        Channel::all(self.axles).take(self.columns.len())
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
-        if self.names.is_empty() {
-            0
-        } else {
-            self.rows.len() / self.names.len()
-        }
+        self.columns.first().map_or(0, Vec::len)
     }
 
     /// Whether no sample was kept.
@@ -48,30 +64,143 @@ impl Response {
         self.len() == 0
     }
 
-    /// Sample `k` as a row of values in column order.
-    pub fn row(&self, k: usize) -> &[f64] {
-        let w = self.names.len();
-        &self.rows[k * w..(k + 1) * w]
+    /// The values of `channel` over time, one per sample, borrowed; `None` for an axle the
+    /// model does not have (or before anything was recorded into a [`Response::default`]).
+    pub fn channel(&self, channel: Channel) -> Option<&[f64]> {
+        self.columns
+            .get(channel.index(self.axles)?)
+            .map(Vec::as_slice)
     }
 
-    /// Iterates over the rows.
-    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
-        self.rows.chunks_exact(self.names.len().max(1))
+    /// [`Response::channel`] by name (`bounce`, `zw2`: the CSV header's), for names a user
+    /// typed; `None` for a name that is no channel of this run.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.channel(name.parse().ok()?)
     }
 
-    /// The values of column `name` over time, or `None` if there is no such column.
-    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let j = self.names.iter().position(|n| n == name)?;
-        Some(self.rows().map(|r| r[j]).collect())
+    /// Writes sample `k`, one value per channel in column order, into `row`.
+    ///
+    /// # Panics
+    /// If `k >= self.len()` or `row` is not one value per channel long.
+    #[track_caller]
+    pub fn row_into(&self, k: usize, row: &mut [f64]) {
+        assert_eq!(row.len(), self.columns.len(), "one value per channel");
+        for (v, c) in row.iter_mut().zip(&self.columns) {
+            *v = c[k];
+        }
+    }
+
+    /// Sample `k` as a row of values in column order (a copy: see [`Response::row_into`] to
+    /// reuse a buffer).
+    ///
+    /// # Panics
+    /// If `k >= self.len()`.
+    #[track_caller]
+    pub fn row(&self, k: usize) -> Vec<f64> {
+        let mut row = vec![0.0; self.columns.len()];
+        self.row_into(k, &mut row);
+        row
+    }
+
+    /// Iterates over the rows (each a copy, as [`Response::row`]).
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = Vec<f64>> + '_ {
+        (0..self.len()).map(|k| self.row(k))
     }
 }
 
 impl Observer for Response {
     fn observe(&mut self, s: &Sample<'_>) {
-        if self.names.is_empty() {
+        if self.columns.is_empty() {
             *self = Response::new(s.axles());
         }
         s.write_row(&mut self.row);
-        self.rows.extend_from_slice(&self.row);
+        for (c, &v) in self.columns.iter_mut().zip(&self.row) {
+            c.push(v);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::HalfSineBump;
+    use crate::{RuntimeModel, SimOptions, record};
+
+    /// Every channel of a 3-axle run is the column its index names, and holds the value of the
+    /// sample accessor it stands for.
+    #[test]
+    fn each_channel_is_the_quantity_it_names() {
+        let car = RuntimeModel::paper(&[2.4, 0.3, -2.4]).unwrap();
+        let opts = SimOptions {
+            speed: 8.0,
+            t_end: 2.0,
+            ..SimOptions::default()
+        };
+        let road = HalfSineBump::new(0.08, 1.5, 2.0).unwrap();
+        let r = record(&car, &road, &opts).unwrap();
+        assert_eq!(r.axles(), 3);
+        // The same run, sample by sample, through Sample's own accessors.
+        struct Expected(Vec<Vec<(Channel, f64)>>);
+        impl Observer for Expected {
+            fn observe(&mut self, s: &Sample<'_>) {
+                let mut v = vec![
+                    (Channel::Time, s.t),
+                    (Channel::Bounce, s.bounce()),
+                    (Channel::Pitch, s.pitch()),
+                    (Channel::BounceAccel, s.bounce_accel()),
+                    (Channel::PitchAccel, s.pitch_accel()),
+                ];
+                for i in 0..s.axles() {
+                    v.push((Channel::Wheel(i), s.wheel(i)));
+                    v.push((Channel::Deflection(i), s.deflection(i)));
+                    v.push((Channel::TyreForce(i), s.tyre_force(i)));
+                    v.push((Channel::Road(i), s.road[i]));
+                }
+                self.0.push(v);
+            }
+        }
+        let mut want = Expected(Vec::new());
+        crate::simulate(&car, &road, &opts, &mut want).unwrap();
+        assert_eq!(want.0.len(), r.len());
+        let mut seen = 0;
+        for (k, sample) in want.0.iter().enumerate() {
+            let row = r.row(k);
+            for &(c, v) in sample {
+                let j = c.index(3).unwrap();
+                assert_eq!(r.channel(c).unwrap()[k], v, "{c} at {k}");
+                assert_eq!(row[j], v, "{c} at {k}");
+                assert_eq!(r.column(&c.name()).unwrap()[k], v, "{c} at {k}");
+                assert_eq!(r.names()[j], c.name());
+            }
+            seen = sample.len();
+        }
+        assert_eq!(seen, Channel::count(3), "every channel checked");
+        assert!(
+            r.channel(Channel::Bounce)
+                .unwrap()
+                .iter()
+                .any(|&z| z > 0.01)
+        );
+        for make in [
+            Channel::Wheel,
+            Channel::Deflection,
+            Channel::TyreForce,
+            Channel::Road,
+        ] {
+            assert_eq!(r.channel(make(3)), None);
+        }
+        assert_eq!(r.channel(Channel::Wheel(3)), None);
+        assert_eq!(r.column("Bounce"), None);
+        assert!(r.channels().eq(Channel::all(3)));
+    }
+
+    #[test]
+    fn an_empty_record_has_no_channel() {
+        let r = Response::default();
+        assert_eq!((r.len(), r.axles()), (0, 0));
+        assert_eq!(r.channel(Channel::Bounce), None);
+        assert_eq!(r.rows().count(), 0);
+        let r = Response::new(2);
+        assert_eq!(r.channel(Channel::Bounce), Some(&[][..]));
     }
 }

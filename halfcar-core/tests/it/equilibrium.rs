@@ -5,7 +5,7 @@ use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::integrate::{Initial, equilibrium, road_at_start};
 use halfcar_core::road::{HalfSineBump, Road, Sampled, Step};
 use halfcar_core::{
-    AxleParams, LinearModel, Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params,
+    AxleParams, Channel, LinearModel, Method, Metrics, Model, Paper4x4, Paper6x6, Paper8x8, Params,
     Response, RuntimeModel, SimOptions, SystemMatrices, record,
 };
 use nalgebra::DVector;
@@ -129,14 +129,14 @@ fn a_passed_step_starts_at_rest_on_it() {
     let step = Step::new(0.1, -50.0).unwrap();
     for method in METHODS {
         let r = record(&car, &step, &opts(method, 3.0)).unwrap();
-        for name in ["bounce", "zw1", "zw4"] {
+        for c in [Channel::Bounce, Channel::Wheel(0), Channel::Wheel(3)] {
             let worst = r
-                .column(name)
+                .channel(c)
                 .unwrap()
                 .iter()
                 .map(|z| (z - 0.1).abs())
                 .fold(0.0, f64::max);
-            assert!(worst < 1e-14, "{method:?} {name}: {worst}");
+            assert!(worst < 1e-14, "{method:?} {c}: {worst}");
         }
         let zero = record(
             &car,
@@ -148,7 +148,7 @@ fn a_passed_step_starts_at_rest_on_it() {
         )
         .unwrap();
         let jump = zero
-            .column("ftyre1")
+            .channel(Channel::TyreForce(0))
             .unwrap()
             .iter()
             .map(|f| f.abs())
@@ -175,7 +175,7 @@ fn every_wheel_sees_its_own_delayed_height_at_the_start() {
     let row = r.row(0);
     assert_eq!(&row[1..3], &q0[..2]);
     let drift = r
-        .column("bounce")
+        .channel(Channel::Bounce)
         .unwrap()
         .iter()
         .map(|z| (z - q0[0]).abs())

@@ -3,19 +3,19 @@
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
 use halfcar_core::{
-    LinearModel, Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle, record,
-    with_vehicle,
+    Channel, LinearModel, Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle,
+    record, with_vehicle,
 };
 
 fn runtime(case: &Case) -> RuntimeModel {
     RuntimeModel::paper(case.positions()).unwrap()
 }
 
-fn max_diff(a: &Response, b: &Response, column: &str) -> f64 {
-    let (x, y) = (a.column(column).unwrap(), b.column(column).unwrap());
+fn max_diff(a: &Response, b: &Response, channel: Channel) -> f64 {
+    let (x, y) = (a.channel(channel).unwrap(), b.channel(channel).unwrap());
     assert_eq!(x.len(), y.len());
     x.iter()
-        .zip(&y)
+        .zip(y)
         .map(|(p, q)| (p - q).abs())
         .fold(0.0, f64::max)
 }
@@ -32,15 +32,15 @@ fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
                 record(car, &case.road(), &case.options(Method::Rk4, 1e-3)).unwrap(),
                 record(car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap(),
             ));
-            let db = max_diff(&rk4, &exact, "bounce");
-            let dp = max_diff(&rk4, &exact, "pitch");
+            let db = max_diff(&rk4, &exact, Channel::Bounce);
+            let dp = max_diff(&rk4, &exact, Channel::Pitch);
             assert!(
                 db < 1e-8 && dp < 1e-8,
                 "{case:?}: bounce {db:e} m, pitch {dp:e} rad"
             );
-            for i in 1..=vehicle.axles() {
-                let dw = max_diff(&rk4, &exact, &format!("zw{i}"));
-                assert!(dw < 1e-7, "{case:?}: wheel {i} {dw:e} m");
+            for i in 0..vehicle.axles() {
+                let dw = max_diff(&rk4, &exact, Channel::Wheel(i));
+                assert!(dw < 1e-7, "{case:?}: wheel {} {dw:e} m", i + 1);
             }
         }
     }
@@ -62,11 +62,11 @@ fn rk4_error_falls_sixteenfold_when_the_step_halves() {
         let exact = record(&car, &case.road(), &opts).unwrap();
         let stride = (8e-3 / dt).round() as usize;
         let (a, b) = (
-            rk4.column("bounce").unwrap(),
-            exact.column("bounce").unwrap(),
+            rk4.channel(Channel::Bounce).unwrap(),
+            exact.channel(Channel::Bounce).unwrap(),
         );
         a.iter()
-            .zip(&b)
+            .zip(b)
             .step_by(stride)
             .map(|(p, q)| (p - q).abs())
             .fold(0.0, f64::max)
@@ -97,8 +97,8 @@ fn dopri5_matches_the_exact_solution() {
         let car = runtime(&case);
         let d = record(&car, &case.road(), &case.options(Method::Dopri5, 1e-3)).unwrap();
         let exact = record(&car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap();
-        let db = max_diff(&d, &exact, "bounce");
-        let dp = max_diff(&d, &exact, "pitch");
+        let db = max_diff(&d, &exact, Channel::Bounce);
+        let dp = max_diff(&d, &exact, Channel::Pitch);
         assert!(
             db < 1e-8 && dp < 1e-8,
             "{case:?}: bounce {db:e}, pitch {dp:e}"
@@ -113,12 +113,12 @@ fn after_the_step_the_vehicle_rests_on_it() {
         let h = 0.1;
         let r = record(&car, &case.road(), &case.options(Method::Exact, 1e-3)).unwrap();
         let last = r.row(r.len() - 1);
-        let col = |name: &str| r.names().iter().position(|n| n == name).unwrap();
-        assert!((last[col("bounce")] - h).abs() < 1e-6, "{case:?}");
-        assert!(last[col("pitch")].abs() < 1e-6, "{case:?}");
-        for i in 1..=car.axles() {
-            assert!((last[col(&format!("zw{i}"))] - h).abs() < 1e-6);
-            assert!(last[col(&format!("ftyre{i}"))].abs() < 1.0);
+        let col = |c: Channel| c.index(car.axles()).unwrap();
+        assert!((last[col(Channel::Bounce)] - h).abs() < 1e-6, "{case:?}");
+        assert!(last[col(Channel::Pitch)].abs() < 1e-6, "{case:?}");
+        for i in 0..car.axles() {
+            assert!((last[col(Channel::Wheel(i))] - h).abs() < 1e-6);
+            assert!(last[col(Channel::TyreForce(i))].abs() < 1.0);
         }
     }
 }
@@ -134,11 +134,11 @@ fn the_response_is_linear_in_the_step_height() {
     let a = record(&car, &case.road_of_height(0.1), &opts).unwrap();
     let b = record(&car, &case.road_of_height(-0.25), &opts).unwrap();
     // Rounding is relative to each channel's scale (tyre forces cancel Kw·zr against Kw·Zw).
-    for name in &a.names()[1..] {
-        let (ca, cb) = (a.column(name).unwrap(), b.column(name).unwrap());
+    for c in a.channels().skip(1) {
+        let (ca, cb) = (a.channel(c).unwrap(), b.channel(c).unwrap());
         let scale = ca.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for (va, vb) in ca.iter().zip(&cb) {
-            assert!((vb + 2.5 * va).abs() <= 1e-12 * scale, "{name}: {va} {vb}");
+        for (va, vb) in ca.iter().zip(cb) {
+            assert!((vb + 2.5 * va).abs() <= 1e-12 * scale, "{c}: {va} {vb}");
         }
     }
 }
@@ -156,10 +156,10 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
         };
         let p4 = record(&runtime(&c4), &c4.road(), &c4.options(Method::Rk4, 1e-3)).unwrap();
         let p6 = record(&runtime(&c6), &c6.road(), &c6.options(Method::Rk4, 1e-3)).unwrap();
-        let d = max_diff(&p4, &p6, "pitch");
+        let d = max_diff(&p4, &p6, Channel::Pitch);
         assert!(d < 1e-12, "{speed_kmh} km/h: {d:e} rad");
         // ... while the bounce is not: the centre axle carries load.
-        assert!(max_diff(&p4, &p6, "bounce") > 1e-3);
+        assert!(max_diff(&p4, &p6, Channel::Bounce) > 1e-3);
     }
 }
 
@@ -172,7 +172,7 @@ fn output_times_are_computed_on_the_grid() {
     let mut opts = case.options(Method::Rk4, 1e-3);
     opts.t_end = 3.0;
     let r = record(&runtime(&case), &case.road(), &opts).unwrap();
-    let t = r.column("t").unwrap();
+    let t = r.channel(Channel::Time).unwrap();
     assert_eq!(t.len(), 3001);
     for (k, &tk) in t.iter().enumerate() {
         assert_eq!(tk, k as f64 * 1e-3);
@@ -192,9 +192,9 @@ fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
         &case.options(Method::Rk4, 1e-3),
     )
     .unwrap();
-    let t = r.column("t").unwrap();
+    let t = r.channel(Channel::Time).unwrap();
     for (i, l) in case.positions().iter().enumerate() {
-        let zr = r.column(&format!("zr{}", i + 1)).unwrap();
+        let zr = r.channel(Channel::Road(i)).unwrap();
         let first = t[zr.iter().position(|&z| z > 0.05).unwrap()];
         let tau = (2.38 - l) / case.speed();
         assert!(
@@ -231,8 +231,8 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
             },
         )
         .unwrap();
-        assert!(max_diff(&a, &b, "bounce") < 1e-9, "{}", road.name());
-        assert!(max_diff(&a, &b, "pitch") < 1e-9, "{}", road.name());
+        assert!(max_diff(&a, &b, Channel::Bounce) < 1e-9, "{}", road.name());
+        assert!(max_diff(&a, &b, Channel::Pitch) < 1e-9, "{}", road.name());
     }
     // A smooth bump: RK4 and DOPRI5 (independent methods) agree.
     let bump = HalfSineBump::new(0.05, 1.2, 6.0).unwrap();
@@ -246,7 +246,7 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
         },
     )
     .unwrap();
-    assert!(max_diff(&a, &b, "bounce") < 1e-8);
+    assert!(max_diff(&a, &b, Channel::Bounce) < 1e-8);
     assert!(
         record(
             &car,
@@ -298,5 +298,10 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         &opts,
     )
     .unwrap();
-    assert!(r.column("bounce").unwrap().iter().all(|b| b.abs() < 1.0));
+    assert!(
+        r.channel(Channel::Bounce)
+            .unwrap()
+            .iter()
+            .all(|b| b.abs() < 1.0)
+    );
 }

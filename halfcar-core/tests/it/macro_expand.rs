@@ -6,8 +6,8 @@
 use crate::lcg::Lcg;
 use halfcar_core::road::Step;
 use halfcar_core::{
-    LinearModel, MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, SimOptions,
-    SystemMatrices, halfcar, record,
+    Channel, LinearModel, MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel,
+    SimOptions, SystemMatrices, halfcar, record,
 };
 
 halfcar! {
@@ -277,15 +277,15 @@ fn a_simulation_of_the_generated_8x8_reproduces_the_runtime_one() {
         &opts,
     )
     .unwrap();
-    for channel in ["bounce", "pitch"] {
+    for channel in [Channel::Bounce, Channel::Pitch] {
         let (g, r) = (
-            generated.column(channel).unwrap(),
-            runtime.column(channel).unwrap(),
+            generated.channel(channel).unwrap(),
+            runtime.channel(channel).unwrap(),
         );
         assert_eq!(g.len(), r.len());
         let peak = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(peak > 1e-3, "{channel} moves");
-        for (a, b) in g.iter().zip(&r) {
+        for (a, b) in g.iter().zip(r) {
             assert!((a - b).abs() <= 1e-9 * peak, "{channel}: {a} vs {b}");
         }
     }

@@ -19,8 +19,8 @@ use crate::layouts::*;
 use crate::lcg::Lcg;
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Step};
 use halfcar_core::{
-    LinearModel, Method, Model, Observer, Params, Response, RuntimeModel, Sample, SimOptions,
-    SystemMatrices, record, simulate,
+    Channel, LinearModel, Method, Model, Observer, Params, Response, RuntimeModel, Sample,
+    SimOptions, SystemMatrices, record, simulate,
 };
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
@@ -292,7 +292,7 @@ fn assert_rows_close(got: &Response, want: &[Vec<f64>], shift: usize, rel: f64, 
 }
 
 fn rows(r: &Response) -> Vec<Vec<f64>> {
-    r.rows().map(<[f64]>::to_vec).collect()
+    r.rows().collect()
 }
 
 /// The span of a layout, front axle to rear axle, m.
@@ -604,16 +604,18 @@ proptest! {
         let fwd_oracle = step_oracle(&m, &fwd_arrive, h, &times);
         let rev_oracle = step_oracle(&m, &rev_arrive, h, &times);
         let scale = h.abs().max(1e-6);
-        let col = |r: &Response, name: &str| r.column(name).unwrap();
+        fn col(r: &Response, c: Channel) -> &[f64] {
+            r.channel(c).unwrap()
+        }
         let tol = 1e-8 * scale;
         for (k, (xf, xr)) in fwd_oracle.iter().zip(&rev_oracle).enumerate() {
             let row = 7 * k;
-            prop_assert!((col(&forward, "bounce")[row] - xf[0]).abs() <= tol, "oracle bounce");
-            prop_assert!((col(&forward, "pitch")[row] - xf[1]).abs() <= tol, "oracle pitch");
-            prop_assert!((col(&mirrored, "bounce")[row] - xr[0]).abs() <= tol, "bounce at t = {}", times[k]);
-            prop_assert!((col(&mirrored, "pitch")[row] + xr[1]).abs() <= tol, "pitch at t = {}", times[k]);
+            prop_assert!((col(&forward, Channel::Bounce)[row] - xf[0]).abs() <= tol, "oracle bounce");
+            prop_assert!((col(&forward, Channel::Pitch)[row] - xf[1]).abs() <= tol, "oracle pitch");
+            prop_assert!((col(&mirrored, Channel::Bounce)[row] - xr[0]).abs() <= tol, "bounce at t = {}", times[k]);
+            prop_assert!((col(&mirrored, Channel::Pitch)[row] + xr[1]).abs() <= tol, "pitch at t = {}", times[k]);
             for j in 0..n {
-                let zw = col(&mirrored, &format!("zw{}", j + 1))[row];
+                let zw = col(&mirrored, Channel::Wheel(j))[row];
                 prop_assert!((zw - xr[2 + n - 1 - j]).abs() <= tol, "zw{} at t = {}", j + 1, times[k]);
             }
         }
@@ -673,11 +675,11 @@ proptest! {
         let f: Vec<Feature> = f.iter().map(Feature::linear).collect();
         let road = Combo::of(&[(1.0, &f)]);
         let t_end = ((f.iter().map(Feature::end).fold(0.0, f64::max) + span(&positions)) / speed + 1.0).min(6.0);
-        let a = run(&without, &road, speed, t_end, 2e-3, Method::Exact).column("pitch").unwrap();
-        let b = run(&with, &road, speed, t_end, 2e-3, Method::Exact).column("pitch").unwrap();
+        let (a, b) = (run(&without, &road, speed, t_end, 2e-3, Method::Exact), run(&with, &road, speed, t_end, 2e-3, Method::Exact));
+        let (a, b) = (a.channel(Channel::Pitch).unwrap(), b.channel(Channel::Pitch).unwrap());
         prop_assert_eq!(a.len(), b.len());
         let scale = a.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
-        for (t, (x, y)) in a.iter().zip(&b).enumerate() {
+        for (t, (x, y)) in a.iter().zip(b).enumerate() {
             prop_assert!((x - y).abs() <= 1e-9 * scale, "pitch at sample {t}: {x} vs {y}");
         }
     }

@@ -7,7 +7,7 @@ use halfcar_core::road::{
     CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadPsd, RoadSpec,
     parse_csv,
 };
-use halfcar_core::{Method, RuntimeModel, SimOptions, record};
+use halfcar_core::{Channel, Method, RuntimeModel, SimOptions, record};
 
 #[test]
 fn class_values_are_the_geometric_means_not_the_limits() {
@@ -184,7 +184,12 @@ fn obstacles_have_their_shape_and_run_with_every_method() {
     };
     // Exact runs on the pothole and on a random road (linear between samples), not on the bump.
     let r = record(&car, &p, &opts).unwrap();
-    assert!(r.column("bounce").unwrap().iter().any(|&z| z < -0.01));
+    assert!(
+        r.channel(Channel::Bounce)
+            .unwrap()
+            .iter()
+            .any(|&z| z < -0.01)
+    );
     let spec: RoadSpec = "iso8608:D,length=100".parse().unwrap();
     let road = spec.build(10.0).unwrap();
     let exact = record(&car, road.as_ref(), &opts).unwrap();
@@ -198,13 +203,13 @@ fn obstacles_have_their_shape_and_run_with_every_method() {
     )
     .unwrap();
     let (a, b) = (
-        exact.column("bounce").unwrap(),
-        rk4.column("bounce").unwrap(),
+        exact.channel(Channel::Bounce).unwrap(),
+        rk4.channel(Channel::Bounce).unwrap(),
     );
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let err = a
         .iter()
-        .zip(&b)
+        .zip(b)
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
     assert!(
         err < 1e-6 * scale.max(1e-3),

@@ -7,8 +7,8 @@ use halfcar_core::road::{
     CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadError, RoadPsd, Step,
 };
 use halfcar_core::{
-    LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError,
-    SimOptions, record, simulate,
+    Channel, LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel,
+    SimError, SimOptions, record, simulate,
 };
 
 #[test]
@@ -145,10 +145,10 @@ fn a_step_near_the_rk4_limit_warns_with_the_error_per_step() {
     )
     .unwrap();
     let diff = rk4
-        .column("zw1")
+        .channel(Channel::Wheel(0))
         .unwrap()
         .iter()
-        .zip(exact.column("zw1").unwrap())
+        .zip(exact.channel(Channel::Wheel(0)).unwrap())
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(diff > 1e-3, "{diff}");
@@ -312,7 +312,7 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
     let crest = fine.get("ftyre1").unwrap().max;
     assert!((crest - 1.25e6 * 0.05).abs() < 0.01 * crest, "{crest}");
     let rows = record(&car, &bump, &coarse(Method::Rk4)).unwrap();
-    let zr1 = rows.column("zr1").unwrap();
+    let zr1 = rows.channel(Channel::Road(0)).unwrap();
     assert!(zr1.iter().all(|&z| z == 0.0), "the rows never see the bump");
     for method in [Method::Rk4, Method::Dopri5] {
         let mut m = Metrics::default();

@@ -8,7 +8,9 @@
 //! which on a decimal `dt` is most steps).
 
 use halfcar_core::cases::{Case, PaperSpeed, paper_cases};
-use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, Response, SimError, simulate};
+use halfcar_core::{
+    Channel, LinearModel, Method, Metrics, PaperLayout, Response, SimError, simulate,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -157,30 +159,33 @@ fn run_model<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<CaseRun, 
         },
     );
     let ((metrics, rk4), exact) = (rk4?, exact?);
-    let column = |r: &Response, name: &str| r.column(name).expect("bounce and pitch are channels");
+    fn column(r: &Response, c: Channel) -> &[f64] {
+        r.channel(c)
+            .expect("time, bounce and pitch are channels of every run")
+    }
     debug_assert!(
-        column(&rk4, "t")
+        column(&rk4, Channel::Time)
             .iter()
             .step_by(EXACT_STRIDE)
-            .zip(column(&exact, "t"))
+            .zip(column(&exact, Channel::Time))
             .all(|(a, b)| (a - b).abs() <= 1e-9 * dt),
         "the exact samples fall on every EXACT_STRIDE-th RK4 sample"
     );
-    let max_diff = |name: &str| {
-        column(&rk4, name)
+    let max_diff = |c: Channel| {
+        column(&rk4, c)
             .iter()
             .step_by(EXACT_STRIDE)
-            .zip(column(&exact, name))
+            .zip(column(&exact, c))
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
     };
     Ok(CaseRun {
         positions: model.positions().to_vec(),
-        t: column(&rk4, "t"),
-        bounce: column(&rk4, "bounce"),
-        pitch: column(&rk4, "pitch"),
+        t: column(&rk4, Channel::Time).to_vec(),
+        bounce: column(&rk4, Channel::Bounce).to_vec(),
+        pitch: column(&rk4, Channel::Pitch).to_vec(),
         metrics: CaseMetrics::from_metrics(&metrics),
-        rk4_exact_bounce: max_diff("bounce"),
-        rk4_exact_pitch: max_diff("pitch"),
+        rk4_exact_bounce: max_diff(Channel::Bounce),
+        rk4_exact_pitch: max_diff(Channel::Pitch),
         exact_samples: exact.len(),
         case,
     })

@@ -2,7 +2,7 @@
 
 use halfcar_core::error::Num;
 
-use halfcar_core::{LinearModel, Response, kmh, record};
+use halfcar_core::{Channel, LinearModel, Response, kmh, record};
 use halfcar_modal::optimise::{Report, Settings, optimise_until};
 
 use super::args::Args;
@@ -120,21 +120,28 @@ fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResul
         Ok(record(&m, &*road, &s.sim_options(v))?)
     };
     let (before, after) = (run(&r.initial_damping)?, run(&r.damping)?);
-    let col = |resp: &Response, name: &str| resp.column(name).unwrap_or_default();
-    let t = col(&before, "t");
-    let panel = |name: &str, title: &str, unit: &str| {
+    let t = before.channel(Channel::Time).unwrap_or_default();
+    let panel = |c: Channel, title: &str| {
         Panel::new(
             format!("{title} at {worst} km/h"),
             "t (s)",
-            format!("{name} ({unit})"),
+            format!("{} ({})", c.name(), c.unit()),
         )
-        .with(Series::new("before", &t, &col(&before, name)))
-        .with(Series::new("after", &t, &col(&after, name)))
+        .with(Series::new(
+            "before",
+            t,
+            before.channel(c).unwrap_or_default(),
+        ))
+        .with(Series::new(
+            "after",
+            t,
+            after.channel(c).unwrap_or_default(),
+        ))
     };
     let panels = [
-        panel("bounce", "Hull bounce", "m"),
-        panel("pitch", "Hull pitch", "rad"),
-        panel("bounce_accel", "Hull vertical acceleration", "m/s^2"),
+        panel(Channel::Bounce, "Hull bounce"),
+        panel(Channel::Pitch, "Hull pitch"),
+        panel(Channel::BounceAccel, "Hull vertical acceleration"),
     ];
     svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw response.svg: {e}")))
 }
