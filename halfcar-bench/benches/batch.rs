@@ -14,7 +14,7 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use halfcar_core::batch::{LaneModel, LanePeaks, Scenario, par_sweep, simulate_lanes, sweep};
 use halfcar_core::road::Step;
-use halfcar_core::{LinearModel, Metrics, Model, RuntimeModel, SimOptions, simulate};
+use halfcar_core::{Channel, LinearModel, Metrics, Model, RuntimeModel, SimOptions, simulate};
 use rayon::prelude::*;
 
 /// The sweep: speeds 10 .. 80 km/h, damping 14 .. 42 kN·s/m on every axle.
@@ -183,7 +183,10 @@ fn bench(c: &mut Criterion) {
             ..opts()
         };
         simulate(car, road, &opts, &mut m).unwrap();
-        let (bounce, pitch) = (m.get("bounce").unwrap(), m.get("pitch").unwrap());
+        let (bounce, pitch) = (
+            m.channel(Channel::Bounce).unwrap(),
+            m.channel(Channel::Pitch).unwrap(),
+        );
         assert!((p.max_bounce - bounce.max).abs() < 1e-12);
         assert!((p.max_abs_pitch - pitch.max_abs()).abs() < 1e-12);
     }

@@ -4,7 +4,7 @@
 //! `cargo run -p halfcar-core --example bump`
 
 use halfcar_core::road::HalfSineBump;
-use halfcar_core::{Metrics, Model, Observer, Sample, SimOptions, halfcar, simulate};
+use halfcar_core::{Channel, Metrics, Model, Observer, Sample, SimOptions, halfcar, simulate};
 
 halfcar! {
     /// A 6x6 with its middle axle 0.4 m behind the centre of gravity.
@@ -41,7 +41,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut seen = (Metrics::default(), FrontTravel::default());
     simulate(&car, &bump, &opts, &mut seen)?;
     let (metrics, front) = seen;
-    let bounce = metrics.get("bounce").ok_or("no bounce channel")?;
+    let bounce = metrics
+        .channel(Channel::Bounce)
+        .ok_or("no bounce channel")?;
     println!("{} axles at {:?} m", car.axles(), Carrier6x6::POSITIONS);
     println!(
         "peak bounce {:.4} m at {:.3} s; front suspension travel {:.4} m at {:.3} s",

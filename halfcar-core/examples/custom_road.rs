@@ -4,7 +4,7 @@
 //! `cargo run -p halfcar-core --example custom_road`
 
 use halfcar_core::road::Road;
-use halfcar_core::{Metrics, Paper4x4, SimOptions, simulate};
+use halfcar_core::{Channel, Metrics, Paper4x4, SimOptions, simulate};
 
 /// `z = a sin(2π (x - start) / wavelength)` for `x >= start`, 0 before: smooth but for the slope
 /// jump at `start`, its one breakpoint.
@@ -59,7 +59,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mut m = Metrics::default();
     simulate(&Paper4x4::paper(), &road, &opts, &mut m)?;
-    let (zw, body) = (m.get("zw1").ok_or("zw1")?, m.get("bounce").ok_or("bounce")?);
+    let (zw, body) = (
+        m.channel(Channel::Wheel(0)).ok_or("zw1")?,
+        m.channel(Channel::Bounce).ok_or("bounce")?,
+    );
     println!("{}", road.name());
     println!(
         "front wheel rms {:.3e} m, hull bounce rms {:.3e} m: the suspension isolates {:.0}x",

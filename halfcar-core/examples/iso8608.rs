@@ -3,7 +3,7 @@
 //! `cargo run -p halfcar-core --example iso8608`
 
 use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
-use halfcar_core::{Metrics, Paper8x8, SimOptions, simulate};
+use halfcar_core::{Channel, Metrics, Paper8x8, SimOptions, simulate};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let speed = 60.0 / 3.6; // m/s
@@ -31,6 +31,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             c.max_abs()
         );
     }
-    assert!(m.get("bounce_accel").is_some_and(|c| c.rms > 0.0));
+    assert!(m.channel(Channel::BounceAccel).is_some_and(|c| c.rms > 0.0));
     Ok(())
 }

@@ -14,7 +14,7 @@
 //!
 //! ```
 //! use halfcar_core::batch::{Scenario, simulate_lanes};
-//! use halfcar_core::{Metrics, Model, Paper8x8, SimOptions, road::Step};
+//! use halfcar_core::{Channel, Metrics, Model, Paper8x8, SimOptions, road::Step};
 //! let road = Step::new(0.1, 10.0).unwrap();
 //! let soft = Paper8x8::paper();
 //! let mut firm = Paper8x8::paper();
@@ -23,7 +23,7 @@
 //! let opts = SimOptions { t_end: 3.0, ..SimOptions::default() };
 //! let mut out = [Metrics::default(), Metrics::default()];
 //! simulate_lanes(lanes, &opts, &mut out).unwrap();
-//! assert!(out[1].get("bounce").unwrap().max < out[0].get("bounce").unwrap().max);
+//! assert!(out[1].channel(Channel::Bounce).unwrap().max < out[0].channel(Channel::Bounce).unwrap().max);
 //! ```
 
 //!

@@ -126,8 +126,8 @@ fn lane_peaks_are_the_peaks_of_each_lanes_samples() {
             &mut m,
         )
         .unwrap();
-        assert_eq!(m.get("bounce").unwrap().max, b);
-        assert_eq!(m.get("pitch").unwrap().max_abs(), a);
+        assert_eq!(m.channel(Channel::Bounce).unwrap().max, b);
+        assert_eq!(m.channel(Channel::Pitch).unwrap().max_abs(), a);
     }
 }
 
@@ -167,7 +167,10 @@ fn metrics_peaks<M: LinearModel, R: Road + ?Sized>(
         ..opts.clone()
     };
     simulate(s.model, s.road, &own, &mut m).unwrap();
-    let (bounce, pitch) = (m.get("bounce").unwrap(), m.get("pitch").unwrap());
+    let (bounce, pitch) = (
+        m.channel(Channel::Bounce).unwrap(),
+        m.channel(Channel::Pitch).unwrap(),
+    );
     Peaks {
         max_bounce: bounce.max,
         max_abs_pitch: pitch.max_abs(),

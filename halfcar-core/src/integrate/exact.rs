@@ -118,7 +118,7 @@ pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
 mod tests {
     use super::BUILT;
     use crate::road::Step;
-    use crate::{Method, Metrics, Paper4x4, SimOptions, simulate};
+    use crate::{Channel, Method, Metrics, Paper4x4, SimOptions, simulate};
 
     /// Over 1000 s, where `(k+1)·dt - k·dt` is 1e-11 dt away from dt, the whole steps share one
     /// transition: one for dt, and one for each part of a step a wheel's breakpoint cuts.
@@ -139,6 +139,6 @@ mod tests {
         let built = BUILT.with(|c| c.get()) - before;
         // Two wheels, each cutting one step in two where it meets the step.
         assert!(built <= 1 + 2 * 2, "{built} transitions for 100 000 steps");
-        assert!((m.get("bounce").unwrap().last - 0.1).abs() < 1e-9);
+        assert!((m.channel(Channel::Bounce).unwrap().last - 0.1).abs() < 1e-9);
     }
 }

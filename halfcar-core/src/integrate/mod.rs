@@ -223,11 +223,11 @@ fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
 /// through [`simulate_explicit`].
 ///
 /// ```
-/// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
+/// use halfcar_core::{simulate, Channel, Metrics, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
 /// let mut peaks = Metrics::default();
 /// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
-/// assert!(peaks.get("bounce").unwrap().max > 0.1);
+/// assert!(peaks.channel(Channel::Bounce).unwrap().max > 0.1);
 /// ```
 pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
     model: &M,

@@ -1,7 +1,7 @@
 use serde::Serialize;
 
 use super::hermite::{hermite_turning_point, opposite};
-use super::{Observer, Sample, channels};
+use super::{Channel, Observer, Sample, channels};
 
 /// Running statistics of one channel.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -61,12 +61,12 @@ impl ChannelMetrics {
 /// grid's.
 ///
 /// ```
-/// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
+/// use halfcar_core::{simulate, Channel, Metrics, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 10.0, ..SimOptions::default() };
 /// let mut m = Metrics::default();
 /// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &opts, &mut m).unwrap();
-/// let b = m.get("bounce").unwrap();
+/// let b = m.channel(Channel::Bounce).unwrap();
 /// assert!(b.max > 0.1 && (b.last - 0.1).abs() < 1e-3);
 /// ```
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -243,9 +243,30 @@ impl Accumulators {
 }
 
 impl Metrics {
-    /// The metrics of channel `name`.
+    /// The figures of `channel`; `None` for [`Channel::Time`] (which has none), for an axle the
+    /// run does not have, and before the first sample.
+    ///
+    /// ```
+    /// use halfcar_core::{simulate, Channel, Metrics, Paper4x4, SimOptions, road::Step};
+    /// let mut m = Metrics::default();
+    /// let opts = SimOptions { speed: 10.0, t_end: 3.0, ..SimOptions::default() };
+    /// simulate(&Paper4x4::paper(), &Step::new(0.1, 10.0).unwrap(), &opts, &mut m).unwrap();
+    /// assert!(m.channel(Channel::TyreForce(1)).unwrap().max > 0.0); // the rear tyre, loaded
+    /// assert!(m.channel(Channel::TyreForce(2)).is_none()); // a 4x4 has two axles
+    /// assert!(m.channel(Channel::Time).is_none());
+    /// ```
+    pub fn channel(&self, channel: Channel) -> Option<&ChannelMetrics> {
+        // Every channel but time, for some number of axles.
+        let per_axle = Channel::count(1) - Channel::count(0);
+        let axles = (self.channels.len() + 1).checked_sub(Channel::count(0))? / per_axle;
+        let j = channel.index(axles)?.checked_sub(1)?;
+        self.channels.get(j)
+    }
+
+    /// [`Metrics::channel`] by name (`bounce`, `ftyre2`: the CSV header's), for names a user
+    /// typed; `None` for a name that is no channel of this run (or `t`).
     pub fn get(&self, name: &str) -> Option<&ChannelMetrics> {
-        self.channels.iter().find(|c| c.name == name)
+        self.channel(name.parse().ok()?)
     }
 
     /// Checks that every figure is finite: an output channel can overflow where the state does
@@ -362,7 +383,7 @@ impl Observer for Metrics {
 mod tests {
     use super::*;
     use crate::road::HalfSineBump;
-    use crate::{Channel, Response, RuntimeModel, SimOptions, simulate};
+    use crate::{Response, RuntimeModel, SimOptions, simulate};
 
     fn refined(name: &str) -> bool {
         ["bounce", "pitch", "zw", "defl"]

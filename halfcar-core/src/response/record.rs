@@ -194,6 +194,34 @@ mod tests {
         assert!(r.channels().eq(Channel::all(3)));
     }
 
+    /// Metrics::channel finds each channel's own figures: named as it, ending where its column
+    /// ends; time and axles the run lacks have none.
+    #[test]
+    fn metrics_of_each_channel_are_that_channels() {
+        let car = RuntimeModel::paper(&[2.4, 0.3, -2.4]).unwrap();
+        let opts = SimOptions {
+            speed: 8.0,
+            t_end: 2.0,
+            ..SimOptions::default()
+        };
+        let road = HalfSineBump::new(0.08, 1.5, 2.0).unwrap();
+        let (mut m, mut r) = (crate::Metrics::default(), Response::default());
+        crate::simulate(&car, &road, &opts, &mut (&mut m, &mut r)).unwrap();
+        assert_eq!(m.channel(Channel::Time), None);
+        for c in Channel::all(3).skip(1) {
+            let figures = m.channel(c).unwrap();
+            assert_eq!(figures.name, c.name());
+            assert_eq!(figures.unit, c.unit());
+            assert_eq!(Some(&figures.last), r.channel(c).unwrap().last(), "{c}");
+            assert_eq!(m.get(&c.name()), Some(figures));
+        }
+        for make in [Channel::Wheel, Channel::Deflection, Channel::TyreForce, Channel::Road] {
+            assert_eq!(m.channel(make(3)), None);
+        }
+        assert_eq!(m.get("Bounce"), None);
+        assert_eq!(crate::Metrics::default().channel(Channel::Bounce), None);
+    }
+
     #[test]
     fn an_empty_record_has_no_channel() {
         let r = Response::default();

@@ -202,12 +202,12 @@ fn batched_lanes_start_from_each_lanes_equilibrium() {
     let mut out = [Metrics::default(), Metrics::default()];
     simulate_lanes(lanes, &opts(Method::Rk4, 2.0), &mut out).unwrap();
     for (m, h) in out.iter().zip([0.3, -2.0]) {
-        let b = m.get("bounce").unwrap();
+        let b = m.channel(Channel::Bounce).unwrap();
         assert!(
             (b.max - h).abs() < 1e-12 && (b.min - h).abs() < 1e-12,
             "{b:?}"
         );
-        assert!(m.get("ftyre1").unwrap().max_abs() < 1e-6);
+        assert!(m.channel(Channel::TyreForce(0)).unwrap().max_abs() < 1e-6);
     }
 }
 

@@ -234,7 +234,7 @@ fn an_output_beyond_f64_is_an_error_not_inf() {
     let mut m = Metrics::default();
     let r = simulate(&car, &Step::new(1e303, 0.0).unwrap(), &opts, &mut m);
     let failed = r.is_err() || m.check_finite().is_err();
-    assert!(failed, "{:?}", m.get("ftyre1"));
+    assert!(failed, "{:?}", m.channel(Channel::TyreForce(0)));
 }
 
 #[test]
@@ -262,10 +262,17 @@ fn peaks_are_refined_between_samples() {
     simulate(&car, &bump, &coarse_opts, &mut coarse).unwrap();
     let sampled = record(&car, &bump, &coarse_opts).unwrap();
     let mut gained = 0;
-    for name in ["bounce", "pitch", "zw1", "zw4", "defl1", "defl4"] {
-        let (f, c) = (fine.get(name).unwrap(), coarse.get(name).unwrap());
+    for name in [
+        Channel::Bounce,
+        Channel::Pitch,
+        Channel::Wheel(0),
+        Channel::Wheel(3),
+        Channel::Deflection(0),
+        Channel::Deflection(3),
+    ] {
+        let (f, c) = (fine.channel(name).unwrap(), coarse.channel(name).unwrap());
         let s = sampled
-            .column(name)
+            .channel(name)
             .unwrap()
             .iter()
             .copied()
@@ -309,7 +316,7 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
     let mut fine = Metrics::default();
     simulate(&car, &bump, &fine_opts, &mut fine).unwrap();
     // The reference sees the crest: the tyre force there is Kw h, as the wheel has barely moved.
-    let crest = fine.get("ftyre1").unwrap().max;
+    let crest = fine.channel(Channel::TyreForce(0)).unwrap().max;
     assert!((crest - 1.25e6 * 0.05).abs() < 0.01 * crest, "{crest}");
     let rows = record(&car, &bump, &coarse(Method::Rk4)).unwrap();
     let zr1 = rows.channel(Channel::Road(0)).unwrap();

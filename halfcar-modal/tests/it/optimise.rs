@@ -11,8 +11,8 @@
 
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{
-    LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample, SimOptions,
-    integrate::simulate_explicit, kmh, road::Step, simulate,
+    Channel, LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample,
+    SimOptions, integrate::simulate_explicit, kmh, road::Step, simulate,
 };
 use halfcar_modal::optimise::{Objective, Output, Report, Settings, optimise};
 
@@ -134,7 +134,7 @@ fn peak_bounce(cb: [f64; 2], opts: &SimOptions) -> f64 {
     car.set_damping(cb).unwrap();
     let mut m = Metrics::default();
     simulate(&car, &step_at(opts.speed), opts, &mut m).unwrap();
-    m.get("bounce").unwrap().max_abs()
+    m.channel(Channel::Bounce).unwrap().max_abs()
 }
 
 fn short() -> Settings {
@@ -227,7 +227,7 @@ fn true_peaks(damping: &[f64], settings: &Settings, speed_kmh: f64) -> (f64, f64
     (
         worst("defl"),
         worst("ftyre"),
-        m.get("bounce_accel").unwrap().max_abs(),
+        m.channel(Channel::BounceAccel).unwrap().max_abs(),
     )
 }
 

@@ -5,7 +5,8 @@
 
 use halfcar_core::cases::{Case, PaperSpeed};
 use halfcar_core::{
-    LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, PaperLayout, SimError, simulate,
+    Channel, LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, PaperLayout, SimError,
+    simulate,
 };
 use rayon::prelude::*;
 use serde::Serialize;
@@ -74,5 +75,5 @@ fn peak_bounce<M: LinearModel>(
     let case = Case { layout, speed_kmh };
     let mut m = Metrics::default();
     simulate(model, &case.road(), &case.options(Method::Rk4, dt), &mut m)?;
-    Ok(m.get("bounce").expect("bounce is a channel").max)
+    Ok(m.channel(Channel::Bounce).expect("bounce is a channel").max)
 }

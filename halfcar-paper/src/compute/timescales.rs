@@ -3,7 +3,7 @@
 //! delays `(l_1 - l_i)/v` of the road input.
 
 use halfcar_core::cases::Case;
-use halfcar_core::{LinearModel, Method, Metrics, PaperLayout, simulate};
+use halfcar_core::{Channel, LinearModel, Method, Metrics, PaperLayout, simulate};
 use halfcar_modal::{damped_modes, undamped_modes};
 use serde::Serialize;
 
@@ -98,7 +98,7 @@ fn of_model<M: LinearModel>(
     opts.t_end = halfcar_core::cases::PAPER_STEP_TIME + FRONT_ONLY_WINDOW;
     let mut front = Metrics::default();
     simulate(model, &case.road(), &opts, &mut front)?;
-    let swing = front.get("pitch").expect("pitch is a channel");
+    let swing = front.channel(Channel::Pitch).expect("pitch is a channel");
     let first_rear_axle = l
         .iter()
         .copied()
