@@ -1,7 +1,5 @@
 //! Physical parameters of a half-car: hull mass and inertia, and per-axle suspension and tyre values.
 
-use serde::{Deserialize, Serialize};
-
 use crate::check::{OutOfRange, non_negative, positive};
 use crate::error::ParamError;
 
@@ -31,7 +29,8 @@ pub const PAPER_WHEEL_MASS: f64 = 190.0;
 /// assert_eq!(p.cb, vec![28_000.0; 4]);
 /// p.validate().unwrap();
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Params {
     /// Hull (sprung) mass, kg.
     pub mb: f64,
@@ -145,7 +144,8 @@ impl Params {
 /// let a = halfcar_core::AxleParams::paper();
 /// assert_eq!((a.kb, a.cb, a.kw, a.mw), (200_000.0, 28_000.0, 1_250_000.0, 190.0));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct AxleParams {
     /// Suspension stiffness, N/m.
     pub kb: f64,

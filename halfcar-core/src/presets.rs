@@ -19,8 +19,6 @@
 use std::fmt;
 use std::str::FromStr;
 
-use serde::Serialize;
-
 use core::fmt::Debug;
 
 use crate::error::LayoutError;
@@ -104,16 +102,17 @@ pub enum Vehicle {
 ///     "layout `10x10`: allowed is 4x4, 6x6 or 8x8"
 /// );
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum PaperLayout {
     /// Two axles, [`Paper4x4`].
-    #[serde(rename = "4x4")]
+    #[cfg_attr(feature = "serde", serde(rename = "4x4"))]
     FourByFour,
     /// Three axles, the centre one at the centre of gravity, [`Paper6x6`].
-    #[serde(rename = "6x6")]
+    #[cfg_attr(feature = "serde", serde(rename = "6x6"))]
     SixBySix,
     /// Four axles, [`Paper8x8`].
-    #[serde(rename = "8x8")]
+    #[cfg_attr(feature = "serde", serde(rename = "8x8"))]
     EightByEight,
 }
 

@@ -1,8 +1,8 @@
 //! A modal report of one of the paper's vehicles, as the `halfcar modes` command writes it.
 //!
 //! ```text
-//! cargo run -p halfcar-modal --example modal_report            # the 8x8
-//! cargo run -p halfcar-modal --example modal_report -- 6x6     # 4x4, 6x6 or 8x8
+//! cargo run -p halfcar-modal --features serde --example modal_report          # the 8x8
+//! cargo run -p halfcar-modal --features serde --example modal_report -- 6x6   # 4x4, 6x6 or 8x8
 //! ```
 //!
 //! Prints the report as `halfcar modes --format json` does (equations, undamped and damped modes,

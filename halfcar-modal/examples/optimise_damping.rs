@@ -2,7 +2,7 @@
 //! step over a set of speeds, one damper per axle, with the default multistart.
 //!
 //! ```text
-//! cargo run --release -p halfcar-modal --example optimise_damping [4x4|6x6|8x8] [speed km/h ...]
+//! cargo run --release -p halfcar-modal --features serde --example optimise_damping [4x4|6x6|8x8] [speed km/h ...]
 //! ```
 //!
 //! Prints the report on stdout as `halfcar optimise --format json` does (the markdown is the

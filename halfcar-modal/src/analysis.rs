@@ -2,7 +2,6 @@
 //! notes a vehicle engineer reads off them.
 
 use halfcar_core::{LinearModel, Params};
-use serde::Serialize;
 
 use crate::cluster::{CLUSTER_TOLERANCE, Mirror};
 use crate::damped::{DampedModes, damped_modes_of};
@@ -26,7 +25,8 @@ pub const STILL_WHEEL: f64 = 1e-8;
 /// assert!(a.warnings().is_empty());
 /// assert!(a.notes().iter().any(|n| n.starts_with("Axle 2 sits at the centre of gravity")));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ModalAnalysis {
     /// Axle positions, m from the centre of gravity, front positive.
     pub positions: Vec<f64>,

@@ -6,7 +6,6 @@ use core::f64::consts::PI;
 use faer::Mat;
 use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::{Complex, DMatrix, DVector};
-use serde::Serialize;
 
 use crate::cluster::{Mirror, canonical_basis, clusters};
 use crate::error::ModalError;
@@ -20,7 +19,8 @@ pub const REAL_TOLERANCE: f64 = 1e-12;
 ///
 /// Normalised so that `Σ m_j |φ_j|² = 1` (amplitudes in 1/√kg, pitch in 1/√(kg·m²)), with the
 /// component holding the most kinetic energy at phase 0.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ComplexShape {
     /// `|φ_j|`.
     pub amplitude: Vec<f64>,
@@ -45,7 +45,8 @@ impl ComplexShape {
 }
 
 /// One complex-conjugate pair of eigenvalues `λ = -ζω_n ± iω_d`, listed once.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DampedMode {
     /// Undamped natural frequency `|λ|/2π`, Hz.
     pub natural_frequency_hz: f64,
@@ -66,7 +67,8 @@ pub struct DampedMode {
 }
 
 /// One real eigenvalue (overdamped, non-oscillating motion).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RealMode {
     /// The eigenvalue, 1/s (negative for a stable system).
     pub eigenvalue: f64,
@@ -83,7 +85,8 @@ pub struct RealMode {
 }
 
 /// All eigenvalues of the state matrix: oscillating pairs and real (overdamped) ones.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DampedModes {
     /// One entry per conjugate pair, ascending in natural frequency.
     pub pairs: Vec<DampedMode>,

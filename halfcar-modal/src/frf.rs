@@ -11,7 +11,6 @@ use core::f64::consts::PI;
 use halfcar_core::check::{above, count_in, positive};
 use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::Complex;
-use serde::Serialize;
 
 use crate::error::ModalError;
 
@@ -23,7 +22,8 @@ use crate::error::ModalError;
 /// let grid = o.grid().unwrap();
 /// assert!((grid[399] - 50.0).abs() < 1e-12 && (grid[0] - 0.1).abs() < 1e-15);
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FrfOptions {
     /// Vehicle speed, m/s (finite, > 0).
     pub speed: f64,

@@ -2,8 +2,6 @@
 
 use core::fmt;
 
-use serde::{Serialize, Serializer};
-
 /// A mode whose hull bounce, hull pitch or wheels hold at least this share of the kinetic energy
 /// is named after them; below it the mode is [`ModeKind::Coupled`].
 pub const DOMINANT_SHARE: f64 = 0.8;
@@ -18,7 +16,8 @@ pub const WHEEL_SHARE: f64 = 0.02;
 /// let e = EnergyFractions::from_weights(&[3.0, 1.0, 0.0, 0.0]);
 /// assert_eq!((e.bounce, e.pitch, e.wheels_total()), (0.75, 0.25, 0.0));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EnergyFractions {
     /// Share in hull bounce.
     pub bounce: f64,
@@ -184,8 +183,9 @@ impl fmt::Display for ModeKind {
     }
 }
 
-impl Serialize for ModeKind {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+#[cfg(feature = "serde")]
+impl serde::Serialize for ModeKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_str(self)
     }
 }

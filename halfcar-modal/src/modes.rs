@@ -6,7 +6,6 @@ use core::f64::consts::PI;
 use faer::{Mat, Side};
 use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::{Complex, DMatrix, DVector};
-use serde::Serialize;
 
 use crate::cluster::{Mirror, canonical_basis, clusters};
 use crate::error::ModalError;
@@ -23,7 +22,8 @@ use crate::kind::{EnergyFractions, ModeKind};
 /// assert_eq!((s.bounce, s.pitch, s.wheels.len()), (0.5, 0.1, 2));
 /// assert_eq!(s.to_vec(), vec![0.5, 0.1, 0.2, 0.2]);
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ModeShape {
     /// Hull bounce component.
     pub bounce: f64,
@@ -64,7 +64,8 @@ impl ModeShape {
 }
 
 /// One undamped mode.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct UndampedMode {
     /// Natural frequency, Hz.
     pub frequency_hz: f64,

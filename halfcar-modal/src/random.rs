@@ -17,7 +17,6 @@ use halfcar_core::ride::{
     GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_of_psd, static_loads, trapezoid,
 };
 use halfcar_core::road::RoadPsd;
-use serde::Serialize;
 
 use crate::error::ModalError;
 use nalgebra::Complex;
@@ -30,7 +29,8 @@ use crate::frf::{Frf, FrfOptions, frequency_response_at};
 /// let o = halfcar_modal::RandomOptions::default();
 /// assert_eq!((o.seat, o.points), (0.0, 4000));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RandomOptions {
     /// Speed, m/s (finite, > 0).
     pub speed: f64,
@@ -52,7 +52,8 @@ impl Default for RandomOptions {
 }
 
 /// RMS values of a random response (SI units; accelerations m/s², pitch ones rad/s²).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RandomRms {
     /// Hull bounce, m.
     pub bounce: f64,
@@ -94,7 +95,8 @@ pub struct RandomRms {
 /// assert!(r.rms.accel_seat_wk > 0.1 && r.rms.accel_seat_wk < 2.0);
 /// assert!(r.rms.tyre_load_ratio.iter().all(|&q| q < 1.0)); // class C at 60 km/h: wheels stay down
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RandomResponse {
     /// Speed, m/s.
     pub speed: f64,

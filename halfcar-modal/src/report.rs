@@ -9,15 +9,14 @@
 //!  "real_eigenvalues": [..]}
 //! ```
 
-use serde::Serialize;
-
 use crate::analysis::ModalAnalysis;
 use crate::damped::ComplexShape;
 use crate::kind::EnergyFractions;
 use crate::modes::ModeShape;
 
 /// One undamped mode as reported.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct UndampedEntry {
     /// Natural frequency, Hz.
     pub frequency_hz: f64,
@@ -32,7 +31,8 @@ pub struct UndampedEntry {
 }
 
 /// One damped mode (a conjugate pair) as reported.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DampedEntry {
     /// `|λ|/2π`, Hz.
     pub natural_frequency_hz: f64,
@@ -57,14 +57,17 @@ pub struct DampedEntry {
 /// use halfcar_modal::{ModalAnalysis, ModalReport};
 /// let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
 /// let r = ModalReport::new("8x8", &ModalAnalysis::of(&car).unwrap());
+/// assert_eq!(r.equations, halfcar_core::Paper8x8::equations());
+/// # #[cfg(feature = "serde")] { // the JSON is serde's, with the `serde` feature
 /// let json: serde_json::Value = serde_json::to_value(&r).unwrap();
 /// assert_eq!(json["undamped"][0]["kind"], "pitch");
 /// assert!(json["damped"][0]["damping_ratio"].as_f64().unwrap() > 0.0);
 /// assert!(json["real_eigenvalues"].as_array().unwrap().is_empty());
-/// assert_eq!(r.equations, halfcar_core::Paper8x8::equations());
 /// assert!((json["undamped"][1]["frequency_hz"].as_f64().unwrap() - 1.2594).abs() < 5e-5);
+/// # }
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ModalReport {
     /// Undamped modes, ascending.
     pub undamped: Vec<UndampedEntry>,

@@ -11,7 +11,6 @@ use std::collections::HashMap;
 use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{RoadClass, RoadPsd};
 use halfcar_core::{LinearModel, kmh};
-use serde::Serialize;
 
 use crate::error::ModalError;
 use crate::random::{RandomOptions, random_response};
@@ -58,7 +57,8 @@ impl RideLimitOptions {
 }
 
 /// One roughness and its ride-limited speed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RideLimit {
     /// RMS roughness, cm, as [`RideLimitOptions::measure`] defines it.
     pub roughness_cm: f64,

@@ -1,7 +1,5 @@
 //! [`LanePeaks`]: peak bounce and |pitch| of every lane, kept in lanes; [`Peaks`], one lane's.
 
-use serde::Serialize;
-
 use super::observer::{LaneObserver, LaneSample};
 use crate::lanes::Lanes;
 use crate::response::hermite::{hermite_turning_point, opposite};
@@ -124,7 +122,8 @@ impl<const L: usize> LaneObserver<L> for LanePeaks<L> {
 /// What a sweep keeps of one run: peak bounce and peak |pitch|, refined between samples as
 /// [`Metrics`](crate::Metrics) refines them (so they equal its `bounce` max and `pitch`
 /// `max_abs()` for a run of the same numbers).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Peaks {
     /// Largest bounce, m (signed: the highest the hull rises).
     pub max_bounce: f64,

@@ -1,8 +1,6 @@
 //! The state a run starts from: at rest in static equilibrium on the road under the wheels at
 //! t = 0 (the default), or at zero whatever the road.
 
-use serde::{Deserialize, Serialize};
-
 use crate::model::{Model, dofs};
 use crate::params::Params;
 use crate::road::{Excitation, Road};
@@ -14,8 +12,9 @@ use crate::road::{Excitation, Road};
 /// assert_eq!(Initial::default(), Initial::Equilibrium);
 /// assert_eq!(Initial::Zero.name(), "zero");
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Initial {
     /// Hull and wheels at rest in static equilibrium on the road heights under the wheels at
     /// t = 0 (wheel `i` at `x = -(l_1 - l_i)`): the solution of `K q = B z_r(0)`, velocities 0.

@@ -19,8 +19,6 @@ pub use validity::{
     warnings,
 };
 
-use serde::{Deserialize, Serialize};
-
 use crate::check::{OutOfRange, in_range, positive};
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
@@ -40,8 +38,9 @@ pub const MAX_TOLERANCE: f64 = 0.1;
 pub const TOLERANCE_RANGE: &str = "> 0 and <= 0.1";
 
 /// How to integrate the equations of motion.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Method {
     /// Classic fourth-order Runge-Kutta at the fixed step `dt`, split at every wheel's breakpoint.
     #[default]
@@ -74,7 +73,8 @@ impl Method {
 /// let o = halfcar_core::SimOptions::default();
 /// assert_eq!((o.t_end, o.dt), (10.0, 1e-3));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SimOptions {
     /// Vehicle speed, m/s (> 0).
     pub speed: f64,
@@ -90,7 +90,7 @@ pub struct SimOptions {
     pub atol: f64,
     /// The state the run starts from: static equilibrium on the road under the wheels at t = 0
     /// (the default), or zero.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub initial: Initial,
 }
 

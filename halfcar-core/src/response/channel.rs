@@ -265,6 +265,7 @@ impl FromStr for Channel {
     }
 }
 
+#[cfg(feature = "serde")]
 impl serde::Serialize for Channel {
     /// As its name, the key it has in the CLI's JSON.
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -273,7 +274,8 @@ impl serde::Serialize for Channel {
 }
 
 /// A channel's name, unit and meaning, as the JSON output lists them.
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChannelInfo {
     /// Column name, e.g. `bounce`, `defl2`.
     pub name: String,

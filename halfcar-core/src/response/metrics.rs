@@ -1,10 +1,9 @@
-use serde::Serialize;
-
 use super::hermite::{hermite_turning_point, opposite};
 use super::{Channel, Observer, Sample, channels};
 
 /// Running statistics of one channel.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChannelMetrics {
     /// Channel name.
     pub name: String,
@@ -69,13 +68,14 @@ impl ChannelMetrics {
 /// let b = m.channel(Channel::Bounce).unwrap();
 /// assert!(b.max > 0.1 && (b.last - 0.1).abs() < 1e-3);
 /// ```
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Metrics {
     /// One entry per channel (time excluded), in [`channels`] order.
     pub channels: Vec<ChannelMetrics>,
     /// Number of samples seen.
     pub samples: usize,
-    #[serde(skip)]
+    #[cfg_attr(feature = "serde", serde(skip))]
     acc: Accumulators,
 }
 

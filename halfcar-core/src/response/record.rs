@@ -215,7 +215,12 @@ mod tests {
             assert_eq!(Some(&figures.last), r.channel(c).unwrap().last(), "{c}");
             assert_eq!(m.get(&c.name()), Some(figures));
         }
-        for make in [Channel::Wheel, Channel::Deflection, Channel::TyreForce, Channel::Road] {
+        for make in [
+            Channel::Wheel,
+            Channel::Deflection,
+            Channel::TyreForce,
+            Channel::Road,
+        ] {
             assert_eq!(m.channel(make(3)), None);
         }
         assert_eq!(m.get("Bounce"), None);

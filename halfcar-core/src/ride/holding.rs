@@ -7,7 +7,6 @@
 //! valid.
 
 use nalgebra::{DMatrix, DVector};
-use serde::Serialize;
 
 use crate::matrices::SystemMatrices;
 use crate::params::Params;
@@ -46,7 +45,8 @@ pub fn static_loads(positions: &[f64], params: &Params, g: f64) -> Vec<f64> {
 }
 
 /// Road holding and working space of one axle over a run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct AxleHolding {
     /// Axle, 1-based from the front.
     pub axle: usize,

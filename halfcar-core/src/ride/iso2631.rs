@@ -14,7 +14,6 @@
 use core::f64::consts::FRAC_1_SQRT_2;
 
 use nalgebra::Complex;
-use serde::Serialize;
 
 use super::filter::{Cascade, Section};
 
@@ -27,7 +26,8 @@ use super::filter::{Cascade, Section};
 /// assert!((WK.magnitude(5.0) - 1.039).abs() < 1e-3);
 /// assert!(WE.magnitude(1.0) > WE.magnitude(10.0) * 5.0);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Weighting {
     /// The standard's name: `Wk`, `Wd`, `We`.
     pub name: &'static str,
@@ -133,7 +133,8 @@ impl Weighting {
 }
 
 /// The ISO 2631-1 single-number values of a weighted acceleration history.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Exposure {
     /// Weighted RMS acceleration a_w, m/s² (rad/s² for a rotation).
     pub a_w: f64,
@@ -191,8 +192,9 @@ pub fn exposure(aw: &[f64], dt: f64) -> Exposure {
 }
 
 /// The likely reactions to a_w in public transport, ISO 2631-1 Annex C.2.3. The bands overlap.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum ComfortBand {
     /// Below 0.315 m/s².
     NotUncomfortable,

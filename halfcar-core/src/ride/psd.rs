@@ -17,7 +17,8 @@ use super::fft::{Direction, fft};
 /// assert!((p.mean_square() - 0.5).abs() < 0.01);
 /// assert!((p.f[p.peak()] - 5.0).abs() < 0.1);
 /// ```
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Psd {
     /// Frequencies, from 0 to the Nyquist frequency, evenly spaced by `fs / segment`.
     pub f: Vec<f64>,

@@ -1,8 +1,6 @@
 //! A run's ride record: the histories that the ride metrics need, kept as a simulation streams
 //! by, and the metrics computed from them.
 
-use serde::Serialize;
-
 use super::absorbed::absorbed_power;
 use super::holding::{AxleHolding, HoldingStats};
 use super::iso2631::{Exposure, PITCH_FACTOR, WE, WK, comfort_verdict, exposure};
@@ -145,7 +143,8 @@ impl Observer for RideRecorder {
 }
 
 /// The ride metrics of one run. Accelerations in m/s² (pitch: rad/s²), SI throughout.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RideMetrics {
     /// Seat position, m ahead of the centre of gravity.
     pub seat: f64,

@@ -4,8 +4,6 @@
 
 use std::fmt;
 
-use serde::Serialize;
-
 use super::record::RideMetrics;
 
 /// ISO 2631-1 §6.2.1: above this crest factor (peak over RMS of the weighted acceleration) the
@@ -14,7 +12,8 @@ pub const CREST_FACTOR_LIMIT: f64 = 9.0;
 
 /// One reason to distrust part of a [`RideMetrics`]. `Display` gives the sentence a report
 /// prints.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum RideWarning {
     /// A wheel's tyre load went below zero: the wheel would have left the ground, which the
     /// linear model (whose tyre can pull) does not represent.

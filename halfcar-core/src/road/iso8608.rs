@@ -8,7 +8,6 @@ use crate::error::Num;
 use core::f64::consts::PI;
 
 use nalgebra::Complex;
-use serde::Serialize;
 
 use super::{Road, RoadError, Sampled};
 use crate::check::{OutOfRange, above, in_range, non_negative, positive};
@@ -18,7 +17,8 @@ use crate::ride::fft::{Direction, fft};
 pub const N0: f64 = 0.1;
 
 /// The ISO 8608 road classes, A (very good) to H (very poor).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum RoadClass {
     /// Gd(n0) = 16e-6 m³.
     A,
@@ -90,7 +90,8 @@ impl RoadClass {
 /// let rough = RoadPsd::with_rms(0.02, 2.0, c.n_min, c.n_max).unwrap();
 /// assert!((rough.rms() - 0.02).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RoadPsd {
     /// `Gd(n0)`, m³.
     pub gd_n0: f64,
@@ -199,7 +200,8 @@ impl RoadPsd {
 /// let o = halfcar_core::road::ProfileOptions::default();
 /// assert_eq!((o.length, o.dx, o.seed, o.lead_in), (2000.0, 0.02, 1, 10.0));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ProfileOptions {
     /// Length of road generated, m (from x = 0; the height is held after it).
     pub length: f64,

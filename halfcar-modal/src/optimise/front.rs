@@ -7,20 +7,20 @@ use std::ops::ControlFlow;
 
 use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
-use serde::Serialize;
 
 use super::problem::{Objective, Output, Problem};
 use super::{OptimiseError, Settings, rms, rms_runs};
 
 /// One point of a front.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FrontPoint {
     /// Damping per axle, N·s/m.
     pub damping: Vec<f64>,
     /// Each objective's value by name, in its unit.
     pub objectives: BTreeMap<String, f64>,
     /// The two values, in the order of [`Front::names`].
-    #[serde(skip)]
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub values: [f64; 2],
 }
 
@@ -33,7 +33,8 @@ pub struct FrontPoint {
 /// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 5).unwrap();
 /// assert!(f.front.windows(2).all(|w| w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Front {
     /// The two objectives: the first minimised, the second bounded.
     pub names: [String; 2],

@@ -7,7 +7,6 @@ use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_neg
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
 use halfcar_core::{LinearModel, Method, SimOptions, kmh};
-use serde::Serialize;
 
 use super::OptimiseError;
 
@@ -30,8 +29,9 @@ pub const MAX_ITERATIONS: usize = 10_000;
 /// use halfcar_modal::optimise::Output;
 /// assert_eq!((Output::Accel.name(), Output::Accel.unit()), ("accel", "m/s^2"));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Output {
     /// Hull bounce at the centre of gravity, m.
     Bounce,
@@ -119,7 +119,8 @@ impl Output {
 const OBJECTIVE_NAMES: &str = "bounce, pitch, accel (peaks), bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms (RMS on a random road)";
 
 /// One weighted output of the objective.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Term {
     /// The output.
     pub output: Output,
@@ -139,7 +140,8 @@ pub struct Term {
 /// assert_eq!(o.to_string(), "bounce=1,pitch=10");
 /// assert!("bounce,bounce=2".parse::<Objective>().is_err());
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Objective {
     /// The terms, each output at most once.
     pub terms: Vec<Term>,
@@ -314,8 +316,9 @@ impl OptimiseRoad {
 /// assert_eq!("mean".parse::<Over>().unwrap(), Over::Mean);
 /// assert!("median".parse::<Over>().is_err());
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Over {
     /// The worst speed.
     #[default]
@@ -351,7 +354,8 @@ impl FromStr for Over {
 /// let s = Settings { speeds: vec![10.0, 40.0, 60.0], max_travel: Some(0.08), ..Default::default() };
 /// assert_eq!((s.c_min, s.c_max, s.dt, s.t_end), (5000.0, 80_000.0, 1e-3, 10.0));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Settings {
     /// Lower bound of every damping coefficient, N·s/m (>= 0).
     pub c_min: f64,
@@ -384,7 +388,7 @@ pub struct Settings {
     /// Bound on the peak hull vertical acceleration at the centre of gravity, m/s².
     pub max_accel: Option<f64>,
     /// The road driven (not serialised: the report names it).
-    #[serde(skip)]
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub road_input: OptimiseRoad,
     /// Worst case or mean over the speeds (the mean for RMS objectives only).
     pub over: Over,

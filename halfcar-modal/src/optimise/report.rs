@@ -1,15 +1,14 @@
 //! What an optimisation returns: a typed, serialisable report (the CLI's JSON contract); its
 //! markdown is the CLI's.
 
-use serde::Serialize;
-
 /// The result of [`optimise`](super::optimise). Serialises to the CLI's JSON contract: `damping`,
 /// `peak`, `initial_peak`, `iterations`, `stop_reason`, `per_speed`, `history`, `constraints`,
 /// followed by further keys.
 ///
 /// `initial_*` values are at the model's own damping (the first start is that point, clamped
 /// into the box); everything else at the best point found.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Report {
     /// Damping per axle at the best point, N·s/m.
     pub damping: Vec<f64>,
@@ -63,7 +62,8 @@ pub struct Report {
 }
 
 /// The objective at one speed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SpeedPeak {
     /// Speed, km/h.
     pub speed_kmh: f64,
@@ -74,7 +74,8 @@ pub struct SpeedPeak {
 }
 
 /// One iteration of the best start (iteration 0 is its starting point).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct HistoryEntry {
     /// Iteration, 0 for the start.
     pub iteration: usize,
@@ -89,7 +90,8 @@ pub struct HistoryEntry {
 }
 
 /// A constraint checked on the true (simulated) response.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ConstraintCheck {
     /// Flag name: `max-travel` (m), `max-tyre-force` (N), `max-accel` (m/s²).
     pub name: String,
@@ -106,7 +108,8 @@ pub struct ConstraintCheck {
 }
 
 /// How the starts went.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StartsSummary {
     /// Number of starts.
     pub count: usize,
@@ -117,7 +120,8 @@ pub struct StartsSummary {
 }
 
 /// One start's outcome.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StartSummary {
     /// 1-based.
     pub start: usize,
@@ -136,7 +140,8 @@ pub struct StartSummary {
 }
 
 /// The peak of one quantity at one speed, before and after.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tradeoff {
     /// `bounce` (m), `pitch` (rad), `accel` (m/s²), `travel` (m, worst axle), `tyre_force`
     /// (N, worst wheel).

@@ -1,15 +1,14 @@
 //! What an RMS optimisation returns: a typed, serialisable report (the CLI's JSON contract);
 //! its markdown is the CLI's.
 
-use serde::Serialize;
-
 use super::report::{ConstraintCheck, HistoryEntry, StartSummary, StartsSummary};
 use super::verify::Verified;
 
 /// The result of [`optimise_rms`](super::optimise_rms). Serialises to the CLI's JSON contract:
 /// `damping`, `value`, `initial_value`, `objective`, `per_speed`, `constraints`, `verified`,
 /// `iterations`, `stop_reason`, `starts`, `per_start`, followed by further keys.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RmsReport {
     /// Damping per axle at the best point, N·s/m.
     pub damping: Vec<f64>,
@@ -62,7 +61,8 @@ pub struct RmsReport {
 }
 
 /// The objective at one speed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SpeedValue {
     /// Speed, km/h.
     pub speed_kmh: f64,

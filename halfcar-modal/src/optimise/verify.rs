@@ -5,7 +5,6 @@
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
 use halfcar_core::{LinearModel, simulate};
-use serde::Serialize;
 
 use super::OptimiseError;
 use super::problem::{OptimiseRoad, Output, Over, Problem};
@@ -21,7 +20,8 @@ pub const MIN_RECORD: f64 = 10.0;
 pub const AGREE_SIGMAS: f64 = 3.0;
 
 /// One term of the objective at one speed, both ways.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct VerifiedTerm {
     /// Objective name, e.g. `accel_wk_rms`.
     pub name: String,
@@ -50,7 +50,8 @@ pub struct VerifiedTerm {
 /// assert!((v.time_domain - v.frequency_domain).abs() <= AGREE_SIGMAS * v.spread);
 /// assert_eq!(v.terms[0].name, "bounce_rms");
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Verified {
     /// The objective from the records (worst or mean over the speeds, as the objective).
     pub time_domain: f64,

@@ -19,8 +19,8 @@ use halfcar_core::{
     AxleParams, LinearModel, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, kmh,
 };
 use halfcar_modal::{
-    FrfOptions, ModalAnalysis, ModalReport, ModeKind, damped_modes, frequency_response,
-    frequency_response_at, undamped_modes,
+    FrfOptions, ModalAnalysis, ModeKind, damped_modes, frequency_response, frequency_response_at,
+    undamped_modes,
 };
 use nalgebra::Complex;
 
@@ -314,8 +314,12 @@ fn the_6x6_centre_axle_takes_no_part_in_pitch() {
     );
 }
 
+// The JSON is serde's: with the `serde` feature (on in `cargo test --workspace`, which builds
+// the CLI that turns it on).
+#[cfg(feature = "serde")]
 #[test]
 fn the_json_report_keeps_the_contract() {
+    use halfcar_modal::ModalReport;
     let a = ModalAnalysis::of(&Paper8x8::paper()).unwrap();
     let report = ModalReport::new("8x8", &a);
     assert_eq!(report.equations, Paper8x8::equations());

@@ -300,33 +300,37 @@ fn tied_groups_multiple_speeds_and_the_json_contract() {
     assert_eq!(r.per_speed.len(), 2);
     let worst = r.per_speed.iter().map(|s| s.peak).fold(0.0, f64::max);
     assert_eq!(worst, r.peak);
-    let json = serde_json::to_value(&r).unwrap();
-    for key in [
-        "damping",
-        "peak",
-        "initial_peak",
-        "iterations",
-        "stop_reason",
-        "per_speed",
-        "history",
-        "constraints",
-    ] {
-        assert!(json.get(key).is_some(), "missing {key}");
+    // The JSON is serde's: with the `serde` feature (on in `cargo test --workspace`).
+    #[cfg(feature = "serde")]
+    {
+        let json = serde_json::to_value(&r).unwrap();
+        for key in [
+            "damping",
+            "peak",
+            "initial_peak",
+            "iterations",
+            "stop_reason",
+            "per_speed",
+            "history",
+            "constraints",
+        ] {
+            assert!(json.get(key).is_some(), "missing {key}");
+        }
+        for key in ["speed_kmh", "peak"] {
+            assert!(json["per_speed"][0].get(key).is_some(), "per_speed.{key}");
+        }
+        for key in ["iteration", "peak", "step"] {
+            assert!(json["history"][0].get(key).is_some(), "history.{key}");
+        }
+        for key in ["name", "limit", "value", "holds"] {
+            assert!(
+                json["constraints"][0].get(key).is_some(),
+                "constraints.{key}"
+            );
+        }
+        assert_eq!(json["constraints"][0]["name"], "max-tyre-force");
+        assert!(json["damping"].as_array().unwrap().len() == 4);
     }
-    for key in ["speed_kmh", "peak"] {
-        assert!(json["per_speed"][0].get(key).is_some(), "per_speed.{key}");
-    }
-    for key in ["iteration", "peak", "step"] {
-        assert!(json["history"][0].get(key).is_some(), "history.{key}");
-    }
-    for key in ["name", "limit", "value", "holds"] {
-        assert!(
-            json["constraints"][0].get(key).is_some(),
-            "constraints.{key}"
-        );
-    }
-    assert_eq!(json["constraints"][0]["name"], "max-tyre-force");
-    assert!(json["damping"].as_array().unwrap().len() == 4);
 }
 
 #[test]
