@@ -1,5 +1,7 @@
 //! Typed errors of the runtime: each names the field at fault (as its struct spells it) and what
-//! is allowed, so that a caller can match it and a front end can name it its own way.
+//! is allowed, so that a caller can match it and a front end can name it its own way. Their
+//! messages write numbers as [`Num`] does, the number format of every halfcar text output
+//! (messages, CSV, reports), public for the crates and front ends that write their own.
 
 use thiserror::Error;
 

@@ -12,24 +12,61 @@
 //! mw_i Zw_i'' = F_i - Kw_i (Zw_i - z_ri),    z_ri(t) = z_r1(t - (l_1 - l_i)/v)
 //! ```
 //!
-//! Models come from the [`halfcar!`] macro (unrolled at compile time) or from [`RuntimeModel`]
-//! (any N at run time); both implement [`Model`], against which roads ([`road`]), integrators
-//! ([`simulate`]) and outputs ([`Response`], [`Metrics`]) are written once.
+//! ## Where to start
+//!
+//! 1. **A model.** [`halfcar!`] for a layout known when you compile (its equations unrolled),
+//!    [`RuntimeModel`] for one computed or read at run time (any N up to [`MAX_AXLES`]), or
+//!    the paper's [`Paper4x4`], [`Paper6x6`] and [`Paper8x8`]; [`Vehicle`] holds any of them
+//!    when the choice is made at run time. All implement [`Model`] (and [`LinearModel`]).
+//! 2. **A road.** The profiles of [`road`] (a step, bumps, ramps, potholes, ISO 8608 random
+//!    roads, sampled profiles), or your own [`road::Road`].
+//! 3. **A run.** [`simulate`] with [`SimOptions`] (speed in m/s: [`kmh`] converts) hands every
+//!    output sample to an [`Observer`]: [`Metrics`] keeps peaks, their times, RMS and final
+//!    values without storing the history; [`Response`] (what [`record`] returns) keeps every
+//!    sample, one slice per [`Channel`]; or write your own on [`Sample`].
+//! 4. **Beyond one run.** [`batch`] runs many scenarios of one layout at once (lanes, sweeps),
+//!    [`ride`] judges ride quality (ISO 2631-1, absorbed power, road holding), [`sensitivity`]
+//!    differentiates the response with respect to the damping, and `halfcar-modal` (a crate of
+//!    its own) gives modes, frequency responses and damping optimisation.
+//!
+//! Errors are typed: [`LayoutError`] and [`ParamError`] for a model that cannot be built,
+//! [`SimError`] for a run; each names the field at fault and what is allowed.
 //!
 //! ```
-//! use halfcar_core::{halfcar, record, road::Step, Channel, Model, SimOptions};
+//! use halfcar_core::{halfcar, record, road::Step, simulate, Channel, Metrics, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
-//! let v = 40.0 / 3.6; // m/s
-//! let r = record(&car, &Step::new(0.1, v * 1.0).unwrap(), &SimOptions { speed: v, ..Default::default() }).unwrap();
-//! let bounce = r.channel(Channel::Bounce).unwrap();
+//! let v = halfcar_core::kmh(40.0); // m/s
+//! let step = Step::new(0.1, v * 1.0).unwrap(); // 0.1 m high, met by the front wheel at 1 s
+//! let opts = SimOptions { speed: v, ..Default::default() };
+//!
+//! // Every sample: one borrowed slice per channel.
+//! let r = record(&car, &step, &opts).unwrap();
+//! let bounce: &[f64] = r.channel(Channel::Bounce).unwrap();
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
+//!
+//! // Or only the figures, streamed.
+//! let mut m = Metrics::default();
+//! simulate(&car, &step, &opts, &mut m).unwrap();
+//! let rear_tyre = m.channel(Channel::TyreForce(3)).unwrap(); // axles count from 0, front first
+//! assert!(rear_tyre.max > 0.0);
 //! ```
+//!
+//! ## Features
+//!
+//! - `faer` (default): faer's eigenvalue solver behind [`SystemMatrices::eigenvalues`] (and so
+//!   the RK4 step limit); without it nalgebra's, which gives up on some heavily damped layouts.
+//! - `serde`: `Serialize` on the results ([`Response`], [`Metrics`], [`Channel`], the ride
+//!   figures, ...) and `Deserialize` on [`Params`] and [`SimOptions`].
+//! - `rayon`: `batch::par_sweep`, a sweep's batches spread over the cores.
 
 // The code `halfcar!` generates names `::halfcar_core::__private`; this makes that path resolve
 // inside this crate too (for the presets).
 extern crate self as halfcar_core;
 
 pub mod batch;
+// The paper's nine reference problems: for halfcar's own tests and benchmarks and for
+// halfcar-paper, which re-exports what a user meets (`Case`, `PaperSpeed`) where they meet it.
+#[doc(hidden)]
 pub mod cases;
 pub mod check;
 /// The equations of motion of a layout as an IR and as text: the one renderer behind the

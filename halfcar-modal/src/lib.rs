@@ -1,24 +1,38 @@
 //! # halfcar-modal
 //!
-//! Modal analysis and frequency response of halfcar models, with faer doing the linear algebra.
-//! Everything is written once against [`halfcar_core::Model`] and reads the model's
-//! `M q̈ + C q̇ + K q = B z_r` from [`LinearModel::matrices`](halfcar_core::LinearModel::matrices).
+//! Modal analysis, frequency and random-road responses, and damping optimisation of halfcar
+//! models, with faer doing the linear algebra. Everything is written once against
+//! [`halfcar_core::LinearModel`] and reads the model's `M q̈ + C q̇ + K q = B z_r` from
+//! [`LinearModel::matrices`](halfcar_core::LinearModel::matrices), so a `halfcar!` layout, a
+//! `RuntimeModel` and a `Vehicle` all work.
 //!
-//! - [`undamped_modes`]: natural frequencies (Hz, ascending), mass-normalised shapes and their kind
-//!   (bounce, pitch, wheel-hop, coupled) from `K φ = ω² M φ`.
-//! - [`damped_modes`]: natural and damped frequencies, damping ratios and complex shapes from the
-//!   eigenvalues of the state matrix; real (overdamped) eigenvalues apart.
+//! ## Where to start
+//!
+//! - [`ModalAnalysis::of`]: both eigenproblems at once, with residual warnings and notes;
+//!   [`ModalReport`] is its report (the JSON of `halfcar modes`). Alone:
+//!   [`undamped_modes`] (natural frequencies, Hz ascending, mass-normalised shapes and their
+//!   [`ModeKind`] from `K φ = ω² M φ`) and [`damped_modes`] (natural and damped frequencies,
+//!   damping ratios, complex shapes; real, overdamped eigenvalues apart).
 //! - [`frequency_response`]: road-to-response transfer functions at a speed, each wheel's input
 //!   delayed by `(l_1 - l_i)/v`.
-//! - [`ModalAnalysis`] and [`ModalReport`]: both eigenproblems, residual warnings and notes, as
-//!   typed and serialisable (the JSON keys of the issue's contract; the markdown is the CLI's).
+//! - [`random_response`]: RMS responses and PSDs on a random road (ISO 8608), and
+//!   [`ride_limits`], the ride-limited speed per roughness.
+//! - [`optimise::optimise`]: per-axle damping for the least peak bounce, pitch or acceleration
+//!   over a set of speeds, under limits; [`optimise::optimise_rms`] on a random road.
 //!
 //! ```
 //! use halfcar_core::RuntimeModel;
+//! use halfcar_modal::{ModalAnalysis, ModeKind};
 //! let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
-//! let modes = halfcar_modal::undamped_modes(&car).unwrap();
-//! assert_eq!(modes[0].kind.to_string(), "bounce"); // 0.89 Hz, just below pitch at 0.93 Hz
+//! let modes = ModalAnalysis::of(&car).unwrap();
+//! let first = &modes.undamped[0];
+//! assert_eq!(first.kind, ModeKind::Bounce); // 0.89 Hz, just below pitch at 0.93 Hz
+//! assert!((first.frequency_hz - 0.89).abs() < 0.01);
 //! ```
+//!
+//! ## Features
+//!
+//! - `serde`: `Serialize` on every report (and on the core results they hold). Off by default.
 
 pub mod analysis;
 mod cluster;

@@ -7,6 +7,8 @@
 //! modules](mod@crate::compute): cases, sweep, time scales, damping variants), then hands their
 //! typed results to [`judge`], which decides the claims and words the findings. Nothing here
 //! renders: tables, figures, Markdown and HTML are the caller's (`halfcar paper` writes them).
+//! A case is named by two enums, [`PaperLayout`] and [`PaperSpeed`] ([`Case`] holds both);
+//! [`CaseRuns::get`] finds its run.
 //!
 //! ```no_run
 //! let r = halfcar_paper::compute(&halfcar_paper::Settings::default()).unwrap();
@@ -20,7 +22,6 @@ mod error;
 pub mod judge;
 mod progress;
 
-use halfcar_core::PaperLayout;
 use rayon::prelude::*;
 
 pub use compute::cases::{self, CaseRun, CaseRuns};
@@ -28,6 +29,9 @@ pub use compute::damping::{self, DampingPoint};
 pub use compute::sweep::{self, SweepPoint, SweepSeries};
 pub use compute::timescales::{self, Timescales};
 pub use error::PaperError;
+pub use halfcar_core::PaperLayout;
+/// The paper's nine cases, as core's tests and benchmarks share them.
+pub use halfcar_core::cases::{Case, PaperSpeed, paper_cases};
 pub use judge::Claim;
 pub use progress::{Progress, Silent};
 

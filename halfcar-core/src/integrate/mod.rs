@@ -28,13 +28,17 @@ use crate::road::Road;
 use drive::Drive;
 
 /// The most output intervals a run may have (`t_end / dt`): more would not finish in any useful
-/// time, and past `usize::MAX` the count itself would overflow.
+/// time, and past `usize::MAX` the count itself would overflow. [`SimOptions::validate`] says
+/// so; public for the CLI's checks of its own step counts.
+#[doc(hidden)]
 pub const MAX_STEPS: f64 = 1e10;
 
 /// The largest `rtol` and `atol` of `dopri5`.
 pub const MAX_TOLERANCE: f64 = 0.1;
 
-/// The range of `rtol` and `atol`, as messages name it.
+/// The range of `rtol` and `atol`, as messages name it (and the CLI's, which checks its flags
+/// before building the options).
+#[doc(hidden)]
 pub const TOLERANCE_RANGE: &str = "> 0 and <= 0.1";
 
 /// How to integrate the equations of motion.
@@ -78,7 +82,8 @@ impl Method {
 pub struct SimOptions {
     /// Vehicle speed, m/s (> 0).
     pub speed: f64,
-    /// End time, s; the run starts at 0 (from the state [`SimOptions::initial`] says).
+    /// End time, s; the run starts at 0 (from the state [`SimOptions::initial`] says). At most
+    /// 10^10 output steps: `t_end / dt <= 1e10`.
     pub t_end: f64,
     /// Output step (and RK4 step), s.
     pub dt: f64,
