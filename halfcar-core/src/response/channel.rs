@@ -50,47 +50,68 @@ pub enum Channel {
     PitchAccel,
 }
 
-/// The channels with one column per axle, in column order: name prefix, unit, meaning.
-const PER_AXLE: [(fn(usize) -> Channel, &str, &str, &str); 4] = [
-    (Channel::Wheel, "zw", "m", "displacement of wheel"),
+/// How a channel is written: its name (for a per-axle channel, the prefix of its names), unit
+/// and meaning.
+#[derive(Clone, Copy)]
+struct Spelling {
+    name: &'static str,
+    unit: &'static str,
+    what: &'static str,
+}
+
+const fn spelt(name: &'static str, unit: &'static str, what: &'static str) -> Spelling {
+    Spelling { name, unit, what }
+}
+
+/// A per-axle channel's variant, as a constructor from the (0-based) axle.
+type OfAxle = fn(usize) -> Channel;
+
+/// The channels with one column per axle, in column order.
+const PER_AXLE: [(OfAxle, Spelling); 4] = [
+    (Channel::Wheel, spelt("zw", "m", "displacement of wheel")),
     (
         Channel::Deflection,
-        "defl",
-        "m",
-        "suspension deflection Zb + l θ - Zw (extension +) of axle",
+        spelt(
+            "defl",
+            "m",
+            "suspension deflection Zb + l θ - Zw (extension +) of axle",
+        ),
     ),
     (
         Channel::TyreForce,
-        "ftyre",
-        "N",
-        "tyre force change Kw (zr - Zw) (more load +) of wheel",
+        spelt(
+            "ftyre",
+            "N",
+            "tyre force change Kw (zr - Zw) (more load +) of wheel",
+        ),
     ),
-    (Channel::Road, "zr", "m", "road height under wheel"),
+    (Channel::Road, spelt("zr", "m", "road height under wheel")),
 ];
 
 /// The channels of the hull and time: the first three columns and the last two.
-const HEAD: [(Channel, &str, &str, &str); 3] = [
-    (Channel::Time, "t", "s", "time"),
+const HEAD: [(Channel, Spelling); 3] = [
+    (Channel::Time, spelt("t", "s", "time")),
     (
         Channel::Bounce,
-        "bounce",
-        "m",
-        "hull bounce at the CG, up +",
+        spelt("bounce", "m", "hull bounce at the CG, up +"),
     ),
-    (Channel::Pitch, "pitch", "rad", "hull pitch, nose up +"),
+    (
+        Channel::Pitch,
+        spelt("pitch", "rad", "hull pitch, nose up +"),
+    ),
 ];
-const TAIL: [(Channel, &str, &str, &str); 2] = [
+const TAIL: [(Channel, Spelling); 2] = [
     (
         Channel::BounceAccel,
-        "bounce_accel",
-        "m/s^2",
-        "hull vertical acceleration at the CG",
+        spelt(
+            "bounce_accel",
+            "m/s^2",
+            "hull vertical acceleration at the CG",
+        ),
     ),
     (
         Channel::PitchAccel,
-        "pitch_accel",
-        "rad/s^2",
-        "hull pitch acceleration",
+        spelt("pitch_accel", "rad/s^2", "hull pitch acceleration"),
     ),
 ];
 
@@ -130,23 +151,23 @@ impl Channel {
     /// ```
     pub fn at(index: usize, axles: usize) -> Option<Channel> {
         let per_axle = PER_AXLE.len() * axles;
-        if let Some(&(c, ..)) = HEAD.get(index) {
+        if let Some(&(c, _)) = HEAD.get(index) {
             Some(c)
         } else if index < HEAD.len() + per_axle {
             let k = index - HEAD.len();
             Some((PER_AXLE[k / axles].0)(k % axles))
         } else {
-            TAIL.get(index - HEAD.len() - per_axle).map(|&(c, ..)| c)
+            TAIL.get(index - HEAD.len() - per_axle).map(|&(c, _)| c)
         }
     }
 
     /// The column of this channel in an `axles`-axle run, or `None` for an axle at or beyond
     /// `axles`. The inverse of [`Channel::at`].
     pub fn index(self, axles: usize) -> Option<usize> {
-        if let Some(j) = HEAD.iter().position(|&(c, ..)| c == self) {
+        if let Some(j) = HEAD.iter().position(|&(c, _)| c == self) {
             return Some(j);
         }
-        if let Some(j) = TAIL.iter().position(|&(c, ..)| c == self) {
+        if let Some(j) = TAIL.iter().position(|&(c, _)| c == self) {
             return Some(HEAD.len() + PER_AXLE.len() * axles + j);
         }
         let (kind, i) = self.per_axle()?;
@@ -172,17 +193,14 @@ impl Channel {
 
     /// SI unit: `s`, `m`, `rad`, `N`, `m/s^2` or `rad/s^2`.
     pub fn unit(self) -> &'static str {
-        match self.per_axle() {
-            Some((kind, _)) => PER_AXLE[kind].2,
-            None => self.fixed().2,
-        }
+        self.spelling().unit
     }
 
     /// What the channel is, in words (as the JSON output's `channels` give it).
     pub fn description(self) -> String {
         match self.per_axle() {
-            Some((kind, i)) => format!("{} {}", PER_AXLE[kind].3, i + 1),
-            None => self.fixed().3.to_string(),
+            Some((_, i)) => format!("{} {}", self.spelling().what, i + 1),
+            None => self.spelling().what.to_string(),
         }
     }
 
@@ -206,10 +224,13 @@ impl Channel {
         }
     }
 
-    /// The entry of [`HEAD`] or [`TAIL`] of a channel that is not per axle.
-    fn fixed(self) -> (Channel, &'static str, &'static str, &'static str) {
-        match HEAD.iter().chain(&TAIL).find(|&&(c, ..)| c == self) {
-            Some(&entry) => entry,
+    /// Its entry of [`PER_AXLE`], [`HEAD`] or [`TAIL`].
+    fn spelling(self) -> Spelling {
+        if let Some((kind, _)) = self.per_axle() {
+            return PER_AXLE[kind].1;
+        }
+        match HEAD.iter().chain(&TAIL).find(|&&(c, _)| c == self) {
+            Some(&(_, spelling)) => spelling,
             None => unreachable!("a channel is either per axle or in HEAD or TAIL"),
         }
     }
@@ -218,8 +239,8 @@ impl Channel {
 impl fmt::Display for Channel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.per_axle() {
-            Some((kind, i)) => write!(f, "{}{}", PER_AXLE[kind].1, i + 1),
-            None => f.write_str(self.fixed().1),
+            Some((_, i)) => write!(f, "{}{}", self.spelling().name, i + 1),
+            None => f.write_str(self.spelling().name),
         }
     }
 }
@@ -248,11 +269,11 @@ impl FromStr for Channel {
     /// ```
     fn from_str(name: &str) -> Result<Self, Self::Err> {
         let unknown = || UnknownChannel { name: name.into() };
-        if let Some(&(c, ..)) = HEAD.iter().chain(&TAIL).find(|&&(_, n, ..)| n == name) {
+        if let Some(&(c, _)) = HEAD.iter().chain(&TAIL).find(|(_, s)| s.name == name) {
             return Ok(c);
         }
-        for (make, prefix, ..) in PER_AXLE {
-            let Some(digits) = name.strip_prefix(prefix) else {
+        for (make, spelling) in PER_AXLE {
+            let Some(digits) = name.strip_prefix(spelling.name) else {
                 continue;
             };
             let canonical = !digits.starts_with('0') && digits.bytes().all(|b| b.is_ascii_digit());

@@ -461,7 +461,7 @@ mod tests {
             if refined(&c.name) {
                 // Refined: at or beyond the sampled extreme, by at most max|y''| dt² / 8,
                 // and within a step of its sample.
-                let curv = second_difference_bound(&v, opts.dt);
+                let curv = second_difference_bound(v, opts.dt);
                 let slack = curv * opts.dt * opts.dt / 8.0 + 1e-15;
                 assert!(
                     c.max >= v[hi] && c.max - v[hi] <= slack,
