@@ -391,12 +391,11 @@ fn json<M: LinearModel>(
     metrics: &Metrics,
     response: Option<&Response>,
 ) -> serde_json::Value {
-    let mut samples = serde_json::Map::new();
-    if let Some(r) = response {
-        for (name, c) in r.names().iter().zip(r.channels()) {
-            samples.insert(name.clone(), r.channel(c).unwrap_or_default().into());
-        }
-    }
+    // A map of column name to values (serde_json's, so in name order as it always was).
+    let samples = response.map_or_else(
+        || serde_json::Value::Object(serde_json::Map::new()),
+        |r| serde_json::to_value(r).unwrap_or_default(),
+    );
     serde_json::json!({
         "vehicle": label,
         "axles": model.positions(),

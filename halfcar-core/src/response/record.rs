@@ -108,6 +108,21 @@ impl Response {
     }
 }
 
+/// As a map from each channel's name to its values over time, in column order:
+/// `{"t": [0.0, 0.001, ...], "bounce": [...], ...}` (the `samples` of `halfcar simulate
+/// --format json`).
+#[cfg(feature = "serde")]
+impl serde::Serialize for Response {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(self.columns.len()))?;
+        for (name, column) in self.names.iter().zip(&self.columns) {
+            map.serialize_entry(name, column)?;
+        }
+        map.end()
+    }
+}
+
 impl Observer for Response {
     fn observe(&mut self, s: &Sample<'_>) {
         if self.columns.is_empty() {
