@@ -19,8 +19,6 @@
 use std::fmt;
 use std::str::FromStr;
 
-use serde::Serialize;
-
 use core::fmt::Debug;
 
 use crate::error::LayoutError;
@@ -104,16 +102,17 @@ pub enum Vehicle {
 ///     "layout `10x10`: allowed is 4x4, 6x6 or 8x8"
 /// );
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum PaperLayout {
     /// Two axles, [`Paper4x4`].
-    #[serde(rename = "4x4")]
+    #[cfg_attr(feature = "serde", serde(rename = "4x4"))]
     FourByFour,
     /// Three axles, the centre one at the centre of gravity, [`Paper6x6`].
-    #[serde(rename = "6x6")]
+    #[cfg_attr(feature = "serde", serde(rename = "6x6"))]
     SixBySix,
     /// Four axles, [`Paper8x8`].
-    #[serde(rename = "8x8")]
+    #[cfg_attr(feature = "serde", serde(rename = "8x8"))]
     EightByEight,
 }
 
@@ -274,14 +273,14 @@ impl Vehicle {
 /// [`with_vehicle!`](crate::with_vehicle) instead.
 ///
 /// ```
-/// use halfcar_core::{SimOptions, Vehicle, record, road::Step, with_vehicle};
+/// use halfcar_core::{Channel, SimOptions, Vehicle, record, road::Step, with_vehicle};
 /// let road = Step::new(0.1, 10.0).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..SimOptions::default() };
 /// let v = Vehicle::preset("8x8").unwrap();
 /// let through_enum = record(&v, &road, &opts).unwrap();
 /// let direct = with_vehicle!(&v, m => record(m, &road, &opts)).unwrap();
-/// assert_eq!(through_enum.column("bounce").unwrap(), direct.column("bounce").unwrap());
-/// assert_eq!(through_enum.column("ftyre4").unwrap(), direct.column("ftyre4").unwrap());
+/// assert_eq!(through_enum.channel(Channel::Bounce).unwrap(), direct.channel(Channel::Bounce).unwrap());
+/// assert_eq!(through_enum.channel(Channel::TyreForce(3)).unwrap(), direct.channel(Channel::TyreForce(3)).unwrap());
 /// ```
 impl Model for Vehicle {
     type State = Vec<f64>;
@@ -429,10 +428,10 @@ mod tests {
                 };
                 let (a, b) = (through_enum.unwrap(), direct.unwrap());
                 assert_eq!(a.names(), b.names());
-                for name in a.names() {
-                    let (x, y) = (a.column(name).unwrap(), b.column(name).unwrap());
-                    let same = x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits());
-                    assert!(same && x.len() == y.len(), "{v:?} {method:?} {name}");
+                for c in a.channels() {
+                    let (x, y) = (a.channel(c).unwrap(), b.channel(c).unwrap());
+                    let same = x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+                    assert!(same && x.len() == y.len(), "{v:?} {method:?} {c}");
                 }
             }
         }

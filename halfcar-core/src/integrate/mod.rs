@@ -19,8 +19,6 @@ pub use validity::{
     warnings,
 };
 
-use serde::{Deserialize, Serialize};
-
 use crate::check::{OutOfRange, in_range, positive};
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
@@ -30,18 +28,23 @@ use crate::road::Road;
 use drive::Drive;
 
 /// The most output intervals a run may have (`t_end / dt`): more would not finish in any useful
-/// time, and past `usize::MAX` the count itself would overflow.
+/// time, and past `usize::MAX` the count itself would overflow. [`SimOptions::validate`] says
+/// so; public for the CLI's checks of its own step counts.
+#[doc(hidden)]
 pub const MAX_STEPS: f64 = 1e10;
 
 /// The largest `rtol` and `atol` of `dopri5`.
 pub const MAX_TOLERANCE: f64 = 0.1;
 
-/// The range of `rtol` and `atol`, as messages name it.
+/// The range of `rtol` and `atol`, as messages name it (and the CLI's, which checks its flags
+/// before building the options).
+#[doc(hidden)]
 pub const TOLERANCE_RANGE: &str = "> 0 and <= 0.1";
 
 /// How to integrate the equations of motion.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Method {
     /// Classic fourth-order Runge-Kutta at the fixed step `dt`, split at every wheel's breakpoint.
     #[default]
@@ -74,11 +77,13 @@ impl Method {
 /// let o = halfcar_core::SimOptions::default();
 /// assert_eq!((o.t_end, o.dt), (10.0, 1e-3));
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SimOptions {
     /// Vehicle speed, m/s (> 0).
     pub speed: f64,
-    /// End time, s; the run starts at 0 (from the state [`SimOptions::initial`] says).
+    /// End time, s; the run starts at 0 (from the state [`SimOptions::initial`] says). At most
+    /// 10^10 output steps: `t_end / dt <= 1e10`.
     pub t_end: f64,
     /// Output step (and RK4 step), s.
     pub dt: f64,
@@ -90,7 +95,7 @@ pub struct SimOptions {
     pub atol: f64,
     /// The state the run starts from: static equilibrium on the road under the wheels at t = 0
     /// (the default), or zero.
-    #[serde(default)]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub initial: Initial,
 }
 
@@ -223,11 +228,11 @@ fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
 /// through [`simulate_explicit`].
 ///
 /// ```
-/// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
+/// use halfcar_core::{simulate, Channel, Metrics, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
 /// let mut peaks = Metrics::default();
 /// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
-/// assert!(peaks.get("bounce").unwrap().max > 0.1);
+/// assert!(peaks.channel(Channel::Bounce).unwrap().max > 0.1);
 /// ```
 pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
     model: &M,

@@ -7,8 +7,8 @@ use halfcar_core::road::{
     CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadError, RoadPsd, Step,
 };
 use halfcar_core::{
-    LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel, SimError,
-    SimOptions, record, simulate,
+    Channel, LinearModel, Method, Metrics, Model, Paper4x4, Paper8x8, Params, RuntimeModel,
+    SimError, SimOptions, record, simulate,
 };
 
 #[test]
@@ -145,10 +145,10 @@ fn a_step_near_the_rk4_limit_warns_with_the_error_per_step() {
     )
     .unwrap();
     let diff = rk4
-        .column("zw1")
+        .channel(Channel::Wheel(0))
         .unwrap()
         .iter()
-        .zip(exact.column("zw1").unwrap())
+        .zip(exact.channel(Channel::Wheel(0)).unwrap())
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(diff > 1e-3, "{diff}");
@@ -234,7 +234,7 @@ fn an_output_beyond_f64_is_an_error_not_inf() {
     let mut m = Metrics::default();
     let r = simulate(&car, &Step::new(1e303, 0.0).unwrap(), &opts, &mut m);
     let failed = r.is_err() || m.check_finite().is_err();
-    assert!(failed, "{:?}", m.get("ftyre1"));
+    assert!(failed, "{:?}", m.channel(Channel::TyreForce(0)));
 }
 
 #[test]
@@ -262,10 +262,17 @@ fn peaks_are_refined_between_samples() {
     simulate(&car, &bump, &coarse_opts, &mut coarse).unwrap();
     let sampled = record(&car, &bump, &coarse_opts).unwrap();
     let mut gained = 0;
-    for name in ["bounce", "pitch", "zw1", "zw4", "defl1", "defl4"] {
-        let (f, c) = (fine.get(name).unwrap(), coarse.get(name).unwrap());
+    for name in [
+        Channel::Bounce,
+        Channel::Pitch,
+        Channel::Wheel(0),
+        Channel::Wheel(3),
+        Channel::Deflection(0),
+        Channel::Deflection(3),
+    ] {
+        let (f, c) = (fine.channel(name).unwrap(), coarse.channel(name).unwrap());
         let s = sampled
-            .column(name)
+            .channel(name)
             .unwrap()
             .iter()
             .copied()
@@ -309,10 +316,10 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
     let mut fine = Metrics::default();
     simulate(&car, &bump, &fine_opts, &mut fine).unwrap();
     // The reference sees the crest: the tyre force there is Kw h, as the wheel has barely moved.
-    let crest = fine.get("ftyre1").unwrap().max;
+    let crest = fine.channel(Channel::TyreForce(0)).unwrap().max;
     assert!((crest - 1.25e6 * 0.05).abs() < 0.01 * crest, "{crest}");
     let rows = record(&car, &bump, &coarse(Method::Rk4)).unwrap();
-    let zr1 = rows.column("zr1").unwrap();
+    let zr1 = rows.channel(Channel::Road(0)).unwrap();
     assert!(zr1.iter().all(|&z| z == 0.0), "the rows never see the bump");
     for method in [Method::Rk4, Method::Dopri5] {
         let mut m = Metrics::default();

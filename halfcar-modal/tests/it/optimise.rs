@@ -11,8 +11,8 @@
 
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{
-    LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample, SimOptions,
-    integrate::simulate_explicit, kmh, road::Step, simulate,
+    Channel, LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample,
+    SimOptions, integrate::simulate_explicit, kmh, road::Step, simulate,
 };
 use halfcar_modal::optimise::{Objective, Output, Report, Settings, optimise};
 
@@ -134,7 +134,7 @@ fn peak_bounce(cb: [f64; 2], opts: &SimOptions) -> f64 {
     car.set_damping(cb).unwrap();
     let mut m = Metrics::default();
     simulate(&car, &step_at(opts.speed), opts, &mut m).unwrap();
-    m.get("bounce").unwrap().max_abs()
+    m.channel(Channel::Bounce).unwrap().max_abs()
 }
 
 fn short() -> Settings {
@@ -227,7 +227,7 @@ fn true_peaks(damping: &[f64], settings: &Settings, speed_kmh: f64) -> (f64, f64
     (
         worst("defl"),
         worst("ftyre"),
-        m.get("bounce_accel").unwrap().max_abs(),
+        m.channel(Channel::BounceAccel).unwrap().max_abs(),
     )
 }
 
@@ -300,33 +300,37 @@ fn tied_groups_multiple_speeds_and_the_json_contract() {
     assert_eq!(r.per_speed.len(), 2);
     let worst = r.per_speed.iter().map(|s| s.peak).fold(0.0, f64::max);
     assert_eq!(worst, r.peak);
-    let json = serde_json::to_value(&r).unwrap();
-    for key in [
-        "damping",
-        "peak",
-        "initial_peak",
-        "iterations",
-        "stop_reason",
-        "per_speed",
-        "history",
-        "constraints",
-    ] {
-        assert!(json.get(key).is_some(), "missing {key}");
+    // The JSON is serde's: with the `serde` feature (on in `cargo test --workspace`).
+    #[cfg(feature = "serde")]
+    {
+        let json = serde_json::to_value(&r).unwrap();
+        for key in [
+            "damping",
+            "peak",
+            "initial_peak",
+            "iterations",
+            "stop_reason",
+            "per_speed",
+            "history",
+            "constraints",
+        ] {
+            assert!(json.get(key).is_some(), "missing {key}");
+        }
+        for key in ["speed_kmh", "peak"] {
+            assert!(json["per_speed"][0].get(key).is_some(), "per_speed.{key}");
+        }
+        for key in ["iteration", "peak", "step"] {
+            assert!(json["history"][0].get(key).is_some(), "history.{key}");
+        }
+        for key in ["name", "limit", "value", "holds"] {
+            assert!(
+                json["constraints"][0].get(key).is_some(),
+                "constraints.{key}"
+            );
+        }
+        assert_eq!(json["constraints"][0]["name"], "max-tyre-force");
+        assert!(json["damping"].as_array().unwrap().len() == 4);
     }
-    for key in ["speed_kmh", "peak"] {
-        assert!(json["per_speed"][0].get(key).is_some(), "per_speed.{key}");
-    }
-    for key in ["iteration", "peak", "step"] {
-        assert!(json["history"][0].get(key).is_some(), "history.{key}");
-    }
-    for key in ["name", "limit", "value", "holds"] {
-        assert!(
-            json["constraints"][0].get(key).is_some(),
-            "constraints.{key}"
-        );
-    }
-    assert_eq!(json["constraints"][0]["name"], "max-tyre-force");
-    assert!(json["damping"].as_array().unwrap().len() == 4);
 }
 
 #[test]
