@@ -25,7 +25,11 @@ fn runs() -> Vec<(common::Gen4, Step, f64)> {
         for d in 0..8 {
             let mut car = common::Gen4::paper();
             car.set_damping([14_000.0 + 4_000.0 * d as f64; 4]).unwrap();
-            runs.push((car, Step::new(0.1, speed).unwrap(), speed));
+            runs.push((
+                car,
+                Step::builder().height(0.1).at_time(1.0, speed).unwrap(),
+                speed,
+            ));
         }
     }
     runs

@@ -32,7 +32,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     car.set_damping([32e3, 28e3, 30e3])?; // N·s/m, front to rear
     let speed = 30.0 / 3.6; // m/s
     // 8 cm high, 1.5 m long, starting 10 m ahead of the front wheel.
-    let bump = HalfSineBump::new(0.08, 1.5, 10.0)?;
+    let bump = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(10.0)?;
     let opts = SimOptions {
         speed,
         t_end: 6.0,

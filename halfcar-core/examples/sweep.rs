@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Every lane meets the 0.1 m step with its front wheel at t = 1 s.
     let roads: Vec<Step> = speeds_kmh
         .iter()
-        .map(|&v| Step::new(0.1, kmh(v)))
+        .map(|&v| Step::builder().height(0.1).at_time(1.0, kmh(v)))
         .collect::<Result<_, _>>()?;
     let runs: Vec<Scenario<'_, Paper6x6, Step>> = speeds_kmh
         .iter()

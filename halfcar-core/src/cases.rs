@@ -87,7 +87,10 @@ impl Case {
 
     /// The paper's step with another height, m.
     pub fn road_of_height(&self, h: f64) -> Step {
-        Step::new(h, self.speed() * PAPER_STEP_TIME).expect("finite step")
+        Step::builder()
+            .height(h)
+            .at_time(PAPER_STEP_TIME, self.speed())
+            .expect("finite step")
     }
 
     /// The paper's run, 0 to 10 s at `dt` s, by `method`.

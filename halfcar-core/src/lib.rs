@@ -20,7 +20,7 @@
 //! use halfcar_core::{halfcar, record, road::Step, Model, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
 //! let v = 40.0 / 3.6; // m/s
-//! let r = record(&car, &Step::new(0.1, v * 1.0).unwrap(), &SimOptions { speed: v, ..Default::default() }).unwrap();
+//! let r = record(&car, &Step::builder().height(0.1).at_time(1.0, v).unwrap(), &SimOptions { speed: v, ..Default::default() }).unwrap();
 //! let bounce = r.column("bounce").unwrap();
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
 //! ```

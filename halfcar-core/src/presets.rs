@@ -275,7 +275,7 @@ impl Vehicle {
 ///
 /// ```
 /// use halfcar_core::{SimOptions, Vehicle, record, road::Step, with_vehicle};
-/// let road = Step::new(0.1, 10.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..SimOptions::default() };
 /// let v = Vehicle::preset("8x8").unwrap();
 /// let through_enum = record(&v, &road, &opts).unwrap();
@@ -399,8 +399,12 @@ mod tests {
     fn a_vehicle_as_a_model_gives_the_held_models_numbers_bit_for_bit() {
         use crate::integrate::{Method, SimOptions, record};
         use crate::road::{HalfSineBump, Step};
-        let bump = HalfSineBump::new(0.08, 1.5, 5.0).unwrap();
-        let step = Step::new(0.1, 10.0).unwrap();
+        let bump = HalfSineBump::builder()
+            .height(0.08)
+            .length(1.5)
+            .at_distance(5.0)
+            .unwrap();
+        let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
         let mut vehicles: Vec<Vehicle> = PaperLayout::ALL
             .into_iter()
             .flat_map(|l| [l.vehicle(), Vehicle::Runtime(l.runtime())])

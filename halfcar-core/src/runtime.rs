@@ -192,7 +192,7 @@ impl<T: Lane> RuntimeCoefficients<T> {
 /// use halfcar_core::batch::{LanePeaks, Scenario, simulate_lanes};
 /// use halfcar_core::{RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
-/// let road = Step::new(0.1, 10.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// let lanes = [8.0, 16.0].map(|speed| Scenario { model: &car, road: &road, speed });
 /// let mut peaks = LanePeaks::default();
 /// simulate_lanes(lanes, &SimOptions { t_end: 4.0, ..SimOptions::default() }, &mut peaks).unwrap();

@@ -107,7 +107,7 @@ pub enum GroupError {
 /// # use halfcar_core::{sensitivity::Sensitivity, simulate, Metrics, RuntimeModel, SimOptions, road::Step};
 /// let sens = Sensitivity::per_axle(RuntimeModel::paper(&[2.38, -2.38]).unwrap());
 /// // error[E0277]: the trait bound `Sensitivity<RuntimeModel>: LinearModel` is not satisfied
-/// simulate(&sens, &Step::new(0.1, 10.0).unwrap(), &SimOptions::default(), &mut Metrics::default());
+/// simulate(&sens, &Step::builder().height(0.1).at_distance(10.0).unwrap(), &SimOptions::default(), &mut Metrics::default());
 /// ```
 ///
 /// ```
@@ -125,7 +125,7 @@ pub enum GroupError {
 /// }
 /// let mut last = Last(0.0, 0.0);
 /// let opts = SimOptions { speed: v, t_end: 2.0, ..Default::default() };
-/// simulate_explicit(&sens, &Step::new(0.1, v * 1.0).unwrap(), &opts, &mut last).unwrap();
+/// simulate_explicit(&sens, &Step::builder().height(0.1).at_time(1.0, v).unwrap(), &opts, &mut last).unwrap();
 /// assert!(last.0 > 0.05 && last.1.abs() < 1e-4);
 /// ```
 #[derive(Clone, Debug)]
@@ -272,7 +272,7 @@ impl<M: Model> Sensitivity<M> {
     /// }
     /// let mut p = Peak(&sens, 0.0, [0.0; 2]);
     /// let opts = SimOptions { speed: 10.0, t_end: 4.0, ..Default::default() };
-    /// simulate_explicit(&sens, &Step::new(0.1, 10.0).unwrap(), &opts, &mut p).unwrap();
+    /// simulate_explicit(&sens, &Step::builder().height(0.1).at_distance(10.0).unwrap(), &opts, &mut p).unwrap();
     /// assert!(p.2[1] < 0.0); // more rear damping, lower overshoot at the peak
     /// ```
     #[track_caller]
@@ -375,7 +375,10 @@ mod tests {
 
     fn run<M: Model>(m: &M, opts: &SimOptions) -> Keep {
         let mut k = Keep(Vec::new(), Vec::new());
-        let road = Step::new(0.1, opts.speed).unwrap();
+        let road = Step::builder()
+            .height(0.1)
+            .at_time(1.0, opts.speed)
+            .unwrap();
         simulate_explicit(m, &road, opts, &mut k).unwrap();
         k
     }
@@ -389,7 +392,10 @@ mod tests {
             t_end: 1.5,
             ..Default::default()
         };
-        let road = crate::road::Step::new(0.1, 1.0).unwrap();
+        let road = crate::road::Step::builder()
+            .height(0.1)
+            .at_distance(1.0)
+            .unwrap();
         // `simulate` does not take it (a compile error: see the type's docs); the explicit
         // methods' entry point says why not.
         let e = simulate_explicit(&sens, &road, &opts, &mut crate::Metrics::default()).unwrap_err();

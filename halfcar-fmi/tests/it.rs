@@ -26,7 +26,7 @@ fn co_simulation_is_cores_rk4() {
     let v = 40.0 / 3.6;
     let run = record(
         &car,
-        &Step::new(0.1, v).unwrap(),
+        &Step::builder().height(0.1).at_time(1.0, v).unwrap(),
         &SimOptions {
             speed: v,
             ..Default::default()

@@ -63,7 +63,7 @@ pub const SPEED: f64 = 40.0 / 3.6;
 
 /// The paper's road: a 0.1 m step met by the front wheel at t = 1 s.
 pub fn road() -> Step {
-    Step::new(0.1, SPEED).unwrap()
+    Step::builder().height(0.1).at_time(1.0, SPEED).unwrap()
 }
 
 /// Looks at one number per sample, so that the optimiser cannot drop the run.

@@ -288,7 +288,11 @@ mod tests {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
-        let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+        let road = HalfSineBump::builder()
+            .height(0.08)
+            .length(1.5)
+            .at_distance(12.0)
+            .unwrap();
         let car = Paper4x4::paper();
         let lanes: [Scenario<'_, Paper4x4, HalfSineBump>; 4] =
             [7.0, 11.0, 19.0, 23.0].map(|speed| Scenario {

@@ -15,7 +15,7 @@
 //! ```
 //! use halfcar_core::batch::{Scenario, simulate_lanes};
 //! use halfcar_core::{Metrics, Model, Paper8x8, SimOptions, road::Step};
-//! let road = Step::new(0.1, 10.0).unwrap();
+//! let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 //! let soft = Paper8x8::paper();
 //! let mut firm = Paper8x8::paper();
 //! firm.set_damping(&[40_000.0; 4]).unwrap();

@@ -38,7 +38,7 @@ pub struct LaneSample<'a, const L: usize> {
 ///         self.n += 1;
 ///     }
 /// }
-/// let road = Step::new(0.1, 5.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(5.0).unwrap();
 /// let car = Paper4x4::paper();
 /// let lanes = [10.0, 20.0].map(|speed| Scenario { model: &car, road: &road, speed });
 /// let mut mean = MeanBounce::default();

@@ -12,7 +12,7 @@ use crate::response::hermite::{hermite_turning_point, opposite};
 /// ```
 /// use halfcar_core::batch::{LanePeaks, Scenario, simulate_lanes};
 /// use halfcar_core::{Paper4x4, SimOptions, road::Step};
-/// let road = Step::new(0.1, 10.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// let car = Paper4x4::paper();
 /// let lanes = [10.0, 20.0].map(|speed| Scenario { model: &car, road: &road, speed });
 /// let mut peaks = LanePeaks::default();

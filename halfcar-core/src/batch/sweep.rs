@@ -27,7 +27,7 @@ pub const SWEEP_LANES: usize = 4;
 /// use halfcar_core::batch::{Scenario, sweep};
 /// use halfcar_core::{Paper4x4, SimOptions, road::Step};
 /// let car = Paper4x4::paper();
-/// let roads: Vec<Step> = (1..=5).map(|k| Step::new(0.1, 3.0 * k as f64).unwrap()).collect();
+/// let roads: Vec<Step> = (1..=5).map(|k| Step::builder().height(0.1).at_distance(3.0 * k as f64).unwrap()).collect();
 /// let runs: Vec<_> = roads
 ///     .iter()
 ///     .enumerate()
@@ -56,7 +56,7 @@ pub fn sweep<M: LaneModel, R: Road + ?Sized>(
 /// ```
 /// use halfcar_core::batch::{Scenario, par_sweep, sweep};
 /// use halfcar_core::{Paper8x8, SimOptions, road::Step};
-/// let road = Step::new(0.1, 10.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// let cars: Vec<Paper8x8> = (1..=6)
 ///     .map(|k| Paper8x8::with_params(&{
 ///         let mut p = halfcar_core::Params::paper(4);

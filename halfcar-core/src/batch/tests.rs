@@ -41,7 +41,7 @@ fn worst<M: LaneModel + LinearModel, R: Road + ?Sized, const L: usize>(
 
 #[test]
 fn a_damping_sweep_at_one_speed_gives_the_one_at_a_time_numbers_exactly() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let cars: [Paper8x8; 4] = core::array::from_fn(|j| {
         let mut car = Paper8x8::paper();
         car.set_damping([10_000.0 * (j + 1) as f64, 20_000.0, 30_000.0, 5_000.0])
@@ -58,7 +58,11 @@ fn a_damping_sweep_at_one_speed_gives_the_one_at_a_time_numbers_exactly() {
 
 #[test]
 fn a_speed_sweep_matches_one_at_a_time_runs_to_the_error_of_the_method() {
-    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let road = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(12.0)
+        .unwrap();
     let car = Paper4x4::paper();
     let lanes: [Scenario<'_, Paper4x4, HalfSineBump>; 3] =
         [7.0, 11.0, 19.0].map(|speed| Scenario {
@@ -72,7 +76,7 @@ fn a_speed_sweep_matches_one_at_a_time_runs_to_the_error_of_the_method() {
 
 #[test]
 fn lane_peaks_are_the_peaks_of_each_lanes_samples() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let cars: [Paper8x8; 4] = core::array::from_fn(|j| {
         let mut car = Paper8x8::paper();
         car.set_damping([8_000.0 * (j + 1) as f64; 4]).unwrap();
@@ -131,7 +135,7 @@ fn lane_peaks_are_the_peaks_of_each_lanes_samples() {
 
 #[test]
 fn only_rk4_is_batched() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let car = Paper4x4::paper();
     let lanes = [Scenario {
         model: &car,
@@ -185,7 +189,7 @@ fn damping_set(k: usize) -> [f64; 4] {
 
 #[test]
 fn a_sweep_of_seven_is_seven_simulate_runs_where_the_breakpoints_coincide() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let cars: Vec<Paper8x8> = (0..7)
         .map(|k| {
             let mut car = Paper8x8::paper();
@@ -224,7 +228,11 @@ fn a_sweep_of_seven_is_seven_simulate_runs_where_the_breakpoints_coincide() {
 
 #[test]
 fn a_speed_sweep_of_seven_matches_simulate_to_the_error_of_the_method() {
-    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let road = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(12.0)
+        .unwrap();
     let car = Paper4x4::paper();
     let runs: Vec<_> = [5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0]
         .map(|speed| Scenario {
@@ -249,7 +257,11 @@ fn a_speed_sweep_of_seven_matches_simulate_to_the_error_of_the_method() {
 
 #[test]
 fn runtime_models_in_lanes_are_the_generated_model_in_lanes() {
-    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let road = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(12.0)
+        .unwrap();
     let mut generated: [Paper8x8; 4] = Default::default();
     let mut runtime: [RuntimeModel; 4] =
         core::array::from_fn(|_| RuntimeModel::paper(&Paper8x8::POSITIONS).unwrap());
@@ -312,7 +324,7 @@ fn runtime_models_in_lanes_are_the_generated_model_in_lanes() {
 
 #[test]
 fn runtime_lanes_sharing_their_breakpoints_give_simulates_numbers_exactly() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let cars: [RuntimeModel; 4] = core::array::from_fn(|k| {
         let mut car = RuntimeModel::paper(&[2.38, 0.4, -2.38]).unwrap();
         car.set_damping(&damping_set(k)[..3]).unwrap();
@@ -328,7 +340,7 @@ fn runtime_lanes_sharing_their_breakpoints_give_simulates_numbers_exactly() {
 
 #[test]
 fn lanes_of_two_layouts_are_refused_and_a_sweep_runs_them_alone() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let (four, six) = (
         RuntimeModel::paper(&[2.38, -2.38]).unwrap(),
         RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap(),
@@ -355,7 +367,7 @@ fn lanes_of_two_layouts_are_refused_and_a_sweep_runs_them_alone() {
 
 #[test]
 fn a_sweep_refuses_what_lanes_do_not_run_and_takes_no_scenarios() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let car = Paper4x4::paper();
     let runs = [Scenario {
         model: &car,
@@ -388,7 +400,11 @@ fn a_sweep_refuses_what_lanes_do_not_run_and_takes_no_scenarios() {
 #[test]
 #[cfg(feature = "rayon")]
 fn the_parallel_sweep_gives_the_serial_numbers() {
-    let road = HalfSineBump::new(0.08, 1.5, 12.0).unwrap();
+    let road = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(12.0)
+        .unwrap();
     let car = Paper8x8::paper();
     let runs: Vec<_> = (1..=11)
         .map(|k| Scenario {

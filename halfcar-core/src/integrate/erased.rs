@@ -134,7 +134,11 @@ mod tests {
             method: Method::Exact,
             ..SimOptions::default()
         };
-        let road = Ramp::new(0.1, 5.0, 2.0).unwrap();
+        let road = Ramp::builder()
+            .height(0.1)
+            .length(5.0)
+            .at_distance(2.0)
+            .unwrap();
         let through_view: Response = record(&car, &road, &opts).unwrap();
         let mut direct = Response::new(car.axles());
         crate::integrate::exact::run(&mut Drive::new(&car, &road, &opts), &mut direct).unwrap();

@@ -125,7 +125,7 @@ mod tests {
     #[test]
     fn whole_steps_share_one_transition_however_long_the_run() {
         let car = Paper4x4::paper();
-        let step = Step::new(0.1, 10.0).unwrap();
+        let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
         let opts = SimOptions {
             speed: 10.0,
             t_end: 1000.0,

@@ -44,7 +44,7 @@ impl Initial {
 ///
 /// ```
 /// use halfcar_core::{integrate::road_at_start, road::Step, Paper4x4};
-/// let passed = Step::new(0.1, -1.0).unwrap(); // a step 1 m behind the front wheel
+/// let passed = Step::builder().height(0.1).at_distance(-1.0).unwrap(); // a step 1 m behind the front wheel
 /// assert_eq!(road_at_start(&Paper4x4::paper(), &passed, 10.0), [0.1, 0.0]);
 /// ```
 pub fn road_at_start<M: Model, R: Road + ?Sized>(model: &M, road: &R, speed: f64) -> Vec<f64> {

@@ -226,7 +226,7 @@ fn first_non_finite(m: &nalgebra::DMatrix<f64>) -> Option<(usize, usize, f64)> {
 /// use halfcar_core::{simulate, Metrics, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
 /// let mut peaks = Metrics::default();
-/// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
+/// simulate(&car, &Step::builder().height(0.1).at_distance(10.0).unwrap(), &SimOptions { speed: 10.0, ..Default::default() }, &mut peaks).unwrap();
 /// assert!(peaks.get("bounce").unwrap().max > 0.1);
 /// ```
 pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
@@ -259,7 +259,7 @@ pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
 /// use halfcar_core::sensitivity::Sensitivity;
 /// use halfcar_core::{Method, Metrics, RuntimeModel, SimError, SimOptions, road::Step};
 /// let sens = Sensitivity::per_axle(RuntimeModel::paper(&[2.38, -2.38]).unwrap());
-/// let road = Step::new(0.1, 10.0).unwrap();
+/// let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 2.0, ..Default::default() };
 /// simulate_explicit(&sens, &road, &opts, &mut Metrics::default()).unwrap();
 /// let exact = SimOptions { method: Method::Exact, ..opts };
@@ -297,7 +297,7 @@ pub fn simulate_explicit<M: Model, R: Road + ?Sized, O: Observer>(
 /// ```
 /// use halfcar_core::{record, RuntimeModel, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
-/// let r = record(&car, &Step::new(0.1, 10.0).unwrap(), &SimOptions { speed: 10.0, t_end: 1.0, ..Default::default() }).unwrap();
+/// let r = record(&car, &Step::builder().height(0.1).at_distance(10.0).unwrap(), &SimOptions { speed: 10.0, t_end: 1.0, ..Default::default() }).unwrap();
 /// assert_eq!(r.len(), 1001);
 /// ```
 pub fn record<M: LinearModel, R: Road + ?Sized>(

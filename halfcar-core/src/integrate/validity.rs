@@ -101,7 +101,7 @@ pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
 /// use halfcar_core::{integrate::warnings, road::CosineBump, Paper4x4, SimOptions};
 /// let car = Paper4x4::paper();
 /// let opts = SimOptions { speed: 60.0 / 3.6, ..SimOptions::default() };
-/// let bump = CosineBump::new(0.1, 0.005, 10.0).unwrap(); // 5 mm long
+/// let bump = CosineBump::builder().height(0.1).length(0.005).at_distance(10.0).unwrap(); // 5 mm long
 /// assert_eq!(warnings(&car, &bump, &opts).len(), 1);
 /// ```
 pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptions) -> Vec<String> {

@@ -65,7 +65,7 @@ impl ChannelMetrics {
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let opts = SimOptions { speed: 10.0, t_end: 10.0, ..SimOptions::default() };
 /// let mut m = Metrics::default();
-/// simulate(&car, &Step::new(0.1, 10.0).unwrap(), &opts, &mut m).unwrap();
+/// simulate(&car, &Step::builder().height(0.1).at_distance(10.0).unwrap(), &opts, &mut m).unwrap();
 /// let b = m.get("bounce").unwrap();
 /// assert!(b.max > 0.1 && (b.last - 0.1).abs() < 1e-3);
 /// ```
@@ -414,7 +414,11 @@ mod tests {
     #[test]
     fn streamed_figures_match_the_recorded_samples() {
         let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
-        let road = HalfSineBump::new(0.08, 1.5, 2.0).unwrap();
+        let road = HalfSineBump::builder()
+            .height(0.08)
+            .length(1.5)
+            .at_distance(2.0)
+            .unwrap();
         let opts = SimOptions {
             speed: 8.0,
             t_end: 4.0,

@@ -46,7 +46,7 @@ pub trait Observer {
     ///     }
     /// }
     /// // A 5 mm cosine bump 0.1 m high at 60 km/h lies between two output times 1 ms apart.
-    /// let bump = CosineBump::new(0.1, 0.005, 10.002).unwrap();
+    /// let bump = CosineBump::builder().height(0.1).length(0.005).at_distance(10.002).unwrap();
     /// let opts = SimOptions { speed: 60.0 / 3.6, t_end: 1.0, ..SimOptions::default() };
     /// let mut seen = Road::default();
     /// simulate(&Paper4x4::paper(), &bump, &opts, &mut seen).unwrap();
@@ -74,7 +74,7 @@ pub trait Observer {
     /// }
     /// let mut o = FirstTen::default();
     /// let opts = SimOptions { t_end: 1000.0, ..SimOptions::default() };
-    /// simulate(&Paper4x4::paper(), &Step::new(0.1, 10.0).unwrap(), &opts, &mut o).unwrap();
+    /// simulate(&Paper4x4::paper(), &Step::builder().height(0.1).at_distance(10.0).unwrap(), &opts, &mut o).unwrap();
     /// assert_eq!((o.seen, o.finished), (10, true));
     /// ```
     fn done(&self) -> bool {

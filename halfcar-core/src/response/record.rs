@@ -7,7 +7,7 @@ use super::{Observer, Sample, channels};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let v = 10.0;
 /// let opts = SimOptions { speed: v, t_end: 2.0, ..SimOptions::default() };
-/// let r = halfcar_core::record(&car, &Step::new(0.1, v).unwrap(), &opts).unwrap();
+/// let r = halfcar_core::record(&car, &Step::builder().height(0.1).at_time(1.0, v).unwrap(), &opts).unwrap();
 /// assert_eq!(r.len(), 2001);
 /// assert_eq!(r.column("t").unwrap()[1000], 1.0);
 /// ```

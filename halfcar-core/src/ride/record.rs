@@ -18,7 +18,7 @@ use crate::response::{Observer, Sample};
 /// let loads = static_loads(car.positions(), &car.params(), GRAVITY);
 /// let mut rec = RideRecorder::new(1.2, 0.0, loads);
 /// let opts = SimOptions { speed: 10.0, t_end: 5.0, ..Default::default() };
-/// simulate(&car, &HalfSineBump::new(0.05, 1.0, 10.0).unwrap(), &opts, &mut rec).unwrap();
+/// simulate(&car, &HalfSineBump::builder().height(0.05).length(1.0).at_distance(10.0).unwrap(), &opts, &mut rec).unwrap();
 /// let m = rec.metrics();
 /// assert!(m.seat_wk.a_w > 0.0 && m.axles.len() == 2);
 /// ```

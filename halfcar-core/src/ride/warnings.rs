@@ -69,7 +69,7 @@ impl RideMetrics {
     /// let run = |h: f64| {
     ///     let mut rec = RideRecorder::new(0.0, 0.0, loads.clone());
     ///     let opts = SimOptions { speed: 10.0, t_end: 4.0, ..Default::default() };
-    ///     simulate(&car, &Step::new(h, 10.0).unwrap(), &opts, &mut rec).unwrap();
+    ///     simulate(&car, &Step::builder().height(h).at_distance(10.0).unwrap(), &opts, &mut rec).unwrap();
     ///     rec.metrics().warnings()
     /// };
     /// let lifts = |w: &[RideWarning]| w.iter().any(|w| matches!(w, RideWarning::LiftOff { .. }));

@@ -1,3 +1,6 @@
+//! The half-sine bump, and its builder.
+
+use super::place::placed;
 use super::{Road, RoadError};
 use crate::check::{finite, positive};
 use crate::error::Num;
@@ -6,7 +9,7 @@ use crate::error::Num;
 ///
 /// ```
 /// use halfcar_core::road::{HalfSineBump, Road};
-/// let b = HalfSineBump::new(0.1, 2.0, 5.0).unwrap();
+/// let b = HalfSineBump::builder().height(0.1).length(2.0).at_distance(5.0).unwrap();
 /// assert!((b.height(6.0) - 0.1).abs() < 1e-15);
 /// assert_eq!(b.height(8.0), 0.0);
 /// ```
@@ -17,18 +20,59 @@ pub struct HalfSineBump {
     at: [f64; 2],
 }
 
-impl HalfSineBump {
-    /// A bump of `height` m (negative: a dip) and `length` m (> 0) starting at `x0` m.
-    pub fn new(height: f64, length: f64, x0: f64) -> Result<Self, RoadError> {
-        let x0 = finite("x", x0, "m")?;
-        let length = positive("length", length, "m")?;
-        Ok(HalfSineBump {
-            height: finite("height", height, "m")?,
-            length,
-            at: [x0, x0 + length],
-        })
+/// The shape of a [`HalfSineBump`] before it is placed; defaults are the road spec's (`bump`:
+/// `h = 0.1` m, `length = 0.5` m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
+pub struct HalfSineBumpBuilder {
+    height: f64,
+    length: f64,
+}
+
+impl Default for HalfSineBumpBuilder {
+    fn default() -> Self {
+        HalfSineBumpBuilder {
+            height: 0.1,
+            length: 0.5,
+        }
     }
 }
+
+impl HalfSineBump {
+    /// A bump of the spec's defaults, to set and then place.
+    pub fn builder() -> HalfSineBumpBuilder {
+        HalfSineBumpBuilder::default()
+    }
+}
+
+impl HalfSineBumpBuilder {
+    /// Height, m (finite; negative is a dip; spec `h`).
+    pub fn height(mut self, height: f64) -> Self {
+        self.height = height;
+        self
+    }
+
+    /// Length along the road, m (finite, > 0).
+    pub fn length(mut self, length: f64) -> Self {
+        self.length = length;
+        self
+    }
+
+    pub(super) fn check(&self) -> Result<(), RoadError> {
+        finite("h", self.height, "m")?;
+        positive("length", self.length, "m")?;
+        Ok(())
+    }
+
+    fn build(self, x0: f64) -> HalfSineBump {
+        HalfSineBump {
+            height: self.height,
+            length: self.length,
+            at: [x0, x0 + self.length],
+        }
+    }
+}
+placed!(HalfSineBumpBuilder => HalfSineBump);
 
 impl Road for HalfSineBump {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {

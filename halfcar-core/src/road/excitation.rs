@@ -6,7 +6,7 @@ use super::Road;
 /// ```
 /// use halfcar_core::road::{Excitation, Step};
 /// let v = 10.0; // m/s
-/// let step = Step::new(0.1, v * 1.0).unwrap(); // front wheel meets it at t = 1 s
+/// let step = Step::builder().height(0.1).at_time(1.0, v).unwrap(); // front wheel meets it at t = 1 s
 /// let e = Excitation::new(&step, v, &[2.38, -2.38]);
 /// let times = e.breakpoint_times(0.0, 10.0);
 /// assert_eq!(times[0], 1.0);

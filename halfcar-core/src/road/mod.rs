@@ -8,6 +8,19 @@
 //! A road is smooth between its *breakpoints* (where the height or its slope jumps). Integrators
 //! never step across one: they ask for the smooth *piece* a step lies in and evaluate that piece's
 //! formula, so a step at `x = 4.76` that rounding puts at `4.759999999` still sees the right side.
+//!
+//! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`Pothole`]) are made by a
+//! builder with named setters, whose defaults are those of a [`RoadSpec`] of the same kind, and
+//! placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
+//! travel, or `at_time(t, speed)`, where the front wheel meets it at `t` s at `speed` m/s.
+//!
+//! ```
+//! use halfcar_core::{kmh, road::{HalfSineBump, Road, RoadSpec}};
+//! let v = kmh(40.0);
+//! let bump = HalfSineBump::builder().height(0.08).length(1.5).at_time(1.0, v).unwrap();
+//! let spec: RoadSpec = "bump:h=0.08,length=1.5,t=1".parse().unwrap();
+//! assert_eq!(spec.build(v).unwrap().name(), bump.name());
+//! ```
 
 mod bump;
 mod csv_profile;
@@ -16,22 +29,24 @@ mod error;
 mod excitation;
 mod iso8608;
 mod obstacles;
+mod place;
 mod ramp;
 mod sampled;
 mod spec;
 mod step;
 
-pub use bump::HalfSineBump;
+pub use bump::{HalfSineBump, HalfSineBumpBuilder};
 pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
 pub use error::RoadError;
 pub use excitation::Excitation;
 pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
-pub use obstacles::{CosineBump, Pothole};
-pub use ramp::Ramp;
+pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
+pub use place::At;
+pub use ramp::{Ramp, RampBuilder};
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};
-pub use step::Step;
+pub use step::{Step, StepBuilder};
 
 /// A road height profile z(x), m, over the front wheel's travel x, m.
 ///
@@ -40,7 +55,7 @@ pub use step::Step;
 ///
 /// ```
 /// use halfcar_core::road::{Road, Step};
-/// let step = Step::new(0.1, 10.0).unwrap();
+/// let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
 /// assert_eq!(step.breakpoints(), &[10.0]);
 /// assert_eq!(step.height(9.99), 0.0);
 /// assert_eq!(step.height(10.0), 0.1); // right-continuous
@@ -65,7 +80,7 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     ///
     /// ```
     /// use halfcar_core::road::{Ramp, Road};
-    /// let ramp = Ramp::new(0.1, 2.0, 5.0).unwrap(); // 0.1 m over 2 m from x = 5 m
+    /// let ramp = Ramp::builder().height(0.1).length(2.0).at_distance(5.0).unwrap();
     /// assert!(ramp.piece_is_flat(0) && !ramp.piece_is_flat(1) && ramp.piece_is_flat(2));
     /// ```
     fn piece_is_flat(&self, piece: usize) -> bool {
@@ -79,8 +94,9 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     ///
     /// ```
     /// use halfcar_core::road::{CosineBump, Road, Step};
-    /// assert_eq!(CosineBump::new(0.1, 0.5, 3.0).unwrap().shortest_feature(), Some(("bump length", 0.5)));
-    /// assert_eq!(Step::new(0.1, 3.0).unwrap().shortest_feature(), None);
+    /// let bump = CosineBump::builder().length(0.5).at_distance(3.0).unwrap();
+    /// assert_eq!(bump.shortest_feature(), Some(("bump length", 0.5)));
+    /// assert_eq!(Step::builder().at_distance(3.0).unwrap().shortest_feature(), None);
     /// ```
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {
         None

@@ -5,6 +5,7 @@ use crate::error::Num;
 
 use core::f64::consts::PI;
 
+use super::place::placed;
 use super::{Road, RoadError};
 use crate::check::{OutOfRange, finite, positive};
 
@@ -13,7 +14,7 @@ use crate::check::{OutOfRange, finite, positive};
 ///
 /// ```
 /// use halfcar_core::road::{CosineBump, Road};
-/// let b = CosineBump::new(0.1, 2.0, 5.0).unwrap();
+/// let b = CosineBump::builder().height(0.1).length(2.0).at_distance(5.0).unwrap();
 /// assert!((b.height(6.0) - 0.1).abs() < 1e-15);
 /// assert!(b.height(5.01) < 1e-4); // starts with zero slope
 /// assert_eq!(b.height(7.5), 0.0);
@@ -25,18 +26,59 @@ pub struct CosineBump {
     at: [f64; 2],
 }
 
-impl CosineBump {
-    /// A bump of `height` m (negative: a dip) and `length` m (> 0) starting at `x0` m.
-    pub fn new(height: f64, length: f64, x0: f64) -> Result<Self, RoadError> {
-        let x0 = finite("x", x0, "m")?;
-        let length = positive("length", length, "m")?;
-        Ok(CosineBump {
-            height: finite("h", height, "m")?,
-            length,
-            at: [x0, x0 + length],
-        })
+/// The shape of a [`CosineBump`] before it is placed; defaults are the road spec's (`cosine`:
+/// `h = 0.1` m, `length = 0.5` m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
+pub struct CosineBumpBuilder {
+    height: f64,
+    length: f64,
+}
+
+impl Default for CosineBumpBuilder {
+    fn default() -> Self {
+        CosineBumpBuilder {
+            height: 0.1,
+            length: 0.5,
+        }
     }
 }
+
+impl CosineBump {
+    /// A bump of the spec's defaults, to set and then place.
+    pub fn builder() -> CosineBumpBuilder {
+        CosineBumpBuilder::default()
+    }
+}
+
+impl CosineBumpBuilder {
+    /// Height, m (finite; negative is a dip; spec `h`).
+    pub fn height(mut self, height: f64) -> Self {
+        self.height = height;
+        self
+    }
+
+    /// Length along the road, m (finite, > 0).
+    pub fn length(mut self, length: f64) -> Self {
+        self.length = length;
+        self
+    }
+
+    pub(super) fn check(&self) -> Result<(), RoadError> {
+        finite("h", self.height, "m")?;
+        positive("length", self.length, "m")?;
+        Ok(())
+    }
+
+    fn build(self, x0: f64) -> CosineBump {
+        CosineBump {
+            height: self.height,
+            length: self.length,
+            at: [x0, x0 + self.length],
+        }
+    }
+}
+placed!(CosineBumpBuilder => CosineBump);
 
 impl Road for CosineBump {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {
@@ -73,11 +115,13 @@ impl Road for CosineBump {
 ///
 /// ```
 /// use halfcar_core::road::{Pothole, Road};
-/// let p = Pothole::new(0.1, 1.0, 0.1, 20.0).unwrap();
+/// let p = Pothole::builder().depth(0.1).length(1.0).edge(0.1).at_distance(20.0).unwrap();
 /// assert_eq!(p.breakpoints(), &[20.0, 20.1, 20.9, 21.0]);
 /// assert_eq!(p.height(20.5), -0.1);
 /// assert!((p.height(20.05) + 0.05).abs() < 1e-12);
-/// assert!(Pothole::new(0.1, 1.0, 0.6, 0.0).is_err()); // walls longer than the pit
+/// // Walls longer than the pit:
+/// let e = Pothole::builder().length(1.0).edge(0.6).at_distance(0.0).unwrap_err();
+/// assert_eq!(e.to_string(), "road edge = 0.6: allowed range is 0 to length/2 = 0.5 m");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pothole {
@@ -87,17 +131,69 @@ pub struct Pothole {
     at: Vec<f64>,
 }
 
+/// The shape of a [`Pothole`] before it is placed; defaults are the road spec's (`pothole`:
+/// `depth = 0.1` m, `length = 0.5` m, `edge = 0`: vertical walls).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
+pub struct PotholeBuilder {
+    depth: f64,
+    length: f64,
+    edge: f64,
+}
+
+impl Default for PotholeBuilder {
+    fn default() -> Self {
+        PotholeBuilder {
+            depth: 0.1,
+            length: 0.5,
+            edge: 0.0,
+        }
+    }
+}
+
 impl Pothole {
-    /// A pit of `depth` m (> 0) and `length` m (> 0) whose walls slope over `edge` m
-    /// (0 <= 2 edge <= length), starting at `x0` m.
-    pub fn new(depth: f64, length: f64, edge: f64, x0: f64) -> Result<Self, RoadError> {
-        let depth = positive("depth", depth, "m")?;
-        let length = positive("length", length, "m")?;
-        let x0 = finite("x", x0, "m")?;
-        if !(edge.is_finite() && edge >= 0.0 && 2.0 * edge <= length) {
+    /// A pothole of the spec's defaults, to set and then place.
+    pub fn builder() -> PotholeBuilder {
+        PotholeBuilder::default()
+    }
+}
+
+impl PotholeBuilder {
+    /// Depth, m (finite, > 0: the pit goes down by it).
+    pub fn depth(mut self, depth: f64) -> Self {
+        self.depth = depth;
+        self
+    }
+
+    /// Length from rim to rim, m (finite, > 0).
+    pub fn length(mut self, length: f64) -> Self {
+        self.length = length;
+        self
+    }
+
+    /// Length each wall slopes over, m (0 <= 2 edge <= length; 0: vertical walls).
+    pub fn edge(mut self, edge: f64) -> Self {
+        self.edge = edge;
+        self
+    }
+
+    pub(super) fn check(&self) -> Result<(), RoadError> {
+        positive("depth", self.depth, "m")?;
+        let length = positive("length", self.length, "m")?;
+        let edge = finite("edge", self.edge, "m")?;
+        if !(edge >= 0.0 && 2.0 * edge <= length) {
             let allowed = format!("0 to length/2 = {} m", length / 2.0);
             return Err(OutOfRange::new("edge", edge, allowed).into());
         }
+        Ok(())
+    }
+
+    fn build(self, x0: f64) -> Pothole {
+        let PotholeBuilder {
+            depth,
+            length,
+            edge,
+        } = self;
         let at = if edge > 0.0 && 2.0 * edge < length {
             vec![x0, x0 + edge, x0 + length - edge, x0 + length]
         } else if edge > 0.0 {
@@ -105,14 +201,15 @@ impl Pothole {
         } else {
             vec![x0, x0 + length]
         };
-        Ok(Pothole {
+        Pothole {
             depth,
             length,
             edge,
             at,
-        })
+        }
     }
 }
+placed!(PotholeBuilder => Pothole);
 
 impl Road for Pothole {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {

@@ -1,3 +1,6 @@
+//! The ramp: a linear rise (or fall) to a new level, and its builder.
+
+use super::place::placed;
 use super::{Road, RoadError};
 use crate::check::{finite, positive};
 use crate::error::Num;
@@ -6,7 +9,7 @@ use crate::error::Num;
 ///
 /// ```
 /// use halfcar_core::road::{Ramp, Road};
-/// let r = Ramp::new(0.2, 4.0, 10.0).unwrap();
+/// let r = Ramp::builder().height(0.2).length(4.0).at_distance(10.0).unwrap();
 /// assert_eq!(r.height(12.0), 0.1);
 /// assert_eq!(r.height(20.0), 0.2);
 /// ```
@@ -17,18 +20,59 @@ pub struct Ramp {
     at: [f64; 2],
 }
 
-impl Ramp {
-    /// A ramp of `height` m over `length` m (> 0) starting at `x0` m.
-    pub fn new(height: f64, length: f64, x0: f64) -> Result<Self, RoadError> {
-        let x0 = finite("x", x0, "m")?;
-        let length = positive("length", length, "m")?;
-        Ok(Ramp {
-            height: finite("height", height, "m")?,
-            length,
-            at: [x0, x0 + length],
-        })
+/// The shape of a [`Ramp`] before it is placed; defaults are the road spec's (`ramp`:
+/// `h = 0.1` m over `length = 1` m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
+pub struct RampBuilder {
+    height: f64,
+    length: f64,
+}
+
+impl Default for RampBuilder {
+    fn default() -> Self {
+        RampBuilder {
+            height: 0.1,
+            length: 1.0,
+        }
     }
 }
+
+impl Ramp {
+    /// A ramp of the spec's defaults, to set and then place.
+    pub fn builder() -> RampBuilder {
+        RampBuilder::default()
+    }
+}
+
+impl RampBuilder {
+    /// Rise, m (finite; negative falls; spec `h`).
+    pub fn height(mut self, height: f64) -> Self {
+        self.height = height;
+        self
+    }
+
+    /// Length of the slope, m (finite, > 0).
+    pub fn length(mut self, length: f64) -> Self {
+        self.length = length;
+        self
+    }
+
+    pub(super) fn check(&self) -> Result<(), RoadError> {
+        finite("h", self.height, "m")?;
+        positive("length", self.length, "m")?;
+        Ok(())
+    }
+
+    fn build(self, x0: f64) -> Ramp {
+        Ramp {
+            height: self.height,
+            length: self.length,
+            at: [x0, x0 + self.length],
+        }
+    }
+}
+placed!(RampBuilder => Ramp);
 
 impl Road for Ramp {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {

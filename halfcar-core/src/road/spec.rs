@@ -6,10 +6,11 @@
 use std::path::PathBuf;
 
 use super::{
-    CosineBump, HalfSineBump, Iso8608Road, Pothole, ProfileOptions, Ramp, Road, RoadClass,
-    RoadError, RoadPsd, Sampled, Step, read_csv,
+    At, CosineBump, CosineBumpBuilder, HalfSineBump, HalfSineBumpBuilder, Iso8608Road, Pothole,
+    PotholeBuilder, ProfileOptions, Ramp, RampBuilder, Road, RoadClass, RoadError, RoadPsd,
+    Sampled, Step, StepBuilder, read_csv,
 };
-use crate::check::{OutOfRange, finite, non_negative, positive};
+use crate::check::{non_negative, positive};
 
 /// A road described by a kind and `key=value` parameters (SI units: m, s).
 ///
@@ -41,27 +42,76 @@ use crate::check::{OutOfRange, finite, non_negative, positive};
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadSpec {
     kind: Kind,
-    h: f64,
-    length: f64,
-    edge: f64,
-    at: At,
 }
 
 #[derive(Clone, Debug, PartialEq)]
 enum Kind {
-    Step,
-    Ramp,
-    Bump,
-    Cosine,
-    Pothole,
+    Feature(Feature, At),
     Iso8608(RoadPsd, ProfileOptions),
     Csv(PathBuf, Sampled),
 }
 
+/// An obstacle's shape, held as the builder that makes it: the spec sets the builder's fields
+/// by key and places it at build, so a spec and a builder make the same road one way.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum At {
-    Distance(f64),
-    Time(f64),
+enum Feature {
+    Step(StepBuilder),
+    Ramp(RampBuilder),
+    Bump(HalfSineBumpBuilder),
+    Cosine(CosineBumpBuilder),
+    Pothole(PotholeBuilder),
+}
+
+/// Where an obstacle of a spec without `x=` or `t=` is: met by the front wheel at 1 s.
+const DEFAULT_AT: At = At::Time(1.0);
+
+impl Feature {
+    /// Sets `key` to `v`; `false` when this kind has no such key.
+    fn set(&mut self, key: &str, v: f64) -> bool {
+        match (self, key) {
+            (Feature::Step(b), "h") => *b = b.height(v),
+            (Feature::Ramp(b), "h") => *b = b.height(v),
+            (Feature::Ramp(b), "length") => *b = b.length(v),
+            (Feature::Bump(b), "h") => *b = b.height(v),
+            (Feature::Bump(b), "length") => *b = b.length(v),
+            (Feature::Cosine(b), "h") => *b = b.height(v),
+            (Feature::Cosine(b), "length") => *b = b.length(v),
+            (Feature::Pothole(b), "depth") => *b = b.depth(v),
+            (Feature::Pothole(b), "length") => *b = b.length(v),
+            (Feature::Pothole(b), "edge") => *b = b.edge(v),
+            _ => return false,
+        }
+        true
+    }
+
+    /// The keys this kind takes, for the message that refuses another.
+    fn keys(&self) -> &'static str {
+        match self {
+            Feature::Step(_) => "h, t or x",
+            Feature::Pothole(_) => "depth, length, edge, t or x",
+            _ => "h, length, t or x",
+        }
+    }
+
+    fn check(&self) -> Result<(), RoadError> {
+        match self {
+            Feature::Step(b) => b.check(),
+            Feature::Ramp(b) => b.check(),
+            Feature::Bump(b) => b.check(),
+            Feature::Cosine(b) => b.check(),
+            Feature::Pothole(b) => b.check(),
+        }
+    }
+
+    fn place(self, at: At, speed: f64) -> Result<Box<dyn Road>, RoadError> {
+        Ok(match self {
+            Feature::Step(b) => Box::new(b.at(at, speed)?),
+            Feature::Ramp(b) => Box::new(b.at(at, speed)?),
+            Feature::Bump(b) => Box::new(b.at(at, speed)?),
+            Feature::Cosine(b) => Box::new(b.at(at, speed)?),
+            Feature::Pothole(b) => Box::new(b.at(at, speed)?),
+        })
+    }
 }
 
 /// The kinds [`RoadSpec`] knows, for help texts and messages.
@@ -89,12 +139,13 @@ impl core::str::FromStr for RoadSpec {
 
     fn from_str(text: &str) -> Result<Self, RoadError> {
         let (kind_text, rest) = text.split_once(':').unwrap_or((text, ""));
-        let kind = match kind_text.trim() {
-            "step" => Kind::Step,
-            "ramp" => Kind::Ramp,
-            "bump" | "half-sine" => Kind::Bump,
-            "cosine" => Kind::Cosine,
-            "pothole" => Kind::Pothole,
+        let kind = kind_text.trim();
+        let mut feature = match kind {
+            "step" => Feature::Step(Step::builder()),
+            "ramp" => Feature::Ramp(Ramp::builder()),
+            "bump" | "half-sine" => Feature::Bump(HalfSineBump::builder()),
+            "cosine" => Feature::Cosine(CosineBump::builder()),
+            "pothole" => Feature::Pothole(Pothole::builder()),
             "iso8608" => return parse_iso8608(rest),
             "csv" => {
                 let path = PathBuf::from(rest.trim());
@@ -104,56 +155,35 @@ impl core::str::FromStr for RoadSpec {
                 let profile = read_csv(&path)?;
                 return Ok(RoadSpec {
                     kind: Kind::Csv(path, profile),
-                    h: 0.0,
-                    length: 0.0,
-                    edge: 0.0,
-                    at: At::Distance(0.0),
                 });
             }
             other => return Err(RoadError::UnknownKind { kind: other.into() }),
         };
-        let mut spec = RoadSpec {
-            h: 0.1,
-            length: match kind {
-                Kind::Ramp => 1.0,
-                _ => 0.5,
-            },
-            edge: 0.0,
-            at: At::Time(1.0),
-            kind,
-        };
+        let mut at = DEFAULT_AT;
         for pair in rest.split(',').filter(|p| !p.trim().is_empty()) {
             let (key, value) = pair.split_once('=').ok_or_else(|| key_value(pair))?;
             let key = key.trim();
             let v = number(key, value)?;
-            let is_pothole = spec.kind == Kind::Pothole;
             match key {
-                "h" if !is_pothole => spec.h = finite("h", v, "m")?,
-                "depth" if is_pothole => spec.h = positive("depth", v, "m")?,
-                "length" if spec.kind != Kind::Step => spec.length = positive("length", v, "m")?,
-                "edge" if is_pothole => spec.edge = finite("edge", v, "m")?,
-                "x" => spec.at = At::Distance(finite("x", v, "m")?),
-                "t" => spec.at = At::Time(finite("t", v, "s")?),
+                "x" => at = At::Distance(v),
+                "t" => at = At::Time(v),
+                _ if feature.set(key, v) => {}
                 other => {
-                    let keys = match spec.kind {
-                        Kind::Step => "h, t or x",
-                        Kind::Pothole => "depth, length, edge, t or x",
-                        _ => "h, length, t or x",
-                    };
-                    let kind = kind_text.trim();
                     return Err(RoadError::UnknownParameter {
                         kind: kind.into(),
                         key: other.into(),
-                        allowed: format!("{keys} for {kind}"),
+                        allowed: format!("{} for {kind}", feature.keys()),
                     });
                 }
             }
         }
-        if spec.kind == Kind::Pothole {
-            // Checked now, so that a bad pothole is refused where it is typed.
-            Pothole::new(spec.h, spec.length, spec.edge, 0.0)?;
-        }
-        Ok(spec)
+        // Checked now, so that a bad value is refused where it is typed; only the overflow of
+        // `speed · t` waits for the speed, at `build` (a unit speed cannot overflow a finite t).
+        feature.check()?;
+        at.distance(1.0)?;
+        Ok(RoadSpec {
+            kind: Kind::Feature(feature, at),
+        })
     }
 }
 
@@ -223,10 +253,6 @@ fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
     .validated()?;
     Ok(RoadSpec {
         kind: Kind::Iso8608(psd, opts),
-        h: 0.0,
-        length: opts.length,
-        edge: 0.0,
-        at: At::Distance(0.0),
     })
 }
 
@@ -234,11 +260,7 @@ impl RoadSpec {
     /// The paper's input: a 0.1 m step met by the front wheel at t = 1 s.
     pub fn paper() -> Self {
         RoadSpec {
-            kind: Kind::Step,
-            h: 0.1,
-            length: 0.5,
-            edge: 0.0,
-            at: At::Time(1.0),
+            kind: Kind::Feature(Feature::Step(Step::builder()), DEFAULT_AT),
         }
     }
 
@@ -246,10 +268,6 @@ impl RoadSpec {
     pub fn iso8608(psd: RoadPsd, options: ProfileOptions) -> Self {
         RoadSpec {
             kind: Kind::Iso8608(psd, options),
-            h: 0.0,
-            length: options.length,
-            edge: 0.0,
-            at: At::Distance(0.0),
         }
     }
 
@@ -291,30 +309,14 @@ impl RoadSpec {
         let length = positive("length", length, "m")?;
         if let Kind::Iso8608(_, o) = &mut self.kind {
             o.length = length;
-            self.length = length;
         }
         Ok(self)
     }
 
     /// The road for a vehicle at `speed` m/s (which places features given by `t=`).
     pub fn build(&self, speed: f64) -> Result<Box<dyn Road>, RoadError> {
-        let x0 = match self.at {
-            At::Distance(x) => x,
-            At::Time(t) if !(speed * t).is_finite() => {
-                let allowed = format!(
-                    "finite, with speed·t finite (here speed = {} m/s)",
-                    crate::error::Num(speed)
-                );
-                return Err(OutOfRange::new("t", t, allowed).into());
-            }
-            At::Time(t) => speed * t,
-        };
         Ok(match &self.kind {
-            Kind::Step => Box::new(Step::new(self.h, x0)?),
-            Kind::Ramp => Box::new(Ramp::new(self.h, self.length, x0)?),
-            Kind::Bump => Box::new(HalfSineBump::new(self.h, self.length, x0)?),
-            Kind::Cosine => Box::new(CosineBump::new(self.h, self.length, x0)?),
-            Kind::Pothole => Box::new(Pothole::new(self.h, self.length, self.edge, x0)?),
+            Kind::Feature(feature, at) => feature.place(*at, speed)?,
             Kind::Iso8608(psd, o) => Box::new(Iso8608Road::generate(*psd, *o)?),
             Kind::Csv(_, profile) => Box::new(profile.clone()),
         })

@@ -98,8 +98,12 @@ fn during<M: LinearModel, R: Road + ?Sized>(model: &M, road: &R, method: Method)
 
 #[test]
 fn rk4_on_a_generated_model_allocates_nothing_per_step() {
-    let step = Step::new(0.1, 10.0).unwrap();
-    let bump = HalfSineBump::new(0.1, 1.0, 10.0).unwrap();
+    let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
+    let bump = HalfSineBump::builder()
+        .height(0.1)
+        .length(1.0)
+        .at_distance(10.0)
+        .unwrap();
     let boxed: Box<dyn Road> = RoadSpec::paper().build(10.0).unwrap();
     for (name, road) in [
         ("step", &step as &dyn Road),
@@ -115,13 +119,17 @@ fn rk4_on_a_generated_model_allocates_nothing_per_step() {
 #[test]
 fn rk4_on_64_axles_allocates_nothing_per_step() {
     assert_eq!(Sixty4::STATES, 132);
-    let step = Step::new(0.1, 10.0).unwrap();
+    let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
     assert_eq!(during(&Sixty4::paper(), &step, Method::Rk4), (0, 30_001));
 }
 
 #[test]
 fn dopri5_on_a_generated_model_allocates_nothing_per_step() {
-    let bump = HalfSineBump::new(0.1, 1.0, 10.0).unwrap();
+    let bump = HalfSineBump::builder()
+        .height(0.1)
+        .length(1.0)
+        .at_distance(10.0)
+        .unwrap();
     assert_eq!(
         during(&Paper8x8::paper(), &bump, Method::Dopri5),
         (0, 30_001)
@@ -130,7 +138,7 @@ fn dopri5_on_a_generated_model_allocates_nothing_per_step() {
 
 #[test]
 fn batched_lanes_allocate_nothing_per_step() {
-    let road = Step::new(0.1, 10.0).unwrap();
+    let road = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let cars = [
         Paper8x8::paper(),
         Paper8x8::paper(),

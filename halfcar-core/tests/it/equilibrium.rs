@@ -95,7 +95,7 @@ fn the_paper_cases_start_at_zero_exactly_and_give_the_same_numbers() {
     fn same<M: LinearModel>(car: &M) {
         for kmh in [10.0, 40.0, 60.0] {
             let v = kmh / 3.6;
-            let step = Step::new(0.1, v).unwrap();
+            let step = Step::builder().height(0.1).at_time(1.0, v).unwrap();
             assert!(road_at_start(car, &step, v).iter().all(|&z| z == 0.0));
             for method in [Method::Rk4, Method::Exact] {
                 let base = SimOptions {
@@ -126,7 +126,7 @@ fn the_paper_cases_start_at_zero_exactly_and_give_the_same_numbers() {
 fn a_passed_step_starts_at_rest_on_it() {
     // step:t=-5 at 10 m/s: 50 m behind the front wheel, so every wheel stands on top of it.
     let car = Paper8x8::paper();
-    let step = Step::new(0.1, -50.0).unwrap();
+    let step = Step::builder().height(0.1).at_distance(-50.0).unwrap();
     for method in METHODS {
         let r = record(&car, &step, &opts(method, 3.0)).unwrap();
         for name in ["bounce", "zw1", "zw4"] {
@@ -165,9 +165,9 @@ fn every_wheel_sees_its_own_delayed_height_at_the_start() {
     // Wheel i stands at x = -(l1 - li) at t = 0: of the 8x8's wheels (0, 1.59, 3.17, 4.76 m
     // behind the front one) only those less than 1 m back are on a step 1 m behind the front.
     let car = Paper8x8::paper();
-    let step = Step::new(0.1, -1.0).unwrap();
+    let step = Step::builder().height(0.1).at_distance(-1.0).unwrap();
     assert_eq!(road_at_start(&car, &step, 10.0), [0.1, 0.0, 0.0, 0.0]);
-    let close = Step::new(0.1, -2.0).unwrap(); // 2 m back: wheels 1 and 2 (1.59 m)
+    let close = Step::builder().height(0.1).at_distance(-2.0).unwrap(); // 2 m back: wheels 1 and 2 (1.59 m)
     assert_eq!(road_at_start(&car, &close, 10.0), [0.1, 0.1, 0.0, 0.0]);
     // Starting there gives no motion until wheel 3 reaches the step (at 0.117 s).
     let r = record(&car, &close, &opts(Method::Exact, 0.1)).unwrap();
@@ -238,11 +238,11 @@ proptest! {
         c in -100.0f64..100.0, h in -0.2f64..0.2, x0 in -30.0f64..30.0, m in 0usize..3,
     ) {
         let car = Paper8x8::paper();
-        let bump = HalfSineBump::new(h, 1.5, x0).unwrap();
+        let bump = HalfSineBump::builder().height(h).length(1.5).at_distance(x0).unwrap();
         let method = [Method::Rk4, Method::Dopri5, Method::Rk4][m];
         let o = opts(method, 4.0);
         let base = record(&car, &bump, &o).unwrap();
-        let lifted = record(&car, &Shifted { road: HalfSineBump::new(h, 1.5, x0).unwrap(), by: c }, &o).unwrap();
+        let lifted = record(&car, &Shifted { road: HalfSineBump::builder().height(h).length(1.5).at_distance(x0).unwrap(), by: c }, &o).unwrap();
         prop_assert_eq!(base.len(), lifted.len());
         // With RK4's fixed steps, lifting the state by c costs rounding of order ulp(c) per
         // step. Dopri5 scales its error test by rtol |y|, so lifting changes its steps and the

@@ -213,7 +213,11 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
         t_end: 4.0,
         ..SimOptions::default()
     };
-    let ramp = Ramp::new(0.08, 3.0, 5.0).unwrap();
+    let ramp = Ramp::builder()
+        .height(0.08)
+        .length(3.0)
+        .at_distance(5.0)
+        .unwrap();
     let sampled = Sampled::new(
         vec![3.0, 4.0, 4.5, 6.0, 9.0],
         vec![0.0, 0.03, -0.02, 0.01, 0.0],
@@ -235,7 +239,11 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
         assert!(max_diff(&a, &b, "pitch") < 1e-9, "{}", road.name());
     }
     // A smooth bump: RK4 and DOPRI5 (independent methods) agree.
-    let bump = HalfSineBump::new(0.05, 1.2, 6.0).unwrap();
+    let bump = HalfSineBump::builder()
+        .height(0.05)
+        .length(1.2)
+        .at_distance(6.0)
+        .unwrap();
     let a = record(&car, &bump, &opts).unwrap();
     let b = record(
         &car,

@@ -264,7 +264,7 @@ fn parameters_round_trip_and_are_checked() {
 #[test]
 fn a_simulation_of_the_generated_8x8_reproduces_the_runtime_one() {
     let v = 40.0 / 3.6;
-    let road = Step::new(0.1, v).unwrap();
+    let road = Step::builder().height(0.1).at_time(1.0, v).unwrap();
     let opts = SimOptions {
         speed: v,
         t_end: 3.0,

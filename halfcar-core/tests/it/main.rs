@@ -18,5 +18,6 @@ mod numeric;
 mod properties;
 mod rel;
 mod ride;
+mod road_builders;
 mod roads;
 mod validity;

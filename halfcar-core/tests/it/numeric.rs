@@ -46,7 +46,7 @@ fn an_overflowing_state_stops_every_method_at_its_time() {
                 method,
                 ..SimOptions::default()
             };
-            let road = Step::new(1e307, v * 1.0).unwrap(); // met by the front wheel at t = 1 s
+            let road = Step::builder().height(1e307).at_time(1.0, v).unwrap(); // met by the front wheel at t = 1 s
             let mut seen = FiniteOnly::default();
             let e = with_vehicle!(vehicle, m => simulate(m, &road, &opts, &mut seen)).unwrap_err();
             let SimError::NonFinite {

@@ -105,9 +105,21 @@ enum Feature {
 impl Feature {
     fn road(&self) -> Box<dyn Road> {
         match *self {
-            Feature::Step { h, x } => Box::new(Step::new(h, x).unwrap()),
-            Feature::Ramp { h, len, x } => Box::new(Ramp::new(h, len, x).unwrap()),
-            Feature::Bump { h, len, x } => Box::new(HalfSineBump::new(h, len, x).unwrap()),
+            Feature::Step { h, x } => Box::new(Step::builder().height(h).at_distance(x).unwrap()),
+            Feature::Ramp { h, len, x } => Box::new(
+                Ramp::builder()
+                    .height(h)
+                    .length(len)
+                    .at_distance(x)
+                    .unwrap(),
+            ),
+            Feature::Bump { h, len, x } => Box::new(
+                HalfSineBump::builder()
+                    .height(h)
+                    .length(len)
+                    .at_distance(x)
+                    .unwrap(),
+            ),
         }
     }
 
@@ -405,7 +417,7 @@ proptest! {
         // e^{-σ t} < 1e-12 after the last wheel meets the step.
         let t_end = arrive + 28.0 / sigma;
         let dt = t_end / 2000.0;
-        let r = run(&car, &Step::new(h, x).unwrap(), speed, t_end, dt, Method::Exact);
+        let r = run(&car, &Step::builder().height(h).at_distance(x).unwrap(), speed, t_end, dt, Method::Exact);
         let last = r.row(r.len() - 1);
         let names = r.names();
         let n = l.len();
@@ -592,7 +604,7 @@ proptest! {
         let mirror = RuntimeModel::new(mirrored_l, mirrored_p).unwrap();
         let t_end = (x0 + span(&l)) / speed + 1.5;
         let dt = 0.01;
-        let road = Step::new(h, x0).unwrap();
+        let road = Step::builder().height(h).at_distance(x0).unwrap();
         let forward = run(&car, &road, speed, t_end, dt, Method::Exact);
         let mirrored = run(&mirror, &road, speed, t_end, dt, Method::Exact);
         let times: Vec<f64> = (0..forward.len()).step_by(7).map(|k| forward.row(k)[0]).collect();
@@ -738,7 +750,11 @@ fn generated_matches_runtime<M: LinearModel>(
             return Err(format!("{positions:?}: {name} matrices differ"));
         }
     }
-    let road = HalfSineBump::new(0.08, 1.5, 5.0).unwrap();
+    let road = HalfSineBump::builder()
+        .height(0.08)
+        .length(1.5)
+        .at_distance(5.0)
+        .unwrap();
     let speed = 5.0 + 20.0 * rng.uniform();
     let t_end = (5.0 + span(&positions) + 1.5) / speed + 0.5;
     let dt = step_for(&runtime, Method::Rk4, 2e-3);

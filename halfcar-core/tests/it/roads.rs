@@ -161,11 +161,20 @@ fn bad_road_specs_name_what_is_wrong() {
 
 #[test]
 fn obstacles_have_their_shape_and_run_with_every_method() {
-    let b = CosineBump::new(0.08, 2.0, 10.0).unwrap();
+    let b = CosineBump::builder()
+        .height(0.08)
+        .length(2.0)
+        .at_distance(10.0)
+        .unwrap();
     assert!((b.height(11.0) - 0.08).abs() < 1e-15);
     assert!((b.height(10.5) - 0.04).abs() < 1e-15);
     assert!(!b.is_piecewise_linear());
-    let p = Pothole::new(0.1, 1.0, 0.0, 10.0).unwrap();
+    let p = Pothole::builder()
+        .depth(0.1)
+        .length(1.0)
+        .edge(0.0)
+        .at_distance(10.0)
+        .unwrap();
     assert_eq!(
         (
             p.height(9.99),
@@ -214,7 +223,11 @@ fn obstacles_have_their_shape_and_run_with_every_method() {
 }
 
 fn b_road() -> CosineBump {
-    CosineBump::new(0.05, 1.0, 5.0).unwrap()
+    CosineBump::builder()
+        .height(0.05)
+        .length(1.0)
+        .at_distance(5.0)
+        .unwrap()
 }
 
 #[test]

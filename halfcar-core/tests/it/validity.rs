@@ -35,7 +35,7 @@ fn a_layout_behind_the_centre_of_gravity_is_refused_naming_the_axle_and_its_load
     let opts = SimOptions::default();
     simulate(
         &car,
-        &Step::new(0.1, 10.0).unwrap(),
+        &Step::builder().height(0.1).at_distance(10.0).unwrap(),
         &opts,
         &mut Metrics::default(),
     )
@@ -123,7 +123,7 @@ fn a_step_near_the_rk4_limit_warns_with_the_error_per_step() {
     p.kw = vec![1.25e8; 2]; // stiff tyres: the wheel hop mode limits the step
     let car = RuntimeModel::new(vec![2.38, -2.38], p).unwrap();
     let limit = car.matrices().rk4_stability_limit();
-    let step = Step::new(0.1, 10.0).unwrap();
+    let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
     let near = SimOptions {
         speed: 10.0,
         dt: 0.9 * limit,
@@ -168,7 +168,11 @@ fn an_obstacle_shorter_than_a_few_output_steps_warns() {
         speed: 60.0 / 3.6,
         ..SimOptions::default()
     };
-    let short = CosineBump::new(0.1, 0.005, 10.0).unwrap();
+    let short = CosineBump::builder()
+        .height(0.1)
+        .length(0.005)
+        .at_distance(10.0)
+        .unwrap();
     let w = warnings(&car, &short, &opts);
     assert_eq!(w.len(), 1);
     assert!(
@@ -176,7 +180,18 @@ fn an_obstacle_shorter_than_a_few_output_steps_warns() {
         "{}",
         w[0]
     );
-    assert!(warnings(&car, &CosineBump::new(0.1, 0.5, 10.0).unwrap(), &opts).is_empty());
+    assert!(
+        warnings(
+            &car,
+            &CosineBump::builder()
+                .height(0.1)
+                .length(0.5)
+                .at_distance(10.0)
+                .unwrap(),
+            &opts
+        )
+        .is_empty()
+    );
 }
 
 #[test]
@@ -191,7 +206,13 @@ fn rms_scales_with_the_road_from_1e_minus_194_to_1e300() {
     };
     let run = |h: f64| {
         let mut m = Metrics::default();
-        simulate(&car, &Step::new(h, 10.0).unwrap(), &opts, &mut m).unwrap();
+        simulate(
+            &car,
+            &Step::builder().height(h).at_distance(10.0).unwrap(),
+            &opts,
+            &mut m,
+        )
+        .unwrap();
         m
     };
     let unit = run(1.0);
@@ -232,7 +253,12 @@ fn an_output_beyond_f64_is_an_error_not_inf() {
         ..SimOptions::default()
     };
     let mut m = Metrics::default();
-    let r = simulate(&car, &Step::new(1e303, 0.0).unwrap(), &opts, &mut m);
+    let r = simulate(
+        &car,
+        &Step::builder().height(1e303).at_distance(0.0).unwrap(),
+        &opts,
+        &mut m,
+    );
     let failed = r.is_err() || m.check_finite().is_err();
     assert!(failed, "{:?}", m.get("ftyre1"));
 }
@@ -242,7 +268,11 @@ fn peaks_are_refined_between_samples() {
     // A coarse output step against a fine one: the refined peaks of the coarse run are within
     // the Hermite bound of the fine run's, where the sampled ones are max|y''| dt²/8 off.
     let car = Paper8x8::paper();
-    let bump = halfcar_core::road::HalfSineBump::new(0.08, 1.0, 20.0).unwrap();
+    let bump = halfcar_core::road::HalfSineBump::builder()
+        .height(0.08)
+        .length(1.0)
+        .at_distance(20.0)
+        .unwrap();
     let fine_opts = SimOptions {
         speed: 15.0,
         t_end: 3.0,
@@ -295,7 +325,11 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
     // output step, so no output row sees it. The peaks must still be the response's: against a
     // run with 500 output samples on the bump, for every channel, by both RK4 and dopri5.
     let car = Paper8x8::paper();
-    let bump = CosineBump::new(0.05, 0.005, 16.67).unwrap();
+    let bump = CosineBump::builder()
+        .height(0.05)
+        .length(0.005)
+        .at_distance(16.67)
+        .unwrap();
     let coarse = |method| SimOptions {
         speed: 60.0 / 3.6,
         t_end: 1.6,

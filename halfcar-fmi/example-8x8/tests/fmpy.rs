@@ -70,7 +70,7 @@ fn exported_8x8_through_fmpy_is_cores_run() {
 
     let run = record(
         &car,
-        &Step::new(0.1, v).unwrap(),
+        &Step::builder().height(0.1).at_time(1.0, v).unwrap(),
         &SimOptions {
             speed: v,
             ..Default::default()

@@ -574,18 +574,21 @@ impl Settings {
     pub fn road(&self, speed: f64) -> Result<Box<dyn Road>, OptimiseError> {
         match &self.road_input {
             OptimiseRoad::PaperStep => Ok(Box::new(
-                Step::new(self.step_height, speed * self.step_time).map_err(|e| match e {
-                    // The step's own fields are the settings' `step_height` and `step_time`.
-                    RoadError::OutOfRange(r) => OptimiseError::OutOfRange(OutOfRange {
-                        field: if r.field == "x" {
-                            "step_time"
-                        } else {
-                            "step_height"
-                        },
-                        ..r
-                    }),
-                    e => e.into(),
-                })?,
+                Step::builder()
+                    .height(self.step_height)
+                    .at_time(self.step_time, speed)
+                    .map_err(|e| match e {
+                        // The step's own fields are the settings' `step_height` and `step_time`.
+                        RoadError::OutOfRange(r) => OptimiseError::OutOfRange(OutOfRange {
+                            field: if r.field == "t" {
+                                "step_time"
+                            } else {
+                                "step_height"
+                            },
+                            ..r
+                        }),
+                        e => e.into(),
+                    })?,
             )),
             OptimiseRoad::Deterministic(spec) | OptimiseRoad::Random(spec) => {
                 Ok(spec.build(speed)?)

@@ -27,7 +27,7 @@ impl Observer for Keep {
 }
 
 fn step_at(v: f64) -> Step {
-    Step::new(0.1, v * 1.0).unwrap()
+    Step::builder().height(0.1).at_time(1.0, v).unwrap()
 }
 
 fn run<M: Model>(m: &M, opts: &SimOptions) -> Keep {

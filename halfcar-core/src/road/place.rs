@@ -1,0 +1,84 @@
+//! Where a road feature (step, ramp, bump, pothole) starts: at a distance of front-wheel travel
+//! or at the time the front wheel meets it, the `x=` and `t=` of a road spec; and the two
+//! finishing calls every feature builder shares.
+
+use super::RoadError;
+use crate::check::{OutOfRange, finite};
+use crate::error::Num;
+
+/// Where the front wheel meets a road feature, as a road spec's `x=` or `t=` gives it.
+///
+/// ```
+/// use halfcar_core::road::At;
+/// assert_eq!(At::Time(1.0).distance(10.0), Ok(10.0)); // met at t = 1 s at 10 m/s
+/// assert_eq!(At::Distance(30.0).distance(10.0), Ok(30.0)); // any speed
+/// assert!(At::Time(1e308).distance(10.0).is_err()); // speed·t overflows
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum At {
+    /// At `x` m of front-wheel travel from the start.
+    Distance(f64),
+    /// Met by the front wheel at `t` s: `x = speed · t` (the paper's "met at t = 1 s", at any
+    /// speed).
+    Time(f64),
+}
+
+impl At {
+    /// The start, m of front-wheel travel, for a vehicle at `speed` m/s (read only by
+    /// [`At::Time`]).
+    ///
+    /// Refuses a non-finite `x` or `t`, and a `t` whose `speed · t` is not finite, as the
+    /// road spec's `x` or `t`.
+    pub fn distance(self, speed: f64) -> Result<f64, RoadError> {
+        match self {
+            At::Distance(x) => Ok(finite("x", x, "m")?),
+            At::Time(t) => {
+                let t = finite("t", t, "s")?;
+                let x = speed * t;
+                if !x.is_finite() {
+                    let allowed = format!(
+                        "finite, with speed·t finite (here speed = {} m/s)",
+                        Num(speed)
+                    );
+                    return Err(OutOfRange::new("t", t, allowed).into());
+                }
+                Ok(x)
+            }
+        }
+    }
+}
+
+/// `at_distance`, `at_time` and `at` for a feature builder with `check(&self)` (validates the
+/// shape) and `build(self, x0)` (the road starting at `x0` m): one placement code path for every
+/// feature and for the road spec.
+macro_rules! placed {
+    ($builder:ty => $road:ty) => {
+        impl $builder {
+            /// The feature starting at `x` m of front-wheel travel (finite).
+            pub fn at_distance(self, x: f64) -> Result<$road, $crate::road::RoadError> {
+                self.at($crate::road::At::Distance(x), 0.0)
+            }
+
+            /// The feature met by the front wheel at `t` s by a vehicle at `speed` m/s: the
+            /// same road as `at_distance(speed * t)`, placed as a spec's `t=` places it.
+            pub fn at_time(self, t: f64, speed: f64) -> Result<$road, $crate::road::RoadError> {
+                self.at($crate::road::At::Time(t), speed)
+            }
+
+            /// The feature placed by `at` for a vehicle at `speed` m/s (which only
+            /// [`At::Time`](crate::road::At::Time) reads).
+            pub fn at(
+                self,
+                at: $crate::road::At,
+                speed: f64,
+            ) -> Result<$road, $crate::road::RoadError> {
+                // The shape first, so that a bad height or length is reported before a bad
+                // placement, as the spec's defaults-then-keys order has it.
+                self.check()?;
+                let x0 = at.distance(speed)?;
+                Ok(self.build(x0))
+            }
+        }
+    };
+}
+pub(super) use placed;
