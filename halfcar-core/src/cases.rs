@@ -39,9 +39,19 @@ impl PaperSpeed {
         self as usize
     }
 
-    /// The speed, km/h.
+    /// The speed, km/h, as the paper's figures and tables name it.
     pub const fn kmh(self) -> f64 {
         PAPER_SPEEDS_KMH[self.index()]
+    }
+
+    /// The speed, m/s, as the library takes it.
+    ///
+    /// ```
+    /// use halfcar_core::{cases::PaperSpeed, kmh};
+    /// assert_eq!(PaperSpeed::Kmh40.speed(), kmh(40.0));
+    /// ```
+    pub const fn speed(self) -> f64 {
+        crate::kmh(self.kmh())
     }
 }
 
@@ -51,28 +61,24 @@ impl PaperSpeed {
 pub struct Case {
     /// Which layout.
     pub layout: PaperLayout,
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s.
+    pub speed: f64,
 }
 
 impl Case {
     /// One of the paper's nine cases.
     ///
     /// ```
-    /// use halfcar_core::{PaperLayout, cases::{Case, PaperSpeed}};
+    /// use halfcar_core::{PaperLayout, cases::{Case, PaperSpeed}, kmh, units::report_kmh};
     /// let c = Case::paper(PaperLayout::SixBySix, PaperSpeed::Kmh60);
-    /// assert_eq!((c.layout.name(), c.speed_kmh), ("6x6", 60.0));
+    /// assert_eq!((c.layout.name(), c.speed), ("6x6", kmh(60.0)));
+    /// assert_eq!(report_kmh(c.speed), 60.0); // as the paper names it
     /// ```
     pub const fn paper(layout: PaperLayout, speed: PaperSpeed) -> Case {
         Case {
             layout,
-            speed_kmh: speed.kmh(),
+            speed: speed.speed(),
         }
-    }
-
-    /// Speed, m/s.
-    pub fn speed(&self) -> f64 {
-        crate::kmh(self.speed_kmh)
     }
 
     /// Axle positions, m.
@@ -89,14 +95,14 @@ impl Case {
     pub fn road_of_height(&self, h: f64) -> Step {
         Step::builder()
             .height(h)
-            .at_time(PAPER_STEP_TIME, self.speed())
+            .at_time(PAPER_STEP_TIME, self.speed)
             .expect("finite step")
     }
 
     /// The paper's run, 0 to 10 s at `dt` s, by `method`.
     pub fn options(&self, method: Method, dt: f64) -> SimOptions {
         SimOptions {
-            speed: self.speed(),
+            speed: self.speed,
             t_end: 10.0,
             dt,
             method,
@@ -108,10 +114,10 @@ impl Case {
 /// The nine cases of Figures 1-6: each layout at each speed, layout by layout.
 ///
 /// ```
-/// use halfcar_core::PaperLayout;
+/// use halfcar_core::{PaperLayout, kmh};
 /// let cases = halfcar_core::cases::paper_cases();
 /// assert_eq!(cases.len(), 9);
-/// assert_eq!((cases[0].layout, cases[0].speed_kmh), (PaperLayout::FourByFour, 10.0));
+/// assert_eq!((cases[0].layout, cases[0].speed), (PaperLayout::FourByFour, kmh(10.0)));
 /// ```
 pub fn paper_cases() -> Vec<Case> {
     PaperLayout::ALL

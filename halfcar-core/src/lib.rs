@@ -19,7 +19,7 @@
 //! ```
 //! use halfcar_core::{halfcar, record, road::Step, Model, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
-//! let v = 40.0 / 3.6; // m/s
+//! let v = halfcar_core::kmh(40.0); // m/s: every speed of the library
 //! let r = record(&car, &Step::builder().height(0.1).at_time(1.0, v).unwrap(), &SimOptions { speed: v, ..Default::default() }).unwrap();
 //! let bounce = r.column("bounce").unwrap();
 //! assert!((bounce[bounce.len() - 1] - 0.1).abs() < 1e-3); // the hull ends up on the step
@@ -54,6 +54,7 @@ pub mod rng;
 pub mod road;
 mod runtime;
 pub mod sensitivity;
+pub mod units;
 
 pub use error::{LayoutError, ParamError, SimError};
 pub use fixed::FixedParams;
@@ -64,15 +65,7 @@ pub use params::{AxleParams, Params};
 pub use presets::{Paper4x4, Paper6x6, Paper8x8, PaperLayout, UnknownLayout, Vehicle};
 pub use response::{Channel, ChannelMetrics, Metrics, Observer, Response, Sample, channels};
 pub use runtime::RuntimeModel;
-
-/// Converts a speed in km/h (as the paper and the CLI give it) to m/s.
-///
-/// ```
-/// assert_eq!(halfcar_core::kmh(36.0), 10.0);
-/// ```
-pub fn kmh(speed_kmh: f64) -> f64 {
-    speed_kmh / 3.6
-}
+pub use units::kmh;
 
 /// Generates a half-car model for one axle layout, with its equations of motion unrolled.
 ///

@@ -26,6 +26,7 @@ pub mod damped;
 pub mod error;
 pub mod frf;
 pub mod kind;
+mod kmh_key;
 pub mod modes;
 pub mod optimise;
 pub mod random;

@@ -8,12 +8,13 @@
 
 use std::collections::HashMap;
 
+use halfcar_core::LinearModel;
 use halfcar_core::ride::ride_limited_speed;
 use halfcar_core::road::{RoadClass, RoadPsd};
-use halfcar_core::{LinearModel, kmh};
 use serde::Serialize;
 
 use crate::error::ModalError;
+use crate::kmh_key;
 use crate::random::{RandomOptions, random_response};
 
 /// How a terrain's roughness is measured.
@@ -38,18 +39,23 @@ pub struct RideLimitOptions {
     pub limit_w: f64,
     /// What the roughness values measure.
     pub measure: Roughness,
-    /// Speeds of the sweep, km/h, increasing.
-    pub speeds_kmh: Vec<f64>,
+    /// Speeds of the sweep, m/s, increasing.
+    pub speeds: Vec<f64>,
     /// Frequency points of each random response.
     pub points: usize,
 }
 
 impl RideLimitOptions {
-    /// The sweep speeds `from`, `from + step`, ... up to `to`, km/h (each computed, not
-    /// accumulated).
+    /// The sweep speeds `from`, `from + step`, ... up to `to`, in the unit they are given in
+    /// (each computed, not accumulated): the CLI builds its km/h grid with it and hands
+    /// [`RideLimitOptions::speeds`] the grid in m/s.
     ///
     /// ```
-    /// assert_eq!(halfcar_modal::RideLimitOptions::speeds(1.0, 2.0, 0.5), [1.0, 1.5, 2.0]);
+    /// use halfcar_core::kmh;
+    /// use halfcar_modal::RideLimitOptions;
+    /// assert_eq!(RideLimitOptions::speeds(1.0, 2.0, 0.5), [1.0, 1.5, 2.0]);
+    /// let m_s: Vec<f64> = RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(kmh).collect();
+    /// assert_eq!(m_s[1], kmh(10.0));
     /// ```
     pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
         let n = ((to - from) / step).floor() as usize;
@@ -68,12 +74,16 @@ pub struct RideLimit {
     pub gd_n0: f64,
     /// The ISO 8608 class whose range holds Gd(n0), if any.
     pub iso_class: Option<RoadClass>,
-    /// Ride-limited speed, km/h; `None` when the limit is not reached in the sweep.
-    pub speed_kmh: Option<f64>,
+    /// Ride-limited speed, m/s (`speed_kmh` in km/h when serialised); `None` when the limit
+    /// is not reached in the sweep.
+    #[serde(rename = "speed_kmh", serialize_with = "kmh_key::option")]
+    pub speed: Option<f64>,
     /// Whether the limit is already exceeded at the sweep's lowest speed.
     pub below_sweep: bool,
     /// Stretches of the sweep above the ride-limited speed where the absorbed power falls back
-    /// below the limit (wheelbase filtering), km/h: `(from, to)` sweep speeds.
+    /// below the limit (wheelbase filtering), m/s: `(from, to)` sweep speeds (km/h when
+    /// serialised).
+    #[serde(serialize_with = "kmh_key::pairs")]
     pub below_limit_again: Vec<(f64, f64)>,
 }
 
@@ -91,19 +101,19 @@ pub struct RideLimits {
 /// per roughness; the band and waviness stay).
 ///
 /// ```
-/// use halfcar_core::{Paper8x8, road::RoadPsd};
+/// use halfcar_core::{Paper8x8, kmh, road::RoadPsd};
 /// use halfcar_modal::{RideLimitOptions, Roughness, ride_limits};
 /// let unit = RoadPsd::with_rms(1.0, 2.0, 0.011, 10.0).unwrap();
 /// let options = RideLimitOptions {
 ///     seat: 0.0,
 ///     limit_w: 6.0,
 ///     measure: Roughness::Band,
-///     speeds_kmh: RideLimitOptions::speeds(5.0, 150.0, 5.0),
+///     speeds: RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(kmh).collect(),
 ///     points: 600,
 /// };
 /// let r = ride_limits(&Paper8x8::paper(), &unit, &[5.0, 10.0], &options).unwrap();
 /// // Rougher terrain limits the speed sooner.
-/// let (v5, v10) = (r.limits[0].speed_kmh.unwrap(), r.limits[1].speed_kmh.unwrap());
+/// let (v5, v10) = (r.limits[0].speed.unwrap(), r.limits[1].speed.unwrap());
 /// assert!(v10 < v5, "{v10} {v5}");
 /// ```
 pub fn ride_limits<M: LinearModel>(
@@ -112,24 +122,24 @@ pub fn ride_limits<M: LinearModel>(
     roughness_cm: &[f64],
     options: &RideLimitOptions,
 ) -> Result<RideLimits, ModalError> {
-    let speeds = &options.speeds_kmh;
+    let speeds = &options.speeds;
     let limit = options.limit_w;
     // Keyed by the speed's bits: the bisection asks again for the sweep's own speeds.
     let mut cache: HashMap<u64, f64> = HashMap::new();
-    let mut power = |v_kmh: f64| -> Result<f64, ModalError> {
-        if let Some(p) = cache.get(&v_kmh.to_bits()) {
+    let mut power = |speed: f64| -> Result<f64, ModalError> {
+        if let Some(p) = cache.get(&speed.to_bits()) {
             return Ok(*p);
         }
         let r = random_response(
             model,
             unit,
             &RandomOptions {
-                speed: kmh(v_kmh),
+                speed,
                 seat: options.seat,
                 points: options.points,
             },
         )?;
-        cache.insert(v_kmh.to_bits(), r.rms.absorbed_power_seat);
+        cache.insert(speed.to_bits(), r.rms.absorbed_power_seat);
         Ok(r.rms.absorbed_power_seat)
     };
     let power_per_m2 = speeds
@@ -156,7 +166,7 @@ pub fn ride_limits<M: LinearModel>(
             below_limit_again: found.map_or_else(Vec::new, |v| {
                 below_again(speeds, &power_per_m2, s2, limit, v)
             }),
-            speed_kmh: found,
+            speed: found,
         });
     }
     Ok(RideLimits {
@@ -192,6 +202,7 @@ fn below_again(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use halfcar_core::kmh;
 
     #[test]
     fn runs_below_the_limit_after_the_crossing_are_closed_at_the_sweep_end() {
@@ -211,13 +222,16 @@ mod tests {
             seat: 1.0,
             limit_w: 6.0,
             measure: Roughness::Detrended { baseline: 10.0 },
-            speeds_kmh: RideLimitOptions::speeds(2.0, 120.0, 2.0),
+            speeds: RideLimitOptions::speeds(2.0, 120.0, 2.0)
+                .into_iter()
+                .map(kmh)
+                .collect(),
             points: 400,
         };
         let detrended = ride_limits(&car, &unit, &[3.0], &options).unwrap();
         let l = &detrended.limits[0];
-        let v = l.speed_kmh.expect("3 cm limits the 4x4 below 120 km/h");
-        assert!(!l.below_sweep && v > 2.0);
+        let v = l.speed.expect("3 cm limits the 4x4 below 120 km/h");
+        assert!(!l.below_sweep && v > kmh(2.0));
         let at = random_response(
             &car,
             &RoadPsd {
@@ -225,7 +239,7 @@ mod tests {
                 ..unit
             },
             &RandomOptions {
-                speed: kmh(v),
+                speed: v,
                 seat: 1.0,
                 points: 400,
             },
@@ -233,12 +247,12 @@ mod tests {
         .unwrap();
         assert!(
             (at.rms.absorbed_power_seat / 6.0 - 1.0).abs() < 1e-6,
-            "{} W at {v} km/h",
+            "{} W at {v} m/s",
             at.rms.absorbed_power_seat
         );
         options.measure = Roughness::Band;
         let band = ride_limits(&car, &unit, &[l.band_rms_cm], &options).unwrap();
-        assert!((band.limits[0].speed_kmh.unwrap() - v).abs() < 1e-6 * v);
+        assert!((band.limits[0].speed.unwrap() - v).abs() < 1e-6 * v);
         assert_eq!(band.power_per_m2, detrended.power_per_m2);
     }
 

@@ -4,9 +4,10 @@
 
 use std::fmt::Write as _;
 
-use halfcar_core::LinearModel;
 use halfcar_core::error::Num;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
+use halfcar_core::units::report_kmh;
+use halfcar_core::{LinearModel, kmh};
 use halfcar_modal::{RideLimit, RideLimitOptions, Roughness, ride_limits};
 use serde::Serialize;
 
@@ -185,6 +186,7 @@ fn sweep<M: LinearModel>(
     roughness: &[f64],
     args: &Args,
 ) -> CliResult<LimitReport> {
+    let sweep_kmh = RideLimitOptions::speeds(args.vmin, args.vmax, args.step);
     let options = RideLimitOptions {
         seat: args.seat,
         limit_w: args.limit,
@@ -194,7 +196,7 @@ fn sweep<M: LinearModel>(
                 baseline: args.baseline,
             },
         },
-        speeds_kmh: RideLimitOptions::speeds(args.vmin, args.vmax, args.step),
+        speeds: sweep_kmh.iter().copied().map(kmh).collect(),
         points: 1500,
     };
     let found = ride_limits(model, unit, roughness, &options)
@@ -208,7 +210,7 @@ fn sweep<M: LinearModel>(
         w: unit.w,
         band: (unit.n_min, unit.n_max),
         limits: found.limits,
-        sweep_kmh: options.speeds_kmh,
+        sweep_kmh,
         power_per_m2: found.power_per_m2,
     })
 }
@@ -253,9 +255,9 @@ fn markdown(r: &LimitReport) -> String {
     );
     let top = r.sweep_kmh[r.sweep_kmh.len() - 1];
     for l in &r.limits {
-        let speed = match (l.speed_kmh, l.below_sweep) {
+        let speed = match (l.speed, l.below_sweep) {
             (Some(_), true) => format!("<= {}", Num(r.sweep_kmh[0])),
-            (Some(v), false) => format!("{v:.1}"),
+            (Some(v), false) => format!("{:.1}", report_kmh(v)),
             (None, _) => format!("> {} (not ride-limited)", Num(top)),
         };
         let _ = writeln!(
@@ -272,7 +274,7 @@ fn markdown(r: &LimitReport) -> String {
         let runs: Vec<String> = l
             .below_limit_again
             .iter()
-            .map(|(a, b)| format!("{}..{} km/h", Num(*a), Num(*b)))
+            .map(|&(a, b)| format!("{}..{} km/h", Num(report_kmh(a)), Num(report_kmh(b))))
             .collect();
         let _ = writeln!(
             s,
@@ -301,7 +303,7 @@ fn plot(r: &LimitReport) -> Vec<Panel> {
     let (x, y): (Vec<f64>, Vec<f64>) = r
         .limits
         .iter()
-        .filter_map(|l| l.speed_kmh.map(|v| (l.roughness_cm, v)))
+        .filter_map(|l| l.speed.map(|v| (l.roughness_cm, report_kmh(v))))
         .unzip();
     let measure = match r.baseline_m {
         Some(l) => format!("roughness: RMS elevation detrended over {} m", Num(l)),

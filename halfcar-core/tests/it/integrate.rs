@@ -3,8 +3,8 @@
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
 use halfcar_core::{
-    LinearModel, Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle, record,
-    with_vehicle,
+    LinearModel, Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle, kmh,
+    record, with_vehicle,
 };
 
 fn runtime(case: &Case) -> RuntimeModel {
@@ -50,7 +50,7 @@ fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
 fn rk4_error_falls_sixteenfold_when_the_step_halves() {
     let case = Case {
         layout: PaperLayout::EightByEight,
-        speed_kmh: 40.0,
+        speed: kmh(40.0),
     };
     let car = runtime(&case);
     // Errors at the common output times of both steps (every 8 ms).
@@ -127,7 +127,7 @@ fn after_the_step_the_vehicle_rests_on_it() {
 fn the_response_is_linear_in_the_step_height() {
     let case = Case {
         layout: PaperLayout::SixBySix,
-        speed_kmh: 40.0,
+        speed: kmh(40.0),
     };
     let car = runtime(&case);
     let opts = case.options(Method::Rk4, 1e-3);
@@ -148,11 +148,11 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
     for speed_kmh in [10.0, 40.0, 60.0] {
         let c4 = Case {
             layout: PaperLayout::FourByFour,
-            speed_kmh,
+            speed: kmh(speed_kmh),
         };
         let c6 = Case {
             layout: PaperLayout::SixBySix,
-            speed_kmh,
+            speed: kmh(speed_kmh),
         };
         let p4 = record(&runtime(&c4), &c4.road(), &c4.options(Method::Rk4, 1e-3)).unwrap();
         let p6 = record(&runtime(&c6), &c6.road(), &c6.options(Method::Rk4, 1e-3)).unwrap();
@@ -167,7 +167,7 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
 fn output_times_are_computed_on_the_grid() {
     let case = Case {
         layout: PaperLayout::FourByFour,
-        speed_kmh: 60.0,
+        speed: kmh(60.0),
     };
     let mut opts = case.options(Method::Rk4, 1e-3);
     opts.t_end = 3.0;
@@ -184,7 +184,7 @@ fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
     // Road under wheel i at t is z_r1(t - (l1 - li)/v): read it back from the zr columns.
     let case = Case {
         layout: PaperLayout::EightByEight,
-        speed_kmh: 10.0,
+        speed: kmh(10.0),
     };
     let r = record(
         &runtime(&case),
@@ -196,7 +196,7 @@ fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
     for (i, l) in case.positions().iter().enumerate() {
         let zr = r.column(&format!("zr{}", i + 1)).unwrap();
         let first = t[zr.iter().position(|&z| z > 0.05).unwrap()];
-        let tau = (2.38 - l) / case.speed();
+        let tau = (2.38 - l) / case.speed;
         assert!(
             first >= 1.0 + tau - 1e-12 && first < 1.0 + tau + 1e-3,
             "wheel {}",
@@ -280,7 +280,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         &car,
         &Case {
             layout: PaperLayout::FourByFour,
-            speed_kmh: 40.0,
+            speed: kmh(40.0),
         }
         .road(),
         &opts,
@@ -300,7 +300,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         &car,
         &Case {
             layout: PaperLayout::FourByFour,
-            speed_kmh: 40.0,
+            speed: kmh(40.0),
         }
         .road(),
         &opts,

@@ -84,7 +84,7 @@ impl CaseRun {
 
     /// Times (s) at which each wheel meets the step, front first: `1 s + (l_1 - l_i)/v`.
     pub fn wheel_times(&self) -> Vec<f64> {
-        let v = self.case.speed();
+        let v = self.case.speed;
         let l1 = self.positions[0];
         self.positions
             .iter()

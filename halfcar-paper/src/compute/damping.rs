@@ -13,11 +13,9 @@ use serde::Serialize;
 /// Peak bounce of the two re-damped layouts at one speed, m.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct DampingPoint {
-    /// Which of the paper's speeds (`speed_kmh` in JSON).
-    #[serde(skip)]
+    /// Which of the paper's speeds (`speed_kmh` in JSON, in km/h as the paper names it).
+    #[serde(rename = "speed_kmh", serialize_with = "as_kmh")]
     pub speed: PaperSpeed,
-    /// Speed, km/h.
-    pub speed_kmh: f64,
     /// Damping per axle of the 8x8 given the 4x4's total, N·s/m (Table 1's C_b · 2/4).
     pub cb_8x8: f64,
     /// Peak bounce of that 8x8, m.
@@ -28,12 +26,15 @@ pub struct DampingPoint {
     pub max_bounce_4x4_with_8x8_total: f64,
 }
 
+fn as_kmh<S: serde::Serializer>(speed: &PaperSpeed, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(speed.kmh())
+}
+
 /// Runs the two re-damped layouts at 10, 40 and 60 km/h by RK4 at `dt` s, 0 to 10 s.
 pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
     PaperSpeed::ALL
         .par_iter()
         .map(|&speed| {
-            let speed_kmh = speed.kmh();
             let cb = Paper8x8::paper().params().cb[0];
             let mut car8 = Paper8x8::paper();
             let cb8 = cb * 2.0 / 4.0;
@@ -45,19 +46,18 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
                 .expect("positive damping, one per axle");
             Ok(DampingPoint {
                 speed,
-                speed_kmh,
                 cb_8x8: cb8,
                 max_bounce_8x8_with_4x4_total: peak_bounce(
                     &car8,
                     PaperLayout::EightByEight,
-                    speed_kmh,
+                    speed,
                     dt,
                 )?,
                 cb_4x4: cb4,
                 max_bounce_4x4_with_8x8_total: peak_bounce(
                     &car4,
                     PaperLayout::FourByFour,
-                    speed_kmh,
+                    speed,
                     dt,
                 )?,
             })
@@ -68,10 +68,10 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
 fn peak_bounce<M: LinearModel>(
     model: &M,
     layout: PaperLayout,
-    speed_kmh: f64,
+    speed: PaperSpeed,
     dt: f64,
 ) -> Result<f64, SimError> {
-    let case = Case { layout, speed_kmh };
+    let case = Case::paper(layout, speed);
     let mut m = Metrics::default();
     simulate(model, &case.road(), &case.options(Method::Rk4, dt), &mut m)?;
     Ok(m.get("bounce").expect("bounce is a channel").max)

@@ -173,18 +173,28 @@ pub fn run_sweep(
 pub fn peaks(layout: PaperLayout, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
     // Through the `Vehicle` enum: one copy of this code for the three layouts, the same bits.
     let model = layout.vehicle();
-    peaks_of(&model, Case { layout, speed_kmh }, dt)
+    let case = Case {
+        layout,
+        speed: halfcar_core::kmh(speed_kmh),
+    };
+    peaks_of(&model, case, speed_kmh, dt)
 }
 
-fn peaks_of<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
+/// The sweep point of `case`, labelled `speed_kmh` (the sweep's own km/h value, kept as given).
+fn peaks_of<M: LinearModel>(
+    model: &M,
+    case: Case,
+    speed_kmh: f64,
+    dt: f64,
+) -> Result<SweepPoint, SimError> {
     let l = model.positions();
-    let delay = (l[0] - l[l.len() - 1]) / case.speed();
+    let delay = (l[0] - l[l.len() - 1]) / case.speed;
     let mut opts = case.options(Method::Rk4, dt);
     opts.t_end = PAPER_STEP_TIME + delay + SETTLE_TIME;
     let mut peaks = Peaks::default();
     simulate(model, &case.road(), &opts, &mut peaks)?;
     Ok(SweepPoint {
-        speed_kmh: case.speed_kmh,
+        speed_kmh,
         max_bounce: peaks.max_bounce,
         max_abs_pitch: peaks.max_abs_pitch,
         t_max_abs_pitch: peaks.t_max_abs_pitch,

@@ -134,13 +134,14 @@ pub(crate) fn dampers_explain_less_bounce(cases: &CaseRuns, damping: &[DampingPo
         if exceeds(b4, d.max_bounce_8x8_with_4x4_total) {
             kept.push(format!(
                 "{} km/h: 4x4 {b4:.5} m, 8x8 with the 4x4's total damping {:.5} m",
-                d.speed_kmh, d.max_bounce_8x8_with_4x4_total
+                d.speed.kmh(),
+                d.max_bounce_8x8_with_4x4_total
             ));
         } else {
-            lost.push(format!("{}", d.speed_kmh));
+            lost.push(format!("{}", d.speed.kmh()));
         }
         rows.push(json!({
-            "speed_kmh": d.speed_kmh,
+            "speed_kmh": d.speed.kmh(),
             "max_bounce_4x4": b4,
             "max_bounce_8x8": b8,
             "cb_per_axle_8x8_with_4x4_total": d.cb_8x8,

@@ -177,7 +177,7 @@ fn rk4_matches_the_exact_solution_and_the_sweep_matches_the_cases() {
         assert_eq!((c.t.len(), c.t[c.t.len() - 1]), (10_001, 10.0));
         let s = &r.sweep[c.case.layout.index()];
         assert_eq!(s.vehicle, c.case.layout);
-        let p = s.at(c.case.speed_kmh).unwrap();
+        let p = s.at(halfcar_core::units::report_kmh(c.case.speed)).unwrap();
         // The sweep stops 3 s after the rear wheel's step, the cases at 10 s: same peaks.
         assert_eq!(p.max_bounce, c.metrics.max_bounce, "{:?}", c.case);
         assert_eq!(p.max_abs_pitch, c.metrics.max_abs_pitch, "{:?}", c.case);

@@ -4,6 +4,7 @@
 use std::fmt::Write;
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 use halfcar_paper::cases::EXACT_STRIDE;
 use halfcar_paper::{CaseRun, Claim, Reproduction};
 use serde_json::{Value, json};
@@ -16,7 +17,7 @@ pub fn case_json(c: &CaseRun) -> Value {
         "vehicle": c.case.layout,
         "axles": c.axles(),
         "positions": c.positions,
-        "speed_kmh": c.case.speed_kmh,
+        "speed_kmh": report_kmh(c.case.speed),
         "max_bounce": m.max_bounce,
         "t_max_bounce": m.t_max_bounce,
         "max_pitch": m.max_pitch,

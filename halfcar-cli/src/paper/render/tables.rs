@@ -2,6 +2,7 @@
 //! [`super::html`]), which add their own headers and markup.
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 use halfcar_paper::{CaseRun, SweepSeries, Timescales};
 
 /// One case's cells, as in `summary.md` and `index.html`: speed (km/h), then its peaks and the
@@ -9,7 +10,7 @@ use halfcar_paper::{CaseRun, SweepSeries, Timescales};
 pub fn case_cells(c: &CaseRun) -> Vec<String> {
     let m = &c.metrics;
     vec![
-        format!("{}", c.case.speed_kmh),
+        format!("{}", report_kmh(c.case.speed)),
         format!("{:.5}", m.max_bounce),
         format!("{:.3}", m.t_max_bounce),
         format!("{:.5}", m.max_pitch),
