@@ -20,7 +20,7 @@ mod error;
 pub mod judge;
 mod progress;
 
-use halfcar_core::PaperLayout;
+use halfcar_core::{PaperLayout, kmh};
 use rayon::prelude::*;
 
 pub use compute::cases::{self, CaseRun, CaseRuns};
@@ -37,9 +37,9 @@ pub use progress::{Progress, Silent};
 pub struct Settings {
     /// RK4 step, and output step, s.
     pub dt: f64,
-    /// Speeds of the sweep, km/h, ascending.
+    /// Speeds of the sweep, m/s, ascending.
     pub sweep_speeds: Vec<f64>,
-    /// Speeds far above the sweep, km/h, ascending, at which the limit v → ∞ of the pitch is
+    /// Speeds far above the sweep, m/s, ascending, at which the limit v → ∞ of the pitch is
     /// checked (eq. 4: the delays vanish).
     pub limit_speeds: Vec<f64>,
 }
@@ -48,8 +48,11 @@ impl Default for Settings {
     fn default() -> Self {
         Settings {
             dt: 1e-3,
-            sweep_speeds: sweep::speeds(1.0, 120.0, 1.0),
-            limit_speeds: vec![240.0, 480.0, 1200.0, 12_000.0],
+            sweep_speeds: sweep::speeds(1.0, 120.0, 1.0)
+                .into_iter()
+                .map(kmh)
+                .collect(),
+            limit_speeds: [240.0, 480.0, 1200.0, 12_000.0].map(kmh).to_vec(),
         }
     }
 }
@@ -62,7 +65,7 @@ impl Settings {
     /// let s = halfcar_paper::Settings { limit_speeds: vec![480.0, 240.0], ..Default::default() };
     /// assert_eq!(
     ///     s.validate().unwrap_err().to_string(),
-    ///     "limit_speeds = [480.0, 240.0]: allowed is at least one speed, finite, > 0 km/h, ascending"
+    ///     "limit_speeds = [480.0, 240.0]: allowed is at least one speed, finite, > 0 m/s, ascending"
     /// );
     /// ```
     pub fn validate(&self) -> Result<(), PaperError> {
@@ -83,7 +86,7 @@ impl Settings {
                 return Err(PaperError::InvalidSettings {
                     field,
                     value: format!("{speeds:?}"),
-                    allowed: "at least one speed, finite, > 0 km/h, ascending",
+                    allowed: "at least one speed, finite, > 0 m/s, ascending",
                 });
             }
         }

@@ -81,7 +81,10 @@ pub fn run(args: Args) -> CliResult {
     out.check()?;
     let settings = Settings {
         dt: args.dt,
-        sweep_speeds: sweep::speeds(args.sweep_step, args.sweep_max, args.sweep_step),
+        sweep_speeds: sweep::speeds(args.sweep_step, args.sweep_max, args.sweep_step)
+            .into_iter()
+            .map(halfcar_core::kmh)
+            .collect(),
         ..Settings::default()
     };
     let r = paper::run(out, &settings, !args.no_png)?;

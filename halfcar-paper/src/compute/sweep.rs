@@ -4,6 +4,7 @@
 
 use halfcar_core::cases::{Case, PAPER_STEP_TIME};
 use halfcar_core::response::turning_point;
+use halfcar_core::units::report_kmh;
 use halfcar_core::{LinearModel, Method, Observer, PaperLayout, Sample, SimError, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -19,8 +20,9 @@ pub const SETTLE_TIME: f64 = 3.0;
 /// The peaks of one run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SweepPoint {
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s (`speed_kmh`, in km/h, when serialised).
+    #[serde(rename = "speed_kmh", serialize_with = "as_kmh")]
+    pub speed: f64,
     /// Largest hull bounce, m.
     pub max_bounce: f64,
     /// Largest |pitch|, rad.
@@ -29,6 +31,18 @@ pub struct SweepPoint {
     pub t_max_abs_pitch: f64,
     /// Wheelbase delay `(l_1 - l_N)/v` between the front and the rear wheel meeting the step, s.
     pub wheelbase_delay: f64,
+}
+
+impl SweepPoint {
+    /// The speed in km/h, as the reports name it: the km/h value the sweep was given
+    /// ([`report_kmh`]).
+    pub fn speed_kmh(&self) -> f64 {
+        report_kmh(self.speed)
+    }
+}
+
+fn as_kmh<S: serde::Serializer>(speed: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(report_kmh(*speed))
 }
 
 /// One layout across the speeds.
@@ -62,7 +76,7 @@ impl SweepSeries {
             .points
             .iter()
             .filter(|p| !exceeds(largest, p.max_abs_pitch))
-            .map(|p| p.speed_kmh)
+            .map(SweepPoint::speed_kmh)
             .collect();
         (on[0], on[on.len() - 1])
     }
@@ -78,14 +92,12 @@ impl SweepSeries {
         }
     }
 
-    /// The point at `speed_kmh`, if it was run: the first point within a relative 1e-9 of it
+    /// The point at `speed` m/s, if it was run: the first point within a relative 1e-9 of it
     /// (sweep speeds are `from + k * step`, which rounding can put a few ulps off, e.g. 60 km/h
     /// with a 0.1 km/h step). `None` when the sweep steps past it (60 km/h with a 7 km/h step).
-    pub fn at(&self, speed_kmh: f64) -> Option<&SweepPoint> {
-        let tol = 1e-9 * speed_kmh.abs().max(1.0);
-        self.points
-            .iter()
-            .find(|p| (p.speed_kmh - speed_kmh).abs() <= tol)
+    pub fn at(&self, speed: f64) -> Option<&SweepPoint> {
+        let tol = 1e-9 * speed.abs().max(1.0);
+        self.points.iter().find(|p| (p.speed - speed).abs() <= tol)
     }
 }
 
@@ -131,62 +143,52 @@ pub fn count(from: f64, to: f64, step: f64) -> f64 {
 /// progress bar. A run at 1 km/h lasts 18 s of simulated time and one at 120 km/h 4.1 s, and the
 /// slow runs come first, so a bar counting runs would first estimate several times the time the
 /// sweep takes.
-pub fn work(layout: PaperLayout, speed_kmh: f64, dt: f64) -> u64 {
+pub fn work(layout: PaperLayout, speed: f64, dt: f64) -> u64 {
     let l = layout.positions();
-    let delay = (l[0] - l[l.len() - 1]) / halfcar_core::kmh(speed_kmh);
+    let delay = (l[0] - l[l.len() - 1]) / speed;
     ((PAPER_STEP_TIME + delay + SETTLE_TIME) / dt).ceil() as u64
 }
 
-/// Runs every layout of the paper at every speed of `speeds_kmh` (km/h) by RK4 at `dt` s, from
+/// Runs every layout of the paper at every speed of `speeds` (m/s) by RK4 at `dt` s, from
 /// t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step. `progress` is told each run's
 /// [`work`]; once it says stop, the remaining runs are skipped ([`PaperError::Stopped`]).
 pub fn run_sweep(
-    speeds_kmh: &[f64],
+    speeds: &[f64],
     dt: f64,
     progress: &dyn Progress,
 ) -> Result<[SweepSeries; 3], PaperError> {
     let jobs: Vec<(PaperLayout, f64)> = PaperLayout::ALL
         .iter()
-        .flat_map(|&v| speeds_kmh.iter().map(move |&s| (v, s)))
+        .flat_map(|&v| speeds.iter().map(move |&s| (v, s)))
         .collect();
     let points: Vec<SweepPoint> = jobs
         .par_iter()
-        .map(|&(vehicle, speed_kmh)| {
+        .map(|&(vehicle, speed)| {
             if progress.stopped() {
                 return Err(PaperError::Stopped);
             }
-            let point = peaks(vehicle, speed_kmh, dt)?;
-            progress.advance(work(vehicle, speed_kmh, dt));
+            let point = peaks(vehicle, speed, dt)?;
+            progress.advance(work(vehicle, speed, dt));
             Ok(point)
         })
         .collect::<Result<_, PaperError>>()?;
-    // The jobs are layout by layout, so each layout's points are one run of `speeds_kmh.len()`.
-    let n = speeds_kmh.len();
+    // The jobs are layout by layout, so each layout's points are one run of `speeds.len()`.
+    let n = speeds.len();
     Ok(PaperLayout::ALL.map(|vehicle| SweepSeries {
         vehicle,
         points: points[vehicle.index() * n..][..n].to_vec(),
     }))
 }
 
-/// The peaks of the Table 1 layout `layout` at `speed_kmh` km/h over the paper's step, by RK4 at
+/// The peaks of the Table 1 layout `layout` at `speed` m/s over the paper's step, by RK4 at
 /// `dt` s, from t = 0 to [`SETTLE_TIME`] after the rear wheel meets the step.
-pub fn peaks(layout: PaperLayout, speed_kmh: f64, dt: f64) -> Result<SweepPoint, SimError> {
+pub fn peaks(layout: PaperLayout, speed: f64, dt: f64) -> Result<SweepPoint, SimError> {
     // Through the `Vehicle` enum: one copy of this code for the three layouts, the same bits.
     let model = layout.vehicle();
-    let case = Case {
-        layout,
-        speed: halfcar_core::kmh(speed_kmh),
-    };
-    peaks_of(&model, case, speed_kmh, dt)
+    peaks_of(&model, Case { layout, speed }, dt)
 }
 
-/// The sweep point of `case`, labelled `speed_kmh` (the sweep's own km/h value, kept as given).
-fn peaks_of<M: LinearModel>(
-    model: &M,
-    case: Case,
-    speed_kmh: f64,
-    dt: f64,
-) -> Result<SweepPoint, SimError> {
+fn peaks_of<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<SweepPoint, SimError> {
     let l = model.positions();
     let delay = (l[0] - l[l.len() - 1]) / case.speed;
     let mut opts = case.options(Method::Rk4, dt);
@@ -194,7 +196,7 @@ fn peaks_of<M: LinearModel>(
     let mut peaks = Peaks::default();
     simulate(model, &case.road(), &opts, &mut peaks)?;
     Ok(SweepPoint {
-        speed_kmh,
+        speed: case.speed,
         max_bounce: peaks.max_bounce,
         max_abs_pitch: peaks.max_abs_pitch,
         t_max_abs_pitch: peaks.t_max_abs_pitch,
@@ -255,6 +257,7 @@ impl Observer for Peaks {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use halfcar_core::kmh;
 
     fn series(speeds: Vec<f64>) -> SweepSeries {
         SweepSeries {
@@ -262,7 +265,7 @@ mod tests {
             points: speeds
                 .into_iter()
                 .map(|speed_kmh| SweepPoint {
-                    speed_kmh,
+                    speed: kmh(speed_kmh),
                     max_bounce: 0.0,
                     max_abs_pitch: 0.0,
                     t_max_abs_pitch: 0.0,
@@ -272,10 +275,22 @@ mod tests {
         }
     }
 
+    /// A sweep point holds m/s and is written in the km/h it was asked at, without the
+    /// rounding of `from + k * step` (0.1 + 2 · 0.1 = 0.30000000000000004).
+    #[test]
+    fn points_are_written_in_the_kmh_they_were_asked_at() {
+        let s = series(speeds(0.1, 20.0, 0.1));
+        assert_eq!(speeds(0.1, 20.0, 0.1)[2], 0.30000000000000004);
+        assert_eq!(s.points[2].speed, kmh(0.30000000000000004));
+        assert_eq!(s.points[2].speed_kmh(), 0.3);
+        let json = serde_json::to_value(s.points[2]).unwrap();
+        assert_eq!(json["speed_kmh"], 0.3);
+    }
+
     #[test]
     fn speeds_off_by_rounding_are_found() {
         let s = series(speeds(0.1, 120.0, 0.1));
-        assert!(s.at(60.0).is_some() && s.at(120.0).is_some());
-        assert!(series(speeds(7.0, 120.0, 7.0)).at(60.0).is_none());
+        assert!(s.at(kmh(60.0)).is_some() && s.at(kmh(120.0)).is_some());
+        assert!(series(speeds(7.0, 120.0, 7.0)).at(kmh(60.0)).is_none());
     }
 }

@@ -52,9 +52,9 @@ pub struct Timescales {
 }
 
 impl Timescales {
-    /// The wheelbase delay at `speed_kmh`, s.
-    pub fn delay(&self, speed_kmh: f64) -> f64 {
-        self.wheelbase / halfcar_core::kmh(speed_kmh)
+    /// The wheelbase delay at `speed` m/s, s.
+    pub fn delay(&self, speed: f64) -> f64 {
+        self.wheelbase / speed
     }
 }
 

@@ -37,7 +37,7 @@ pub(crate) fn rises_with_speed(
             .points
             .windows(2)
             .filter(|w| exceeds(w[0].max_bounce, w[1].max_bounce))
-            .map(|w| w[1].speed_kmh)
+            .map(|w| w[1].speed_kmh())
             .collect();
         if !falls.is_empty() {
             falls_text.push(format!("{v} at {}", ranges(&falls, step_of(s))));
@@ -47,7 +47,7 @@ pub(crate) fn rises_with_speed(
             v.to_string(),
             json!({
                 "speeds_where_the_peak_falls": falls,
-                "far_speed_kmh": far.map(|p| p.speed_kmh),
+                "far_speed_kmh": far.map(|p| p.speed_kmh()),
                 "far_speed_max_bounce": far.map(|p| p.max_bounce),
             }),
         );

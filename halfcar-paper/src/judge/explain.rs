@@ -42,8 +42,8 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
             )
         },
         cut = t.cut_speed_kmh,
-        tau = t.delay(hi),
-        tau_t = t.delay(hi) / t.pitch_period,
+        tau = t.delay(halfcar_core::kmh(hi)),
+        tau_t = t.delay(halfcar_core::kmh(hi)) / t.pitch_period,
         half = t.half_period_speed_kmh,
     )
 }

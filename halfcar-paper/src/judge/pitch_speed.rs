@@ -1,7 +1,7 @@
 //! Claims on the pitch against speed: largest at 40 km/h of the paper's three speeds; rising then
 //! falling over the sweep; vanishing as the speed grows without bound.
 
-use halfcar_core::PaperLayout;
+use halfcar_core::{PaperLayout, kmh};
 use serde_json::{Map, Value, json};
 
 use super::claim::Claim;
@@ -49,7 +49,7 @@ pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
         where_.push(format!("{v} {}", where_largest(s)));
         peaks.insert(
             v.to_string(),
-            json!({"speed_kmh": peak.speed_kmh, "flat_from_kmh": lo, "flat_to_kmh": hi,
+            json!({"speed_kmh": peak.speed_kmh(), "flat_from_kmh": lo, "flat_to_kmh": hi,
                    "max_abs_pitch": peak.max_abs_pitch}),
         );
     }
@@ -94,15 +94,15 @@ pub(crate) fn rises_then_falls(sweep: &[SweepSeries]) -> Claim {
         let k_hi = s
             .points
             .iter()
-            .position(|q| q.speed_kmh == hi)
+            .position(|q| q.speed_kmh() == hi)
             .expect("the plateau is on the sweep");
         let falls_before: Vec<f64> = (1..p.len())
-            .filter(|&j| s.points[j].speed_kmh <= lo && exceeds(p[j - 1], p[j]))
-            .map(|j| s.points[j].speed_kmh)
+            .filter(|&j| s.points[j].speed_kmh() <= lo && exceeds(p[j - 1], p[j]))
+            .map(|j| s.points[j].speed_kmh())
             .collect();
         let rises_after: Vec<f64> = (k_hi + 1..p.len())
             .filter(|&j| exceeds(p[j], p[j - 1]))
-            .map(|j| s.points[j].speed_kmh)
+            .map(|j| s.points[j].speed_kmh())
             .collect();
         let rises = exceeds(peak.max_abs_pitch, p[0]);
         let falls = exceeds(peak.max_abs_pitch, p[p.len() - 1]) && rises_after.is_empty();
@@ -135,13 +135,13 @@ pub(crate) fn rises_then_falls(sweep: &[SweepSeries]) -> Claim {
         numbers.insert(
             s.vehicle.to_string(),
             json!({
-                "peak_speed_kmh": peak.speed_kmh,
+                "peak_speed_kmh": peak.speed_kmh(),
                 "flat_from_kmh": lo,
                 "flat_to_kmh": hi,
                 "peak_max_abs_pitch": peak.max_abs_pitch,
-                "lowest_speed_kmh": s.points[0].speed_kmh,
+                "lowest_speed_kmh": s.points[0].speed_kmh(),
                 "lowest_speed_max_abs_pitch": p[0],
-                "highest_speed_kmh": s.points[p.len() - 1].speed_kmh,
+                "highest_speed_kmh": s.points[p.len() - 1].speed_kmh(),
                 "highest_speed_max_abs_pitch": p[p.len() - 1],
                 "speeds_falling_before_peak": falls_before,
                 "speeds_rising_after_peak": rises_after,
@@ -184,24 +184,26 @@ pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSer
         let far = series(limit, s.vehicle);
         // The fixed far speeds may lie inside the sweep (`--sweep-max 300` runs to 300 km/h,
         // past the first far speed, 240): only those above its last speed continue it.
-        let last_swept = s.points.last().map_or(f64::NEG_INFINITY, |q| q.speed_kmh);
+        let last_swept = s.points.last().map_or(f64::NEG_INFINITY, |q| q.speed_kmh());
         let tail: Vec<_> = s
             .points
             .iter()
-            .filter(|q| q.speed_kmh >= flat_to)
-            .chain(far.points.iter().filter(|q| q.speed_kmh > last_swept))
+            .filter(|q| q.speed_kmh() >= flat_to)
+            .chain(far.points.iter().filter(|q| q.speed_kmh() > last_swept))
             .collect();
         let rises: Vec<f64> = tail
             .windows(2)
             .filter(|w| exceeds(w[1].max_abs_pitch, w[0].max_abs_pitch))
-            .map(|w| w[1].speed_kmh)
+            .map(|w| w[1].speed_kmh())
             .collect();
         let last = tail.last().expect("the peak is in the tail");
         let fraction = last.max_abs_pitch / peak.max_abs_pitch;
         if !rises.is_empty() || fraction >= VANISHED_FRACTION {
             failures.push(format!(
                 "{}: rises at {rises:?} km/h, {:.3} of its peak at {} km/h",
-                s.vehicle, fraction, last.speed_kmh
+                s.vehicle,
+                fraction,
+                last.speed_kmh()
             ));
         }
         let far_points: Vec<Value> = far
@@ -209,21 +211,21 @@ pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSer
             .iter()
             .map(|q| {
                 json!({
-                    "speed_kmh": q.speed_kmh,
+                    "speed_kmh": q.speed_kmh(),
                     "max_abs_pitch": q.max_abs_pitch,
                     "fraction_of_peak": q.max_abs_pitch / peak.max_abs_pitch,
-                    "speed_times_pitch": q.speed_kmh * q.max_abs_pitch,
+                    "speed_times_pitch": q.speed_kmh() * q.max_abs_pitch,
                 })
             })
             .collect();
         numbers.insert(
             s.vehicle.to_string(),
             json!({
-                "sweep_peak_speed_kmh": peak.speed_kmh,
+                "sweep_peak_speed_kmh": peak.speed_kmh(),
                 "falls_from_kmh": flat_to,
                 "sweep_peak_max_abs_pitch": peak.max_abs_pitch,
-                "max_abs_pitch_at_60": s.at(60.0).map(|q| q.max_abs_pitch),
-                "max_abs_pitch_at_120": s.at(120.0).map(|q| q.max_abs_pitch),
+                "max_abs_pitch_at_60": s.at(kmh(60.0)).map(|q| q.max_abs_pitch),
+                "max_abs_pitch_at_120": s.at(kmh(120.0)).map(|q| q.max_abs_pitch),
                 "far": far_points,
                 "rises_above_peak_speed": rises,
             }),
@@ -259,7 +261,7 @@ mod tests {
 
     fn point(speed_kmh: f64, max_abs_pitch: f64) -> SweepPoint {
         SweepPoint {
-            speed_kmh,
+            speed: kmh(speed_kmh),
             max_bounce: 0.0,
             max_abs_pitch,
             t_max_abs_pitch: 0.0,

@@ -58,7 +58,7 @@ pub(crate) fn list(items: &[String]) -> String {
 /// The speed step of a sweep series, km/h.
 pub(crate) fn step_of(s: &SweepSeries) -> f64 {
     match s.points.as_slice() {
-        [a, b, ..] => b.speed_kmh - a.speed_kmh,
+        [a, b, ..] => b.speed_kmh() - a.speed_kmh(),
         _ => 1.0,
     }
 }

@@ -78,7 +78,7 @@ fn the_pitch_vanishes_like_one_over_speed() {
         let tail: Vec<f64> = s
             .points
             .iter()
-            .filter(|p| p.speed_kmh >= flat_to)
+            .filter(|p| p.speed_kmh() >= flat_to)
             .chain(&far.points)
             .map(|p| p.max_abs_pitch)
             .collect();
@@ -87,7 +87,10 @@ fn the_pitch_vanishes_like_one_over_speed() {
         let [.., a, b] = far.points.as_slice() else {
             panic!("limit speeds")
         };
-        let (va, vb) = (a.speed_kmh * a.max_abs_pitch, b.speed_kmh * b.max_abs_pitch);
+        let (va, vb) = (
+            a.speed_kmh() * a.max_abs_pitch,
+            b.speed_kmh() * b.max_abs_pitch,
+        );
         assert!((va - vb).abs() < 0.05 * vb, "{}: {va} vs {vb}", s.vehicle);
         assert!(b.max_abs_pitch < 0.02 * s.pitch_peak().max_abs_pitch);
     }
@@ -156,7 +159,8 @@ fn the_pitch_peak_sits_where_the_first_rear_wheel_meets_the_step_as_the_front_sw
             assert_eq!(lo, hi, "a single peak");
         } else {
             assert_eq!(
-                lo, s.points[0].speed_kmh,
+                lo,
+                s.points[0].speed_kmh(),
                 "{}: flat from the lowest speed",
                 s.vehicle
             );
@@ -177,7 +181,7 @@ fn rk4_matches_the_exact_solution_and_the_sweep_matches_the_cases() {
         assert_eq!((c.t.len(), c.t[c.t.len() - 1]), (10_001, 10.0));
         let s = &r.sweep[c.case.layout.index()];
         assert_eq!(s.vehicle, c.case.layout);
-        let p = s.at(halfcar_core::units::report_kmh(c.case.speed)).unwrap();
+        let p = s.at(c.case.speed).unwrap();
         // The sweep stops 3 s after the rear wheel's step, the cases at 10 s: same peaks.
         assert_eq!(p.max_bounce, c.metrics.max_bounce, "{:?}", c.case);
         assert_eq!(p.max_abs_pitch, c.metrics.max_abs_pitch, "{:?}", c.case);

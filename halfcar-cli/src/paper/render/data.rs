@@ -81,7 +81,7 @@ pub fn sweep_csv(r: &Reproduction) -> String {
                 s,
                 "{},{},{},{},{},{}",
                 series.vehicle,
-                Num(p.speed_kmh),
+                Num(p.speed_kmh()),
                 Num(p.max_bounce),
                 Num(p.max_abs_pitch),
                 Num(p.t_max_abs_pitch),

@@ -3,6 +3,7 @@
 
 use halfcar_core::PaperLayout;
 use halfcar_core::cases::PaperSpeed;
+use halfcar_core::units::report_kmh;
 
 use halfcar_paper::Reproduction;
 
@@ -100,7 +101,7 @@ fn sweep_figure(r: &Reproduction) -> Figure {
     );
     for s in &r.sweep {
         let axles = s.vehicle.axles();
-        let v: Vec<f64> = s.points.iter().map(|p| p.speed_kmh).collect();
+        let v: Vec<f64> = s.points.iter().map(|p| p.speed_kmh()).collect();
         let b: Vec<f64> = s.points.iter().map(|p| p.max_bounce).collect();
         let p: Vec<f64> = s.points.iter().map(|p| p.max_abs_pitch).collect();
         let mut name = legend(s.vehicle, axles);
@@ -137,13 +138,19 @@ fn sweep_figure(r: &Reproduction) -> Figure {
             "Largest hull bounce and largest |pitch| over the crossing of the 0.1 m step, each \
              layout from {} to {} km/h every {} km/h (RK4, dt = {} s, run until {} s after the \
              rear wheel meets the step).",
-            r.settings.sweep_speeds.first().copied().unwrap_or(0.0),
-            r.settings.sweep_speeds.last().copied().unwrap_or(0.0),
+            r.settings
+                .sweep_speeds
+                .first()
+                .map_or(0.0, |&v| report_kmh(v)),
+            r.settings
+                .sweep_speeds
+                .last()
+                .map_or(0.0, |&v| report_kmh(v)),
             r.settings
                 .sweep_speeds
                 .get(1)
                 .zip(r.settings.sweep_speeds.first())
-                .map_or(0.0, |(b, a)| b - a),
+                .map_or(0.0, |(&b, &a)| report_kmh(b) - report_kmh(a)),
             r.settings.dt,
             halfcar_paper::sweep::SETTLE_TIME
         ),

@@ -194,7 +194,9 @@ fn sweep(s: &mut String, r: &Reproduction) {
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
         let (_, hi) = sw.pitch_plateau();
-        let at = sw.at(hi).expect("the plateau is on the sweep");
+        let at = sw
+            .at(halfcar_core::kmh(hi))
+            .expect("the plateau is on the sweep");
         let mut cells = timescale_cells(t, sw);
         // After where the pitch is largest: the wheelbase delay at its top speed, and over T.
         cells.splice(
