@@ -47,8 +47,8 @@ pub struct RideLimitOptions {
 
 impl RideLimitOptions {
     /// The sweep speeds `from`, `from + step`, ... up to `to`, in the unit they are given in
-    /// (each computed, not accumulated): the CLI builds its km/h grid with it and hands
-    /// [`RideLimitOptions::speeds`] the grid in m/s.
+    /// (each computed, not accumulated): the CLI builds its km/h grid with it and sets the
+    /// `speeds` field to that grid in m/s.
     ///
     /// ```
     /// use halfcar_core::kmh;
