@@ -35,8 +35,9 @@
 //! ```
 //! use halfcar_core::{halfcar, record, road::Step, simulate, Channel, Metrics, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
-//! let v = halfcar_core::kmh(40.0); // m/s
-//! let step = Step::new(0.1, v * 1.0).unwrap(); // 0.1 m high, met by the front wheel at 1 s
+//! let v = halfcar_core::kmh(40.0); // m/s: every speed of the library
+//! // 0.1 m high, met by the front wheel at 1 s
+//! let step = Step::builder().height(0.1).at_time(1.0, v).unwrap();
 //! let opts = SimOptions { speed: v, ..Default::default() };
 //!
 //! // Every sample: one borrowed slice per channel.
@@ -91,6 +92,7 @@ pub mod rng;
 pub mod road;
 mod runtime;
 pub mod sensitivity;
+pub mod units;
 
 pub use error::{LayoutError, ParamError, SimError};
 pub use fixed::FixedParams;
@@ -104,15 +106,7 @@ pub use response::{
     channels,
 };
 pub use runtime::RuntimeModel;
-
-/// Converts a speed in km/h (as the paper and the CLI give it) to m/s.
-///
-/// ```
-/// assert_eq!(halfcar_core::kmh(36.0), 10.0);
-/// ```
-pub fn kmh(speed_kmh: f64) -> f64 {
-    speed_kmh / 3.6
-}
+pub use units::kmh;
 
 /// Generates a half-car model for one axle layout, with its equations of motion unrolled.
 ///

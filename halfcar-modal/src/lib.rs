@@ -40,6 +40,8 @@ pub mod damped;
 pub mod error;
 pub mod frf;
 pub mod kind;
+#[cfg(feature = "serde")]
+mod kmh_key;
 pub mod modes;
 pub mod optimise;
 pub mod random;

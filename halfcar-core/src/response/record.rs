@@ -10,7 +10,7 @@ use super::{Channel, Observer, Sample};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let v = 10.0;
 /// let opts = SimOptions { speed: v, t_end: 2.0, ..SimOptions::default() };
-/// let r = halfcar_core::record(&car, &Step::new(0.1, v).unwrap(), &opts).unwrap();
+/// let r = halfcar_core::record(&car, &Step::builder().height(0.1).at_time(1.0, v).unwrap(), &opts).unwrap();
 /// assert_eq!(r.len(), 2001);
 /// let t: &[f64] = r.channel(Channel::Time).unwrap(); // borrowed, not copied
 /// assert_eq!(t[1000], 1.0);
@@ -151,7 +151,11 @@ mod tests {
             t_end: 2.0,
             ..SimOptions::default()
         };
-        let road = HalfSineBump::new(0.08, 1.5, 2.0).unwrap();
+        let road = HalfSineBump::builder()
+            .height(0.08)
+            .length(1.5)
+            .at_distance(2.0)
+            .unwrap();
         let r = record(&car, &road, &opts).unwrap();
         assert_eq!(r.axles(), 3);
         // The same run, sample by sample, through Sample's own accessors.
@@ -219,7 +223,11 @@ mod tests {
             t_end: 2.0,
             ..SimOptions::default()
         };
-        let road = HalfSineBump::new(0.08, 1.5, 2.0).unwrap();
+        let road = HalfSineBump::builder()
+            .height(0.08)
+            .length(1.5)
+            .at_distance(2.0)
+            .unwrap();
         let (mut m, mut r) = (crate::Metrics::default(), Response::default());
         crate::simulate(&car, &road, &opts, &mut (&mut m, &mut r)).unwrap();
         assert_eq!(m.channel(Channel::Time), None);

@@ -52,9 +52,9 @@ pub struct Timescales {
 }
 
 impl Timescales {
-    /// The wheelbase delay at `speed_kmh`, s.
-    pub fn delay(&self, speed_kmh: f64) -> f64 {
-        self.wheelbase / halfcar_core::kmh(speed_kmh)
+    /// The wheelbase delay at `speed` m/s, s.
+    pub fn delay(&self, speed: f64) -> f64 {
+        self.wheelbase / speed
     }
 }
 
@@ -92,7 +92,7 @@ fn of_model<M: LinearModel>(
     let db = damped_hull(|e| e.bounce);
     let case = Case {
         layout: vehicle,
-        speed_kmh: FRONT_ONLY_SPEED_KMH,
+        speed: halfcar_core::kmh(FRONT_ONLY_SPEED_KMH),
     };
     let mut opts = case.options(Method::Rk4, dt);
     opts.t_end = halfcar_core::cases::PAPER_STEP_TIME + FRONT_ONLY_WINDOW;
