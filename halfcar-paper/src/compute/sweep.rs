@@ -70,7 +70,7 @@ impl SweepSeries {
 
     /// The lowest and highest speed (km/h) at which `max_abs_pitch` is the largest to within
     /// [`TIE`]: where the peak is flat, both ends of the flat.
-    pub fn pitch_plateau(&self) -> (f64, f64) {
+    pub fn pitch_plateau_kmh(&self) -> (f64, f64) {
         let largest = self.pitch_peak().max_abs_pitch;
         let on: Vec<f64> = self
             .points
@@ -82,9 +82,9 @@ impl SweepSeries {
     }
 
     /// Where the largest peak |pitch| is, in km/h: `40`, or `1-40` where it is flat (see
-    /// [`SweepSeries::pitch_plateau`]).
+    /// [`SweepSeries::pitch_plateau_kmh`]).
     pub fn plateau_label(&self) -> String {
-        let (lo, hi) = self.pitch_plateau();
+        let (lo, hi) = self.pitch_plateau_kmh();
         if lo == hi {
             format!("{hi}")
         } else {

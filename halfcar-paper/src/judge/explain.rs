@@ -12,7 +12,7 @@ use crate::compute::timescales::Timescales;
 
 fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
     let peak = s.pitch_peak();
-    let (_, hi) = s.pitch_plateau();
+    let (_, hi) = s.pitch_plateau_kmh();
     let rear_delay = |v: f64| (t.front_axle - t.first_rear_axle) / halfcar_core::kmh(v);
     format!(
         "{v}: the largest peak |pitch|, {p:.5} rad, is reached {where_}. The front wheel's step \

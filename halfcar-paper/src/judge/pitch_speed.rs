@@ -44,7 +44,7 @@ pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
             ));
         }
         let s = series(sweep, v);
-        let (lo, hi) = s.pitch_plateau();
+        let (lo, hi) = s.pitch_plateau_kmh();
         let peak = s.pitch_peak();
         where_.push(format!("{v} {}", where_largest(s)));
         peaks.insert(
@@ -90,7 +90,7 @@ pub(crate) fn rises_then_falls(sweep: &[SweepSeries]) -> Claim {
     for s in sweep {
         let p: Vec<f64> = s.points.iter().map(|q| q.max_abs_pitch).collect();
         let peak = s.pitch_peak();
-        let (lo, hi) = s.pitch_plateau();
+        let (lo, hi) = s.pitch_plateau_kmh();
         let k_hi = s
             .points
             .iter()
@@ -180,7 +180,7 @@ pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSer
     let mut numbers = Map::new();
     for s in sweep {
         let peak = s.pitch_peak();
-        let (_, flat_to) = s.pitch_plateau();
+        let (_, flat_to) = s.pitch_plateau_kmh();
         let far = series(limit, s.vehicle);
         // The fixed far speeds may lie inside the sweep (`--sweep-max 300` runs to 300 km/h,
         // past the first far speed, 240): only those above its last speed continue it.

@@ -65,7 +65,7 @@ pub(crate) fn step_of(s: &SweepSeries) -> f64 {
 
 /// Where the largest peak |pitch| of `s` is: `at 27 km/h` or `at every speed from 1 to 40 km/h`.
 pub fn where_largest(s: &SweepSeries) -> String {
-    let (lo, hi) = s.pitch_plateau();
+    let (lo, hi) = s.pitch_plateau_kmh();
     if lo == hi {
         format!("at {lo} km/h")
     } else {

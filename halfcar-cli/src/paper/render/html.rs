@@ -193,7 +193,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
          the first rear wheel arrives at t_p (km/h)</th></tr>\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
-        let (_, hi) = sw.pitch_plateau();
+        let (_, hi) = sw.pitch_plateau_kmh();
         let at = sw
             .at(halfcar_core::kmh(hi))
             .expect("the plateau is on the sweep");
