@@ -1,8 +1,7 @@
 //! The half-sine bump, and its builder.
 
-use super::place::placed;
-use super::{Road, RoadError};
-use crate::check::{finite, positive};
+use super::Road;
+use super::place::height_over_length;
 use crate::error::Num;
 
 /// A half-sine bump of `height` m and `length` m starting at `x0` m: `h sin(π (x - x0) / L)`.
@@ -20,59 +19,7 @@ pub struct HalfSineBump {
     at: [f64; 2],
 }
 
-/// The shape of a [`HalfSineBump`] before it is placed; defaults are the road spec's (`bump`:
-/// `h = 0.1` m, `length = 0.5` m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
-pub struct HalfSineBumpBuilder {
-    height: f64,
-    length: f64,
-}
-
-impl Default for HalfSineBumpBuilder {
-    fn default() -> Self {
-        HalfSineBumpBuilder {
-            height: 0.1,
-            length: 0.5,
-        }
-    }
-}
-
-impl HalfSineBump {
-    /// A bump of the spec's defaults, to set and then place.
-    pub fn builder() -> HalfSineBumpBuilder {
-        HalfSineBumpBuilder::default()
-    }
-}
-
-impl HalfSineBumpBuilder {
-    /// Height, m (finite; negative is a dip; spec `h`).
-    pub fn height(mut self, height: f64) -> Self {
-        self.height = height;
-        self
-    }
-
-    /// Length along the road, m (finite, > 0).
-    pub fn length(mut self, length: f64) -> Self {
-        self.length = length;
-        self
-    }
-
-    pub(super) fn check(&self) -> Result<(), RoadError> {
-        finite("h", self.height, "m")?;
-        positive("length", self.length, "m")?;
-        Ok(())
-    }
-
-    fn build(self, x0: f64) -> HalfSineBump {
-        HalfSineBump {
-            height: self.height,
-            length: self.length,
-            at: [x0, x0 + self.length],
-        }
-    }
-}
-placed!(HalfSineBumpBuilder => HalfSineBump);
+height_over_length!(HalfSineBump, HalfSineBumpBuilder, spec "bump", length 0.5, height: "Height, m (finite; negative is a dip; spec `h`).");
 
 impl Road for HalfSineBump {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {

@@ -5,7 +5,7 @@ use crate::error::Num;
 
 use core::f64::consts::PI;
 
-use super::place::placed;
+use super::place::{height_over_length, placed};
 use super::{Road, RoadError};
 use crate::check::{OutOfRange, finite, positive};
 
@@ -26,59 +26,7 @@ pub struct CosineBump {
     at: [f64; 2],
 }
 
-/// The shape of a [`CosineBump`] before it is placed; defaults are the road spec's (`cosine`:
-/// `h = 0.1` m, `length = 0.5` m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
-pub struct CosineBumpBuilder {
-    height: f64,
-    length: f64,
-}
-
-impl Default for CosineBumpBuilder {
-    fn default() -> Self {
-        CosineBumpBuilder {
-            height: 0.1,
-            length: 0.5,
-        }
-    }
-}
-
-impl CosineBump {
-    /// A bump of the spec's defaults, to set and then place.
-    pub fn builder() -> CosineBumpBuilder {
-        CosineBumpBuilder::default()
-    }
-}
-
-impl CosineBumpBuilder {
-    /// Height, m (finite; negative is a dip; spec `h`).
-    pub fn height(mut self, height: f64) -> Self {
-        self.height = height;
-        self
-    }
-
-    /// Length along the road, m (finite, > 0).
-    pub fn length(mut self, length: f64) -> Self {
-        self.length = length;
-        self
-    }
-
-    pub(super) fn check(&self) -> Result<(), RoadError> {
-        finite("h", self.height, "m")?;
-        positive("length", self.length, "m")?;
-        Ok(())
-    }
-
-    fn build(self, x0: f64) -> CosineBump {
-        CosineBump {
-            height: self.height,
-            length: self.length,
-            at: [x0, x0 + self.length],
-        }
-    }
-}
-placed!(CosineBumpBuilder => CosineBump);
+height_over_length!(CosineBump, CosineBumpBuilder, spec "cosine", length 0.5, height: "Height, m (finite; negative is a dip; spec `h`).");
 
 impl Road for CosineBump {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {

@@ -82,3 +82,70 @@ macro_rules! placed {
     };
 }
 pub(super) use placed;
+
+/// The builder of a feature that is one height over one length from where it starts (a ramp, a
+/// half-sine or a cosine bump: `struct { height, length, at: [x0, x0 + length] }`), with the
+/// road spec's defaults, its two setters and its placement ([`placed!`]): one builder for the
+/// three shapes.
+macro_rules! height_over_length {
+    (
+        $road:ident, $builder:ident, spec $spec:literal, length $length:literal,
+        height: $height_doc:literal
+    ) => {
+        #[doc = concat!("The shape of a [`", stringify!($road), "`] before it is placed; ",
+            "defaults are the road spec's (`", $spec, "`: `h = 0.1` m, `length = ",
+            stringify!($length), "` m).")]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
+        pub struct $builder {
+            height: f64,
+            length: f64,
+        }
+
+        impl Default for $builder {
+            fn default() -> Self {
+                $builder {
+                    height: 0.1,
+                    length: $length,
+                }
+            }
+        }
+
+        impl $road {
+            /// One of the spec's defaults, to set and then place.
+            pub fn builder() -> $builder {
+                $builder::default()
+            }
+        }
+
+        impl $builder {
+            #[doc = $height_doc]
+            pub fn height(mut self, height: f64) -> Self {
+                self.height = height;
+                self
+            }
+
+            /// Length along the road, m (finite, > 0).
+            pub fn length(mut self, length: f64) -> Self {
+                self.length = length;
+                self
+            }
+
+            pub(in crate::road) fn check(&self) -> Result<(), $crate::road::RoadError> {
+                $crate::check::finite("h", self.height, "m")?;
+                $crate::check::positive("length", self.length, "m")?;
+                Ok(())
+            }
+
+            fn build(self, x0: f64) -> $road {
+                $road {
+                    height: self.height,
+                    length: self.length,
+                    at: [x0, x0 + self.length],
+                }
+            }
+        }
+        $crate::road::place::placed!($builder => $road);
+    };
+}
+pub(super) use height_over_length;

@@ -1,8 +1,7 @@
 //! The ramp: a linear rise (or fall) to a new level, and its builder.
 
-use super::place::placed;
-use super::{Road, RoadError};
-use crate::check::{finite, positive};
+use super::Road;
+use super::place::height_over_length;
 use crate::error::Num;
 
 /// A ramp rising (or falling) by `height` m over `length` m from `x0` m, flat after.
@@ -20,59 +19,7 @@ pub struct Ramp {
     at: [f64; 2],
 }
 
-/// The shape of a [`Ramp`] before it is placed; defaults are the road spec's (`ramp`:
-/// `h = 0.1` m over `length = 1` m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[must_use = "a builder makes no road until `at_distance`, `at_time` or `at`"]
-pub struct RampBuilder {
-    height: f64,
-    length: f64,
-}
-
-impl Default for RampBuilder {
-    fn default() -> Self {
-        RampBuilder {
-            height: 0.1,
-            length: 1.0,
-        }
-    }
-}
-
-impl Ramp {
-    /// A ramp of the spec's defaults, to set and then place.
-    pub fn builder() -> RampBuilder {
-        RampBuilder::default()
-    }
-}
-
-impl RampBuilder {
-    /// Rise, m (finite; negative falls; spec `h`).
-    pub fn height(mut self, height: f64) -> Self {
-        self.height = height;
-        self
-    }
-
-    /// Length of the slope, m (finite, > 0).
-    pub fn length(mut self, length: f64) -> Self {
-        self.length = length;
-        self
-    }
-
-    pub(super) fn check(&self) -> Result<(), RoadError> {
-        finite("h", self.height, "m")?;
-        positive("length", self.length, "m")?;
-        Ok(())
-    }
-
-    fn build(self, x0: f64) -> Ramp {
-        Ramp {
-            height: self.height,
-            length: self.length,
-            at: [x0, x0 + self.length],
-        }
-    }
-}
-placed!(RampBuilder => Ramp);
+height_over_length!(Ramp, RampBuilder, spec "ramp", length 1.0, height: "Rise, m (finite; negative falls; spec `h`).");
 
 impl Road for Ramp {
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {
