@@ -141,10 +141,8 @@ mod tests {
     use crate::road::HalfSineBump;
     use crate::{RuntimeModel, SimOptions, record};
 
-    /// Every channel of a 3-axle run is the column its index names, and holds the value of the
-    /// sample accessor it stands for.
-    #[test]
-    fn each_channel_is_the_quantity_it_names() {
+    /// A 3-axle layout over a half-sine bump for 2 s: every channel moves.
+    fn three_axles_over_a_bump() -> (RuntimeModel, SimOptions, HalfSineBump) {
         let car = RuntimeModel::paper(&[2.4, 0.3, -2.4]).unwrap();
         let opts = SimOptions {
             speed: 8.0,
@@ -156,6 +154,14 @@ mod tests {
             .length(1.5)
             .at_distance(2.0)
             .unwrap();
+        (car, opts, road)
+    }
+
+    /// Every channel of a 3-axle run is the column its index names, and holds the value of the
+    /// sample accessor it stands for.
+    #[test]
+    fn each_channel_is_the_quantity_it_names() {
+        let (car, opts, road) = three_axles_over_a_bump();
         let r = record(&car, &road, &opts).unwrap();
         assert_eq!(r.axles(), 3);
         // The same run, sample by sample, through Sample's own accessors.
@@ -217,17 +223,7 @@ mod tests {
     /// ends; time and axles the run lacks have none.
     #[test]
     fn metrics_of_each_channel_are_that_channels() {
-        let car = RuntimeModel::paper(&[2.4, 0.3, -2.4]).unwrap();
-        let opts = SimOptions {
-            speed: 8.0,
-            t_end: 2.0,
-            ..SimOptions::default()
-        };
-        let road = HalfSineBump::builder()
-            .height(0.08)
-            .length(1.5)
-            .at_distance(2.0)
-            .unwrap();
+        let (car, opts, road) = three_axles_over_a_bump();
         let (mut m, mut r) = (crate::Metrics::default(), Response::default());
         crate::simulate(&car, &road, &opts, &mut (&mut m, &mut r)).unwrap();
         assert_eq!(m.channel(Channel::Time), None);
