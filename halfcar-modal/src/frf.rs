@@ -223,40 +223,9 @@ pub fn frequency_response_at(
     speed: f64,
     f_hz: &[f64],
 ) -> Result<Frf, ModalError> {
-    Ok(frequency_response_with_derivatives(matrices, positions, speed, f_hz, &[])?.0)
-}
-
-/// The frequency response as [`frequency_response_at`] computes it, with its derivatives by the
-/// damping parameters `groups` (each a list of 0-based axles whose damper coefficients move
-/// together), from the same factorisations: with `A = K - ω²M + iωC`,
-/// `dX/dc = -A⁻¹ (iω ∂C/∂c) X`, and a damper `c_i` between the hull point above axle `i` and its
-/// wheel adds `c_i v_i v_iᵀ` to `C` (`v_i = e_bounce + l_i e_pitch - e_wheel_i`), so
-/// `(∂C/∂c_i) X = v_i · (deflection i)`. The derivatives are returned as one [`Frf`] per group,
-/// per N·s/m; a tyre force's derivative is `-Kw dZw` (the road does not depend on the damping).
-#[track_caller]
-pub(crate) fn frequency_response_with_derivatives(
-    matrices: &SystemMatrices,
-    positions: &[f64],
-    speed: f64,
-    f_hz: &[f64],
-    groups: &[Vec<usize>],
-) -> Result<(Frf, Vec<Frf>), ModalError> {
-    let n = matrices.dofs();
+    let mut solver = Solver::new(matrices, positions, speed)?;
     let axles = positions.len();
-    assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
-    positive("speed", speed, "m/s")?;
-    let (m, c, k, b) = (
-        &matrices.mass,
-        &matrices.damping,
-        &matrices.stiffness,
-        &matrices.road,
-    );
-    let delay: Vec<f64> = positions
-        .iter()
-        .map(|l| (positions[0] - l) / speed)
-        .collect();
-    let kw: Vec<f64> = (0..axles).map(|i| b[(2 + i, i)]).collect();
-    let empty = || Frf {
+    let mut frf = Frf {
         speed,
         f_hz: f_hz.to_vec(),
         bounce: Vec::with_capacity(f_hz.len()),
@@ -265,85 +234,187 @@ pub(crate) fn frequency_response_with_derivatives(
         deflection: vec![Vec::with_capacity(f_hz.len()); axles],
         tyre_force: vec![Vec::with_capacity(f_hz.len()); axles],
     };
-    let mut frf = empty();
-    let mut dfrf: Vec<Frf> = groups.iter().map(|_| empty()).collect();
-    let push = |out: &mut Frf, x: &[Complex<f64>], w: f64, road: Option<&[Complex<f64>]>| {
-        out.bounce.push(x[0]);
-        out.pitch.push(x[1]);
-        out.acceleration.push(x[0] * (-w * w));
-        for (i, &l) in positions.iter().enumerate() {
-            out.deflection[i].push(x[0] + x[1] * l - x[2 + i]);
-            let d = road.map_or(Complex::from(0.0), |d| d[i]);
-            out.tyre_force[i].push((d - x[2 + i]) * kw[i]);
-        }
-    };
-    // One factorisation per frequency, in buffers kept across frequencies (row-major).
-    let ng = groups.len();
-    let mut z = vec![Complex::from(0.0); n * n];
-    let mut piv = vec![0usize; n];
-    let mut x = vec![Complex::from(0.0); n];
-    let mut dx = vec![Complex::from(0.0); n * ng];
-    let mut col = vec![Complex::from(0.0); n];
-    // Wheels coupled only through the hull (the half-car's arrowhead): eliminate them exactly.
-    let arrow = (2..n).all(|r| {
-        (2..n).all(|s| r == s || (m[(r, s)] == 0.0 && c[(r, s)] == 0.0 && k[(r, s)] == 0.0))
-    });
-    let mut schur = lu::Arrow::new(n);
-    let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
-        (0..n * n).map(|q| a[(q / n, q % n)]).collect()
-    };
-    let (mf, cf, kf) = (flat(m), flat(c), flat(k));
-    let bf: Vec<f64> = (0..n * axles).map(|q| b[(q / axles, q % axles)]).collect();
+    let mut x = vec![Complex::from(0.0); solver.dofs()];
     let mut d = vec![Complex::from(0.0); axles];
     for &f in f_hz {
         let w = 2.0 * PI * f;
-        for (q, zq) in z.iter_mut().enumerate() {
-            *zq = Complex::new(kf[q] - w * w * mf[q], w * cf[q]);
-        }
-        for (di, t) in d.iter_mut().zip(&delay) {
-            *di = Complex::from_polar(1.0, -w * t);
-        }
-        for (r, xr) in x.iter_mut().enumerate() {
-            *xr = (0..axles).map(|i| d[i] * bf[r * axles + i]).sum();
-        }
-        if arrow {
-            schur.factor(&z);
-            schur.solve(&z, &mut x, 1);
-        } else {
-            lu::factor(&mut z, n, &mut piv);
-            lu::solve(&z, n, &piv, &mut x, 1);
-        }
-        if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+        solver.phasors(w, &mut d);
+        solver.forcing(&d, &mut x);
+        if !solver.solve(w, &mut x) {
             return Err(ModalError::Singular { f_hz: f });
         }
-        push(&mut frf, &x, w, Some(&d));
-        if ng == 0 {
-            continue;
+        frf.bounce.push(x[0]);
+        frf.pitch.push(x[1]);
+        frf.acceleration.push(acceleration(&x, w));
+        for (i, &l) in positions.iter().enumerate() {
+            frf.deflection[i].push(deflection(&x, l, i));
+            frf.tyre_force[i].push(tyre_force(&x, d[i], solver.kw[i], i));
         }
-        // -(iω ∂C/∂c_g) X per group, one column each, solved with the same factors.
+    }
+    Ok(frf)
+}
+
+/// The response of a system to the road at one frequency after another: the matrices flattened
+/// once, one factorisation of `A = K - ω²M + iωC` per frequency in buffers kept across
+/// frequencies, and its solves. [`frequency_response_at`] stores what it solves; the optimiser's
+/// RMS objectives integrate it as they go ([`crate::optimise`]), with the damping derivatives
+/// from the same factors: `dX/dc = -A⁻¹ (iω ∂C/∂c) X`, where a damper `c_i` between the hull point
+/// above axle `i` and its wheel adds `c_i v_i v_iᵀ` to `C` (`v_i = e_bounce + l_i e_pitch -
+/// e_wheel_i`), so `(∂C/∂c_i) X = v_i · (deflection i)`.
+pub(crate) struct Solver {
+    n: usize,
+    axles: usize,
+    /// Axle positions, m, front first.
+    pub positions: Vec<f64>,
+    /// Each wheel's delay behind the front wheel, s.
+    delay: Vec<f64>,
+    /// Tyre stiffness per wheel, N/m (the road matrix's entries).
+    pub kw: Vec<f64>,
+    /// `M`, `C`, `K` (n×n) and `B` (n×axles), row-major.
+    mf: Vec<f64>,
+    cf: Vec<f64>,
+    kf: Vec<f64>,
+    bf: Vec<f64>,
+    /// Wheels coupled only through the hull (the half-car's arrowhead): eliminated exactly.
+    arrow: bool,
+    z: Vec<Complex<f64>>,
+    piv: Vec<usize>,
+    schur: lu::Arrow,
+}
+
+impl Solver {
+    /// The solver of the system `matrices` with axles at `positions` (m, front first) at `speed`
+    /// (m/s).
+    #[track_caller]
+    pub fn new(
+        matrices: &SystemMatrices,
+        positions: &[f64],
+        speed: f64,
+    ) -> Result<Solver, ModalError> {
+        let n = matrices.dofs();
+        let axles = positions.len();
+        assert_eq!(matrices.road.ncols(), axles, "one road input per axle");
+        positive("speed", speed, "m/s")?;
+        let (m, c, k, b) = (
+            &matrices.mass,
+            &matrices.damping,
+            &matrices.stiffness,
+            &matrices.road,
+        );
+        let arrow = (2..n).all(|r| {
+            (2..n).all(|s| r == s || (m[(r, s)] == 0.0 && c[(r, s)] == 0.0 && k[(r, s)] == 0.0))
+        });
+        let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
+            (0..n * n).map(|q| a[(q / n, q % n)]).collect()
+        };
+        Ok(Solver {
+            n,
+            axles,
+            positions: positions.to_vec(),
+            delay: positions
+                .iter()
+                .map(|l| (positions[0] - l) / speed)
+                .collect(),
+            kw: (0..axles).map(|i| b[(2 + i, i)]).collect(),
+            mf: flat(m),
+            cf: flat(c),
+            kf: flat(k),
+            bf: (0..n * axles).map(|q| b[(q / axles, q % axles)]).collect(),
+            arrow,
+            z: vec![Complex::from(0.0); n * n],
+            piv: vec![0usize; n],
+            schur: lu::Arrow::new(n),
+        })
+    }
+
+    /// Degrees of freedom: bounce, pitch, one per wheel.
+    pub fn dofs(&self) -> usize {
+        self.n
+    }
+
+    /// The road under each wheel at `w` rad/s for a unit road under the front one,
+    /// `d_i = e^{-iωτ_i}`.
+    pub fn phasors(&self, w: f64, d: &mut [Complex<f64>]) {
+        for (di, t) in d.iter_mut().zip(&self.delay) {
+            *di = Complex::from_polar(1.0, -w * t);
+        }
+    }
+
+    /// The road's forcing `B d` for the road `d` under the wheels.
+    pub fn forcing(&self, d: &[Complex<f64>], x: &mut [Complex<f64>]) {
+        let axles = self.axles;
+        for (r, xr) in x.iter_mut().enumerate() {
+            *xr = (0..axles).map(|i| d[i] * self.bf[r * axles + i]).sum();
+        }
+    }
+
+    /// Factors `A` at `w` rad/s and solves `A X = x` in place; `false` when the solution is not
+    /// finite (a singular system).
+    pub fn solve(&mut self, w: f64, x: &mut [Complex<f64>]) -> bool {
+        for (q, zq) in self.z.iter_mut().enumerate() {
+            *zq = Complex::new(self.kf[q] - w * w * self.mf[q], w * self.cf[q]);
+        }
+        if self.arrow {
+            self.schur.factor(&self.z);
+            self.schur.solve(&self.z, x, 1);
+        } else {
+            lu::factor(&mut self.z, self.n, &mut self.piv);
+            lu::solve(&self.z, self.n, &self.piv, x, 1);
+        }
+        x.iter().all(|v| v.re.is_finite() && v.im.is_finite())
+    }
+
+    /// The derivatives `dX/dc_g` (row-major n×groups, per N·s/m) of the solution `x` of the
+    /// last [`Solver::solve`] at `w` rad/s, for the damping parameters `groups` (each a list of
+    /// 0-based axles whose dampers move together), from the same factors.
+    pub fn derivatives(
+        &self,
+        w: f64,
+        x: &[Complex<f64>],
+        groups: &[Vec<usize>],
+        dx: &mut [Complex<f64>],
+    ) {
+        let ng = groups.len();
+        // -(iω ∂C/∂c_g) X per group, one column each.
         dx.fill(Complex::from(0.0));
         for (g, axles_g) in groups.iter().enumerate() {
             for &i in axles_g {
-                let defl = x[0] + x[1] * positions[i] - x[2 + i];
-                let a = defl * Complex::new(0.0, -w);
+                let a = deflection(x, self.positions[i], i) * Complex::new(0.0, -w);
                 dx[g] += a;
-                dx[ng + g] += a * positions[i];
+                dx[ng + g] += a * self.positions[i];
                 dx[(2 + i) * ng + g] -= a;
             }
         }
-        if arrow {
-            schur.solve(&z, &mut dx, ng);
+        if self.arrow {
+            self.schur.solve(&self.z, dx, ng);
         } else {
-            lu::solve(&z, n, &piv, &mut dx, ng);
-        }
-        for (g, out) in dfrf.iter_mut().enumerate() {
-            for (r, cr) in col.iter_mut().enumerate() {
-                *cr = dx[r * ng + g];
-            }
-            push(out, &col, w, None);
+            lu::solve(&self.z, self.n, &self.piv, dx, ng);
         }
     }
-    Ok((frf, dfrf))
+}
+
+/// The suspension deflection `Zb + l θ - Zw_i` of axle `i` at `l` m in the response `x`.
+#[inline]
+pub(crate) fn deflection(x: &[Complex<f64>], l: f64, i: usize) -> Complex<f64> {
+    x[0] + x[1] * l - x[2 + i]
+}
+
+/// The dynamic tyre force `Kw_i (z_ri - Zw_i)` of wheel `i` in the response `x`, the road at
+/// `road` under it (0 for a derivative: the road does not move with the damping).
+#[inline]
+pub(crate) fn tyre_force(
+    x: &[Complex<f64>],
+    road: Complex<f64>,
+    kw: f64,
+    i: usize,
+) -> Complex<f64> {
+    (road - x[2 + i]) * kw
+}
+
+/// The hull's vertical acceleration at the centre of gravity, `-ω² Zb`.
+#[inline]
+pub(crate) fn acceleration(x: &[Complex<f64>], w: f64) -> Complex<f64> {
+    x[0] * (-w * w)
 }
 
 /// Dense LU with partial pivoting of a small complex matrix in a row-major buffer: no

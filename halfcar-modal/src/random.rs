@@ -22,7 +22,9 @@ use serde::Serialize;
 use crate::error::ModalError;
 use nalgebra::Complex;
 
-use crate::frf::{Frf, FrfOptions, frequency_response_at};
+use crate::frf::{
+    Frf, FrfOptions, Solver, acceleration, deflection, frequency_response_at, tyre_force,
+};
 
 /// What to compute a random response for.
 ///
@@ -263,48 +265,6 @@ impl Band {
             .map(|k| channel.at(frf, k, self.seat).norm_sqr() * self.g[k])
             .collect()
     }
-
-    /// The mean square of `channel` weighted by `gain` (|W(f)|² per grid point, or none), and
-    /// its derivative by each parameter whose response derivative is in `dfrf`: the integral of
-    /// `2 Re(H* dH) G gain`.
-    pub fn mean_square(
-        &self,
-        frf: &Frf,
-        dfrf: &[Frf],
-        channel: Channel,
-        gain: Option<&[f64]>,
-    ) -> (f64, Vec<f64>) {
-        let weigh = |k: usize, p: f64| gain.map_or(p, |w| p * w[k]);
-        let f = &self.f_hz;
-        // The trapezoid rule of `trapezoid`, fused over the value and the derivatives.
-        let mut ms = 0.0;
-        let mut grads = vec![0.0; dfrf.len()];
-        let mut prev: Option<(f64, Vec<f64>)> = None;
-        let mut here = vec![0.0; dfrf.len()];
-        for k in 0..f.len() {
-            let h = channel.at(frf, k, self.seat);
-            let y = weigh(k, h.norm_sqr() * self.g[k]);
-            for (d, slot) in dfrf.iter().zip(here.iter_mut()) {
-                let dh = channel.at(d, k, self.seat);
-                *slot = weigh(k, 2.0 * (h.conj() * dh).re * self.g[k]);
-            }
-            if let Some((y0, d0)) = &prev {
-                let df = f[k] - f[k - 1];
-                ms += 0.5 * df * (y0 + y);
-                for ((g, a), b) in grads.iter_mut().zip(d0).zip(&here) {
-                    *g += 0.5 * df * (a + b);
-                }
-            }
-            match &mut prev {
-                Some((y0, d0)) => {
-                    *y0 = y;
-                    d0.copy_from_slice(&here);
-                }
-                None => prev = Some((y, here.clone())),
-            }
-        }
-        (ms, grads)
-    }
 }
 
 /// `|Wk(f)|²` on a grid, Hz.
@@ -341,6 +301,32 @@ impl Channel {
             Channel::PitchAccel => frf.pitch[k] * w2(),
             Channel::Deflection(i) => frf.deflection[i][k],
             Channel::TyreForce(i) => frf.tyre_force[i][k],
+        }
+    }
+
+    /// Its complex value in the response `x` that `solver` gave at `w` rad/s, the road under the
+    /// wheels `road` (none for a derivative by the damping: the road does not move with it), the
+    /// seat `seat` m ahead of the CG: the same numbers as [`Channel::at`] reads from a [`Frf`].
+    #[inline]
+    pub fn of_state(
+        self,
+        x: &[Complex<f64>],
+        road: Option<&[Complex<f64>]>,
+        w: f64,
+        solver: &Solver,
+        seat: f64,
+    ) -> Complex<f64> {
+        match self {
+            Channel::Bounce => x[0],
+            Channel::Pitch => x[1],
+            Channel::AccelCg => acceleration(x, w),
+            Channel::AccelSeat => (x[0] + x[1] * seat) * w.powi(2),
+            Channel::PitchAccel => x[1] * w.powi(2),
+            Channel::Deflection(i) => deflection(x, solver.positions[i], i),
+            Channel::TyreForce(i) => {
+                let z = road.map_or(Complex::from(0.0), |d| d[i]);
+                tyre_force(x, z, solver.kw[i], i)
+            }
         }
     }
 }

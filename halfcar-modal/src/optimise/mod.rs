@@ -40,6 +40,7 @@ mod report;
 mod rms;
 mod rms_report;
 mod solve;
+mod spectrum;
 mod trust;
 mod verify;
 

@@ -1,7 +1,7 @@
 //! RMS objectives on a random road, in the frequency domain, with their analytic gradients.
 //!
-//! At each speed the response and its derivatives by the damping parameters come from the same
-//! complex factorisations ([`frequency_response_with_derivatives`]); each RMS value is the root
+//! At each speed the mean squares and their derivatives by the damping parameters come from one
+//! sweep of complex factorisations ([`spectrum`](super::spectrum)); each RMS value is the root
 //! of the mean square that [`random_response`](crate::random_response) integrates (its band,
 //! PSD and grid: [`Band`]), and its gradient `∂(ms)/∂c / (2 rms)`. A term over wheels (the
 //! largest tyre load, the largest travel) and the worst speed are maxima of smooth pieces: each
@@ -14,25 +14,62 @@ use halfcar_core::ride::{GRAVITY, static_loads};
 use super::OptimiseError;
 use super::peak::{Evaluation, Piece, Smooth};
 use super::problem::{Limit, Output, Over, Problem};
+use super::spectrum::{Prepared, Request, mean_squares};
 use crate::RandomOptions;
-use crate::frf::{Frf, frequency_response_with_derivatives};
+use crate::frf::Solver;
 use crate::random::{Band, Channel, wk_gain};
 
 /// Grid points of the band: those of `halfcar ride`'s random response.
 pub const RMS_POINTS: usize = 4000;
 
+/// A channel an RMS value reads, Wk-weighted or not.
+type Read = (Channel, bool);
+
 /// The bands of every speed, and what every evaluation reuses.
 #[derive(Clone, Debug)]
 pub(crate) struct RmsSetup {
     pub bands: Vec<Band>,
+    /// The road side of each band.
+    prepared: Vec<Prepared>,
     /// `|Wk|²` on each band's grid (empty without `accel_wk_rms`).
     wk: Vec<Vec<f64>>,
+    /// Every channel the objective and the limits read, each once.
+    reads: Vec<Read>,
     /// Static tyre load per wheel, N.
     pub static_load: Vec<f64>,
 }
 
 /// One scalar or per-wheel RMS value and its gradient, per N·s/m of each parameter.
 type Valued = (f64, Vec<f64>);
+
+/// The channels of an RMS output (one, or one per wheel).
+fn reads_of(o: Output, axles: usize) -> Vec<Read> {
+    match o {
+        Output::BounceRms => vec![(Channel::Bounce, false)],
+        Output::PitchRms => vec![(Channel::Pitch, false)],
+        Output::AccelRms => vec![(Channel::AccelCg, false)],
+        Output::AccelWkRms => vec![(Channel::AccelSeat, true)],
+        Output::TyreLoadRms => (0..axles).map(|i| (Channel::TyreForce(i), false)).collect(),
+        Output::TravelRms => (0..axles)
+            .map(|i| (Channel::Deflection(i), false))
+            .collect(),
+        Output::Bounce | Output::Pitch | Output::Accel => {
+            unreachable!("resolve keeps peaks off random roads")
+        }
+    }
+}
+
+/// The channels of a limit (one per wheel, or those of a bounded output).
+fn limit_reads(limit: Limit, axles: usize) -> Vec<Read> {
+    match limit {
+        Limit::TravelRms => reads_of(Output::TravelRms, axles),
+        Limit::TyreLoadRms | Limit::TyreLoadRatio => reads_of(Output::TyreLoadRms, axles),
+        Limit::Bound(o) => reads_of(o, axles),
+        Limit::Travel | Limit::TyreForce | Limit::Accel => {
+            unreachable!("resolve keeps peak limits off RMS objectives")
+        }
+    }
+}
 
 impl RmsSetup {
     pub fn new<M: LinearModel>(problem: &Problem, model: &M) -> Result<Self, OptimiseError> {
@@ -55,23 +92,45 @@ impl RmsSetup {
                 )
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let wants_wk = s
+        let axles = model.axles();
+        let mut reads: Vec<Read> = Vec::new();
+        let wanted = s
             .objective
             .terms
             .iter()
-            .any(|t| t.output == Output::AccelWkRms)
-            || problem
-                .limits
-                .iter()
-                .any(|l| l.0 == Limit::Bound(Output::AccelWkRms));
-        let wk = if wants_wk {
+            .flat_map(|t| reads_of(t.output, axles))
+            .chain(
+                problem
+                    .limits
+                    .iter()
+                    .flat_map(|&(l, _)| limit_reads(l, axles)),
+            );
+        for r in wanted {
+            if !reads.contains(&r) {
+                reads.push(r);
+            }
+        }
+        let wk = if reads.iter().any(|r| r.1) {
             bands.iter().map(|b| wk_gain(&b.f_hz)).collect()
         } else {
             Vec::new()
         };
+        // The road side depends on the layout and the tyres only, not on the damping.
+        let matrices = model.matrices();
+        let prepared = bands
+            .iter()
+            .map(|b| {
+                Ok(Prepared::new(
+                    &Solver::new(&matrices, model.positions(), b.speed)?,
+                    b,
+                ))
+            })
+            .collect::<Result<Vec<_>, OptimiseError>>()?;
         Ok(RmsSetup {
             bands,
+            prepared,
             wk,
+            reads,
             static_load: static_loads(model.positions(), &model.params(), GRAVITY),
         })
     }
@@ -94,28 +153,19 @@ struct AtSpeed {
     limits: Vec<Vec<Valued>>,
 }
 
-fn at_speed(
-    problem: &Problem,
-    setup: &RmsSetup,
-    band: &Band,
-    wk: Option<&[f64]>,
-    frf: &Frf,
-    dfrf: &[Frf],
-) -> AtSpeed {
+/// The values of `setup.reads` at one speed (mean squares and their gradients) grouped as the
+/// objective's terms and the limits read them.
+fn at_speed(problem: &Problem, setup: &RmsSetup, values: &[(f64, Vec<f64>)]) -> AtSpeed {
     let axles = setup.static_load.len();
-    let ms = |c: Channel, gain: Option<&[f64]>| root(band.mean_square(frf, dfrf, c, gain));
-    let per_wheel = |f: &dyn Fn(usize) -> Channel| (0..axles).map(|i| ms(f(i), None)).collect();
-    let output = |o: Output| match o {
-        Output::BounceRms => vec![ms(Channel::Bounce, None)],
-        Output::PitchRms => vec![ms(Channel::Pitch, None)],
-        Output::AccelRms => vec![ms(Channel::AccelCg, None)],
-        Output::AccelWkRms => vec![ms(Channel::AccelSeat, wk)],
-        Output::TyreLoadRms => per_wheel(&Channel::TyreForce),
-        Output::TravelRms => per_wheel(&Channel::Deflection),
-        Output::Bounce | Output::Pitch | Output::Accel => {
-            unreachable!("resolve keeps peaks off random roads")
-        }
+    let read = |r: Read| {
+        let q = setup
+            .reads
+            .iter()
+            .position(|&x| x == r)
+            .expect("setup reads every channel");
+        root(values[q].clone())
     };
+    let output = |o: Output| reads_of(o, axles).into_iter().map(read).collect::<Vec<_>>();
     let terms = problem
         .settings
         .objective
@@ -127,19 +177,12 @@ fn at_speed(
         .limits
         .iter()
         .map(|&(limit, _)| match limit {
-            Limit::TravelRms => per_wheel(&Channel::Deflection),
-            Limit::TyreLoadRms => per_wheel(&Channel::TyreForce),
-            Limit::TyreLoadRatio => (0..axles)
-                .map(|i| {
-                    let (v, g) = ms(Channel::TyreForce(i), None);
-                    let p = setup.static_load[i];
-                    (v / p, g.iter().map(|d| d / p).collect())
-                })
+            Limit::TyreLoadRatio => output(Output::TyreLoadRms)
+                .into_iter()
+                .zip(&setup.static_load)
+                .map(|((v, g), &p)| (v / p, g.iter().map(|d| d / p).collect()))
                 .collect(),
-            Limit::Bound(o) => output(o),
-            Limit::Travel | Limit::TyreForce | Limit::Accel => {
-                unreachable!("resolve keeps peak limits off RMS objectives")
-            }
+            limit => limit_reads(limit, axles).into_iter().map(read).collect(),
         })
         .collect();
     AtSpeed { terms, limits }
@@ -190,19 +233,25 @@ pub(crate) fn evaluate_rms<M: LinearModel>(
     let mut limit_pieces: Vec<(usize, Piece)> = Vec::new();
     let mut limits = vec![0.0f64; problem.limits.len()];
     for (k, band) in setup.bands.iter().enumerate() {
-        let (frf, dfrf) = frequency_response_with_derivatives(
-            &matrices,
-            m.positions(),
-            band.speed,
-            &band.f_hz,
-            &problem.groups,
-        )
-        .map_err(|e| {
+        let undefined = |e: crate::ModalError| {
             let allowed = format!("damping that keeps the random response defined ({e})");
             OutOfRange::new("c_min", problem.settings.c_min, allowed)
-        })?;
-        let wk = setup.wk.get(k).map(Vec::as_slice);
-        let at = at_speed(problem, setup, band, wk, &frf, &dfrf);
+        };
+        let mut solver = Solver::new(&matrices, m.positions(), band.speed).map_err(undefined)?;
+        let requests: Vec<Request<'_>> = setup
+            .reads
+            .iter()
+            .map(|&(c, weighted)| (c, weighted.then(|| setup.wk[k].as_slice())))
+            .collect();
+        let values = mean_squares(
+            band,
+            &setup.prepared[k],
+            &mut solver,
+            &problem.groups,
+            &requests,
+        )
+        .map_err(undefined)?;
+        let at = at_speed(problem, setup, &values);
         objective_pieces.push(pieces(&weights, &at.terms, params));
         for (c, values) in at.limits.into_iter().enumerate() {
             for (v, g) in values {
