@@ -277,6 +277,9 @@ pub(crate) struct Solver {
     bf: Vec<f64>,
     /// Wheels coupled only through the hull (the half-car's arrowhead): eliminated exactly.
     arrow: bool,
+    /// The entries of `A` its factorisation reads: with an arrowhead the hull's rows and columns
+    /// and the diagonal (the rest stays 0), else all.
+    entries: Vec<usize>,
     z: Vec<Complex<f64>>,
     piv: Vec<usize>,
     schur: lu::Arrow,
@@ -321,6 +324,9 @@ impl Solver {
             kf: flat(k),
             bf: (0..n * axles).map(|q| b[(q / axles, q % axles)]).collect(),
             arrow,
+            entries: (0..n * n)
+                .filter(|&q| !arrow || q / n < 2 || q % n < 2 || q / n == q % n)
+                .collect(),
             z: vec![Complex::from(0.0); n * n],
             piv: vec![0usize; n],
             schur: lu::Arrow::new(n),
@@ -351,8 +357,8 @@ impl Solver {
     /// Factors `A` at `w` rad/s and solves `A X = x` in place; `false` when the solution is not
     /// finite (a singular system).
     pub fn solve(&mut self, w: f64, x: &mut [Complex<f64>]) -> bool {
-        for (q, zq) in self.z.iter_mut().enumerate() {
-            *zq = Complex::new(self.kf[q] - w * w * self.mf[q], w * self.cf[q]);
+        for &q in &self.entries {
+            self.z[q] = Complex::new(self.kf[q] - w * w * self.mf[q], w * self.cf[q]);
         }
         if self.arrow {
             self.schur.factor(&self.z);

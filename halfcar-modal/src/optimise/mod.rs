@@ -188,14 +188,24 @@ pub fn optimise_rms_until<M: LinearModel>(
     settings: &Settings,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<RmsReport, OptimiseError> {
-    let (problem, setup, runs, b, reached) = rms_runs(model, settings, None, None, progress)?;
+    // The record's road does not depend on the damping: generated beside the starts, on the
+    // core that the last start leaves idle.
+    let (runs, roads) = std::thread::scope(|scope| {
+        let roads = scope.spawn(|| verify::roads(settings));
+        let runs = rms_runs(model, settings, None, None, progress);
+        (
+            runs,
+            roads.join().expect("generating a road does not panic"),
+        )
+    });
+    let (problem, setup, runs, b, reached) = runs?;
     let initial = if problem.damping(&runs[0].first.u) == problem.nominal {
         runs[0].first.clone()
     } else {
         rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?
     };
     let damping = problem.damping(&runs[b].last.u);
-    let verified = verify::verify(&problem, &setup, model, &damping)?;
+    let verified = verify::verify(&problem, &setup, model, &damping, &roads)?;
     Ok(build_rms_report(
         &problem, model, &runs, &initial, b, reached, verified,
     ))

@@ -4,12 +4,13 @@
 
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
-use halfcar_core::{LinearModel, simulate};
+use halfcar_core::road::Road;
+use halfcar_core::{LinearModel, kmh, simulate};
 use serde::Serialize;
 
-use super::OptimiseError;
 use super::problem::{OptimiseRoad, Output, Over, Problem};
 use super::rms::RmsSetup;
+use super::{OptimiseError, Settings};
 use crate::frf::frequency_response_at;
 use crate::random::{Band, Channel, rms_spread, wk_gain};
 
@@ -66,13 +67,27 @@ pub struct Verified {
     pub terms: Vec<VerifiedTerm>,
 }
 
-/// Simulates `model` with damping `cb` on the random road of `problem` at every speed and
-/// compares each objective term with its frequency-domain value.
+/// The record's road at each speed of `settings` (km/h), as [`Settings::road`] builds it (an
+/// error is kept for its speed: [`verify`] meets it in turn).
+pub(crate) type Roads = Vec<Result<Box<dyn Road>, OptimiseError>>;
+
+/// [`Roads`] of `settings`.
+pub(crate) fn roads(settings: &Settings) -> Roads {
+    settings
+        .speeds
+        .iter()
+        .map(|&v| settings.road(kmh(v)))
+        .collect()
+}
+
+/// Simulates `model` with damping `cb` on the random road of `problem` at every speed (`roads`,
+/// from [`roads`]) and compares each objective term with its frequency-domain value.
 pub(crate) fn verify<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,
     cb: &[f64],
+    roads: &Roads,
 ) -> Result<Verified, OptimiseError> {
     let s = &problem.settings;
     let OptimiseRoad::Random(spec) = &s.road_input else {
@@ -86,7 +101,12 @@ pub(crate) fn verify<M: LinearModel>(
     let mut terms = Vec::new();
     let mut per_speed = Vec::new();
     let mut record_s: f64 = f64::INFINITY;
-    for (band, (&v, &v_kmh)) in setup.bands.iter().zip(problem.speeds.iter().zip(&s.speeds)) {
+    for ((band, road), (&v, &v_kmh)) in setup
+        .bands
+        .iter()
+        .zip(roads)
+        .zip(problem.speeds.iter().zip(&s.speeds))
+    {
         let t_end = o.length / v;
         let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
         if t_end < settle + MIN_RECORD {
@@ -102,7 +122,8 @@ pub(crate) fn verify<M: LinearModel>(
         let mut opts = s.sim_options(v);
         opts.t_end = t_end;
         let mut rec = RideRecorder::new(s.seat, settle, setup.static_load.clone());
-        simulate(&m, &*s.road(v)?, &opts, &mut rec)?;
+        let road = road.as_ref().map_err(Clone::clone)?;
+        simulate(&m, &**road, &opts, &mut rec)?;
         let metrics = rec.metrics();
         record_s = record_s.min(metrics.duration);
         let frf = frequency_response_at(&m.matrices(), &positions, v, &band.f_hz).map_err(|e| {
