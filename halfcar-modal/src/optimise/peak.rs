@@ -155,6 +155,9 @@ pub(crate) struct Row {
     pub grad: Vec<f64>,
     /// The lobe (or smooth piece) it linearises, to find the same one at another point.
     pub lobe: Option<Origin>,
+    /// An objective row's epigraph variable: 0 for a worst case (one variable over every
+    /// speed), the speed for a mean (one per speed, their mean minimised). Unused for limits.
+    pub group: usize,
 }
 
 /// Where a row comes from.
@@ -179,10 +182,13 @@ pub(crate) struct Piece {
 }
 
 /// The pieces of a smooth evaluation (the RMS objectives): the objective is the largest of
-/// `objective` (an epigraph, as the peaks' lobes), each constraint the largest of its pieces.
+/// `objective` (an epigraph, as the peaks' lobes) in each group, weighed by the group's weight
+/// (a worst case: one group; a mean over speeds: one group per speed), each constraint the
+/// largest of its pieces.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub(crate) struct Smooth {
-    pub objective: Vec<Piece>,
+    /// The piece's group and the piece.
+    pub objective: Vec<(usize, Piece)>,
     /// The constraint's index and the piece.
     pub limits: Vec<(usize, Piece)>,
 }
@@ -323,12 +329,20 @@ impl Evaluation {
     ) -> Vec<Row> {
         let threshold = (1.0 - fraction) * self.objective / scale;
         if let Some(sm) = &self.smooth {
+            // With one group per speed, each speed's pieces near its own largest.
+            let grouped = sm.objective.iter().any(|(g, _)| *g > 0);
             return smooth_rows(
-                sm.objective.iter().enumerate(),
+                sm.objective.iter().map(|(g, p)| (*g, p)).enumerate(),
                 false,
                 |_| 1.0 / scale,
                 0.0,
-                threshold,
+                |g| {
+                    if grouped {
+                        (1.0 - fraction) * self.per_speed[g] / scale
+                    } else {
+                        threshold
+                    }
+                },
                 width,
             );
         }
@@ -364,11 +378,11 @@ impl Evaluation {
         let threshold = (1.0 - fraction) * target;
         if let Some(sm) = &self.smooth {
             return smooth_rows(
-                sm.limits.iter().map(|(_, p)| p).enumerate(),
+                sm.limits.iter().map(|(_, p)| (0, p)).enumerate(),
                 true,
                 |k| 1.0 / limits[sm.limits[k].0],
                 target,
-                threshold,
+                |_| threshold,
                 width,
             );
         }
@@ -424,6 +438,7 @@ impl Evaluation {
             value: value - offset,
             grad,
             lobe: Some(Origin::Lobe(lobe)),
+            group: 0,
         }
     }
 
@@ -441,7 +456,7 @@ impl Evaluation {
                 let piece = if limit {
                     &sm.limits.get(index)?.1
                 } else {
-                    sm.objective.get(index)?
+                    &sm.objective.get(index)?.1
                 };
                 return Some(piece.grad.iter().map(|g| g * factor * width).collect());
             }
@@ -463,20 +478,21 @@ impl Evaluation {
     }
 }
 
-/// Rows `factor(k) · value_k - offset` of the pieces whose scaled value reaches `threshold`, with
-/// gradients per scaled unit (`width` N·s/m).
+/// Rows `factor(k) · value_k - offset` of the pieces (each with its group) whose scaled value
+/// reaches the `threshold` of their group, with gradients per scaled unit (`width` N·s/m).
 fn smooth_rows<'a>(
-    pieces: impl Iterator<Item = (usize, &'a Piece)>,
+    pieces: impl Iterator<Item = (usize, (usize, &'a Piece))>,
     limit: bool,
     factor: impl Fn(usize) -> f64,
     offset: f64,
-    threshold: f64,
+    threshold: impl Fn(usize) -> f64,
     width: f64,
 ) -> Vec<Row> {
     pieces
-        .filter_map(|(index, p)| {
+        .filter_map(|(index, (group, p))| {
             let f = factor(index);
-            (f * p.value >= threshold).then(|| Row {
+            (f * p.value >= threshold(group)).then(|| Row {
+                group,
                 value: f * p.value - offset,
                 grad: p.grad.iter().map(|g| g * f * width).collect(),
                 lobe: Some(Origin::Smooth {

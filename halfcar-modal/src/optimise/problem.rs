@@ -527,6 +527,15 @@ impl Problem {
         cb
     }
 
+    /// The weights of the objective's epigraph variables: one for a worst case, `1/S` for each
+    /// of the `S` speeds of a mean.
+    pub fn epigraph_weights(&self) -> Vec<f64> {
+        match self.settings.over {
+            Over::Worst => vec![1.0],
+            Over::Mean => vec![1.0 / self.speeds.len() as f64; self.speeds.len()],
+        }
+    }
+
     /// The model's damping as a scaled point: each group's mean, clamped into the box.
     pub fn nominal_point(&self) -> Vec<f64> {
         self.groups

@@ -13,6 +13,10 @@
 //! `B` is a positive definite (quasi-Newton) model of the curvature of the Lagrangian, at least
 //! `μ I`: with `B = μ I` this is the proximal epigraph QP `min s + (μ/2)‖Δu‖²`.
 //!
+//! A mean over speeds of each speed's largest piece (`Over::Mean`) has one epigraph variable per
+//! speed, `min Σ_s s_s / S + ρ σ + ...` with each row bounded by its own speed's `s_s`: exact
+//! where the largest piece of a speed switches, where one linearised piece per speed is not.
+//!
 //! The elastic `σ` (an exact ℓ∞ penalty) keeps every subproblem feasible, so a constraint that the
 //! linearisation cannot meet shows as `σ > 0` rather than as a solver failure.
 
@@ -26,6 +30,9 @@ use super::peak::Row;
 /// One subproblem.
 pub(crate) struct Subproblem<'a> {
     pub objective: &'a [Row],
+    /// The weight of each epigraph variable (the objective rows' groups): `[1]` for a worst
+    /// case, `1/S` each for a mean over `S` speeds.
+    pub weights: &'a [f64],
     pub limits: &'a [Row],
     /// Lower and upper bounds of the step, per parameter (`lo <= 0 <= hi`).
     pub lo: &'a [f64],
@@ -40,11 +47,12 @@ pub(crate) struct Subproblem<'a> {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Step {
     pub du: Vec<f64>,
-    /// The model of the merit at the step, `s + ρ σ + ½ Δuᵀ B Δu`.
+    /// The model of the merit at the step, `Σ w_g s_g + ρ σ + ½ Δuᵀ B Δu`.
     pub model: f64,
     /// Its constraint part, `σ`.
     pub sigma: f64,
-    /// Multipliers of the objective rows (summing to 1) and of the constraint rows.
+    /// Multipliers of the objective rows (summing to each group's weight) and of the constraint
+    /// rows.
     pub objective_duals: Vec<f64>,
     pub limit_duals: Vec<f64>,
 }
@@ -52,8 +60,9 @@ pub(crate) struct Step {
 /// Solves `sub`; `Err` carries clarabel's status when it did not solve it.
 pub(crate) fn solve(sub: &Subproblem<'_>) -> Result<Step, String> {
     let m = sub.lo.len();
-    let (is, isig) = (m, m + 1);
-    let nvar = m + 2;
+    let ng = sub.weights.len();
+    let (is, isig) = (m, m + ng);
+    let nvar = m + ng + 1;
     // P: B on the step only, upper triangle (clarabel reads no other part).
     let (mut pi, mut pj, mut pv) = (Vec::new(), Vec::new(), Vec::new());
     for j in 0..m {
@@ -65,7 +74,7 @@ pub(crate) fn solve(sub: &Subproblem<'_>) -> Result<Step, String> {
     }
     let p = CscMatrix::new_from_triplets(nvar, nvar, pi, pj, pv);
     let mut q = vec![0.0; nvar];
-    q[is] = 1.0;
+    q[is..isig].copy_from_slice(sub.weights);
     q[isig] = sub.rho;
     let (mut rows, mut cols, mut vals, mut b) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut r = 0;
@@ -86,7 +95,7 @@ pub(crate) fn solve(sub: &Subproblem<'_>) -> Result<Step, String> {
         r += 1;
     };
     for row in sub.objective {
-        push(&row.grad, Some(is), -row.value, &mut b);
+        push(&row.grad, Some(is + row.group), -row.value, &mut b);
     }
     for row in sub.limits {
         push(&row.grad, Some(isig), -row.value, &mut b);
@@ -126,8 +135,9 @@ pub(crate) fn solve(sub: &Subproblem<'_>) -> Result<Step, String> {
                 })
                 .sum();
             let (no, nl) = (sub.objective.len(), sub.limits.len());
+            let epigraphs: f64 = (0..ng).map(|g| sub.weights[g] * sol.x[is + g]).sum();
             Ok(Step {
-                model: sol.x[is] + sub.rho * sigma + 0.5 * quad,
+                model: epigraphs + sub.rho * sigma + 0.5 * quad,
                 objective_duals: sol.z[..no].iter().map(|z| z.max(0.0)).collect(),
                 limit_duals: sol.z[no..no + nl].iter().map(|z| z.max(0.0)).collect(),
                 du,
@@ -147,6 +157,7 @@ mod tests {
             value,
             grad: grad.to_vec(),
             lobe: None,
+            group: 0,
         }
     }
 
@@ -157,6 +168,7 @@ mod tests {
         let obj = [row(2.0, &[1.0]), row(0.5, &[-2.0])];
         let s = solve(&Subproblem {
             objective: &obj,
+            weights: &[1.0],
             limits: &[],
             lo: &[-1.0],
             hi: &[1.0],
@@ -179,6 +191,7 @@ mod tests {
         let lim = [row(0.05, &[-1.0])];
         let sub = Subproblem {
             objective: &obj,
+            weights: &[1.0],
             limits: &lim,
             lo: &[-0.1],
             hi: &[0.1],

@@ -267,24 +267,21 @@ pub(crate) fn evaluate_rms<M: LinearModel>(
     let (objective, pieces) = match problem.settings.over {
         Over::Worst => (
             per_speed.iter().copied().fold(0.0, f64::max),
-            objective_pieces.into_iter().flatten().collect(),
+            objective_pieces
+                .into_iter()
+                .flatten()
+                .map(|p| (0, p))
+                .collect(),
         ),
-        Over::Mean => {
-            // The mean of the speeds' largest pieces: one piece, each speed's active choice.
-            let n = per_speed.len() as f64;
-            let mut grad = vec![0.0; params];
-            for ps in &objective_pieces {
-                let top = ps
-                    .iter()
-                    .max_by(|a, b| a.value.total_cmp(&b.value))
-                    .expect("at least one piece");
-                for (g, d) in grad.iter_mut().zip(&top.grad) {
-                    *g += d / n;
-                }
-            }
-            let mean = per_speed.iter().sum::<f64>() / n;
-            (mean, vec![Piece { value: mean, grad }])
-        }
+        // Each speed's pieces bound its own epigraph variable; the QP minimises their mean.
+        Over::Mean => (
+            per_speed.iter().sum::<f64>() / per_speed.len() as f64,
+            objective_pieces
+                .into_iter()
+                .enumerate()
+                .flat_map(|(k, ps)| ps.into_iter().map(move |p| (k, p)))
+                .collect(),
+        ),
     };
     Ok(Evaluation {
         u: u.to_vec(),
@@ -377,7 +374,8 @@ mod tests {
                 let all = |s: &Smooth| -> Vec<(f64, Vec<f64>)> {
                     s.objective
                         .iter()
-                        .chain(s.limits.iter().map(|(_, p)| p))
+                        .chain(&s.limits)
+                        .map(|(_, p)| p)
                         .map(|p| (p.value, p.grad.clone()))
                         .collect()
                 };

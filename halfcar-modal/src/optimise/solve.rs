@@ -137,6 +137,7 @@ pub(crate) fn run_start(
     let width = problem.width();
     let limits: Vec<f64> = problem.limits.iter().map(|&(_, l)| l).collect();
     let target = 1.0 - MARGIN;
+    let weights = problem.epigraph_weights();
     let first = evaluate(u0)?;
     let scale = if first.objective > 0.0 {
         first.objective
@@ -178,6 +179,7 @@ pub(crate) fn run_start(
         let hi: Vec<f64> = current.u.iter().map(|&u| tr.radius.min(1.0 - u)).collect();
         let step = solve(&Subproblem {
             objective: &objective,
+            weights: &weights,
             limits: &limit_rows,
             lo: &lo,
             hi: &hi,
@@ -192,10 +194,17 @@ pub(crate) fn run_start(
         let phi = merit(&current, rho);
         // The model at the current point: its lobes' interpolated peaks, a hair above the
         // sampled ones; the prediction is the model's own decrease.
-        let model_here = objective
+        let model_here = weights
             .iter()
-            .map(|r| r.value)
-            .fold(f64::NEG_INFINITY, f64::max)
+            .enumerate()
+            .map(|(g, w)| {
+                w * objective
+                    .iter()
+                    .filter(|r| r.group == g)
+                    .map(|r| r.value)
+                    .fold(f64::NEG_INFINITY, f64::max)
+            })
+            .sum::<f64>()
             + rho * limit_rows.iter().map(|r| r.value).fold(0.0, f64::max);
         let predicted = model_here - step.model;
         let norm = step.du.iter().fold(0.0f64, |a, d| a.max(d.abs()));

@@ -157,3 +157,67 @@ fn the_front_of_the_4x4_is_non_dominated_and_ends_at_the_single_optima() {
             .any(|p| p.values[0] > v.values[0] && p.values[1] > v.values[1])
     );
 }
+
+/// The mean over `speeds` (km/h) of `a_w + 1e-4 · (largest wheel tyre-force RMS)` of the 4x4
+/// with damping `cb`, from `random_response` alone.
+fn mean_comfort_and_tyre(cb: [f64; 2], speeds: &[f64]) -> f64 {
+    let mut car = Paper4x4::paper();
+    car.set_damping(cb).unwrap();
+    let at = |v: f64| {
+        let opts = RandomOptions {
+            speed: v / 3.6,
+            seat: 0.0,
+            points: 4000,
+        };
+        let r = random_response(&car, &RoadPsd::class(RoadClass::C), &opts).unwrap();
+        r.rms.accel_seat_wk + 1e-4 * r.rms.tyre_force.iter().copied().fold(0.0, f64::max)
+    };
+    speeds.iter().map(|&v| at(v)).sum::<f64>() / speeds.len() as f64
+}
+
+#[test]
+fn the_mean_over_speeds_beats_a_brute_force_grid_where_the_largest_wheel_switches() {
+    // At this weighting the largest wheel's tyre load switches between front and rear at the
+    // optimum: linearising only the current largest wheel per speed stalled 1.7e-6 above it
+    // (trust radius collapsing), which the local grid below finds.
+    let speeds = [40.0, 90.0];
+    let s = Settings {
+        objective: "accel_wk_rms=1,tyre_load_rms=1e-4".parse().unwrap(),
+        over: halfcar_modal::optimise::Over::Mean,
+        speeds: speeds.to_vec(),
+        ..class_c()
+    };
+    let r = optimise_rms(&Paper4x4::paper(), &s).unwrap();
+    let at = |cb: [f64; 2]| mean_comfort_and_tyre(cb, &speeds);
+    let value = at([r.damping[0], r.damping[1]]);
+    assert!(
+        (value - r.value).abs() <= 1e-9 * value,
+        "{value} vs {}",
+        r.value
+    );
+    let mut grid_best = f64::INFINITY;
+    for i in 0..31 {
+        for j in 0..31 {
+            let c = |k: usize| 5000.0 + 75_000.0 * k as f64 / 30.0;
+            grid_best = grid_best.min(at([c(i), c(j)]));
+        }
+    }
+    assert!(
+        r.value <= grid_best * (1.0 + 1e-9),
+        "{} > grid {grid_best}",
+        r.value
+    );
+    // A local grid (±15 N·s/m, 1.5 apart) finds nothing better beyond the stop's tolerance.
+    let mut local_best = f64::INFINITY;
+    for i in 0..21 {
+        for j in 0..21 {
+            let c = |k: usize, c0: f64| c0 + 1.5 * (k as f64 - 10.0);
+            local_best = local_best.min(at([c(i, r.damping[0]), c(j, r.damping[1])]));
+        }
+    }
+    assert!(
+        r.value <= local_best * (1.0 + 2e-7),
+        "{} > local grid {local_best}",
+        r.value
+    );
+}
