@@ -359,10 +359,17 @@ fn the_front_is_feasible_non_dominated_and_spans_the_two_optima() {
         .map(|p| {
             assert_eq!(p["damping"].as_array().unwrap().len(), 2);
             let o = &p["objectives"];
-            (
-                o["accel_wk_rms"].as_f64().unwrap(),
-                o["tyre_load_rms"].as_f64().unwrap(),
-            )
+            let a = o["accel_wk_rms"].as_f64().unwrap();
+            // Each point on the road's record: the first objective within 3 spreads of its
+            // frequency-domain value (exit 0 says every point agreed).
+            let checked = &p["verified"];
+            let (td, spread) = (
+                checked["time_domain"].as_f64().unwrap(),
+                checked["spread"].as_f64().unwrap(),
+            );
+            assert!(spread > 0.0 && (td - a).abs() <= 3.0 * spread, "{checked}");
+            assert_eq!(checked["agrees"], true);
+            (a, o["tyre_load_rms"].as_f64().unwrap())
         })
         .collect();
     assert!(pts.len() >= 5, "{pts:?}");

@@ -10,6 +10,7 @@ use halfcar_core::check::OutOfRange;
 use serde::Serialize;
 
 use super::problem::{Objective, Output, Problem};
+use super::verify::{self, Verified};
 use super::{OptimiseError, Settings, rms, rms_runs};
 
 /// One point of a front.
@@ -22,6 +23,12 @@ pub struct FrontPoint {
     /// The two values, in the order of [`Front::names`].
     #[serde(skip)]
     pub values: [f64; 2],
+    /// The point on a simulated record of the road, as a single optimum is: the first
+    /// objective's time-domain value and spread (its terms, then the second's at each speed);
+    /// `agrees` when both are within [`AGREE_SIGMAS`](super::AGREE_SIGMAS) spreads. None for
+    /// [`Front::vehicle`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub verified: Option<Verified>,
 }
 
 /// A Pareto front between two RMS objectives.
@@ -118,6 +125,13 @@ pub fn pareto_front<M: LinearModel>(
     }
     let total = points;
     let kept = non_dominated(sweep);
+    // Every point checked on the road's record, the records shared between the cores.
+    let roads = verify::roads(settings);
+    let verified = parallel_map(&kept, |(u, _)| {
+        verify::verify(&p, &setup, model, &p.damping(u), &roads, Some(pair[1]))
+    })
+    .into_iter()
+    .collect::<Result<Vec<_>, _>>()?;
     let point = |u: &[f64], values: [f64; 2], p: &Problem| FrontPoint {
         damping: p.damping(u),
         objectives: pair
@@ -126,6 +140,7 @@ pub fn pareto_front<M: LinearModel>(
             .map(|(o, v)| (o.name().to_string(), v))
             .collect(),
         values,
+        verified: None,
     };
     let own = rms::evaluate_rms(&p, &setup, model, &p.nominal_point(), &p.nominal)?;
     let own_values = [own.objective, *own.limits.last().expect("the bound")];
@@ -134,7 +149,14 @@ pub fn pareto_front<M: LinearModel>(
         units: pair.map(|o| o.unit().to_string()),
         speeds_kmh: settings.speeds.clone(),
         dropped: total - kept.len(),
-        front: kept.iter().map(|(u, v)| point(u, *v, &p)).collect(),
+        front: kept
+            .iter()
+            .zip(verified)
+            .map(|((u, v), checked)| FrontPoint {
+                verified: Some(checked),
+                ..point(u, *v, &p)
+            })
+            .collect(),
         vehicle: FrontPoint {
             damping: p.nominal.clone(),
             ..point(&p.nominal_point(), own_values, &p)
@@ -157,6 +179,33 @@ fn two_valued<M: LinearModel>(
         .push((super::problem::Limit::Bound(pair[1]), f64::INFINITY));
     let setup = rms::RmsSetup::new(&p, model)?;
     Ok((p, setup))
+}
+
+/// `f` of each of `items`, in order, on one thread per core (at most one per item), each
+/// taking the next item not yet taken.
+fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let next = AtomicUsize::new(0);
+    let out: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..cores.min(items.len()) {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(item) = items.get(k) else { break };
+                    let r = f(item);
+                    out.lock().expect("no worker panics while holding it")[k] = Some(r);
+                }
+            });
+        }
+    });
+    out.into_inner()
+        .expect("workers finished")
+        .into_iter()
+        .map(|r| r.expect("every item ran"))
+        .collect()
 }
 
 /// The points no other point dominates (no worse in both, better in one), first value rising.

@@ -205,7 +205,7 @@ pub fn optimise_rms_until<M: LinearModel>(
         rms::evaluate_rms(&problem, &setup, model, &runs[0].first.u, &problem.nominal)?
     };
     let damping = problem.damping(&runs[b].last.u);
-    let verified = verify::verify(&problem, &setup, model, &damping, &roads)?;
+    let verified = verify::verify(&problem, &setup, model, &damping, &roads, None)?;
     Ok(build_rms_report(
         &problem, model, &runs, &initial, b, reached, verified,
     ))

@@ -81,13 +81,16 @@ pub(crate) fn roads(settings: &Settings) -> Roads {
 }
 
 /// Simulates `model` with damping `cb` on the random road of `problem` at every speed (`roads`,
-/// from [`roads`]) and compares each objective term with its frequency-domain value.
+/// from [`roads`]) and compares each objective term with its frequency-domain value; `also` (a
+/// front's bounded objective) is compared at each speed too, its terms after the objective's,
+/// and must agree as well.
 pub(crate) fn verify<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,
     cb: &[f64],
     roads: &Roads,
+    also: Option<Output>,
 ) -> Result<Verified, OptimiseError> {
     let s = &problem.settings;
     let OptimiseRoad::Random(spec) = &s.road_input else {
@@ -101,6 +104,7 @@ pub(crate) fn verify<M: LinearModel>(
     let mut terms = Vec::new();
     let mut per_speed = Vec::new();
     let mut record_s: f64 = f64::INFINITY;
+    let (mut also_terms, mut also_agree) = (Vec::new(), true);
     for ((band, road), (&v, &v_kmh)) in setup
         .bands
         .iter()
@@ -135,10 +139,10 @@ pub(crate) fn verify<M: LinearModel>(
         let fd = |c: Channel, gain: Option<&[f64]>| {
             spread_of(band, &band.psd(&frf, c), gain, metrics.duration)
         };
-        let mut value = (0.0, 0.0, 0.0); // (fd, td, spread) of the weighted sum
-        for t in &s.objective.terms {
+        // (frequency domain, relative 1σ, record) of an output.
+        let measure = |output: Output| {
             let axles = 0..positions.len();
-            let (f, rel, td) = match t.output {
+            match output {
                 Output::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
                 Output::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
                 Output::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
@@ -159,20 +163,35 @@ pub(crate) fn verify<M: LinearModel>(
                 Output::Bounce | Output::Pitch | Output::Accel => {
                     unreachable!("peaks are not verified on random roads")
                 }
-            };
-            terms.push(VerifiedTerm {
-                name: t.output.name().into(),
+            }
+        };
+        let term = |output: Output| {
+            let (f, rel, td) = measure(output);
+            let t = VerifiedTerm {
+                name: output.name().into(),
                 speed_kmh: v_kmh,
                 frequency_domain: f,
                 time_domain: td,
                 spread: rel * f,
-            });
-            value.0 += t.weight * f;
-            value.1 += t.weight * td;
-            value.2 += t.weight * rel * f;
+            };
+            (t, rel)
+        };
+        let mut value = (0.0, 0.0, 0.0); // (fd, td, spread) of the weighted sum
+        for t in &s.objective.terms {
+            let (v, rel) = term(t.output);
+            value.0 += t.weight * v.frequency_domain;
+            value.1 += t.weight * v.time_domain;
+            value.2 += t.weight * rel * v.frequency_domain;
+            terms.push(v);
+        }
+        if let Some(o) = also {
+            let (v, _) = term(o);
+            also_agree &= agree(v.time_domain, v.frequency_domain, v.spread);
+            also_terms.push(v);
         }
         per_speed.push(value);
     }
+    terms.append(&mut also_terms);
     let (frequency_domain, time_domain, spread) = match s.over {
         Over::Worst => per_speed
             .iter()
@@ -193,7 +212,7 @@ pub(crate) fn verify<M: LinearModel>(
         time_domain,
         spread,
         frequency_domain,
-        agrees: (time_domain - frequency_domain).abs() <= AGREE_SIGMAS * spread,
+        agrees: agree(time_domain, frequency_domain, spread) && also_agree,
         record_s,
         terms,
     })
@@ -208,6 +227,11 @@ fn spread_of(band: &Band, psd: &[f64], gain: Option<&[f64]>, duration: f64) -> (
     };
     let ms = halfcar_core::ride::trapezoid(&band.f_hz, &g);
     (ms.sqrt(), rms_spread(&band.f_hz, &g, duration))
+}
+
+/// Whether a record's value is within [`AGREE_SIGMAS`] spreads of the frequency domain's.
+fn agree(time_domain: f64, frequency_domain: f64, spread: f64) -> bool {
+    (time_domain - frequency_domain).abs() <= AGREE_SIGMAS * spread
 }
 
 fn with((f, rel): (f64, f64), td: f64) -> (f64, f64, f64) {

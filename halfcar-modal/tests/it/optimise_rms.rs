@@ -149,6 +149,18 @@ fn the_front_of_the_4x4_is_non_dominated_and_ends_at_the_single_optima() {
         "{} vs {b}",
         last.values[1]
     );
+    // Every point verified on the road's record, both objectives at the speed; the vehicle's
+    // own damping is not a front point and carries no check.
+    for p in &f.front {
+        let v = p.verified.as_ref().expect("every front point is verified");
+        assert!(v.agrees, "{v:?}");
+        assert!((v.frequency_domain - p.values[0]).abs() <= 1e-9 * p.values[0]);
+        let names: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
+        assert_eq!(names, ["accel_wk_rms", "tyre_load_rms"]);
+        assert!((v.terms[1].frequency_domain - p.values[1]).abs() <= 1e-9 * p.values[1]);
+        assert!(v.terms[1].spread > 0.0);
+    }
+    assert!(f.vehicle.verified.is_none());
     // The vehicle's own damping is not better than the front in both.
     let v = &f.vehicle;
     assert!(

@@ -51,11 +51,12 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// constraints[].{name, limit, value, holds}, verified.{time_domain, spread}, iterations,
 /// stop_reason, starts, per_start[]; --out DIR adds history.svg and psd.svg (seat acceleration
 /// and worst tyre force PSDs before and after). --front A,B writes front[].{damping[],
-/// objectives{A, B}} and, with --out, front.csv and front.svg.
+/// objectives{A, B}, verified.{time_domain, spread}} (every point checked on the record, A and
+/// B) and, with --out, front.csv and front.svg.
 ///
 /// Exit status: 0 done; 2 bad input (a flag, a vehicle file); 1 the constraints cannot be met
 /// (the report is still written), the simulated record disagrees with the frequency domain by
-/// more than 3 spreads, a QP failed, or a file could not be written.
+/// more than 3 spreads (for a front, at any point), a QP failed, or a file could not be written.
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,

@@ -200,7 +200,55 @@ pub(super) fn run_front(
             &d.join("front.svg"),
             figure.as_ref().expect("drawn with a folder").as_bytes(),
         )
-    })
+    })?;
+    // Each point checked on the road's record, as a single optimum is.
+    let failures: Vec<String> = front
+        .front
+        .iter()
+        .enumerate()
+        .filter_map(|(k, p)| Some((k, p.verified.as_ref()?)))
+        .filter(|(_, v)| !v.agrees)
+        .map(|(k, v)| {
+            let off = v
+                .terms
+                .iter()
+                .find(|t| {
+                    (t.time_domain - t.frequency_domain).abs()
+                        > halfcar_modal::optimise::AGREE_SIGMAS * t.spread
+                })
+                .map_or_else(
+                    || (front.names[0].as_str(), v.time_domain, v.frequency_domain, v.spread),
+                    |t| (t.name.as_str(), t.time_domain, t.frequency_domain, t.spread),
+                );
+            format!(
+                "front point {}: the simulated record gives {} {} {} against {} in the frequency domain, more than {} spreads ({}) apart",
+                k + 1,
+                off.0,
+                Num::sig(off.1, 5),
+                unit_of(&front, off.0),
+                Num::sig(off.2, 5),
+                halfcar_modal::optimise::AGREE_SIGMAS,
+                Num::sig(off.3, 2),
+            )
+        })
+        .collect();
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "{}; the report gives every point",
+            failures.join("; ")
+        )))
+    }
+}
+
+/// The unit of the front's objective `name`.
+fn unit_of<'a>(front: &'a Front, name: &str) -> &'a str {
+    front
+        .names
+        .iter()
+        .position(|n| n == name)
+        .map_or("", |i| front.units[i].as_str())
 }
 
 /// The front with the vehicle's own damping marked.
