@@ -4,6 +4,7 @@
 
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
+use std::sync::{Mutex, mpsc};
 
 use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
@@ -57,6 +58,9 @@ pub struct Front {
     pub dropped: usize,
 }
 
+/// A point of the sweep (scaled) and its check on the record.
+type Checked = (Vec<f64>, Result<Verified, OptimiseError>);
+
 /// Relative headroom of the last bound over the second objective's minimum, so that the
 /// constraint's margin can be met there.
 const END_HEADROOM: f64 = 1e-3;
@@ -96,42 +100,78 @@ pub fn pareto_front<M: LinearModel>(
     };
     let (at_a, at_b) = (both(&ua)?, both(&ub)?);
     let (hi, lo) = (at_a[1], at_b[1] * (1.0 + END_HEADROOM));
-    let mut sweep: Vec<(Vec<f64>, [f64; 2])> = vec![(ua.clone(), at_a)];
-    let mut previous = ua;
-    for k in 1..points {
-        let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
-        // Continuation: from the previous point of the sweep; from the second's optimum only
-        // when that does not meet the bound.
-        let mut found = None;
-        for from in [&previous, &ub] {
-            let (_, _, runs, b, _) = rms_runs(
-                model,
-                &single(pair[0]),
-                Some((pair[1], eps)),
-                Some(vec![from.clone()]),
-                &mut quiet,
-            )?;
-            let last = &runs[b].last;
-            let values = [last.objective, *last.limits.last().expect("the bound")];
-            if values[1] <= eps * (1.0 + 1e-9) {
-                found = Some((last.u.clone(), values));
-                break;
+    // Every point is checked on the road's record as the sweep finds it: on the core the sweep
+    // (one start at a time) leaves idle, then on both once it is done.
+    let roads = verify::roads(settings);
+    let check = |u: &[f64]| verify::verify(&p, &setup, model, &p.damping(u), &roads, Some(pair[1]));
+    let (found, queue) = mpsc::channel::<Vec<f64>>();
+    let queue = Mutex::new(queue);
+    let checked: Mutex<Vec<Checked>> = Mutex::new(Vec::new());
+    let verifier = || {
+        loop {
+            // The lock is held only until a point arrives (or the sweep has ended).
+            let next = queue.lock().expect("no verifier panics").recv();
+            let Ok(u) = next else { break };
+            let r = check(&u);
+            checked.lock().expect("no verifier panics").push((u, r));
+        }
+    };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let sweep = std::thread::scope(|scope| {
+        if cores > 1 {
+            scope.spawn(verifier);
+        }
+        let sweep = (|| {
+            let mut sweep: Vec<(Vec<f64>, [f64; 2])> = vec![(ua.clone(), at_a)];
+            let _ = found.send(ua.clone());
+            let mut previous = ua.clone();
+            for k in 1..points {
+                let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
+                // Continuation: from the previous point of the sweep; from the second's optimum
+                // only when that does not meet the bound.
+                let mut hit = None;
+                for from in [&previous, &ub] {
+                    let (_, _, runs, b, _) = rms_runs(
+                        model,
+                        &single(pair[0]),
+                        Some((pair[1], eps)),
+                        Some(vec![from.clone()]),
+                        &mut quiet,
+                    )?;
+                    let last = &runs[b].last;
+                    let values = [last.objective, *last.limits.last().expect("the bound")];
+                    if values[1] <= eps * (1.0 + 1e-9) {
+                        hit = Some((last.u.clone(), values));
+                        break;
+                    }
+                }
+                if let Some((u, values)) = hit {
+                    let _ = found.send(u.clone());
+                    previous = u.clone();
+                    sweep.push((u, values));
+                }
             }
+            Ok::<_, OptimiseError>(sweep)
+        })();
+        drop(found);
+        if sweep.is_ok() {
+            verifier();
         }
-        if let Some((u, values)) = found {
-            previous = u.clone();
-            sweep.push((u, values));
-        }
-    }
+        sweep
+    })?;
     let total = points;
     let kept = non_dominated(sweep);
-    // Every point checked on the road's record, the records shared between the cores.
-    let roads = verify::roads(settings);
-    let verified = parallel_map(&kept, |(u, _)| {
-        verify::verify(&p, &setup, model, &p.damping(u), &roads, Some(pair[1]))
-    })
-    .into_iter()
-    .collect::<Result<Vec<_>, _>>()?;
+    let checked = checked.into_inner().expect("verifiers finished");
+    let verified = kept
+        .iter()
+        .map(|(u, _)| {
+            checked
+                .iter()
+                .find(|(v, _)| v == u)
+                .map(|(_, r)| r.clone())
+                .expect("every point of the sweep is checked")
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let point = |u: &[f64], values: [f64; 2], p: &Problem| FrontPoint {
         damping: p.damping(u),
         objectives: pair
@@ -179,33 +219,6 @@ fn two_valued<M: LinearModel>(
         .push((super::problem::Limit::Bound(pair[1]), f64::INFINITY));
     let setup = rms::RmsSetup::new(&p, model)?;
     Ok((p, setup))
-}
-
-/// `f` of each of `items`, in order, on one thread per core (at most one per item), each
-/// taking the next item not yet taken.
-fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    use std::sync::Mutex;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let next = AtomicUsize::new(0);
-    let out: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..cores.min(items.len()) {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(item) = items.get(k) else { break };
-                    let r = f(item);
-                    out.lock().expect("no worker panics while holding it")[k] = Some(r);
-                }
-            });
-        }
-    });
-    out.into_inner()
-        .expect("workers finished")
-        .into_iter()
-        .map(|r| r.expect("every item ran"))
-        .collect()
 }
 
 /// The points no other point dominates (no worse in both, better in one), first value rising.
