@@ -389,6 +389,9 @@ impl Road for Iso8608Road {
     fn piece_is_flat(&self, piece: usize) -> bool {
         self.profile.piece_is_flat(piece)
     }
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
+        self.profile.pieces_behind(front, lags, out)
+    }
 }
 
 #[cfg(test)]

@@ -79,4 +79,44 @@ impl Road for Sampled {
         let n = self.x.len();
         piece == 0 || piece >= n || self.z[piece - 1] == self.z[piece]
     }
+    /// Between look-ups a wheel moves on by a piece or so of a long profile: `out` holds the
+    /// pieces of the last look-up (the integrators keep them), so each wheel is tried on its
+    /// piece and the next before the binary search. The same pieces as [`Road::piece_at`]; a
+    /// profile of 10⁵ points had the search at a third of a verification run.
+    fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
+        let n = self.x.len();
+        let holds = |p: usize, x: f64| (p == 0 || self.x[p - 1] <= x) && (p >= n || x < self.x[p]);
+        for (piece, &lag) in out.iter_mut().zip(lags) {
+            let x = front - lag;
+            let hint = *piece;
+            *piece = if hint <= n && holds(hint, x) {
+                hint
+            } else if hint < n && holds(hint + 1, x) {
+                hint + 1
+            } else {
+                self.piece_at(x)
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pieces_from_any_hint_are_those_of_piece_at() {
+        let x: Vec<f64> = (0..50).map(|k| k as f64 * 0.5).collect();
+        let road = Sampled::new(x.clone(), x.iter().map(|v| v.sin()).collect()).unwrap();
+        let lags = [0.0, 1.3, 7.9];
+        for front in [-1.0, 0.0, 0.25, 0.5, 3.1, 12.0, 24.5, 30.0, f64::NAN] {
+            for hint in [0, 1, 5, 30, 49, 50] {
+                let mut out = [hint; 3];
+                road.pieces_behind(front, &lags, &mut out);
+                for (p, lag) in out.iter().zip(lags) {
+                    assert_eq!(*p, road.piece_at(front - lag), "front {front}, hint {hint}");
+                }
+            }
+        }
+    }
 }
