@@ -1,6 +1,7 @@
 //! RMS damping optimisation of the paper's 8x8 on a class C random road at 60 km/h: four
 //! independent dampers, `accel_wk_rms` with `max_travel_rms`, default multistart (four starts);
-//! and the 21-point comfort / road-holding front. Targets: under 0.3 s and under 3 s.
+//! and the 21-point comfort / road-holding front (every point verified on a record). Targets:
+//! under 0.3 s and under 3 s.
 //!
 //! ```text
 //! cargo bench -p halfcar-bench --bench optimise_rms
