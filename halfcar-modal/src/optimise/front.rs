@@ -4,11 +4,13 @@
 
 use std::collections::BTreeMap;
 use std::ops::ControlFlow;
+use std::sync::{Mutex, mpsc};
 
 use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
 
 use super::problem::{Objective, Output, Problem};
+use super::verify::{self, Verified};
 use super::{OptimiseError, Settings, rms, rms_runs};
 
 /// One point of a front.
@@ -22,6 +24,12 @@ pub struct FrontPoint {
     /// The two values, in the order of [`Front::names`].
     #[cfg_attr(feature = "serde", serde(skip))]
     pub values: [f64; 2],
+    /// The point on a simulated record of the road, as a single optimum is: the first
+    /// objective's time-domain value and spread (its terms, then the second's at each speed);
+    /// `agrees` when both are within [`AGREE_SIGMAS`](super::AGREE_SIGMAS) spreads. None for
+    /// [`Front::vehicle`].
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub verified: Option<Verified>,
 }
 
 /// A Pareto front between two RMS objectives.
@@ -50,6 +58,9 @@ pub struct Front {
     /// or not meeting their bound.
     pub dropped: usize,
 }
+
+/// A point of the sweep (scaled) and its check on the record.
+type Checked = (Vec<f64>, Result<Verified, OptimiseError>);
 
 /// Relative headroom of the last bound over the second objective's minimum, so that the
 /// constraint's margin can be met there.
@@ -90,35 +101,78 @@ pub fn pareto_front<M: LinearModel>(
     };
     let (at_a, at_b) = (both(&ua)?, both(&ub)?);
     let (hi, lo) = (at_a[1], at_b[1] * (1.0 + END_HEADROOM));
-    let mut sweep: Vec<(Vec<f64>, [f64; 2])> = vec![(ua.clone(), at_a)];
-    let mut previous = ua;
-    for k in 1..points {
-        let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
-        // Continuation: from the previous point of the sweep; from the second's optimum only
-        // when that does not meet the bound.
-        let mut found = None;
-        for from in [&previous, &ub] {
-            let (_, _, runs, b, _) = rms_runs(
-                model,
-                &single(pair[0]),
-                Some((pair[1], eps)),
-                Some(vec![from.clone()]),
-                &mut quiet,
-            )?;
-            let last = &runs[b].last;
-            let values = [last.objective, *last.limits.last().expect("the bound")];
-            if values[1] <= eps * (1.0 + 1e-9) {
-                found = Some((last.u.clone(), values));
-                break;
+    // Every point is checked on the road's record as the sweep finds it: on the core the sweep
+    // (one start at a time) leaves idle, then on both once it is done.
+    let roads = verify::roads(settings);
+    let check = |u: &[f64]| verify::verify(&p, &setup, model, &p.damping(u), &roads, Some(pair[1]));
+    let (found, queue) = mpsc::channel::<Vec<f64>>();
+    let queue = Mutex::new(queue);
+    let checked: Mutex<Vec<Checked>> = Mutex::new(Vec::new());
+    let verifier = || {
+        loop {
+            // The lock is held only until a point arrives (or the sweep has ended).
+            let next = queue.lock().expect("no verifier panics").recv();
+            let Ok(u) = next else { break };
+            let r = check(&u);
+            checked.lock().expect("no verifier panics").push((u, r));
+        }
+    };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let sweep = std::thread::scope(|scope| {
+        if cores > 1 {
+            scope.spawn(verifier);
+        }
+        let sweep = (|| {
+            let mut sweep: Vec<(Vec<f64>, [f64; 2])> = vec![(ua.clone(), at_a)];
+            let _ = found.send(ua.clone());
+            let mut previous = ua.clone();
+            for k in 1..points {
+                let eps = hi - (hi - lo) * k as f64 / (points - 1) as f64;
+                // Continuation: from the previous point of the sweep; from the second's optimum
+                // only when that does not meet the bound.
+                let mut hit = None;
+                for from in [&previous, &ub] {
+                    let (_, _, runs, b, _) = rms_runs(
+                        model,
+                        &single(pair[0]),
+                        Some((pair[1], eps)),
+                        Some(vec![from.clone()]),
+                        &mut quiet,
+                    )?;
+                    let last = &runs[b].last;
+                    let values = [last.objective, *last.limits.last().expect("the bound")];
+                    if values[1] <= eps * (1.0 + 1e-9) {
+                        hit = Some((last.u.clone(), values));
+                        break;
+                    }
+                }
+                if let Some((u, values)) = hit {
+                    let _ = found.send(u.clone());
+                    previous = u.clone();
+                    sweep.push((u, values));
+                }
             }
+            Ok::<_, OptimiseError>(sweep)
+        })();
+        drop(found);
+        if sweep.is_ok() {
+            verifier();
         }
-        if let Some((u, values)) = found {
-            previous = u.clone();
-            sweep.push((u, values));
-        }
-    }
+        sweep
+    })?;
     let total = points;
     let kept = non_dominated(sweep);
+    let checked = checked.into_inner().expect("verifiers finished");
+    let verified = kept
+        .iter()
+        .map(|(u, _)| {
+            checked
+                .iter()
+                .find(|(v, _)| v == u)
+                .map(|(_, r)| r.clone())
+                .expect("every point of the sweep is checked")
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let point = |u: &[f64], values: [f64; 2], p: &Problem| FrontPoint {
         damping: p.damping(u),
         objectives: pair
@@ -127,6 +181,7 @@ pub fn pareto_front<M: LinearModel>(
             .map(|(o, v)| (o.name().to_string(), v))
             .collect(),
         values,
+        verified: None,
     };
     let own = rms::evaluate_rms(&p, &setup, model, &p.nominal_point(), &p.nominal)?;
     let own_values = [own.objective, *own.limits.last().expect("the bound")];
@@ -135,7 +190,14 @@ pub fn pareto_front<M: LinearModel>(
         units: pair.map(|o| o.unit().to_string()),
         speeds_kmh: settings.speeds.clone(),
         dropped: total - kept.len(),
-        front: kept.iter().map(|(u, v)| point(u, *v, &p)).collect(),
+        front: kept
+            .iter()
+            .zip(verified)
+            .map(|((u, v), checked)| FrontPoint {
+                verified: Some(checked),
+                ..point(u, *v, &p)
+            })
+            .collect(),
         vehicle: FrontPoint {
             damping: p.nominal.clone(),
             ..point(&p.nominal_point(), own_values, &p)

@@ -4,11 +4,12 @@
 
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
-use halfcar_core::{LinearModel, simulate};
+use halfcar_core::road::Road;
+use halfcar_core::{LinearModel, kmh, simulate};
 
-use super::OptimiseError;
 use super::problem::{OptimiseRoad, Output, Over, Problem};
 use super::rms::RmsSetup;
+use super::{OptimiseError, Settings};
 use crate::frf::frequency_response_at;
 use crate::random::{Band, Channel, rms_spread, wk_gain};
 
@@ -67,13 +68,30 @@ pub struct Verified {
     pub terms: Vec<VerifiedTerm>,
 }
 
-/// Simulates `model` with damping `cb` on the random road of `problem` at every speed and
-/// compares each objective term with its frequency-domain value.
+/// The record's road at each speed of `settings` (km/h), as [`Settings::road`] builds it (an
+/// error is kept for its speed: [`verify`] meets it in turn).
+pub(crate) type Roads = Vec<Result<Box<dyn Road>, OptimiseError>>;
+
+/// [`Roads`] of `settings`.
+pub(crate) fn roads(settings: &Settings) -> Roads {
+    settings
+        .speeds
+        .iter()
+        .map(|&v| settings.road(kmh(v)))
+        .collect()
+}
+
+/// Simulates `model` with damping `cb` on the random road of `problem` at every speed (`roads`,
+/// from [`roads`]) and compares each objective term with its frequency-domain value; `also` (a
+/// front's bounded objective) is compared at each speed too, its terms after the objective's,
+/// and must agree as well.
 pub(crate) fn verify<M: LinearModel>(
     problem: &Problem,
     setup: &RmsSetup,
     model: &M,
     cb: &[f64],
+    roads: &Roads,
+    also: Option<Output>,
 ) -> Result<Verified, OptimiseError> {
     let s = &problem.settings;
     let OptimiseRoad::Random(spec) = &s.road_input else {
@@ -87,7 +105,13 @@ pub(crate) fn verify<M: LinearModel>(
     let mut terms = Vec::new();
     let mut per_speed = Vec::new();
     let mut record_s: f64 = f64::INFINITY;
-    for (band, (&v, &v_kmh)) in setup.bands.iter().zip(problem.speeds.iter().zip(&s.speeds)) {
+    let (mut also_terms, mut also_agree) = (Vec::new(), true);
+    for ((band, road), (&v, &v_kmh)) in setup
+        .bands
+        .iter()
+        .zip(roads)
+        .zip(problem.speeds.iter().zip(&s.speeds))
+    {
         let t_end = o.length / v;
         let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
         if t_end < settle + MIN_RECORD {
@@ -103,7 +127,8 @@ pub(crate) fn verify<M: LinearModel>(
         let mut opts = s.sim_options(v);
         opts.t_end = t_end;
         let mut rec = RideRecorder::new(s.seat, settle, setup.static_load.clone());
-        simulate(&m, &*s.road(v)?, &opts, &mut rec)?;
+        let road = road.as_ref().map_err(Clone::clone)?;
+        simulate(&m, &**road, &opts, &mut rec)?;
         let metrics = rec.metrics();
         record_s = record_s.min(metrics.duration);
         let frf = frequency_response_at(&m.matrices(), &positions, v, &band.f_hz).map_err(|e| {
@@ -115,10 +140,10 @@ pub(crate) fn verify<M: LinearModel>(
         let fd = |c: Channel, gain: Option<&[f64]>| {
             spread_of(band, &band.psd(&frf, c), gain, metrics.duration)
         };
-        let mut value = (0.0, 0.0, 0.0); // (fd, td, spread) of the weighted sum
-        for t in &s.objective.terms {
+        // (frequency domain, relative 1σ, record) of an output.
+        let measure = |output: Output| {
             let axles = 0..positions.len();
-            let (f, rel, td) = match t.output {
+            match output {
                 Output::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
                 Output::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
                 Output::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
@@ -139,20 +164,35 @@ pub(crate) fn verify<M: LinearModel>(
                 Output::Bounce | Output::Pitch | Output::Accel => {
                     unreachable!("peaks are not verified on random roads")
                 }
-            };
-            terms.push(VerifiedTerm {
-                name: t.output.name().into(),
+            }
+        };
+        let term = |output: Output| {
+            let (f, rel, td) = measure(output);
+            let t = VerifiedTerm {
+                name: output.name().into(),
                 speed_kmh: v_kmh,
                 frequency_domain: f,
                 time_domain: td,
                 spread: rel * f,
-            });
-            value.0 += t.weight * f;
-            value.1 += t.weight * td;
-            value.2 += t.weight * rel * f;
+            };
+            (t, rel)
+        };
+        let mut value = (0.0, 0.0, 0.0); // (fd, td, spread) of the weighted sum
+        for t in &s.objective.terms {
+            let (v, rel) = term(t.output);
+            value.0 += t.weight * v.frequency_domain;
+            value.1 += t.weight * v.time_domain;
+            value.2 += t.weight * rel * v.frequency_domain;
+            terms.push(v);
+        }
+        if let Some(o) = also {
+            let (v, _) = term(o);
+            also_agree &= agree(v.time_domain, v.frequency_domain, v.spread);
+            also_terms.push(v);
         }
         per_speed.push(value);
     }
+    terms.append(&mut also_terms);
     let (frequency_domain, time_domain, spread) = match s.over {
         Over::Worst => per_speed
             .iter()
@@ -173,7 +213,7 @@ pub(crate) fn verify<M: LinearModel>(
         time_domain,
         spread,
         frequency_domain,
-        agrees: (time_domain - frequency_domain).abs() <= AGREE_SIGMAS * spread,
+        agrees: agree(time_domain, frequency_domain, spread) && also_agree,
         record_s,
         terms,
     })
@@ -188,6 +228,11 @@ fn spread_of(band: &Band, psd: &[f64], gain: Option<&[f64]>, duration: f64) -> (
     };
     let ms = halfcar_core::ride::trapezoid(&band.f_hz, &g);
     (ms.sqrt(), rms_spread(&band.f_hz, &g, duration))
+}
+
+/// Whether a record's value is within [`AGREE_SIGMAS`] spreads of the frequency domain's.
+fn agree(time_domain: f64, frequency_domain: f64, spread: f64) -> bool {
+    (time_domain - frequency_domain).abs() <= AGREE_SIGMAS * spread
 }
 
 fn with((f, rel): (f64, f64), td: f64) -> (f64, f64, f64) {
