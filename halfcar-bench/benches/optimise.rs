@@ -14,7 +14,11 @@ use halfcar_modal::optimise::{Settings, optimise};
 
 fn settings() -> Settings {
     Settings {
-        speeds: vec![10.0, 40.0, 60.0],
+        speeds: vec![
+            halfcar_core::kmh(10.0),
+            halfcar_core::kmh(40.0),
+            halfcar_core::kmh(60.0),
+        ],
         ..Default::default()
     }
 }

@@ -10,7 +10,7 @@
 
 use std::time::Instant;
 
-use halfcar_core::{Vehicle, with_vehicle};
+use halfcar_core::{Vehicle, kmh, with_vehicle};
 use halfcar_modal::optimise::{Settings, optimise_with_progress};
 
 fn main() {
@@ -20,10 +20,16 @@ fn main() {
         eprintln!("vehicle {name}: allowed is 4x4, 6x6 or 8x8");
         std::process::exit(2);
     };
-    let speeds: Vec<f64> = args.iter().skip(1).filter_map(|s| s.parse().ok()).collect();
+    // Given in km/h, as the paper and the CLI speak; the library takes m/s.
+    let speeds: Vec<f64> = args
+        .iter()
+        .skip(1)
+        .filter_map(|s| s.parse().ok())
+        .map(kmh)
+        .collect();
     let settings = Settings {
         speeds: if speeds.is_empty() {
-            vec![40.0]
+            vec![kmh(40.0)]
         } else {
             speeds
         },

@@ -6,6 +6,20 @@ use halfcar_core::units::report_kmh;
 use serde::Serializer;
 use serde::ser::SerializeSeq;
 
+/// A speed, m/s, as km/h.
+pub(crate) fn value<S: Serializer>(speed: &f64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_f64(report_kmh(*speed))
+}
+
+/// Speeds, m/s, as km/h.
+pub(crate) fn list<S: Serializer>(speeds: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    let mut seq = s.serialize_seq(Some(speeds.len()))?;
+    for &v in speeds {
+        seq.serialize_element(&report_kmh(v))?;
+    }
+    seq.end()
+}
+
 /// An optional speed, m/s, as km/h (`null` for `None`).
 pub(crate) fn option<S: Serializer>(speed: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
     match speed {

@@ -10,7 +10,7 @@ use halfcar_modal::optimise::{Front, FrontPoint};
 /// ```
 /// use halfcar_core::Paper4x4;
 /// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
-/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![60.0], starts: 1, ..Default::default() };
+/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::kmh(60.0)], starts: 1, ..Default::default() };
 /// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 3).unwrap();
 /// let md = halfcar_cli::report::front::markdown(&f, "4x4");
 /// assert!(md.starts_with("# Pareto front: 4x4\n"));

@@ -5,6 +5,7 @@
 use std::fmt::Write;
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 use halfcar_modal::optimise::{Report, change_pct};
 
 /// `report` of the vehicle `label` as markdown. Figures are the caller's to append.
@@ -24,7 +25,7 @@ pub fn markdown(report: &Report, label: &str) -> String {
     let speeds: Vec<String> = report
         .per_speed
         .iter()
-        .map(|s| format!("{}", s.speed_kmh))
+        .map(|s| format!("{}", report_kmh(s.speed)))
         .collect();
     let _ = writeln!(
         md,
@@ -105,7 +106,7 @@ pub fn markdown(report: &Report, label: &str) -> String {
         let _ = writeln!(
             md,
             "| {} | {:.6} | {:.6} | {:+.2} % |",
-            s.speed_kmh,
+            report_kmh(s.speed),
             s.initial_peak,
             s.peak,
             change_pct(s.initial_peak, s.peak)
@@ -140,7 +141,12 @@ pub fn markdown(report: &Report, label: &str) -> String {
         let _ = writeln!(
             md,
             "| {} ({}) | {} | {:.6} | {:.6} | {:+.1} % |",
-            t.quantity, t.unit, t.speed_kmh, t.before, t.after, t.change_pct
+            t.quantity,
+            t.unit,
+            report_kmh(t.speed),
+            t.before,
+            t.after,
+            t.change_pct
         );
     }
     let _ = writeln!(md, "\n## History (start {})\n", report.starts.best);

@@ -4,6 +4,7 @@
 use std::fmt::Write;
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 use halfcar_modal::optimise::{AGREE_SIGMAS, RmsReport};
 
 /// `report` of the vehicle `label` as markdown. Figures are the caller's to append.
@@ -14,7 +15,7 @@ use halfcar_modal::optimise::{AGREE_SIGMAS, RmsReport};
 ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
 ///     objective: "travel_rms".parse().unwrap(),
 ///     max_tyre_load_ratio: Some(0.2),
-///     speeds: vec![60.0],
+///     speeds: vec![halfcar_core::kmh(60.0)],
 ///     starts: 1,
 ///     ..Default::default()
 /// };
@@ -69,7 +70,7 @@ pub fn markdown(report: &RmsReport, label: &str) -> String {
         let _ = writeln!(
             s,
             "| {} | {} | {} |",
-            p.speed_kmh,
+            report_kmh(p.speed),
             Num::sig(p.initial_value, 5),
             Num::sig(p.value, 5)
         );
@@ -97,7 +98,7 @@ pub fn markdown(report: &RmsReport, label: &str) -> String {
             s,
             "| {} | {} | {} | {} | {} |",
             t.name,
-            t.speed_kmh,
+            report_kmh(t.speed),
             Num::sig(t.frequency_domain, 5),
             Num::sig(t.time_domain, 5),
             Num::sig(t.spread, 2)

@@ -37,7 +37,7 @@ pub struct FrontPoint {
 /// ```
 /// use halfcar_core::Paper4x4;
 /// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
-/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![60.0], ..Default::default() };
+/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::kmh(60.0)], ..Default::default() };
 /// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 5).unwrap();
 /// assert!(f.front.windows(2).all(|w| w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]));
 /// ```
@@ -48,8 +48,13 @@ pub struct Front {
     pub names: [String; 2],
     /// Their units.
     pub units: [String; 2],
-    /// Speeds, km/h (worst case or mean over them, as the settings say).
-    pub speeds_kmh: Vec<f64>,
+    /// Speeds, m/s (worst case or mean over them, as the settings say; written as km/h, under
+    /// `speeds_kmh`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "speeds_kmh", serialize_with = "crate::kmh_key::list")
+    )]
+    pub speeds: Vec<f64>,
     /// The points, first objective rising, second falling: each feasible and non-dominated.
     pub front: Vec<FrontPoint>,
     /// The vehicle's own damping, for comparison.
@@ -188,7 +193,7 @@ pub fn pareto_front<M: LinearModel>(
     Ok(Front {
         names: pair.map(|o| o.name().to_string()),
         units: pair.map(|o| o.unit().to_string()),
-        speeds_kmh: settings.speeds.clone(),
+        speeds: settings.speeds.clone(),
         dropped: total - kept.len(),
         front: kept
             .iter()

@@ -166,7 +166,7 @@ pub fn optimise_until<M: LinearModel>(
 /// let s = Settings {
 ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
 ///     objective: "accel_wk_rms".parse().unwrap(),
-///     speeds: vec![60.0],
+///     speeds: vec![halfcar_core::kmh(60.0)],
 ///     starts: 2,
 ///     ..Default::default()
 /// };
@@ -277,7 +277,7 @@ fn build_rms_report<M: LinearModel>(
             &run.last.per_speed,
             &first.per_speed,
             |v, value, initial| SpeedValue {
-                speed_kmh: v,
+                speed: v,
                 value,
                 initial_value: initial,
             },
@@ -527,7 +527,7 @@ fn build_report<M: LinearModel>(
         .map(|c| c.name.clone())
         .collect();
     let mut tradeoff = Vec::new();
-    for (&v_kmh, &v) in s.speeds.iter().zip(&problem.speeds) {
+    for &v in &problem.speeds {
         let before = peaks(problem, model, &problem.nominal, v)?;
         let after = peaks(problem, model, &damping, v)?;
         for (k, (name, unit)) in [
@@ -540,9 +540,7 @@ fn build_report<M: LinearModel>(
         .into_iter()
         .enumerate()
         {
-            tradeoff.push(report::tradeoff_entry(
-                name, unit, v_kmh, before[k], after[k],
-            ));
+            tradeoff.push(report::tradeoff_entry(name, unit, v, before[k], after[k]));
         }
     }
     Ok(Report {
@@ -556,7 +554,7 @@ fn build_report<M: LinearModel>(
             &run.last.per_speed,
             &first.per_speed,
             |v, peak, initial| SpeedPeak {
-                speed_kmh: v,
+                speed: v,
                 peak,
                 initial_peak: initial,
             },
@@ -594,7 +592,7 @@ fn build_report<M: LinearModel>(
     })
 }
 
-/// One report entry per speed of `s`: `make(speed_kmh, value at the optimum, value at the start)`
+/// One report entry per speed of `s`: `make(speed (m/s), value at the optimum, value at the start)`
 /// (the peak and the RMS reports name the two values differently).
 fn per_speed<T>(
     s: &Settings,

@@ -6,7 +6,7 @@ use core::str::FromStr;
 use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_negative, positive};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
-use halfcar_core::{LinearModel, Method, SimOptions, kmh};
+use halfcar_core::{LinearModel, Method, SimOptions};
 
 use super::OptimiseError;
 
@@ -343,7 +343,8 @@ impl FromStr for Over {
     }
 }
 
-/// Everything an optimisation run needs besides the model; SI units except speeds (km/h).
+/// Everything an optimisation run needs besides the model, in SI units (speeds in m/s:
+/// [`kmh`](halfcar_core::kmh) converts).
 ///
 /// The road is [`Settings::road`]: the paper's step by default (`step_height` m, met by the
 /// front wheel at `step_time` s), any obstacle or profile, or an ISO 8608 random road for the RMS
@@ -351,7 +352,7 @@ impl FromStr for Over {
 ///
 /// ```
 /// use halfcar_modal::optimise::Settings;
-/// let s = Settings { speeds: vec![10.0, 40.0, 60.0], max_travel: Some(0.08), ..Default::default() };
+/// let s = Settings { speeds: vec![halfcar_core::kmh(10.0), halfcar_core::kmh(40.0), halfcar_core::kmh(60.0)], max_travel: Some(0.08), ..Default::default() };
 /// assert_eq!((s.c_min, s.c_max, s.dt, s.t_end), (5000.0, 80_000.0, 1e-3, 10.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -369,7 +370,7 @@ pub struct Settings {
     pub symmetric: bool,
     /// What to minimise.
     pub objective: Objective,
-    /// Vehicle speeds, km/h; the objective is the worst case over them.
+    /// Vehicle speeds, m/s; the objective is the worst case (or the mean, `over`) over them.
     pub speeds: Vec<f64>,
     /// Output (and RK4) step, s.
     pub dt: f64,
@@ -423,7 +424,7 @@ impl Default for Settings {
             groups: None,
             symmetric: false,
             objective: Objective::default(),
-            speeds: vec![40.0],
+            speeds: vec![halfcar_core::kmh(40.0)],
             dt: 1e-3,
             t_end: 10.0,
             method: Method::Rk4,
@@ -504,7 +505,7 @@ pub(crate) struct Problem {
     pub settings: Settings,
     /// Axles (0-based) of each parameter.
     pub groups: Vec<Vec<usize>>,
-    /// Speeds, m/s.
+    /// Speeds, m/s (those of the settings).
     pub speeds: Vec<f64>,
     /// The constraints and their limits.
     pub limits: Vec<(Limit, f64)>,
@@ -620,11 +621,11 @@ impl Settings {
         }
         self.objective.check()?;
         if s.speeds.is_empty() {
-            let allowed = "at least one speed in km/h";
+            let allowed = "at least one speed in m/s";
             return Err(OutOfRange::without_value("speeds", allowed).into());
         }
         for &v in &s.speeds {
-            positive("speeds", v, "km/h")?;
+            positive("speeds", v, "m/s")?;
         }
         positive("dt", s.dt, "s")?;
         self.check_road()?;
@@ -687,7 +688,7 @@ impl Settings {
         Ok(Problem {
             settings: s.clone(),
             groups,
-            speeds: s.speeds.iter().map(|&v| kmh(v)).collect(),
+            speeds: s.speeds.clone(),
             limits,
             nominal: model.params().cb,
             parallel_speeds: false,
@@ -875,7 +876,7 @@ mod tests {
             ),
             (
                 Settings {
-                    speeds: vec![40.0, 0.0],
+                    speeds: vec![halfcar_core::kmh(40.0), halfcar_core::kmh(0.0)],
                     ..Default::default()
                 },
                 "speeds",

@@ -65,8 +65,12 @@ pub struct Report {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SpeedPeak {
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s (written as km/h, under `speed_kmh`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "speed_kmh", serialize_with = "crate::kmh_key::value")
+    )]
+    pub speed: f64,
     /// Objective at the best point.
     pub peak: f64,
     /// Objective at the model's damping.
@@ -148,8 +152,12 @@ pub struct Tradeoff {
     pub quantity: String,
     /// Unit.
     pub unit: String,
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s (written as km/h, under `speed_kmh`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "speed_kmh", serialize_with = "crate::kmh_key::value")
+    )]
+    pub speed: f64,
     /// Peak at the model's damping.
     pub before: f64,
     /// Peak at the best point.
@@ -177,14 +185,14 @@ pub fn change_pct(before: f64, after: f64) -> f64 {
 pub(crate) fn tradeoff_entry(
     quantity: &str,
     unit: &str,
-    speed_kmh: f64,
+    speed: f64,
     before: f64,
     after: f64,
 ) -> Tradeoff {
     Tradeoff {
         quantity: quantity.into(),
         unit: unit.into(),
-        speed_kmh,
+        speed,
         before,
         after,
         change_pct: change_pct(before, after),

@@ -64,8 +64,12 @@ pub struct RmsReport {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SpeedValue {
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s (written as km/h, under `speed_kmh`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "speed_kmh", serialize_with = "crate::kmh_key::value")
+    )]
+    pub speed: f64,
     /// Objective at the best point.
     pub value: f64,
     /// Objective at the model's damping.

@@ -5,7 +5,7 @@
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
 use halfcar_core::road::Road;
-use halfcar_core::{LinearModel, kmh, simulate};
+use halfcar_core::{LinearModel, simulate};
 
 use super::problem::{OptimiseRoad, Output, Over, Problem};
 use super::rms::RmsSetup;
@@ -26,8 +26,12 @@ pub const AGREE_SIGMAS: f64 = 3.0;
 pub struct VerifiedTerm {
     /// Objective name, e.g. `accel_wk_rms`.
     pub name: String,
-    /// Speed, km/h.
-    pub speed_kmh: f64,
+    /// Speed, m/s (written as km/h, under `speed_kmh`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "speed_kmh", serialize_with = "crate::kmh_key::value")
+    )]
+    pub speed: f64,
     /// From the frequency domain, in the output's unit.
     pub frequency_domain: f64,
     /// From the simulated record.
@@ -43,7 +47,7 @@ pub struct VerifiedTerm {
 /// let s = Settings {
 ///     road_input: OptimiseRoad::from_spec("iso8608:D,length=600".parse().unwrap()),
 ///     objective: "bounce_rms".parse().unwrap(),
-///     speeds: vec![40.0],
+///     speeds: vec![halfcar_core::kmh(40.0)],
 ///     starts: 1,
 ///     ..Default::default()
 /// };
@@ -68,17 +72,13 @@ pub struct Verified {
     pub terms: Vec<VerifiedTerm>,
 }
 
-/// The record's road at each speed of `settings` (km/h), as [`Settings::road`] builds it (an
+/// The record's road at each speed of `settings` (m/s), as [`Settings::road`] builds it (an
 /// error is kept for its speed: [`verify`] meets it in turn).
 pub(crate) type Roads = Vec<Result<Box<dyn Road>, OptimiseError>>;
 
 /// [`Roads`] of `settings`.
 pub(crate) fn roads(settings: &Settings) -> Roads {
-    settings
-        .speeds
-        .iter()
-        .map(|&v| settings.road(kmh(v)))
-        .collect()
+    settings.speeds.iter().map(|&v| settings.road(v)).collect()
 }
 
 /// Simulates `model` with damping `cb` on the random road of `problem` at every speed (`roads`,
@@ -106,15 +106,12 @@ pub(crate) fn verify<M: LinearModel>(
     let mut per_speed = Vec::new();
     let mut record_s: f64 = f64::INFINITY;
     let (mut also_terms, mut also_agree) = (Vec::new(), true);
-    for ((band, road), (&v, &v_kmh)) in setup
-        .bands
-        .iter()
-        .zip(roads)
-        .zip(problem.speeds.iter().zip(&s.speeds))
-    {
+    for ((band, road), &v) in setup.bands.iter().zip(roads).zip(&problem.speeds) {
         let t_end = o.length / v;
         let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
         if t_end < settle + MIN_RECORD {
+            // Said in km/h, as the user gives speeds.
+            let v_kmh = halfcar_core::units::report_kmh(v);
             return Err(OptimiseError::InvalidSetting {
                 field: "road_input",
                 value: format!("length={}", o.length),
@@ -170,7 +167,7 @@ pub(crate) fn verify<M: LinearModel>(
             let (f, rel, td) = measure(output);
             let t = VerifiedTerm {
                 name: output.name().into(),
-                speed_kmh: v_kmh,
+                speed: v,
                 frequency_domain: f,
                 time_domain: td,
                 spread: rel * f,

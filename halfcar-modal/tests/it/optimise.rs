@@ -148,7 +148,7 @@ fn short() -> Settings {
 #[test]
 fn optimum_of_the_4x4_at_40_kmh_beats_a_dense_grid_and_the_start() {
     let settings = Settings {
-        speeds: vec![40.0],
+        speeds: vec![halfcar_core::kmh(40.0)],
         ..short()
     };
     let report = optimise(&Paper4x4::paper(), &settings).unwrap();
@@ -287,7 +287,7 @@ fn an_impossible_travel_limit_is_reported_infeasible_at_the_best_point() {
 fn tied_groups_multiple_speeds_and_the_json_contract() {
     let settings = Settings {
         groups: Some(vec![1, 1, 2, 2]),
-        speeds: vec![10.0, 60.0],
+        speeds: vec![halfcar_core::kmh(10.0), halfcar_core::kmh(60.0)],
         starts: 2,
         max_tyre_force: Some(2e5),
         ..short()

@@ -1,5 +1,6 @@
 //! The flags of `halfcar optimise` and the library settings they become.
 
+use halfcar_core::kmh;
 use halfcar_core::road::RoadSpec;
 use halfcar_modal::optimise::{Objective, OptimiseRoad, Output, Over, Settings};
 
@@ -217,7 +218,7 @@ impl Args {
             max_travel_rms: self.max_travel_rms,
             max_tyre_load_rms: self.max_tyre_load_rms,
             max_tyre_load_ratio: self.max_tyre_load_ratio,
-            speeds,
+            speeds: speeds.into_iter().map(kmh).collect(),
             dt: self.dt,
             t_end: self.t_end,
             max_travel: self.max_travel,
@@ -259,7 +260,7 @@ mod tests {
             "1,1,2,2",
         ])
         .unwrap();
-        assert_eq!(s.speeds, vec![10.0, 40.0, 60.0]);
+        assert_eq!(s.speeds, [10.0, 40.0, 60.0].map(kmh));
         assert_eq!(s.groups, Some(vec![1, 1, 2, 2]));
         let s = parse(&[
             "--speed",
@@ -270,9 +271,12 @@ mod tests {
             "0.08",
         ])
         .unwrap();
-        assert_eq!((s.speeds.clone(), s.max_travel), (vec![60.0], Some(0.08)));
+        assert_eq!(
+            (s.speeds.clone(), s.max_travel),
+            (vec![kmh(60.0)], Some(0.08))
+        );
         assert_eq!(s.objective.to_string(), "bounce=1,pitch=10");
-        assert_eq!(parse(&[]).unwrap().speeds, vec![40.0]);
+        assert_eq!(parse(&[]).unwrap().speeds, vec![kmh(40.0)]);
     }
 
     #[test]

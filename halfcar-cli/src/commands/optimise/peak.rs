@@ -1,6 +1,7 @@
 //! `halfcar optimise` for the peak response to an obstacle: the report and its figures.
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 
 use halfcar_core::{Channel, LinearModel, Response, kmh, record};
 use halfcar_modal::optimise::{Report, Settings, optimise_until};
@@ -109,13 +110,13 @@ fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResul
         .per_speed
         .iter()
         .max_by(|a, b| a.peak.total_cmp(&b.peak))
-        .map_or(40.0, |p| p.speed_kmh);
+        .map_or(kmh(40.0), |p| p.speed);
     let run = |cb: &[f64]| -> CliResult<Response> {
         let mut m = model.clone();
         m.set_damping(cb)
             .map_err(|e| CliError::Failed(e.to_string()))?;
         // The optimiser's own run (its method too), so the figure shows what it optimised.
-        let v = kmh(worst);
+        let v = worst;
         let road = s.road(v).map_err(|e| CliError::Failed(e.to_string()))?;
         Ok(record(&m, &*road, &s.sim_options(v))?)
     };
@@ -123,7 +124,7 @@ fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResul
     let t = before.channel(Channel::Time).unwrap_or_default();
     let panel = |c: Channel, title: &str| {
         Panel::new(
-            format!("{title} at {worst} km/h"),
+            format!("{title} at {} km/h", report_kmh(worst)),
             "t (s)",
             format!("{} ({})", c.name(), c.unit()),
         )

@@ -2,6 +2,7 @@
 //! figures, and the Pareto front between two of them.
 
 use halfcar_core::error::Num;
+use halfcar_core::units::report_kmh;
 use halfcar_core::{LinearModel, kmh};
 use halfcar_modal::optimise::{
     Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
@@ -95,7 +96,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         .per_speed
         .iter()
         .max_by(|a, b| a.value.total_cmp(&b.value))
-        .map_or(60.0, |p| p.speed_kmh);
+        .map_or(kmh(60.0), |p| p.speed);
     let psd = s
         .road_input
         .psd()
@@ -105,7 +106,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         m.set_damping(cb)
             .map_err(|e| CliError::Failed(e.to_string()))?;
         let opts = RandomOptions {
-            speed: kmh(worst),
+            speed: worst,
             seat: s.seat,
             points: halfcar_modal::optimise::RMS_POINTS,
         };
@@ -118,8 +119,9 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
     let f = &before.f_hz;
     let mut seat = Panel::new(
         format!(
-            "Vertical acceleration PSD at the seat ({} m) at {worst} km/h",
-            s.seat
+            "Vertical acceleration PSD at the seat ({} m) at {} km/h",
+            s.seat,
+            report_kmh(worst)
         ),
         "f (Hz)",
         "PSD ((m/s^2)^2/Hz)",
@@ -127,7 +129,11 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
     .with(Series::new("before", f, &before.accel_seat))
     .with(Series::new("after", f, &after.accel_seat));
     let mut tyre = Panel::new(
-        format!("Tyre force PSD of wheel {} at {worst} km/h", wheel + 1),
+        format!(
+            "Tyre force PSD of wheel {} at {} km/h",
+            wheel + 1,
+            report_kmh(worst)
+        ),
         "f (Hz)",
         "PSD (N^2/Hz)",
     )
