@@ -8,6 +8,29 @@ use halfcar_modal::optimise::{
 };
 use halfcar_modal::{RandomOptions, random_response};
 
+/// 31 values across the box, 5000 to 80 000 N·s/m.
+fn box_axis() -> [f64; 31] {
+    std::array::from_fn(|k| 5000.0 + 75_000.0 * k as f64 / 30.0)
+}
+
+/// 21 values `step` apart centred on `c0`.
+fn local_axis(c0: f64, step: f64) -> [f64; 21] {
+    std::array::from_fn(|k| c0 + step * (k as f64 - 10.0))
+}
+
+/// The least `f` over the grid of the two axes' values (`None`: a point that does not count).
+fn grid_min<const N: usize>(axes: &[[f64; N]; 2], f: impl Fn([f64; 2]) -> Option<f64>) -> f64 {
+    let mut best = f64::INFINITY;
+    for &a in &axes[0] {
+        for &b in &axes[1] {
+            if let Some(v) = f([a, b]) {
+                best = best.min(v);
+            }
+        }
+    }
+    best
+}
+
 fn class_c() -> Settings {
     Settings {
         road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
@@ -52,16 +75,11 @@ fn the_rms_optimum_of_the_4x4_beats_a_brute_force_grid() {
     assert!(travel <= limit * (1.0 + 1e-9));
     // The best feasible point of a 31 x 31 grid over the box is no better (the grid's own
     // resolution aside: it comes within 1 % of the optimum).
-    let mut grid_best = f64::INFINITY;
-    for i in 0..31 {
-        for j in 0..31 {
-            let c = |k: usize| 5000.0 + 75_000.0 * k as f64 / 30.0;
-            let (a, t) = response([c(i), c(j)]);
-            if t <= limit {
-                grid_best = grid_best.min(a);
-            }
-        }
-    }
+    let feasible = |cb: [f64; 2]| {
+        let (a, t) = response(cb);
+        (t <= limit).then_some(a)
+    };
+    let grid_best = grid_min(&[box_axis(), box_axis()], feasible);
     assert!(
         r.value <= grid_best * (1.0 + 1e-9),
         "{} > grid {grid_best}",
@@ -69,16 +87,8 @@ fn the_rms_optimum_of_the_4x4_beats_a_brute_force_grid() {
     );
     // And no feasible point of a fine 21 x 21 grid around it (±1500 N·s/m, 150 N·s/m apart)
     // beats it by more than the tolerance of the stop.
-    let mut fine_best = f64::INFINITY;
-    for i in 0..21 {
-        for j in 0..21 {
-            let c = |k: usize, c0: f64| (c0 + 150.0 * (k as f64 - 10.0)).clamp(5000.0, 80_000.0);
-            let (a, t) = response([c(i, r.damping[0]), c(j, r.damping[1])]);
-            if t <= limit {
-                fine_best = fine_best.min(a);
-            }
-        }
-    }
+    let fine = |c0: f64| local_axis(c0, 150.0).map(|c| c.clamp(5000.0, 80_000.0));
+    let fine_best = grid_min(&[fine(r.damping[0]), fine(r.damping[1])], feasible);
     assert!(
         r.value <= fine_best * (1.0 + 1e-5),
         "{} > fine grid {fine_best}",
@@ -207,26 +217,17 @@ fn the_mean_over_speeds_beats_a_brute_force_grid_where_the_largest_wheel_switche
         "{value} vs {}",
         r.value
     );
-    let mut grid_best = f64::INFINITY;
-    for i in 0..31 {
-        for j in 0..31 {
-            let c = |k: usize| 5000.0 + 75_000.0 * k as f64 / 30.0;
-            grid_best = grid_best.min(at([c(i), c(j)]));
-        }
-    }
+    let grid_best = grid_min(&[box_axis(), box_axis()], |cb| Some(at(cb)));
     assert!(
         r.value <= grid_best * (1.0 + 1e-9),
         "{} > grid {grid_best}",
         r.value
     );
     // A local grid (±15 N·s/m, 1.5 apart) finds nothing better beyond the stop's tolerance.
-    let mut local_best = f64::INFINITY;
-    for i in 0..21 {
-        for j in 0..21 {
-            let c = |k: usize, c0: f64| c0 + 1.5 * (k as f64 - 10.0);
-            local_best = local_best.min(at([c(i, r.damping[0]), c(j, r.damping[1])]));
-        }
-    }
+    let local = |c0: f64| local_axis(c0, 1.5);
+    let local_best = grid_min(&[local(r.damping[0]), local(r.damping[1])], |cb| {
+        Some(at(cb))
+    });
     assert!(
         r.value <= local_best * (1.0 + 2e-7),
         "{} > local grid {local_best}",
