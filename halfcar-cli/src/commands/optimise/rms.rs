@@ -208,7 +208,21 @@ pub(super) fn run_front(
         )
     })?;
     // Each point checked on the road's record, as a single optimum is.
-    let failures: Vec<String> = front
+    let failures = front_disagreements(&front);
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "{}; the report gives every point",
+            failures.join("; ")
+        )))
+    }
+}
+
+/// One line for each front point whose simulated record disagrees with the frequency domain,
+/// naming the point (1-based) and the first term off by more than the spreads allow.
+fn front_disagreements(front: &Front) -> Vec<String> {
+    front
         .front
         .iter()
         .enumerate()
@@ -237,15 +251,7 @@ pub(super) fn run_front(
                 Num::sig(off.3, 2),
             )
         })
-        .collect();
-    if failures.is_empty() {
-        Ok(())
-    } else {
-        Err(CliError::Failed(format!(
-            "{}; the report gives every point",
-            failures.join("; ")
-        )))
-    }
+        .collect()
 }
 
 /// The unit of the front's objective `name`.
@@ -275,4 +281,40 @@ fn front_svg(f: &Front) -> CliResult<String> {
         points: vec![point(&f.vehicle)],
     });
     svg(&[panel], 900).map_err(|e| CliError::Io(format!("cannot draw front.svg: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use halfcar_core::Paper4x4;
+    use halfcar_modal::optimise::{OptimiseRoad, Settings};
+
+    /// A front whose records agree passes; one point's record pushed 4 spreads off is named,
+    /// with its term, so the command exits 1 (`CliError::Failed`).
+    #[test]
+    fn a_front_point_off_its_record_is_named() {
+        let settings = Settings {
+            road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()),
+            speeds: vec![halfcar_core::kmh(60.0)],
+            starts: 1,
+            ..Default::default()
+        };
+        let pair = [Output::AccelWkRms, Output::TyreLoadRms];
+        let mut front = pareto_front(&Paper4x4::paper(), &settings, pair, 3).unwrap();
+        assert_eq!(front_disagreements(&front), Vec::<String>::new());
+        let v = front.front[1].verified.as_mut().unwrap();
+        let t = &mut v.terms[1];
+        t.time_domain = t.frequency_domain + 4.0 * t.spread;
+        v.agrees = false;
+        let name = t.name.clone();
+        let lines = front_disagreements(&front);
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert!(
+            lines[0].starts_with(&format!(
+                "front point 2: the simulated record gives {name} "
+            )),
+            "{}",
+            lines[0]
+        );
+    }
 }
