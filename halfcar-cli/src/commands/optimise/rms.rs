@@ -245,7 +245,7 @@ fn front_disagreements(front: &Front) -> Vec<String> {
                 k + 1,
                 off.0,
                 Num::sig(off.1, 5),
-                unit_of(&front, off.0),
+                unit_of(front, off.0),
                 Num::sig(off.2, 5),
                 halfcar_modal::optimise::AGREE_SIGMAS,
                 Num::sig(off.3, 2),
