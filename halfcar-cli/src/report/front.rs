@@ -20,7 +20,7 @@ pub fn markdown(front: &Front, label: &str) -> String {
     let (a, b) = (&front.names[0], &front.names[1]);
     let (ua, ub) = (&front.units[0], &front.units[1]);
     let mut s = format!(
-        "# Pareto front: {label}\n\n{a} ({ua}) minimised with {b} ({ub}) bounded, {} points (epsilon-constraint; {} of the sweep dropped as dominated or over their bound).\n\n| point | damping (N·s/m) | {a} ({ua}) | {b} ({ub}) |\n|---|---|---:|---:|\n",
+        "# Pareto front: {label}\n\n{a} ({ua}) minimised with {b} ({ub}) bounded, {} points (epsilon-constraint; {} of the sweep dropped as dominated or over their bound). Each point is checked on a simulated record of the road: {a} from the record, with its 1σ spread.\n\n| point | damping (N·s/m) | {a} ({ua}) | {b} ({ub}) | {a} on the record ({ua}) |\n|---|---|---:|---:|---:|\n",
         front.front.len(),
         front.dropped
     );
@@ -31,22 +31,35 @@ pub fn markdown(front: &Front, label: &str) -> String {
             .collect::<Vec<_>>()
             .join(", ")
     };
+    let record = |p: &FrontPoint| match &p.verified {
+        Some(v) if v.agrees => {
+            format!("{} ± {}", Num::sig(v.time_domain, 5), Num::sig(v.spread, 2))
+        }
+        Some(v) => format!(
+            "**{} ± {}** (disagrees)",
+            Num::sig(v.time_domain, 5),
+            Num::sig(v.spread, 2)
+        ),
+        None => "not checked".into(),
+    };
     let v = &front.vehicle;
     let _ = writeln!(
         s,
-        "| the vehicle's | {} | {} | {} |",
+        "| the vehicle's | {} | {} | {} | {} |",
         damping(v),
         Num::sig(v.values[0], 5),
-        Num::sig(v.values[1], 5)
+        Num::sig(v.values[1], 5),
+        record(v)
     );
     for (k, p) in front.front.iter().enumerate() {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} |",
             k + 1,
             damping(p),
             Num::sig(p.values[0], 5),
-            Num::sig(p.values[1], 5)
+            Num::sig(p.values[1], 5),
+            record(p)
         );
     }
     s

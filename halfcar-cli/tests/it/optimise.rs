@@ -396,9 +396,19 @@ fn the_front_is_feasible_non_dominated_and_spans_the_two_optima() {
     let csv = std::fs::read_to_string(out_dir.join("front.csv")).unwrap();
     assert_eq!(csv.lines().count(), pts.len() + 1, "{csv}");
     assert!(
-        csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N\n"),
+        csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N,accel_wk_rms_m_per_s2_record,accel_wk_rms_m_per_s2_record_spread\n"),
         "{csv}"
     );
+    // Each point's comfort from its simulated record lies within 3 spreads of the frequency
+    // domain's (the check that exits 1 otherwise).
+    for line in csv.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let (value, record, spread) = (v[2], v[4], v[5]);
+        assert!(
+            spread > 0.0 && (record - value).abs() <= 3.0 * spread,
+            "{line}"
+        );
+    }
     // Read as XML: the SVG writer may escape the apostrophe.
     let svg = std::fs::read_to_string(out_dir.join("front.svg")).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
