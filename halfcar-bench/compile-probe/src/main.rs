@@ -31,7 +31,13 @@ fn run<M: LinearModel>(m: &M, method: Method) -> f64 {
         ..SimOptions::default()
     };
     let mut r = Response::default();
-    simulate(m, &Step::builder().height(0.1).at_distance(5.0).unwrap(), &opts, &mut r).unwrap();
+    simulate(
+        m,
+        &Step::builder().height(0.1).at_distance(5.0).unwrap(),
+        &opts,
+        &mut r,
+    )
+    .unwrap();
     r.channel(Channel::Bounce).unwrap().iter().sum()
 }
 
