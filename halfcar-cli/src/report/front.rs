@@ -1,4 +1,4 @@
-//! The Pareto front (`halfcar optimise --front A,B`) as a markdown table.
+//! The Pareto front (`halfcar optimise --front A,B`) as a markdown table and as `front.csv`.
 
 use std::fmt::Write;
 
@@ -63,4 +63,46 @@ pub fn markdown(front: &Front, label: &str) -> String {
         );
     }
     s
+}
+
+/// `front.csv`: one row per point, the damping per axle (N·s/m), the two objectives, then the
+/// first objective on the simulated record and its 1σ spread (empty where not checked).
+///
+/// ```
+/// use halfcar_core::Paper4x4;
+/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
+/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::kmh(60.0)], starts: 1, ..Default::default() };
+/// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 3).unwrap();
+/// let csv = halfcar_cli::report::front::csv(&f);
+/// assert!(csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N,"));
+/// assert_eq!(csv.lines().count(), 1 + f.front.len());
+/// ```
+pub fn csv(front: &Front) -> String {
+    let axles = front.vehicle.damping.len();
+    let mut s: Vec<String> = (1..=axles).map(|i| format!("c{i}_ns_per_m")).collect();
+    let columns: Vec<String> = front
+        .names
+        .iter()
+        .zip(&front.units)
+        .map(|(n, u)| format!("{n}_{}", u.replace('/', "_per_").replace('^', "")))
+        .collect();
+    s.extend(columns.iter().cloned());
+    s.push(format!("{}_record", columns[0]));
+    s.push(format!("{}_record_spread", columns[0]));
+    let mut out = s.join(",") + "\n";
+    for p in &front.front {
+        let mut row: Vec<String> = p
+            .damping
+            .iter()
+            .chain(&p.values)
+            .map(|v| format!("{v}"))
+            .collect();
+        match &p.verified {
+            Some(v) => row.extend([format!("{}", v.time_domain), format!("{}", v.spread)]),
+            None => row.extend([String::new(), String::new()]),
+        }
+        out.push_str(&row.join(","));
+        out.push('\n');
+    }
+    out
 }

@@ -241,37 +241,3 @@ fn non_dominated(mut points: Vec<(Vec<f64>, [f64; 2])>) -> Vec<(Vec<f64>, [f64; 
     }
     kept
 }
-
-impl Front {
-    /// One row per point: the damping per axle (N·s/m), the two objectives, then the first
-    /// objective on the simulated record and its 1σ spread (empty where not checked).
-    pub fn to_csv(&self) -> String {
-        let axles = self.vehicle.damping.len();
-        let mut s: Vec<String> = (1..=axles).map(|i| format!("c{i}_ns_per_m")).collect();
-        let columns: Vec<String> = self
-            .names
-            .iter()
-            .zip(&self.units)
-            .map(|(n, u)| format!("{n}_{}", u.replace('/', "_per_").replace('^', "")))
-            .collect();
-        s.extend(columns.iter().cloned());
-        s.push(format!("{}_record", columns[0]));
-        s.push(format!("{}_record_spread", columns[0]));
-        let mut out = s.join(",") + "\n";
-        for p in &self.front {
-            let mut row: Vec<String> = p
-                .damping
-                .iter()
-                .chain(&p.values)
-                .map(|v| format!("{v}"))
-                .collect();
-            match &p.verified {
-                Some(v) => row.extend([format!("{}", v.time_domain), format!("{}", v.spread)]),
-                None => row.extend([String::new(), String::new()]),
-            }
-            out.push_str(&row.join(","));
-            out.push('\n');
-        }
-        out
-    }
-}

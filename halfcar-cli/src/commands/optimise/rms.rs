@@ -201,7 +201,10 @@ pub(super) fn run_front(
         None => None,
     };
     write_report(out, args.report.format, &text, |d| {
-        write_file(&d.join("front.csv"), front.to_csv().as_bytes())?;
+        write_file(
+            &d.join("front.csv"),
+            crate::report::front::csv(&front).as_bytes(),
+        )?;
         write_file(
             &d.join("front.svg"),
             figure.as_ref().expect("drawn with a folder").as_bytes(),
