@@ -3,7 +3,7 @@
 //! finishing calls every feature builder shares.
 
 use super::RoadError;
-use crate::check::{OutOfRange, finite};
+use crate::check::{OutOfRange, finite, positive};
 use crate::error::Num;
 
 /// Where the front wheel meets a road feature, as a road spec's `x=` or `t=` gives it.
@@ -13,6 +13,7 @@ use crate::error::Num;
 /// assert_eq!(At::Time(1.0).distance(10.0), Ok(10.0)); // met at t = 1 s at 10 m/s
 /// assert_eq!(At::Distance(30.0).distance(10.0), Ok(30.0)); // any speed
 /// assert!(At::Time(1e308).distance(10.0).is_err()); // speed·t overflows
+/// assert!(At::Time(1.0).distance(0.0).is_err()); // no speed, no place in time
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum At {
@@ -27,13 +28,16 @@ impl At {
     /// The start, m of front-wheel travel, for a vehicle at `speed` m/s (read only by
     /// [`At::Time`]).
     ///
-    /// Refuses a non-finite `x` or `t`, and a `t` whose `speed · t` is not finite, as the
-    /// road spec's `x` or `t`.
+    /// Refuses a non-finite `x` or `t`, a `t` at a speed that is not finite and > 0, and a `t`
+    /// whose `speed · t` is not finite, as the road spec's `x` or `t`.
     pub fn distance(self, speed: f64) -> Result<f64, RoadError> {
         match self {
             At::Distance(x) => Ok(finite("x", x, "m")?),
             At::Time(t) => {
                 let t = finite("t", t, "s")?;
+                // A time places nothing at a speed of 0 (every time would be the start) or at a
+                // negative or non-finite one: refused rather than put at a wrong distance.
+                let speed = positive("speed", speed, "m/s")?;
                 let x = speed * t;
                 if !x.is_finite() {
                     let allowed = format!(
