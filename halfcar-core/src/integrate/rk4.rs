@@ -18,8 +18,13 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     let mut k4 = model.zero_state();
     let mut tmp = model.zero_state();
     let steps = d.opts.steps();
-    for k in 0..steps {
-        let (a, b) = (d.time(k), d.time(k + 1));
+    // Each output time once, from its index counted in a float (exact below 2^53, so
+    // [`Drive::time`]'s value): a conversion from an integer per time costs a tenth of a step.
+    let (mut index, mut b) = (0.0, d.time(0));
+    for _ in 0..steps {
+        let a = b;
+        index += 1.0;
+        b = index * d.opts.dt;
         let mut s = a;
         loop {
             let e = d.stretch_end(s, b);

@@ -1,4 +1,5 @@
 use super::hermite::{hermite_turning_point, opposite};
+use super::scan::{add_squares, any_outside, signs_differ};
 use super::{Channel, Observer, Sample, channels};
 
 /// Running statistics of one channel.
@@ -145,34 +146,21 @@ impl Accumulators {
         // New extremes grow rare as a run goes on (a step response settles, a random record's
         // record highs come ever later): one compare pass finds whether there is any, and only
         // then are times (and the scales of the sums) updated channel by channel.
-        let mut newer = false;
-        for ((&v, &hi), &lo) in values.iter().zip(&self.max[..len]).zip(&self.min[..len]) {
-            newer |= (v > hi) | (v < lo);
-        }
-        if newer {
+        if any_outside(values, &self.max[..len], &self.min[..len]) {
             self.record_extremes();
         }
         if on_grid {
-            let values = &self.row[1..1 + len];
-            for ((q, &v), &inv) in self.sum_sq[..len]
-                .iter_mut()
-                .zip(values)
-                .zip(&self.inv_scale[..len])
-            {
-                let w = v * inv;
-                *q += w * w;
-            }
+            add_squares(
+                &mut self.sum_sq[..len],
+                &self.row[1..1 + len],
+                &self.inv_scale[..len],
+            );
         }
         // A rate that changes sign between two samples brackets a turning point of its channel
         // that the samples may cut short: found by the cubic Hermite through both samples.
-        let mut turning = false;
-        for (&a, &b) in self.slope[..refined]
-            .iter()
-            .zip(&self.prev_slope[..refined])
+        if signs_differ(&self.slope[..refined], &self.prev_slope[..refined])
+            && !self.prev[0].is_nan()
         {
-            turning |= opposite(a, b);
-        }
-        if turning && !self.prev[0].is_nan() {
             self.refine();
         }
         // Swapped, not copied: the next sample writes every entry of `row` and `slope`

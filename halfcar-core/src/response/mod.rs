@@ -7,6 +7,7 @@ pub(crate) mod hermite;
 mod metrics;
 mod record;
 mod sample;
+mod scan;
 
 pub use channel::{Channel, ChannelInfo, UnknownChannel, channels};
 pub use hermite::turning_point;
