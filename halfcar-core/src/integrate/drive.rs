@@ -103,6 +103,9 @@ pub(crate) struct HeightCache {
     t: f64,
     /// Every wheel is on a level piece.
     flat: bool,
+    /// Heights are held and every wheel is on a level piece: they serve at any time (one
+    /// test per evaluation, four per step).
+    level: bool,
 }
 
 impl HeightCache {
@@ -110,6 +113,7 @@ impl HeightCache {
         HeightCache {
             t: f64::NAN,
             flat: false,
+            level: false,
         }
     }
 
@@ -118,18 +122,20 @@ impl HeightCache {
     pub fn pieces_changed(&mut self, flat: bool) {
         self.t = f64::NAN;
         self.flat = flat;
+        self.level = false;
     }
 
     /// Whether the heights held serve at `t`.
     #[inline(always)]
     pub fn holds(&self, t: f64) -> bool {
-        t == self.t || (self.flat && !self.t.is_nan())
+        self.level || t == self.t
     }
 
     /// The heights held are now those at `t`.
     #[inline(always)]
     pub fn set(&mut self, t: f64) {
         self.t = t;
+        self.level = self.flat;
     }
 }
 

@@ -1,5 +1,5 @@
 use super::hermite::{hermite_turning_point, opposite};
-use super::scan::{add_squares, any_outside, signs_differ};
+use super::scan::Scan;
 use super::{Channel, Observer, Sample, channels};
 
 /// Running statistics of one channel.
@@ -89,8 +89,8 @@ struct Accumulators {
     row: Vec<f64>,
     /// The previous sample, time first (NaN time before the first).
     prev: Vec<f64>,
-    /// Time derivative of the first `slopes.len()` channels (bounce, pitch, wheels, deflections:
-    /// those whose rate the state gives) at the current sample, and at the previous one.
+    /// Time derivative of the refined channels (bounce, pitch, wheels, deflections: those whose
+    /// rate the state gives) at the current sample, and at the previous one.
     slope: Vec<f64>,
     prev_slope: Vec<f64>,
     max: Vec<f64>,
@@ -100,6 +100,8 @@ struct Accumulators {
     /// Sum of `(v · inv_scale)²`: with the scale a power of two near the largest |v| so far,
     /// the squares neither overflow (a road of 1e300 m) nor underflow (values of 1e-194).
     sum_sq: Vec<f64>,
+    /// `sum_sq` with the current sample's squares, as [`Scan`] writes it.
+    next_sum_sq: Vec<f64>,
     inv_scale: Vec<f64>,
 }
 
@@ -125,48 +127,58 @@ impl Accumulators {
             min: vec![f64::INFINITY; len],
             t_min: vec![0.0; len],
             sum_sq: vec![0.0; len],
+            next_sum_sq: vec![0.0; len],
             inv_scale: vec![1.0; len],
         }
     }
 
-    /// Takes the current row; `on_grid` rows count for the RMS, the others for peaks only.
-    #[cfg(test)]
-    fn update(&mut self, on_grid: bool) {
-        let (len, refined) = (self.max.len(), self.slope.len());
-        self.update_sized(len, refined, on_grid);
-    }
-
-    /// Takes the current row of `len` channels of which the first `refined` are refined:
-    /// (bounce, pitch, wheels, deflections); `on_grid` rows count for the RMS, the others for
-    /// peaks only. Inlined where the caller knows the sizes as constants, so that the loops are
-    /// unrolled.
+    /// Takes sample `s` of `n` axles; `on_grid` samples count for the RMS, the others for peaks
+    /// only. Inlined where the caller knows `n` as a constant, so that the pass is unrolled.
     #[inline(always)]
-    fn update_sized(&mut self, len: usize, refined: usize, on_grid: bool) {
-        let values = &self.row[1..1 + len];
-        // New extremes grow rare as a run goes on (a step response settles, a random record's
-        // record highs come ever later): one compare pass finds whether there is any, and only
-        // then are times (and the scales of the sums) updated channel by channel.
-        if any_outside(values, &self.max[..len], &self.min[..len]) {
-            self.record_extremes();
+    fn take(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
+        let len = 4 + 4 * n;
+        self.row[0] = s.t;
+        let found = Scan {
+            values: &mut self.row[1..1 + len],
+            max: &self.max[..len],
+            min: &self.min[..len],
+            inv_scale: &self.inv_scale[..len],
+            sum_sq: &self.sum_sq[..len],
+            next_sum_sq: &mut self.next_sum_sq[..len],
+            slope: &mut self.slope[..2 + 2 * n],
+            prev_slope: &self.prev_slope[..2 + 2 * n],
         }
-        if on_grid {
-            add_squares(
-                &mut self.sum_sq[..len],
-                &self.row[1..1 + len],
-                &self.inv_scale[..len],
-            );
+        .run(s, n, on_grid);
+        // New extremes grow rare as a run goes on (a step response settles, a random record's
+        // record highs come ever later): only then are times (and the scales of the sums)
+        // updated channel by channel, and the squares added again at the scales they set.
+        if found.outside {
+            self.record_extremes();
+            if on_grid {
+                self.add_squares();
+            }
+        } else if on_grid {
+            core::mem::swap(&mut self.sum_sq, &mut self.next_sum_sq);
         }
         // A rate that changes sign between two samples brackets a turning point of its channel
         // that the samples may cut short: found by the cubic Hermite through both samples.
-        if signs_differ(&self.slope[..refined], &self.prev_slope[..refined])
-            && !self.prev[0].is_nan()
-        {
+        if found.turning && !self.prev[0].is_nan() {
             self.refine();
         }
         // Swapped, not copied: the next sample writes every entry of `row` and `slope`
         // (small copies of run-time length are a call to memmove each, per sample).
         core::mem::swap(&mut self.prev, &mut self.row);
         core::mem::swap(&mut self.prev_slope, &mut self.slope);
+    }
+
+    /// `sum_sq += (v · inv_scale)²` over the current row.
+    #[cold]
+    fn add_squares(&mut self) {
+        let sums = self.sum_sq.iter_mut();
+        for ((q, &v), &inv) in sums.zip(&self.row[1..]).zip(&self.inv_scale) {
+            let w = v * inv;
+            *q += w * w;
+        }
     }
 
     /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
@@ -190,13 +202,14 @@ impl Accumulators {
     /// Keeps channel `i`'s scale at or above `a`: the sum so far is rescaled by a power of two
     /// (exact unless its smallest terms underflow, which are then below 1e-300 of the largest).
     fn rescale(&mut self, i: usize, a: f64) {
-        if self.sum_sq[i] == 0.0 && a > 0.0 && a.is_finite() {
+        let sum_sq = &mut self.sum_sq[i];
+        if *sum_sq == 0.0 && a > 0.0 && a.is_finite() {
             // The first value that is not 0 sets the scale (up or down).
             self.inv_scale[i] = inv_power_of_two(a);
         } else if a * self.inv_scale[i] > 1.0 {
             let inv = inv_power_of_two(a);
             let ratio = inv / self.inv_scale[i];
-            self.sum_sq[i] *= ratio * ratio;
+            *sum_sq *= ratio * ratio;
             self.inv_scale[i] = inv;
         }
     }
@@ -302,7 +315,7 @@ impl Metrics {
     /// [`Metrics::take`] of an `n`-axle sample.
     #[inline(always)]
     fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
-        if self.acc.row.is_empty() {
+        if self.acc.max.is_empty() {
             let all = channels(n);
             self.acc = Accumulators::new(all.len() - 1, 2 + 2 * n);
             self.channels = all[1..]
@@ -319,23 +332,7 @@ impl Metrics {
                 })
                 .collect();
         }
-        s.write_row_sized(&mut self.acc.row, n);
-        // Rates of bounce, pitch and the wheels (the first N + 2 entries of the state's
-        // derivative) and of the deflections, in channel order.
-        let (head, defl) = self.acc.slope.split_at_mut(2 + n);
-        let (hull, wheels) = head.split_at_mut(2);
-        let (vb, vp) = (s.rate[0], s.rate[1]);
-        hull.copy_from_slice(&[vb, vp]);
-        // One loop writes both (a loop that only copies becomes a call to memmove).
-        for ((w, d), (&l, &vw)) in wheels
-            .iter_mut()
-            .zip(defl.iter_mut())
-            .zip(s.positions.iter().zip(&s.rate[2..2 + n]))
-        {
-            *w = vw;
-            *d = vb + l * vp - vw;
-        }
-        self.acc.update_sized(4 + 4 * n, 2 + 2 * n, on_grid);
+        self.acc.take(s, n, on_grid);
     }
 }
 
@@ -361,7 +358,7 @@ impl Observer for Metrics {
             c.min = a.min[i];
             c.t_min = a.t_min[i];
             c.rms = (a.sum_sq[i] / n).sqrt() / a.inv_scale[i];
-            // The last row taken is `prev` once `update` has swapped.
+            // The last row taken is `prev` once `take` has swapped.
             c.last = a.prev[i + 1];
         }
     }
@@ -408,13 +405,23 @@ mod tests {
     #[test]
     fn rms_neither_underflows_nor_overflows() {
         for scale in [1e-194, 1.0, 1e300] {
-            let mut a = Accumulators::new(1, 0);
+            let mut m = Metrics::default();
+            let rate = [0.0; 6];
             for k in 0..1000 {
-                a.row[0] = k as f64;
-                a.row[1] = scale * if k % 2 == 0 { 1.0 } else { -1.0 };
-                a.update(true);
+                // A one-axle sample whose bounce alternates between ±scale.
+                let zb = scale * if k % 2 == 0 { 1.0 } else { -1.0 };
+                let state = [zb, 0.0, 0.0, 0.0, 0.0, 0.0];
+                m.observe(&Sample {
+                    t: k as f64,
+                    state: &state,
+                    rate: &rate,
+                    road: &[0.0],
+                    positions: &[1.0],
+                    tyre_stiffness: &[1e5],
+                });
             }
-            let rms = (a.sum_sq[0] / 1000.0).sqrt() / a.inv_scale[0];
+            m.finish();
+            let rms = m.channel(Channel::Bounce).unwrap().rms;
             assert!((rms / scale - 1.0).abs() < 1e-12, "{scale}: {rms:e}");
         }
     }

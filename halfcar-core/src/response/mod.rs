@@ -8,6 +8,7 @@ mod metrics;
 mod record;
 mod sample;
 mod scan;
+mod wide;
 
 pub use channel::{Channel, ChannelInfo, UnknownChannel, channels};
 pub use hermite::turning_point;

@@ -1,142 +1,236 @@
-//! The passes [`Metrics`](super::Metrics) makes over the channels of every sample: is any
-//! value a new extreme, the sums of squares, has any rate changed sign. A long summary run
-//! makes them 10^7 times, so they are written for the vectoriser: straight loops over slices
-//! handed in as arguments (which the compiler then knows do not overlap), in blocks of four
-//! (which it packs into registers, where it left the plain loops scalar), and the tests as
-//! sign bits or-ed together rather than a `bool` per channel (which it packs and unpacks
-//! again). The two tests are filters that may pass a few samples more than they need to: the
-//! caller then checks channel by channel, exactly.
+//! The pass [`Metrics`](super::Metrics) makes over the channels of every sample, in one go: each
+//! value is computed from the state, written to the row, tested against its extremes and
+//! squared into the sums, and each refined channel's rate tested against its sign at the
+//! previous sample. A long summary run makes it 10^7 times: as separate passes over a row that
+//! was just written (each value stored alone, then loaded in pairs, which the processor cannot
+//! forward from the stores) it cost half as much again as the integration.
+//!
+//! The two tests are filters that pass every sample they must and a few more: the caller then
+//! checks channel by channel, exactly. A value `v` beyond `max` makes `max - v` negative and not
+//! 0 (`max - v` is `-0` for `v = 0` against `max = -0`, and NaN for infinities and NaN, which
+//! pass too), so the tests are sign bits or-ed together.
 
-/// Whether the sign bit is set in some of the bits that `f` gives for `items`.
-#[inline(always)]
-fn any_sign<T: Copy>(items: impl Iterator<Item = T>, f: impl Fn(T) -> u64) -> bool {
-    let mut bits = 0;
-    for item in items {
-        bits |= f(item);
-    }
-    bits >> 63 != 0
+use super::Sample;
+use super::wide::{Pair, Wide};
+
+/// What the pass reads and writes, channel `i` at index `i` (time excluded).
+pub(super) struct Scan<'a> {
+    /// This sample's values, written.
+    pub values: &'a mut [f64],
+    pub max: &'a [f64],
+    pub min: &'a [f64],
+    pub inv_scale: &'a [f64],
+    pub sum_sq: &'a [f64],
+    /// `sum_sq` with this sample's squares added (when on the grid), written: the caller keeps
+    /// it unless some value is a new extreme, whose scale may change first.
+    pub next_sum_sq: &'a mut [f64],
+    /// This sample's rates of the refined channels, written, and the previous sample's.
+    pub slope: &'a mut [f64],
+    pub prev_slope: &'a [f64],
 }
 
-/// Whether some value may lie above its `max` or below its `min`: true for every value that
-/// does (`max - v` is negative, not 0, exactly when `v > max`), and for a few that do not
-/// (`max - v` is `-0` for `v = 0` against `max = -0`, NaN for infinities and NaN).
+/// What the tests found.
+pub(super) struct Found {
+    /// Some value may be a new extreme.
+    pub outside: bool,
+    /// Some rate may have changed sign.
+    pub turning: bool,
+}
+
+/// A group of channels, valued a pair at a time or one: the same formula for both, so the
+/// same numbers.
+trait Group {
+    fn at<W: Wide>(&self, j: usize) -> W;
+}
+
+/// Channels that are entries of a slice, from `1`.
+struct Entries<'a>(&'a [f64], usize);
+
+impl Group for Entries<'_> {
+    #[inline(always)]
+    fn at<W: Wide>(&self, j: usize) -> W {
+        W::load(self.0, self.1 + j)
+    }
+}
+
+/// Suspension deflections `Zb + l θ - Zw` (as [`Sample::deflection`]), or their rates from
+/// the rates.
+struct Deflections<'a> {
+    hull: (f64, f64),
+    positions: &'a [f64],
+    /// The wheels' displacements (or rates), from index 2.
+    state: &'a [f64],
+}
+
+impl Group for Deflections<'_> {
+    #[inline(always)]
+    fn at<W: Wide>(&self, j: usize) -> W {
+        let (zb, th) = (W::splat(self.hull.0), W::splat(self.hull.1));
+        zb + W::load(self.positions, j) * th - W::load(self.state, 2 + j)
+    }
+}
+
+/// Tyre forces `Kw (z_r - Zw)`, as [`Sample::tyre_force`].
+struct TyreForces<'a> {
+    stiffness: &'a [f64],
+    road: &'a [f64],
+    state: &'a [f64],
+}
+
+impl Group for TyreForces<'_> {
+    #[inline(always)]
+    fn at<W: Wide>(&self, j: usize) -> W {
+        W::load(self.stiffness, j) * (W::load(self.road, j) - W::load(self.state, 2 + j))
+    }
+}
+
+/// Sign bits or-ed together, of pairs and of single values.
+struct Signs {
+    pair: Pair,
+    one: f64,
+}
+
+impl Signs {
+    #[inline(always)]
+    fn new() -> Self {
+        Signs {
+            pair: Pair::zero(),
+            one: 0.0,
+        }
+    }
+    #[inline(always)]
+    fn any(&self) -> bool {
+        self.pair.any_sign() | self.one.any_sign()
+    }
+}
+
+/// What is done for entry `j` of a group, `T::LANES` entries at once, or-ing its test into
+/// `signs`.
+trait Step {
+    fn step<T: Wide>(&mut self, signs: &mut T, j: usize);
+}
+
+/// Entries `0..len` of a group by `step`, in pairs and the last alone.
 #[inline(always)]
-pub(super) fn any_outside(values: &[f64], max: &[f64], min: &[f64]) -> bool {
-    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-    // SAFETY: the intrinsics need SSE2 only, which this build targets (the `cfg`); none reads
-    // memory.
-    unsafe {
-        // By hand: the vectoriser left every form of this loop scalar.
-        use core::arch::x86_64::{
-            _mm_movemask_pd, _mm_or_pd, _mm_set_pd, _mm_setzero_pd, _mm_sub_pd,
+fn by_pairs(len: usize, signs: &mut Signs, step: &mut impl Step) {
+    let mut j = 0;
+    while j + Pair::LANES <= len {
+        step.step::<Pair>(&mut signs.pair, j);
+        j += Pair::LANES;
+    }
+    if j < len {
+        step.step::<f64>(&mut signs.one, j);
+    }
+}
+
+/// A group's values: written, tested against the extremes, squared into the sums.
+struct Values<'s, 'a, G> {
+    scan: &'s mut Scan<'a>,
+    at: usize,
+    on_grid: bool,
+    group: &'s G,
+}
+
+impl<G: Group> Step for Values<'_, '_, G> {
+    #[inline(always)]
+    fn step<T: Wide>(&mut self, signs: &mut T, j: usize) {
+        let (s, i, v) = (&mut *self.scan, self.at + j, self.group.at::<T>(j));
+        v.store(s.values, i);
+        let (hi, lo) = (T::load(s.max, i), T::load(s.min, i));
+        *signs = signs.or((hi - v).or(v - lo));
+        if self.on_grid {
+            let w = v * T::load(s.inv_scale, i);
+            (T::load(s.sum_sq, i) + w * w).store(s.next_sum_sq, i);
+        }
+    }
+}
+
+/// A group's rates: written, their signs tested against the previous sample's.
+struct Rates<'s, 'a, G> {
+    scan: &'s mut Scan<'a>,
+    at: usize,
+    group: &'s G,
+}
+
+impl<G: Group> Step for Rates<'_, '_, G> {
+    #[inline(always)]
+    fn step<T: Wide>(&mut self, signs: &mut T, j: usize) {
+        let (s, i, d) = (&mut *self.scan, self.at + j, self.group.at::<T>(j));
+        d.store(s.slope, i);
+        *signs = signs.or(d.xor(T::load(s.prev_slope, i)));
+    }
+}
+
+impl Scan<'_> {
+    /// The pass over sample `s` of `n` axles; `on_grid` samples count for the sums.
+    #[inline(always)]
+    pub fn run(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) -> Found {
+        // Sliced to their lengths once, so that with `n` a constant no index is checked.
+        let x = &s.state[..4 + 2 * n];
+        let rate = &s.rate[..4 + 2 * n];
+        let (road, l, k) = (&s.road[..n], &s.positions[..n], &s.tyre_stiffness[..n]);
+        let mut signs = Signs::new();
+        // Bounce and pitch, the wheels, the deflections, the tyre forces, the road, the
+        // accelerations: the channel order.
+        let deflections = Deflections {
+            hull: (x[0], x[1]),
+            positions: l,
+            state: x,
         };
-        let pair = |s: &[f64]| _mm_set_pd(s[1], s[0]);
-        let mut signs = _mm_setzero_pd();
-        let (mut v, mut hi, mut lo) = (
-            values.chunks_exact(2),
-            max.chunks_exact(2),
-            min.chunks_exact(2),
-        );
-        for ((v, hi), lo) in (&mut v).zip(&mut hi).zip(&mut lo) {
-            let v = pair(v);
-            let out = _mm_or_pd(_mm_sub_pd(pair(hi), v), _mm_sub_pd(v, pair(lo)));
-            signs = _mm_or_pd(signs, out);
-        }
-        let rest = v.remainder().iter().zip(hi.remainder()).zip(lo.remainder());
-        _mm_movemask_pd(signs) != 0 || any_sign(rest, |((&v, &hi), &lo)| test(v, hi, lo))
-    }
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-    any_sign(values.iter().zip(max).zip(min), |((&v, &hi), &lo)| {
-        test(v, hi, lo)
-    })
-}
-
-/// The sign bit of [`any_outside`]'s test of one value.
-#[inline(always)]
-fn test(v: f64, hi: f64, lo: f64) -> u64 {
-    (hi - v).to_bits() | (v - lo).to_bits()
-}
-
-/// Whether the sign bits of some pair differ: every pair of signs that
-/// [`opposite`](super::hermite::opposite) calls opposite, and a few more (0 against -0, NaN).
-#[inline(always)]
-pub(super) fn signs_differ(a: &[f64], b: &[f64]) -> bool {
-    any_sign(a.iter().zip(b), |(&a, &b)| a.to_bits() ^ b.to_bits())
-}
-
-/// `sum_sq += (values · inv_scale)²`, channel by channel.
-#[inline(always)]
-pub(super) fn add_squares(sum_sq: &mut [f64], values: &[f64], inv_scale: &[f64]) {
-    // In pairs spelt out, which the vectoriser packs into one register (it left the plain
-    // loop, and a loop over the pair, scalar).
-    let mut q = sum_sq.chunks_exact_mut(2);
-    let (mut v, mut inv) = (values.chunks_exact(2), inv_scale.chunks_exact(2));
-    for ((q, v), inv) in (&mut q).zip(&mut v).zip(&mut inv) {
-        let (w0, w1) = (v[0] * inv[0], v[1] * inv[1]);
-        q[0] += w0 * w0;
-        q[1] += w1 * w1;
-    }
-    let rest = v.remainder().iter().zip(inv.remainder());
-    for (q, (&v, &inv)) in q.into_remainder().iter_mut().zip(rest) {
-        let w = v * inv;
-        *q += w * w;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_filters_pass_every_sample_they_must() {
-        let specials = [
-            0.0,
-            -0.0,
-            1.0,
-            -1.0,
-            1e-300,
-            -1e-300,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        for len in 0..11 {
-            for &x in &specials {
-                for &bound in &specials {
-                    for at in 0..len {
-                        // Channel `at` holds `x`, the others sit inside wide bounds.
-                        let mut values = vec![0.5; len];
-                        values[at] = x;
-                        let (mut max, mut min) = (vec![2.0; len], vec![-2.0; len]);
-                        max[at] = bound;
-                        min[at] = bound;
-                        let exact = x > bound || x < bound;
-                        if exact {
-                            assert!(any_outside(&values, &max, &min), "{x} vs {bound}");
-                        }
-                        let (a, mut b) = (values.clone(), vec![0.5; len]);
-                        b[at] = bound;
-                        if super::super::hermite::opposite(a[at], b[at]) {
-                            assert!(signs_differ(&a, &b), "{x} vs {bound}");
-                        }
-                    }
-                }
-            }
-            let inside = vec![0.5; len];
-            assert!(!any_outside(&inside, &vec![1.0; len], &vec![0.0; len]));
-            assert!(!signs_differ(&inside, &vec![2.0; len]));
+        let tyres = TyreForces {
+            stiffness: k,
+            road,
+            state: x,
+        };
+        self.group(&mut signs, 0, 2 + n, on_grid, &Entries(x, 0));
+        self.group(&mut signs, 2 + n, n, on_grid, &deflections);
+        self.group(&mut signs, 2 + 2 * n, n, on_grid, &tyres);
+        self.group(&mut signs, 2 + 3 * n, n, on_grid, &Entries(road, 0));
+        self.group(&mut signs, 2 + 4 * n, 2, on_grid, &Entries(rate, n + 2));
+        let outside = signs.any();
+        // The rates: of bounce, pitch and the wheels (the state's derivative holds them), and
+        // of the deflections.
+        let mut signs = Signs::new();
+        let deflections = Deflections {
+            hull: (rate[0], rate[1]),
+            positions: l,
+            state: rate,
+        };
+        self.rates(&mut signs, 0, 2 + n, &Entries(rate, 0));
+        self.rates(&mut signs, 2 + n, n, &deflections);
+        Found {
+            outside,
+            turning: signs.any(),
         }
     }
 
-    #[test]
-    fn squares_add_channel_by_channel() {
-        for len in 0..11 {
-            let values: Vec<f64> = (0..len).map(|i| i as f64 - 3.0).collect();
-            let inv: Vec<f64> = (0..len).map(|i| 0.5f64.powi(i as i32)).collect();
-            let mut q = vec![1.0; len];
-            add_squares(&mut q, &values, &inv);
-            for i in 0..len {
-                assert_eq!(q[i], 1.0 + (values[i] * inv[i]).powi(2));
-            }
-        }
+    /// The `len` channels from `at`, valued by `group`.
+    #[inline(always)]
+    fn group(
+        &mut self,
+        signs: &mut Signs,
+        at: usize,
+        len: usize,
+        on_grid: bool,
+        group: &impl Group,
+    ) {
+        let mut values = Values {
+            scan: self,
+            at,
+            on_grid,
+            group,
+        };
+        by_pairs(len, signs, &mut values);
+    }
+
+    /// The rates of the `len` refined channels from `at`, valued by `group`.
+    #[inline(always)]
+    fn rates(&mut self, signs: &mut Signs, at: usize, len: usize, group: &impl Group) {
+        let mut rates = Rates {
+            scan: self,
+            at,
+            group,
+        };
+        by_pairs(len, signs, &mut rates);
     }
 }
