@@ -429,7 +429,19 @@ mod tests {
     /// The streamed figures against the same figures taken from every recorded sample.
     #[test]
     fn streamed_figures_match_the_recorded_samples() {
-        let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+        // Even and odd numbers of axles (the pass goes in pairs), and one the pass does not
+        // know as a constant.
+        for axles in [
+            &[2.38, 0.79, -0.79, -2.38][..],
+            &[1.5, 0.0, -1.5],
+            &[3.0, 1.5, 0.0, -1.5, -3.0],
+        ] {
+            figures_match_the_recorded_samples(axles);
+        }
+    }
+
+    fn figures_match_the_recorded_samples(axles: &[f64]) {
+        let car = RuntimeModel::paper(axles).unwrap();
         let road = HalfSineBump::builder()
             .height(0.08)
             .length(1.5)

@@ -65,12 +65,19 @@ impl Wide for f64 {
     }
 }
 
-/// Two lanes.
+/// Two lanes: an SSE2 register on x86-64, [`Lanes2`] elsewhere.
+#[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy)]
-pub(super) struct Pair(
-    #[cfg(target_arch = "x86_64")] __m128d,
-    #[cfg(not(target_arch = "x86_64"))] [f64; 2],
-);
+pub(super) struct Pair(__m128d);
+
+#[cfg(not(target_arch = "x86_64"))]
+pub(super) use Lanes2 as Pair;
+
+/// Two lanes in an array, for targets without [`Pair`]'s registers (compiled and tested on
+/// every target, so that the fallback is known to give the same numbers).
+#[derive(Clone, Copy)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))] // Used by the tests there.
+pub(super) struct Lanes2([f64; 2]);
 
 // SAFETY (every `unsafe` block of `Pair`): the intrinsics need SSE2 only, which every x86-64
 // has; the one that writes memory writes two `f64` within a slice whose bounds were checked.
@@ -109,20 +116,19 @@ impl Wide for Pair {
     }
 }
 
-#[cfg(not(target_arch = "x86_64"))]
-impl Wide for Pair {
+impl Wide for Lanes2 {
     const LANES: usize = 2;
     #[inline(always)]
     fn load(s: &[f64], i: usize) -> Self {
-        Pair([s[i], s[i + 1]])
+        Lanes2([s[i], s[i + 1]])
     }
     #[inline(always)]
     fn splat(v: f64) -> Self {
-        Pair([v, v])
+        Lanes2([v, v])
     }
     #[inline(always)]
     fn zero() -> Self {
-        Pair([0.0; 2])
+        Lanes2([0.0; 2])
     }
     #[inline(always)]
     fn store(self, s: &mut [f64], i: usize) {
@@ -130,11 +136,11 @@ impl Wide for Pair {
     }
     #[inline(always)]
     fn or(self, other: Self) -> Self {
-        Pair([self.0[0].or(other.0[0]), self.0[1].or(other.0[1])])
+        Lanes2([self.0[0].or(other.0[0]), self.0[1].or(other.0[1])])
     }
     #[inline(always)]
     fn xor(self, other: Self) -> Self {
-        Pair([self.0[0].xor(other.0[0]), self.0[1].xor(other.0[1])])
+        Lanes2([self.0[0].xor(other.0[0]), self.0[1].xor(other.0[1])])
     }
     #[inline(always)]
     fn any_sign(self) -> bool {
@@ -144,22 +150,27 @@ impl Wide for Pair {
 
 /// `+`, `-`, `*` lane by lane, by `$op` on arrays or by the intrinsics on registers.
 macro_rules! arithmetic {
-    ($wide:ident, $($trait:ident, $method:ident, $op:tt, $intrinsic:ident);*) => {$(
-        impl $trait for $wide {
-            type Output = $wide;
+    ($($trait:ident, $method:ident, $op:tt, $intrinsic:ident);*) => {$(
+        #[cfg(target_arch = "x86_64")]
+        impl $trait for Pair {
+            type Output = Pair;
             #[inline(always)]
-            fn $method(self, rhs: $wide) -> $wide {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: as for the type's other operations.
-                return $wide(unsafe { $intrinsic(self.0, rhs.0) });
-                #[cfg(not(target_arch = "x86_64"))]
-                return $wide(core::array::from_fn(|j| self.0[j] $op rhs.0[j]));
+            fn $method(self, rhs: Pair) -> Pair {
+                // SAFETY: as for `Pair`'s other operations.
+                Pair(unsafe { $intrinsic(self.0, rhs.0) })
+            }
+        }
+        impl $trait for Lanes2 {
+            type Output = Lanes2;
+            #[inline(always)]
+            fn $method(self, rhs: Lanes2) -> Lanes2 {
+                Lanes2([self.0[0] $op rhs.0[0], self.0[1] $op rhs.0[1]])
             }
         }
     )*};
 }
 
-arithmetic!(Pair, Add, add, +, _mm_add_pd; Sub, sub, -, _mm_sub_pd; Mul, mul, *, _mm_mul_pd);
+arithmetic!(Add, add, +, _mm_add_pd; Sub, sub, -, _mm_sub_pd; Mul, mul, *, _mm_mul_pd);
 
 #[cfg(test)]
 mod tests {
@@ -184,5 +195,6 @@ mod tests {
     fn lanes_compute_as_scalars() {
         computes_as_scalars::<f64>();
         computes_as_scalars::<Pair>();
+        computes_as_scalars::<Lanes2>();
     }
 }
