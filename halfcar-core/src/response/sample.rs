@@ -1,3 +1,5 @@
+use super::scan::{Deflections, Group, TyreForces};
+
 /// The state of the vehicle at one output time, with what is derived from it.
 ///
 /// `rate` is `ẋ` at `t` with the road as it is just after `t` (a right limit where a wheel is on a
@@ -49,12 +51,12 @@ impl Sample<'_> {
     /// Suspension deflection of axle `i`, m: hull above the axle minus wheel, `Zb + l θ - Zw`
     /// (positive in extension).
     pub fn deflection(&self, i: usize) -> f64 {
-        self.state[0] + self.positions[i] * self.state[1] - self.state[2 + i]
+        Deflections::of(self).at(i)
     }
     /// Change of tyre force on wheel `i` from its static value, N: `Kw (z_r - Zw)`, positive when
     /// the tyre is loaded more.
     pub fn tyre_force(&self, i: usize) -> f64 {
-        self.tyre_stiffness[i] * (self.road[i] - self.state[2 + i])
+        TyreForces::of(self).at(i)
     }
     /// Hull vertical acceleration at the centre of gravity, m/s².
     pub fn bounce_accel(&self) -> f64 {
@@ -73,36 +75,22 @@ impl Sample<'_> {
     /// ([`Channel::all`](crate::Channel::all)).
     #[track_caller]
     pub fn write_row(&self, row: &mut [f64]) {
-        self.write_row_sized(row, self.axles());
-    }
-
-    /// [`Sample::write_row`] of an `n`-axle sample, inlined where `n` is a constant.
-    #[inline(always)]
-    #[track_caller]
-    pub(crate) fn write_row_sized(&self, row: &mut [f64], n: usize) {
+        let n = self.axles();
         assert_eq!(row.len(), crate::Channel::count(n), "one value per channel");
-        // Split once so the per-axle loop runs on equal-length slices, free of index checks
-        // (this runs once per output sample: 10^7 times in a long summary run).
+        // Split once so the per-axle loop runs on equal-length slices (this runs once per
+        // output sample of a recorded run).
         let (head, rest) = row.split_at_mut(3);
         let (zw, rest) = rest.split_at_mut(n);
         let (defl, rest) = rest.split_at_mut(n);
         let (ftyre, rest) = rest.split_at_mut(n);
         let (zr, tail) = rest.split_at_mut(n);
-        let (zb, theta) = (self.bounce(), self.pitch());
-        head.copy_from_slice(&[self.t, zb, theta]);
-        let wheels = &self.state[2..2 + n];
-        // One loop writes all four (a loop that only copies becomes a call to memmove).
-        for ((((z, d), (f, zro)), (&w, &l)), (&k, &r)) in zw
-            .iter_mut()
-            .zip(defl.iter_mut())
-            .zip(ftyre.iter_mut().zip(zr.iter_mut()))
-            .zip(wheels.iter().zip(&self.positions[..n]))
-            .zip(self.tyre_stiffness[..n].iter().zip(&self.road[..n]))
-        {
-            *z = w;
-            *d = zb + l * theta - w;
-            *f = k * (r - w);
-            *zro = r;
+        head.copy_from_slice(&[self.t, self.bounce(), self.pitch()]);
+        let (deflections, tyres) = (Deflections::of(self), TyreForces::of(self));
+        for (j, (((z, d), f), r)) in zw.iter_mut().zip(defl).zip(ftyre).zip(zr).enumerate() {
+            *z = self.wheel(j);
+            *d = deflections.at(j);
+            *f = tyres.at(j);
+            *r = self.road[j];
         }
         tail.copy_from_slice(&[self.bounce_accel(), self.pitch_accel()]);
     }

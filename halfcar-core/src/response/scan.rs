@@ -38,8 +38,8 @@ pub(super) struct Found {
 }
 
 /// A group of channels, valued a pair at a time or one: the same formula for both, so the
-/// same numbers.
-trait Group {
+/// same numbers (and the one [`Sample`]'s accessors and rows use).
+pub(super) trait Group {
     fn at<W: Wide>(&self, j: usize) -> W;
 }
 
@@ -55,11 +55,32 @@ impl Group for Entries<'_> {
 
 /// Suspension deflections `Zb + l θ - Zw` (as [`Sample::deflection`]), or their rates from
 /// the rates.
-struct Deflections<'a> {
+pub(super) struct Deflections<'a> {
     hull: (f64, f64),
     positions: &'a [f64],
     /// The wheels' displacements (or rates), from index 2.
     state: &'a [f64],
+}
+
+impl<'a> Deflections<'a> {
+    /// The deflections of sample `s`.
+    #[inline(always)]
+    pub fn of(s: &Sample<'a>) -> Self {
+        Deflections {
+            hull: (s.state[0], s.state[1]),
+            positions: s.positions,
+            state: s.state,
+        }
+    }
+    /// Their rates.
+    #[inline(always)]
+    pub fn rates_of(s: &Sample<'a>) -> Self {
+        Deflections {
+            hull: (s.rate[0], s.rate[1]),
+            positions: s.positions,
+            state: s.rate,
+        }
+    }
 }
 
 impl Group for Deflections<'_> {
@@ -71,10 +92,22 @@ impl Group for Deflections<'_> {
 }
 
 /// Tyre forces `Kw (z_r - Zw)`, as [`Sample::tyre_force`].
-struct TyreForces<'a> {
+pub(super) struct TyreForces<'a> {
     stiffness: &'a [f64],
     road: &'a [f64],
     state: &'a [f64],
+}
+
+impl<'a> TyreForces<'a> {
+    /// The tyre forces of sample `s`.
+    #[inline(always)]
+    pub fn of(s: &Sample<'a>) -> Self {
+        TyreForces {
+            stiffness: s.tyre_stiffness,
+            road: s.road,
+            state: s.state,
+        }
+    }
 }
 
 impl Group for TyreForces<'_> {
@@ -166,22 +199,19 @@ impl Scan<'_> {
     #[inline(always)]
     pub fn run(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) -> Found {
         // Sliced to their lengths once, so that with `n` a constant no index is checked.
-        let x = &s.state[..4 + 2 * n];
-        let rate = &s.rate[..4 + 2 * n];
-        let (road, l, k) = (&s.road[..n], &s.positions[..n], &s.tyre_stiffness[..n]);
+        let s = &Sample {
+            t: s.t,
+            state: &s.state[..4 + 2 * n],
+            rate: &s.rate[..4 + 2 * n],
+            road: &s.road[..n],
+            positions: &s.positions[..n],
+            tyre_stiffness: &s.tyre_stiffness[..n],
+        };
+        let (x, rate, road) = (s.state, s.rate, s.road);
         let mut signs = Signs::new();
         // Bounce and pitch, the wheels, the deflections, the tyre forces, the road, the
         // accelerations: the channel order.
-        let deflections = Deflections {
-            hull: (x[0], x[1]),
-            positions: l,
-            state: x,
-        };
-        let tyres = TyreForces {
-            stiffness: k,
-            road,
-            state: x,
-        };
+        let (deflections, tyres) = (Deflections::of(s), TyreForces::of(s));
         self.group(&mut signs, 0, 2 + n, on_grid, &Entries(x, 0));
         self.group(&mut signs, 2 + n, n, on_grid, &deflections);
         self.group(&mut signs, 2 + 2 * n, n, on_grid, &tyres);
@@ -191,11 +221,7 @@ impl Scan<'_> {
         // The rates: of bounce, pitch and the wheels (the state's derivative holds them), and
         // of the deflections.
         let mut signs = Signs::new();
-        let deflections = Deflections {
-            hull: (rate[0], rate[1]),
-            positions: l,
-            state: rate,
-        };
+        let deflections = Deflections::rates_of(s);
         self.rates(&mut signs, 0, 2 + n, &Entries(rate, 0));
         self.rates(&mut signs, 2 + n, n, &deflections);
         Found {
