@@ -43,7 +43,7 @@ pub(super) trait Group {
     fn at<W: Wide>(&self, j: usize) -> W;
 }
 
-/// Channels that are entries of a slice, from `1`.
+/// Channels that are consecutive entries of a slice, the first at index `.1`.
 struct Entries<'a>(&'a [f64], usize);
 
 impl Group for Entries<'_> {
@@ -53,8 +53,8 @@ impl Group for Entries<'_> {
     }
 }
 
-/// Suspension deflections `Zb + l θ - Zw` (as [`Sample::deflection`]), or their rates from
-/// the rates.
+/// Suspension deflections `Zb + l θ - Zw` (what [`Sample::deflection`] gives), or their rates
+/// from the rates.
 pub(super) struct Deflections<'a> {
     hull: (f64, f64),
     positions: &'a [f64],
