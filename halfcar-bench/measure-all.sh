@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # Every timing the README's Performance section quotes, in one sweep on one machine, each with
 # the time and the load it ran at: `halfcar-bench/measure-all.sh [OUT_DIR]` from the workspace
-# root (default OUT_DIR: target/measure-all). Run it on a quiet machine; it takes about 7
+# root (default OUT_DIR: target/measure-all), into a new file `timings-<date>-<time>.txt` there
+# (never over one that exists). Run it on a quiet machine; it takes about 7
 # minutes on 2 cores. Not included: the native (AVX2) tables and the compile-time probe
 # (`halfcar-bench/compile-probe/measure.sh`).
 set -euo pipefail
 out=${1:-target/measure-all}
 mkdir -p "$out"
+log="$out/timings-$(date +%Y%m%d-%H%M%S).txt"
+if [ -e "$log" ] || [ -L "$log" ]; then
+  echo "measure-all.sh: $log exists; not writing over it" >&2
+  exit 2
+fi
 cargo build --release -p halfcar-cli --locked
 cargo bench -p halfcar-bench --locked --no-run
 h=target/release/halfcar
@@ -40,4 +46,4 @@ bench() { stamp "$1"; cargo bench -q -p halfcar-bench --locked --bench "$1" -- -
   stamp "exact, 10 and 100 s"
   for t in 10 100; do echo -n "t-end $t: "; timed $h simulate --vehicle 8x8 --speed 40 --method exact --t-end $t --format summary; done 2>&1
   stamp done
-} 2>&1 | tee "$out/timings.txt"
+} 2>&1 | tee "$log"

@@ -19,7 +19,8 @@ pub(crate) fn run<M: Model, R: Road + ?Sized, O: Observer>(
     let mut tmp = model.zero_state();
     let steps = d.opts.steps();
     // Each output time once, from its index counted in a float (exact below 2^53, so
-    // [`Drive::time`]'s value): a conversion from an integer per time costs a tenth of a step.
+    // [`Drive::time`]'s value): converting an integer per time took 23 of a step's 573
+    // instructions (callgrind, the 8x8's long run).
     let (mut index, mut b) = (0.0, d.time(0));
     for _ in 0..steps {
         let a = b;

@@ -141,6 +141,14 @@ mod tests {
     use crate::road::HalfSineBump;
     use crate::{RuntimeModel, SimOptions, record};
 
+    /// The channels of one axle, by axle.
+    const PER_AXLE: [fn(usize) -> Channel; 4] = [
+        Channel::Wheel,
+        Channel::Deflection,
+        Channel::TyreForce,
+        Channel::Road,
+    ];
+
     /// A 3-axle layout over a half-sine bump for 2 s: every channel moves.
     fn three_axles_over_a_bump() -> (RuntimeModel, SimOptions, HalfSineBump) {
         let car = RuntimeModel::paper(&[2.4, 0.3, -2.4]).unwrap();
@@ -206,12 +214,7 @@ mod tests {
                 .iter()
                 .any(|&z| z > 0.01)
         );
-        for make in [
-            Channel::Wheel,
-            Channel::Deflection,
-            Channel::TyreForce,
-            Channel::Road,
-        ] {
+        for make in PER_AXLE {
             assert_eq!(r.channel(make(3)), None);
         }
         assert_eq!(r.channel(Channel::Wheel(3)), None);
@@ -234,12 +237,7 @@ mod tests {
             assert_eq!(Some(&figures.last), r.channel(c).unwrap().last(), "{c}");
             assert_eq!(m.get(&c.name()), Some(figures));
         }
-        for make in [
-            Channel::Wheel,
-            Channel::Deflection,
-            Channel::TyreForce,
-            Channel::Road,
-        ] {
+        for make in PER_AXLE {
             assert_eq!(m.channel(make(3)), None);
         }
         assert_eq!(m.get("Bounce"), None);

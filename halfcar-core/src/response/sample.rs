@@ -95,3 +95,43 @@ impl Sample<'_> {
         tail.copy_from_slice(&[self.bounce_accel(), self.pitch_accel()]);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Channel, Metrics, Observer};
+
+    /// Deflection and tyre force from their definitions, on exactly representable numbers
+    /// (the accessors, `write_row` and `Metrics`' pass share one formula, so each is checked
+    /// against the physics, not against the others).
+    #[test]
+    fn deflection_and_tyre_force_are_their_definitions() {
+        // Zb = 0.5 m, θ = 0.25 rad; wheels at 2 m and -1 m at 0.25 m and 0.5 m; road 0.5 m
+        // under both; Kw = 1000 N/m and 4000 N/m.
+        let state = [0.5, 0.25, 0.25, 0.5, 0.0, 0.0, 0.0, 0.0];
+        let rate = [0.0; 8];
+        let s = Sample {
+            t: 0.0,
+            state: &state,
+            rate: &rate,
+            road: &[0.5, 0.5],
+            positions: &[2.0, -1.0],
+            tyre_stiffness: &[1000.0, 4000.0],
+        };
+        // 0.5 + 2 · 0.25 - 0.25 and 0.5 - 0.25 - 0.5; 1000 (0.5 - 0.25) and 4000 (0.5 - 0.5).
+        let (defl, ftyre) = ([0.75, -0.25], [250.0, 0.0]);
+        let mut row = vec![0.0; Channel::count(2)];
+        s.write_row(&mut row);
+        let mut m = Metrics::default();
+        m.observe(&s);
+        m.finish();
+        for i in 0..2 {
+            assert_eq!(s.deflection(i), defl[i]);
+            assert_eq!(s.tyre_force(i), ftyre[i]);
+            assert_eq!(row[Channel::Deflection(i).index(2).unwrap()], defl[i]);
+            assert_eq!(row[Channel::TyreForce(i).index(2).unwrap()], ftyre[i]);
+            assert_eq!(m.channel(Channel::Deflection(i)).unwrap().last, defl[i]);
+            assert_eq!(m.channel(Channel::TyreForce(i)).unwrap().last, ftyre[i]);
+        }
+    }
+}
