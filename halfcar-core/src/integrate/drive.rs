@@ -249,11 +249,10 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         on_grid: bool,
     ) -> Result<(), Stop> {
         let state = x.as_ref();
-        // One pass without early exit (it vectorises; this runs once per output sample); the
-        // component is looked for only when something is not finite.
-        let all_finite = |v: &[f64]| v.iter().fold(true, |ok, v| ok & v.is_finite());
-        let finite = all_finite(state) & all_finite(rate.as_ref());
-        if !finite {
+        // A sum is finite only if every term is: one add per value, in pairs (this runs once
+        // per output sample; a test per value took 33 of the 8x8's 540 instructions a step).
+        // Finite values whose sum overflows are checked one by one, and pass.
+        if !finite(state, rate.as_ref()) {
             return Err(self.non_finite(t, state, rate.as_ref()).into());
         }
         let sample = Sample {
@@ -312,5 +311,56 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         self.enter(t, e);
         self.eval(t, x, rate);
         self.emit(t, x, rate, observer, true)
+    }
+}
+
+/// Whether every value of both is finite: from their sum, or one by one where it is not
+/// (finite values whose sum overflows).
+#[inline(always)]
+fn finite(state: &[f64], rate: &[f64]) -> bool {
+    (sum(state) + sum(rate)).is_finite() || all_finite(state, rate)
+}
+
+/// The sum of `v`, in two running sums (one add per pair of values, where one running sum
+/// would be a chain of adds in sequence).
+#[inline(always)]
+fn sum(v: &[f64]) -> f64 {
+    let mut pairs = v.chunks_exact(2);
+    let mut acc = [0.0; 2];
+    for p in &mut pairs {
+        acc[0] += p[0];
+        acc[1] += p[1];
+    }
+    acc[0] + acc[1] + pairs.remainder().iter().sum::<f64>()
+}
+
+/// Whether every value of both is finite, one by one.
+#[cold]
+fn all_finite(state: &[f64], rate: &[f64]) -> bool {
+    state.iter().chain(rate).all(|v| v.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::finite;
+
+    #[test]
+    fn finiteness_is_every_values_not_the_sums() {
+        let ones = [1.0; 12];
+        assert!(finite(&ones, &ones));
+        // Sums that overflow, of finite values (in the pairs, across them, in the odd one).
+        assert!(finite(
+            &[f64::MAX, f64::MAX, 1.0],
+            &[-f64::MAX, -f64::MAX, f64::MAX]
+        ));
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            for i in 0..3 {
+                let mut v = [1.0, -1e308, 2.0];
+                v[i] = bad;
+                assert!(!finite(&v, &ones) && !finite(&ones, &v), "{bad} at {i}");
+            }
+        }
+        // Infinities of both signs, whose sum is NaN.
+        assert!(!finite(&[f64::INFINITY], &[f64::NEG_INFINITY]));
     }
 }
