@@ -81,3 +81,26 @@ pub fn turning_point(y0: f64, y1: f64, r0: f64, r1: f64, h: f64) -> Option<(f64,
     }
     hermite_turning_point(y0, y1, h * r0, h * r1).map(|(s, y)| (s * h, y))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hermite_turning_point_is_exact_on_cubics() {
+        // y = s - s³/3 ... on a parabola 1 - (s - 0.3)²: y0 = 0.91, y1 = 0.51, m0 = 0.6, m1 = -1.4.
+        let (s, y) = hermite_turning_point(0.91, 0.51, 0.6, -1.4).unwrap();
+        assert!(
+            (s - 0.3).abs() < 1e-14 && (y - 1.0).abs() < 1e-14,
+            "{s} {y}"
+        );
+        // A cubic: y = s³ - 1.5 s², minimum at s = 1... shifted: y = (s-0.6)^3 - 0.75 (s-0.6)
+        let f = |s: f64| (s - 0.6f64).powi(3) - 0.75 * (s - 0.6);
+        let d = |s: f64| 3.0 * (s - 0.6f64).powi(2) - 0.75;
+        let (s, y) = hermite_turning_point(f(0.0), f(1.0), d(0.0), d(1.0)).unwrap();
+        assert!(
+            (s - 0.1).abs() < 1e-12 && (y - f(0.1)).abs() < 1e-14,
+            "{s} {y}"
+        );
+    }
+}

@@ -1,5 +1,4 @@
-use super::hermite::{hermite_turning_point, opposite};
-use super::scan::Scan;
+use super::accumulate::Accumulators;
 use super::{Channel, Observer, Sample, channels};
 
 /// Running statistics of one channel.
@@ -80,169 +79,6 @@ pub struct Metrics {
     acc: Accumulators,
 }
 
-/// The running figures, one array per figure (channel `i` at index `i`), so that the update of
-/// a sample is a few straight loops the compiler vectorises: at 10^7 samples a per-channel
-/// record with branches cost as much as the integration.
-#[derive(Clone, Debug, Default, PartialEq)]
-struct Accumulators {
-    /// The current sample, time first.
-    row: Vec<f64>,
-    /// The previous sample, time first (NaN time before the first).
-    prev: Vec<f64>,
-    /// Time derivative of the refined channels (bounce, pitch, wheels, deflections: those whose
-    /// rate the state gives) at the current sample, and at the previous one.
-    slope: Vec<f64>,
-    prev_slope: Vec<f64>,
-    max: Vec<f64>,
-    t_max: Vec<f64>,
-    min: Vec<f64>,
-    t_min: Vec<f64>,
-    /// Sum of `(v · inv_scale)²`: with the scale a power of two near the largest |v| so far,
-    /// the squares neither overflow (a road of 1e300 m) nor underflow (values of 1e-194).
-    sum_sq: Vec<f64>,
-    /// `sum_sq` with the current sample's squares, as [`Scan`] writes it.
-    next_sum_sq: Vec<f64>,
-    inv_scale: Vec<f64>,
-}
-
-/// The power of two at or above `a` (> 0, finite) as its reciprocal, kept in the normal range.
-fn inv_power_of_two(a: f64) -> f64 {
-    if !(a > 0.0 && a.is_finite()) {
-        return 1.0;
-    }
-    let e = (a.log2().ceil() as i64).clamp(-1021, 1022);
-    // 2^-e, built from its exponent bits: exact.
-    f64::from_bits(((1023 - e) as u64) << 52)
-}
-
-impl Accumulators {
-    fn new(len: usize, refined: usize) -> Self {
-        Accumulators {
-            row: vec![0.0; len + 1],
-            prev: vec![f64::NAN; len + 1],
-            slope: vec![0.0; refined],
-            prev_slope: vec![0.0; refined],
-            max: vec![f64::NEG_INFINITY; len],
-            t_max: vec![0.0; len],
-            min: vec![f64::INFINITY; len],
-            t_min: vec![0.0; len],
-            sum_sq: vec![0.0; len],
-            next_sum_sq: vec![0.0; len],
-            inv_scale: vec![1.0; len],
-        }
-    }
-
-    /// Takes sample `s` of `n` axles; `on_grid` samples count for the RMS, the others for peaks
-    /// only. Inlined where the caller knows `n` as a constant, so that the pass is unrolled.
-    #[inline(always)]
-    fn take(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
-        let len = 4 + 4 * n;
-        self.row[0] = s.t;
-        let found = Scan {
-            values: &mut self.row[1..1 + len],
-            max: &self.max[..len],
-            min: &self.min[..len],
-            inv_scale: &self.inv_scale[..len],
-            sum_sq: &self.sum_sq[..len],
-            next_sum_sq: &mut self.next_sum_sq[..len],
-            slope: &mut self.slope[..2 + 2 * n],
-            prev_slope: &self.prev_slope[..2 + 2 * n],
-        }
-        .run(s, n, on_grid);
-        // New extremes grow rare as a run goes on (a step response settles, a random record's
-        // record highs come ever later): only then are times (and the scales of the sums)
-        // updated channel by channel, and the squares added again at the scales they set.
-        if found.outside {
-            self.record_extremes();
-            if on_grid {
-                self.add_squares();
-            }
-        } else if on_grid {
-            core::mem::swap(&mut self.sum_sq, &mut self.next_sum_sq);
-        }
-        // A rate that changes sign between two samples brackets a turning point of its channel
-        // that the samples may cut short: found by the cubic Hermite through both samples.
-        if found.turning && !self.prev[0].is_nan() {
-            self.refine();
-        }
-        // Swapped, not copied: the next sample writes every entry of `row` and `slope`
-        // (small copies of run-time length are a call to memmove each, per sample).
-        core::mem::swap(&mut self.prev, &mut self.row);
-        core::mem::swap(&mut self.prev_slope, &mut self.slope);
-    }
-
-    /// `sum_sq += (v · inv_scale)²` over the current row.
-    #[cold]
-    fn add_squares(&mut self) {
-        let sums = self.sum_sq.iter_mut();
-        for ((q, &v), &inv) in sums.zip(&self.row[1..]).zip(&self.inv_scale) {
-            let w = v * inv;
-            *q += w * w;
-        }
-    }
-
-    /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
-    #[cold]
-    fn record_extremes(&mut self) {
-        let t = self.row[0];
-        for i in 0..self.max.len() {
-            let v = self.row[i + 1];
-            if v > self.max[i] {
-                self.max[i] = v;
-                self.t_max[i] = t;
-            }
-            if v < self.min[i] {
-                self.min[i] = v;
-                self.t_min[i] = t;
-            }
-            self.rescale(i, v.abs());
-        }
-    }
-
-    /// Keeps channel `i`'s scale at or above `a`: the sum so far is rescaled by a power of two
-    /// (exact unless its smallest terms underflow, which are then below 1e-300 of the largest).
-    fn rescale(&mut self, i: usize, a: f64) {
-        let sum_sq = &mut self.sum_sq[i];
-        if *sum_sq == 0.0 && a > 0.0 && a.is_finite() {
-            // The first value that is not 0 sets the scale (up or down).
-            self.inv_scale[i] = inv_power_of_two(a);
-        } else if a * self.inv_scale[i] > 1.0 {
-            let inv = inv_power_of_two(a);
-            let ratio = inv / self.inv_scale[i];
-            *sum_sq *= ratio * ratio;
-            self.inv_scale[i] = inv;
-        }
-    }
-
-    /// The turning points of the cubic Hermite through the previous and current samples of
-    /// every refined channel whose rate changed sign, taken as extremes where they beat them.
-    #[cold]
-    fn refine(&mut self) {
-        let (t0, t1) = (self.prev[0], self.row[0]);
-        let h = t1 - t0;
-        for i in 0..self.slope.len() {
-            let (d0, d1) = (self.prev_slope[i], self.slope[i]);
-            if !opposite(d0, d1) {
-                continue;
-            }
-            let (y0, y1) = (self.prev[i + 1], self.row[i + 1]);
-            let Some((s, y)) = hermite_turning_point(y0, y1, h * d0, h * d1) else {
-                continue;
-            };
-            let t = t0 + s * h;
-            if y > self.max[i] {
-                self.max[i] = y;
-                self.t_max[i] = t;
-            }
-            if y < self.min[i] {
-                self.min[i] = y;
-                self.t_min[i] = t;
-            }
-            self.rescale(i, y.abs());
-        }
-    }
-}
-
 impl Metrics {
     /// The figures of `channel`; `None` for [`Channel::Time`] (which has none), for an axle the
     /// run does not have, and before the first sample.
@@ -315,9 +151,11 @@ impl Metrics {
     /// [`Metrics::take`] of an `n`-axle sample.
     #[inline(always)]
     fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
-        if self.acc.max.is_empty() {
+        if self.acc.figures.max.is_empty() {
             let all = channels(n);
-            self.acc = Accumulators::new(all.len() - 1, 2 + 2 * n);
+            let rows_only = self.acc.rows_only;
+            self.acc = Accumulators::new(n);
+            self.acc.rows_only = rows_only;
             self.channels = all[1..]
                 .iter()
                 .map(|c| ChannelMetrics {
@@ -351,15 +189,15 @@ impl Observer for Metrics {
 
     fn finish(&mut self) {
         let n = self.samples.max(1) as f64;
-        let a = &self.acc;
+        self.acc.flush();
+        let (f, last) = (&self.acc.figures, self.acc.last());
         for (i, c) in self.channels.iter_mut().enumerate() {
-            c.max = a.max[i];
-            c.t_max = a.t_max[i];
-            c.min = a.min[i];
-            c.t_min = a.t_min[i];
-            c.rms = (a.sum_sq[i] / n).sqrt() / a.inv_scale[i];
-            // The last row taken is `prev` once `take` has swapped.
-            c.last = a.prev[i + 1];
+            c.max = f.max[i];
+            c.t_max = f.t_max[i];
+            c.min = f.min[i];
+            c.t_min = f.t_min[i];
+            c.rms = (f.sum_sq[i] / n).sqrt() / f.inv_scale[i];
+            c.last = last[i + 1];
         }
     }
 }
@@ -385,24 +223,6 @@ mod tests {
     }
 
     #[test]
-    fn hermite_turning_point_is_exact_on_cubics() {
-        // y = s - s³/3 ... on a parabola 1 - (s - 0.3)²: y0 = 0.91, y1 = 0.51, m0 = 0.6, m1 = -1.4.
-        let (s, y) = hermite_turning_point(0.91, 0.51, 0.6, -1.4).unwrap();
-        assert!(
-            (s - 0.3).abs() < 1e-14 && (y - 1.0).abs() < 1e-14,
-            "{s} {y}"
-        );
-        // A cubic: y = s³ - 1.5 s², minimum at s = 1... shifted: y = (s-0.6)^3 - 0.75 (s-0.6)
-        let f = |s: f64| (s - 0.6f64).powi(3) - 0.75 * (s - 0.6);
-        let d = |s: f64| 3.0 * (s - 0.6f64).powi(2) - 0.75;
-        let (s, y) = hermite_turning_point(f(0.0), f(1.0), d(0.0), d(1.0)).unwrap();
-        assert!(
-            (s - 0.1).abs() < 1e-12 && (y - f(0.1)).abs() < 1e-14,
-            "{s} {y}"
-        );
-    }
-
-    #[test]
     fn rms_neither_underflows_nor_overflows() {
         for scale in [1e-194, 1.0, 1e300] {
             let mut m = Metrics::default();
@@ -423,6 +243,53 @@ mod tests {
             m.finish();
             let rms = m.channel(Channel::Bounce).unwrap().rms;
             assert!((rms / scale - 1.0).abs() < 1e-12, "{scale}: {rms:e}");
+        }
+    }
+
+    /// Blocks that pass give what taking every sample row by row gives, to the bit: over
+    /// steps (new extremes, then a long settled tail), a random road (record highs now and
+    /// then, turning rates throughout), a short bump between output times (samples off the
+    /// grid), and runs whose sample count is no multiple of a block.
+    #[test]
+    fn blocks_give_the_figures_of_rows_to_the_bit() {
+        use crate::road::{CosineBump, Iso8608Road, ProfileOptions, RoadClass, RoadPsd, Step};
+        let car = RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap();
+        let step = Step::builder().height(0.1).at_distance(5.0).unwrap();
+        let tiny = Step::builder().height(1e-190).at_distance(5.0).unwrap();
+        let bump = CosineBump::builder()
+            .height(0.1)
+            .length(0.005)
+            .at_distance(10.002)
+            .unwrap();
+        let layout = ProfileOptions {
+            length: 100.0,
+            lead_in: 1.0,
+            ..ProfileOptions::default()
+        };
+        let random = Iso8608Road::generate(RoadPsd::class(RoadClass::C), layout).unwrap();
+        let roads: [&dyn crate::road::Road; 4] = [&step, &tiny, &bump, &random];
+        for (k, road) in roads.into_iter().enumerate() {
+            for t_end in [0.0105, 3.0] {
+                let opts = SimOptions {
+                    speed: 10.0,
+                    t_end,
+                    ..SimOptions::default()
+                };
+                let mut fast = Metrics::default();
+                let mut rows = Metrics::default();
+                rows.acc.rows_only = true;
+                simulate(&car, road, &opts, &mut fast).unwrap();
+                simulate(&car, road, &opts, &mut rows).unwrap();
+                assert!(rows.acc.rows_only, "kept through the first sample");
+                let bits = |m: &Metrics| -> Vec<[u64; 6]> {
+                    m.channels
+                        .iter()
+                        .map(|c| [c.max, c.t_max, c.min, c.t_min, c.rms, c.last].map(f64::to_bits))
+                        .collect()
+                };
+                assert_eq!(bits(&fast), bits(&rows), "road {k}, t_end {t_end}");
+                assert_eq!(fast.samples, rows.samples);
+            }
         }
     }
 

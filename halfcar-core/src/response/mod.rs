@@ -2,6 +2,8 @@
 //! names), a recorder that keeps them and streaming metrics (peaks, their times, RMS, final
 //! value).
 
+mod accumulate;
+mod block;
 mod channel;
 pub(crate) mod hermite;
 mod metrics;

@@ -1,11 +1,12 @@
-//! Two `f64` side by side, for the per-sample pass of [`Metrics`](super::Metrics): a [`Pair`]
-//! is one SSE2 register on x86-64 (which every x86-64 has; an array elsewhere), and a lone
-//! `f64` takes what is left over. Spelt out because the vectoriser left that pass scalar in
-//! every form of plain loop tried (and packed a `bool` per channel where one or of sign bits
-//! does). Lane by lane, the arithmetic is the scalar arithmetic (Rust never fuses a multiply
-//! and an add): the same numbers to the bit. A version in AVX registers, four channels to an
-//! operation and called once per sample where the CPU has AVX2, measured slower (126-133
-//! against 122-125 ms for `long_run`'s metrics).
+//! Lanes of `f64` side by side, for the passes of [`Metrics`](super::Metrics) over its
+//! channels: a [`Pair`] is one SSE2 register on x86-64 (which every x86-64 has; an array
+//! elsewhere), a [`Quad`] an AVX register (where the CPU has one), and a lone `f64` takes what
+//! is left over. Spelt out because the vectoriser left those passes scalar in every form of
+//! plain loop tried (and packed a `bool` per channel where one or of sign bits does). Lane by
+//! lane, the arithmetic is the scalar arithmetic (Rust never fuses a multiply and an add): the
+//! same numbers to the bit. AVX pays once a block of samples ([`super::block`]): called once
+//! per sample, a pass in AVX registers measured slower (126-133 against 122-125 ms for
+//! `long_run`'s metrics, 2026-12-18).
 
 use core::ops::{Add, Mul, Sub};
 
@@ -150,14 +151,23 @@ impl Wide for Lanes2 {
 
 /// `+`, `-`, `*` lane by lane, by `$op` on arrays or by the intrinsics on registers.
 macro_rules! arithmetic {
-    ($($trait:ident, $method:ident, $op:tt, $intrinsic:ident);*) => {$(
+    ($($trait:ident, $method:ident, $op:tt, $intrinsic:expr);*) => {$(
         #[cfg(target_arch = "x86_64")]
         impl $trait for Pair {
             type Output = Pair;
             #[inline(always)]
             fn $method(self, rhs: Pair) -> Pair {
                 // SAFETY: as for `Pair`'s other operations.
-                Pair(unsafe { $intrinsic(self.0, rhs.0) })
+                Pair(unsafe { $intrinsic.0(self.0, rhs.0) })
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        impl $trait for Quad {
+            type Output = Quad;
+            #[inline(always)]
+            fn $method(self, rhs: Quad) -> Quad {
+                // SAFETY: as for `Quad`'s other operations.
+                Quad(unsafe { $intrinsic.1(self.0, rhs.0) })
             }
         }
         impl $trait for Lanes2 {
@@ -170,7 +180,107 @@ macro_rules! arithmetic {
     )*};
 }
 
-arithmetic!(Add, add, +, _mm_add_pd; Sub, sub, -, _mm_sub_pd; Mul, mul, *, _mm_mul_pd);
+arithmetic!(
+    Add, add, +, (_mm_add_pd, _mm256_add_pd);
+    Sub, sub, -, (_mm_sub_pd, _mm256_sub_pd);
+    Mul, mul, *, (_mm_mul_pd, _mm256_mul_pd)
+);
+
+/// Sign bits or-ed together, of `W`s, of pairs and of single values: the tests of the passes.
+pub(super) struct Signs<W> {
+    wide: W,
+    pair: Pair,
+    one: f64,
+}
+
+impl<W: Wide> Signs<W> {
+    #[inline(always)]
+    pub fn new() -> Self {
+        Signs {
+            wide: W::zero(),
+            pair: Pair::zero(),
+            one: 0.0,
+        }
+    }
+    #[inline(always)]
+    pub fn any(&self) -> bool {
+        self.wide.any_sign() | self.pair.any_sign() | self.one.any_sign()
+    }
+}
+
+/// What a pass does for entry `j` of a group of channels, `T::LANES` entries at once: it
+/// returns its test, whose sign bits are or-ed together.
+pub(super) trait Step {
+    fn step<T: Wide>(&mut self, j: usize) -> T;
+}
+
+/// Entries `0..len` by `step`: `W::LANES` at a time, then a pair, then one, as they fit; their
+/// tests or-ed into `signs`.
+#[inline(always)]
+pub(super) fn by_lanes<W: Wide>(len: usize, signs: &mut Signs<W>, step: &mut impl Step) {
+    let mut j = 0;
+    while j + W::LANES <= len {
+        signs.wide = signs.wide.or(step.step::<W>(j));
+        j += W::LANES;
+    }
+    while j + Pair::LANES <= len {
+        signs.pair = signs.pair.or(step.step::<Pair>(j));
+        j += Pair::LANES;
+    }
+    if j < len {
+        signs.one = signs.one.or(step.step::<f64>(j));
+    }
+}
+
+/// Four lanes: an AVX register. Only for code compiled with AVX enabled and run where the CPU
+/// has it ([`avx`]): elsewhere its operations are calls to functions in AVX instructions.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+pub(super) struct Quad(__m256d);
+
+/// Whether this CPU has AVX, for [`Quad`].
+#[cfg(target_arch = "x86_64")]
+pub(super) fn avx() -> bool {
+    std::is_x86_feature_detected!("avx")
+}
+
+// SAFETY (every `unsafe` block of `Quad`): the intrinsics need AVX, which the code that makes
+// a `Quad` has checked for ([`avx`]); the one that writes memory writes four `f64` within a
+// slice whose bounds were checked.
+#[cfg(target_arch = "x86_64")]
+impl Wide for Quad {
+    const LANES: usize = 4;
+    #[inline(always)]
+    fn load(s: &[f64], i: usize) -> Self {
+        let s = &s[i..i + 4];
+        Quad(unsafe { _mm256_loadu_pd(s.as_ptr()) })
+    }
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        Quad(unsafe { _mm256_set1_pd(v) })
+    }
+    #[inline(always)]
+    fn zero() -> Self {
+        Quad(unsafe { _mm256_setzero_pd() })
+    }
+    #[inline(always)]
+    fn store(self, s: &mut [f64], i: usize) {
+        let s = &mut s[i..i + 4];
+        unsafe { _mm256_storeu_pd(s.as_mut_ptr(), self.0) }
+    }
+    #[inline(always)]
+    fn or(self, other: Self) -> Self {
+        Quad(unsafe { _mm256_or_pd(self.0, other.0) })
+    }
+    #[inline(always)]
+    fn xor(self, other: Self) -> Self {
+        Quad(unsafe { _mm256_xor_pd(self.0, other.0) })
+    }
+    #[inline(always)]
+    fn any_sign(self) -> bool {
+        unsafe { _mm256_movemask_pd(self.0) != 0 }
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -196,5 +306,16 @@ mod tests {
         computes_as_scalars::<f64>();
         computes_as_scalars::<Pair>();
         computes_as_scalars::<Lanes2>();
+        #[cfg(target_arch = "x86_64")]
+        if avx() {
+            /// # Safety
+            /// Only where the CPU has AVX.
+            #[target_feature(enable = "avx")]
+            unsafe fn quads() {
+                computes_as_scalars::<Quad>();
+            }
+            // SAFETY: AVX was detected.
+            unsafe { quads() }
+        }
     }
 }
