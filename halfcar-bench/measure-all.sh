@@ -2,9 +2,10 @@
 # Every timing the README's Performance section quotes, in one sweep on one machine, each with
 # the time and the load it ran at: `halfcar-bench/measure-all.sh [OUT_DIR]` from the workspace
 # root (default OUT_DIR: target/measure-all), into a new file `timings-<date>-<time>.txt` there
-# (never over one that exists). Run it on a quiet machine; it takes about 7
-# minutes on 2 cores. Not included: the native (AVX2) tables and the compile-time probe
-# (`halfcar-bench/compile-probe/measure.sh`).
+# (never over one that exists). Run it on a quiet machine: everything is built first, then
+# timed; the timings take about 15 minutes on 2 cores (the first build of the native benches
+# and of the compile probe's dependencies as long again). The native (AVX2) tables are built
+# with `-C target-cpu=native` into target/native.
 set -euo pipefail
 out=${1:-target/measure-all}
 mkdir -p "$out"
@@ -13,15 +14,21 @@ if [ -e "$log" ] || [ -L "$log" ]; then
   echo "measure-all.sh: $log exists; not writing over it" >&2
   exit 2
 fi
+native=(env RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native)
 cargo build --release -p halfcar-cli --locked
 cargo bench -p halfcar-bench --locked --no-run
+"${native[@]}" cargo bench -p halfcar-bench --locked --bench rk4 --bench batch --no-run
+(cd halfcar-bench/compile-probe && cargo build --release --quiet && cargo build --release --quiet --features ten)
 h=target/release/halfcar
 stamp() { echo "== $* $(date +%H:%M:%S) load $(cut -d' ' -f1-3 /proc/loadavg)"; }
 timed() { /usr/bin/time -f "%e s wall %U s user" "$@" > /dev/null; }
 bench() { stamp "$1"; cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
+native_bench() { stamp "$1, native"; "${native[@]}" cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
 {
   bench long_run
   bench long_run
+  stamp "the long run against C, alternating"
+  halfcar-bench/long-run.sh 11
   stamp "CLI long run"
   for _ in 1 2 3 4 5; do
     timed $h simulate --vehicle 8x8 --speed 40 --t-end 1000 --dt 1e-4 --method rk4 --format summary
@@ -43,6 +50,10 @@ bench() { stamp "$1"; cargo bench -q -p halfcar-bench --locked --bench "$1" -- -
   paper_out=$(mktemp -d)
   for _ in 1 2 3 4 5; do timed $h paper --out "$paper_out/paper" --force; done
   rm -r "$paper_out"
+  native_bench rk4
+  native_bench batch
+  stamp "compile probe"
+  halfcar-bench/compile-probe/measure.sh
   stamp "exact, 10 and 100 s"
   for t in 10 100; do echo -n "t-end $t: "; timed $h simulate --vehicle 8x8 --speed 40 --method exact --t-end $t --format summary; done 2>&1
   stamp done
