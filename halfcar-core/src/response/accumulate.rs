@@ -164,16 +164,21 @@ impl Figures {
     /// Strict comparisons keep the first time of a repeated extreme; NaN never replaces one.
     fn record_extremes(&mut self, t: f64, values: &[f64]) {
         for (i, &v) in values.iter().enumerate() {
-            if v > self.max[i] {
-                self.max[i] = v;
-                self.t_max[i] = t;
-            }
-            if v < self.min[i] {
-                self.min[i] = v;
-                self.t_min[i] = t;
-            }
-            self.rescale(i, v.abs());
+            self.take_extreme(i, v, t);
         }
+    }
+
+    /// Channel `i`'s value `v` at `t`, as an extreme where it beats one.
+    fn take_extreme(&mut self, i: usize, v: f64, t: f64) {
+        if v > self.max[i] {
+            self.max[i] = v;
+            self.t_max[i] = t;
+        }
+        if v < self.min[i] {
+            self.min[i] = v;
+            self.t_min[i] = t;
+        }
+        self.rescale(i, v.abs());
     }
 
     /// Keeps channel `i`'s scale at or above `a`: the sum so far is rescaled by a power of two
@@ -206,16 +211,7 @@ impl Figures {
             let Some((s, y)) = hermite_turning_point(y0, y1, h * d0, h * d1) else {
                 continue;
             };
-            let t = t0 + s * h;
-            if y > self.max[i] {
-                self.max[i] = y;
-                self.t_max[i] = t;
-            }
-            if y < self.min[i] {
-                self.min[i] = y;
-                self.t_min[i] = t;
-            }
-            self.rescale(i, y.abs());
+            self.take_extreme(i, y, t0 + s * h);
         }
     }
 }
