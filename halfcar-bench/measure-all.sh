@@ -5,7 +5,7 @@
 # (never over one that exists). Run it on a quiet machine: everything is built first, then
 # timed; the timings take about 15 minutes on 2 cores (the first build of the native benches
 # and of the compile probe's dependencies as long again). The native (AVX2) tables are built
-# with `-C target-cpu=native` into target/native.
+# with `-C target-cpu=native` into target/native, the expansion probe into target/expand-probe.
 set -euo pipefail
 out=${1:-target/measure-all}
 mkdir -p "$out"
@@ -14,7 +14,8 @@ if [ -e "$log" ] || [ -L "$log" ]; then
   echo "measure-all.sh: $log exists; not writing over it" >&2
   exit 2
 fi
-native=(env RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native)
+# Absolute: criterion runs a bench from its package's folder and writes under the target dir.
+native=(env RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR="$PWD/target/native")
 cargo build --release -p halfcar-cli --locked
 cargo bench -p halfcar-bench --locked --no-run
 "${native[@]}" cargo bench -p halfcar-bench --locked --bench rk4 --bench batch --no-run
@@ -54,6 +55,8 @@ native_bench() { stamp "$1, native"; "${native[@]}" cargo bench -q -p halfcar-be
   native_bench batch
   stamp "compile probe"
   halfcar-bench/compile-probe/measure.sh
+  stamp "expansion probe"
+  halfcar-bench/expand-probe/measure.sh
   stamp "exact, 10 and 100 s"
   for t in 10 100; do echo -n "t-end $t: "; timed $h simulate --vehicle 8x8 --speed 40 --method exact --t-end $t --format summary; done 2>&1
   stamp done
