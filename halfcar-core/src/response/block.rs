@@ -12,7 +12,7 @@
 //! `max` makes `max - v` negative and not 0 (`max - v` is `-0` for `v = 0` against
 //! `max = -0`, and NaN for infinities and NaN, which pass too), so the tests are sign bits
 //! or-ed together; the row by row pass applies the same test to each row, so that a block
-//! passes exactly when one of its rows would.
+//! fails exactly when one of its rows would.
 
 use super::scan::widths;
 use super::wide::{Pair, Signs, Step, Wide, by_lanes};
@@ -34,8 +34,9 @@ pub(super) struct Block {
     filled: usize,
     /// Bit `r` set: row `r` is off the output grid.
     off_grid: u64,
-    /// Whether the CPU has AVX (and [`passes`] runs in its registers).
-    pub avx: bool,
+    /// Whether the CPU has AVX (and [`passes`] runs in its registers): only ever set from
+    /// the CPU's answer (the tests turn it off, to run the pairs too).
+    avx: bool,
 }
 
 impl Block {
@@ -286,6 +287,7 @@ mod tests {
         let len = max.len();
         let (inv, sums) = (vec![0.5; len], vec![1.0; len]);
         let mut found = Vec::new();
+        // The CPU's answer last, so that the block keeps it.
         for avx in [false, block.avx] {
             block.avx = avx;
             let mut next = vec![0.0; len];
