@@ -59,6 +59,14 @@ impl Accumulators {
         }
     }
 
+    /// Starts over for samples of `n` axles, still `rows_only` if it was.
+    pub fn start(&mut self, n: usize) {
+        *self = Accumulators {
+            rows_only: self.rows_only,
+            ..Accumulators::new(n)
+        };
+    }
+
     /// Takes sample `s` of `n` axles; `on_grid` samples count for the RMS, the others for peaks
     /// only. Inlined where the caller knows `n` as a constant, so that the row is written
     /// without a check or a call.

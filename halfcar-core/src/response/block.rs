@@ -122,11 +122,14 @@ pub(super) struct Bounds<'a> {
 
 /// Whether a full block of samples of `n` axles passes: every row on the output grid, inside
 /// the extremes, with the signs of the rates of the row before. `b.next_sum_sq` is written
-/// either way. `N` is `n` where the caller knows it as a constant (so that the passes are
+/// unless a row is off the grid (which fails at once). `N` is `n` where the caller knows it as a constant (so that the passes are
 /// unrolled and no index is checked), else 0. In AVX registers where the CPU has them: four
 /// channels to an operation, and operations of three operands (no copies).
 #[inline(always)]
 pub(super) fn passes<const N: usize>(block: &Block, n: usize, b: Bounds<'_>) -> bool {
+    if block.off_grid != 0 {
+        return false;
+    }
     #[cfg(target_arch = "x86_64")]
     if block.avx {
         // SAFETY: `block.avx` is set only where the CPU has AVX.
@@ -172,7 +175,7 @@ fn passes_in<W: Wide>(block: &Block, n: usize, b: Bounds<'_>) -> bool {
             at: 1 + len,
         },
     );
-    block.off_grid == 0 && !signs.any()
+    !signs.any()
 }
 
 /// The values of channels `j..j + LANES` down the rows: tested against the extremes, their

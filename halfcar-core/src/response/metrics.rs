@@ -153,9 +153,7 @@ impl Metrics {
     fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
         if self.acc.figures.max.is_empty() {
             let all = channels(n);
-            let rows_only = self.acc.rows_only;
-            self.acc = Accumulators::new(n);
-            self.acc.rows_only = rows_only;
+            self.acc.start(n);
             self.channels = all[1..]
                 .iter()
                 .map(|c| ChannelMetrics {

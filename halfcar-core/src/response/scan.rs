@@ -10,7 +10,7 @@ use super::wide::{Pair, Signs, Step, Wide, by_lanes};
 /// tyre forces, the road, the two accelerations (the channel order); then the rates of the
 /// first `2 + 2n` of them, the refined channels (bounce, pitch, the wheels, the deflections).
 pub(super) fn widths(n: usize) -> (usize, usize) {
-    (4 + 4 * n, 2 + 2 * n)
+    (crate::Channel::count(n) - 1, 2 + 2 * n)
 }
 
 /// A group of channels, valued a pair at a time or one: the same formula for both, so the
