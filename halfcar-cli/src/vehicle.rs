@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use halfcar_core::{Params, RuntimeModel, Vehicle};
+use halfcar_core::{Nonlinear, Params, RuntimeModel, Vehicle};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -99,8 +99,8 @@ pub fn parse_list(flag: &str, text: &str) -> CliResult<Vec<f64>> {
         .collect()
 }
 
-/// A vehicle file. Per-axle values (`kb`, `cb`, `kw`, `mw`) are one number for every axle or a
-/// list with one number per axle.
+/// A vehicle file. Per-axle values (`kb`, `cb`, `kw`, `mw` and the optional nonlinear elements)
+/// are one number for every axle or a list with one number per axle.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct VehicleFile {
@@ -112,6 +112,12 @@ struct VehicleFile {
     cb: Spanned<PerAxle>,
     kw: Spanned<PerAxle>,
     mw: Spanned<PerAxle>,
+    cb_rebound: Option<Spanned<PerAxle>>,
+    bump_gap: Option<Spanned<PerAxle>>,
+    bump_k: Option<Spanned<PerAxle>>,
+    rebound_gap: Option<Spanned<PerAxle>>,
+    rebound_k: Option<Spanned<PerAxle>>,
+    tyre_radius: Option<Spanned<PerAxle>>,
 }
 
 #[derive(Deserialize)]
@@ -152,6 +158,9 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
             ))),
         }
     };
+    let optional = |field: &str, v: &Option<Spanned<PerAxle>>| -> CliResult<Option<Vec<f64>>> {
+        v.as_ref().map(|v| per_axle(field, v)).transpose()
+    };
     let params = Params {
         mb: *file.mb.get_ref(),
         iy: *file.iy.get_ref(),
@@ -159,15 +168,36 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
         cb: per_axle("cb", &file.cb)?,
         kw: per_axle("kw", &file.kw)?,
         mw: per_axle("mw", &file.mw)?,
+        nonlinear: Nonlinear {
+            cb_rebound: optional("cb_rebound", &file.cb_rebound)?,
+            bump_gap: optional("bump_gap", &file.bump_gap)?,
+            bump_k: optional("bump_k", &file.bump_k)?,
+            rebound_gap: optional("rebound_gap", &file.rebound_gap)?,
+            rebound_k: optional("rebound_k", &file.rebound_k)?,
+            tyre_radius: optional("tyre_radius", &file.tyre_radius)?,
+        },
     };
-    let span_of = |field: &str| match field {
-        "mb" => file.mb.span(),
-        "iy" => file.iy.span(),
-        "kb" => file.kb.span(),
-        "cb" => file.cb.span(),
-        "kw" => file.kw.span(),
-        "mw" => file.mw.span(),
-        _ => file.axles.span(),
+    let span_of = |field: &str| {
+        let optional = match field {
+            "cb_rebound" => &file.cb_rebound,
+            "bump_gap" => &file.bump_gap,
+            "bump_k" => &file.bump_k,
+            "rebound_gap" => &file.rebound_gap,
+            "rebound_k" => &file.rebound_k,
+            "tyre_radius" => &file.tyre_radius,
+            _ => &None,
+        };
+        match field {
+            "mb" => file.mb.span(),
+            "iy" => file.iy.span(),
+            "kb" => file.kb.span(),
+            "cb" => file.cb.span(),
+            "kw" => file.kw.span(),
+            "mw" => file.mw.span(),
+            _ => optional
+                .as_ref()
+                .map_or_else(|| file.axles.span(), |v| v.span()),
+        }
     };
     let model = RuntimeModel::new(positions, params).map_err(|e| {
         let field = match &e {
@@ -193,7 +223,7 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
 }
 
 /// The fields of a vehicle file, for messages.
-const FIELDS: &str = "axles, mb, iy, kb, cb, kw, mw (and an optional name)";
+const FIELDS: &str = "axles, mb, iy, kb, cb, kw, mw (and optionally name, cb_rebound, bump_gap, bump_k, rebound_gap, rebound_k, tyre_radius)";
 
 /// A TOML error as one line that names the field at fault (toml's own message for a value of the
 /// wrong type does not) and what is allowed.

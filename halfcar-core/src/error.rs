@@ -121,6 +121,36 @@ pub enum SimError {
         /// Why not, and what to use instead.
         why: &'static str,
     },
+    /// The exact method was asked for a vehicle with a nonlinear element it cannot solve.
+    #[error(
+        "method exact solves the linear model, and this vehicle has {element}: allowed are methods rk4 and dopri5 for it"
+    )]
+    ExactNonlinear {
+        /// The element (`a bump stop on axle 2`, `rebound damping`, ...).
+        element: String,
+    },
+    /// A wheel left the ground in a run by the exact method, which solves the linear model.
+    #[error(
+        "the tyre of axle {axle} would pull at t = {} s (the wheel leaves the ground), and method exact solves the linear model: allowed are methods rk4 and dopri5 for this run, or contact linear for the textbook tyre that pulls",
+        Num(*t)
+    )]
+    ExactContactLost {
+        /// 1-based axle.
+        axle: usize,
+        /// Time of the first output sample with the tyre in tension, s.
+        t: f64,
+    },
+    /// Unilateral contact on an axle that carries no load at rest: its wheel would never touch.
+    #[error(
+        "axle {axle} carries a static load of {} N: unilateral contact needs every axle loaded at rest; allowed is contact linear for this layout",
+        Num::sig(*load, 4)
+    )]
+    UnloadedContact {
+        /// 1-based axle.
+        axle: usize,
+        /// Its static load, N.
+        load: f64,
+    },
     /// The adaptive integrator could not meet its tolerance.
     #[error("dopri5 step size fell to {} s at t = {} s: the tolerance cannot be met", Num::sig(*h, 4), Num(*t))]
     StepSizeUnderflow {

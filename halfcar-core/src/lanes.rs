@@ -107,7 +107,25 @@ pub trait Lane:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// `self`, or `floor` where `self` is not above it, lane by lane: a tyre force floored at
+    /// its static load, a stop's penetration at 0. The comparison of x86's `maxsd`/`maxpd`
+    /// (`floor` where either is NaN), so one vehicle and its lanes round alike.
+    fn at_least(self, floor: Self) -> Self;
 }
 
-impl Lane for f64 {}
-impl<const L: usize> Lane for Lanes<L> {}
+impl Lane for f64 {
+    #[inline(always)]
+    fn at_least(self, floor: f64) -> f64 {
+        if self > floor { self } else { floor }
+    }
+}
+
+impl<const L: usize> Lane for Lanes<L> {
+    #[inline(always)]
+    fn at_least(mut self, floor: Self) -> Self {
+        for j in 0..L {
+            self.0[j] = self.0[j].at_least(floor.0[j]);
+        }
+        self
+    }
+}

@@ -75,11 +75,13 @@ pub mod check;
 pub use halfcar_equations as equations;
 pub mod error;
 mod fixed;
+mod forces;
 pub mod integrate;
 mod lanes;
 mod limits;
 mod matrices;
 pub mod model;
+pub mod nonlinear;
 mod num;
 mod params;
 pub mod presets;
@@ -99,11 +101,12 @@ pub use fixed::FixedParams;
 pub use integrate::{Method, SimOptions, record, simulate};
 pub use matrices::SystemMatrices;
 pub use model::{LinearModel, MAX_AXLES, Model, check_layout, dofs, state_names, states};
+pub use nonlinear::{AxleElements, Contact, Nonlinear};
 pub use params::{AxleParams, Params};
 pub use presets::{Paper4x4, Paper6x6, Paper8x8, PaperLayout, UnknownLayout, Vehicle};
 pub use response::{
-    Channel, ChannelInfo, ChannelMetrics, Metrics, Observer, Response, Sample, UnknownChannel,
-    channels,
+    AxleEvent, AxleEvents, Channel, ChannelInfo, ChannelMetrics, Metrics, Observer, Response,
+    Sample, StopContact, UnknownChannel, channels,
 };
 pub use runtime::RuntimeModel;
 pub use units::kmh;
@@ -179,9 +182,10 @@ macro_rules! halfcar {
 pub mod __private {
     pub use crate::fixed::Coefficients;
     pub use crate::fixed::FixedParams;
+    pub use crate::forces::{Elements, suspension_force, tyre_force};
     pub use crate::lanes::{Lane, Lanes};
     pub use crate::model::LaneModel;
-    pub use crate::{LayoutError, LinearModel, Model, Params, SystemMatrices};
+    pub use crate::{Contact, LayoutError, LinearModel, Model, Params, SystemMatrices};
     pub use ::core;
     pub use halfcar_macros::halfcar_impl;
     pub use nalgebra::SMatrix;

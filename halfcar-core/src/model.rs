@@ -20,6 +20,7 @@ use core::ops::Mul;
 use crate::error::{LayoutError, ParamError};
 use crate::lanes::{Lane, Lanes};
 use crate::matrices::SystemMatrices;
+use crate::nonlinear::Contact;
 use crate::params::Params;
 
 pub use crate::limits::MAX_AXLES;
@@ -100,6 +101,16 @@ pub trait Model: Clone + Debug + Send + Sync {
     /// Tyre stiffness per axle, N/m (for the tyre-force outputs).
     fn tyre_stiffness(&self) -> &[f64];
 
+    /// The tyre contact law `derivative` evaluates ([`Contact::Unilateral`] unless set).
+    fn contact(&self) -> Contact;
+
+    /// Sets the tyre contact law. [`simulate`](crate::simulate) sets the one its options name.
+    fn set_contact(&mut self, contact: Contact);
+
+    /// Floor of each tyre's force change, N, per axle: `-P_i` (the static load) under
+    /// unilateral contact, `-inf` under linear contact (for the tyre-force outputs).
+    fn tyre_floor(&self) -> &[f64];
+
     /// A zero state: static equilibrium.
     fn zero_state(&self) -> Self::State;
 
@@ -107,7 +118,8 @@ pub trait Model: Clone + Debug + Send + Sync {
     fn zero_wheels<T: Copy + Default + Debug + Send + Sync + 'static>(&self) -> Self::Wheels<T>;
 
     /// The equations of motion: writes `ẋ` for state `x` and road heights `road` (m, one per
-    /// wheel, under that wheel now).
+    /// wheel, under that wheel now: the effective profile its tyre meets, see
+    /// [`crate::nonlinear`]), with the model's nonlinear elements and [`Model::contact`].
     fn derivative(&self, x: &Self::State, road: &Self::Wheels<f64>, dx: &mut Self::State);
 }
 

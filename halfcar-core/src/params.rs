@@ -2,6 +2,7 @@
 
 use crate::check::{OutOfRange, non_negative, positive};
 use crate::error::ParamError;
+use crate::nonlinear::Nonlinear;
 
 /// Hull mass of Table 1 of the paper (kg).
 pub const PAPER_HULL_MASS: f64 = 11_000.0;
@@ -44,6 +45,10 @@ pub struct Params {
     pub kw: Vec<f64>,
     /// Wheel (unsprung) mass per axle, kg.
     pub mw: Vec<f64>,
+    /// The elements beyond the linear model (stops, rebound damping, tyre radius); none by
+    /// default. In files and JSON their keys stand beside the others (`bump_gap = 0.08`).
+    #[cfg_attr(feature = "serde", serde(flatten, default))]
+    pub nonlinear: Nonlinear,
 }
 
 impl Params {
@@ -78,6 +83,7 @@ impl Params {
             cb: vec![axle.cb; axles],
             kw: vec![axle.kw; axles],
             mw: vec![axle.mw; axles],
+            nonlinear: Nonlinear::default(),
         }
     }
 
@@ -91,7 +97,8 @@ impl Params {
     }
 
     /// Checks that every value is physical: masses, inertia and stiffnesses finite and > 0,
-    /// damping finite and >= 0, and every per-axle list as long as `kb`.
+    /// damping finite and >= 0, every per-axle list as long as `kb`, and the
+    /// [`Nonlinear`] elements as [`Nonlinear::validate`] checks them.
     ///
     /// ```
     /// let mut p = halfcar_core::Params::paper(2);
@@ -118,7 +125,7 @@ impl Params {
             checked(positive, "kw", Some(i), self.kw[i], "N/m")?;
             checked(positive, "mw", Some(i), self.mw[i], "kg")?;
         }
-        Ok(())
+        self.nonlinear.validate(n)
     }
 
     /// The values of axle `i` (0-based).

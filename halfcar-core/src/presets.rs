@@ -24,6 +24,7 @@ use core::fmt::Debug;
 use crate::error::LayoutError;
 use crate::matrices::SystemMatrices;
 use crate::model::{LinearModel, Model};
+use crate::nonlinear::Contact;
 use crate::params::Params;
 use crate::runtime::RuntimeModel;
 
@@ -305,6 +306,23 @@ impl Model for Vehicle {
 
     fn tyre_stiffness(&self) -> &[f64] {
         crate::with_vehicle!(self, m => m.tyre_stiffness())
+    }
+
+    fn contact(&self) -> Contact {
+        crate::with_vehicle!(self, m => m.contact())
+    }
+
+    fn set_contact(&mut self, contact: Contact) {
+        match self {
+            Vehicle::Paper4x4(m) => m.set_contact(contact),
+            Vehicle::Paper6x6(m) => m.set_contact(contact),
+            Vehicle::Paper8x8(m) => m.set_contact(contact),
+            Vehicle::Runtime(m) => m.set_contact(contact),
+        }
+    }
+
+    fn tyre_floor(&self) -> &[f64] {
+        crate::with_vehicle!(self, m => m.tyre_floor())
     }
 
     fn zero_state(&self) -> Vec<f64> {

@@ -5,9 +5,12 @@
 use core::ops::Mul;
 
 use crate::error::LayoutError;
+use crate::forces::{Elements, suspension_force, tyre_force};
 use crate::lanes::{Lane, Lanes};
 use crate::model::{LaneModel, LinearModel, Model, check_layout, states};
+use crate::nonlinear::Contact;
 use crate::params::Params;
+use crate::ride::{GRAVITY, static_loads};
 
 /// An N-axle half-car whose layout is known only at run time: the same equations as the
 /// generated models, evaluated with loops over the axles.
@@ -23,6 +26,11 @@ pub struct RuntimeModel {
     positions: Vec<f64>,
     params: Params,
     inv_mw: Vec<f64>,
+    /// The nonlinear elements per axle, resolved (absent ones neutral).
+    elements: Vec<Elements<f64>>,
+    static_load: Vec<f64>,
+    tyre_floor: Vec<f64>,
+    contact: Contact,
 }
 
 impl RuntimeModel {
@@ -32,6 +40,10 @@ impl RuntimeModel {
         check_layout(&positions)?;
         let mut model = RuntimeModel {
             inv_mw: Vec::new(),
+            elements: Vec::new(),
+            static_load: Vec::new(),
+            tyre_floor: Vec::new(),
+            contact: Contact::Unilateral,
             positions,
             params: Params::paper(0),
         };
@@ -86,11 +98,39 @@ impl Model for RuntimeModel {
         params.validate()?;
         self.params = params.clone();
         self.inv_mw = params.mw.iter().map(|m| 1.0 / m).collect();
+        self.elements = (0..params.axles())
+            .map(|i| {
+                let e = params.nonlinear.axle(i, params.cb[i]);
+                Elements {
+                    cb_extra: e.cb_rebound - params.cb[i],
+                    bump: (e.bump_gap, e.bump_k),
+                    rebound: (e.rebound_gap, e.rebound_k),
+                }
+            })
+            .collect();
+        self.static_load = static_loads(&self.positions, params, GRAVITY);
+        self.set_contact(self.contact);
         Ok(())
     }
 
     fn tyre_stiffness(&self) -> &[f64] {
         &self.params.kw
+    }
+
+    fn contact(&self) -> Contact {
+        self.contact
+    }
+
+    fn set_contact(&mut self, contact: Contact) {
+        self.contact = contact;
+        self.tyre_floor = match contact {
+            Contact::Unilateral => self.static_load.iter().map(|p| -p).collect(),
+            Contact::Linear => vec![f64::NEG_INFINITY; self.positions.len()],
+        };
+    }
+
+    fn tyre_floor(&self) -> &[f64] {
+        &self.tyre_floor
     }
 
     fn zero_state(&self) -> Vec<f64> {
@@ -109,6 +149,9 @@ impl Model for RuntimeModel {
             cb: &p.cb,
             kw: &p.kw,
             inv_mw: &self.inv_mw,
+            elements: &self.elements,
+            tyre_floor: &self.tyre_floor,
+            plain: p.nonlinear.suspension_is_linear(),
             mb: p.mb,
             iy: p.iy,
         };
@@ -126,6 +169,10 @@ struct Parts<'a, T> {
     cb: &'a [T],
     kw: &'a [T],
     inv_mw: &'a [T],
+    elements: &'a [Elements<T>],
+    tyre_floor: &'a [T],
+    /// No stop and no rebound damping of its own on any axle: the linear suspension.
+    plain: bool,
     mb: T,
     iy: T,
 }
@@ -145,12 +192,18 @@ where
         dq.copy_from_slice(v);
         let (mut force, mut moment) = (T::default(), T::default());
         for (i, &l) in self.positions.iter().enumerate() {
-            // Suspension force on the hull, up positive: spring and damper on the deflection.
-            let f = self.kb[i] * (q[0] + l * q[1] - q[2 + i])
-                + self.cb[i] * (v[0] + l * v[1] - v[2 + i]);
+            // Suspension force on the hull, up positive: spring and damper on the deflection
+            // (and, where there are any, the stops and the rebound damping).
+            let (defl, rate) = (q[0] + l * q[1] - q[2 + i], v[0] + l * v[1] - v[2 + i]);
+            let f = if self.plain {
+                self.kb[i] * defl + self.cb[i] * rate
+            } else {
+                suspension_force(self.kb[i], self.cb[i], &self.elements[i], defl, rate)
+            };
             force = force + f;
             moment = moment + l * f;
-            dv[2 + i] = (f - self.kw[i] * (q[2 + i] - road[i])) * self.inv_mw[i];
+            let tyre = tyre_force(self.kw[i], road[i], q[2 + i], self.tyre_floor[i]);
+            dv[2 + i] = (f + tyre) * self.inv_mw[i];
         }
         dv[0] = -force / self.mb;
         dv[1] = -moment / self.iy;
@@ -166,6 +219,9 @@ pub struct RuntimeCoefficients<T> {
     cb: Vec<T>,
     kw: Vec<T>,
     inv_mw: Vec<T>,
+    elements: Vec<Elements<T>>,
+    tyre_floor: Vec<T>,
+    plain: bool,
     mb: T,
     iy: T,
 }
@@ -179,6 +235,9 @@ impl<T: Lane> RuntimeCoefficients<T> {
             cb: &self.cb,
             kw: &self.kw,
             inv_mw: &self.inv_mw,
+            elements: &self.elements,
+            tyre_floor: &self.tyre_floor,
+            plain: self.plain,
             mb: self.mb,
             iy: self.iy,
         }
@@ -217,6 +276,21 @@ impl LaneModel for RuntimeModel {
             cb: per_axle(|m| &m.params.cb),
             kw: per_axle(|m| &m.params.kw),
             inv_mw: per_axle(|m| &m.inv_mw),
+            elements: (0..n)
+                .map(|i| {
+                    let lane =
+                        |get: fn(&Elements<f64>) -> f64| Lanes(models.map(|m| get(&m.elements[i])));
+                    Elements {
+                        cb_extra: lane(|e| e.cb_extra),
+                        bump: (lane(|e| e.bump.0), lane(|e| e.bump.1)),
+                        rebound: (lane(|e| e.rebound.0), lane(|e| e.rebound.1)),
+                    }
+                })
+                .collect(),
+            tyre_floor: per_axle(|m| &m.tyre_floor),
+            plain: models
+                .iter()
+                .all(|m| m.params.nonlinear.suspension_is_linear()),
             mb: Lanes(models.map(|m| m.params.mb)),
             iy: Lanes(models.map(|m| m.params.iy)),
         }

@@ -26,6 +26,7 @@ use core::fmt::Debug;
 
 use crate::error::{LayoutError, ParamError};
 use crate::model::{Model, states};
+use crate::nonlinear::{Contact, Nonlinear};
 use crate::params::Params;
 use crate::response::Sample;
 
@@ -136,6 +137,8 @@ pub struct Sensitivity<M: Model> {
     block: usize,
     zero_road: M::Wheels<f64>,
     zeros: Vec<f64>,
+    /// No floor on the sensitivities' tyre forces: they are derivatives, not forces.
+    no_floor: Vec<f64>,
     inv_mb: f64,
     inv_iy: f64,
     inv_mw: Vec<f64>,
@@ -153,8 +156,16 @@ impl<M: Model> Sensitivity<M> {
     /// assert_eq!(s.parameters(), 2);
     /// assert!(Sensitivity::new(car, vec![vec![0], vec![0, 4]]).is_err());
     /// ```
-    pub fn new(base: M, groups: Vec<Vec<usize>>) -> Result<Self, GroupError> {
+    pub fn new(mut base: M, groups: Vec<Vec<usize>>) -> Result<Self, GroupError> {
         let n = base.axles();
+        // The sensitivity equations are those of the linear model: the base is linearised
+        // about equilibrium (no stops, a symmetric damper, a tyre that may pull).
+        base.set_contact(Contact::Linear);
+        let p = base.params();
+        if !p.nonlinear.suspension_is_linear() {
+            base.set_params(&linearised(&p))
+                .expect("the parameters less their nonlinear elements are valid");
+        }
         if groups.is_empty() {
             return Err(GroupError::Empty);
         }
@@ -180,6 +191,7 @@ impl<M: Model> Sensitivity<M> {
             block: states(n),
             zero_road: base.zero_wheels(),
             zeros: vec![0.0; n],
+            no_floor: vec![f64::NEG_INFINITY; n],
             base,
             groups,
             inv_mb: 0.0,
@@ -282,8 +294,10 @@ impl<M: Model> Sensitivity<M> {
             state: self.block(sample.state, j + 1),
             rate: self.block(sample.rate, j + 1),
             road: &self.zeros,
+            envelope: &self.zeros,
             positions: sample.positions,
             tyre_stiffness: sample.tyre_stiffness,
+            tyre_floor: &self.no_floor,
         }
     }
 
@@ -292,6 +306,18 @@ impl<M: Model> Sensitivity<M> {
         self.inv_mb = 1.0 / p.mb;
         self.inv_iy = 1.0 / p.iy;
         self.inv_mw = p.mw.iter().map(|m| 1.0 / m).collect();
+    }
+}
+
+/// `p` without the elements that make the suspension nonlinear (the tyre radius, which shapes
+/// the road, stays).
+fn linearised(p: &Params) -> Params {
+    Params {
+        nonlinear: Nonlinear {
+            tyre_radius: p.nonlinear.tyre_radius.clone(),
+            ..Nonlinear::default()
+        },
+        ..p.clone()
     }
 }
 
@@ -308,13 +334,26 @@ impl<M: Model> Model for Sensitivity<M> {
     }
 
     fn set_params(&mut self, params: &Params) -> Result<(), LayoutError> {
-        self.base.set_params(params)?;
+        self.base.set_params(&linearised(params))?;
         self.refresh();
         Ok(())
     }
 
     fn tyre_stiffness(&self) -> &[f64] {
         self.base.tyre_stiffness()
+    }
+
+    /// Linear: the sensitivity equations are those of the linear model (the optimiser's
+    /// gradients are of the linearised vehicle).
+    fn contact(&self) -> Contact {
+        Contact::Linear
+    }
+
+    /// The base model stays linear whatever is asked ([`Sensitivity::contact`]).
+    fn set_contact(&mut self, _contact: Contact) {}
+
+    fn tyre_floor(&self) -> &[f64] {
+        self.base.tyre_floor()
     }
 
     fn zero_state(&self) -> Self::State {

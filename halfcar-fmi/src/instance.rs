@@ -268,8 +268,10 @@ impl<M: Model> Instance<M> {
             state: x,
             rate: rate.as_ref().map_or(x, |r| r.as_ref()),
             road: self.zr.as_ref(),
+            envelope: self.zr.as_ref(),
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),
+            tyre_floor: self.model.tyre_floor(),
         };
         Ok(match var {
             Var::Road(i) => self.zr.as_ref()[i],

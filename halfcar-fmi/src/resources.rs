@@ -79,6 +79,7 @@ impl Vehicle {
             cb: self.cb.clone(),
             kw: self.kw.clone(),
             mw: self.mw.clone(),
+            nonlinear: Default::default(),
         }
     }
 

@@ -236,6 +236,7 @@ fn declared_dependencies_are_the_equations() {
         cb: vec![2.8e4, 3.1e4, 2.6e4],
         kw: vec![1.2e6, 1.3e6, 1.25e6],
         mw: vec![190.0, 200.0, 180.0],
+        nonlinear: Default::default(),
     };
     let car = RuntimeModel::new(positions, params).unwrap();
     let xml = model_description(&Vehicle::new("test", &car, 1e-3), "halfcar");

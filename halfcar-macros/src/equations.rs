@@ -14,23 +14,43 @@ pub fn tokens(system: &System, names: &Names) -> TokenStream {
         x, zr, dx, params, ..
     } = names;
     let (kb, cb, kw, inv_mw) = (&names.kb, &names.cb, &names.kw, &names.inv_mw);
+    let (floor, private) = (&names.floor, &names.private);
     let mut body = quote! {
         let #kb = #params.kb();
         let #cb = #params.cb();
         let #kw = #params.kw();
         let #inv_mw = #params.inv_mw();
+        let #floor = #params.tyre_floor();
     };
+    // The suspension forces, all at once: the linear spring and damper when no axle has a stop
+    // or a rebound damping of its own (one test per evaluation), else the nonlinear forces.
+    let (mut forces, mut linear, mut nonlinear) = (Vec::new(), Vec::new(), Vec::new());
+    for equation in &system.equations {
+        if let Equation::Force {
+            axle,
+            spring,
+            damper,
+        } = equation
+        {
+            let (f, i) = (names.force(*axle), index(*axle));
+            let (s, d) = (tokens_sum(spring, n, names), tokens_sum(damper, n, names));
+            linear.push(quote! { #kb[#i] * (#s) + #cb[#i] * (#d) });
+            nonlinear.push(quote! {
+                #private::suspension_force(#kb[#i], #cb[#i], &#params.elements(#i), #s, #d)
+            });
+            forces.push(f);
+        }
+    }
+    body.extend(quote! {
+        let (#(#forces,)*) = if #params.plain() {
+            (#(#linear,)*)
+        } else {
+            (#(#nonlinear,)*)
+        };
+    });
     for equation in &system.equations {
         body.extend(match equation {
-            Equation::Force {
-                axle,
-                spring,
-                damper,
-            } => {
-                let (f, axle) = (names.force(*axle), index(*axle));
-                let (s, d) = (tokens_sum(spring, n, names), tokens_sum(damper, n, names));
-                quote! { let #f = #kb[#axle] * (#s) + #cb[#axle] * (#d); }
-            }
+            Equation::Force { .. } => quote!(),
             Equation::Bounce(sum) => {
                 let (i, s) = (index(n + 2), tokens_sum(sum, n, names));
                 quote! { #dx[#i] = -(#s) * #params.inv_mb(); }
@@ -42,7 +62,9 @@ pub fn tokens(system: &System, names: &Names) -> TokenStream {
             Equation::Wheel { axle } => {
                 let (f, i, q) = (names.force(*axle), index(n + 4 + axle), index(2 + axle));
                 let axle = index(*axle);
-                quote! { #dx[#i] = (#f - #kw[#axle] * (#x[#q] - #zr[#axle])) * #inv_mw[#axle]; }
+                quote! {
+                    #dx[#i] = (#f + #private::tyre_force(#kw[#axle], #zr[#axle], #x[#q], #floor[#axle])) * #inv_mw[#axle];
+                }
             }
         });
     }
@@ -65,17 +87,21 @@ pub struct Names {
     pub zr: Ident,
     /// The output argument.
     pub dx: Ident,
-    /// An expression of type `&FixedParams<N>`.
+    /// An expression of type `&Coefficients<T, N>`.
     pub params: TokenStream,
+    /// The path of the runtime crate's `__private` module.
+    pub private: TokenStream,
     kb: Ident,
     cb: Ident,
     kw: Ident,
     inv_mw: Ident,
+    floor: Ident,
 }
 
 impl Names {
-    /// Hygienic names; `params` is the expression the parameters are read from.
-    pub fn new(params: TokenStream) -> Self {
+    /// Hygienic names; `params` is the expression the parameters are read from, `private` the
+    /// path of the runtime's `__private` module.
+    pub fn new(params: TokenStream, private: TokenStream) -> Self {
         // A prefix no user item has: a call-site `const __x` would otherwise turn a binding
         // into a constant pattern (mixed-site hygiene hides locals, not items).
         let local = |name: &str| Ident::new(&format!("__halfcar_{name}"), Span::mixed_site());
@@ -84,10 +110,12 @@ impl Names {
             zr: local("zr"),
             dx: local("dx"),
             params,
+            private,
             kb: local("kb"),
             cb: local("cb"),
             kw: local("kw"),
             inv_mw: local("inv_mw"),
+            floor: local("floor"),
         }
     }
 
@@ -146,15 +174,23 @@ mod tests {
 
     #[test]
     fn tokens_fold_positions_and_index_by_constants() {
-        let names = Names::new(quote!(p));
+        let names = Names::new(quote!(p), quote!(rt));
         let code = tokens(&System::new(&[2.0, 0.0, -1.5]), &names)
             .to_string()
             .replace("__halfcar_", "");
         assert!(
-            code.contains("let f1 = kb [0] * (x [0] + 2f64 * x [1] - x [2])"),
+            code.contains("if p . plain () { (kb [0] * (x [0] + 2f64 * x [1] - x [2])"),
             "{code}"
         );
-        assert!(code.contains("let f2 = kb [1] * (x [0] - x [3])"), "{code}");
+        assert!(code.contains("kb [1] * (x [0] - x [3])"), "{code}");
+        assert!(
+            code.contains("rt :: suspension_force (kb [2] , cb [2] , & p . elements (2) ,"),
+            "{code}"
+        );
+        assert!(
+            code.contains("rt :: tyre_force (kw [0] , zr [0] , x [2] , floor [0])"),
+            "{code}"
+        );
         assert!(code.contains("x [0] - 1.5f64 * x [1] - x [4]"), "{code}");
         assert!(
             code.contains("dx [6] = - (2f64 * f1 - 1.5f64 * f3) * p . inv_iy ()"),

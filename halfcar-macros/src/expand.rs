@@ -125,12 +125,13 @@ fn definition(
     // several vehicles), reading their coefficients from `__halfcar_c`; `derivative` is their `f64` case.
     let coef = Ident::new("__halfcar_c", Span::mixed_site());
     let models = Ident::new("__halfcar_models", Span::mixed_site());
-    let names = Names::new(quote!(#coef));
+    let names = Names::new(quote!(#coef), private.clone());
     let (x, zr, dx) = (&names.x, &names.zr, &names.dx);
     // Argument names are patterns too: hygienic and `__halfcar_`-prefixed, like the locals (a
     // user's `static __params` would make a plain `__params` a pattern that cannot bind).
     let arg = |name: &str| proc_macro2::Ident::new(name, proc_macro2::Span::mixed_site());
     let (params, cb) = (arg("__halfcar_params"), arg("__halfcar_cb"));
+    let contact = arg("__halfcar_contact");
     let body = tokens(system, &names);
     let text = system.text();
     let positions_doc =
@@ -157,7 +158,7 @@ fn definition(
 
             /// The parameters of Table 1 of the paper on every axle.
             pub fn paper() -> Self {
-                Self { params: #private::FixedParams::paper() }
+                Self { params: #private::FixedParams::paper(&Self::POSITIONS) }
             }
 
             /// The same as [`Self::paper`].
@@ -168,7 +169,7 @@ fn definition(
             /// A model with the parameters `params`, after checking them (and that they are for
             /// this number of axles).
             pub fn with_params(#params: &#private::Params) -> #result<Self, #private::LayoutError> {
-                ::core::result::Result::Ok(Self { params: #private::FixedParams::from_params(#params)? })
+                ::core::result::Result::Ok(Self { params: #private::FixedParams::from_params(&Self::POSITIONS, #params)? })
             }
 
             /// Replaces the damping coefficients, N·s/m, one per axle from front to rear, after
@@ -240,7 +241,9 @@ fn definition(
             }
 
             fn set_params(&mut self, #params: &#private::Params) -> #result<(), #private::LayoutError> {
-                self.params = #private::FixedParams::from_params(#params)?;
+                let #contact = self.params.contact();
+                self.params = #private::FixedParams::from_params(&Self::POSITIONS, #params)?;
+                self.params.set_contact(#contact);
                 ::core::result::Result::Ok(())
             }
 
@@ -251,6 +254,19 @@ fn definition(
             #[inline]
             fn tyre_stiffness(&self) -> &[#f64_] {
                 self.params.kw()
+            }
+
+            fn contact(&self) -> #private::Contact {
+                self.params.contact()
+            }
+
+            fn set_contact(&mut self, #contact: #private::Contact) {
+                self.params.set_contact(#contact)
+            }
+
+            #[inline]
+            fn tyre_floor(&self) -> &[#f64_] {
+                self.params.coefficients().tyre_floor()
             }
 
             #[inline]

@@ -70,6 +70,26 @@ impl From<InitialArg> for halfcar_core::integrate::Initial {
     }
 }
 
+/// Tyre contact, as a flag.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ContactArg {
+    /// The tyre pushes but never pulls: a wheel may leave the ground and land again.
+    #[default]
+    Unilateral,
+    /// The textbook linear tyre spring, which pulls a wheel down that would leave the ground
+    /// (a warning names the axle and time when it does).
+    Linear,
+}
+
+impl From<ContactArg> for halfcar_core::Contact {
+    fn from(c: ContactArg) -> Self {
+        match c {
+            ContactArg::Unilateral => halfcar_core::Contact::Unilateral,
+            ContactArg::Linear => halfcar_core::Contact::Linear,
+        }
+    }
+}
+
 /// Integrator, as a flag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum MethodArg {

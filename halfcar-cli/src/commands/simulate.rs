@@ -5,14 +5,14 @@ use std::io::{self, Write};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
-    Channel, LinearModel, Method, Metrics, Observer, Response, Sample, SimOptions, channels, kmh,
-    simulate, with_vehicle,
+    AxleEvents, Channel, Contact, LinearModel, Method, Metrics, Observer, Response, Sample,
+    SimOptions, channels, kmh, simulate, with_vehicle,
 };
 
 use super::check_kept;
 use super::flags::{
-    InitialArg, MethodArg, OutputArgs, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road, seconds,
-    speed_kmh, tolerance,
+    ContactArg, InitialArg, MethodArg, OutputArgs, ROAD_HELP, ROAD_SHORT_HELP, plot_format, road,
+    seconds, speed_kmh, tolerance,
 };
 use crate::error::{CliError, CliResult, OneOf};
 use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
@@ -74,6 +74,11 @@ pub struct Args {
     /// 0, the behaviour before).
     #[arg(long, value_parser = OneOf::<InitialArg>::new(), default_value = "equilibrium")]
     pub initial: InitialArg,
+    /// Tyre contact: unilateral (a tyre pushes but never pulls, so a wheel may leave the ground
+    /// and land again) or linear (the textbook tyre spring, which pulls; a warning names the
+    /// axle and time where it does).
+    #[arg(long, value_parser = OneOf::<ContactArg>::new(), default_value = "unilateral")]
+    pub contact: ContactArg,
     /// What to print: csv (every sample), json (metrics and every sample), summary (the
     /// metrics table only: peaks, their times, RMS, final values).
     #[arg(long, value_parser = OneOf::<Format>::new(), default_value = "csv")]
@@ -142,6 +147,7 @@ pub fn run(args: Args) -> CliResult {
         rtol: args.rtol,
         atol: args.atol,
         initial: args.initial.into(),
+        contact: args.contact.into(),
     };
     let road = args.road.build(opts.speed)?;
     with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &opts, &args))
@@ -179,6 +185,8 @@ fn run_model<M: LinearModel>(
     }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();
+    let mut events = AxleEvents::new(model, opts.dt);
+    events.contact = opts.contact;
     let mut response = keep.then(|| Response::new(model.axles()));
     let header = || {
         format!(
@@ -199,14 +207,12 @@ fn run_model<M: LinearModel>(
             let mut failed = None;
             let written = emit(args.file.output.as_deref(), |w| {
                 let mut csv = CsvRows::new(w, model.axles())?;
+                let rows = (&mut csv, &mut events);
                 let result = match &mut response {
-                    Some(r) => simulate(
-                        model,
-                        road,
-                        opts,
-                        &mut Counting::new((&mut csv, r), &progress),
-                    ),
-                    None => simulate(model, road, opts, &mut Counting::new(&mut csv, &progress)),
+                    Some(r) => {
+                        simulate(model, road, opts, &mut Counting::new((rows, r), &progress))
+                    }
+                    None => simulate(model, road, opts, &mut Counting::new(rows, &progress)),
                 };
                 let result = result.and_then(|()| csv.non_finite.take().map_or(Ok(()), Err));
                 if let Err(e) = result {
@@ -218,6 +224,9 @@ fn run_model<M: LinearModel>(
             if let Some(e) = failed {
                 return Err(e.into());
             }
+            for w in tension_warnings(&events) {
+                crate::output::warn(&w);
+            }
             // The run went on for the plot (a pair of observers is done only when both are), so
             // the plot is complete: drawn, then the closed pipe reported.
             if response.is_some() {
@@ -227,30 +236,40 @@ fn run_model<M: LinearModel>(
             }
         }
         Format::Summary | Format::Json => {
+            let figures = (&mut metrics, &mut events);
             match &mut response {
                 Some(r) => simulate(
                     model,
                     road,
                     opts,
-                    &mut Counting::new((&mut metrics, r), &progress),
+                    &mut Counting::new((figures, r), &progress),
                 )?,
-                None => simulate(
-                    model,
-                    road,
-                    opts,
-                    &mut Counting::new(&mut metrics, &progress),
-                )?,
+                None => simulate(model, road, opts, &mut Counting::new(figures, &progress))?,
             }
             interrupt::check()?;
             metrics.check_finite()?;
+            let after = tension_warnings(&events);
+            for w in &after {
+                crate::output::warn(w);
+            }
+            let elements = !model.params().nonlinear.is_none();
             let written = if args.format == Format::Summary {
-                let text = summary(&header(), &metrics);
+                let mut text = summary(&header(), &metrics);
+                if elements || events.any() {
+                    text.push_str(&events_table(&events));
+                }
                 emit(args.file.output.as_deref(), |w| {
                     w.write_all(text.as_bytes())
                 })
             } else {
                 let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
+                let mut warnings = warnings.clone();
+                warnings.extend(after);
                 json["warnings"] = warnings.into();
+                if elements || events.any() || opts.contact != Contact::Unilateral {
+                    json["contact"] = opts.contact.name().into();
+                    json["events"] = serde_json::to_value(&events.axles).unwrap_or_default();
+                }
                 emit(args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
@@ -352,6 +371,69 @@ impl Observer for CsvRows<'_> {
     fn done(&self) -> bool {
         self.error.is_some() || self.non_finite.is_some()
     }
+}
+
+/// Under linear contact, a sentence per axle whose tyre pulled: that answer is not the
+/// vehicle's.
+fn tension_warnings(events: &AxleEvents) -> Vec<String> {
+    if events.contact != Contact::Linear {
+        return Vec::new();
+    }
+    events
+        .axles
+        .iter()
+        .filter_map(|a| {
+            let t = a.lift_off_at?;
+            Some(format!(
+                "--contact linear put the tyre of axle {} in tension from t = {} s (for {} s in all): its wheel would have left the ground, so these numbers are not the vehicle's (drop --contact linear for unilateral contact)",
+                a.axle,
+                Num::sig(t, 6),
+                Num::sig(a.airborne_s, 4)
+            ))
+        })
+        .collect()
+}
+
+/// The per-axle table of lift-off and stop contacts.
+fn events_table(events: &AxleEvents) -> String {
+    let air = if events.contact == Contact::Linear {
+        "in tension"
+    } else {
+        "lift-off"
+    };
+    let mut s = format!(
+        "\n{:<5} {:>15} {:>13} {:>13} {:>15} {:>13} {:>15} {:>13}\n",
+        "axle",
+        "static load (N)",
+        format!("{air} (s)"),
+        "airborne (s)",
+        "bump stop (m)",
+        "bump (N)",
+        "rebound (m)",
+        "rebound (N)"
+    );
+    let stop = |c: &Option<halfcar_core::StopContact>| {
+        c.map_or(("-".to_string(), "-".to_string()), |c| {
+            (sig(c.peak_penetration_m), sig(c.peak_force_n))
+        })
+    };
+    for a in &events.axles {
+        let (bump, bump_f) = stop(&a.bump_stop);
+        let (rebound, rebound_f) = stop(&a.rebound_stop);
+        s.push_str(&format!(
+            "{:<5} {:>15} {:>13} {:>13} {:>15} {:>13} {:>15} {:>13}\n",
+            a.axle,
+            sig(a.static_load),
+            a.lift_off_at.map_or("-".to_string(), |t| format!("{t:.4}")),
+            format!("{:.4}", a.airborne_s),
+            bump,
+            bump_f,
+            rebound,
+            rebound_f
+        ));
+    }
+    s.push_str("(stops: largest penetration past the gap and the stop's force there)\n");
+    s
 }
 
 /// A summary value: six significant digits, written as every number is (see [`Num`]).

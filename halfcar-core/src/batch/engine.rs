@@ -142,6 +142,7 @@ impl<'a, M: LaneModel, R: Road + ?Sized, const L: usize> Batch<'a, M, R, L> {
             road: self.road.as_ref(),
             positions: self.models[0].positions(),
             tyre_stiffness: self.models.map(|m| m.tyre_stiffness()),
+            tyre_floor: self.models.map(|m| m.tyre_floor()),
         };
         if on_grid {
             observer.observe_lanes(&sample);

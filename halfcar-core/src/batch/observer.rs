@@ -21,6 +21,9 @@ pub struct LaneSample<'a, const L: usize> {
     pub positions: &'a [f64],
     /// Tyre stiffness per axle of each lane, N/m.
     pub tyre_stiffness: [&'a [f64]; L],
+    /// Floor of each tyre's force change per axle of each lane, N
+    /// ([`Sample::tyre_floor`]).
+    pub tyre_floor: [&'a [f64]; L],
 }
 
 /// What takes the samples of a batch. `[O; L]` of [`Observer`]s is one (each sees its lane as
@@ -109,8 +112,10 @@ fn each_lane<O: Observer, const L: usize>(
                     state: &x[..n],
                     rate: &r[..n],
                     road: &z[..w],
+                    envelope: &z[..w],
                     positions: s.positions,
                     tyre_stiffness: s.tyre_stiffness[j],
+                    tyre_floor: s.tyre_floor[j],
                 },
             );
         }

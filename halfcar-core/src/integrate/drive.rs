@@ -149,6 +149,8 @@ pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
     stretches: Stretches,
     /// Some wheel is on a piece that is neither level nor straight.
     curved: bool,
+    /// A sample with a tyre in tension is an error ([`Drive::refuse_tension`]).
+    refuse_tension: bool,
 }
 
 impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
@@ -162,9 +164,17 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             road: model.zero_wheels(),
             heights: HeightCache::new(),
             curved: false,
+            refuse_tension: false,
             model,
             opts,
         }
+    }
+
+    /// Makes every sample with a tyre in tension (its force change below its floor, the wheel
+    /// in the air) end the run with [`SimError::ExactContactLost`]: for the exact method, whose
+    /// linear solution holds only while every tyre pushes.
+    pub fn refuse_tension(&mut self, on: bool) {
+        self.refuse_tension = on;
     }
 
     /// The road.
@@ -255,13 +265,20 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         if !finite(state, rate.as_ref()) {
             return Err(self.non_finite(t, state, rate.as_ref()).into());
         }
+        if self.refuse_tension
+            && let Some(axle) = self.in_tension(state)
+        {
+            return Err(SimError::ExactContactLost { axle, t }.into());
+        }
         let sample = Sample {
             t,
             state,
             rate: rate.as_ref(),
             road: self.road.as_ref(),
+            envelope: self.road.as_ref(),
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),
+            tyre_floor: self.model.tyre_floor(),
         };
         if on_grid {
             observer.observe(&sample);
@@ -272,6 +289,15 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             return Err(Stop::Done);
         }
         Ok(())
+    }
+
+    /// The first axle (1-based) whose tyre would pull in `state`.
+    fn in_tension(&self, state: &[f64]) -> Option<usize> {
+        let (kw, floor) = (self.model.tyre_stiffness(), self.model.tyre_floor());
+        let road = self.road.as_ref();
+        (0..road.len())
+            .find(|&i| kw[i] * (road[i] - state[2 + i]) < floor[i])
+            .map(|i| i + 1)
     }
 
     /// The error naming the first non-finite component of `state`, else of `rate`.

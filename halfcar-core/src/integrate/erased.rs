@@ -9,6 +9,7 @@ use core::fmt;
 use crate::error::LayoutError;
 use crate::matrices::SystemMatrices;
 use crate::model::{LinearModel, Model};
+use crate::nonlinear::Contact;
 use crate::params::Params;
 
 /// What the exact method needs of a model, over slices (object safe).
@@ -16,6 +17,8 @@ pub(crate) trait SliceModel: Sync {
     fn slice_positions(&self) -> &[f64];
     fn slice_params(&self) -> Params;
     fn slice_tyre_stiffness(&self) -> &[f64];
+    fn slice_contact(&self) -> Contact;
+    fn slice_tyre_floor(&self) -> &[f64];
     fn slice_matrices(&self) -> SystemMatrices;
     /// `dx = ẋ(x, road)`, through the model's own `derivative`.
     fn slice_derivative(&self, x: &[f64], road: &[f64], dx: &mut [f64]);
@@ -32,6 +35,14 @@ impl<M: LinearModel> SliceModel for M {
 
     fn slice_tyre_stiffness(&self) -> &[f64] {
         self.tyre_stiffness()
+    }
+
+    fn slice_contact(&self) -> Contact {
+        self.contact()
+    }
+
+    fn slice_tyre_floor(&self) -> &[f64] {
+        self.tyre_floor()
     }
 
     fn slice_matrices(&self) -> SystemMatrices {
@@ -83,6 +94,18 @@ impl Model for Erased<'_> {
 
     fn tyre_stiffness(&self) -> &[f64] {
         self.0.slice_tyre_stiffness()
+    }
+
+    fn contact(&self) -> Contact {
+        self.0.slice_contact()
+    }
+
+    /// A view does not change the model it shows: [`simulate`](crate::simulate) sets the
+    /// contact on the model before it makes the view.
+    fn set_contact(&mut self, _contact: Contact) {}
+
+    fn tyre_floor(&self) -> &[f64] {
+        self.0.slice_tyre_floor()
     }
 
     fn zero_state(&self) -> Vec<f64> {

@@ -23,6 +23,8 @@ use crate::check::{OutOfRange, in_range, positive};
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
 use crate::model::{LinearModel, Model, state_names};
+use crate::nonlinear::Contact;
+use crate::params::Params;
 use crate::response::{Observer, Response};
 use crate::road::Road;
 use drive::Drive;
@@ -97,6 +99,11 @@ pub struct SimOptions {
     /// (the default), or zero.
     #[cfg_attr(feature = "serde", serde(default))]
     pub initial: Initial,
+    /// How the tyres meet the road: unilateral (the default: a wheel may leave the ground) or
+    /// the textbook linear spring. [`simulate`] runs the model under this law whatever the
+    /// model's own [`Model::contact`].
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub contact: Contact,
 }
 
 impl Default for SimOptions {
@@ -109,6 +116,7 @@ impl Default for SimOptions {
             rtol: 1e-9,
             atol: 1e-12,
             initial: Initial::Equilibrium,
+            contact: Contact::Unilateral,
         }
     }
 }
@@ -159,6 +167,14 @@ impl SimOptions {
         // generated-model tests use layouts wholly ahead of the centre of gravity); whether a
         // hull can stand on it is `check_model`'s question, which every CLI command asks.
         check_matrices(&m, model.axles())?;
+        if model.contact() == Contact::Unilateral
+            && let Some(i) = model.tyre_floor().iter().position(|f| !(*f < 0.0))
+        {
+            return Err(SimError::UnloadedContact {
+                axle: i + 1,
+                load: -model.tyre_floor()[i],
+            });
+        }
         if self.method == Method::Rk4 {
             // The norm bound settles the usual case (dt far below the limit) without the
             // eigenvalues, which cost as much as a short run.
@@ -240,17 +256,31 @@ pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
     opts: &SimOptions,
     observer: &mut O,
 ) -> Result<(), SimError> {
+    if model.contact() != opts.contact {
+        let mut model = model.clone();
+        model.set_contact(opts.contact);
+        if model.contact() == opts.contact {
+            return simulate(&model, road, opts, observer);
+        }
+    }
     if opts.method != Method::Exact {
         return simulate_explicit(model, road, opts, observer);
     }
     opts.validate(model)?;
+    if let Some(element) = exact_refuses(&model.params()) {
+        return Err(SimError::ExactNonlinear { element });
+    }
     if !road.is_piecewise_linear() {
         return Err(SimError::NotPiecewiseLinear { road: road.name() });
     }
     // Compiled once for all models, not once per layout: its cost is matrix algebra, and the
     // view calls the model's own right-hand side (the same bits).
     let view = erased::Erased(model);
-    stop::outcome(exact::run(&mut Drive::new(&view, road, opts), observer))?;
+    let mut drive = Drive::new(&view, road, opts);
+    // The linear solution holds while every tyre pushes: a wheel that would leave the ground
+    // ends the run with an error, never with the linear model's answer.
+    drive.refuse_tension(opts.contact == Contact::Unilateral);
+    stop::outcome(exact::run(&mut drive, observer))?;
     observer.finish();
     Ok(())
 }
@@ -285,6 +315,15 @@ pub fn simulate_explicit<M: Model, R: Road + ?Sized, O: Observer>(
             why: "the exact method steps the [q, q'] of a LinearModel's matrices: call simulate with a linear model, or use rk4 or dopri5",
         });
     }
+    if model.contact() != opts.contact {
+        let mut model = model.clone();
+        model.set_contact(opts.contact);
+        // A model that keeps its own law (a sensitivity system is linear) says so by not
+        // changing: run it as it is rather than again and again.
+        if model.contact() == opts.contact {
+            return simulate_explicit(&model, road, opts, observer);
+        }
+    }
     opts.validate(model)?;
     let mut drive = Drive::new(model, road, opts);
     let run = if opts.method == Method::Dopri5 {
@@ -295,6 +334,34 @@ pub fn simulate_explicit<M: Model, R: Road + ?Sized, O: Observer>(
     stop::outcome(run)?;
     observer.finish();
     Ok(())
+}
+
+/// The first element of `p` that makes the model nonlinear beyond its tyre contact, which the
+/// exact method cannot solve, in words; `None` when the suspension and tyres are linear.
+fn exact_refuses(p: &Params) -> Option<String> {
+    let n = &p.nonlinear;
+    let on = |v: &Option<Vec<f64>>, k: &Option<Vec<f64>>| {
+        let (v, k) = (v.as_deref()?, k.as_deref()?);
+        (0..v.len()).find(|&i| k[i] > 0.0 && v[i].is_finite())
+    };
+    if let Some(i) = on(&n.bump_gap, &n.bump_k) {
+        return Some(format!("a bump stop on axle {}", i + 1));
+    }
+    if let Some(i) = on(&n.rebound_gap, &n.rebound_k) {
+        return Some(format!("a rebound stop on axle {}", i + 1));
+    }
+    if let Some(cbr) = &n.cb_rebound
+        && let Some(i) = (0..cbr.len()).find(|&i| cbr[i] != p.cb[i])
+    {
+        return Some(format!(
+            "rebound damping on axle {} that differs from cb",
+            i + 1
+        ));
+    }
+    if n.tyre_radius.is_some() {
+        return Some("a tyre radius (the tyre envelops the road)".into());
+    }
+    None
 }
 
 /// Simulates and keeps every sample: [`simulate`] into a [`Response`].

@@ -234,8 +234,10 @@ mod tests {
                     state: &state,
                     rate: &rate,
                     road: &[0.0],
+                    envelope: &[0.0],
                     positions: &[1.0],
                     tyre_stiffness: &[1e5],
+                    tyre_floor: &[f64::NEG_INFINITY],
                 });
             }
             m.finish();

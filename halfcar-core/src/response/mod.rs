@@ -5,6 +5,7 @@
 mod accumulate;
 mod block;
 mod channel;
+mod events;
 pub(crate) mod hermite;
 mod metrics;
 mod record;
@@ -13,6 +14,7 @@ mod scan;
 mod wide;
 
 pub use channel::{Channel, ChannelInfo, UnknownChannel, channels};
+pub use events::{AxleEvent, AxleEvents, StopContact};
 pub use hermite::turning_point;
 pub use metrics::{ChannelMetrics, Metrics};
 pub use record::Response;

@@ -9,7 +9,8 @@ use super::scan::{Deflections, Group, TyreForces};
 /// use halfcar_core::{Channel, Sample};
 /// let x = [0.1, 0.0, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0];
 /// let dx = [0.0; 8];
-/// let s = Sample { t: 1.0, state: &x, rate: &dx, road: &[0.1, 0.1], positions: &[1.0, -1.0], tyre_stiffness: &[1e6, 1e6] };
+/// let (road, floor) = ([0.1, 0.1], [f64::NEG_INFINITY; 2]);
+/// let s = Sample { t: 1.0, state: &x, rate: &dx, road: &road, envelope: &road, positions: &[1.0, -1.0], tyre_stiffness: &[1e6, 1e6], tyre_floor: &floor };
 /// assert_eq!(s.deflection(0), 0.0);
 /// let mut row = vec![0.0; Channel::count(2)];
 /// s.write_row(&mut row);
@@ -23,12 +24,18 @@ pub struct Sample<'a> {
     pub state: &'a [f64],
     /// Its time derivative.
     pub rate: &'a [f64],
-    /// Road height under each wheel, m.
+    /// Road height under each wheel, m: the road itself.
     pub road: &'a [f64],
+    /// The road each tyre meets, m: `road` under point contact, the effective profile of a
+    /// rigid roller where the tyre has a radius (see [`crate::nonlinear`]).
+    pub envelope: &'a [f64],
     /// Axle positions, m.
     pub positions: &'a [f64],
     /// Tyre stiffness per axle, N/m.
     pub tyre_stiffness: &'a [f64],
+    /// Floor of each tyre's force change, N: `-P_i` under unilateral contact, `-inf` under
+    /// linear contact ([`Model::tyre_floor`](crate::Model::tyre_floor)).
+    pub tyre_floor: &'a [f64],
 }
 
 impl Sample<'_> {
@@ -53,8 +60,8 @@ impl Sample<'_> {
     pub fn deflection(&self, i: usize) -> f64 {
         Deflections::of(self).at(i)
     }
-    /// Change of tyre force on wheel `i` from its static value, N: `Kw (z_r - Zw)`, positive when
-    /// the tyre is loaded more.
+    /// Change of tyre force on wheel `i` from its static value, N: `Kw (z_e - Zw)`, positive when
+    /// the tyre is loaded more, floored at [`Sample::tyre_floor`] (a wheel in the air).
     pub fn tyre_force(&self, i: usize) -> f64 {
         TyreForces::of(self).at(i)
     }
@@ -115,8 +122,10 @@ mod tests {
             state: &state,
             rate: &rate,
             road: &[0.5, 0.5],
+            envelope: &[0.5, 0.5],
             positions: &[2.0, -1.0],
             tyre_stiffness: &[1000.0, 4000.0],
+            tyre_floor: &[f64::NEG_INFINITY; 2],
         };
         // 0.5 + 2 · 0.25 - 0.25 and 0.5 - 0.25 - 0.5; 1000 (0.5 - 0.25) and 4000 (0.5 - 0.5).
         let (defl, ftyre) = ([0.75, -0.25], [250.0, 0.0]);

@@ -67,10 +67,11 @@ impl Group for Deflections<'_> {
     }
 }
 
-/// Tyre forces `Kw (z_r - Zw)`, as [`Sample::tyre_force`].
+/// Tyre forces `max(Kw (z_e - Zw), floor)`, as [`Sample::tyre_force`].
 pub(super) struct TyreForces<'a> {
     stiffness: &'a [f64],
     road: &'a [f64],
+    floor: &'a [f64],
     state: &'a [f64],
 }
 
@@ -80,7 +81,8 @@ impl<'a> TyreForces<'a> {
     pub fn of(s: &Sample<'a>) -> Self {
         TyreForces {
             stiffness: s.tyre_stiffness,
-            road: s.road,
+            road: s.envelope,
+            floor: s.tyre_floor,
             state: s.state,
         }
     }
@@ -89,7 +91,8 @@ impl<'a> TyreForces<'a> {
 impl Group for TyreForces<'_> {
     #[inline(always)]
     fn at<W: Wide>(&self, j: usize) -> W {
-        W::load(self.stiffness, j) * (W::load(self.road, j) - W::load(self.state, 2 + j))
+        (W::load(self.stiffness, j) * (W::load(self.road, j) - W::load(self.state, 2 + j)))
+            .at_least(W::load(self.floor, j))
     }
 }
 
@@ -120,8 +123,10 @@ pub(super) fn write(row: &mut [f64], s: &Sample<'_>, n: usize) {
         state: &s.state[..4 + 2 * n],
         rate: &s.rate[..4 + 2 * n],
         road: &s.road[..n],
+        envelope: &s.envelope[..n],
         positions: &s.positions[..n],
         tyre_stiffness: &s.tyre_stiffness[..n],
+        tyre_floor: &s.tyre_floor[..n],
     };
     let (x, rate, road) = (s.state, s.rate, s.road);
     let (deflections, tyres) = (Deflections::of(s), TyreForces::of(s));
@@ -168,8 +173,10 @@ mod tests {
                 state: &state,
                 rate: &rate,
                 road: &road,
+                envelope: &road,
                 positions: &positions,
                 tyre_stiffness: &stiffness,
+                tyre_floor: &vec![-1e300; n],
             };
             let (len, refined) = widths(n);
             let mut row = vec![f64::NAN; len + refined];

@@ -32,6 +32,9 @@ pub(super) trait Wide:
     fn xor(self, other: Self) -> Self;
     /// Whether the sign bit of some lane is set.
     fn any_sign(self) -> bool;
+    /// `self`, or `floor` in the lanes where `self` is not above it (`maxpd`'s rule, which
+    /// [`Lane::at_least`](crate::lanes::Lane::at_least) shares).
+    fn at_least(self, floor: Self) -> Self;
 }
 
 impl Wide for f64 {
@@ -63,6 +66,10 @@ impl Wide for f64 {
     #[inline(always)]
     fn any_sign(self) -> bool {
         self.is_sign_negative()
+    }
+    #[inline(always)]
+    fn at_least(self, floor: Self) -> Self {
+        crate::lanes::Lane::at_least(self, floor)
     }
 }
 
@@ -115,6 +122,10 @@ impl Wide for Pair {
     fn any_sign(self) -> bool {
         unsafe { _mm_movemask_pd(self.0) != 0 }
     }
+    #[inline(always)]
+    fn at_least(self, floor: Self) -> Self {
+        Pair(unsafe { _mm_max_pd(self.0, floor.0) })
+    }
 }
 
 impl Wide for Lanes2 {
@@ -146,6 +157,13 @@ impl Wide for Lanes2 {
     #[inline(always)]
     fn any_sign(self) -> bool {
         self.0[0].any_sign() | self.0[1].any_sign()
+    }
+    #[inline(always)]
+    fn at_least(self, floor: Self) -> Self {
+        Lanes2([
+            self.0[0].at_least(floor.0[0]),
+            self.0[1].at_least(floor.0[1]),
+        ])
     }
 }
 
@@ -280,6 +298,10 @@ impl Wide for Quad {
     fn any_sign(self) -> bool {
         unsafe { _mm256_movemask_pd(self.0) != 0 }
     }
+    #[inline(always)]
+    fn at_least(self, floor: Self) -> Self {
+        Quad(unsafe { _mm256_max_pd(self.0, floor.0) })
+    }
 }
 
 #[cfg(test)]
@@ -294,6 +316,17 @@ mod tests {
         (W::load(&a, 1) * W::load(&b, 1) + W::splat(0.25) - W::load(&b, 2)).store(&mut out, 1);
         for j in 0..W::LANES {
             assert_eq!(out[1 + j], a[1 + j] * b[1 + j] + 0.25 - b[2 + j]);
+        }
+        // Floors: a NaN or a tie gives the floor, as `maxpd` does.
+        let floors = [-1.0, 0.0, 3.0, f64::NAN, -8.0, 1.0];
+        let mut floored = vec![0.0; 8];
+        W::load(&a, 1)
+            .at_least(W::load(&floors, 1))
+            .store(&mut floored, 1);
+        for j in 0..W::LANES {
+            let (v, f) = (a[1 + j], floors[1 + j]);
+            let want = if v > f { v } else { f };
+            assert_eq!(floored[1 + j].to_bits(), want.to_bits(), "lane {j}");
         }
         assert!(W::load(&a, 1).any_sign()); // -0
         assert!(!W::load(&b, 2).xor(W::load(&b, 2)).any_sign());

@@ -17,7 +17,8 @@ pub const GRAVITY: f64 = 9.806_65;
 /// Static tyre load of each axle (N, compression positive): the statics of the hull and wheels on
 /// their springs under gravity `g` (m/s²), `K q = -g [mb, 0, mw_1 .. mw_N]` (the hull's weight
 /// acts at its centre of gravity, the origin of the axle positions), then `P_i = -Kw_i Zw_i`.
-/// For two axles this is the lever rule; for more it depends on the stiffnesses.
+/// For two axles this is the lever rule; for more it depends on the stiffnesses. NaN for a
+/// layout whose stiffness matrix is singular.
 ///
 /// ```
 /// use halfcar_core::{Params, ride::{static_loads, GRAVITY}};
@@ -37,11 +38,12 @@ pub fn static_loads(positions: &[f64], params: &Params, g: f64) -> Vec<f64> {
         f[2 + i] = -g * params.mw[i];
     }
     let k: DMatrix<f64> = m.stiffness;
-    let q = k
-        .lu()
-        .solve(&f)
-        .expect("the stiffness matrix of a valid layout is non-singular");
-    (0..n).map(|i| -params.kw[i] * q[2 + i]).collect()
+    // A stiffness matrix that is singular to working precision (a layout the checks of
+    // `check_statics` refuse) has no static loads: NaN, which every caller refuses.
+    match k.lu().solve(&f) {
+        Some(q) => (0..n).map(|i| -params.kw[i] * q[2 + i]).collect(),
+        None => vec![f64::NAN; n],
+    }
 }
 
 /// Road holding and working space of one axle over a run.
@@ -119,7 +121,9 @@ impl HoldingStats {
             self.min_f[i] = self.min_f[i].min(f);
             self.sum_d2[i] += d * d;
             self.max_d[i] = self.max_d[i].max(d.abs());
-            if f < -self.loads[i] {
+            // At the floor exactly under unilateral contact (the wheel in the air), below it
+            // under linear contact (the tyre pulling).
+            if f <= -self.loads[i] {
                 self.lift_n[i] += 1;
                 self.lift_at[i].get_or_insert(t);
             }

@@ -177,7 +177,9 @@ proptest! {
             p.kw[i] *= 0.5 + rng.uniform();
             p.mw[i] *= 0.5 + rng.uniform();
         }
-        let car = RuntimeModel::new(positions.clone(), p.clone()).unwrap();
+        let mut car = RuntimeModel::new(positions.clone(), p.clone()).unwrap();
+        // The text is the linear system's: a tyre that may pull (random states lift wheels).
+        car.set_contact(halfcar_core::Contact::Linear);
         let text = car.equations();
         let x: Vec<f64> = (0..2 * (n + 2)).map(|_| rng.uniform() - 0.5).collect();
         let zr: Vec<f64> = (0..n).map(|_| 0.2 * (rng.uniform() - 0.5)).collect();

@@ -1,4 +1,5 @@
 //! The integrators against the exact solution and against the physics of the step.
+use halfcar_core::Contact;
 
 use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
@@ -130,7 +131,12 @@ fn the_response_is_linear_in_the_step_height() {
         speed: kmh(40.0),
     };
     let car = runtime(&case);
-    let opts = case.options(Method::Rk4, 1e-3);
+    // A 0.25 m drop lifts the wheels, and unilateral contact is not linear once one lifts: the
+    // linear model's tyre pulls, and is linear.
+    let opts = SimOptions {
+        contact: Contact::Linear,
+        ..case.options(Method::Rk4, 1e-3)
+    };
     let a = record(&car, &case.road_of_height(0.1), &opts).unwrap();
     let b = record(&car, &case.road_of_height(-0.25), &opts).unwrap();
     // Rounding is relative to each channel's scale (tyre forces cancel Kw·zr against Kw·Zw).
@@ -211,6 +217,7 @@ fn exact_and_rk4_agree_on_ramps_and_sampled_roads_and_rk4_on_bumps() {
     let opts = SimOptions {
         speed: 15.0,
         t_end: 4.0,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let ramp = Ramp::builder()
@@ -274,6 +281,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
     let limit = car.matrices().rk4_stability_limit();
     let opts = SimOptions {
         dt: limit * 1.01,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let e = record(
@@ -294,6 +302,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
     let opts = SimOptions {
         dt: limit * 0.98,
         t_end: 20.0,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let r = record(

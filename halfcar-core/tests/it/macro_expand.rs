@@ -4,6 +4,7 @@
 //! on random states, road heights and per-axle parameters both must give the same `ẋ`.
 
 use crate::lcg::Lcg;
+use halfcar_core::Contact;
 use halfcar_core::road::Step;
 use halfcar_core::{
     Channel, LinearModel, MAX_AXLES, Model, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel,
@@ -153,7 +154,8 @@ fn derivative_is_the_linear_system_m_q_dd_plus_c_q_d_plus_k_q_eq_b_zr() {
     // An independent check of the unrolled code: ẋ = A x + B z_r from the assembled matrices.
     let mut rng = Lcg(21);
     let params = uneven_params(7, &mut rng);
-    let car = Seven::with_params(&params).unwrap();
+    let mut car = Seven::with_params(&params).unwrap();
+    car.set_contact(Contact::Linear); // the linear system: a tyre that may pull
     let (a, b) = SystemMatrices::assemble(&Seven::POSITIONS, &params).state_space();
     for _ in 0..50 {
         let x: [f64; 18] = core::array::from_fn(|_| 0.05 * rng.signed());

@@ -14,6 +14,7 @@
 //!   the centre of gravity;
 //! - generated and runtime models agree on layouts of 2 to 12 axles that `layout_gen.rs`
 //!   generates, with random per-axle parameters.
+use halfcar_core::Contact;
 
 use crate::layouts::*;
 use crate::lcg::Lcg;
@@ -83,6 +84,7 @@ fn params(n: usize) -> impl Strategy<Value = Params> {
             cb,
             kw,
             mw,
+            nonlinear: Default::default(),
         })
 }
 
@@ -247,6 +249,7 @@ fn run<M: LinearModel>(
         t_end,
         dt,
         method: m,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     record(car, road, &opts).unwrap_or_else(|e| panic!("{e}"))
@@ -513,7 +516,7 @@ proptest! {
         let dt = 1e-3;
         // From the first output time at which every wheel is past the last breakpoint.
         let from = (still / dt).ceil() * dt + dt;
-        let opts = SimOptions { speed, t_end: from + 2.0, dt, method: Method::Exact, ..SimOptions::default() };
+        let opts = SimOptions { speed, t_end: from + 2.0, dt, method: Method::Exact, contact: Contact::Linear, ..SimOptions::default() };
         let mut energy = Energy { p, from, at: Vec::new() };
         simulate(&car, &road, &opts, &mut energy).unwrap();
         let at = &energy.at;
@@ -599,6 +602,7 @@ proptest! {
             cb: rev(&p.cb),
             kw: rev(&p.kw),
             mw: rev(&p.mw),
+            nonlinear: Default::default(),
         };
         let car = RuntimeModel::new(l.clone(), p.clone()).unwrap();
         let mirror = RuntimeModel::new(mirrored_l, mirrored_p).unwrap();
@@ -664,6 +668,7 @@ proptest! {
             cb: side(|p| p.1),
             kw: side(|p| p.2),
             mw: side(|p| p.3),
+            nonlinear: Default::default(),
         };
         let mut with_l = front.clone();
         with_l.push(0.0);
@@ -681,6 +686,7 @@ proptest! {
             cb: insert(&params.cb, centre.1),
             kw: insert(&params.kw, centre.2),
             mw: insert(&params.mw, centre.3),
+            nonlinear: Default::default(),
         };
         let without = RuntimeModel::new(positions.clone(), params).unwrap();
         let with = RuntimeModel::new(with_l, with_p).unwrap();
@@ -891,6 +897,7 @@ fn the_saved_proptest_case_of_layout_21_matches_the_runtime_model() {
             166.14894891552333,
             453.05071451723654,
         ],
+        nonlinear: Default::default(),
     };
     let index = 21;
     assert_eq!(with_generated!(index, m => m.axles()), p.axles());

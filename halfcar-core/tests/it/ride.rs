@@ -206,5 +206,9 @@ fn lift_off_is_detected_on_a_very_rough_road() {
     let rough = run(RoadClass::G);
     assert!(rough.lift_off);
     let a = rough.axles.iter().find(|a| a.lift_off_samples > 0).unwrap();
-    assert!(a.min_load_ratio < 0.0 && a.lift_off_at.unwrap() >= 3.0);
+    // Unilateral contact: the load falls to 0 and no further (the tyre never pulls).
+    assert!(
+        a.min_load_ratio == 0.0 && a.lift_off_at.unwrap() >= 3.0,
+        "{a:?}"
+    );
 }

@@ -1,5 +1,6 @@
 //! Roads: ISO 8608 random profiles (their PSD, class values, reproducibility), obstacles, CSV
 //! profiles, road specs, and the CLI's refusals of bad road input.
+use halfcar_core::Contact;
 
 use crate::rel::assert_rel;
 use halfcar_core::ride::welch;
@@ -189,6 +190,7 @@ fn obstacles_have_their_shape_and_run_with_every_method() {
         speed: 10.0,
         t_end: 3.0,
         method: Method::Exact,
+        contact: Contact::Linear,
         ..Default::default()
     };
     // Exact runs on the pothole and on a random road (linear between samples), not on the bump.

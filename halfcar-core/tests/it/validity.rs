@@ -1,5 +1,6 @@
 //! What the model can answer: layouts the hull cannot stand on, tolerances and bands that
 //! cannot be met, and warnings about accuracy; robust statistics and refined peaks.
+use halfcar_core::Contact;
 
 use halfcar_core::check::OutOfRange;
 use halfcar_core::integrate::{Initial, MIN_PITCH_RATIO, check_model, check_statics, warnings};
@@ -32,14 +33,19 @@ fn a_layout_behind_the_centre_of_gravity_is_refused_naming_the_axle_and_its_load
         check_model(&car),
         Err(SimError::AxleLoad { axle: 2, .. })
     ));
-    let opts = SimOptions::default();
-    simulate(
-        &car,
-        &Step::builder().height(0.1).at_distance(10.0).unwrap(),
-        &opts,
-        &mut Metrics::default(),
-    )
-    .unwrap();
+    // Under unilateral contact (the default) the unloaded axle is refused by the run too: its
+    // wheel would never touch the road.
+    let step = Step::builder().height(0.1).at_distance(10.0).unwrap();
+    let e = simulate(&car, &step, &SimOptions::default(), &mut Metrics::default()).unwrap_err();
+    assert!(
+        matches!(e, SimError::UnloadedContact { axle: 2, .. }),
+        "{e}"
+    );
+    let opts = SimOptions {
+        contact: Contact::Linear,
+        ..SimOptions::default()
+    };
+    simulate(&car, &step, &opts, &mut Metrics::default()).unwrap();
     // A layout with its centre of gravity between the axles stands.
     check_statics(&[0.5, -4.0], &Params::paper(2)).unwrap();
 }
@@ -79,6 +85,7 @@ fn dopri5_tolerances_are_in_0_to_0_1() {
             method: Method::Dopri5,
             rtol,
             atol,
+            contact: Contact::Linear,
             ..SimOptions::default()
         };
         let r = o.validate(&car);
@@ -128,6 +135,7 @@ fn a_step_near_the_rk4_limit_warns_with_the_error_per_step() {
         speed: 10.0,
         dt: 0.9 * limit,
         t_end: 2.0,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let w = warnings(&car, &step, &near);
@@ -166,6 +174,7 @@ fn an_obstacle_shorter_than_a_few_output_steps_warns() {
     let car = Paper4x4::paper();
     let opts = SimOptions {
         speed: 60.0 / 3.6,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let short = CosineBump::builder()
@@ -202,6 +211,7 @@ fn rms_scales_with_the_road_from_1e_minus_194_to_1e300() {
         speed: 10.0,
         t_end: 3.0,
         initial: Initial::Zero,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let run = |h: f64| {
@@ -250,6 +260,7 @@ fn an_output_beyond_f64_is_an_error_not_inf() {
         speed: 10.0,
         t_end: 1.0,
         initial: Initial::Zero,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let mut m = Metrics::default();
@@ -280,6 +291,7 @@ fn peaks_are_refined_between_samples() {
         method: Method::Dopri5,
         rtol: 1e-11,
         atol: 1e-13,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let mut fine = Metrics::default();
@@ -341,6 +353,7 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
         speed: 60.0 / 3.6,
         t_end: 1.6,
         method,
+        contact: Contact::Linear,
         ..SimOptions::default()
     };
     let fine_opts = SimOptions {
