@@ -193,12 +193,15 @@ impl From<halfcar_core::SimError> for CliError {
         match &e {
             E::InvalidOption(r) => CliError::Input(flag_message(r)),
             // Their messages start with the name of the field at fault, which is its flag's.
-            E::StepAboveStabilityLimit { .. } | E::NotPiecewiseLinear { .. } => {
-                CliError::Input(format!("--{e}"))
-            }
-            E::NonFiniteModel { .. } | E::IllConditionedPitch { .. } | E::AxleLoad { .. } => {
-                CliError::Input(e.to_string())
-            }
+            E::StepAboveStabilityLimit { .. }
+            | E::NotPiecewiseLinear { .. }
+            | E::ExactNonlinear { .. } => CliError::Input(format!("--{e}")),
+            // What the inputs ask cannot be answered by the method or contact asked for.
+            E::NonFiniteModel { .. }
+            | E::IllConditionedPitch { .. }
+            | E::AxleLoad { .. }
+            | E::ExactContactLost { .. }
+            | E::UnloadedContact { .. } => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }

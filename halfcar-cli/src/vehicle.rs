@@ -223,7 +223,7 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
 }
 
 /// The fields of a vehicle file, for messages.
-const FIELDS: &str = "axles, mb, iy, kb, cb, kw, mw (and optionally name, cb_rebound, bump_gap, bump_k, rebound_gap, rebound_k, tyre_radius)";
+const FIELDS: &str = "axles, mb, iy, kb, cb, kw, mw (and an optional name)";
 
 /// A TOML error as one line that names the field at fault (toml's own message for a value of the
 /// wrong type does not) and what is allowed.
@@ -256,6 +256,31 @@ fn toml_message(e: &toml::de::Error, text: &str) -> String {
     } else {
         message
     }
+}
+
+/// For the analyses of the linear model (modes, frequency responses, random-road spectra, the
+/// optimiser's objectives): what of `vehicle` they leave out, in a sentence, if it has
+/// nonlinear elements.
+pub fn linearised_note(vehicle: &Vehicle) -> Option<String> {
+    use halfcar_core::Model;
+    let n = vehicle.params().nonlinear;
+    let mut left = Vec::new();
+    if n.bump_gap.is_some() || n.rebound_gap.is_some() {
+        left.push("its stops");
+    }
+    if n.cb_rebound.is_some() {
+        left.push("its rebound damping (cb acts both ways)");
+    }
+    if n.tyre_radius.is_some() {
+        left.push("its tyre envelope");
+    }
+    if left.is_empty() {
+        return None;
+    }
+    Some(format!(
+        "these figures are of the model linearised about static equilibrium: {} and unilateral tyre contact are left out (time-domain runs include them)",
+        left.join(", ")
+    ))
 }
 
 /// The flags that choose a vehicle, shared by every command.

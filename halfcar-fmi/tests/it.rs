@@ -267,7 +267,9 @@ fn declared_dependencies_are_the_equations() {
     let mut fmu = started(car, Interface::ModelExchange);
     fmu.enter_continuous_mode().unwrap();
     let layout = fmu.layout().clone();
-    let base: Vec<f64> = (0..states(3)).map(|k| 0.01 * (k as f64 + 1.0)).collect();
+    // Small enough that every tyre stays loaded (unilateral contact floors a tyre in the air,
+    // whose force then moves with nothing).
+    let base: Vec<f64> = (0..states(3)).map(|k| 0.001 * (k as f64 + 1.0)).collect();
     fmu.set_states(&base).unwrap();
     let knowns: Vec<u32> = layout
         .iter()

@@ -77,6 +77,9 @@ const PLOT_HELP: &str = "Also draw a Bode magnitude plot (bounce, pitch, hull ac
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
+        crate::output::warn(&note);
+    }
     if let Some(p) = &args.file.plot {
         plot_format(p)?;
     }

@@ -58,7 +58,11 @@ pub fn run(args: Args) -> CliResult {
         &args.vehicle.inputs(),
     )?;
     let analysis = ModalAnalysis::of(&loaded.vehicle)?;
-    let report = ModalReport::new(&loaded.label, &analysis);
+    let mut report = ModalReport::new(&loaded.label, &analysis);
+    if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
+        crate::output::warn(&note);
+        report.notes.push(note);
+    }
     let name = |k: usize| format!("mode-{}.svg", k + 1);
     let images: Vec<String> = match args.report.out {
         Some(_) => (0..analysis.undamped.len()).map(name).collect(),

@@ -277,9 +277,16 @@ fn run_model<M: LinearModel>(
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
     let progress = bar(opts.steps() as u64 + 1, "ride");
-    simulate(model, road, opts, &mut Counting::new(&mut rec, &progress))?;
+    let mut events = halfcar_core::AxleEvents::new(model, opts.dt);
+    simulate(
+        model,
+        road,
+        opts,
+        &mut Counting::new((&mut rec, &mut events), &progress),
+    )?;
     let metrics = rec.metrics();
     let mut warnings = halfcar_core::integrate::warnings(model, road, opts);
+    warnings.extend(stop_warnings(&events));
     if let Some(p) = &prediction {
         warnings.extend(p.warnings.iter().cloned());
     }
@@ -316,6 +323,26 @@ fn run_model<M: LinearModel>(
         warnings,
     };
     Ok((report, rec, prediction))
+}
+
+/// A sentence per stop the run touched: the time-domain figures include it, the linear
+/// frequency-domain ones cannot.
+fn stop_warnings(events: &halfcar_core::AxleEvents) -> Vec<String> {
+    let mut out = Vec::new();
+    for a in &events.axles {
+        for (what, c) in [("bump", &a.bump_stop), ("rebound", &a.rebound_stop)] {
+            if let Some(c) = c {
+                out.push(format!(
+                    "the {what} stop of axle {} was touched from t = {:.3} s (up to {} m past its gap, {} N): the run includes it, the linear model and its frequency-domain figures do not",
+                    a.axle,
+                    c.first_at,
+                    Num::sig(c.peak_penetration_m, 3),
+                    Num::sig(c.peak_force_n, 3)
+                ));
+            }
+        }
+    }
+    out
 }
 
 fn markdown(r: &RideReport) -> String {

@@ -3,6 +3,7 @@
 use std::io::{self, Write};
 
 use halfcar_core::error::Num;
+use halfcar_core::response::Beside;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
     AxleEvents, Channel, Contact, LinearModel, Method, Metrics, Observer, Response, Sample,
@@ -207,7 +208,7 @@ fn run_model<M: LinearModel>(
             let mut failed = None;
             let written = emit(args.file.output.as_deref(), |w| {
                 let mut csv = CsvRows::new(w, model.axles())?;
-                let rows = (&mut csv, &mut events);
+                let rows = Beside(&mut csv, &mut events);
                 let result = match &mut response {
                     Some(r) => {
                         simulate(model, road, opts, &mut Counting::new((rows, r), &progress))
@@ -236,7 +237,7 @@ fn run_model<M: LinearModel>(
             }
         }
         Format::Summary | Format::Json => {
-            let figures = (&mut metrics, &mut events);
+            let figures = Beside(&mut metrics, &mut events);
             match &mut response {
                 Some(r) => simulate(
                     model,

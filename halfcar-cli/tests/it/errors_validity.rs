@@ -101,6 +101,24 @@ const CASES: &[Case] = &[
         code: 2,
         message: "halfcar: --length 1e300 m: road length = 1e300: allowed range is at most 16777216 samples of dx = 0.02 m, i.e. length <= 335544.3 m",
     },
+    Case {
+        id: "exact-with-stops",
+        class: "method exact on a vehicle with stops or rebound damping",
+        args: &["simulate", "--vehicle", "8x8-stops.toml", "--method", "exact", "--t-end", "1"],
+        files: &[("8x8-stops.toml", include_bytes!("../../../vehicles/8x8-stops.toml"))],
+        shown: "vehicles/8x8-stops.toml",
+        code: 2,
+        message: "halfcar: --method exact solves the linear model, and this vehicle has a bump stop on axle 1: allowed are methods rk4 and dopri5 for it",
+    },
+    Case {
+        id: "exact-lift-off",
+        class: "method exact on a run where a wheel leaves the ground",
+        args: &["simulate", "--method", "exact", "--road", "step:h=-0.2,t=0.5", "--t-end", "2", "--format", "summary"],
+        files: &[],
+        shown: "",
+        code: 2,
+        message: "halfcar: the tyre of axle 1 would pull at t = 0.5 s (the wheel leaves the ground), and method exact solves the linear model: allowed are methods rk4 and dopri5 for this run, or contact linear for the textbook tyre that pulls",
+    },
 ];
 
 #[test]

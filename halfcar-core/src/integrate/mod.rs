@@ -137,8 +137,9 @@ impl SimOptions {
     }
 
     /// Checks the options against `model`: speed, dt and t_end positive and finite, dt <= t_end,
-    /// tolerances in (0, 0.1], the model's matrices finite, and for RK4 dt within the model's
-    /// stability limit. Whether the hull can stand on the layout is [`check_model`]'s (and
+    /// tolerances in (0, 0.1], the model's matrices finite, every axle loaded at rest under
+    /// unilateral contact, no nonlinear suspension element for the exact method, and for RK4
+    /// dt within the model's stability limit. Whether the hull can stand on the layout is [`check_model`]'s (and
     /// [`check_statics`]') question; what is allowed but inaccurate is in [`warnings`].
     pub fn validate<M: Model>(&self, model: &M) -> Result<(), SimError> {
         positive("speed", self.speed, "m/s")?;
@@ -167,8 +168,13 @@ impl SimOptions {
         // generated-model tests use layouts wholly ahead of the centre of gravity); whether a
         // hull can stand on it is `check_model`'s question, which every CLI command asks.
         check_matrices(&m, model.axles())?;
+        if self.method == Method::Exact
+            && let Some(element) = exact_refuses(&model.params())
+        {
+            return Err(SimError::ExactNonlinear { element });
+        }
         if model.contact() == Contact::Unilateral
-            && let Some(i) = model.tyre_floor().iter().position(|f| !(*f < 0.0))
+            && let Some(i) = model.tyre_floor().iter().position(|f| f.is_nan() || *f >= 0.0)
         {
             return Err(SimError::UnloadedContact {
                 axle: i + 1,
@@ -267,9 +273,6 @@ pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
         return simulate_explicit(model, road, opts, observer);
     }
     opts.validate(model)?;
-    if let Some(element) = exact_refuses(&model.params()) {
-        return Err(SimError::ExactNonlinear { element });
-    }
     if !road.is_piecewise_linear() {
         return Err(SimError::NotPiecewiseLinear { road: road.name() });
     }

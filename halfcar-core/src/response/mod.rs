@@ -110,6 +110,40 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     }
 }
 
+/// Two observers where the second rides along: it sees every sample of the first, and the run
+/// ends when the first needs no more (a tuple ends only when both do).
+///
+/// ```
+/// use halfcar_core::{Metrics, Observer, response::Beside};
+/// struct Once(bool);
+/// impl Observer for Once {
+///     fn observe(&mut self, _: &halfcar_core::Sample<'_>) { self.0 = true; }
+///     fn done(&self) -> bool { self.0 }
+/// }
+/// assert!(!Beside(Once(false), Metrics::default()).done());
+/// assert!(Beside(Once(true), Metrics::default()).done());
+/// ```
+#[derive(Debug, Default)]
+pub struct Beside<A, B>(pub A, pub B);
+
+impl<A: Observer, B: Observer> Observer for Beside<A, B> {
+    fn observe(&mut self, sample: &Sample<'_>) {
+        self.0.observe(sample);
+        self.1.observe(sample);
+    }
+    fn observe_between(&mut self, sample: &Sample<'_>) {
+        self.0.observe_between(sample);
+        self.1.observe_between(sample);
+    }
+    fn finish(&mut self) {
+        self.0.finish();
+        self.1.finish();
+    }
+    fn done(&self) -> bool {
+        self.0.done()
+    }
+}
+
 impl<O: Observer + ?Sized> Observer for &mut O {
     fn observe(&mut self, sample: &Sample<'_>) {
         (**self).observe(sample);

@@ -44,7 +44,7 @@ impl fmt::Display for RideWarning {
                 min_load_ratio,
             } => write!(
                 f,
-                "wheel {axle} left the ground ({samples} samples from t = {:.3} s; lowest load {:.0} % of static): the linear model, whose tyre can pull, is invalid there",
+                "wheel {axle} left the ground ({samples} samples from t = {:.3} s; lowest load {:.0} % of static): the run follows its flight (unilateral contact), the linear model and its frequency-domain figures, whose tyre can pull, do not hold there",
                 from_t.unwrap_or(0.0),
                 100.0 * min_load_ratio
             ),

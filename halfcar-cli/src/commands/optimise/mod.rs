@@ -15,6 +15,10 @@ use crate::error::CliResult;
 /// Runs the command.
 pub fn run(args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
+    if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
+        // The time-domain check of the optimum runs the full model.
+        crate::output::warn(format!("the optimiser's objectives: {note}"));
+    }
     let mut inputs = args.vehicle.inputs();
     if let Some(r) = &args.road {
         inputs.extend(r.csv_path().map(|p| ("--road", p)));
