@@ -193,7 +193,7 @@ impl serde::Serialize for ModeKind {
 /// 0-based axle indices written 1-based, consecutive runs joined by a dash: `1-4`, `1, 3`, `1-2, 5`.
 ///
 /// ```
-/// assert_eq!(halfcar_modal::axle_list(&[0, 1, 2, 4, 6, 7]), "1-3, 5, 7-8");
+/// assert_eq!(halfcar_modal::kind::axle_list(&[0, 1, 2, 4, 6, 7]), "1-3, 5, 7-8");
 /// ```
 pub fn axle_list(axles: &[usize]) -> String {
     let mut parts = Vec::new();

@@ -53,14 +53,6 @@ pub use damped::{ComplexShape, DampedMode, DampedModes, RealMode, damped_modes, 
 pub use error::ModalError;
 pub use frf::{Frf, FrfChannel, FrfOptions, frequency_response, frequency_response_at, phase_deg};
 pub use kind::{EnergyFractions, ModeKind, WheelPhase};
-// Thresholds and helpers of the classification, at the crate root for the crates that used
-// them there; their home modules document them.
-#[doc(hidden)]
-pub use analysis::STILL_WHEEL;
-#[doc(hidden)]
-pub use damped::REAL_TOLERANCE;
-#[doc(hidden)]
-pub use kind::{DOMINANT_SHARE, WHEEL_SHARE, axle_list};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 /// The complex numbers of [`Frf`] and [`ComplexShape`] (nalgebra's, i.e. `num_complex::Complex`).
 pub use nalgebra::Complex;
