@@ -26,6 +26,16 @@
 //! assert!(text.contains("Iy·θ'' = −(−F1 − 2·F2)"));
 //! ```
 
+/// The largest number of axles a layout may have. The `halfcar!` macro checks it at compile time
+/// and `halfcar_core::check_layout` at run time; it lives here because both depend on this crate
+/// (a proc-macro crate cannot depend on the runtime crate), so the two limits cannot drift apart.
+///
+/// ```
+/// let largest = vec![0.0; halfcar_equations::MAX_AXLES];
+/// assert_eq!(largest.len(), 64);
+/// ```
+pub const MAX_AXLES: usize = 64;
+
 /// The sign in front of a term.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Sign {

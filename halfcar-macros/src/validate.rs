@@ -8,9 +8,7 @@ use syn::Error;
 use crate::errors::Errors;
 use crate::parse::{Layout, SYNTAX};
 
-/// The largest number of axles, as `halfcar_core::MAX_AXLES` (a proc-macro crate cannot depend on
-/// the runtime crate; a test in halfcar-core's `tests/it/macro_expand.rs` checks the two agree).
-pub const MAX_AXLES: usize = 64;
+pub use halfcar_equations::MAX_AXLES;
 
 /// The positions (m) of a valid layout, or every reason it is not one.
 pub fn check(layout: &Layout) -> syn::Result<Vec<f64>> {
