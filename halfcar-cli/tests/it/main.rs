@@ -25,8 +25,6 @@ mod output_inputs;
 mod output_stdout;
 mod paper;
 mod plots;
-#[path = "../../../halfcar-core/tests/it/rel.rs"]
-mod rel;
 mod ride;
 mod ride_limit;
 mod roads;

@@ -1,6 +1,4 @@
-//! Relative comparison with a message that names the quantity. Shared by the test binaries of
-//! core, modal and the CLI (they include this file by path: one helper, no support crate).
-#![allow(dead_code)] // not every binary compares
+//! Relative comparison with a message that names the quantity.
 
 /// Asserts `|actual / expected - 1| < tol`, naming `what` and both values (and the error in %);
 /// returns `actual / expected - 1`.

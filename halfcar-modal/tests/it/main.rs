@@ -5,5 +5,3 @@ mod modes;
 mod optimise;
 mod optimise_rms;
 mod random;
-#[path = "../../../halfcar-core/tests/it/rel.rs"]
-mod rel;

@@ -6,8 +6,6 @@ use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
 use halfcar_core::{Model, RuntimeModel, SimOptions, Vehicle, kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 
-use crate::rel::assert_rel;
-
 /// The frequency-domain random response (|H(f)|² G(f), H with each wheel's delay) against a
 /// 2 km time-domain run on a generated class C road at 60 km/h: each RMS agrees within four
 /// standard deviations of the record's statistical spread, `(1/T) ∫ G_y² df` for the mean
@@ -40,8 +38,13 @@ fn random_response_agrees_with_a_long_simulation() {
     let t = td.duration;
     assert!(t > 110.0);
     let check = |name: &str, time: f64, freq: f64, spread: f64| {
-        // simulation against random response
-        assert_rel(name, time, freq, 4.0 * spread + 0.02);
+        let (err, tol) = (time / freq - 1.0, 4.0 * spread + 0.02);
+        assert!(
+            err.abs() < tol,
+            "{name}: simulated {time:.4e} vs random response {freq:.4e} ({:+.2} %, tolerance {:.1} %)",
+            100.0 * err,
+            100.0 * tol
+        );
     };
     check(
         "bounce",
