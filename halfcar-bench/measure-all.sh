@@ -1,12 +1,68 @@
 #!/usr/bin/env bash
-# Every timing the README's Performance section quotes, in one sweep on one machine, each with
-# the time and the load it ran at: `halfcar-bench/measure-all.sh [OUT_DIR]` from the workspace
-# root (default OUT_DIR: target/measure-all), into a new file `timings-<date>-<time>.txt` there
-# (never over one that exists). Run it on a quiet machine: everything is built first, then
-# timed; the timings take about 15 minutes on 2 cores (the first build of the native benches
-# and of the compile probe's dependencies as long again). The native (AVX2) tables are built
-# with `-C target-cpu=native` into target/native, the expansion probe into target/expand-probe.
+# Every timing of docs/performance.md, in one sweep on one machine, each part stamped with the
+# time and the load it ran at: `halfcar-bench/measure-all.sh [OUT_DIR]` from the workspace root
+# (default OUT_DIR: target/measure-all). The log goes into a new file
+# `timings-<date>-<time>.txt` there (never over one that exists), headed by the date, the commit
+# measured and the machine, and then into the section "Latest sweep" of docs/performance.md
+# (between its `measure-all` markers; the rest of the page is left as it is). That page is the
+# only place in the repository with dates, loads and commit ids.
+#
+# `halfcar-bench/measure-all.sh --doc LOG` writes that section from an existing log and
+# measures nothing.
+#
+# Run it on a quiet machine: everything is built first, then timed; the timings take about 15
+# minutes on 2 cores (the first build of the native benches and of the compile probe's
+# dependencies as long again). The native (AVX2) tables are built with `-C target-cpu=native`
+# into target/native, the expansion probe into target/expand-probe.
 set -euo pipefail
+doc=docs/performance.md
+
+# Replaces the lines between the markers of $doc with the log $1 in a text block.
+write_doc() {
+  local log=$1
+  if ! [ -f "$doc" ]; then
+    echo "measure-all.sh: run from the workspace root (no $doc here)" >&2
+    exit 2
+  fi
+  if ! [ -f "$log" ]; then
+    echo "measure-all.sh: log \`$log\`: no such file" >&2
+    exit 2
+  fi
+  if [ "$(grep -c -e '^<!-- measure-all: begin -->$' -e '^<!-- measure-all: end -->$' "$doc")" != 2 ]; then
+    echo "measure-all.sh: $doc must hold one '<!-- measure-all: begin -->' and one '<!-- measure-all: end -->' line" >&2
+    exit 2
+  fi
+  local tmp
+  tmp=$(mktemp "$doc.XXXXXX")
+  trap 'rm -f -- "$tmp"' EXIT
+  awk -v logfile="$log" '
+    $0 == "<!-- measure-all: begin -->" {
+      print; print ""; print "```text"
+      while ((getline line < logfile) > 0) print line
+      print "```"; print ""
+      skip = 1; next
+    }
+    $0 == "<!-- measure-all: end -->" { skip = 0 }
+    !skip { print }
+  ' "$doc" > "$tmp"
+  chmod --reference="$doc" "$tmp"
+  mv "$tmp" "$doc"
+  trap - EXIT
+  echo "measure-all.sh: wrote the latest sweep into $doc"
+}
+
+if [ "${1-}" = --doc ]; then
+  if [ $# -ne 2 ]; then
+    echo "measure-all.sh: --doc takes one argument, the log to write into $doc" >&2
+    exit 2
+  fi
+  write_doc "$2"
+  exit 0
+fi
+if ! [ -f "$doc" ]; then
+  echo "measure-all.sh: run from the workspace root (no $doc here)" >&2
+  exit 2
+fi
 out=${1:-target/measure-all}
 mkdir -p "$out"
 log="$out/timings-$(date +%Y%m%d-%H%M%S).txt"
@@ -25,7 +81,13 @@ stamp() { echo "== $* $(date +%H:%M:%S) load $(cut -d' ' -f1-3 /proc/loadavg)"; 
 timed() { /usr/bin/time -f "%e s wall %U s user" "$@" > /dev/null; }
 bench() { stamp "$1"; cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
 native_bench() { stamp "$1, native"; "${native[@]}" cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
+commit=$(git rev-parse --short=12 HEAD)
+git diff --quiet HEAD || commit="$commit with uncommitted changes"
+cpu=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+memory=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
 {
+  echo "== measure-all.sh $(date '+%Y-%m-%d %H:%M:%S %Z'), commit $commit"
+  echo "== machine: $cpu, $(nproc) cores, $memory; load $(cut -d' ' -f1-3 /proc/loadavg)"
   bench long_run
   bench long_run
   stamp "the long run against C, alternating"
@@ -61,3 +123,4 @@ native_bench() { stamp "$1, native"; "${native[@]}" cargo bench -q -p halfcar-be
   for t in 10 100; do echo -n "t-end $t: "; timed $h simulate --vehicle 8x8 --speed 40 --method exact --t-end $t --format summary; done 2>&1
   stamp done
 } 2>&1 | tee "$log"
+write_doc "$log"
