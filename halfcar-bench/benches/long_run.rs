@@ -10,7 +10,7 @@
 //!   that the cost of the integration loop and the cost of the 20 channels' metrics separate.
 //!
 //! `cargo bench -p halfcar-bench --bench long_run`; the ratio `metrics / reference` is one of
-//! the figures the README quotes (medians of one run of this bench, so both sides share the
+//! the figures `docs/performance.md` quotes (medians of one run of this bench, so both sides share the
 //! machine's load). The other is the CLI's whole run against the same run in C, timed in turns
 //! by `halfcar-bench/long-run.sh` (`halfcar-bench/reference/long_run.c`, which `cc -O2` makes
 //! slower than this straight-line Rust `reference`).

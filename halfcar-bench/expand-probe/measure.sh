@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The README's table of compile time against layout size (Performance, "Compile time"): for
-# N = 2 to 64 axles, a probe crate holding one `halfcar!` layout and a function calling its
-# `derivative`, timed by rustc's own `-Z time-passes` (wall seconds of one build, so the load
-# of the machine shows in them: the header prints it) and expanded by `-Zunpretty=expanded`.
+# The table of compile time against layout size in docs/performance.md ("Compile cost per
+# layout and expansion"): for N = 2 to 64 axles, a probe crate holding one `halfcar!` layout
+# and a function calling its `derivative`, timed by rustc's own `-Z time-passes` (wall seconds
+# of one build, so the load of the machine shows in them: the header prints it) and expanded by
+# `-Zunpretty=expanded`.
 # Dev profile of the probe's own workspace, as a user's crate would have.
 # Usage: halfcar-bench/expand-probe/measure.sh
 set -euo pipefail
@@ -93,7 +94,7 @@ pass_time() {
     printf '%s' "$found"
 }
 
-# 51532 -> "51 532", the README's grouping.
+# 51532 -> "51 532", the grouping of docs/performance.md.
 group() {
     printf '%s' "$1" | sed ':a;s/\B[0-9]\{3\}\>/ &/;ta'
 }

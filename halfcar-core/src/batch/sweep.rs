@@ -10,8 +10,8 @@ use crate::integrate::SimOptions;
 use crate::model::LaneModel;
 use crate::road::Road;
 
-/// Lanes per batch of a sweep: one AVX2 register of `f64` (the README's benchmark: 4 lanes
-/// measured faster than 2 and as fast as 8 per core).
+/// Lanes per batch of a sweep: one AVX2 register of `f64` (`docs/performance.md`, batched
+/// lanes: 4 lanes measured faster than 2 and as fast as 8 per core).
 pub const SWEEP_LANES: usize = 4;
 
 /// Peak bounce and |pitch| of every scenario, in order, by RK4 (`opts.method` must be
