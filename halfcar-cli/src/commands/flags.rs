@@ -32,6 +32,10 @@ any speed); the default is t=1. Before its start the road is flat at 0.
   cosine[:h=M,length=M]
     a haversine h/2·(1 - cos(2π s/length)) over s = 0..length, zero slope at both ends \
 (defaults 0.1 m, 0.5 m)
+  halfround[:h=M]
+    a semicircle of radius h standing on the ground, sqrt(h² - (s - h)²) over s = 0..2h, 0 \
+after (default 0.1 m; h > 0), vertical at its feet: the standard obstacle of the shock-limited \
+speed
   pothole[:depth=M,length=M,edge=M]
     a pit depth deep and length long, walls sloping over edge each, linear between its corners \
 (defaults 0.1 m, 0.5 m, 0 m: vertical walls)
@@ -45,10 +49,10 @@ length long (2000 m) and held after
     a measured profile: x_m,z_m rows, x increasing (x as above), linear between points, flat at \
 the first height before them and at the last after; t= and x= do not apply
 Examples: step, step:h=0.05,t=2, ramp:h=0.1,length=5,x=20, bump:h=0.08,length=1.5,t=1, \
-pothole:depth=0.08,length=0.6, iso8608:C, iso8608:rms=0.02,seed=3, csv:profile.csv";
+halfround:h=0.254,x=10, pothole:depth=0.08,length=0.6, iso8608:C, iso8608:rms=0.02,seed=3, csv:profile.csv";
 
 /// The one-line help of `--road` (`-h`); `--help` shows [`ROAD_HELP`].
-pub const ROAD_SHORT_HELP: &str = "Road: step, ramp, bump, cosine, pothole, iso8608:..., csv:PATH (--help: shapes, parameters, defaults)";
+pub const ROAD_SHORT_HELP: &str = "Road: step, ramp, bump, cosine, halfround, pothole, iso8608:..., csv:PATH (--help: shapes, parameters, defaults)";
 
 /// The state a run starts from, as a flag (`--initial`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]

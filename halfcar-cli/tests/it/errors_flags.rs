@@ -228,7 +228,7 @@ const CASES: &[Case] = &[
         "unknown road",
         &["simulate", "--road", "puddle"],
         2,
-        "halfcar: invalid value 'puddle' for '--road <SPEC>': road kind `puddle`: allowed is one of step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH (see --help)",
+        "halfcar: invalid value 'puddle' for '--road <SPEC>': road kind `puddle`: allowed is one of step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], halfround[:h=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH (see --help)",
     ),
     case(
         "road-unknown-parameter",
@@ -264,6 +264,27 @@ const CASES: &[Case] = &[
         &["simulate", "--road", "ramp:length=0"],
         2,
         "halfcar: invalid value 'ramp:length=0' for '--road <SPEC>': road length = 0: allowed range is finite and > 0 m (see --help)",
+    ),
+    case(
+        "road-halfround-zero",
+        "half-round height not > 0",
+        &["simulate", "--road", "halfround:h=0"],
+        2,
+        "halfcar: invalid value 'halfround:h=0' for '--road <SPEC>': road h = 0: allowed range is finite and > 0 m (see --help)",
+    ),
+    case(
+        "road-halfround-negative",
+        "half-round height negative",
+        &["simulate", "--road", "halfround:h=-0.254"],
+        2,
+        "halfcar: invalid value 'halfround:h=-0.254' for '--road <SPEC>': road h = -0.254: allowed range is finite and > 0 m (see --help)",
+    ),
+    case(
+        "road-halfround-inf",
+        "half-round height not finite",
+        &["simulate", "--road", "halfround:h=inf"],
+        2,
+        "halfcar: invalid value 'halfround:h=inf' for '--road <SPEC>': road h = inf: allowed range is finite and > 0 m (see --help)",
     ),
     case(
         "road-time-overflow",

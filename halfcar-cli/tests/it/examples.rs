@@ -258,7 +258,14 @@ fn every_road_kind_is_described_once_for_every_command() {
     let simulate = road_help("simulate");
     assert_eq!(simulate, road_help("ride"), "one road text for all");
     for kind in [
-        "step", "ramp", "bump", "cosine", "pothole", "iso8608", "csv:PATH",
+        "step",
+        "ramp",
+        "bump",
+        "cosine",
+        "halfround",
+        "pothole",
+        "iso8608",
+        "csv:PATH",
     ] {
         let described = simulate
             .lines()

@@ -9,9 +9,9 @@
 //! never step across one: they ask for the smooth *piece* a step lies in and evaluate that piece's
 //! formula, so a step at `x = 4.76` that rounding puts at `4.759999999` still sees the right side.
 //!
-//! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`Pothole`]) are made by a
-//! builder with named setters, whose defaults are those of a [`RoadSpec`] of the same kind, and
-//! placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
+//! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`HalfRound`], [`Pothole`])
+//! are made by a builder with named setters, whose defaults are those of a [`RoadSpec`] of the
+//! same kind, and placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
 //! travel, or `at_time(t, speed)`, where the front wheel meets it at `t` s at `speed` m/s.
 //!
 //! ```
@@ -27,6 +27,7 @@ mod csv_profile;
 mod detrend;
 mod error;
 mod excitation;
+mod halfround;
 mod iso8608;
 mod obstacles;
 mod place;
@@ -40,6 +41,7 @@ pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
 pub use error::RoadError;
 pub use excitation::Excitation;
+pub use halfround::{HalfRound, HalfRoundBuilder};
 pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
 pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
 pub use place::At;

@@ -1,14 +1,14 @@
 //! Roads named in text, as the CLI and vehicle files give them: `step`, `step:h=0.05,t=2`,
 //! `ramp:h=0.1,length=5,x=20`, `bump:h=0.08,length=1.5,t=1`, `cosine:h=0.1,length=2,x=30`,
-//! `pothole:depth=0.1,length=0.8,edge=0.05,t=1`, `iso8608:C`, `iso8608:gd=256e-6,w=2,seed=3`,
-//! `iso8608:rms=0.02`, `csv:profile.csv`.
+//! `halfround:h=0.254,x=10`, `pothole:depth=0.1,length=0.8,edge=0.05,t=1`, `iso8608:C`,
+//! `iso8608:gd=256e-6,w=2,seed=3`, `iso8608:rms=0.02`, `csv:profile.csv`.
 
 use std::path::PathBuf;
 
 use super::{
-    At, CosineBump, CosineBumpBuilder, HalfSineBump, HalfSineBumpBuilder, Iso8608Road, Pothole,
-    PotholeBuilder, ProfileOptions, Ramp, RampBuilder, Road, RoadClass, RoadError, RoadPsd,
-    Sampled, Step, StepBuilder, read_csv,
+    At, CosineBump, CosineBumpBuilder, HalfRound, HalfRoundBuilder, HalfSineBump,
+    HalfSineBumpBuilder, Iso8608Road, Pothole, PotholeBuilder, ProfileOptions, Ramp, RampBuilder,
+    Road, RoadClass, RoadError, RoadPsd, Sampled, Step, StepBuilder, read_csv,
 };
 use crate::check::{non_negative, positive};
 
@@ -17,7 +17,8 @@ use crate::check::{non_negative, positive};
 /// Every obstacle takes its position as `x=` (m of front-wheel travel) or `t=` (s: where the front
 /// wheel is at that time, so the paper's "met at t = 1 s" holds at any speed); the default is
 /// `t=1`. `step` takes `h` (m, default 0.1: the paper's); `ramp`, `bump` (half-sine) and `cosine`
-/// take `h` and `length` (m); `pothole` takes `depth`, `length` and `edge` (m, wall slope length).
+/// take `h` and `length` (m); `halfround` takes `h` (m, its height and radius, > 0, default 0.1);
+/// `pothole` takes `depth`, `length` and `edge` (m, wall slope length).
 ///
 /// `iso8608` is an ISO 8608 random road: a class letter `A`..`H` (the class's geometric mean
 /// `Gd(n0)`), or `gd=` (m³) with `w=` (default 2), or `rms=` (m, RMS height over the band); with
@@ -59,6 +60,7 @@ enum Feature {
     Ramp(RampBuilder),
     Bump(HalfSineBumpBuilder),
     Cosine(CosineBumpBuilder),
+    HalfRound(HalfRoundBuilder),
     Pothole(PotholeBuilder),
 }
 
@@ -76,6 +78,7 @@ impl Feature {
             (Feature::Bump(b), "length") => *b = b.length(v),
             (Feature::Cosine(b), "h") => *b = b.height(v),
             (Feature::Cosine(b), "length") => *b = b.length(v),
+            (Feature::HalfRound(b), "h") => *b = b.height(v),
             (Feature::Pothole(b), "depth") => *b = b.depth(v),
             (Feature::Pothole(b), "length") => *b = b.length(v),
             (Feature::Pothole(b), "edge") => *b = b.edge(v),
@@ -87,7 +90,7 @@ impl Feature {
     /// The keys this kind takes, for the message that refuses another.
     fn keys(&self) -> &'static str {
         match self {
-            Feature::Step(_) => "h, t or x",
+            Feature::Step(_) | Feature::HalfRound(_) => "h, t or x",
             Feature::Pothole(_) => "depth, length, edge, t or x",
             _ => "h, length, t or x",
         }
@@ -99,6 +102,7 @@ impl Feature {
             Feature::Ramp(b) => b.check(),
             Feature::Bump(b) => b.check(),
             Feature::Cosine(b) => b.check(),
+            Feature::HalfRound(b) => b.check(),
             Feature::Pothole(b) => b.check(),
         }
     }
@@ -109,13 +113,14 @@ impl Feature {
             Feature::Ramp(b) => Box::new(b.at(at, speed)?),
             Feature::Bump(b) => Box::new(b.at(at, speed)?),
             Feature::Cosine(b) => Box::new(b.at(at, speed)?),
+            Feature::HalfRound(b) => Box::new(b.at(at, speed)?),
             Feature::Pothole(b) => Box::new(b.at(at, speed)?),
         })
     }
 }
 
 /// The kinds [`RoadSpec`] knows, for help texts and messages.
-pub const ROAD_KINDS: &str = "step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH";
+pub const ROAD_KINDS: &str = "step[:h=M,t=S|x=M], ramp[:h=M,length=M,t=S|x=M], bump[:h=M,length=M,t=S|x=M], cosine[:h=M,length=M,t=S|x=M], halfround[:h=M,t=S|x=M], pothole[:depth=M,length=M,edge=M,t=S|x=M], iso8608:CLASS|gd=M3,w=W|rms=M[,seed=N,length=M,dx=M,nmin=C/M,nmax=C/M,lead=M], csv:PATH";
 
 fn number(key: &str, text: &str) -> Result<f64, RoadError> {
     text.trim().parse().map_err(|_| RoadError::NotANumber {
@@ -145,6 +150,7 @@ impl core::str::FromStr for RoadSpec {
             "ramp" => Feature::Ramp(Ramp::builder()),
             "bump" | "half-sine" => Feature::Bump(HalfSineBump::builder()),
             "cosine" => Feature::Cosine(CosineBump::builder()),
+            "halfround" => Feature::HalfRound(HalfRound::builder()),
             "pothole" => Feature::Pothole(Pothole::builder()),
             "iso8608" => return parse_iso8608(rest),
             "csv" => {

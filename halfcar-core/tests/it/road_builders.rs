@@ -4,7 +4,7 @@
 
 use halfcar_core::kmh;
 use halfcar_core::road::{
-    At, CosineBump, HalfSineBump, Pothole, Ramp, Road, RoadError, RoadSpec, Step,
+    At, CosineBump, HalfRound, HalfSineBump, Pothole, Ramp, Road, RoadError, RoadSpec, Step,
 };
 
 /// Two roads are the same if their breakpoints are and their heights agree bit for bit on a
@@ -42,6 +42,10 @@ fn each_builder_defaults_to_its_spec() {
         assert_same_road(
             &Pothole::builder().at_time(1.0, v).unwrap(),
             &*spec("pothole"),
+        );
+        assert_same_road(
+            &HalfRound::builder().at_time(1.0, v).unwrap(),
+            &*spec("halfround"),
         );
         assert_same_road(
             &*RoadSpec::paper().build(v).unwrap(),
@@ -89,6 +93,15 @@ fn setters_and_placements_are_the_spec_keys() {
         &pothole.at_time(1.0, v).unwrap(),
         &*spec("pothole:depth=0.1,length=0.8,edge=0.05,t=1"),
     );
+    let halfround = HalfRound::builder().height(0.254);
+    assert_same_road(
+        &halfround.at_distance(10.0).unwrap(),
+        &*spec("halfround:h=0.254,x=10"),
+    );
+    assert_same_road(
+        &halfround.at_time(1.5, v).unwrap(),
+        &*spec("halfround:t=1.5,h=0.254"),
+    );
 }
 
 /// `at_time(t, v)` is `at_distance(v t)` for every kind, and `at` is either.
@@ -109,6 +122,8 @@ fn at_time_is_at_distance_of_speed_times_time() {
         let pothole = Pothole::builder().depth(0.2).length(1.0).edge(0.1);
         assert_eq!(pothole.at_time(t, v), pothole.at_distance(x));
         assert_eq!(pothole.at_time(t, v).unwrap().breakpoints()[0], x);
+        let halfround = HalfRound::builder().height(0.3);
+        assert_eq!(halfround.at_time(t, v), halfround.at_distance(x));
     }
 }
 
@@ -122,7 +137,7 @@ fn message<R: Road>(r: Result<R, RoadError>) -> String {
 fn bad_shapes_and_placements_give_the_specs_messages() {
     let spec = |text: &str| text.parse::<RoadSpec>().unwrap_err().to_string();
     let nan = f64::NAN;
-    let cases: [(String, &str); 10] = [
+    let cases: [(String, &str); 14] = [
         (
             message(Ramp::builder().length(-4.0).at_distance(0.2)),
             "ramp:length=-4",
@@ -160,6 +175,22 @@ fn bad_shapes_and_placements_give_the_specs_messages() {
             "pothole:edge=nan",
         ),
         (message(Step::builder().at_distance(nan)), "step:x=nan"),
+        (
+            message(HalfRound::builder().height(0.0).at_distance(1.0)),
+            "halfround:h=0",
+        ),
+        (
+            message(HalfRound::builder().height(-0.2).at_distance(1.0)),
+            "halfround:h=-0.2",
+        ),
+        (
+            message(HalfRound::builder().height(nan).at_distance(1.0)),
+            "halfround:h=nan",
+        ),
+        (
+            message(HalfRound::builder().height(0.2).at_distance(f64::INFINITY)),
+            "halfround:h=0.2,x=inf",
+        ),
         (
             message(Ramp::builder().at_time(f64::INFINITY, 10.0)),
             "ramp:t=inf",

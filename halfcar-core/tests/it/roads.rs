@@ -152,6 +152,10 @@ fn bad_road_specs_name_what_is_wrong() {
         ("pothole:depth=0.1,length=1,edge=0.6", "edge"),
         ("pothole:depth=-1", "depth"),
         ("cosine:length=0", "length"),
+        ("halfround:h=0", "h = 0"),
+        ("halfround:h=-0.1", "h = -0.1"),
+        ("halfround:h=inf", "h = inf"),
+        ("halfround:length=1", "`length` of halfround"),
     ];
     for (spec, needle) in cases {
         let e = spec.parse::<RoadSpec>().unwrap_err().to_string();
@@ -271,6 +275,7 @@ fn pieces_called_flat_are_level() {
         "cosine:h=0.1,length=2,x=3",
         "pothole:depth=0.1,length=0.8,edge=0.05,x=3",
         "pothole:depth=0.1,length=0.8,edge=0,x=3",
+        "halfround:h=0.254,x=3",
         "iso8608:C,length=100,seed=3",
     ];
     let mut csv = String::from("x_m,z_m\n0,0\n1,0.02\n2,0.02\n3,-0.01\n");

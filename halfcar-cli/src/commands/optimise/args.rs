@@ -77,7 +77,7 @@ pub struct Args {
     /// The road: the paper's step (default), any obstacle or profile `simulate` takes (peak
     /// objectives), or an ISO 8608 random road iso8608:CLASS (RMS objectives in the frequency
     /// domain; its generated profile is the record the optimum is verified on). Kinds:
-    /// step, ramp, bump, cosine, pothole, iso8608, csv:PATH.
+    /// step, ramp, bump, cosine, halfround, pothole, iso8608, csv:PATH.
     #[arg(long, value_name = "SPEC", value_parser = boxed_road)]
     pub road: Option<Box<RoadSpec>>,
     /// What to minimise. Peaks (obstacle roads): bounce, pitch, accel, or weighted peaks like
