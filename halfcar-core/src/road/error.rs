@@ -119,6 +119,15 @@ pub enum RoadError {
         /// The column, its value and what is allowed.
         range: OutOfRange,
     },
+    /// A road a tyre [`Envelope`](super::Envelope) cannot roll on: one that is not level
+    /// before its first breakpoint or after its last (the roller's reach must end somewhere).
+    #[error(
+        "road `{road}`: allowed under a tyre envelope is a road level before its first breakpoint and after its last"
+    )]
+    NotLevelAtEnds {
+        /// The road's name.
+        road: String,
+    },
     /// A profile of fewer than two rows.
     #[error("road csv `{file}` with {rows} row{}: allowed is at least 2 rows of x_m,z_m", if *rows == 1 { "" } else { "s" })]
     CsvTooShort {

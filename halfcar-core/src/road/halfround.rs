@@ -113,6 +113,9 @@ impl Road for HalfRound {
     fn piece_is_flat(&self, piece: usize) -> bool {
         piece != 1
     }
+    fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+        (piece == 1).then(|| [self.at[0] + self.height, 0.0, self.height])
+    }
 }
 
 #[cfg(test)]

@@ -25,6 +25,7 @@
 mod bump;
 mod csv_profile;
 mod detrend;
+mod envelope;
 mod error;
 mod excitation;
 mod halfround;
@@ -39,6 +40,7 @@ mod step;
 pub use bump::{HalfSineBump, HalfSineBumpBuilder};
 pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
+pub use envelope::{ENVELOPE_MAX_POINTS, ENVELOPE_SAGITTA, Envelope};
 pub use error::RoadError;
 pub use excitation::Excitation;
 pub use halfround::{HalfRound, HalfRoundBuilder};
@@ -104,6 +106,16 @@ pub trait Road: Send + Sync + core::fmt::Debug {
         None
     }
 
+    /// The circle of piece `piece` when that piece is exactly an upper arc of one, as
+    /// `[cx, cz, r]`: `z = cz + sqrt(r² - (x - cx)²)` over the piece's stretch. The tyre
+    /// [`Envelope`] rolls over such a piece in closed form instead of sampling it; hidden, as only
+    /// round obstacles ([`HalfRound`], an envelope's own arcs) override it.
+    #[doc(hidden)]
+    fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+        let _ = piece;
+        None
+    }
+
     /// The piece that holds `x`, taking a breakpoint itself with the piece after it.
     fn piece_at(&self, x: f64) -> usize {
         self.breakpoints().partition_point(|&b| b <= x)
@@ -163,6 +175,9 @@ macro_rules! forward_road {
             fn shortest_feature(&self) -> Option<(&'static str, f64)> {
                 (**self).shortest_feature()
             }
+            fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+                (**self).piece_circle(piece)
+            }
             fn height(&self, x: f64) -> f64 {
                 (**self).height(x)
             }
@@ -176,3 +191,22 @@ macro_rules! forward_road {
     )*};
 }
 forward_road!(&R, Box<R>);
+
+/// [`Road::pieces_behind`] on a road whose breakpoints are `breaks`, trying each wheel's piece
+/// of the last look-up (held in `out`) and the next before the binary search: between look-ups
+/// a wheel moves on by a piece or so of a long profile. The same pieces as [`Road::piece_at`].
+pub(super) fn pieces_from_hints(breaks: &[f64], front: f64, lags: &[f64], out: &mut [usize]) {
+    let n = breaks.len();
+    let holds = |p: usize, x: f64| (p == 0 || breaks[p - 1] <= x) && (p >= n || x < breaks[p]);
+    for (piece, &lag) in out.iter_mut().zip(lags) {
+        let x = front - lag;
+        let hint = *piece;
+        *piece = if hint <= n && holds(hint, x) {
+            hint
+        } else if hint < n && holds(hint + 1, x) {
+            hint + 1
+        } else {
+            breaks.partition_point(|&b| b <= x)
+        };
+    }
+}

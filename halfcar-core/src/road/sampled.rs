@@ -1,4 +1,4 @@
-use super::{Road, RoadError};
+use super::{Road, RoadError, pieces_from_hints};
 use crate::check::{OutOfRange, finite};
 use crate::error::Num;
 
@@ -79,24 +79,11 @@ impl Road for Sampled {
         let n = self.x.len();
         piece == 0 || piece >= n || self.z[piece - 1] == self.z[piece]
     }
-    /// Between look-ups a wheel moves on by a piece or so of a long profile: `out` holds the
-    /// pieces of the last look-up (the integrators keep them), so each wheel is tried on its
-    /// piece and the next before the binary search. The same pieces as [`Road::piece_at`]; a
-    /// profile of 10⁵ points had the search at a third of a verification run.
+    /// Between look-ups a wheel moves on by a piece or so of a long profile, so each wheel is
+    /// tried on its last piece and the next before the binary search (`pieces_from_hints`);
+    /// a profile of 10⁵ points had the search at a third of a verification run.
     fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
-        let n = self.x.len();
-        let holds = |p: usize, x: f64| (p == 0 || self.x[p - 1] <= x) && (p >= n || x < self.x[p]);
-        for (piece, &lag) in out.iter_mut().zip(lags) {
-            let x = front - lag;
-            let hint = *piece;
-            *piece = if hint <= n && holds(hint, x) {
-                hint
-            } else if hint < n && holds(hint + 1, x) {
-                hint + 1
-            } else {
-                self.piece_at(x)
-            };
-        }
+        pieces_from_hints(&self.x, front, lags, out)
     }
 }
 
