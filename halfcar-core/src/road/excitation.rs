@@ -78,6 +78,27 @@ impl<'r, R: Road + ?Sized> Excitation<'r, R> {
         self.road.pieces_behind(self.speed * mid, &self.lags, out);
     }
 
+    /// Heights (m) under each wheel at time `t` (s), right-continuous at breakpoints, each
+    /// wheel's piece found and evaluated through the per-wheel hooks as the integrators do (so
+    /// that a [`WheelRoads`](super::WheelRoads) gives each wheel its own road, where
+    /// [`Road::height`] knows no wheel). Allocates: for a start or a report, not for a step.
+    ///
+    /// ```
+    /// use halfcar_core::road::{Excitation, Road, Step};
+    /// let step = Step::builder().height(0.1).at_distance(-1.0).unwrap(); // 1 m behind the front wheel
+    /// let e = Excitation::new(&step, 10.0, &[2.38, -2.38]);
+    /// assert_eq!(e.heights_at(0.0), [0.1, 0.0]);
+    /// assert_eq!(e.heights_at(0.0)[1], step.height(e.wheel_x(1, 0.0)));
+    /// ```
+    pub fn heights_at(&self, t: f64) -> Vec<f64> {
+        let mut pieces = vec![0; self.wheels()];
+        self.road
+            .pieces_behind(self.speed * t, &self.lags, &mut pieces);
+        let mut z = vec![0.0; self.wheels()];
+        self.heights(t, &pieces, &mut z);
+        z
+    }
+
     /// Heights (m) under each wheel at time `t` (s), each by the formula of its piece in `pieces`.
     #[inline]
     pub fn heights(&self, t: f64, pieces: &[usize], out: &mut [f64]) {

@@ -14,6 +14,10 @@
 //! same kind, and placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
 //! travel, or `at_time(t, speed)`, where the front wheel meets it at `t` s at `speed` m/s.
 //!
+//! A tyre that is not a point is an [`Envelope`]: the road a rigid roller of the tyre's radius
+//! sees, itself a road. [`WheelRoads`] gives each wheel a road of its own (an envelope per axle
+//! for tyres of different sizes).
+//!
 //! ```
 //! use halfcar_core::{kmh, road::{HalfSineBump, Road, RoadSpec}};
 //! let v = kmh(40.0);
@@ -36,6 +40,7 @@ mod ramp;
 mod sampled;
 mod spec;
 mod step;
+mod wheels;
 
 pub use bump::{HalfSineBump, HalfSineBumpBuilder};
 pub use csv_profile::{parse_csv, read_csv};
@@ -51,11 +56,13 @@ pub use ramp::{Ramp, RampBuilder};
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};
 pub use step::{Step, StepBuilder};
+pub use wheels::WheelRoads;
 
 /// A road height profile z(x), m, over the front wheel's travel x, m.
 ///
 /// Piece `j` is the stretch between `breakpoints()[j-1]` and `breakpoints()[j]` (piece 0 before
-/// the first breakpoint, the last piece after the last one).
+/// the first breakpoint, the last piece after the last one); a [`WheelRoads`] numbers its
+/// pieces per wheel instead, and is read through the per-wheel calls the integrators make.
 ///
 /// ```
 /// use halfcar_core::road::{Road, Step};
