@@ -325,18 +325,23 @@ impl Chain {
     fn vertex(&mut self, x: f64, z: f64, curve: u32) {
         let r = self.radius;
         if let Some((xa, za)) = self.last {
-            if x > xa {
+            let m = (z - za) / (x - xa);
+            // A slope that overflows is a wall: its ends' circles reach all it can touch.
+            if x > xa && (m.is_finite() || self.join.is_some()) {
                 match self.join.take() {
                     None => {
                         // The segment's offset by R along its normal (-m, 1)/s: its tangency
                         // point is inside it for centre x in xa + R nx .. x + R nx.
-                        let m = (z - za) / (x - xa);
                         let s = m.hypot(1.0);
                         let nx = -m / s;
-                        // R (s - 1) without the cancellation of s - 1 for gentle slopes.
-                        let e0 = za + r * m * m / (1.0 + s);
-                        let shape = Shape::Line { x0: xa, e0, m };
-                        self.push(shape, xa + r * nx, x + r * nx, self.curve);
+                        // Held from where its reach starts, the centre on the first vertex:
+                        // za + R/s - R, as R (1 - 1/s) = R m² / (s (1 + s)) (no cancellation
+                        // for gentle slopes, no overflow for steep ones, and no huge terms
+                        // cancelling when it is evaluated, as from xa they would).
+                        let x0 = xa + r * nx;
+                        let e0 = za - r * (m / s) * (m / (1.0 + s));
+                        let shape = Shape::Line { x0, e0, m };
+                        self.push(shape, x0, x + r * nx, self.curve);
                     }
                     Some([c, cz, arc]) => {
                         // The contact point at angle φ on the arc puts the centre at angle φ

@@ -468,3 +468,28 @@ fn an_envelope_is_a_road_to_box_and_send() {
         .unwrap();
     assert_eq!(Envelope::new(&spec, 0.55).unwrap(), env);
 }
+
+#[test]
+fn steep_slopes_are_rolled_over_too() {
+    // Slopes of 1e5 and 1e8, against the definition.
+    for length in [1e-6, 1e-9] {
+        let ramp = Ramp::builder()
+            .height(0.1)
+            .length(length)
+            .at_distance(3.0)
+            .unwrap();
+        let env = Envelope::new(&ramp, 0.5).unwrap();
+        let (err, x) = worst(&env, &ramp, 2.0, 4.0, 1000);
+        assert!(err < 1e-10, "length {length}: {err} at {x}");
+    }
+    // A slope that overflows: the ends' circles alone, every height finite.
+    let wall = Ramp::builder()
+        .height(1e300)
+        .length(1e-300)
+        .at_distance(3.0)
+        .unwrap();
+    let env = Envelope::new(&wall, 0.5).unwrap();
+    assert!((0..=100).all(|k| env.height(2.0 + 0.02 * k as f64).is_finite()));
+    assert_eq!(env.height(2.4), 0.0);
+    assert_eq!(env.height(2.5), 1e300);
+}
