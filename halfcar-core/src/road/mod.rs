@@ -9,10 +9,14 @@
 //! never step across one: they ask for the smooth *piece* a step lies in and evaluate that piece's
 //! formula, so a step at `x = 4.76` that rounding puts at `4.759999999` still sees the right side.
 //!
-//! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`Pothole`]) are made by a
-//! builder with named setters, whose defaults are those of a [`RoadSpec`] of the same kind, and
-//! placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
+//! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`HalfRound`], [`Pothole`])
+//! are made by a builder with named setters, whose defaults are those of a [`RoadSpec`] of the
+//! same kind, and placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
 //! travel, or `at_time(t, speed)`, where the front wheel meets it at `t` s at `speed` m/s.
+//!
+//! A tyre that is not a point is an [`Envelope`]: the road a rigid roller of the tyre's radius
+//! sees, itself a road. [`WheelRoads`] gives each wheel a road of its own (an envelope per axle
+//! for tyres of different sizes).
 //!
 //! ```
 //! use halfcar_core::{kmh, road::{HalfSineBump, Road, RoadSpec}};
@@ -25,8 +29,10 @@
 mod bump;
 mod csv_profile;
 mod detrend;
+mod envelope;
 mod error;
 mod excitation;
+mod halfround;
 mod iso8608;
 mod obstacles;
 mod place;
@@ -34,12 +40,15 @@ mod ramp;
 mod sampled;
 mod spec;
 mod step;
+mod wheels;
 
 pub use bump::{HalfSineBump, HalfSineBumpBuilder};
 pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
+pub use envelope::{ENVELOPE_MAX_POINTS, ENVELOPE_SAGITTA, Envelope};
 pub use error::RoadError;
 pub use excitation::Excitation;
+pub use halfround::{HalfRound, HalfRoundBuilder};
 pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
 pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
 pub use place::At;
@@ -47,11 +56,13 @@ pub use ramp::{Ramp, RampBuilder};
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};
 pub use step::{Step, StepBuilder};
+pub use wheels::WheelRoads;
 
 /// A road height profile z(x), m, over the front wheel's travel x, m.
 ///
 /// Piece `j` is the stretch between `breakpoints()[j-1]` and `breakpoints()[j]` (piece 0 before
-/// the first breakpoint, the last piece after the last one).
+/// the first breakpoint, the last piece after the last one); a [`WheelRoads`] numbers its
+/// pieces per wheel instead, and is read through the per-wheel calls the integrators make.
 ///
 /// ```
 /// use halfcar_core::road::{Road, Step};
@@ -99,6 +110,16 @@ pub trait Road: Send + Sync + core::fmt::Debug {
     /// assert_eq!(Step::builder().at_distance(3.0).unwrap().shortest_feature(), None);
     /// ```
     fn shortest_feature(&self) -> Option<(&'static str, f64)> {
+        None
+    }
+
+    /// The circle of piece `piece` when that piece is exactly an upper arc of one, as
+    /// `[cx, cz, r]`: `z = cz + sqrt(r² - (x - cx)²)` over the piece's stretch. The tyre
+    /// [`Envelope`] rolls over such a piece in closed form instead of sampling it; hidden, as only
+    /// round obstacles ([`HalfRound`], an envelope's own arcs) override it.
+    #[doc(hidden)]
+    fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+        let _ = piece;
         None
     }
 
@@ -161,6 +182,9 @@ macro_rules! forward_road {
             fn shortest_feature(&self) -> Option<(&'static str, f64)> {
                 (**self).shortest_feature()
             }
+            fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+                (**self).piece_circle(piece)
+            }
             fn height(&self, x: f64) -> f64 {
                 (**self).height(x)
             }
@@ -174,3 +198,22 @@ macro_rules! forward_road {
     )*};
 }
 forward_road!(&R, Box<R>);
+
+/// [`Road::pieces_behind`] on a road whose breakpoints are `breaks`, trying each wheel's piece
+/// of the last look-up (held in `out`) and the next before the binary search: between look-ups
+/// a wheel moves on by a piece or so of a long profile. The same pieces as [`Road::piece_at`].
+pub(super) fn pieces_from_hints(breaks: &[f64], front: f64, lags: &[f64], out: &mut [usize]) {
+    let n = breaks.len();
+    let holds = |p: usize, x: f64| (p == 0 || breaks[p - 1] <= x) && (p >= n || x < breaks[p]);
+    for (piece, &lag) in out.iter_mut().zip(lags) {
+        let x = front - lag;
+        let hint = *piece;
+        *piece = if hint <= n && holds(hint, x) {
+            hint
+        } else if hint < n && holds(hint + 1, x) {
+            hint + 1
+        } else {
+            breaks.partition_point(|&b| b <= x)
+        };
+    }
+}
