@@ -201,7 +201,8 @@ impl From<halfcar_core::SimError> for CliError {
             | E::IllConditionedPitch { .. }
             | E::AxleLoad { .. }
             | E::ExactContactLost { .. }
-            | E::UnloadedContact { .. } => CliError::Input(e.to_string()),
+            | E::UnloadedContact { .. }
+            | E::Envelope(_) => CliError::Input(e.to_string()),
             _ => CliError::Failed(e.to_string()),
         }
     }

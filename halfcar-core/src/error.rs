@@ -151,6 +151,9 @@ pub enum SimError {
         /// Its static load, N.
         load: f64,
     },
+    /// The road cannot be enveloped by the vehicle's tyres.
+    #[error("under the tyre envelope: {0}")]
+    Envelope(crate::road::RoadError),
     /// The adaptive integrator could not meet its tolerance.
     #[error("dopri5 step size fell to {} s at t = {} s: the tolerance cannot be met", Num::sig(*h, 4), Num(*t))]
     StepSizeUnderflow {

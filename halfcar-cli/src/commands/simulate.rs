@@ -27,8 +27,10 @@ use crate::vehicle::VehicleArgs;
 /// CSV columns (one row per output time t = k·dt): t (s), bounce (m, hull at the CG, up +),
 /// pitch (rad, nose up +), zw1..zwN (m, wheels), defl1..deflN (m, suspension deflection
 /// Zb + l·θ - Zw, extension +), ftyre1..ftyreN (N, tyre force change Kw·(zr - Zw), more load +),
-/// zr1..zrN (m, road under each wheel), bounce_accel (m/s^2), pitch_accel (rad/s^2).
-/// Axles are numbered front to rear from 1.
+/// zr1..zrN (m, road under each wheel), bounce_accel (m/s^2), pitch_accel (rad/s^2), and
+/// for a vehicle with a tyre_radius ze1..zeN (m, the road each tyre meets: the envelope of its
+/// rigid roller). Axles are numbered front to rear from 1. Tyre forces are floored at minus
+/// the static load under unilateral contact (--contact): a wheel in the air carries none.
 ///
 /// Examples:
 ///   halfcar simulate --vehicle 8x8 --speed 40 > run.csv
@@ -207,7 +209,8 @@ fn run_model<M: LinearModel>(
             // into place, and the run's own error is what the user sees.
             let mut failed = None;
             let written = emit(args.file.output.as_deref(), |w| {
-                let mut csv = CsvRows::new(w, model.axles())?;
+                let enveloped = model.params().nonlinear.tyre_radius.is_some();
+                let mut csv = CsvRows::new(w, model.axles(), enveloped)?;
                 let rows = Beside(&mut csv, &mut events);
                 let result = match &mut response {
                     Some(r) => {
@@ -311,6 +314,8 @@ struct CsvRows<'w> {
     /// Scratch space for one number's text.
     buf: String,
     names: Vec<String>,
+    /// The road each tyre meets (`ze1..`) follows the channels: the vehicle's tyres envelop it.
+    enveloped: bool,
     error: Option<io::Error>,
     /// A value that is not finite (an output beyond f64 where the state is not): the run
     /// fails rather than write `inf`.
@@ -318,15 +323,19 @@ struct CsvRows<'w> {
 }
 
 impl<'w> CsvRows<'w> {
-    fn new(w: &'w mut dyn Write, axles: usize) -> io::Result<Self> {
+    fn new(w: &'w mut dyn Write, axles: usize, enveloped: bool) -> io::Result<Self> {
         let mut out = csv::Writer::from_writer(w);
-        let names: Vec<String> = channels(axles).into_iter().map(|c| c.name).collect();
+        let mut names: Vec<String> = channels(axles).into_iter().map(|c| c.name).collect();
+        if enveloped {
+            names.extend((1..=axles).map(|i| format!("ze{i}")));
+        }
         out.write_record(&names).map_err(io::Error::other)?;
         Ok(CsvRows {
             out,
             row: vec![0.0; names.len()],
             buf: String::new(),
             names,
+            enveloped,
             error: None,
             non_finite: None,
         })
@@ -345,7 +354,11 @@ impl Observer for CsvRows<'_> {
         if self.error.is_some() {
             return;
         }
-        s.write_row(&mut self.row);
+        let width = self.row.len() - if self.enveloped { s.axles() } else { 0 };
+        s.write_row(&mut self.row[..width]);
+        if self.enveloped {
+            self.row[width..].copy_from_slice(s.envelope);
+        }
         let mut finite = true;
         for v in &mut self.row {
             *v += 0.0; // -0.0 reads as a sign where there is none

@@ -46,6 +46,30 @@ pub fn simulate_lanes<M: LaneModel, R: Road + ?Sized, O: LaneObserver<L>, const 
             why: "the lanes of a batch share one axle layout: run other layouts in batches of their own",
         });
     }
+    if lanes.iter().any(|s| s.model.contact() != opts.contact) {
+        // The options' contact law, on copies of the lanes' vehicles.
+        let models = lanes.map(|s| {
+            let mut m = s.model.clone();
+            m.set_contact(opts.contact);
+            m
+        });
+        if models.iter().all(|m| m.contact() == opts.contact) {
+            let own: [Scenario<'_, M, R>; L] = core::array::from_fn(|j| Scenario {
+                model: &models[j],
+                ..lanes[j]
+            });
+            return simulate_lanes(own, opts, observer);
+        }
+    }
+    if let Some(j) = lanes
+        .iter()
+        .position(|s| s.model.params().nonlinear.tyre_radius.is_some())
+    {
+        return Err(SimError::Unsupported {
+            what: format!("lane {} with a tyre radius in batched lanes", j + 1),
+            why: "the tyre envelope is a road of its own per radius: run enveloping tyres one at a time with simulate",
+        });
+    }
     for lane in &lanes {
         let own = SimOptions {
             speed: lane.speed,

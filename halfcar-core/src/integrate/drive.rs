@@ -151,6 +151,9 @@ pub(crate) struct Drive<'a, M: Model, R: Road + ?Sized> {
     curved: bool,
     /// A sample with a tyre in tension is an error ([`Drive::refuse_tension`]).
     refuse_tension: bool,
+    /// The road itself under each wheel at the last sample, where the tyres meet an envelope
+    /// of it ([`Road::profile_height`]); `None` when the road is its own profile.
+    profile: Option<M::Wheels<f64>>,
 }
 
 impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
@@ -165,6 +168,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
             heights: HeightCache::new(),
             curved: false,
             refuse_tension: false,
+            profile: road.profile_height(0.0).map(|_| model.zero_wheels()),
             model,
             opts,
         }
@@ -251,7 +255,7 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
     /// the heights at `t` that `rate` was computed with.
     #[inline]
     pub fn emit<O: Observer>(
-        &self,
+        &mut self,
         t: f64,
         x: &M::State,
         rate: &M::State,
@@ -270,11 +274,19 @@ impl<'a, M: Model, R: Road + ?Sized> Drive<'a, M, R> {
         {
             return Err(SimError::ExactContactLost { axle, t }.into());
         }
+        if let Some(profile) = &mut self.profile {
+            let road = self.exc.road();
+            for (i, z) in profile.as_mut().iter_mut().enumerate() {
+                *z = road
+                    .profile_height(self.exc.wheel_x(i, t))
+                    .unwrap_or_default();
+            }
+        }
         let sample = Sample {
             t,
             state,
             rate: rate.as_ref(),
-            road: self.road.as_ref(),
+            road: self.profile.as_ref().unwrap_or(&self.road).as_ref(),
             envelope: self.road.as_ref(),
             positions: self.model.positions(),
             tyre_stiffness: self.model.tyre_stiffness(),

@@ -174,7 +174,10 @@ impl SimOptions {
             return Err(SimError::ExactNonlinear { element });
         }
         if model.contact() == Contact::Unilateral
-            && let Some(i) = model.tyre_floor().iter().position(|f| f.is_nan() || *f >= 0.0)
+            && let Some(i) = model
+                .tyre_floor()
+                .iter()
+                .position(|f| f.is_nan() || *f >= 0.0)
         {
             return Err(SimError::UnloadedContact {
                 axle: i + 1,
@@ -328,6 +331,20 @@ pub fn simulate_explicit<M: Model, R: Road + ?Sized, O: Observer>(
         }
     }
     opts.validate(model)?;
+    if let Some(radii) = model.params().nonlinear.tyre_radius {
+        let tyres = crate::road::Tyres::new(road, &radii).map_err(SimError::Envelope)?;
+        return run_explicit(model, &tyres, opts, observer);
+    }
+    run_explicit(model, road, opts, observer)
+}
+
+/// [`simulate_explicit`] on the road the tyres meet.
+fn run_explicit<M: Model, R: Road + ?Sized, O: Observer>(
+    model: &M,
+    road: &R,
+    opts: &SimOptions,
+    observer: &mut O,
+) -> Result<(), SimError> {
     let mut drive = Drive::new(model, road, opts);
     let run = if opts.method == Method::Dopri5 {
         dopri5::run(&mut drive, observer)

@@ -40,6 +40,7 @@ mod ramp;
 mod sampled;
 mod spec;
 mod step;
+mod tyres;
 mod wheels;
 
 pub use bump::{HalfSineBump, HalfSineBumpBuilder};
@@ -56,6 +57,7 @@ pub use ramp::{Ramp, RampBuilder};
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};
 pub use step::{Step, StepBuilder};
+pub use tyres::Tyres;
 pub use wheels::WheelRoads;
 
 /// A road height profile z(x), m, over the front wheel's travel x, m.
@@ -133,6 +135,14 @@ pub trait Road: Send + Sync + core::fmt::Debug {
         self.piece_height(self.piece_at(x), x)
     }
 
+    /// The road itself at `x` (m) beneath an effective profile the tyres meet ([`Tyres`]):
+    /// `None` for a road that is its own profile. What the outputs' `zr` columns show.
+    #[doc(hidden)]
+    fn profile_height(&self, x: f64) -> Option<f64> {
+        let _ = x;
+        None
+    }
+
     /// [`Road::piece_at`] for wheels at `x_i = front - lags[i]` (m), into `out`. One call for
     /// all wheels, so that through `&dyn Road` only this call is dynamic and the loop runs on
     /// the concrete type. A speed hook of the integrators with a correct default: hidden from
@@ -190,6 +200,9 @@ macro_rules! forward_road {
             }
             fn pieces_behind(&self, front: f64, lags: &[f64], out: &mut [usize]) {
                 (**self).pieces_behind(front, lags, out)
+            }
+            fn profile_height(&self, x: f64) -> Option<f64> {
+                (**self).profile_height(x)
             }
             fn piece_heights_behind(&self, front: f64, lags: &[f64], pieces: &[usize], out: &mut [f64]) {
                 (**self).piece_heights_behind(front, lags, pieces, out)

@@ -320,3 +320,57 @@ fn pieces_called_flat_are_level() {
         );
     }
 }
+
+/// A vehicle with a tyre radius runs on the envelope of its tyres, and its outputs still show
+/// the road itself: every sample's `road` is the step under each wheel and its `envelope` the
+/// rigid roller's profile there (per wheel, with radii that differ).
+#[test]
+fn tyres_meet_the_envelope_and_the_outputs_show_the_road() {
+    use halfcar_core::road::{Envelope, Step};
+    use halfcar_core::{Model, Nonlinear, Observer, Params, Sample};
+    struct Check {
+        step: Step,
+        envelopes: Vec<Envelope>,
+        speed: f64,
+        lags: Vec<f64>,
+        worst: (f64, f64),
+        climbed_early: bool,
+    }
+    impl Observer for Check {
+        fn observe(&mut self, s: &Sample<'_>) {
+            for i in 0..s.axles() {
+                let x = self.speed * s.t - self.lags[i];
+                self.worst.0 = self.worst.0.max((s.road[i] - self.step.height(x)).abs());
+                let ze = self.envelopes[i].height(x);
+                self.worst.1 = self.worst.1.max((s.envelope[i] - ze).abs());
+                self.climbed_early |= s.envelope[i] > 0.0 && s.road[i] == 0.0;
+            }
+        }
+    }
+    let radii = vec![0.55, 0.55, 0.45, 0.45];
+    let mut p = Params::paper(4);
+    p.nonlinear = Nonlinear {
+        tyre_radius: Some(radii.clone()),
+        ..Nonlinear::default()
+    };
+    let car = RuntimeModel::new(vec![2.38, 0.79, -0.79, -2.38], p).unwrap();
+    let step = Step::builder().height(0.1).at_distance(5.0).unwrap();
+    let speed = 5.0;
+    let mut check = Check {
+        envelopes: radii.iter().map(|&r| Envelope::new(&step, r).unwrap()).collect(),
+        step: step.clone(),
+        speed,
+        lags: car.positions().iter().map(|l| 2.38 - l).collect(),
+        worst: (0.0, 0.0),
+        climbed_early: false,
+    };
+    let opts = SimOptions {
+        speed,
+        t_end: 3.0,
+        ..SimOptions::default()
+    };
+    halfcar_core::simulate(&car, &step, &opts, &mut check).unwrap();
+    assert_eq!(check.worst.0, 0.0, "zr is the road itself");
+    assert!(check.worst.1 < 1e-12, "ze is the envelope: {}", check.worst.1);
+    assert!(check.climbed_early, "the roller climbs before the edge");
+}
