@@ -62,7 +62,7 @@ pub const ENVELOPE_MAX_POINTS: usize = 1 << 20;
 /// let arc = ((r + 0.254f64).powi(2) - (10.5 - c).powi(2)).sqrt() - r;
 /// assert!((tyre.height(10.5) - arc).abs() < 1e-12);
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct Envelope {
     radius: f64,
     name: String,
@@ -76,6 +76,17 @@ pub struct Envelope {
     fine_breaks: Vec<f64>,
     /// The element of each stretch between `fine_breaks`.
     shapes: Vec<Shape>,
+}
+
+/// The name and the sizes, not the (many) pieces.
+impl core::fmt::Debug for Envelope {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Envelope")
+            .field("name", &self.name)
+            .field("pieces", &(self.breaks.len() + 1))
+            .field("elements", &self.shapes.len())
+            .finish()
+    }
 }
 
 /// One contact element's part of the roller centre's height, less R.

@@ -450,6 +450,10 @@ fn an_envelope_is_a_road_to_box_and_send() {
     let env = Envelope::new(&round, 0.55).unwrap();
     sendable(&env);
     assert_eq!(
+        format!("{env:?}"),
+        "Envelope { name: \"halfround(h=0.254 m, x=10 m) under a 0.55 m tyre\", pieces: 3, elements: 3 }"
+    );
+    assert_eq!(
         env.name(),
         "halfround(h=0.254 m, x=10 m) under a 0.55 m tyre"
     );
