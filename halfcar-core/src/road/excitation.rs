@@ -57,9 +57,10 @@ impl<'r, R: Road + ?Sized> Excitation<'r, R> {
         let mut times: Vec<f64> = self
             .lags
             .iter()
-            .flat_map(|lag| {
+            .enumerate()
+            .flat_map(|(i, lag)| {
                 self.road
-                    .breakpoints()
+                    .wheel_breakpoints(i)
                     .iter()
                     .map(move |b| (b + lag) / self.speed)
             })

@@ -123,6 +123,15 @@ pub trait Road: Send + Sync + core::fmt::Debug {
         None
     }
 
+    /// The breakpoints wheel `wheel` (0-based, front first) meets: all of them, but for a
+    /// [`WheelRoads`], its own road's. Hidden, as only a road per wheel overrides it: it keeps
+    /// the integrators from stopping each wheel at every other wheel's breakpoints.
+    #[doc(hidden)]
+    fn wheel_breakpoints(&self, wheel: usize) -> &[f64] {
+        let _ = wheel;
+        self.breakpoints()
+    }
+
     /// The piece that holds `x`, taking a breakpoint itself with the piece after it.
     fn piece_at(&self, x: f64) -> usize {
         self.breakpoints().partition_point(|&b| b <= x)
@@ -184,6 +193,9 @@ macro_rules! forward_road {
             }
             fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
                 (**self).piece_circle(piece)
+            }
+            fn wheel_breakpoints(&self, wheel: usize) -> &[f64] {
+                (**self).wheel_breakpoints(wheel)
             }
             fn height(&self, x: f64) -> f64 {
                 (**self).height(x)

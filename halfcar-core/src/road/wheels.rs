@@ -12,10 +12,11 @@ use crate::check::OutOfRange;
 /// [`Road::piece_heights_behind`], called with every wheel in order: here wheel `i` looks up
 /// its piece on road `i`, and the piece is numbered globally (road `i`'s pieces come after those
 /// of the roads before it), so [`Road::piece_height`], [`Road::piece_is_flat`] and the rest
-/// answer for the right road. Its [`breakpoints`](Road::breakpoints) are the sorted union of all
-/// roads', so that no step straddles any wheel's breakpoint (a wheel is stopped at the others'
-/// too, which is harmless). Asked without a wheel ([`Road::piece_at`], [`Road::height`]), it
-/// answers with the front wheel's road.
+/// answer for the right road. [`Excitation::breakpoint_times`](super::Excitation::breakpoint_times)
+/// stops each wheel at its own road's breakpoints; [`breakpoints`](Road::breakpoints) is the
+/// sorted union of all roads' (for whoever asks without a wheel: where the road ends). Asked
+/// without a wheel ([`Road::piece_at`], [`Road::height`]), it answers with the front wheel's
+/// road.
 ///
 /// ```
 /// use halfcar_core::road::{Envelope, Excitation, HalfRound, Road, WheelRoads};
@@ -143,6 +144,10 @@ impl Road for WheelRoads {
     fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
         let (road, p) = self.local(piece);
         road.piece_circle(p)
+    }
+    /// Wheel `wheel`'s own road's (the last road's beyond the last wheel).
+    fn wheel_breakpoints(&self, wheel: usize) -> &[f64] {
+        self.roads[wheel.min(self.roads.len() - 1)].breakpoints()
     }
     /// The front wheel's piece (a global piece, of road 0).
     fn piece_at(&self, x: f64) -> usize {

@@ -104,15 +104,20 @@ fn each_wheel_gets_its_own_road() {
             .starts_with("wheel 1: halfround(h=0.254 m, x=3 m) under a 0.55 m tyre; wheel 2: ")
     );
     let exc = Excitation::new(&wheels, v, &POSITIONS);
-    // Every wheel is stopped at each of its road's breakpoints.
-    let times = exc.breakpoint_times(0.0, 3.0);
-    for (i, tyre) in tyres.iter().enumerate() {
-        for &b in tyre.breakpoints() {
+    // Every wheel is stopped at each of its road's breakpoints, and at no other's.
+    let mut own: Vec<f64> = tyres
+        .iter()
+        .enumerate()
+        .flat_map(|(i, tyre)| {
             let lag = POSITIONS[0] - POSITIONS[i];
-            let t = (b + lag) / v;
-            assert!(times.contains(&t), "wheel {i} at {b}");
-        }
-    }
+            tyre.breakpoints().iter().map(move |b| (b + lag) / v)
+        })
+        .filter(|&t| t > 0.0 && t < 3.0)
+        .collect();
+    own.sort_by(f64::total_cmp);
+    own.dedup();
+    assert_eq!(exc.breakpoint_times(0.0, 3.0), own);
+    assert_eq!(own.len(), 8);
     let n = POSITIONS.len();
     let (mut pieces, mut z) = (vec![0; n], vec![0.0; n]);
     let mut seen = 0;
