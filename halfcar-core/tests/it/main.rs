@@ -14,6 +14,7 @@ mod layouts;
 mod equations;
 mod lcg;
 mod macro_expand;
+mod nonlinear;
 mod numeric;
 mod properties;
 mod rel;

@@ -53,7 +53,7 @@ pub(crate) fn config(cases: u32) -> Config {
 
 /// `n` axles, strictly decreasing, 0.3 to 2 m apart, the CG somewhere between them (or a little
 /// ahead of or behind all of them).
-fn layout(axles: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = Vec<f64>> {
+pub(crate) fn layout(axles: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = Vec<f64>> {
     axles
         .prop_flat_map(|n| (prop::collection::vec(0.3..2.0f64, n - 1), -0.15..1.15f64))
         .prop_map(|(gaps, share)| {
@@ -67,7 +67,7 @@ fn layout(axles: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = Vec<f
 }
 
 /// Physical parameters for `n` axles, every axle different.
-fn params(n: usize) -> impl Strategy<Value = Params> {
+pub(crate) fn params(n: usize) -> impl Strategy<Value = Params> {
     let each = |r: std::ops::Range<f64>| prop::collection::vec(r, n);
     (
         3e3..3e4f64,
@@ -98,14 +98,14 @@ fn vehicle(axles: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = (Vec
 
 /// One road feature: height (m, either sign), length (m), start (m of front-wheel travel).
 #[derive(Clone, Debug)]
-enum Feature {
+pub(crate) enum Feature {
     Step { h: f64, x: f64 },
     Ramp { h: f64, len: f64, x: f64 },
     Bump { h: f64, len: f64, x: f64 },
 }
 
 impl Feature {
-    fn road(&self) -> Box<dyn Road> {
+    pub(crate) fn road(&self) -> Box<dyn Road> {
         match *self {
             Feature::Step { h, x } => Box::new(Step::builder().height(h).at_distance(x).unwrap()),
             Feature::Ramp { h, len, x } => Box::new(
@@ -135,7 +135,7 @@ impl Feature {
     }
 
     /// Where the road is still again, m.
-    fn end(&self) -> f64 {
+    pub(crate) fn end(&self) -> f64 {
         match *self {
             Feature::Step { x, .. } => x,
             Feature::Ramp { len, x, .. } | Feature::Bump { len, x, .. } => x + len,
@@ -151,7 +151,7 @@ impl Feature {
     }
 }
 
-fn feature() -> impl Strategy<Value = Feature> {
+pub(crate) fn feature() -> impl Strategy<Value = Feature> {
     let h = -0.15..0.15f64;
     let x = 1.0..25.0f64;
     let len = 0.2..6.0f64;
@@ -169,7 +169,7 @@ fn features() -> impl Strategy<Value = Vec<Feature>> {
 /// A weighted sum of roads, `Σ c_k r_k(x)`: its breakpoints are all of theirs, and on each of its
 /// pieces every term is on one piece of its own.
 #[derive(Debug)]
-struct Combo {
+pub(crate) struct Combo {
     terms: Vec<(f64, Box<dyn Road>)>,
     at: Vec<f64>,
     /// For each piece of the sum, the piece of each term.
@@ -177,7 +177,7 @@ struct Combo {
 }
 
 impl Combo {
-    fn new(terms: Vec<(f64, Box<dyn Road>)>) -> Self {
+    pub(crate) fn new(terms: Vec<(f64, Box<dyn Road>)>) -> Self {
         let mut at: Vec<f64> = terms
             .iter()
             .flat_map(|(_, r)| r.breakpoints().iter().copied())
@@ -311,7 +311,7 @@ fn rows(r: &Response) -> Vec<Vec<f64>> {
 }
 
 /// The span of a layout, front axle to rear axle, m.
-fn span(l: &[f64]) -> f64 {
+pub(crate) fn span(l: &[f64]) -> f64 {
     l[0] - l[l.len() - 1]
 }
 

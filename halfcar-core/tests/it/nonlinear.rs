@@ -1,0 +1,1085 @@
+//! The nonlinear model (unilateral tyres, bump and rebound stops, rebound damping) against an
+//! independent solution of its definitions (`halfcar_core::nonlinear`), written here over plain
+//! `Vec<f64>` without the library's derivative, forces, static loads or integrators:
+//!
+//! ```text
+//! defl_i = Zb + l_i θ - Zw_i                           (extension +)
+//! F_i    = Kb defl + (defl' < 0 ? Cb : Cb_rebound) defl'
+//!          + rebound_k max(0, defl - rebound_gap) - bump_k max(0, -defl - bump_gap)
+//! T_i    = max(Kw (z_i - Zw_i), -P_i),   K q = -g [mb, 0, mw..], P_i = -Kw_i q_{2+i}
+//! mb Zb'' = -Σ F_i,   Iy θ'' = -Σ l_i F_i,   mw_i Zw_i'' = F_i + T_i
+//! ```
+//!
+//! with wheel `i` at `x = v t - (l_1 - l_i)`. The reference is fixed-step RK4 at 1 µs that
+//! never steps across the time a wheel meets a jump or kink of the road.
+
+use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
+use halfcar_core::{
+    AxleEvents, Channel, Contact, LinearModel, Method, Model, Nonlinear, Paper8x8, Params,
+    Response, RuntimeModel, SimOptions, record, simulate,
+};
+
+/// Standard gravity, m/s², as the definitions say.
+const G: f64 = 9.80665;
+
+/// Axle positions of the Table 1 8x8, m.
+const L8: [f64; 4] = [2.38, 0.79, -0.79, -2.38];
+
+// ---------------------------------------------------------------------------------------------
+// The model, from its definitions.
+
+/// A vehicle as the definitions read it, SI units.
+#[derive(Clone, Debug)]
+struct Car {
+    l: Vec<f64>,
+    mb: f64,
+    iy: f64,
+    kb: Vec<f64>,
+    /// Compression damping.
+    cb: Vec<f64>,
+    /// Rebound damping.
+    cbr: Vec<f64>,
+    kw: Vec<f64>,
+    mw: Vec<f64>,
+    /// (gap, stiffness) of the bump and rebound stops; (inf, 0) when absent.
+    bump: Vec<(f64, f64)>,
+    rebound: Vec<(f64, f64)>,
+    /// Static tyre loads P_i, N.
+    load: Vec<f64>,
+    unilateral: bool,
+}
+
+impl Car {
+    fn new(l: &[f64], p: &Params, contact: Contact) -> Car {
+        let n = l.len();
+        let nl = &p.nonlinear;
+        let or =
+            |v: &Option<Vec<f64>>, absent: &[f64]| v.clone().unwrap_or_else(|| absent.to_vec());
+        let inf = vec![f64::INFINITY; n];
+        let zero = vec![0.0; n];
+        let zip = |a: Vec<f64>, b: Vec<f64>| a.into_iter().zip(b).collect::<Vec<_>>();
+        let mut car = Car {
+            l: l.to_vec(),
+            mb: p.mb,
+            iy: p.iy,
+            kb: p.kb.clone(),
+            cb: p.cb.clone(),
+            cbr: or(&nl.cb_rebound, &p.cb),
+            kw: p.kw.clone(),
+            mw: p.mw.clone(),
+            bump: zip(or(&nl.bump_gap, &inf), or(&nl.bump_k, &zero)),
+            rebound: zip(or(&nl.rebound_gap, &inf), or(&nl.rebound_k, &zero)),
+            load: Vec::new(),
+            unilateral: contact == Contact::Unilateral,
+        };
+        car.load = car.static_loads();
+        car
+    }
+
+    fn n(&self) -> usize {
+        self.l.len()
+    }
+
+    /// `P_i = -Kw_i Zw_i` of the solution of `K q = -g [mb, 0, mw..]`, K the Hessian of
+    /// `½ Σ Kb (Zb + l θ - Zw)² + ½ Σ Kw Zw²`.
+    fn static_loads(&self) -> Vec<f64> {
+        let n = self.n();
+        let mut k = vec![vec![0.0; n + 2]; n + 2];
+        for i in 0..n {
+            let (kb, l) = (self.kb[i], self.l[i]);
+            // The gradient of defl_i over q: [1, l, 0.., -1 at 2+i, ..].
+            let mut g = vec![0.0; n + 2];
+            g[0] = 1.0;
+            g[1] = l;
+            g[2 + i] = -1.0;
+            for r in 0..n + 2 {
+                for c in 0..n + 2 {
+                    k[r][c] += kb * g[r] * g[c];
+                }
+            }
+            k[2 + i][2 + i] += self.kw[i];
+        }
+        let mut f = vec![0.0; n + 2];
+        f[0] = -G * self.mb;
+        for i in 0..n {
+            f[2 + i] = -G * self.mw[i];
+        }
+        let q = solve(k, f);
+        (0..n).map(|i| -self.kw[i] * q[2 + i]).collect()
+    }
+
+    fn defl(&self, x: &[f64], i: usize) -> f64 {
+        x[0] + self.l[i] * x[1] - x[2 + i]
+    }
+
+    fn defl_rate(&self, x: &[f64], i: usize) -> f64 {
+        let n = self.n();
+        x[n + 2] + self.l[i] * x[n + 3] - x[n + 4 + i]
+    }
+
+    /// The damper's coefficient in the direction of `rate`.
+    fn damping(&self, i: usize, rate: f64) -> f64 {
+        if rate < 0.0 { self.cb[i] } else { self.cbr[i] }
+    }
+
+    /// `F_i`, tension positive.
+    fn suspension(&self, x: &[f64], i: usize) -> f64 {
+        let (d, r) = (self.defl(x, i), self.defl_rate(x, i));
+        let (bg, bk) = self.bump[i];
+        let (rg, rk) = self.rebound[i];
+        self.kb[i] * d + self.damping(i, r) * r + rk * (d - rg).max(0.0) - bk * (-d - bg).max(0.0)
+    }
+
+    /// `T_i`, more load positive.
+    fn tyre(&self, x: &[f64], z: &[f64], i: usize) -> f64 {
+        let t = self.kw[i] * (z[i] - x[2 + i]);
+        if self.unilateral {
+            t.max(-self.load[i])
+        } else {
+            t
+        }
+    }
+
+    fn derivative(&self, x: &[f64], z: &[f64], dx: &mut [f64]) {
+        let n = self.n();
+        dx[..n + 2].copy_from_slice(&x[n + 2..]);
+        let (mut sum, mut moment) = (0.0, 0.0);
+        for i in 0..n {
+            let f = self.suspension(x, i);
+            sum += f;
+            moment += self.l[i] * f;
+            dx[n + 4 + i] = (f + self.tyre(x, z, i)) / self.mw[i];
+        }
+        dx[n + 2] = -sum / self.mb;
+        dx[n + 3] = -moment / self.iy;
+    }
+}
+
+/// `a x = b` by Gaussian elimination with partial pivoting.
+fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
+    let n = b.len();
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        a.swap(c, p);
+        b.swap(c, p);
+        let (top, rest) = a.split_at_mut(c + 1);
+        let pivot = &top[c];
+        for (r, row) in rest.iter_mut().enumerate() {
+            let f = row[c] / pivot[c];
+            for (v, p) in row[c..].iter_mut().zip(&pivot[c..]) {
+                *v -= f * p;
+            }
+            b[c + 1 + r] -= f * b[c];
+        }
+    }
+    let mut x = vec![0.0; n];
+    for r in (0..n).rev() {
+        let s: f64 = (r + 1..n).map(|k| a[r][k] * x[k]).sum();
+        x[r] = (b[r] - s) / a[r][r];
+    }
+    x
+}
+
+// ---------------------------------------------------------------------------------------------
+// Roads, from their definitions.
+
+/// An obstacle as a formula of its own, beside the library's road it should equal.
+#[derive(Clone, Copy, Debug)]
+enum Profile {
+    /// `h sin(π (x - x0) / len)` on `[x0, x0 + len]`.
+    Bump { x0: f64, len: f64, h: f64 },
+    /// `h` from `x0` on.
+    Step { x0: f64, h: f64 },
+    /// `-depth` on `[x0, x0 + len)`: vertical walls.
+    Pit { x0: f64, len: f64, depth: f64 },
+}
+
+impl Profile {
+    /// Where the height or its slope jumps, m.
+    fn knots(&self) -> Vec<f64> {
+        match *self {
+            Profile::Bump { x0, len, .. } | Profile::Pit { x0, len, .. } => vec![x0, x0 + len],
+            Profile::Step { x0, .. } => vec![x0],
+        }
+    }
+
+    /// The height at `x` by the formula of the stretch that holds `at` (a knot with the
+    /// stretch after it): a step that ends on a knot sees the road before it.
+    fn z(&self, x: f64, at: f64) -> f64 {
+        match *self {
+            Profile::Bump { x0, len, h } => {
+                if (x0..x0 + len).contains(&at) {
+                    h * (std::f64::consts::PI * (x - x0) / len).sin()
+                } else {
+                    0.0
+                }
+            }
+            Profile::Step { x0, h } => {
+                if at >= x0 {
+                    h
+                } else {
+                    0.0
+                }
+            }
+            Profile::Pit { x0, len, depth } => {
+                if (x0..x0 + len).contains(&at) {
+                    -depth
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    /// The library's road of the same shape.
+    fn road(&self) -> Box<dyn Road> {
+        match *self {
+            Profile::Bump { x0, len, h } => Box::new(
+                HalfSineBump::builder()
+                    .height(h)
+                    .length(len)
+                    .at_distance(x0)
+                    .unwrap(),
+            ),
+            Profile::Step { x0, h } => Box::new(Step::builder().height(h).at_distance(x0).unwrap()),
+            Profile::Pit { x0, len, depth } => Box::new(
+                Pothole::builder()
+                    .depth(depth)
+                    .length(len)
+                    .edge(0.0)
+                    .at_distance(x0)
+                    .unwrap(),
+            ),
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reference solution.
+
+/// Samples of a run at `t = k dt`, one column per channel, as the library names them.
+#[derive(Clone, Debug)]
+struct Table {
+    columns: Vec<(Channel, Vec<f64>)>,
+}
+
+impl Table {
+    fn channel(&self, c: Channel) -> &[f64] {
+        &self.columns.iter().find(|(k, _)| *k == c).unwrap().1
+    }
+}
+
+/// The channels compared: hull, wheels, deflections, tyre forces, road.
+fn compared(n: usize) -> Vec<Channel> {
+    let mut c = vec![Channel::Bounce, Channel::Pitch];
+    for f in [
+        Channel::Wheel as fn(usize) -> Channel,
+        Channel::Deflection,
+        Channel::TyreForce,
+        Channel::Road,
+    ] {
+        c.extend((0..n).map(f));
+    }
+    c
+}
+
+/// Fixed-step RK4 at about `h` s from rest, sampled every `dt` s for `steps` steps; every step
+/// ends where a wheel meets a knot of the road.
+fn reference(car: &Car, road: &Profile, speed: f64, dt: f64, steps: usize, h: f64) -> Table {
+    let n = car.n();
+    let lag: Vec<f64> = car.l.iter().map(|l| car.l[0] - l).collect();
+    let mut meets: Vec<f64> = road
+        .knots()
+        .iter()
+        .flat_map(|b| lag.iter().map(move |d| (b + d) / speed))
+        .collect();
+    meets.sort_by(f64::total_cmp);
+    let channels = compared(n);
+    let mut columns: Vec<(Channel, Vec<f64>)> = channels
+        .iter()
+        .map(|&c| (c, Vec::with_capacity(steps + 1)))
+        .collect();
+    let mut x = vec![0.0; 2 * (n + 2)];
+    let mut z = vec![0.0; n];
+    let (mut k1, mut k2, mut k3, mut k4, mut y) =
+        (x.clone(), x.clone(), x.clone(), x.clone(), x.clone());
+    let keep = |t: f64, x: &[f64], columns: &mut Vec<(Channel, Vec<f64>)>| {
+        let zr: Vec<f64> = (0..n)
+            .map(|i| {
+                let xi = speed * t - lag[i];
+                road.z(xi, xi)
+            })
+            .collect();
+        for (c, v) in columns.iter_mut() {
+            v.push(match *c {
+                Channel::Bounce => x[0],
+                Channel::Pitch => x[1],
+                Channel::Wheel(i) => x[2 + i],
+                Channel::Deflection(i) => car.defl(x, i),
+                Channel::TyreForce(i) => car.tyre(x, &zr, i),
+                Channel::Road(i) => zr[i],
+                _ => unreachable!(),
+            });
+        }
+    };
+    keep(0.0, &x, &mut columns);
+    let mut next = 0;
+    for k in 0..steps {
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        let mut a = t0;
+        while a < t1 {
+            while next < meets.len() && meets[next] <= a {
+                next += 1;
+            }
+            let b = if next < meets.len() && meets[next] < t1 {
+                meets[next]
+            } else {
+                t1
+            };
+            // Every wheel stays on one stretch of the road from a to b: the one at mid-step.
+            let at: Vec<f64> = lag.iter().map(|d| speed * 0.5 * (a + b) - d).collect();
+            let m = ((b - a) / h).ceil().max(1.0) as usize;
+            let hs = (b - a) / m as f64;
+            let road_at = |t: f64, z: &mut [f64]| {
+                for i in 0..n {
+                    z[i] = road.z(speed * t - lag[i], at[i]);
+                }
+            };
+            for j in 0..m {
+                let t = a + j as f64 * hs;
+                road_at(t, &mut z);
+                car.derivative(&x, &z, &mut k1);
+                road_at(t + 0.5 * hs, &mut z);
+                for s in 0..x.len() {
+                    y[s] = x[s] + 0.5 * hs * k1[s];
+                }
+                car.derivative(&y, &z, &mut k2);
+                for s in 0..x.len() {
+                    y[s] = x[s] + 0.5 * hs * k2[s];
+                }
+                car.derivative(&y, &z, &mut k3);
+                road_at(t + hs, &mut z);
+                for s in 0..x.len() {
+                    y[s] = x[s] + hs * k3[s];
+                }
+                car.derivative(&y, &z, &mut k4);
+                for s in 0..x.len() {
+                    x[s] += hs / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
+                }
+            }
+            a = b;
+        }
+        keep(t1, &x, &mut columns);
+    }
+    Table { columns }
+}
+
+/// The largest `|run - reference|` of each compared channel over its peak `max |reference|`,
+/// asserted at most `tol`; returns the worst ratio.
+#[track_caller]
+fn agree(what: &str, run: &Response, reference: &Table, tol: f64) -> f64 {
+    let mut worst = 0.0f64;
+    for (c, want) in &reference.columns {
+        let got = run.channel(*c).unwrap();
+        assert_eq!(got.len(), want.len(), "{what}: samples of {c:?}");
+        let peak = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let (k, diff) = got
+            .iter()
+            .zip(want)
+            .map(|(g, w)| (g - w).abs())
+            .enumerate()
+            .fold(
+                (0, 0.0f64),
+                |(bk, b), (k, d)| if d > b { (k, d) } else { (bk, b) },
+            );
+        let ratio = diff / peak;
+        assert!(
+            diff <= tol * peak,
+            "{what}: {c:?} differs by {diff:e} (at sample {k}: {} vs {}) over its peak {peak:e}: {ratio:e} > {tol:e}",
+            got[k],
+            want[k]
+        );
+        worst = worst.max(ratio);
+    }
+    worst
+}
+
+// ---------------------------------------------------------------------------------------------
+// Vehicles and roads of the comparisons.
+
+/// 60 km/h, m/s.
+const V60: f64 = 60.0 / 3.6;
+
+/// Where the obstacles start, m of front-wheel travel: no wheel meets a knot on a sample time.
+const X0: f64 = 2.01234;
+
+fn bump() -> Profile {
+    Profile::Bump {
+        x0: X0,
+        len: 0.5,
+        h: 0.2,
+    }
+}
+
+fn step() -> Profile {
+    Profile::Step { x0: X0, h: 0.1 }
+}
+
+fn pit() -> Profile {
+    Profile::Pit {
+        x0: X0,
+        len: 0.5,
+        depth: 0.1,
+    }
+}
+
+/// The Table 1 8x8 with every element, each axle its own values.
+fn every_element() -> Params {
+    let mut p = Params::paper(4);
+    p.nonlinear = Nonlinear {
+        cb_rebound: Some(vec![45e3, 40e3, 50e3, 42e3]),
+        bump_gap: Some(vec![0.04, 0.05, 0.045, 0.035]),
+        bump_k: Some(vec![2e6, 1.5e6, 2.5e6, 1e6]),
+        rebound_gap: Some(vec![0.03, 0.012, 0.01, 0.04]),
+        rebound_k: Some(vec![1e6, 8e5, 1.2e6, 9e5]),
+        tyre_radius: None,
+    };
+    p.validate().unwrap();
+    p
+}
+
+/// The every-element 8x8 with one kind of stop taken off.
+fn without(p: &Params, bump: bool) -> Params {
+    let mut q = p.clone();
+    if bump {
+        (q.nonlinear.bump_gap, q.nonlinear.bump_k) = (None, None);
+    } else {
+        (q.nonlinear.rebound_gap, q.nonlinear.rebound_k) = (None, None);
+    }
+    q
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running the library.
+
+/// Output step and end of the comparisons, s, and the reference's step.
+const DT: f64 = 1e-4;
+const T_END: f64 = 1.2;
+const H: f64 = 1e-6;
+
+fn opts(method: Method, speed: f64) -> SimOptions {
+    SimOptions {
+        speed,
+        t_end: T_END,
+        dt: DT,
+        method,
+        rtol: 1e-10,
+        atol: 1e-12,
+        ..SimOptions::default()
+    }
+}
+
+/// The model's `ẋ` at state `x` over road heights `z`.
+fn rate_of<M: Model>(m: &M, x: &[f64], z: &[f64]) -> Vec<f64> {
+    let mut s = m.zero_state();
+    s.as_mut().copy_from_slice(x);
+    let mut w = m.zero_wheels::<f64>();
+    w.as_mut().copy_from_slice(z);
+    let mut dx = m.zero_state();
+    m.derivative(&s, &w, &mut dx);
+    dx.as_ref().to_vec()
+}
+
+/// The largest `|a - b|` of any channel but time, over that channel's peak in either.
+fn largest_difference(a: &Response, b: &Response) -> (f64, String) {
+    let mut worst = (0.0f64, String::new());
+    for c in a.channels().skip(1) {
+        let (x, y) = (a.channel(c).unwrap(), b.channel(c).unwrap());
+        assert_eq!(x.len(), y.len());
+        let peak = x.iter().chain(y).fold(0.0f64, |m, v| m.max(v.abs()));
+        let diff = x
+            .iter()
+            .zip(y)
+            .fold(0.0f64, |m, (u, v)| m.max((u - v).abs()));
+        if diff > 0.0 && diff / peak > worst.0 {
+            worst = (diff / peak, c.name());
+        }
+    }
+    worst
+}
+
+/// The worst `|run - reference|` over the reference channel's peak, and the channel.
+fn worst(run: &Response, reference: &Table) -> (f64, Channel) {
+    let mut w = (0.0f64, Channel::Bounce);
+    for (c, want) in &reference.columns {
+        let got = run.channel(*c).unwrap();
+        let peak = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let diff = got
+            .iter()
+            .zip(want)
+            .fold(0.0f64, |m, (g, v)| m.max((g - v).abs()));
+        if diff / peak > w.0 {
+            w = (diff / peak, *c);
+        }
+    }
+    w
+}
+
+/// The road channels are the road itself, `road.height(v t - (l_1 - l_i))` at each sample.
+#[track_caller]
+fn road_channels_are_the_road(what: &str, run: &Response, road: &dyn Road, l: &[f64], v: f64) {
+    let t = run.channel(Channel::Time).unwrap();
+    for i in 0..l.len() {
+        let zr = run.channel(Channel::Road(i)).unwrap();
+        for (k, (&t, &z)) in t.iter().zip(zr).enumerate() {
+            let want = road.height(v * t - (l[0] - l[i]));
+            assert_eq!(z, want, "{what}: zr{} at sample {k} (t = {t})", i + 1);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The comparisons.
+
+/// What must happen in a run: some wheel lifts, some bump stop or rebound stop is met.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Acts {
+    lift: bool,
+    bump: bool,
+    rebound: bool,
+}
+
+/// Per axle, what the reference did: wheel in the air (tyre at its floor), into each stop.
+fn acted(car: &Car, r: &Table) -> Vec<Acts> {
+    (0..car.n())
+        .map(|i| {
+            let (d, f) = (
+                r.channel(Channel::Deflection(i)),
+                r.channel(Channel::TyreForce(i)),
+            );
+            Acts {
+                lift: f.iter().any(|&f| f <= -car.load[i]),
+                bump: car.bump[i].1 > 0.0 && d.iter().any(|&d| -d > car.bump[i].0),
+                rebound: car.rebound[i].1 > 0.0 && d.iter().any(|&d| d > car.rebound[i].0),
+            }
+        })
+        .collect()
+}
+
+/// The Table 1 layout with `p` over `road` at `speed`: the library's RK4 and Dopri5 runs of the
+/// generated and the runtime model against the reference, and the elements each run meets.
+fn case(p: &Params, road: Profile, speed: f64, expect: Acts) {
+    let car = Car::new(&L8, p, Contact::Unilateral);
+    let steps = (T_END / DT).round() as usize;
+    let want = reference(&car, &road, speed, DT, steps, H);
+    let lib_road = road.road();
+    let generated = Paper8x8::with_params(p).unwrap();
+    let runtime = RuntimeModel::new(L8.to_vec(), p.clone()).unwrap();
+    for (floor, load) in generated.tyre_floor().iter().zip(&car.load) {
+        assert!(
+            (floor + load).abs() <= 1e-12 * load,
+            "static load {load} N, floor {floor} N"
+        );
+    }
+    assert_eq!(generated.tyre_floor(), runtime.tyre_floor());
+
+    // What the reference itself meets: the run is beyond the linear model.
+    let acts = acted(&car, &want);
+    let any = Acts {
+        lift: acts.iter().any(|a| a.lift),
+        bump: acts.iter().any(|a| a.bump),
+        rebound: acts.iter().any(|a| a.rebound),
+    };
+    assert_eq!(any, expect, "the reference, per axle: {acts:?}");
+    // Our roads are the library's.
+    for k in 0..=2000 {
+        let x = -5.0 + 0.01 * k as f64 + 1e-7;
+        assert_eq!(road.z(x, x), lib_road.height(x), "road at x = {x}");
+    }
+
+    let rk4 = opts(Method::Rk4, speed);
+    let g = record(&generated, &*lib_road, &rk4).unwrap();
+    let r = record(&runtime, &*lib_road, &rk4).unwrap();
+    let rk4_worst = agree("rk4, generated", &g, &want, 1e-4);
+    agree("rk4, runtime", &r, &want, 1e-4);
+    let (diff, channel) = largest_difference(&g, &r);
+    assert!(
+        diff <= 1e-12,
+        "generated and runtime differ by {diff:e} of the peak of {channel}"
+    );
+    road_channels_are_the_road("rk4", &g, &*lib_road, &L8, speed);
+
+    let dopri5 = opts(Method::Dopri5, speed);
+    let g5 = record(&generated, &*lib_road, &dopri5).unwrap();
+    let r5 = record(&runtime, &*lib_road, &dopri5).unwrap();
+    let dopri5_worst = agree("dopri5, generated", &g5, &want, 1e-6);
+    agree("dopri5, runtime", &r5, &want, 1e-6);
+    road_channels_are_the_road("dopri5", &g5, &*lib_road, &L8, speed);
+    eprintln!("{road:?}: worst rk4 {rk4_worst:.2e}, dopri5 {dopri5_worst:.2e} of a peak");
+
+    // The library's account of the run is the reference's.
+    let mut events = AxleEvents::new(&generated, DT);
+    simulate(&generated, &*lib_road, &rk4, &mut events).unwrap();
+    for (e, a) in events.axles.iter().zip(&acts) {
+        let got = Acts {
+            lift: e.lift_off_at.is_some(),
+            bump: e.bump_stop.is_some(),
+            rebound: e.rebound_stop.is_some(),
+        };
+        assert_eq!(got, *a, "axle {}: events {e:?}", e.axle);
+        if let Some(t) = e.lift_off_at {
+            let f = want.channel(Channel::TyreForce(e.axle - 1));
+            let first = f.iter().position(|&f| f <= -car.load[e.axle - 1]).unwrap();
+            assert!(
+                (t - first as f64 * DT).abs() <= 1.5 * DT,
+                "axle {} lifts at {t} s",
+                e.axle
+            );
+        }
+    }
+
+    // Without the elements (the linear tyre, no stops, one damping) the answer is another.
+    let mut linear = p.clone();
+    linear.nonlinear = Nonlinear::default();
+    let lin = record(
+        &Paper8x8::with_params(&linear).unwrap(),
+        &*lib_road,
+        &SimOptions {
+            contact: Contact::Linear,
+            ..rk4.clone()
+        },
+    )
+    .unwrap();
+    let (off, channel) = worst(&lin, &want);
+    if expect == NOTHING {
+        // Nothing engaged: the unilateral model is the linear one, to the bit.
+        assert_eq!(largest_difference(&g, &lin), (0.0, String::new()));
+    } else {
+        assert!(
+            off > 1e-2,
+            "the linear model is only {off:e} off ({channel:?})"
+        );
+    }
+}
+
+const NOTHING: Acts = Acts {
+    lift: false,
+    bump: false,
+    rebound: false,
+};
+const LIFTS: Acts = Acts {
+    lift: true,
+    ..NOTHING
+};
+const EVERYTHING: Acts = Acts {
+    lift: true,
+    bump: true,
+    rebound: true,
+};
+
+#[test]
+fn table1_8x8_over_a_20cm_bump_lifts_its_wheels_as_the_definitions_say() {
+    case(&Params::paper(4), bump(), V60, LIFTS);
+}
+
+#[test]
+fn table1_8x8_over_the_paper_step_keeps_its_wheels_down() {
+    // The paper's cases never lift a wheel: the unilateral model is the linear one there.
+    case(&Params::paper(4), step(), V60, NOTHING);
+}
+
+#[test]
+fn table1_8x8_over_a_pothole_with_vertical_walls_flies_over_it() {
+    case(&Params::paper(4), pit(), V60, LIFTS);
+}
+
+#[test]
+fn every_element_8x8_over_a_20cm_bump_meets_all_its_elements() {
+    case(&every_element(), bump(), V60, EVERYTHING);
+}
+
+#[test]
+fn every_element_8x8_over_the_paper_step_meets_both_stops() {
+    let both = Acts {
+        lift: false,
+        ..EVERYTHING
+    };
+    case(&every_element(), step(), V60, both);
+}
+
+#[test]
+fn every_element_8x8_over_a_pothole_hangs_its_wheels_on_the_rebound_stops() {
+    let hangs = Acts {
+        lift: true,
+        bump: false,
+        rebound: true,
+    };
+    case(&every_element(), pit(), V60, hangs);
+}
+
+/// The reference itself: halving its step changes no channel by more than 1e-9 of its peak, so
+/// its own error is far below the tolerances it judges.
+#[test]
+#[ignore = "slow: 12 reference runs"]
+fn the_reference_converges() {
+    for p in [Params::paper(4), every_element()] {
+        let car = Car::new(&L8, &p, Contact::Unilateral);
+        for road in [bump(), step(), pit()] {
+            let fine = reference(&car, &road, V60, DT, 12_000, H / 2.0);
+            let coarse = reference(&car, &road, V60, DT, 12_000, H);
+            for ((c, a), (_, b)) in fine.columns.iter().zip(&coarse.columns) {
+                let peak = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let diff = a
+                    .iter()
+                    .zip(b)
+                    .fold(0.0f64, |m, (u, v)| m.max((u - v).abs()));
+                assert!(
+                    diff <= 1e-9 * peak,
+                    "{road:?}: {c:?} by {diff:e} of {peak:e}"
+                );
+            }
+        }
+    }
+}
+
+/// The comparisons at other speeds: slower, where the wheels stay longer on the obstacles, and
+/// faster, where they fly further.
+#[test]
+#[ignore = "slow: 12 reference runs"]
+fn the_model_is_its_definitions_at_40_and_90_kmh() {
+    for kmh in [40.0, 90.0] {
+        for p in [Params::paper(4), every_element()] {
+            let car = Car::new(&L8, &p, Contact::Unilateral);
+            for road in [bump(), step(), pit()] {
+                let want = reference(&car, &road, kmh / 3.6, DT, 12_000, H);
+                let a = acted(&car, &want);
+                let expect = Acts {
+                    lift: a.iter().any(|a| a.lift),
+                    bump: a.iter().any(|a| a.bump),
+                    rebound: a.iter().any(|a| a.rebound),
+                };
+                eprintln!("{kmh} km/h {road:?}: {expect:?}");
+                case(&p, road, kmh / 3.6, expect);
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed forms.
+
+/// Both 8x8s, generated and at run time.
+fn both_models(p: &Params) -> (Paper8x8, RuntimeModel) {
+    (
+        Paper8x8::with_params(p).unwrap(),
+        RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
+    )
+}
+
+/// `got` equals `want` entry by entry, to `rel` of the largest entry of `want` of its kind
+/// (positions' rates and accelerations each).
+#[track_caller]
+fn same_rate(what: &str, got: &[f64], want: &[f64], rel: f64) {
+    let half = want.len() / 2;
+    for (k, (g, w)) in got.iter().zip(want).enumerate() {
+        let of_kind = if k < half {
+            &want[..half]
+        } else {
+            &want[half..]
+        };
+        let scale = of_kind.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(
+            (g - w).abs() <= rel * scale,
+            "{what}: entry {k}: {g} vs {w} (scale {scale})"
+        );
+    }
+}
+
+/// Once every wheel is off the ground, nothing but internal forces and the static loads act,
+/// and the static loads add up to the weight: the mass centre of hull and wheels falls with
+/// exactly `g`, whatever the suspension does (RK4 integrates that quadratic exactly).
+#[test]
+fn in_the_air_the_mass_centre_falls_on_a_parabola() {
+    let road = Step::builder().height(-3.0).at_distance(X0).unwrap();
+    for p in [Params::paper(4), every_element()] {
+        let (generated, runtime) = both_models(&p);
+        let weight = G * (p.mb + p.mw.iter().sum::<f64>());
+        let loads: f64 = generated.tyre_floor().iter().map(|f| -f).sum();
+        assert!(
+            (loads - weight).abs() <= 1e-12 * weight,
+            "{loads} N vs {weight} N"
+        );
+        let o = SimOptions {
+            t_end: 1.0,
+            ..opts(Method::Rk4, V60)
+        };
+        for run in [
+            record(&generated, &road, &o).unwrap(),
+            record(&runtime, &road, &o).unwrap(),
+        ] {
+            let floor = generated.tyre_floor();
+            let tyre: Vec<&[f64]> = (0..4)
+                .map(|i| run.channel(Channel::TyreForce(i)).unwrap())
+                .collect();
+            let flying: Vec<bool> = (0..run.len())
+                .map(|k| (0..4).all(|i| tyre[i][k] == floor[i]))
+                .collect();
+            let first = flying.iter().position(|&f| f).unwrap();
+            let last = first + flying[first..].iter().take_while(|&&f| f).count() - 1;
+            assert!(
+                last - first >= 4000,
+                "in the air from sample {first} to {last} only"
+            );
+            let zb = run.channel(Channel::Bounce).unwrap();
+            let zw: Vec<&[f64]> = (0..4)
+                .map(|i| run.channel(Channel::Wheel(i)).unwrap())
+                .collect();
+            let mass = p.mb + p.mw.iter().sum::<f64>();
+            let centre =
+                |k: usize| (p.mb * zb[k] + (0..4).map(|i| p.mw[i] * zw[i][k]).sum::<f64>()) / mass;
+            let want = -G * DT * DT;
+            for k in first + 2..last - 1 {
+                let second = centre(k + 1) - 2.0 * centre(k) + centre(k - 1);
+                assert!(
+                    (second - want).abs() <= 1e-6 * want.abs(),
+                    "second difference {second:e} m at sample {k}, want {want:e}"
+                );
+            }
+        }
+    }
+}
+
+/// A wheel above the road feels its suspension force and its share of the weight:
+/// `mw Zw'' = F - P`, whatever the road below it; as soon as the tyre touches, `Kw (z - Zw)`
+/// more.
+#[test]
+fn a_wheel_in_the_air_feels_its_suspension_and_its_static_load() {
+    for p in [Params::paper(4), every_element()] {
+        let car = Car::new(&L8, &p, Contact::Unilateral);
+        let (generated, runtime) = both_models(&p);
+        let n = 4;
+        let mut x = vec![0.0; 12];
+        x[0] = -0.02;
+        x[1] = 0.01;
+        x[2 + 1] = 0.1; // wheel 2 10 cm up
+        x[n + 2] = 0.3;
+        x[n + 3] = -0.2;
+        x[n + 4 + 1] = 0.8;
+        let touch = x[3] - car.load[1] / car.kw[1]; // road height where its tyre just pushes
+        for (z, in_air) in [
+            (0.0, true),
+            (-0.3, true),
+            (touch - 1e-3, true),
+            (touch + 1e-3, false),
+        ] {
+            let road = [0.0, z, 0.0, 0.0];
+            let f = car.suspension(&x, 1);
+            let tyre = if in_air {
+                -car.load[1]
+            } else {
+                car.kw[1] * (z - x[3])
+            };
+            let want = (f + tyre) / car.mw[1];
+            let mut all = vec![0.0; 12];
+            car.derivative(&x, &road, &mut all);
+            for (what, got) in [
+                ("generated", rate_of(&generated, &x, &road)),
+                ("runtime", rate_of(&runtime, &x, &road)),
+            ] {
+                let a = got[n + 4 + 1];
+                assert!(
+                    (a - want).abs() <= 1e-12 * want.abs(),
+                    "{what}, road at {z} m: Zw'' = {a}, want (F - P)/mw = {want}"
+                );
+                same_rate(what, &got, &all, 1e-12);
+            }
+        }
+    }
+}
+
+/// Past its gap a stop adds exactly its stiffness times the penetration: on the wheel
+/// `∓ k e / mw`, on the hull `± k e / mb` and `± l k e / Iy`; short of its gap, nothing at all.
+#[test]
+fn a_stop_adds_its_stiffness_past_its_gap_and_nothing_before() {
+    let p = every_element();
+    let car = Car::new(&L8, &p, Contact::Unilateral);
+    let n = 4;
+    for bump in [true, false] {
+        let bare = without(&p, bump);
+        for i in 0..n {
+            let (gap, k) = if bump { car.bump[i] } else { car.rebound[i] };
+            for e in [0.01, 0.002, -1e-3] {
+                // The hull still, the wheel moved by gap + e (up into a bump stop, down into a
+                // rebound stop), the road under it so its tyre is at its static load.
+                let mut x = vec![0.0; 12];
+                x[2 + i] = if bump { gap + e } else { -(gap + e) };
+                let mut road = [0.0; 4];
+                road[i] = x[2 + i];
+                let pushes = if bump { 1.0 } else { -1.0 };
+                let force = k * e.max(0.0); // pushing hull and wheel apart for a bump stop
+                for (what, with, plain) in [
+                    (
+                        "generated",
+                        rate_of(&Paper8x8::with_params(&p).unwrap(), &x, &road),
+                        rate_of(&Paper8x8::with_params(&bare).unwrap(), &x, &road),
+                    ),
+                    (
+                        "runtime",
+                        rate_of(
+                            &RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
+                            &x,
+                            &road,
+                        ),
+                        rate_of(
+                            &RuntimeModel::new(L8.to_vec(), bare.clone()).unwrap(),
+                            &x,
+                            &road,
+                        ),
+                    ),
+                ] {
+                    let mut added = [0.0; 12];
+                    added[n + 2] = pushes * force / car.mb;
+                    added[n + 3] = pushes * car.l[i] * force / car.iy;
+                    added[n + 4 + i] = -pushes * force / car.mw[i];
+                    for s in 0..12 {
+                        let d = with[s] - plain[s];
+                        let tol = 1e-12 * (with[s].abs() + plain[s].abs());
+                        assert!(
+                            (d - added[s]).abs() <= tol,
+                            "{what}, axle {}, {} stop, {e} m in: entry {s} changes by {d}, want {}",
+                            i + 1,
+                            if bump { "bump" } else { "rebound" },
+                            added[s]
+                        );
+                        if e < 0.0 {
+                            assert_eq!(with[s], plain[s], "{what}: short of the gap");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `cb` damps compression and only compression, `cb_rebound` extension and only extension:
+/// the force is `c defl'` with the coefficient of the direction, and the other coefficient
+/// changes nothing.
+#[test]
+fn each_damping_works_only_in_its_own_direction() {
+    let p = every_element();
+    let car = Car::new(&L8, &p, Contact::Unilateral);
+    let n = 4;
+    for i in 0..n {
+        for rate in [-0.7, 0.7, -1e-3, 1e-3] {
+            let mut x = vec![0.0; 12];
+            x[n + 4 + i] = -rate; // defl' = -Zw'
+            let c = if rate < 0.0 {
+                p.cb[i]
+            } else {
+                p.nonlinear.cb_rebound.as_ref().unwrap()[i]
+            };
+            let f = c * rate;
+            let mut want = vec![0.0; 12];
+            want[2 + i] = -rate;
+            want[n + 2] = -f / car.mb;
+            want[n + 3] = -car.l[i] * f / car.iy;
+            want[n + 4 + i] = f / car.mw[i];
+            // The other direction's coefficient tripled.
+            let mut other = p.clone();
+            if rate < 0.0 {
+                other.nonlinear.cb_rebound.as_mut().unwrap()[i] *= 3.0;
+            } else {
+                other.cb[i] *= 3.0;
+            }
+            let road = [0.0; 4];
+            for (what, got, again) in [
+                (
+                    "generated",
+                    rate_of(&Paper8x8::with_params(&p).unwrap(), &x, &road),
+                    rate_of(&Paper8x8::with_params(&other).unwrap(), &x, &road),
+                ),
+                (
+                    "runtime",
+                    rate_of(
+                        &RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
+                        &x,
+                        &road,
+                    ),
+                    rate_of(
+                        &RuntimeModel::new(L8.to_vec(), other.clone()).unwrap(),
+                        &x,
+                        &road,
+                    ),
+                ),
+            ] {
+                let what = format!("{what}, axle {}, defl' = {rate}", i + 1);
+                same_rate(&what, &got, &want, 1e-14);
+                same_rate(
+                    &format!("{what}, the other coefficient tripled"),
+                    &again,
+                    &want,
+                    1e-14,
+                );
+            }
+        }
+    }
+}
+
+/// Under `Contact::Linear` the model is the textbook one, `ẋ = A x + B z` of its matrices,
+/// tyres pulling included; and its runs are the linear definitions' (RK4 over the bump, where
+/// every tyre pulls) and the exact method's (over the pothole).
+#[test]
+fn linear_contact_is_the_textbook_model() {
+    let mut rng = crate::lcg::Lcg(28);
+    let p = Params::paper(4);
+    let car = Car::new(&L8, &p, Contact::Linear);
+    let (mut generated, mut runtime) = both_models(&p);
+    generated.set_contact(Contact::Linear);
+    runtime.set_contact(Contact::Linear);
+    let (a, b) = generated.matrices().state_space();
+    for _ in 0..50 {
+        let x: Vec<f64> = (0..12).map(|_| 0.2 * rng.signed()).collect();
+        let z: Vec<f64> = (0..4).map(|_| 0.2 * rng.signed()).collect();
+        let textbook = &a * nalgebra::DVector::from_column_slice(&x)
+            + &b * nalgebra::DVector::from_column_slice(&z);
+        let mut definition = vec![0.0; 12];
+        car.derivative(&x, &z, &mut definition);
+        same_rate("definitions", textbook.as_slice(), &definition, 1e-12);
+        same_rate(
+            "generated",
+            &rate_of(&generated, &x, &z),
+            &definition,
+            1e-12,
+        );
+        same_rate("runtime", &rate_of(&runtime, &x, &z), &definition, 1e-12);
+    }
+
+    let linear = |method| SimOptions {
+        contact: Contact::Linear,
+        ..opts(method, V60)
+    };
+    let want = reference(&car, &bump(), V60, DT, 12_000, H);
+    let floor = want
+        .channel(Channel::TyreForce(0))
+        .iter()
+        .copied()
+        .fold(0.0, f64::min);
+    assert!(floor < -2.0 * car.load[0], "the front tyre pulls {floor} N");
+    agree(
+        "rk4",
+        &record(&generated, &*bump().road(), &linear(Method::Rk4)).unwrap(),
+        &want,
+        1e-4,
+    );
+    agree(
+        "rk4",
+        &record(&runtime, &*bump().road(), &linear(Method::Rk4)).unwrap(),
+        &want,
+        1e-4,
+    );
+    let want = reference(&car, &pit(), V60, DT, 12_000, H);
+    let exact = record(&generated, &*pit().road(), &linear(Method::Exact)).unwrap();
+    agree("exact", &exact, &want, 1e-6);
+}
