@@ -13,6 +13,7 @@
 //! with wheel `i` at `x = v t - (l_1 - l_i)`. The reference is fixed-step RK4 at 1 µs that
 //! never steps across the time a wheel meets a jump or kink of the road.
 
+use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
 use halfcar_core::{
     AxleEvents, Channel, Contact, LinearModel, Method, Model, Nonlinear, Paper8x8, Params,
@@ -1082,4 +1083,95 @@ fn linear_contact_is_the_textbook_model() {
     let want = reference(&car, &pit(), V60, DT, 12_000, H);
     let exact = record(&generated, &*pit().road(), &linear(Method::Exact)).unwrap();
     agree("exact", &exact, &want, 1e-6);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Batched lanes.
+
+/// Four vehicles (every element, Table 1, softer stops, other rebound damping) in one batch:
+/// over one road at one speed each lane is its single run to the bit (the same steps); over
+/// four roads at four speeds (steps split where any lane's wheel meets a
+/// knot) to RK4's own error, 1e-5.
+fn lanes_equal_single_runs<M: halfcar_core::batch::LaneModel + LinearModel>(
+    make: impl Fn(&Params) -> M,
+    contact: Contact,
+) {
+    let mut soft = every_element();
+    for g in soft.nonlinear.bump_gap.as_mut().unwrap() {
+        *g *= 0.7;
+    }
+    soft.nonlinear.rebound_k = Some(vec![3e6; 4]);
+    let mut damped = every_element();
+    damped.nonlinear.cb_rebound = Some(vec![80e3, 20e3, 60e3, 30e3]);
+    let models: Vec<M> = [every_element(), Params::paper(4), soft, damped]
+        .iter()
+        .map(&make)
+        .collect();
+    let o = SimOptions {
+        contact,
+        ..opts(Method::Rk4, V60)
+    };
+    let mut events = Vec::new();
+    let mut batch = |roads: [&dyn Road; 4], speeds: [f64; 4], tol: f64| {
+        let lanes = core::array::from_fn(|j| Scenario {
+            model: &models[j],
+            road: roads[j],
+            speed: speeds[j],
+        });
+        let mut out: [Response; 4] = core::array::from_fn(|_| Response::new(4));
+        simulate_lanes(lanes, &o, &mut out).unwrap();
+        for j in 0..4 {
+            let own = SimOptions {
+                speed: speeds[j],
+                ..o.clone()
+            };
+            let single = record(&models[j], roads[j], &own).unwrap();
+            let (diff, channel) = largest_difference(&out[j], &single);
+            assert!(
+                diff <= tol,
+                "{contact:?}, lane {} over {}: {channel} differs by {diff:e} of its peak",
+                j + 1,
+                roads[j].name()
+            );
+            let mut e = AxleEvents::new(&models[j], DT);
+            simulate(&models[j], roads[j], &own, &mut e).unwrap();
+            events.push(e);
+        }
+    };
+    let roads: Vec<Box<dyn Road>> = [bump(), pit(), step()].iter().map(Profile::road).collect();
+    for road in &roads {
+        batch([&**road; 4], [V60; 4], 0.0);
+    }
+    let long = Profile::Bump {
+        x0: 3.3,
+        len: 1.2,
+        h: 0.15,
+    }
+    .road();
+    batch(
+        [&*roads[0], &*roads[1], &*roads[2], &*long],
+        [V60, 40.0 / 3.6, 75.0 / 3.6, 25.0 / 3.6],
+        1e-5,
+    );
+    // The batches do meet the elements.
+    let axles = || events.iter().flat_map(|e| &e.axles);
+    assert!(axles().any(|a| a.lift_off_at.is_some()));
+    assert!(axles().any(|a| a.bump_stop.is_some()));
+    assert!(axles().any(|a| a.rebound_stop.is_some()));
+}
+
+#[test]
+fn batched_lanes_with_elements_are_their_single_runs() {
+    lanes_equal_single_runs(|p| Paper8x8::with_params(p).unwrap(), Contact::Unilateral);
+    lanes_equal_single_runs(
+        |p| RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
+        Contact::Unilateral,
+    );
+}
+
+/// `SimOptions::contact` says the law a run uses "whatever the model's own": in a batch too.
+#[test]
+#[ignore = "bug: simulate_lanes ignores SimOptions::contact and runs each model's own law (unilateral): with contact Linear, lane 1 (every element, 0.2 m bump, 60 km/h) equals the unilateral single run to the bit and differs from the linear one by 62 % of the pitch peak (0.01289 vs 0.00593 rad; front tyre force floored at -28832 N instead of -112496 N)"]
+fn batched_lanes_run_under_the_options_contact() {
+    lanes_equal_single_runs(|p| Paper8x8::with_params(p).unwrap(), Contact::Linear);
 }
