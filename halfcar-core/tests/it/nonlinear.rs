@@ -15,9 +15,12 @@
 
 use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
+use proptest::prelude::*;
+
+use crate::properties::{config, layout, params};
 use halfcar_core::{
-    AxleEvents, Channel, Contact, LinearModel, Method, Model, Nonlinear, Paper8x8, Params,
-    Response, RuntimeModel, SimOptions, record, simulate,
+    AxleEvents, Channel, Contact, LinearModel, Method, Model, Nonlinear, Observer, Paper8x8,
+    Params, Response, RuntimeModel, Sample, SimOptions, record, simulate,
 };
 
 /// Standard gravity, m/s², as the definitions say.
@@ -1174,4 +1177,459 @@ fn batched_lanes_with_elements_are_their_single_runs() {
 #[ignore = "bug: simulate_lanes ignores SimOptions::contact and runs each model's own law (unilateral): with contact Linear, lane 1 (every element, 0.2 m bump, 60 km/h) equals the unilateral single run to the bit and differs from the linear one by 62 % of the pitch peak (0.01289 vs 0.00593 rad; front tyre force floored at -28832 N instead of -112496 N)"]
 fn batched_lanes_run_under_the_options_contact() {
     lanes_equal_single_runs(|p| Paper8x8::with_params(p).unwrap(), Contact::Linear);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Properties on random vehicles.
+
+impl Car {
+    /// Mechanical energy over a road standing at `z`: kinetic, springs, stops, and the tyres'
+    /// potential, whose force is `T_i` (quadratic while the tyre pushes, linear beyond: a wheel
+    /// in the air lifts its share of the weight).
+    fn energy(&self, x: &[f64], z: &[f64]) -> f64 {
+        let n = self.n();
+        let mut e = 0.5 * self.mb * x[n + 2].powi(2) + 0.5 * self.iy * x[n + 3].powi(2);
+        for i in 0..n {
+            let d = self.defl(x, i);
+            let (bg, bk) = self.bump[i];
+            let (rg, rk) = self.rebound[i];
+            e += 0.5 * self.mw[i] * x[n + 4 + i].powi(2) + 0.5 * self.kb[i] * d * d;
+            e += 0.5 * bk * (-d - bg).max(0.0).powi(2) + 0.5 * rk * (d - rg).max(0.0).powi(2);
+            let up = x[2 + i] - z[i]; // the wheel above the road
+            let (kw, p) = (self.kw[i], self.load[i]);
+            let lift = p / kw; // where the tyre stops pushing
+            e += if self.unilateral && up > lift {
+                0.5 * kw * lift * lift + p * (up - lift)
+            } else {
+                0.5 * kw * up * up
+            };
+        }
+        e
+    }
+
+    /// Power the dampers take, W.
+    fn dissipation(&self, x: &[f64]) -> f64 {
+        (0..self.n())
+            .map(|i| {
+                let r = self.defl_rate(x, i);
+                self.damping(i, r) * r * r
+            })
+            .sum()
+    }
+
+    /// `dE/dt` at state `x` with rate `dx` over a road standing at `z`, and the sum of the
+    /// magnitudes of its terms: kinetic, elastic (springs and stops) and tyre powers.
+    fn energy_rate(&self, x: &[f64], dx: &[f64], z: &[f64]) -> (f64, f64) {
+        let n = self.n();
+        let mut terms = vec![
+            self.mb * x[n + 2] * dx[n + 2],
+            self.iy * x[n + 3] * dx[n + 3],
+        ];
+        for i in 0..n {
+            let r = self.defl_rate(x, i);
+            let elastic = self.suspension(x, i) - self.damping(i, r) * r;
+            terms.push(self.mw[i] * x[n + 4 + i] * dx[n + 4 + i]);
+            terms.push(elastic * (dx[0] + self.l[i] * dx[1] - dx[2 + i]));
+            terms.push(-self.tyre(x, z, i) * dx[2 + i]);
+        }
+        (terms.iter().sum(), terms.iter().map(|t| t.abs()).sum())
+    }
+
+    /// The magnitude each entry of `ẋ` is computed from: the sums of `derivative` with every
+    /// term made positive (the scale of its rounding).
+    fn magnitudes(&self, x: &[f64], z: &[f64]) -> Vec<f64> {
+        let n = self.n();
+        let mut m: Vec<f64> = x[n + 2..].iter().map(|v| v.abs()).collect();
+        m.extend(vec![0.0; n + 2]);
+        for i in 0..n {
+            let (d, r) = (self.defl(x, i), self.defl_rate(x, i));
+            let (bg, bk) = self.bump[i];
+            let (rg, rk) = self.rebound[i];
+            let f = (self.kb[i] * d).abs()
+                + (self.damping(i, r) * r).abs()
+                + rk * (d - rg).max(0.0)
+                + bk * (-d - bg).max(0.0);
+            m[n + 2] += f / self.mb;
+            m[n + 3] += (self.l[i] * f).abs() / self.iy;
+            m[n + 4 + i] = (f + self.tyre(x, z, i).abs()) / self.mw[i];
+        }
+        m
+    }
+}
+
+/// Rebound damping and both stops on every axle, random.
+fn elements(n: usize) -> impl Strategy<Value = Nonlinear> {
+    let each = |r: std::ops::Range<f64>| prop::collection::vec(r, n);
+    (
+        each(2e3..8e4),
+        each(0.0..0.08),
+        each(0.0..3e6),
+        each(0.0..0.08),
+        each(0.0..2e6),
+    )
+        .prop_map(|(cbr, bg, bk, rg, rk)| Nonlinear {
+            cb_rebound: Some(cbr),
+            bump_gap: Some(bg),
+            bump_k: Some(bk),
+            rebound_gap: Some(rg),
+            rebound_k: Some(rk),
+            tyre_radius: None,
+        })
+}
+
+/// A random layout and parameters with every element.
+fn vehicle(axles: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = (Vec<f64>, Params)> {
+    layout(axles)
+        .prop_flat_map(|l| {
+            let n = l.len();
+            (Just(l), params(n), elements(n))
+        })
+        .prop_map(|(l, mut p, e)| {
+            p.nonlinear = e;
+            (l, p)
+        })
+}
+
+/// A vehicle, a state (displacements to 12 cm, velocities to 1.5 m/s: wheels in the air and
+/// into their stops) and road heights (to 10 cm).
+fn vehicle_in_motion(
+    axles: std::ops::RangeInclusive<usize>,
+) -> impl Strategy<Value = (Vec<f64>, Params, Vec<f64>, Vec<f64>)> {
+    vehicle(axles).prop_flat_map(|(l, p)| {
+        let n = l.len();
+        (
+            Just(l),
+            Just(p),
+            prop::collection::vec(-1.0..1.0f64, 2 * (n + 2)),
+            prop::collection::vec(-0.1..0.1f64, n),
+        )
+            .prop_map(move |(l, p, mut x, z)| {
+                for (k, v) in x.iter_mut().enumerate() {
+                    *v *= if k < n + 2 { 0.12 } else { 1.5 };
+                }
+                (l, p, x, z)
+            })
+    })
+}
+
+/// `derivative` of `m` is the definitions' at `x` over `z`, to rounding.
+fn is_the_definitions<M: Model>(
+    m: &M,
+    car: &Car,
+    x: &[f64],
+    z: &[f64],
+) -> Result<(), TestCaseError> {
+    let got = rate_of(m, x, z);
+    let mut want = vec![0.0; x.len()];
+    car.derivative(x, z, &mut want);
+    for (k, ((g, w), s)) in got.iter().zip(&want).zip(car.magnitudes(x, z)).enumerate() {
+        prop_assert!(
+            (g - w).abs() <= 1e-13 * s,
+            "entry {}: {} vs {} (of terms {})",
+            k,
+            g,
+            w,
+            s
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(64))]
+
+    /// At any state, wheels in the air and stops engaged included, the runtime model's and the
+    /// generated 8x8's right-hand sides are the definitions, and with the road still the
+    /// energy changes at exactly minus the dampers' power.
+    #[test]
+    fn the_derivative_is_the_definitions_and_loses_energy_only_to_the_dampers(
+        (l, p, x, z) in vehicle_in_motion(2..=8),
+        (p8, x8, z8) in vehicle_in_motion(4..=4).prop_map(|(_, p, x, z)| (p, x, z)),
+        linear in any::<bool>(),
+    ) {
+        let contact = if linear { Contact::Linear } else { Contact::Unilateral };
+        let car = Car::new(&l, &p, contact);
+        let mut runtime = RuntimeModel::new(l.clone(), p.clone()).unwrap();
+        runtime.set_contact(contact);
+        is_the_definitions(&runtime, &car, &x, &z)?;
+        let car8 = Car::new(&L8, &p8, contact);
+        let mut generated = Paper8x8::with_params(&p8).unwrap();
+        generated.set_contact(contact);
+        is_the_definitions(&generated, &car8, &x8, &z8)?;
+        for (car, dx, x, z) in [(&car, rate_of(&runtime, &x, &z), &x, &z), (&car8, rate_of(&generated, &x8, &z8), &x8, &z8)] {
+            let (de, scale) = car.energy_rate(x, &dx, z);
+            let power = car.dissipation(x);
+            prop_assert!(
+                (de + power).abs() <= 1e-12 * (scale + power),
+                "dE/dt = {} but the dampers take {} W", de, power
+            );
+        }
+    }
+}
+
+/// Energy, its rate and the dampers' power at each sample from `from` s on, by the definitions
+/// (the rate from the model's own `ẋ`).
+struct Energy<'a> {
+    car: &'a Car,
+    from: f64,
+    /// (t, E, power, dE/dt, scale of the dE/dt terms).
+    at: Vec<(f64, f64, f64, f64, f64)>,
+    /// Whether a stop was engaged at some sample (its potential then counts).
+    stopped: bool,
+}
+
+impl Observer for Energy<'_> {
+    fn observe(&mut self, s: &Sample<'_>) {
+        if s.t < self.from {
+            return;
+        }
+        let car = self.car;
+        let (e, (de, scale)) = (
+            car.energy(s.state, s.road),
+            car.energy_rate(s.state, s.rate, s.road),
+        );
+        self.at.push((s.t, e, car.dissipation(s.state), de, scale));
+        self.stopped |= (0..car.n()).any(|i| {
+            let d = car.defl(s.state, i);
+            (car.bump[i].1 > 0.0 && -d > car.bump[i].0)
+                || (car.rebound[i].1 > 0.0 && d > car.rebound[i].0)
+        });
+    }
+}
+
+/// A run of `model` (the vehicle `car`) over `road` at `speed`, from the first sample with
+/// every wheel past `still` m of road on: the energy never rises (beyond the integrator's
+/// 1e-8 of it), its rate is minus the dampers' power at every sample, and what it loses is what
+/// they dissipated (Simpson's rule over the samples). Returns whether a stop was engaged.
+fn energy_only_goes_into_the_dampers<M: LinearModel>(
+    model: &M,
+    car: &Car,
+    road: &dyn Road,
+    speed: f64,
+    still: f64,
+) -> Result<bool, TestCaseError> {
+    let dt = 1e-3;
+    let from = ((still + car.l[0] - car.l[car.n() - 1]) / speed / dt).ceil() * dt + dt;
+    let o = SimOptions {
+        speed,
+        t_end: from + 1.5,
+        dt,
+        method: Method::Dopri5,
+        rtol: 1e-10,
+        atol: 1e-12,
+        ..SimOptions::default()
+    };
+    let mut energy = Energy {
+        car,
+        from,
+        at: Vec::new(),
+        stopped: false,
+    };
+    simulate(model, road, &o, &mut energy).unwrap();
+    let at = &energy.at;
+    let e0 = at[0].1;
+    prop_assume!(e0 > 1e-6, "nothing moves: E = {}", e0);
+    for w in at.windows(2) {
+        prop_assert!(
+            w[1].1 <= w[0].1 + 1e-8 * e0,
+            "energy rose from {} to {} J at t = {}",
+            w[0].1,
+            w[1].1,
+            w[1].0
+        );
+    }
+    for &(t, _, power, de, scale) in at {
+        prop_assert!(
+            (de + power).abs() <= 1e-11 * (scale + power) + 1e-12 * e0,
+            "dE/dt = {} but the dampers take {} W at t = {}",
+            de,
+            power,
+            t
+        );
+    }
+    let m = (at.len() - 1) / 2 * 2;
+    let dissipated: f64 = (0..m / 2)
+        .map(|k| dt / 3.0 * (at[2 * k].2 + 4.0 * at[2 * k + 1].2 + at[2 * k + 2].2))
+        .sum();
+    let lost = e0 - at[m].1;
+    prop_assert!(
+        (dissipated - lost).abs() <= 2e-3 * lost + 1e-9 * e0,
+        "lost {} J, dampers dissipated {} J",
+        lost,
+        dissipated
+    );
+    Ok(energy.stopped)
+}
+
+proptest! {
+    #![proptest_config(config(24))]
+
+    /// Over a random obstacle, once the road under every wheel is still: wheels in the air,
+    /// stops engaged (their potential counted) or not, the mechanical energy only goes into the
+    /// dampers.
+    #[test]
+    fn with_the_road_still_energy_only_goes_into_the_dampers(
+        (l, p) in vehicle(2..=6),
+        f in crate::properties::feature(),
+        speed in 3.0..30.0f64,
+    ) {
+        let car = Car::new(&l, &p, Contact::Unilateral);
+        prop_assume!(car.load.iter().all(|&p| p > 0.0), "an axle without load: {:?}", car.load);
+        let model = RuntimeModel::new(l.clone(), p.clone()).unwrap();
+        energy_only_goes_into_the_dampers(&model, &car, &*f.road(), speed, f.end())?;
+    }
+}
+
+/// The same on the every-element 8x8 after the bump, where its wheels fly and its stops are
+/// met after the road is still.
+#[test]
+fn after_the_bump_the_every_element_8x8_loses_energy_only_to_its_dampers() {
+    let p = every_element();
+    let car = Car::new(&L8, &p, Contact::Unilateral);
+    let road = bump();
+    let Profile::Bump { x0, len, .. } = road else {
+        unreachable!()
+    };
+    for stopped in [
+        energy_only_goes_into_the_dampers(
+            &Paper8x8::with_params(&p).unwrap(),
+            &car,
+            &*road.road(),
+            V60,
+            x0 + len,
+        ),
+        energy_only_goes_into_the_dampers(
+            &RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
+            &car,
+            &*road.road(),
+            V60,
+            x0 + len,
+        ),
+    ] {
+        assert!(stopped.unwrap(), "no stop engaged once the road is still");
+    }
+}
+
+/// `f` with its height times `s`.
+fn scaled(f: &crate::properties::Feature, s: f64) -> crate::properties::Feature {
+    use crate::properties::Feature;
+    match *f {
+        Feature::Step { h, x } => Feature::Step { h: s * h, x },
+        Feature::Ramp { h, len, x } => Feature::Ramp { h: s * h, len, x },
+        Feature::Bump { h, len, x } => Feature::Bump { h: s * h, len, x },
+    }
+}
+
+/// A run under `contact` and what its axles met.
+fn run_with_events<M: LinearModel>(
+    m: &M,
+    road: &dyn Road,
+    speed: f64,
+    t_end: f64,
+    contact: Contact,
+) -> (Response, AxleEvents) {
+    let o = SimOptions {
+        speed,
+        t_end,
+        dt: 2e-3,
+        contact,
+        ..SimOptions::default()
+    };
+    let mut out = (Response::new(m.axles()), AxleEvents::new(m, o.dt));
+    simulate(m, road, &o, &mut out).unwrap();
+    out
+}
+
+/// `got` is `Σ c_k r_k` channel by channel, to `rel` of each channel's peak.
+fn is_combination(
+    got: &Response,
+    terms: &[(f64, &Response)],
+    rel: f64,
+) -> Result<(), TestCaseError> {
+    for c in got.channels().skip(1) {
+        let g = got.channel(c).unwrap();
+        let want: Vec<f64> = (0..g.len())
+            .map(|k| {
+                terms
+                    .iter()
+                    .map(|(a, r)| a * r.channel(c).unwrap()[k])
+                    .sum()
+            })
+            .collect();
+        let peak = g.iter().chain(&want).fold(1e-300f64, |m, v| m.max(v.abs()));
+        for (k, (x, y)) in g.iter().zip(&want).enumerate() {
+            prop_assert!(
+                (x - y).abs() <= rel * peak,
+                "{} at sample {}: {} vs {} (peak {})",
+                c.name(),
+                k,
+                x,
+                y,
+                peak
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(24))]
+
+    /// Where no wheel lifts and no stop is met (a road a fifth of the smallest static tyre
+    /// deflection high, stops several times further), the model is linear: the unilateral
+    /// runs are the linear-contact ones to the bit, responses superpose, and with rebound
+    /// damping of its own (a damper positively homogeneous, not linear) they scale with any
+    /// positive factor.
+    #[test]
+    fn where_no_element_engages_the_response_is_linear(
+        (l, p) in crate::properties::layout(2..=6).prop_flat_map(|l| {
+            let n = l.len();
+            (Just(l), params(n))
+        }),
+        gaps in prop::collection::vec((4.0..10.0f64, 4.0..10.0f64, 1e5..3e6f64, 1e5..2e6f64, 2e3..8e4f64), 6),
+        f1 in crate::properties::feature(),
+        f2 in crate::properties::feature(),
+        a in -1.0..1.0f64,
+        b in -1.0..1.0f64,
+        alpha in 0.1..2.0f64,
+        speed in 3.0..30.0f64,
+    ) {
+        let n = l.len();
+        let car = Car::new(&l, &p, Contact::Unilateral);
+        prop_assume!(car.load.iter().all(|&p| p > 0.0), "an axle without load: {:?}", car.load);
+        // The highest road: a fifth of the smallest static tyre deflection.
+        let high = 0.2 * (0..n).map(|i| car.load[i] / car.kw[i]).fold(f64::INFINITY, f64::min);
+        let (f1, f2) = (scaled(&f1, high / 0.3), scaled(&f2, high / 0.3)); // each at most high / 2
+        let g = &gaps[..n];
+        let mut stops = p.clone();
+        stops.nonlinear = Nonlinear {
+            bump_gap: Some(g.iter().map(|g| g.0 * high).collect()),
+            rebound_gap: Some(g.iter().map(|g| g.1 * high).collect()),
+            bump_k: Some(g.iter().map(|g| g.2).collect()),
+            rebound_k: Some(g.iter().map(|g| g.3).collect()),
+            ..Nonlinear::default()
+        };
+        let mut rebound = stops.clone();
+        rebound.nonlinear.cb_rebound = Some(g.iter().map(|g| g.4).collect());
+        let end = f1.end().max(f2.end());
+        let t_end = ((end + crate::properties::span(&l)) / speed + 1.0).min(6.0);
+        let road = |c1: f64, c2: f64| crate::properties::Combo::new(vec![(c1, f1.road()), (c2, f2.road())]);
+
+        let symmetric = RuntimeModel::new(l.clone(), stops).unwrap();
+        let runs: Vec<(Response, AxleEvents)> = [(a, b), (1.0, 0.0), (0.0, 1.0)]
+            .iter()
+            .map(|&(c1, c2)| run_with_events(&symmetric, &road(c1, c2), speed, t_end, Contact::Unilateral))
+            .collect();
+        let asymmetric = RuntimeModel::new(l.clone(), rebound).unwrap();
+        let one = run_with_events(&asymmetric, &road(1.0, 0.0), speed, t_end, Contact::Unilateral);
+        let scaled_run = run_with_events(&asymmetric, &road(alpha, 0.0), speed, t_end, Contact::Unilateral);
+        for (r, e) in runs.iter().chain([&one, &scaled_run]) {
+            prop_assert!(!e.any(), "an element engaged: {:?}", e.axles);
+            prop_assert!(r.len() > 1);
+        }
+        let linear = run_with_events(&asymmetric, &road(1.0, 0.0), speed, t_end, Contact::Linear).0;
+        prop_assert_eq!(largest_difference(&one.0, &linear), (0.0, String::new()));
+        is_combination(&runs[0].0, &[(a, &runs[1].0), (b, &runs[2].0)], 1e-9)?;
+        is_combination(&scaled_run.0, &[(alpha, &one.0)], 1e-9)?;
+    }
 }
