@@ -15,13 +15,13 @@
 
 use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
+use halfcar_core::{
+    AxleEvents, Channel, Contact, LinearModel, Method, Metrics, Model, Nonlinear, Observer,
+    Paper8x8, Params, Response, RuntimeModel, Sample, SimError, SimOptions, record, simulate,
+};
 use proptest::prelude::*;
 
-use crate::properties::{config, layout, params};
-use halfcar_core::{
-    AxleEvents, Channel, Contact, LinearModel, Method, Model, Nonlinear, Observer, Paper8x8,
-    Params, Response, RuntimeModel, Sample, SimOptions, record, simulate,
-};
+use crate::properties::{Combo, Feature, config, feature, layout, params, span};
 
 /// Standard gravity, m/s², as the definitions say.
 const G: f64 = 9.80665;
@@ -235,6 +235,11 @@ impl Profile {
                 }
             }
         }
+    }
+
+    /// Whether it is linear between its knots (what the exact method needs).
+    fn is_piecewise_linear(&self) -> bool {
+        !matches!(self, Profile::Bump { .. })
     }
 
     /// The library's road of the same shape.
@@ -641,6 +646,77 @@ fn case(p: &Params, road: Profile, speed: f64, expect: Acts) {
                 "axle {} lifts at {t} s",
                 e.axle
             );
+            let air = f.iter().filter(|&&f| f <= -car.load[e.axle - 1]).count() as f64 * DT;
+            assert!(
+                (e.airborne_s - air).abs() <= 4.0 * DT,
+                "axle {}: {} s in the air, the reference {air} s",
+                e.axle,
+                e.airborne_s
+            );
+        }
+        let d = want.channel(Channel::Deflection(e.axle - 1));
+        let scale = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let i = e.axle - 1;
+        for (contact, (gap, k), sign) in [
+            (e.bump_stop, car.bump[i], -1.0),
+            (e.rebound_stop, car.rebound[i], 1.0),
+        ] {
+            let Some(c) = contact else { continue };
+            let deepest = d.iter().fold(0.0f64, |m, v| m.max(sign * v - gap));
+            assert!(
+                (c.peak_penetration_m - deepest).abs() <= 1e-4 * scale,
+                "axle {}: {} m into a stop, the reference {deepest} m",
+                e.axle,
+                c.peak_penetration_m
+            );
+            assert!((c.peak_force_n - k * c.peak_penetration_m).abs() <= 1e-9 * c.peak_force_n);
+        }
+    }
+
+    // The figures of a run (the CLI's summary) never put a tyre in tension.
+    let mut figures = Metrics::default();
+    simulate(&generated, &*lib_road, &rk4, &mut figures).unwrap();
+    for i in 0..4 {
+        let tyre = figures.channel(Channel::TyreForce(i)).unwrap();
+        let lowest = want
+            .channel(Channel::TyreForce(i))
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            tyre.min >= -car.load[i],
+            "axle {}: tyre force {} N below -{} N",
+            i + 1,
+            tyre.min,
+            car.load[i]
+        );
+        assert!(
+            (tyre.min - lowest).abs() <= 1e-4 * tyre.max_abs(),
+            "axle {}: lowest tyre force {} N, the reference's {lowest} N",
+            i + 1,
+            tyre.min
+        );
+    }
+
+    // The exact method solves only the linear model, and says so rather than answer with it.
+    if road.is_piecewise_linear() {
+        let exact = record(&generated, &*lib_road, &opts(Method::Exact, speed));
+        if !p.nonlinear.is_none() {
+            assert!(
+                matches!(exact, Err(SimError::ExactNonlinear { .. })),
+                "{exact:?}"
+            );
+        } else if let Some(axle) = acts.iter().position(|a| a.lift) {
+            let f = want.channel(Channel::TyreForce(axle));
+            let first = f.iter().position(|&f| f <= -car.load[axle]).unwrap() as f64 * DT;
+            let first_axle = |e: &SimError| matches!(*e, SimError::ExactContactLost { axle: a, t } if a == axle + 1 && (t - first).abs() <= DT);
+            assert!(
+                exact.as_ref().is_err_and(first_axle),
+                "{exact:?}, the reference lifts axle {} at {first} s",
+                axle + 1
+            );
+        } else {
+            agree("exact", &exact.unwrap(), &want, 1e-6);
         }
     }
 
@@ -1470,7 +1546,7 @@ proptest! {
     #[test]
     fn with_the_road_still_energy_only_goes_into_the_dampers(
         (l, p) in vehicle(2..=6),
-        f in crate::properties::feature(),
+        f in feature(),
         speed in 3.0..30.0f64,
     ) {
         let car = Car::new(&l, &p, Contact::Unilateral);
@@ -1511,8 +1587,7 @@ fn after_the_bump_the_every_element_8x8_loses_energy_only_to_its_dampers() {
 }
 
 /// `f` with its height times `s`.
-fn scaled(f: &crate::properties::Feature, s: f64) -> crate::properties::Feature {
-    use crate::properties::Feature;
+fn scaled(f: &Feature, s: f64) -> Feature {
     match *f {
         Feature::Step { h, x } => Feature::Step { h: s * h, x },
         Feature::Ramp { h, len, x } => Feature::Ramp { h: s * h, len, x },
@@ -1582,13 +1657,13 @@ proptest! {
     /// positive factor.
     #[test]
     fn where_no_element_engages_the_response_is_linear(
-        (l, p) in crate::properties::layout(2..=6).prop_flat_map(|l| {
+        (l, p) in layout(2..=6).prop_flat_map(|l| {
             let n = l.len();
             (Just(l), params(n))
         }),
         gaps in prop::collection::vec((4.0..10.0f64, 4.0..10.0f64, 1e5..3e6f64, 1e5..2e6f64, 2e3..8e4f64), 6),
-        f1 in crate::properties::feature(),
-        f2 in crate::properties::feature(),
+        f1 in feature(),
+        f2 in feature(),
         a in -1.0..1.0f64,
         b in -1.0..1.0f64,
         alpha in 0.1..2.0f64,
@@ -1612,8 +1687,8 @@ proptest! {
         let mut rebound = stops.clone();
         rebound.nonlinear.cb_rebound = Some(g.iter().map(|g| g.4).collect());
         let end = f1.end().max(f2.end());
-        let t_end = ((end + crate::properties::span(&l)) / speed + 1.0).min(6.0);
-        let road = |c1: f64, c2: f64| crate::properties::Combo::new(vec![(c1, f1.road()), (c2, f2.road())]);
+        let t_end = ((end + span(&l)) / speed + 1.0).min(6.0);
+        let road = |c1: f64, c2: f64| Combo::new(vec![(c1, f1.road()), (c2, f2.road())]);
 
         let symmetric = RuntimeModel::new(l.clone(), stops).unwrap();
         let runs: Vec<(Response, AxleEvents)> = [(a, b), (1.0, 0.0), (0.0, 1.0)]
