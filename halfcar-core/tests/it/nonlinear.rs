@@ -10,8 +10,24 @@
 //! mb Zb'' = -Σ F_i,   Iy θ'' = -Σ l_i F_i,   mw_i Zw_i'' = F_i + T_i
 //! ```
 //!
-//! with wheel `i` at `x = v t - (l_1 - l_i)`. The reference is fixed-step RK4 at 1 µs that
-//! never steps across the time a wheel meets a jump or kink of the road.
+//! with wheel `i` at `x = v t - (l_1 - l_i)`, g = 9.80665 m/s². The reference is fixed-step RK4
+//! at 1 µs that never steps across the time a wheel meets a jump or kink of the road (its own
+//! road formulas, checked equal to the library's roads).
+//!
+//! - On the Table 1 8x8 and an 8x8 with rebound damping and both stops on every axle, generated
+//!   and runtime, over a 0.2 m half-sine bump, the paper's 0.1 m step and a 0.1 m pothole with
+//!   vertical walls at 60 km/h (40 and 90 km/h in the slow tier): RK4 at dt = 1e-4 within
+//!   1e-4 of each channel's peak, Dopri5 at rtol 1e-10 within 1e-6, `zr` the road to the bit,
+//!   generated = runtime; the wheels lift and the stops are met where the reference says
+//!   (`AxleEvents`), and the model without its elements is far off. (A half-round obstacle
+//!   joins these when the road module has one.)
+//! - Closed forms: in the air the mass centre falls at exactly g; a flying wheel feels `F - P`;
+//!   a stop adds `k e` past its gap; each damping acts in its own direction; linear contact
+//!   is `A x + B z`; the exact method refuses what it cannot solve.
+//! - Batched lanes with elements are their single runs.
+//! - Proptests: the derivative is the definitions and loses energy only to the dampers; over
+//!   a road gone still the energy never rises and its loss is the dampers'; where no element
+//!   engages the response superposes (and scales, with rebound damping of its own).
 
 use halfcar_core::batch::{Scenario, simulate_lanes};
 use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
