@@ -9,6 +9,7 @@ use flate2::Crc;
 use flate2::write::DeflateEncoder;
 use halfcar_core::Model;
 
+use crate::FmiError;
 use crate::description::model_description;
 use crate::resources::{VEHICLE_FILE, Vehicle};
 
@@ -68,6 +69,26 @@ impl Fmu {
         )?;
         zip.finish()
     }
+}
+
+/// Checks that `model` can be an FMU: everything but the tyre envelope can (an FMU's road is
+/// its input, one height per wheel up to now, and the envelope of a roller needs the road
+/// ahead of each wheel; an importer that has the road can feed its envelope as the input).
+///
+/// ```
+/// let mut car = halfcar_core::RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+/// assert!(halfcar_fmi::check_exportable(&car).is_ok());
+/// let mut p = halfcar_core::Model::params(&car);
+/// p.nonlinear.tyre_radius = Some(vec![0.5; 2]);
+/// halfcar_core::Model::set_params(&mut car, &p).unwrap();
+/// let e = halfcar_fmi::check_exportable(&car).unwrap_err();
+/// assert!(e.to_string().starts_with("tyre_radius: "));
+/// ```
+pub fn check_exportable<M: Model>(model: &M) -> Result<(), FmiError> {
+    if model.params().nonlinear.tyre_radius.is_some() {
+        return Err(FmiError::Envelope);
+    }
+    Ok(())
 }
 
 /// Writes zip entries one after another, then the central directory.

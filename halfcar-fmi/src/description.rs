@@ -65,8 +65,8 @@ fn state_meaning(n: usize, k: usize) -> (&'static str, &'static str, String) {
 /// ```
 pub fn model_description(vehicle: &Vehicle, identifier: &str) -> String {
     let n = vehicle.axles.len();
-    let layout = Layout::new(n);
     let params = vehicle.params();
+    let layout = Layout::of(&params);
     let s = states(n);
     let idx = |v: Var| layout.vr(v) + 1;
     let mut x = String::new();
@@ -112,6 +112,14 @@ pub fn model_description(vehicle: &Vehicle, identifier: &str) -> String {
     let _ = write!(
         x,
         r#"  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Contact" description="how a tyre meets the road">
+      <Enumeration>
+        <Item name="unilateral" value="0" description="the tyre pushes but never pulls: a wheel whose tyre force change would fall below -P (P its static load) leaves the ground"/>
+        <Item name="linear" value="1" description="the textbook linear tyre spring, which pulls the wheel down when it would leave the ground"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="every error: bad calls, bad values, bad resources"/>
   </LogCategories>
@@ -165,7 +173,7 @@ pub fn model_description(vehicle: &Vehicle, identifier: &str) -> String {
                 r#"causality="output" variability="continuous" initial="calculated""#,
                 "N",
                 format!(
-                    "tyre force change Kw (zr - Zw) on wheel {}, more load +",
+                    "tyre force change Kw (zr - Zw) on wheel {}, more load +; under unilateral contact floored at -P, P its static load (the wheel is in the air)",
                     i + 1
                 ),
                 String::new(),
@@ -193,6 +201,38 @@ pub fn model_description(vehicle: &Vehicle, identifier: &str) -> String {
                     Param::Cb(i) => ("N.s/m", format!("suspension damping of axle {}", i + 1)),
                     Param::Kw(i) => ("N/m", format!("tyre stiffness of axle {}", i + 1)),
                     Param::Mw(i) => ("kg", format!("wheel mass of axle {}", i + 1)),
+                    Param::CbRebound(i) => (
+                        "N.s/m",
+                        format!(
+                            "suspension damping of axle {} in rebound (extension); cb{0} acts in compression",
+                            i + 1
+                        ),
+                    ),
+                    Param::BumpGap(i) => (
+                        "m",
+                        format!(
+                            "compression from the static position before the bump stop of axle {} touches (>= 0)",
+                            i + 1
+                        ),
+                    ),
+                    Param::BumpK(i) => (
+                        "N/m",
+                        format!("bump-stop stiffness of axle {} (>= 0; 0: no stop)", i + 1),
+                    ),
+                    Param::ReboundGap(i) => (
+                        "m",
+                        format!(
+                            "extension from the static position before the rebound stop of axle {} touches (>= 0)",
+                            i + 1
+                        ),
+                    ),
+                    Param::ReboundK(i) => (
+                        "N/m",
+                        format!(
+                            "rebound-stop stiffness of axle {} (>= 0; 0: no stop)",
+                            i + 1
+                        ),
+                    ),
                 };
                 (
                     r#"causality="parameter" variability="fixed" initial="exact""#,
@@ -200,6 +240,16 @@ pub fn model_description(vehicle: &Vehicle, identifier: &str) -> String {
                     format!("{d}; settable before fmi2ExitInitializationMode"),
                     format!(r#" start="{}""#, p.get(&params)),
                 )
+            }
+            Var::Contact => {
+                let _ = writeln!(
+                    x,
+                    r#"    <ScalarVariable name="{name}" valueReference="{vr}" causality="parameter" variability="fixed" initial="exact" description="{}"><Enumeration declaredType="Contact" start="0"/></ScalarVariable>"#,
+                    escape(
+                        "tyre contact law: 0 unilateral (the default), 1 linear; an Enumeration, set with fmi2SetInteger before fmi2ExitInitializationMode"
+                    )
+                );
+                continue;
             }
         };
         let _ = writeln!(
@@ -260,7 +310,9 @@ fn unknown(x: &mut String, index: u32, deps: &[u32]) {
 /// Which variables each unknown depends on, read off the equations of motion (see
 /// [`halfcar_core`]'s crate documentation): structural dependencies, so a term counts whenever
 /// its coefficient can be non-zero for some parameter values; an axle at the centre of gravity
-/// (`l = 0`) gives no pitch terms.
+/// (`l = 0`) gives no pitch terms. The nonlinear elements (stops, rebound damping, unilateral
+/// contact) act through the same deflections, rates and tyre compressions as the linear
+/// spring, damper and tyre, so they add no state or input dependency.
 struct Dependencies<'a> {
     layout: &'a Layout,
     positions: &'a [f64],
@@ -319,7 +371,7 @@ impl Dependencies<'_> {
                 d
             }
             Var::TyreForce(i) => vec![self.idx(Var::State(2 + i)), self.idx(Var::Road(i))],
-            Var::Road(_) | Var::Param(_) => return None,
+            Var::Road(_) | Var::Param(_) | Var::Contact => return None,
         })
     }
 
@@ -340,17 +392,24 @@ impl Dependencies<'_> {
         let everything: Vec<u32> = self
             .layout
             .iter()
-            .filter(|(_, v)| matches!(v, Var::Road(_) | Var::Param(_)))
+            .filter(|(_, v)| matches!(v, Var::Road(_) | Var::Param(_) | Var::Contact))
             .map(|(vr, _)| vr + 1)
             .collect();
+        // A tyre force is floored at minus its static load under unilateral contact: the load
+        // is the weight (hull and wheels) shared out by the stiffnesses.
+        let mut tyre = statics.clone();
+        tyre.push(self.idx(Var::Param(Param::Mb)));
+        tyre.extend((0..n).map(|i| self.idx(Var::Param(Param::Mw(i)))));
+        tyre.push(self.idx(Var::Contact));
         Some(match var {
             Var::State(k) if k < n + 2 => statics,
             Var::State(_) => Vec::new(),
             Var::Derivative(k) if k < n + 2 => Vec::new(),
             // The accelerations at rest are the residual of the statics: every known may enter.
             Var::Derivative(_) | Var::BounceAccel | Var::PitchAccel => everything,
-            Var::Deflection(_) | Var::TyreForce(_) => statics,
-            Var::Road(_) | Var::Param(_) => return None,
+            Var::Deflection(_) => statics,
+            Var::TyreForce(_) => tyre,
+            Var::Road(_) | Var::Param(_) | Var::Contact => return None,
         })
     }
 }

@@ -80,6 +80,11 @@ pub enum FmiError {
         /// Time reached, s.
         t: f64,
     },
+    /// A vehicle with a tyre envelope, which an FMU cannot carry.
+    #[error(
+        "tyre_radius: an FMU cannot envelop its road, which is the input zr1.. known only up to now; allowed is no tyre_radius (an importer can feed the enveloped profile as zr1..)"
+    )]
+    Envelope,
     /// A panic inside the FMU (a bug): caught at the C boundary.
     #[error("{function}: internal error (a bug in halfcar-fmi): {message}")]
     Panic {

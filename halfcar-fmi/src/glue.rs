@@ -350,7 +350,47 @@ pub unsafe fn fmi2SetReal<M: Model>(
     }
 }
 
-/// `fmi2Get/SetInteger`, `Boolean`, `String`: the FMU has no variables of these types, so
+/// `fmi2GetInteger`: the one Integer (Enumeration) variable is `contact`.
+pub unsafe fn fmi2GetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vr = slice(F, vr, nvr)?;
+            let value = slice_mut(F, value, nvr)?;
+            for (v, &r) in value.iter_mut().zip(vr) {
+                *v = comp.instance.get_integer(r)?;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// `fmi2SetInteger`.
+pub unsafe fn fmi2SetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vr = slice(F, vr, nvr)?;
+            let value = slice(F, value, nvr)?;
+            for (&v, &r) in value.iter().zip(vr) {
+                comp.instance.set_integer(r, v)?;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// `fmi2Get/SetBoolean`, `String`: the FMU has no variables of these types, so
 /// any value reference is an error (an empty list is fine).
 pub unsafe fn no_variables<M: Model>(
     c: fmi2Component,

@@ -2,7 +2,7 @@
 //! state machine. [`crate::glue`] turns the C calls into calls on this.
 
 use halfcar_core::integrate::equilibrium;
-use halfcar_core::{Model, Sample, dofs, states};
+use halfcar_core::{Contact, Model, Sample, dofs, states};
 
 use crate::FmiError;
 use crate::resources::Setup;
@@ -92,7 +92,7 @@ impl<M: Model> Instance<M> {
         let model = setup.model;
         let z = model.zero_state();
         Instance {
-            layout: Layout::new(model.axles()),
+            layout: Layout::of(&model.params()),
             x: z.clone(),
             zr: model.zero_wheels(),
             scratch: [z.clone(), z.clone(), z.clone(), z.clone(), z],
@@ -247,13 +247,68 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The Real variable with value reference `vr`, or why there is none.
+    fn real(&self, function: &'static str, vr: u32) -> Result<Var, FmiError> {
+        self.layout
+            .var(vr)
+            .filter(|v| *v != Var::Contact)
+            .ok_or(FmiError::UnknownReference {
+                function,
+                vr,
+                kind: "Real",
+            })
+    }
+
+    /// Checks that `vr` is the Integer (Enumeration) variable `contact`.
+    fn integer(&self, function: &'static str, vr: u32) -> Result<(), FmiError> {
+        match self.layout.var(vr) {
+            Some(Var::Contact) => Ok(()),
+            _ => Err(FmiError::UnknownReference {
+                function,
+                vr,
+                kind: "Integer",
+            }),
+        }
+    }
+
+    /// `fmi2GetInteger`: the contact law, 0 unilateral, 1 linear.
+    pub fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
+        self.integer("fmi2GetInteger", vr)?;
+        Ok(match self.model.contact() {
+            Contact::Unilateral => 0,
+            Contact::Linear => 1,
+        })
+    }
+
+    /// `fmi2SetInteger`: the contact law (0 unilateral, 1 linear), a fixed parameter settable
+    /// before the end of initialisation.
+    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetInteger";
+        self.integer(F, vr)?;
+        if !matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
+            return Err(FmiError::NotSettable {
+                function: F,
+                name: "contact".into(),
+                why: "is a fixed parameter: settable only before fmi2ExitInitializationMode",
+            });
+        }
+        let contact = match value {
+            0 => Contact::Unilateral,
+            1 => Contact::Linear,
+            other => {
+                return Err(FmiError::Argument {
+                    function: F,
+                    message: format!("contact = {other}: allowed is 0 (unilateral) or 1 (linear)"),
+                });
+            }
+        };
+        self.model.set_contact(contact);
+        Ok(())
+    }
+
     /// The value of the variable with value reference `vr`.
     pub fn get_real(&self, vr: u32) -> Result<f64, FmiError> {
-        let var = self.layout.var(vr).ok_or(FmiError::UnknownReference {
-            function: "fmi2GetReal",
-            vr,
-            kind: "Real",
-        })?;
+        let var = self.real("fmi2GetReal", vr)?;
         let x = self.x.as_ref();
         let needs_rate = matches!(var, Var::Derivative(_) | Var::BounceAccel | Var::PitchAccel);
         let rate = needs_rate.then(|| {
@@ -282,6 +337,7 @@ impl<M: Model> Instance<M> {
             Var::BounceAccel => sample.bounce_accel(),
             Var::PitchAccel => sample.pitch_accel(),
             Var::Param(p) => p.get(&self.model.params()),
+            Var::Contact => unreachable!("not a Real variable"),
         })
     }
 
@@ -289,11 +345,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2Terminate`, a parameter before the end of initialisation.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
         const F: &str = "fmi2SetReal";
-        let var = self.layout.var(vr).ok_or(FmiError::UnknownReference {
-            function: F,
-            vr,
-            kind: "Real",
-        })?;
+        let var = self.real(F, vr)?;
         let name = || self.layout.name(vr).to_string();
         match var {
             Var::Road(i) => {

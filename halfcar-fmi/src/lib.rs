@@ -13,8 +13,13 @@
 //! Variables (SI units; see [`variables`]): inputs `zr1..zrN` (m, road height under each
 //! wheel, held over a Co-Simulation step), outputs `bounce` (m), `pitch` (rad), `zw1..` (m),
 //! `defl1..` (m), `ftyre1..` (N), `bounce_accel` (m/s²), `pitch_accel` (rad/s²), fixed
-//! parameters `mb`, `iy`, `kb1..`, `cb1..`, `kw1..`, `mw1..` (settable until the end of
-//! initialisation), and the `2(N+2)` continuous states with their derivatives.
+//! parameters `mb`, `iy`, `kb1..`, `cb1..`, `kw1..`, `mw1..`, those of the nonlinear elements
+//! the vehicle has (`cb_rebound1..` N·s/m, `bump_gap1..` m, `bump_k1..` N/m, `rebound_gap1..`
+//! m, `rebound_k1..` N/m: a vehicle without an element declares none of its parameters) and
+//! the contact law `contact` (Enumeration: 0 unilateral, the default, 1 linear), all settable
+//! until the end of initialisation, and the `2(N+2)` continuous states with their
+//! derivatives. The tyre envelope (`tyre_radius`) cannot be in an FMU: its road is an input,
+//! known only up to now, and the envelope needs the road ahead ([`check_exportable`]).
 //!
 //! ```
 //! use halfcar_fmi::instance::{Instance, Interface};
@@ -41,7 +46,7 @@ pub mod instance;
 pub mod resources;
 pub mod variables;
 
-pub use archive::Fmu;
+pub use archive::{Fmu, check_exportable};
 pub use description::model_description;
 pub use error::FmiError;
 
@@ -206,7 +211,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe { glue::fmi2GetReal::<M>(c, vr, nvr, value) }
             }
-            /// FMI 2.0 `fmi2GetInteger` (no Integer variables).
+            /// FMI 2.0 `fmi2GetInteger` (the Enumeration `contact`).
             /// # Safety
             /// Called by an FMI importer per FMI 2.0.
             #[unsafe(no_mangle)]
@@ -214,9 +219,9 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
                 nvr: usize,
-                _value: *mut fmi2Integer,
+                value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { glue::no_variables::<M>(c, "fmi2GetInteger", "Integer", vr, nvr) }
+                unsafe { glue::fmi2GetInteger::<M>(c, vr, nvr, value) }
             }
             /// FMI 2.0 `fmi2GetBoolean` (no Boolean variables).
             /// # Safety
@@ -254,7 +259,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe { glue::fmi2SetReal::<M>(c, vr, nvr, value) }
             }
-            /// FMI 2.0 `fmi2SetInteger` (no Integer variables).
+            /// FMI 2.0 `fmi2SetInteger` (the Enumeration `contact`).
             /// # Safety
             /// Called by an FMI importer per FMI 2.0.
             #[unsafe(no_mangle)]
@@ -262,9 +267,9 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
                 nvr: usize,
-                _value: *const fmi2Integer,
+                value: *const fmi2Integer,
             ) -> fmi2Status {
-                unsafe { glue::no_variables::<M>(c, "fmi2SetInteger", "Integer", vr, nvr) }
+                unsafe { glue::fmi2SetInteger::<M>(c, vr, nvr, value) }
             }
             /// FMI 2.0 `fmi2SetBoolean` (no Boolean variables).
             /// # Safety

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use halfcar_core::{Model, Params, RuntimeModel};
+use halfcar_core::{Model, Nonlinear, Params, RuntimeModel};
 use serde::{Deserialize, Serialize};
 
 use crate::FmiError;
@@ -22,6 +22,7 @@ pub const DEFAULT_DT: f64 = 1e-3;
 /// let back = Vehicle::parse(&v.to_toml(), "vehicle.toml").unwrap();
 /// assert_eq!(back.guid, v.guid);
 /// assert_eq!(back.kb, vec![200_000.0; 2]);
+/// assert!(!v.to_toml().contains("bump")); // a linear vehicle names no stop
 /// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -47,13 +48,34 @@ pub struct Vehicle {
     pub kw: Vec<f64>,
     /// Wheel mass per axle, kg.
     pub mw: Vec<f64>,
+    /// Rebound damping per axle, N·s/m (absent: `cb` both ways).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cb_rebound: Option<Vec<f64>>,
+    /// Bump-stop gap per axle, m of compression from static (absent: no bump stop).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bump_gap: Option<Vec<f64>>,
+    /// Bump-stop stiffness per axle, N/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bump_k: Option<Vec<f64>>,
+    /// Rebound-stop gap per axle, m of extension from static (absent: no rebound stop).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rebound_gap: Option<Vec<f64>>,
+    /// Rebound-stop stiffness per axle, N/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rebound_k: Option<Vec<f64>>,
 }
 
 impl Vehicle {
     /// The resource for `model` under `name` with substep `dt` (s); the GUID is a hash of
-    /// everything else, so the same vehicle always gives the same FMU.
+    /// everything else, so the same vehicle always gives the same FMU. A linear vehicle writes
+    /// the file it always did (the nonlinear keys are left out when absent).
+    ///
+    /// The tyre radius is not carried: the road is the FMU's input, one height per wheel, and
+    /// the envelope of a signal the FMU only sees up to now cannot be computed. A model with
+    /// one is refused by [`crate::check_exportable`], which the CLI asks first.
     pub fn new<M: Model>(name: &str, model: &M, dt: f64) -> Self {
         let p = model.params();
+        let nl = p.nonlinear;
         let mut v = Vehicle {
             guid: String::new(),
             name: name.to_string(),
@@ -65,6 +87,11 @@ impl Vehicle {
             cb: p.cb,
             kw: p.kw,
             mw: p.mw,
+            cb_rebound: nl.cb_rebound,
+            bump_gap: nl.bump_gap,
+            bump_k: nl.bump_k,
+            rebound_gap: nl.rebound_gap,
+            rebound_k: nl.rebound_k,
         };
         v.guid = guid(&v.to_toml());
         v
@@ -79,7 +106,14 @@ impl Vehicle {
             cb: self.cb.clone(),
             kw: self.kw.clone(),
             mw: self.mw.clone(),
-            nonlinear: Default::default(),
+            nonlinear: Nonlinear {
+                cb_rebound: self.cb_rebound.clone(),
+                bump_gap: self.bump_gap.clone(),
+                bump_k: self.bump_k.clone(),
+                rebound_gap: self.rebound_gap.clone(),
+                rebound_k: self.rebound_k.clone(),
+                tyre_radius: None,
+            },
         }
     }
 

@@ -306,3 +306,328 @@ fn declared_dependencies_are_the_equations() {
         }
     }
 }
+
+/// The 8x8 of `vehicles/8x8-stops.toml` (stops both ways, a damper stiffer in rebound) without
+/// its tyre radius, which an FMU cannot carry: its road is the importer's input.
+fn stops_8x8() -> RuntimeModel {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../vehicles/8x8-stops.toml");
+    let file: toml::Table = std::fs::read_to_string(path)
+        .expect("the vehicle file")
+        .parse()
+        .expect("TOML");
+    let num = |v: &toml::Value| v.as_float().or(v.as_integer().map(|i| i as f64)).unwrap();
+    let axles: Vec<f64> = file["axles"].as_array().unwrap().iter().map(num).collect();
+    // A per-axle value is one number for every axle or a list.
+    let per_axle = |key: &str| -> Vec<f64> {
+        match &file[key] {
+            toml::Value::Array(a) => a.iter().map(num).collect(),
+            v => vec![num(v); axles.len()],
+        }
+    };
+    let mut p = Params {
+        mb: num(&file["mb"]),
+        iy: num(&file["iy"]),
+        kb: per_axle("kb"),
+        cb: per_axle("cb"),
+        kw: per_axle("kw"),
+        mw: per_axle("mw"),
+        nonlinear: Default::default(),
+    };
+    let n = &mut p.nonlinear;
+    n.cb_rebound = Some(per_axle("cb_rebound"));
+    n.bump_gap = Some(per_axle("bump_gap"));
+    n.bump_k = Some(per_axle("bump_k"));
+    n.rebound_gap = Some(per_axle("rebound_gap"));
+    n.rebound_k = Some(per_axle("rebound_k"));
+    assert!(
+        file.contains_key("tyre_radius"),
+        "the file still has its envelope"
+    );
+    RuntimeModel::new(axles, p).unwrap()
+}
+
+/// `model` as the runtime FMU runs it: through `resources/vehicle.toml` and its loader.
+fn through_resources(model: &RuntimeModel, interface: Interface) -> Instance<RuntimeModel> {
+    let dir = std::env::temp_dir().join(format!(
+        "halfcar-fmi-it-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    let v = Vehicle::new("8x8 with stops", model, 1e-3);
+    std::fs::write(dir.join("vehicle.toml"), v.to_toml()).unwrap();
+    let setup = halfcar_fmi::resources::load_runtime(Some(&dir)).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(
+        setup.model.params(),
+        model.params(),
+        "the resources round-trip"
+    );
+    Instance::new(setup, interface)
+}
+
+/// What a nonlinear Co-Simulation run gives against core's, per channel: the largest
+/// difference and the channel's peak.
+struct Compared {
+    worst: Vec<(String, f64, f64)>,
+    lifted: bool,
+    bump: bool,
+    rebound: bool,
+    bounce: Vec<f64>,
+}
+
+/// The stops 8x8 at 40 km/h over a 0.3 m deep, 3 m long pothole with vertical walls (two
+/// steps: a wheel drops in, flies into its rebound stop, lands, and meets the far wall, which
+/// drives it into its bump stop), fed to the FMU as inputs on
+/// communication points at the 1 ms grid and at the wheel times, against core's
+/// breakpoint-aware RK4 run of the same model under `contact`.
+fn pothole_run(contact: halfcar_core::Contact) -> Compared {
+    use halfcar_core::road::{Pothole, Road};
+    let mut car = stops_8x8();
+    car.set_contact(contact);
+    let v = 40.0 / 3.6;
+    let road = Pothole::builder()
+        .depth(0.3)
+        .length(3.0)
+        .at_time(0.5, v)
+        .unwrap();
+    let opts = SimOptions {
+        speed: v,
+        t_end: 3.0,
+        contact,
+        ..Default::default()
+    };
+    let run = record(&car, &road, &opts).expect("runs");
+    let l = car.positions().to_vec();
+    let mut points: Vec<f64> = (0..=3000).map(|k| k as f64 * 1e-3).collect();
+    for li in &l {
+        for &x in road.breakpoints() {
+            points.push((x + l[0] - li) / v);
+        }
+    }
+    points.sort_by(f64::total_cmp);
+    points.dedup();
+    let height = |i: usize, t: f64| road.height(v * t - (l[0] - l[i]));
+    let mut fmu = through_resources(&car, Interface::CoSimulation);
+    let layout = fmu.layout().clone();
+    let vr_contact = layout.vr(Var::Contact);
+    let code = match contact {
+        halfcar_core::Contact::Unilateral => 0,
+        halfcar_core::Contact::Linear => 1,
+    };
+    fmu.set_integer(vr_contact, code).unwrap();
+    fmu.enter_initialization().unwrap();
+    fmu.exit_initialization().unwrap();
+    assert_eq!(fmu.get_integer(vr_contact).unwrap(), code);
+    let channels: Vec<(String, Var, Channel)> = [
+        ("bounce".to_string(), Var::State(0), Channel::Bounce),
+        ("pitch".into(), Var::State(1), Channel::Pitch),
+    ]
+    .into_iter()
+    .chain((0..4).flat_map(|i| {
+        [
+            (format!("zw{}", i + 1), Var::State(2 + i), Channel::Wheel(i)),
+            (
+                format!("defl{}", i + 1),
+                Var::Deflection(i),
+                Channel::Deflection(i),
+            ),
+            (
+                format!("ftyre{}", i + 1),
+                Var::TyreForce(i),
+                Channel::TyreForce(i),
+            ),
+        ]
+    }))
+    .chain([
+        (
+            "bounce_accel".into(),
+            Var::BounceAccel,
+            Channel::BounceAccel,
+        ),
+        ("pitch_accel".into(), Var::PitchAccel, Channel::PitchAccel),
+    ])
+    .collect();
+    let reference: Vec<&[f64]> = channels
+        .iter()
+        .map(|(_, _, c)| run.channel(*c).unwrap())
+        .collect();
+    let mut worst = vec![0.0_f64; channels.len()];
+    for w in points.windows(2) {
+        let mid = 0.5 * (w[0] + w[1]);
+        for i in 0..4 {
+            fmu.set_real(layout.vr(Var::Road(i)), height(i, mid))
+                .unwrap();
+        }
+        fmu.do_step(w[0], w[1] - w[0]).unwrap();
+        let k = (w[1] / 1e-3).round();
+        if (w[1] - k * 1e-3).abs() < 1e-12 {
+            // The road now, its right limit, as the run reports it.
+            for i in 0..4 {
+                let z = height(i, w[1] + 1e-9);
+                fmu.set_real(layout.vr(Var::Road(i)), z).unwrap();
+            }
+            for (c, (_, var, _)) in channels.iter().enumerate() {
+                let got = fmu.get_real(layout.vr(*var)).unwrap();
+                worst[c] = worst[c].max((got - reference[c][k as usize]).abs());
+            }
+        }
+    }
+    let defl = |i| run.channel(Channel::Deflection(i)).unwrap();
+    let p = car.params();
+    let nl = &p.nonlinear;
+    Compared {
+        worst: channels
+            .iter()
+            .zip(worst)
+            .zip(&reference)
+            .map(|(((name, _, _), w), r)| {
+                (
+                    name.clone(),
+                    w,
+                    r.iter().fold(0.0_f64, |m, v| m.max(v.abs())),
+                )
+            })
+            .collect(),
+        // At or below minus the static load: in the air (unilateral) or pulled (linear).
+        lifted: (0..4).any(|i| {
+            let floor = stops_8x8().tyre_floor()[i];
+            run.channel(Channel::TyreForce(i))
+                .unwrap()
+                .iter()
+                .any(|&f| f <= floor + 1e-6)
+        }),
+        bounce: run.channel(Channel::Bounce).unwrap().to_vec(),
+        bump: (0..4).any(|i| {
+            let gap = nl.bump_gap.as_ref().unwrap()[i];
+            defl(i).iter().any(|&d| -d > gap)
+        }),
+        rebound: (0..4).any(|i| {
+            let gap = nl.rebound_gap.as_ref().unwrap()[i];
+            defl(i).iter().any(|&d| d > gap)
+        }),
+    }
+}
+
+/// An FMU of `vehicles/8x8-stops.toml` (through its resources) over a pothole that lifts the
+/// wheels and drives them into both stops is core's RK4 run of the same vehicle to rounding
+/// (1e-12 of each channel's peak; 1e-16 m and 1e-9 N found), every output, under unilateral
+/// contact (the default) and with `contact` set to linear.
+#[test]
+fn nonlinear_co_simulation_is_cores_rk4() {
+    let runs = [
+        halfcar_core::Contact::Unilateral,
+        halfcar_core::Contact::Linear,
+    ]
+    .map(|contact| {
+        let c = pothole_run(contact);
+        for (name, worst, peak) in &c.worst {
+            assert!(
+                *worst <= 1e-12 * peak.max(1.0),
+                "{contact:?} {name}: {worst:e} (peak {peak:e})"
+            );
+        }
+        assert!(c.bump && c.rebound, "{contact:?}: both stops engaged");
+        assert!(c.lifted, "{contact:?}: a wheel would leave the ground");
+        c
+    });
+    // The two laws part on this road: `contact` chose the law, the match is not one run twice.
+    let apart = runs[0]
+        .bounce
+        .iter()
+        .zip(&runs[1].bounce)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(apart > 1e-3, "{apart:e}");
+}
+
+/// The modelDescription declares the parameters of the elements a vehicle has, with their
+/// units and start values, and none for a linear vehicle; they and `contact` are settable
+/// until the end of initialisation, `contact` only as the Enumeration it is.
+#[test]
+fn nonlinear_parameters_are_declared_and_settable() {
+    let variable = |xml: &str, name: &str| -> Option<(String, Option<String>)> {
+        let doc = roxmltree::Document::parse(xml).expect("well-formed XML");
+        let v = doc
+            .descendants()
+            .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))?;
+        let t = v.first_element_child().unwrap();
+        Some((
+            format!(
+                "{} {}",
+                t.tag_name().name(),
+                t.attribute("unit").unwrap_or("")
+            ),
+            t.attribute("start").map(str::to_string),
+        ))
+    };
+    let linear = model_description(
+        &Vehicle::new(
+            "8x8",
+            &RuntimeModel::paper(&[2.38, 0.79, -0.79, -2.38]).unwrap(),
+            1e-3,
+        ),
+        "halfcar",
+    );
+    for absent in [
+        "cb_rebound1",
+        "bump_gap1",
+        "bump_k1",
+        "rebound_gap1",
+        "rebound_k1",
+    ] {
+        assert_eq!(variable(&linear, absent), None, "{absent}");
+    }
+    let contact = Some(("Enumeration ".to_string(), Some("0".to_string())));
+    assert_eq!(variable(&linear, "contact"), contact);
+    let car = stops_8x8();
+    let stops = model_description(&Vehicle::new("stops", &car, 1e-3), "halfcar");
+    let real = |unit: &str, start: &str| Some((format!("Real {unit}"), Some(start.to_string())));
+    assert_eq!(variable(&stops, "cb_rebound2"), real("N.s/m", "42000"));
+    assert_eq!(variable(&stops, "bump_gap1"), real("m", "0.08"));
+    assert_eq!(variable(&stops, "bump_k4"), real("N/m", "2000000"));
+    assert_eq!(variable(&stops, "rebound_gap3"), real("m", "0.1"));
+    assert_eq!(variable(&stops, "rebound_k1"), real("N/m", "2000000"));
+    assert_eq!(variable(&stops, "contact"), contact);
+    // The linear vehicle's Real variables are where they were: the stops come after them.
+    let line = |xml: &str| {
+        xml.lines()
+            .find(|l| l.contains(r#"name="mw4""#))
+            .map(str::to_string)
+    };
+    assert_eq!(line(&linear), line(&stops));
+
+    let mut fmu = through_resources(&car, Interface::CoSimulation);
+    let l = fmu.layout().clone();
+    let bump_k = l.vr(Var::Param(Param::BumpK(0)));
+    fmu.set_real(bump_k, 0.0).unwrap();
+    assert_eq!(fmu.model().params().nonlinear.bump_k.unwrap()[0], 0.0);
+    assert_eq!(fmu.get_real(bump_k).unwrap(), 0.0);
+    let gap = l.vr(Var::Param(Param::ReboundGap(2)));
+    let e = fmu.set_real(gap, -0.01).unwrap_err();
+    assert!(e.to_string().contains("rebound_gap[3] = -0.01"), "{e}");
+    let vr = l.vr(Var::Contact);
+    let e = fmu.get_real(vr).unwrap_err();
+    assert!(
+        matches!(e, FmiError::UnknownReference { kind: "Real", .. }),
+        "{e}"
+    );
+    let e = fmu.set_integer(vr, 2).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "fmi2SetInteger: contact = 2: allowed is 0 (unilateral) or 1 (linear)"
+    );
+    assert!(fmu.get_integer(0).is_err(), "zr1 is no Integer");
+    fmu.set_integer(vr, 1).unwrap();
+    assert_eq!(fmu.model().contact(), halfcar_core::Contact::Linear);
+    fmu.enter_initialization().unwrap();
+    fmu.exit_initialization().unwrap();
+    let e = fmu.set_integer(vr, 0).unwrap_err();
+    assert!(
+        e.to_string().contains("`contact` is a fixed parameter"),
+        "{e}"
+    );
+    fmu.reset();
+    assert_eq!(fmu.model().contact(), halfcar_core::Contact::Unilateral);
+    assert_eq!(fmu.model().params(), car.params());
+}
