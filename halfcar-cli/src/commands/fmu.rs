@@ -35,6 +35,14 @@ pub const IDENTIFIER: &str = "halfcar";
 /// static equilibrium on the inputs' road heights at initialisation. Co-Simulation steps by RK4
 /// in substeps of at most --dt, the inputs held over each communication step.
 ///
+/// Nonlinear model: the parameter contact (Enumeration, fmi2SetInteger: 0 unilateral, the
+/// default, 1 linear) sets the tyre law; under unilateral contact ftyre1.. is floored at minus
+/// the static load. A vehicle file's stops and rebound damping become the parameters
+/// cb_rebound1.. (N s/m), bump_gap1.., bump_k1.., rebound_gap1.., rebound_k1.. (m, N/m), for
+/// the elements it gives only (give a stop with bump_k = 0 to have its parameters without a
+/// stop). tyre_radius is refused: the FMU's road is its input, known only up to now, and the
+/// envelope needs the road ahead (feed the enveloped profile as zr1.. instead).
+///
 /// The library is found next to this halfcar binary (target/release or target/debug), or at
 /// $HALFCAR_FMI_LIB; build it with `cargo build --release -p halfcar-fmi-runtime`.
 ///
@@ -114,6 +122,14 @@ pub fn run(args: Args) -> CliResult {
         ..Default::default()
     };
     check.validate(&loaded.vehicle)?;
+    halfcar_fmi::check_exportable(&loaded.vehicle).map_err(|e| {
+        // Only a vehicle file can give a tyre radius: name it.
+        let at = args
+            .vehicle
+            .file()
+            .map(|p| format!("--vehicle {}: ", p.display()));
+        CliError::input(format!("fmu: {}{e}", at.unwrap_or_default()))
+    })?;
     let path = library()?;
     let library = std::fs::read(&path)
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;

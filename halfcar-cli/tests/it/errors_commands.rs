@@ -498,6 +498,19 @@ const CASES: &[Case] = &[
         2,
         "halfcar: --output good.toml is the same file as --vehicle good.toml: allowed is an output that is not an input",
     ),
+    Case {
+        files: &[(
+            "round.toml",
+            b"axles = [2.38, -2.38]\nmb = 4000\niy = 9000\nkb = 2e5\ncb = 28e3\nkw = 1.25e6\nmw = 190\ntyre_radius = 0.55\n",
+        )],
+        ..case(
+            "fmu-tyre-radius",
+            "fmu: vehicle with a tyre envelope",
+            &["fmu", "--vehicle", "round.toml", "-o", "a.fmu"],
+            2,
+            "halfcar: fmu: --vehicle round.toml: tyre_radius: an FMU cannot envelop its road, which is the input zr1.. known only up to now; allowed is no tyre_radius (an importer can feed the enveloped profile as zr1..)",
+        )
+    },
     case(
         "fmu-dt-unstable",
         "fmu: substep above the RK4 stability limit",
