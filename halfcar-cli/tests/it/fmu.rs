@@ -331,3 +331,72 @@ fn fmu_is_reproducible() {
     assert_ne!(read("a.fmu"), read("c.fmu"));
     assert_eq!(&read("a.fmu")[..4], b"PK\x03\x04");
 }
+
+/// The nonlinear model through FMPy: an FMU of `vehicles/8x8-stops.toml` without its tyre
+/// radius (which `halfcar fmu` refuses), at 40 km/h off a 0.4 m step down, where the wheels
+/// fly and hit their rebound stops. FMPy validates it; its Co-Simulation is `simulate`'s (RK4)
+/// to 1e-9 m and its Model Exchange (CVode through the kinks of the contact and the stops)
+/// `simulate --method dopri5`'s to 1e-6 m, under unilateral contact and with `contact` set to
+/// linear.
+#[test]
+fn nonlinear_fmu_through_fmpy_is_simulate() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let source = std::fs::read_to_string(workspace_root().join("vehicles/8x8-stops.toml"))
+        .expect("the vehicle file");
+    let text: String = source
+        .lines()
+        .filter(|l| !l.starts_with("tyre_radius"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_ne!(text.len(), source.len() + 1, "the file had a tyre radius");
+    let toml = dir.path().join("stops.toml");
+    std::fs::write(&toml, text).expect("write the vehicle");
+    let toml = toml.to_str().expect("UTF-8");
+    let fmu = dir.path().join("stops.fmu");
+    fmu_ok(&["--vehicle", toml, "-o", fmu.to_str().expect("UTF-8")]);
+    let v = 40.0 / 3.6;
+    let taus: Vec<f64> = [2.38, 0.79, -0.79, -2.38]
+        .iter()
+        .map(|l| (2.38 - l) / v)
+        .collect();
+    for (contact, name) in [(0, "unilateral"), (1, "linear")] {
+        let json = fmpy::fmpy_check_step(&workspace_root(), &fmu, &taus, -0.4, Some(contact));
+        let check: Check = serde_json::from_slice(&json).expect("one JSON object");
+        assert!(check.validation.is_empty(), "{:?}", check.validation);
+        let simulate = |extra: &[&str]| {
+            let mut args = vec!["simulate", "--vehicle", toml, "--speed", "40"];
+            args.extend(["--road", "step:h=-0.4", "--contact", name]);
+            args.extend(extra);
+            halfcar_ok(&args)
+        };
+        let csv = simulate(&[]);
+        // CVode against a solution as accurate as itself: RK4 at 1 ms loses its order at the
+        // kinks of the contact and the stops (1.7e-6 m from CVode on zw1).
+        let accurate = simulate(&["--method", "dopri5", "--rtol", "1e-10", "--atol", "1e-12"]);
+        // The elements are on in this run: a wheel flew into its rebound stop (gap 0.10 m).
+        let (_, n) = largest_difference(&check.cs, &check.names, &csv, "defl1");
+        assert_eq!(n, 10_001);
+        let peak = (1..=4)
+            .map(|i| {
+                let k = 1 + check
+                    .names
+                    .iter()
+                    .position(|n| *n == format!("defl{i}"))
+                    .unwrap();
+                check.cs.iter().map(|r| r[k]).fold(f64::MIN, f64::max)
+            })
+            .fold(f64::MIN, f64::max);
+        assert!(
+            peak > 0.10,
+            "{name}: defl peaks at {peak} m, short of the rebound stop"
+        );
+        for p in ["bounce", "pitch", "zw1", "zw4", "defl1", "defl4"] {
+            let (cs, _) = largest_difference(&check.cs, &check.names, &csv, p);
+            assert!(cs <= 1e-9, "{name} Co-Simulation {p}: {cs:e}");
+            let (me, _) = largest_difference(&check.me, &check.names, &accurate, p);
+            assert!(me <= 1e-6, "{name} Model Exchange {p}: {me:e}");
+        }
+        let (cs, _) = largest_difference(&check.cs, &check.names, &csv, "ftyre1");
+        assert!(cs <= 1e-9 * 1.25e6, "{name} Co-Simulation ftyre1: {cs:e}");
+    }
+}

@@ -1,9 +1,11 @@
 """Runs an FMU of a halfcar vehicle through FMPy (a real importer), for the Rust tests.
 
-    python check.py FMU TAUS T_END STEP_T
+    python check.py FMU TAUS T_END STEP_T [HEIGHT [CONTACT]]
 
-TAUS: the wheels' delays behind the front wheel, s, comma-separated; the road is the paper's
-step fed as inputs, zr_i(t) = 0.1 m for t >= STEP_T + tau_i. Prints one JSON object:
+TAUS: the wheels' delays behind the front wheel, s, comma-separated; the road is a step fed as
+inputs, zr_i(t) = HEIGHT (default 0.1 m, the paper's) for t >= STEP_T + tau_i. CONTACT, if
+given, is the start value of the Enumeration parameter `contact` (0 unilateral, 1 linear) in
+both runs. Prints one JSON object:
 validation (fmpy.validation.validate_fmu's problems), cs and me (the response on the 1 ms grid
 from Co-Simulation, communication points on the grid and on the wheel times, and from Model
 Exchange, CVode at rtol 1e-10), rollback (the largest difference after fmi2SetFMUstate and
@@ -23,9 +25,10 @@ from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
 from fmpy.validation import validate_fmu
 
 DT = 1e-3
-HEIGHT = 0.1
 
 fmu_path, taus, t_end, t_step = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+HEIGHT = float(sys.argv[5]) if len(sys.argv) > 5 else 0.1
+CONTACT = int(sys.argv[6]) if len(sys.argv) > 6 else None
 taus = [float(t) for t in taus.split(",")]
 n = len(taus)
 md = read_model_description(fmu_path)
@@ -56,6 +59,8 @@ def cosim():
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cs")
     s.instantiate()
     s.setupExperiment(startTime=0.0)
+    if CONTACT is not None:
+        s.setInteger([vr["contact"]], [CONTACT])
     s.setReal(inputs, road(0.0))
     s.enterInitializationMode()
     s.exitInitializationMode()
@@ -101,7 +106,8 @@ def model_exchange():
     signals = np.array([tuple([t] + v) for t, v in zip(times, values)], dtype=dtype)
     result = simulate_fmu(fmu_path, fmi_type="ModelExchange", start_time=0.0, stop_time=t_end,
                           output_interval=DT, input=signals, output=names, solver="CVode",
-                          relative_tolerance=1e-10)
+                          relative_tolerance=1e-10,
+                          start_values={} if CONTACT is None else {"contact": CONTACT})
     # At an input event FMPy records the instant twice (before, after): keep the last, the
     # right limit, as `simulate` reports it.
     rows = {}

@@ -83,14 +83,32 @@ pub fn fmpy_python(root: &Path) -> PathBuf {
 /// Runs `check.py` on `fmu` for wheels `taus` s behind the front one (the 0.1 m step met by
 /// the front wheel at 1 s, 10 s of run); its JSON report.
 pub fn fmpy_check(root: &Path, fmu: &Path, taus: &[f64]) -> Vec<u8> {
+    fmpy_check_step(root, fmu, taus, 0.1, None)
+}
+
+/// [`fmpy_check`] over a step of `height` m, with the FMU's `contact` parameter started at
+/// `contact` (0 unilateral, 1 linear) if given.
+#[allow(dead_code)] // not every test binary that includes this file runs a nonlinear case
+pub fn fmpy_check_step(
+    root: &Path,
+    fmu: &Path,
+    taus: &[f64],
+    height: f64,
+    contact: Option<i32>,
+) -> Vec<u8> {
     let script = root.join("halfcar-fmi/tests/fmpy/check.py");
     let python = fmpy_python(root);
     let taus: Vec<String> = taus.iter().map(|t| format!("{t:e}")).collect();
-    let out = Command::new(&python)
-        .arg(&script)
+    let mut cmd = Command::new(&python);
+    cmd.arg(&script)
         .arg(fmu)
         .arg(taus.join(","))
         .args(["10", "1"])
+        .arg(height.to_string());
+    if let Some(c) = contact {
+        cmd.arg(c.to_string());
+    }
+    let out = cmd
         .output()
         .unwrap_or_else(|e| panic!("{}: {e}", python.display()));
     assert!(
