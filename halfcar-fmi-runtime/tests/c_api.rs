@@ -131,7 +131,12 @@ fn co_simulation_through_the_c_functions() {
         let e = fmi2Status::fmi2Error;
         assert_eq!(fmi2SerializeFMUstate(c, state, std::ptr::null_mut(), 0), e);
         assert_eq!(fmi2DoStep(c, 7.0, 1e-3, fmi2False), e);
-        assert_eq!(fmi2GetInteger(c, &0, 1, std::ptr::null_mut()), e);
+        // zr1 is no Integer; the one Integer is the Enumeration `contact`, last of the 35
+        // variables of a 4x4: 0, unilateral.
+        let mut contact = -1;
+        assert_eq!(fmi2GetInteger(c, &0, 1, &mut contact), e);
+        assert_eq!(fmi2GetInteger(c, &34, 1, &mut contact), fmi2OK);
+        assert_eq!(contact, 0);
         assert_eq!(fmi2GetReal(c, std::ptr::null(), 1, &mut again), e);
         assert_eq!(
             fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()),
