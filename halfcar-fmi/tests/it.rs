@@ -225,7 +225,9 @@ fn fmu_state_rolls_back() {
 
 /// `<ModelStructure>` against the equations: perturbing a state or an input moves exactly the
 /// derivatives and outputs that list it (structural and numerical dependence agree for
-/// parameters that are all different), for a layout with an axle at the centre of gravity.
+/// parameters that are all different), for a layout with an axle at the centre of gravity,
+/// linear and with every stop touching at rest (gap 0) and rebound damping: the elements act
+/// through the same deflections and rates, so they add no dependency and remove none.
 #[test]
 fn declared_dependencies_are_the_equations() {
     let positions = vec![2.38, 0.0, -2.38];
@@ -238,7 +240,21 @@ fn declared_dependencies_are_the_equations() {
         mw: vec![190.0, 200.0, 180.0],
         nonlinear: Default::default(),
     };
-    let car = RuntimeModel::new(positions, params).unwrap();
+    let mut stops = params.clone();
+    stops.nonlinear = halfcar_core::Nonlinear {
+        cb_rebound: Some(vec![4.1e4, 4.3e4, 3.9e4]),
+        bump_gap: Some(vec![0.0; 3]),
+        bump_k: Some(vec![1.1e6, 1.2e6, 1.3e6]),
+        rebound_gap: Some(vec![0.0; 3]),
+        rebound_k: Some(vec![2.1e6, 2.2e6, 2.3e6]),
+        tyre_radius: None,
+    };
+    for p in [params, stops] {
+        dependencies_are_the_equations(RuntimeModel::new(positions.clone(), p).unwrap());
+    }
+}
+
+fn dependencies_are_the_equations(car: RuntimeModel) {
     let xml = model_description(&Vehicle::new("test", &car, 1e-3), "halfcar");
     let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
     let structure = doc
