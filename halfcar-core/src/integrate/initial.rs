@@ -47,10 +47,9 @@ impl Initial {
 /// assert_eq!(road_at_start(&Paper4x4::paper(), &passed, 10.0), [0.1, 0.0]);
 /// ```
 pub fn road_at_start<M: Model, R: Road + ?Sized>(model: &M, road: &R, speed: f64) -> Vec<f64> {
-    let exc = Excitation::new(road, speed, model.positions());
-    (0..model.axles())
-        .map(|i| road.height(exc.wheel_x(i, 0.0)))
-        .collect()
+    // Through the per-wheel calls: each wheel of a `WheelRoads` (tyres of different radii)
+    // stands on its own road.
+    Excitation::new(road, speed, model.positions()).heights_at(0.0)
 }
 
 /// Displacements `q = [Zb, θ, Zw_1 .. Zw_N]` (m, rad, m) at rest in static equilibrium on road

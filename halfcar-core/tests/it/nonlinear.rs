@@ -1266,7 +1266,6 @@ fn batched_lanes_with_elements_are_their_single_runs() {
 
 /// `SimOptions::contact` says the law a run uses "whatever the model's own": in a batch too.
 #[test]
-#[ignore = "bug: simulate_lanes ignores SimOptions::contact and runs each model's own law (unilateral): with contact Linear, lane 1 (every element, 0.2 m bump, 60 km/h) equals the unilateral single run to the bit and differs from the linear one by 62 % of the pitch peak (0.01289 vs 0.00593 rad; front tyre force floored at -28832 N instead of -112496 N)"]
 fn batched_lanes_run_under_the_options_contact() {
     lanes_equal_single_runs(|p| Paper8x8::with_params(p).unwrap(), Contact::Linear);
 }

@@ -357,7 +357,10 @@ fn tyres_meet_the_envelope_and_the_outputs_show_the_road() {
     let step = Step::builder().height(0.1).at_distance(5.0).unwrap();
     let speed = 5.0;
     let mut check = Check {
-        envelopes: radii.iter().map(|&r| Envelope::new(&step, r).unwrap()).collect(),
+        envelopes: radii
+            .iter()
+            .map(|&r| Envelope::new(&step, r).unwrap())
+            .collect(),
         step: step.clone(),
         speed,
         lags: car.positions().iter().map(|l| 2.38 - l).collect(),
@@ -371,6 +374,10 @@ fn tyres_meet_the_envelope_and_the_outputs_show_the_road() {
     };
     halfcar_core::simulate(&car, &step, &opts, &mut check).unwrap();
     assert_eq!(check.worst.0, 0.0, "zr is the road itself");
-    assert!(check.worst.1 < 1e-12, "ze is the envelope: {}", check.worst.1);
+    assert!(
+        check.worst.1 < 1e-12,
+        "ze is the envelope: {}",
+        check.worst.1
+    );
     assert!(check.climbed_early, "the roller climbs before the edge");
 }
