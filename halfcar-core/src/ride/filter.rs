@@ -70,6 +70,12 @@ impl Section {
         } else {
             2.0 / dt
         };
+        self.bilinear(c)
+    }
+
+    /// The biquad of the substitution `s = c (1 - z⁻¹)/(1 + z⁻¹)`, normalised to `a0 = 1`: the
+    /// one bilinear transform of the filters here (the Butterworth design picks its own `c`).
+    pub(super) fn bilinear(&self, c: f64) -> Biquad {
         let [b0, b1, b2] = self.b;
         let [a0, a1, a2] = self.a;
         let c2 = c * c;
@@ -94,12 +100,33 @@ impl Section {
 /// A digital second-order section in transposed direct form II, with its state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Biquad {
-    b: [f64; 3],
-    a: [f64; 2],
+    pub(super) b: [f64; 3],
+    pub(super) a: [f64; 2],
     s: [f64; 2],
 }
 
 impl Biquad {
+    /// A section `(b0 + b1 z⁻¹ + b2 z⁻²) / (1 + a1 z⁻¹ + a2 z⁻²)` at rest.
+    pub(super) fn new(b: [f64; 3], a: [f64; 2]) -> Self {
+        Biquad { b, a, s: [0.0; 2] }
+    }
+
+    /// The response at `f_hz` Hz of this section sampled every `dt` s: its transfer function at
+    /// `z = e^{2πi f dt}`.
+    ///
+    /// ```
+    /// use halfcar_core::ride::Section;
+    /// let q = Section::low_pass(10.0, 0.7).digital(1e-3);
+    /// assert!((q.response(0.0, 1e-3).norm() - 1.0).abs() < 1e-12); // DC gain of a low-pass
+    /// assert!(q.response(500.0, 1e-3).norm() < 1e-12); // the bilinear zero at Nyquist
+    /// ```
+    pub fn response(&self, f_hz: f64, dt: f64) -> Complex<f64> {
+        let zi = Complex::from_polar(1.0, -omega(f_hz) * dt);
+        let num = self.b[0] + zi * (self.b[1] + zi * self.b[2]);
+        let den = 1.0 + zi * (self.a[0] + zi * self.a[1]);
+        num / den
+    }
+
     /// Filters one sample.
     #[inline]
     pub fn step(&mut self, x: f64) -> f64 {

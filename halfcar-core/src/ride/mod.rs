@@ -14,6 +14,7 @@
 //! ```
 
 mod absorbed;
+mod butterworth;
 pub(crate) mod fft;
 mod filter;
 mod holding;
@@ -26,6 +27,7 @@ pub use absorbed::{
     FT_PER_M, RIDE_LIMIT_W, absorbed_power, absorbed_power_filter, absorbed_power_gain,
     absorbed_power_of_psd, absorbed_power_response, ride_limited_speed, trapezoid,
 };
+pub use butterworth::{BUTTERWORTH_ORDER, Butterworth, FilterError};
 pub use filter::{Biquad, Cascade, Section};
 pub use holding::{AxleHolding, GRAVITY, HoldingStats, static_loads};
 pub use iso2631::{
