@@ -1,5 +1,6 @@
 //! Ride quality and road holding: ISO 2631-1 weighted acceleration, VDV, MTVV and comfort
-//! reactions; absorbed power and the ride-limited speed; dynamic tyre loads, wheel lift-off and
+//! reactions; absorbed power and the ride-limited speed; the NRMM shock measure and the
+//! shock-limited speed per obstacle height; dynamic tyre loads, wheel lift-off and
 //! suspension working space; the warnings where these numbers do not hold; and Welch PSD
 //! estimates.
 //!
@@ -15,12 +16,15 @@
 
 mod absorbed;
 mod butterworth;
+mod crossing;
 pub(crate) mod fft;
 mod filter;
 mod holding;
 mod iso2631;
 mod psd;
 mod record;
+mod shock;
+mod shock_limit;
 mod warnings;
 
 pub use absorbed::{
@@ -28,6 +32,7 @@ pub use absorbed::{
     absorbed_power_of_psd, absorbed_power_response, ride_limited_speed, trapezoid,
 };
 pub use butterworth::{BUTTERWORTH_ORDER, Butterworth, FilterError};
+pub use crossing::{Bound, Crossing, bisections, first_crossing, speed_grid};
 pub use filter::{Biquad, Cascade, Section};
 pub use holding::{AxleHolding, GRAVITY, HoldingStats, static_loads};
 pub use iso2631::{
@@ -36,4 +41,9 @@ pub use iso2631::{
 };
 pub use psd::{Psd, welch};
 pub use record::{RideMetrics, RideRecorder};
+pub use shock::{ShockMeter, ShockPeak};
+pub use shock_limit::{
+    CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockError, ShockLimit,
+    ShockOptions, ShockRun, max_obstacle_height, shock_limits, shock_run,
+};
 pub use warnings::{CREST_FACTOR_LIMIT, RideWarning};
