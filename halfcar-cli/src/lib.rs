@@ -41,6 +41,7 @@ enum Command {
     Simulate(commands::simulate::Args),
     Ride(commands::ride::Args),
     RideLimit(commands::ride_limit::Args),
+    ShockLimit(commands::shock_limit::Args),
     Paper(commands::paper::Args),
     Modes(commands::modes::Args),
     Frf(commands::frf::Args),
@@ -85,6 +86,7 @@ where
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Ride(args) => commands::ride::run(args),
         Command::RideLimit(args) => commands::ride_limit::run(args),
+        Command::ShockLimit(args) => commands::shock_limit::run(args),
         Command::Paper(args) => commands::paper::run(args),
         Command::Modes(args) => commands::modes::run(args),
         Command::Frf(args) => commands::frf::run(args),
@@ -197,6 +199,19 @@ mod tests {
                 ],
             ),
             ("paper", &["--dt", "--sweep-max", "--sweep-step"]),
+            (
+                "shock-limit",
+                &[
+                    "--limit-g",
+                    "--cutoff-hz",
+                    "--vmin",
+                    "--vmax",
+                    "--step",
+                    "--dt",
+                    "--rtol",
+                    "--atol",
+                ],
+            ),
         ];
         for (command, flags) in flags {
             for flag in flags {
@@ -212,7 +227,7 @@ mod tests {
                 }
             }
         }
-        for command in ["ride", "ride-limit"] {
+        for command in ["ride", "ride-limit", "shock-limit"] {
             for value in ["-1e-1", "-.5"] {
                 assert!(Cli::try_parse_from(["halfcar", command, "--seat", value]).is_ok());
             }

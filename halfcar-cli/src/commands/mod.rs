@@ -9,6 +9,7 @@ pub mod optimise;
 pub mod paper;
 pub mod ride;
 pub mod ride_limit;
+pub mod shock_limit;
 pub mod simulate;
 
 use std::path::Path;

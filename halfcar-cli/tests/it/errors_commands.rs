@@ -1,6 +1,6 @@
 //! Every class of bad input to the commands other than `simulate` (`paper`, `modes`, `frf`,
-//! `optimise`, `ride`, `ride-limit`, `fmu`), with the exact line it is refused with. The table in
-//! `docs/errors.md` (section `errors_commands`) is rendered from [`CASES`]
+//! `optimise`, `ride`, `ride-limit`, `shock-limit`, `fmu`), with the exact line it is refused
+//! with. The table in `docs/errors.md` (section `errors_commands`) is rendered from [`CASES`]
 //! (`HALFCAR_BLESS_DOCS=1 cargo test -p halfcar-cli --test it errors_commands` rewrites it).
 //! The vehicle, road and output-path layers these commands share with `simulate` are in
 //! `errors_flags`, `errors_toml` and `errors_csv`.
@@ -466,6 +466,62 @@ const CASES: &[Case] = &[
         &["ride-limit", "--step", "0"],
         2,
         "halfcar: invalid value '0' for '--step <KM/H>': 0: allowed is a finite number > 0 (see --help)",
+    ),
+    case(
+        "shock-limit-height-zero",
+        "shock-limit: an obstacle height zero",
+        &["shock-limit", "--heights", "0,0.1"],
+        2,
+        "halfcar: --heights: 0: allowed is obstacle heights in m, each > 0 and at most 0.79 m (half the smallest axle spacing: a taller half-round is under two wheels at once)",
+    ),
+    case(
+        "shock-limit-height-tall",
+        "shock-limit: an obstacle taller than the vehicle straddles",
+        &["shock-limit", "--heights", "0.9"],
+        2,
+        "halfcar: --heights: 0.9: allowed is obstacle heights in m, each > 0 and at most 0.79 m (half the smallest axle spacing: a taller half-round is under two wheels at once)",
+    ),
+    case(
+        "shock-limit-heights-empty",
+        "shock-limit: no heights",
+        &["shock-limit", "--heights", ""],
+        2,
+        "halfcar: --heights: empty: allowed is a comma-separated list of obstacle heights in m, each > 0 and at most 0.79 m (half the smallest axle spacing: a taller half-round is under two wheels at once)",
+    ),
+    case(
+        "shock-limit-height-text",
+        "shock-limit: a height not a number",
+        &["shock-limit", "--heights", "0.1,x"],
+        2,
+        "halfcar: --heights: `x` is not a number; allowed is a comma-separated list of numbers",
+    ),
+    case(
+        "shock-limit-speeds",
+        "shock-limit: vmax at vmin",
+        &["shock-limit", "--vmin", "30", "--vmax", "30"],
+        2,
+        "halfcar: --vmax 30: allowed is > --vmin (30 km/h)",
+    ),
+    case(
+        "shock-limit-cutoff-nyquist",
+        "shock-limit: cut-off at the Nyquist frequency",
+        &["shock-limit", "--dt", "0.01", "--cutoff-hz", "50"],
+        2,
+        "halfcar: --cutoff-hz 50: allowed is below the Nyquist frequency 1/(2·--dt) = 50 Hz",
+    ),
+    case(
+        "shock-limit-limit-zero",
+        "shock-limit: limit zero",
+        &["shock-limit", "--limit-g", "0"],
+        2,
+        "halfcar: invalid value '0' for '--limit-g <G>': 0: allowed is a finite number > 0 (see --help)",
+    ),
+    case(
+        "shock-limit-limit-negative",
+        "shock-limit: limit negative",
+        &["shock-limit", "--limit-g", "-2.5"],
+        2,
+        "halfcar: invalid value '-2.5' for '--limit-g <G>': -2.5: allowed is a finite number > 0 (see --help)",
     ),
     case(
         "fmu-no-output",

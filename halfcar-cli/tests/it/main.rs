@@ -30,6 +30,7 @@ mod rel;
 mod ride;
 mod ride_limit;
 mod roads;
+mod shock_limit;
 mod simulate;
 mod support;
 mod validity;
