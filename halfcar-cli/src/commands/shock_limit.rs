@@ -10,12 +10,12 @@ use halfcar_core::ride::{
     Bound, CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockError, ShockLimit,
     ShockOptions, max_obstacle_height, shock_limits, speed_grid,
 };
-use halfcar_core::road::{HalfSineBump, Road, RoadError};
+use halfcar_core::road::{HalfRound, Road, RoadError};
 use halfcar_core::units::report_kmh;
 use halfcar_core::{LinearModel, Method, SimOptions, kmh, with_vehicle};
 use serde::Serialize;
 
-use super::flags::{MethodArg, ReportArgs, finite_m, positive, seconds, tolerance};
+use super::flags::{ContactArg, MethodArg, ReportArgs, finite_m, positive, seconds, tolerance};
 use super::write_report;
 use crate::error::{CliError, CliResult, OneOf, flag_message};
 use crate::output::write_file;
@@ -36,7 +36,9 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// step, .., vmax; the first grid speed whose peak reaches the limit is refined by bisection to
 /// 0.1 km/h between it and the grid speed before. The peak is not monotone in speed, so this is
 /// the first crossing: above it the peak may fall below the limit again. A height already over
-/// the limit at --vmin is below_vmin; one that never reaches it, above_vmax.
+/// the limit at --vmin is below_vmin; one that never reaches it, above_vmax. Every run is the
+/// vehicle's full model: --contact (unilateral by default: a wheel thrown up flies), and the
+/// stops, rebound damping and tyre radius of its vehicle file.
 ///
 /// With --out DIR the report goes to DIR/report.md (or .json) and the plot to
 /// DIR/shock-limit.svg.
@@ -104,6 +106,10 @@ pub struct ShockArgs {
     /// Absolute tolerance of dopri5 (> 0 and <= 0.1; m, rad and their rates).
     #[arg(long, default_value = "1e-12", value_parser = tolerance, allow_hyphen_values = true)]
     pub atol: f64,
+    /// Tyre contact: unilateral (a tyre pushes but never pulls, so a wheel thrown up by the
+    /// obstacle flies and lands again) or linear (the textbook tyre spring, which pulls).
+    #[arg(long, value_parser = OneOf::<ContactArg>::new(), default_value = "unilateral")]
+    pub contact: ContactArg,
 }
 
 /// Where the front wheel meets each obstacle, m of travel from the start: far enough for a
@@ -132,6 +138,8 @@ pub struct ShockReport {
     pub cutoff_hz: f64,
     /// Integrator.
     pub method: &'static str,
+    /// Tyre contact: `unilateral` or `linear`.
+    pub contact: &'static str,
     /// Output step, s.
     pub dt: f64,
     /// dopri5's tolerances (`None` for the others).
@@ -260,18 +268,12 @@ fn heights(text: Option<&str>, max: f64, warnings: &mut Vec<String>) -> CliResul
 }
 
 /// A half-round of height `h` m met by the front wheel at [`OBSTACLE_AT`].
-// The half-round road kind is another branch's: until it lands, a half-sine of the same height
-// and base stands in.
-pub fn obstacle(h: f64) -> Result<HalfSineBump, RoadError> {
-    HalfSineBump::builder()
-        .height(h)
-        .length(2.0 * h)
-        .at_distance(OBSTACLE_AT)
+pub fn obstacle(h: f64) -> Result<HalfRound, RoadError> {
+    HalfRound::builder().height(h).at_distance(OBSTACLE_AT)
 }
 
 /// The obstacle's shape, in words, for the reports.
-pub const OBSTACLE_WORDS: &str =
-    "half-sine bump of height h and base 2h, met by the front wheel 3 m from the start";
+pub const OBSTACLE_WORDS: &str = "half-round (a semicircle of radius h on flat ground, Chrono's halfround_*in.crg), met by the front wheel 3 m from the start";
 
 /// The search and its report, for `shock-limit` and `speed-table`.
 pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResult<ShockReport> {
@@ -324,6 +326,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
             dt: a.dt,
             rtol: a.rtol,
             atol: a.atol,
+            contact: a.contact.into(),
             ..SimOptions::default()
         },
     };
@@ -375,6 +378,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
         limit_g: a.limit_g,
         cutoff_hz: a.cutoff_hz,
         method: method.name(),
+        contact: options.sim.contact.name(),
         dt: a.dt,
         rtol: (method == Method::Dopri5).then_some(a.rtol),
         atol: (method == Method::Dopri5).then_some(a.atol),
@@ -469,13 +473,14 @@ fn markdown(r: &ShockReport, with_plot: bool) -> String {
     );
     let _ = writeln!(
         s,
-        "Obstacle: {}. Grid {}..{} km/h every {}, {} dt = {} s; each run until {} s after the rear wheel leaves the obstacle.\n",
+        "Obstacle: {}. Grid {}..{} km/h every {}, {} dt = {} s, {} tyre contact; each run until {} s after the rear wheel leaves the obstacle.\n",
         r.obstacle,
         Num(r.vmin_kmh),
         Num(r.vmax_kmh),
         Num(r.step_kmh),
         r.method,
         Num(r.dt),
+        r.contact,
         Num(r.settle_s)
     );
     let _ = writeln!(

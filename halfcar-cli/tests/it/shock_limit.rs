@@ -42,7 +42,7 @@ fn filtered_peak_g(x: &[f64]) -> f64 {
 /// The seat acceleration at `seat` m of the 8x8 at `speed_kmh` over the obstacle of height `h`,
 /// from `simulate`'s CSV (its bounce_accel and pitch_accel columns).
 fn seat_accel(h: f64, speed_kmh: f64, seat: f64) -> Vec<f64> {
-    let road = format!("bump:h={h},length={},x=3", 2.0 * h);
+    let road = format!("halfround:h={h},x=3");
     let csv = halfcar_ok(&[
         "simulate",
         "--vehicle",
@@ -81,6 +81,7 @@ fn the_json_holds_each_heights_grid_up_to_its_first_crossing() {
     assert_eq!(r["limit_g"], 2.5);
     assert_eq!(r["cutoff_hz"], 30.0);
     assert_eq!(r["seat_m"], 1.2);
+    assert_eq!(r["contact"], "unilateral");
     let limits = r["limits"].as_array().unwrap();
     assert_eq!(limits.len(), 3);
     let grid: Vec<f64> = (1..=16).map(|k| 5.0 * k as f64).collect();
