@@ -17,7 +17,7 @@ use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
 use crate::plot::{Panel, Series, svg};
-use crate::vehicle::{VehicleArgs, parse_list};
+use crate::vehicle::{Loaded, VehicleArgs, parse_list};
 
 /// The ride-limited speed per terrain roughness: the speed at which the absorbed power at the
 /// seat (Pradko-Lee/Lins vertical weighting) reaches the limit, 6 W by default, on a random road
@@ -140,6 +140,18 @@ pub fn run(args: Args) -> CliResult {
         args.report.force,
         &args.vehicle.inputs(),
     )?;
+    let report = compute(&loaded, &args)?;
+    let text = args.report.format.render(&report, || markdown(&report))?;
+    write_report(out, args.report.format, &text, |d| {
+        let doc = svg(&plot(&report), 900)
+            .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
+        write_file(&d.join("ride-limit.svg"), doc.as_bytes())
+    })
+}
+
+/// The flags checked and the sweep run: the report of `ride-limit`, and `speed-table`'s ride
+/// half.
+pub fn compute(loaded: &Loaded, args: &Args) -> CliResult<LimitReport> {
     let roughness = parse_list("--roughness", &args.roughness)?;
     if let Some(r) = roughness.iter().find(|r| **r <= 0.0) {
         return Err(CliError::input(format!(
@@ -170,13 +182,7 @@ pub fn run(args: Args) -> CliResult {
         halfcar_core::road::RoadError::OutOfRange(r) => CliError::input(format!("--{r}")),
         e => e.into(),
     })?;
-    let report = sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, &args)?;
-    let text = args.report.format.render(&report, || markdown(&report))?;
-    write_report(out, args.report.format, &text, |d| {
-        let doc = svg(&plot(&report), 900)
-            .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
-        write_file(&d.join("ride-limit.svg"), doc.as_bytes())
-    })
+    sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, args)
 }
 
 fn sweep<M: LinearModel>(
@@ -213,6 +219,16 @@ fn sweep<M: LinearModel>(
         sweep_kmh,
         power_per_m2: found.power_per_m2,
     })
+}
+
+/// The speed column of a roughness: the speed, or which end of the sweep it is beyond.
+pub fn speed_words(r: &LimitReport, l: &RideLimit) -> String {
+    let top = r.sweep_kmh[r.sweep_kmh.len() - 1];
+    match (l.speed, l.below_sweep) {
+        (Some(_), true) => format!("<= {}", Num(r.sweep_kmh[0])),
+        (Some(v), false) => format!("{:.1}", report_kmh(v)),
+        (None, _) => format!("> {} (not ride-limited)", Num(top)),
+    }
 }
 
 /// What the roughness column means, in words, for the report.
@@ -253,13 +269,8 @@ fn markdown(r: &LimitReport) -> String {
         s,
         "| roughness RMS (cm) | band RMS (cm) | Gd(n0) (1e-6 m³) | ISO 8608 class | ride-limited speed (km/h) |\n|---:|---:|---:|---|---:|"
     );
-    let top = r.sweep_kmh[r.sweep_kmh.len() - 1];
     for l in &r.limits {
-        let speed = match (l.speed, l.below_sweep) {
-            (Some(_), true) => format!("<= {}", Num(r.sweep_kmh[0])),
-            (Some(v), false) => format!("{:.1}", report_kmh(v)),
-            (None, _) => format!("> {} (not ride-limited)", Num(top)),
-        };
+        let speed = speed_words(r, l);
         let _ = writeln!(
             s,
             "| {} | {} | {:.1} | {} | {speed} |",
@@ -300,22 +311,34 @@ fn markdown(r: &LimitReport) -> String {
 }
 
 fn plot(r: &LimitReport) -> Vec<Panel> {
+    vec![limits_panel(r), power_panel(r)]
+}
+
+/// The ride-limited speed against roughness (the roughness values that reached the limit).
+pub fn limits_panel(r: &LimitReport) -> Panel {
     let (x, y): (Vec<f64>, Vec<f64>) = r
         .limits
         .iter()
         .filter_map(|l| l.speed.map(|v| (l.roughness_cm, report_kmh(v))))
         .unzip();
-    let measure = match r.baseline_m {
-        Some(l) => format!("roughness: RMS elevation detrended over {} m", Num(l)),
-        None => "roughness: RMS elevation over the whole band".to_string(),
-    };
-    let limits = Panel::new(
+    Panel::new(
         format!("Ride-limited speed ({} W): {}", Num(r.limit_w), r.vehicle),
         "RMS roughness (cm)",
         "speed (km/h)",
     )
-    .with_subtitle(measure.clone())
-    .with(Series::new("ride-limited speed", &x, &y));
+    .with_subtitle(measure_subtitle(r))
+    .with(Series::new("ride-limited speed", &x, &y))
+}
+
+fn measure_subtitle(r: &LimitReport) -> String {
+    match r.baseline_m {
+        Some(l) => format!("roughness: RMS elevation detrended over {} m", Num(l)),
+        None => "roughness: RMS elevation over the whole band".to_string(),
+    }
+}
+
+fn power_panel(r: &LimitReport) -> Panel {
+    let measure = measure_subtitle(r);
     // Log power: every roughness's curve whole, the limit a level line across them.
     let mut power = Panel::new(
         "Absorbed power at the seat against speed",
@@ -339,5 +362,5 @@ fn plot(r: &LimitReport) -> Vec<Panel> {
         &ends,
         &[r.limit_w; 2],
     ));
-    vec![limits, power]
+    power
 }
