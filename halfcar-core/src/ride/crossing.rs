@@ -20,6 +20,21 @@ pub enum Bound {
     AboveVmax,
 }
 
+impl Bound {
+    /// The name reports write (the serialised form too).
+    ///
+    /// ```
+    /// assert_eq!(halfcar_core::ride::Bound::BelowVmin.name(), "below_vmin");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Bound::Reached => "reached",
+            Bound::BelowVmin => "below_vmin",
+            Bound::AboveVmax => "above_vmax",
+        }
+    }
+}
+
 /// What [`first_crossing`] finds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Crossing<T> {
