@@ -11,6 +11,7 @@ pub mod ride;
 pub mod ride_limit;
 pub mod shock_limit;
 pub mod simulate;
+pub mod speed_table;
 
 use std::path::Path;
 

@@ -32,5 +32,6 @@ mod ride_limit;
 mod roads;
 mod shock_limit;
 mod simulate;
+mod speed_table;
 mod support;
 mod validity;
