@@ -50,7 +50,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
 #[derive(Clone, Debug, clap::Args)]
 #[command(
     verbatim_doc_comment,
-    about = "Shock-limited speed per obstacle height (seat acceleration, 30 Hz low-pass, peaking at 2.5 g)",
+    about = "Shock-limited speed per obstacle height (30 Hz seat acceleration reaching 2.5 g)",
     mut_arg("out", |a| a.help(OUT_HELP))
 )]
 pub struct Args {

@@ -484,7 +484,7 @@ const CASES: &[Case] = &[
     case(
         "shock-limit-heights-empty",
         "shock-limit: no heights",
-        &["shock-limit", "--heights", ""],
+        &["shock-limit", "--heights="],
         2,
         "halfcar: --heights: empty: allowed is a comma-separated list of obstacle heights in m, each > 0 and at most 0.79 m (half the smallest axle spacing: a taller half-round is under two wheels at once)",
     ),

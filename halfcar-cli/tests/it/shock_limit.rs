@@ -230,22 +230,3 @@ fn a_coarse_step_is_warned_of_and_the_default_heights_fit_the_vehicle() {
         "{r}"
     );
 }
-
-/// The examples of `--help` run as written (the README's list of commands, and so
-/// `examples.rs`, does not name this command yet).
-#[test]
-fn help_examples_run() {
-    for command in ["shock-limit"] {
-        let lines = crate::support::help_examples(command);
-        assert!(lines.len() >= 2, "{command}: {lines:?}");
-        for line in lines {
-            let run = crate::support::run_example(&line);
-            assert_eq!(
-                run.outcome.code,
-                Some(0),
-                "`{line}`: {}",
-                run.outcome.stderr
-            );
-        }
-    }
-}

@@ -1,6 +1,6 @@
 //! `speed-table`: both curves in one report, each the number its own command gives.
 
-use crate::support::{halfcar_ok, run_example};
+use crate::support::halfcar_ok;
 
 fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_str(&halfcar_ok(args)).expect("JSON")
@@ -88,19 +88,4 @@ fn the_folder_holds_every_format_and_the_figure() {
     assert!(md.contains("![Ride- and shock-limited speed](speed-table.svg)"));
     let svg = std::fs::read_to_string(out.join("speed-table.svg")).unwrap();
     assert_eq!(svg.matches("class=\"plot-area\"").count(), 2, "two panels");
-}
-
-#[test]
-fn help_examples_run() {
-    let lines = crate::support::help_examples("speed-table");
-    assert!(lines.len() >= 2, "{lines:?}");
-    for line in lines {
-        let run = run_example(&line);
-        assert_eq!(
-            run.outcome.code,
-            Some(0),
-            "`{line}`: {}",
-            run.outcome.stderr
-        );
-    }
 }
