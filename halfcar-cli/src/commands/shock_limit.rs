@@ -504,6 +504,10 @@ fn markdown(r: &ShockReport, with_plot: bool) -> String {
             l.peak.axle.map_or("-".to_string(), |a| a.to_string())
         );
     }
+    let _ = writeln!(
+        s,
+        "\nThe peak is the run's at the speed in the table; where that is below --vmin, the run at --vmin; where the height is not shock-limited, the largest on the grid (at the speed named below)."
+    );
     let _ = writeln!(s, "\n## Which axle's crossing produced the peak\n");
     for p in explanation(r) {
         let _ = writeln!(s, "{p}\n");

@@ -52,7 +52,7 @@ fn seat_accel(h: f64, speed_kmh: f64, seat: f64) -> Vec<f64> {
         "--speed",
         &speed_kmh.to_string(),
         "--t-end",
-        "4",
+        "8",
     ]);
     let mut lines = csv.lines();
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
