@@ -9,7 +9,9 @@ pub mod optimise;
 pub mod paper;
 pub mod ride;
 pub mod ride_limit;
+pub mod shock_limit;
 pub mod simulate;
+pub mod speed_table;
 
 use std::path::Path;
 
