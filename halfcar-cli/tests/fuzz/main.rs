@@ -603,6 +603,8 @@ fn generated_with(g: &mut Gen, benign: bool) -> Vec<String> {
             .collect();
         let value = if !hostile {
             g.pick(&good).to_string()
+        } else if f.name == "--road" && g.chance(0.3) {
+            repeated_road_key(g, &good)
         } else if f.numeric && g.chance(0.4) {
             g.pick(NUMBERS).to_string()
         } else if g.chance(0.05) {
@@ -626,6 +628,32 @@ fn generated_with(g: &mut Gen, benign: bool) -> Vec<String> {
         }
     }
     args
+}
+
+/// A road of `good` with one of its keys given again (same value or another, next to it or
+/// at the end), or with the other position key (`x=` beside `t=`): refused, never the last one
+/// taken silently.
+fn repeated_road_key(g: &mut Gen, good: &[&str]) -> String {
+    let with_keys: Vec<&str> = good.iter().copied().filter(|r| r.contains('=')).collect();
+    let road = *g.pick(&with_keys);
+    let (kind, rest) = road.split_once(':').unwrap();
+    let mut pairs: Vec<String> = rest.split(',').map(str::to_string).collect();
+    let keyed: Vec<usize> = (0..pairs.len())
+        .filter(|&i| pairs[i].contains('='))
+        .collect();
+    let i = *g.pick(&keyed);
+    let (key, value) = pairs[i].split_once('=').unwrap();
+    let (key, value) = (key.to_string(), value.to_string());
+    let extra = match g.below(4) {
+        0 => format!("{key}={value}"),
+        1 => format!("{key}={}", g.pick(NUMBERS)),
+        2 => format!(" {key} = {value} "),
+        _ if kind != "iso8608" => format!("{}=1", if key == "x" { "t" } else { "x" }),
+        _ => format!("{key}={value}"),
+    };
+    let at = if g.chance(0.5) { i + 1 } else { pairs.len() };
+    pairs.insert(at, extra);
+    format!("{kind}:{}", pairs.join(","))
 }
 
 /// The list with one to three random edits: an argument dropped, doubled, swapped, truncated,

@@ -273,6 +273,27 @@ const CASES: &[Case] = &[
         "halfcar: --road: road t = 1e308: allowed range is finite, with speed·t finite (here speed = 11.11111111111111 m/s)",
     ),
     case(
+        "road-key-twice",
+        "road parameter given twice",
+        &["simulate", "--road", "step:h=0.1,h=0.5"],
+        2,
+        "halfcar: invalid value 'step:h=0.1,h=0.5' for '--road <SPEC>': road parameter `h` of step given twice: allowed is each key once (see --help)",
+    ),
+    case(
+        "road-iso-key-twice",
+        "random road parameter given twice",
+        &["simulate", "--road", "iso8608:C,seed=1,seed=2"],
+        2,
+        "halfcar: invalid value 'iso8608:C,seed=1,seed=2' for '--road <SPEC>': road parameter `seed` of iso8608 given twice: allowed is each key once (see --help)",
+    ),
+    case(
+        "road-x-and-t",
+        "obstacle placed both by distance and by time",
+        &["simulate", "--road", "bump:x=5,t=2"],
+        2,
+        "halfcar: invalid value 'bump:x=5,t=2' for '--road <SPEC>': road parameters `x` and `t` of bump: allowed is one position, x=M or t=S (see --help)",
+    ),
+    case(
         "road-iso-class",
         "unknown ISO 8608 class",
         &["simulate", "--road", "iso8608:Q"],

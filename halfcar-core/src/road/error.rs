@@ -57,6 +57,26 @@ pub enum RoadError {
         /// The keys the kind has.
         allowed: String,
     },
+    /// A key given more than once (`step:h=0.1,h=0.5`).
+    #[error("road parameter `{key}` of {kind} given twice: allowed is each key once")]
+    RepeatedKey {
+        /// The kind as given.
+        kind: String,
+        /// The key as given.
+        key: String,
+    },
+    /// An obstacle placed both by distance and by time (`step:x=5,t=2`).
+    #[error(
+        "road parameters `{first}` and `{second}` of {kind}: allowed is one position, x=M or t=S"
+    )]
+    TwoPositions {
+        /// The kind as given.
+        kind: String,
+        /// The position key given first.
+        first: String,
+        /// The position key given second.
+        second: String,
+    },
     /// A value that is not a number.
     #[error("road {key}: allowed is a number (got `{text}`)")]
     NotANumber {

@@ -38,6 +38,9 @@ use crate::check::{non_negative, positive};
 /// assert_eq!(c.psd().unwrap().gd_n0, 256e-6);
 /// assert!("iso8608:Z".parse::<RoadSpec>().is_err());
 /// assert!("iso8608:C,seed=x".parse::<RoadSpec>().is_err());
+/// // A key is given once, and an obstacle has one position.
+/// assert!("step:h=0.1,h=0.5".parse::<RoadSpec>().is_err());
+/// assert!("step:x=5,t=2".parse::<RoadSpec>().is_err());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadSpec {
@@ -130,6 +133,33 @@ fn seed(text: &str) -> Result<u64, RoadError> {
     })
 }
 
+/// The keys a spec has given so far: a key given twice is refused, as a flag or a vehicle
+/// file's field given twice is, rather than the last one silently winning.
+struct Keys<'a> {
+    kind: &'a str,
+    seen: Vec<String>,
+}
+
+impl<'a> Keys<'a> {
+    fn new(kind: &'a str) -> Self {
+        Keys {
+            kind,
+            seen: Vec::new(),
+        }
+    }
+
+    fn once(&mut self, key: &str) -> Result<(), RoadError> {
+        if self.seen.iter().any(|k| k == key) {
+            return Err(RoadError::RepeatedKey {
+                kind: self.kind.into(),
+                key: key.into(),
+            });
+        }
+        self.seen.push(key.into());
+        Ok(())
+    }
+}
+
 fn key_value(text: &str) -> RoadError {
     RoadError::NotKeyValue { text: text.into() }
 }
@@ -160,13 +190,23 @@ impl core::str::FromStr for RoadSpec {
             other => return Err(RoadError::UnknownKind { kind: other.into() }),
         };
         let mut at = DEFAULT_AT;
+        let mut seen = Keys::new(kind);
+        let mut position: Option<&str> = None;
         for pair in rest.split(',').filter(|p| !p.trim().is_empty()) {
             let (key, value) = pair.split_once('=').ok_or_else(|| key_value(pair))?;
             let key = key.trim();
             let v = number(key, value)?;
+            seen.once(key)?;
+            if let ("x" | "t", Some(first)) = (key, position) {
+                return Err(RoadError::TwoPositions {
+                    kind: kind.into(),
+                    first: first.into(),
+                    second: key.into(),
+                });
+            }
             match key {
-                "x" => at = At::Distance(v),
-                "t" => at = At::Time(v),
+                "x" => (at, position) = (At::Distance(v), Some("x")),
+                "t" => (at, position) = (At::Time(v), Some("t")),
                 _ if feature.set(key, v) => {}
                 other => {
                     return Err(RoadError::UnknownParameter {
@@ -193,6 +233,7 @@ fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
     let (mut gd, mut rms, mut w) = (None, None, 2.0);
     let (mut nmin, mut nmax) = (n_min, n_max);
     let mut opts = ProfileOptions::default();
+    let mut seen = Keys::new("iso8608");
     for (index, pair) in rest.split(',').map(str::trim).enumerate() {
         if pair.is_empty() {
             continue;
@@ -208,6 +249,7 @@ fn parse_iso8608(rest: &str) -> Result<RoadSpec, RoadError> {
             return Err(key_value(pair));
         };
         let key = key.trim();
+        seen.once(key)?;
         match key {
             "seed" => opts.seed = seed(value)?,
             "gd" => gd = Some(positive("gd", number(key, value)?, "m^3")?),

@@ -4,8 +4,8 @@
 use crate::rel::assert_rel;
 use halfcar_core::ride::welch;
 use halfcar_core::road::{
-    CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadPsd, RoadSpec,
-    parse_csv,
+    CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadError, RoadPsd,
+    RoadSpec, parse_csv,
 };
 use halfcar_core::{Channel, Method, RuntimeModel, SimOptions, record};
 
@@ -156,6 +156,90 @@ fn bad_road_specs_name_what_is_wrong() {
     for (spec, needle) in cases {
         let e = spec.parse::<RoadSpec>().unwrap_err().to_string();
         assert!(e.contains(needle), "{spec}: {e}");
+    }
+}
+
+#[test]
+fn a_road_key_given_twice_is_refused_for_every_kind_and_key() {
+    // Every key of every kind, twice (same value or not): the last one must not win silently.
+    let keys: [(&str, &[&str]); 6] = [
+        ("step", &["h", "t", "x"]),
+        ("ramp", &["h", "length", "t", "x"]),
+        ("half-sine", &["h", "length", "t", "x"]),
+        ("cosine", &["h", "length", "t", "x"]),
+        ("pothole", &["depth", "length", "edge", "t", "x"]),
+        (
+            "iso8608:C",
+            &["seed", "w", "length", "dx", "nmin", "nmax", "lead"],
+        ),
+    ];
+    for (kind, keys) in keys {
+        let name = kind.split(':').next().unwrap();
+        for key in keys {
+            let v = match *key {
+                "nmin" => "0.05",
+                "edge" => "0.1",
+                _ => "1",
+            };
+            for (a, b) in [(v, v), (v, "2")] {
+                let sep = if kind.contains(':') { "," } else { ":" };
+                let spec = format!("{kind}{sep}{key}={a}, {key} ={b}");
+                let e = spec.parse::<RoadSpec>().unwrap_err();
+                assert_eq!(
+                    e,
+                    RoadError::RepeatedKey {
+                        kind: name.into(),
+                        key: (*key).into()
+                    },
+                    "{spec}"
+                );
+                assert_eq!(
+                    e.to_string(),
+                    format!(
+                        "road parameter `{key}` of {name} given twice: allowed is each key once"
+                    )
+                );
+                // Once is fine.
+                let once = format!("{kind}{sep}{key}={a}");
+                assert!(once.parse::<RoadSpec>().is_ok(), "{once}");
+            }
+        }
+    }
+    // Roughness given twice, by the same key or by two of them.
+    for spec in ["iso8608:gd=1e-4,gd=2e-4", "iso8608:rms=0.01,rms=0.01"] {
+        assert!(matches!(
+            spec.parse::<RoadSpec>(),
+            Err(RoadError::RepeatedKey { .. })
+        ));
+    }
+}
+
+#[test]
+fn an_obstacle_placed_by_distance_and_by_time_is_refused() {
+    for kind in ["step", "ramp", "bump", "cosine", "pothole"] {
+        for (first, second) in [("x", "t"), ("t", "x")] {
+            let spec = format!("{kind}:{first}=5,h=0.1,{second}=2").replace(
+                "h=0.1",
+                if kind == "pothole" {
+                    "depth=0.1"
+                } else {
+                    "h=0.1"
+                },
+            );
+            let e = spec.parse::<RoadSpec>().unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "road parameters `{first}` and `{second}` of {kind}: allowed is one position, x=M or t=S"
+                ),
+                "{spec}"
+            );
+        }
+        // Either alone places the obstacle where it says: x directly, t at speed · t.
+        let by_x: RoadSpec = format!("{kind}:x=5").parse().unwrap();
+        let by_t: RoadSpec = format!("{kind}:t=0.5").parse().unwrap();
+        assert_eq!(by_x.build(10.0).unwrap().breakpoints()[0], 5.0);
+        assert_eq!(by_t.build(10.0).unwrap().breakpoints()[0], 5.0);
     }
 }
 
