@@ -75,6 +75,7 @@ pub mod check;
 pub use halfcar_equations as equations;
 pub mod error;
 mod fixed;
+pub mod grid;
 pub mod integrate;
 mod lanes;
 mod limits;

@@ -46,20 +46,21 @@ pub struct RideLimitOptions {
 }
 
 impl RideLimitOptions {
-    /// The sweep speeds `from`, `from + step`, ... up to `to`, in the unit they are given in
-    /// (each computed, not accumulated): the CLI builds its km/h grid with it and sets the
-    /// `speeds` field to that grid in m/s.
+    /// The sweep speeds `from`, `from + step`, ... up to `to`, and `to` itself when the last
+    /// whole step falls short of it ([`halfcar_core::grid::inclusive`]), in the unit they are
+    /// given in: the CLI builds its km/h grid with it and sets the `speeds` field to that grid
+    /// in m/s.
     ///
     /// ```
     /// use halfcar_core::kmh;
     /// use halfcar_modal::RideLimitOptions;
     /// assert_eq!(RideLimitOptions::speeds(1.0, 2.0, 0.5), [1.0, 1.5, 2.0]);
+    /// assert_eq!(RideLimitOptions::speeds(12.0, 13.0, 100.0), [12.0, 13.0]);
     /// let m_s: Vec<f64> = RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(kmh).collect();
     /// assert_eq!(m_s[1], kmh(10.0));
     /// ```
     pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
-        let n = ((to - from) / step).floor() as usize;
-        (0..=n).map(|k| from + k as f64 * step).collect()
+        halfcar_core::grid::inclusive(from, to, step)
     }
 }
 
@@ -261,8 +262,11 @@ mod tests {
     }
 
     #[test]
-    fn the_speeds_end_at_the_last_whole_step() {
-        assert_eq!(RideLimitOptions::speeds(1.0, 3.5, 1.0), [1.0, 2.0, 3.0]);
+    fn the_speeds_end_at_the_end_asked_for() {
+        assert_eq!(
+            RideLimitOptions::speeds(1.0, 3.5, 1.0),
+            [1.0, 2.0, 3.0, 3.5]
+        );
         assert_eq!(RideLimitOptions::speeds(4.0, 80.0, 4.0).len(), 20);
     }
 }

@@ -44,7 +44,8 @@ pub struct Args {
     /// Highest speed of the sweep, km/h.
     #[arg(long, value_name = "KM/H", default_value = "120", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub sweep_max: f64,
-    /// Speed step of the sweep, km/h (the sweep starts at this speed).
+    /// Speed step of the sweep, km/h (the sweep starts at this speed and ends at --sweep-max,
+    /// swept too when the step does not reach it).
     #[arg(long, value_name = "KM/H", default_value = "1", value_parser = speed_kmh, allow_hyphen_values = true)]
     pub sweep_step: f64,
     /// Write the figures as SVG only (no PNG).

@@ -29,7 +29,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// the RMS over every wavelength of the band instead. The terrain PSD is
 /// Gd(n) = Gd(n0)·(n/n0)^-w (ISO 8608 form, n0 = 0.1 cycle/m) on the band nmin..nmax, scaled so
 /// that its roughness is the one given. Absorbed power comes from the frequency-domain random
-/// response at each speed of the sweep (vmin to vmax every step km/h), the crossing refined by
+/// response at each speed of the sweep (vmin to vmax every step km/h, vmax included), the crossing refined by
 /// bisection. With --out DIR the report goes to DIR/report.md (or .json) and the plot to
 /// DIR/ride-limit.svg.
 ///
@@ -84,7 +84,7 @@ pub struct Args {
     /// Highest speed of the sweep, km/h.
     #[arg(long, value_name = "KM/H", default_value = "150", value_parser = positive, allow_hyphen_values = true)]
     pub vmax: f64,
-    /// Step of the sweep, km/h.
+    /// Step of the sweep, km/h (--vmax is swept too when the step does not reach it).
     #[arg(long, value_name = "KM/H", default_value = "1", value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// The report's format and folder.
@@ -160,7 +160,7 @@ pub fn run(args: Args) -> CliResult {
     }
     // The sweep's power per speed and, per roughness, its crossings.
     super::check_kept(
-        ((args.vmax - args.vmin) / args.step) as u64 + 1,
+        halfcar_core::grid::count(args.vmin, args.vmax, args.step) as u64,
         roughness.len() + 2,
         "ride-limit",
         "raise --step or give fewer --roughness values",

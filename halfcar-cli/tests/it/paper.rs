@@ -118,3 +118,37 @@ fn bad_settings_are_refused_with_exit_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--sweep-max"));
 }
+
+/// The sweep includes `--sweep-max` when the step does not divide it, and no point twice when
+/// it does (0.1 steps add up to a rounding error past the end).
+#[test]
+fn the_speed_sweep_includes_its_end() {
+    for (step, max, want) in [
+        ("50", "120", &[50.0, 100.0, 120.0][..]),
+        ("60", "120", &[60.0, 120.0][..]),
+        ("70", "100", &[70.0, 100.0][..]),
+        ("0.1", "0.3", &[0.1, 0.2, 0.3][..]),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("p");
+        let args = [
+            "paper",
+            "--out",
+            out.to_str().unwrap(),
+            "--sweep-step",
+            step,
+            "--sweep-max",
+            max,
+            "--no-png",
+        ];
+        halfcar_ok(&args);
+        let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+        let speeds: Vec<f64> = csv
+            .lines()
+            .skip(1)
+            .filter(|l| l.starts_with("8x8,"))
+            .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+            .collect();
+        assert_eq!(speeds, want, "--sweep-step {step} --sweep-max {max}");
+    }
+}

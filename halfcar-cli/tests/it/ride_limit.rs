@@ -81,3 +81,82 @@ fn the_report_and_help_say_which_roughness_was_used() {
         assert!(help.contains(says), "no {says:?} in {help}");
     }
 }
+
+/// A sweep always includes `--vmax`: a step longer than the range, or one that does not divide
+/// it, must not drop the end (the limit of 5 cm lies at 12.45 km/h, between 12 and 13).
+#[test]
+fn the_sweep_includes_its_end_whatever_the_step() {
+    let fine = first(
+        &report(&[
+            "--roughness",
+            "5",
+            "--vmin",
+            "12",
+            "--vmax",
+            "13",
+            "--step",
+            "0.01",
+        ]),
+        "speed_kmh",
+    );
+    assert!(fine > 12.0 && fine < 13.0, "{fine}");
+    for (vmin, vmax, step) in [
+        ("12", "13", "100"),
+        ("12", "13", "0.3"),
+        ("1", "13", "5"),
+        ("10", "12.5", "1"),
+    ] {
+        let r = report(&[
+            "--roughness",
+            "5",
+            "--vmin",
+            vmin,
+            "--vmax",
+            vmax,
+            "--step",
+            step,
+        ]);
+        let sweep: Vec<f64> = r["sweep_kmh"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let (lo, hi, h): (f64, f64, f64) = (
+            vmin.parse().unwrap(),
+            vmax.parse().unwrap(),
+            step.parse().unwrap(),
+        );
+        assert_eq!(sweep[0], lo);
+        assert_eq!(*sweep.last().unwrap(), hi, "{sweep:?}");
+        assert!(
+            sweep
+                .windows(2)
+                .all(|w| w[1] > w[0] && w[1] - w[0] <= h * (1.0 + 1e-9)),
+            "{sweep:?}"
+        );
+        // The crossing is found, and where the fine sweep puts it (refined between points).
+        let v = first(&r, "speed_kmh");
+        assert!(
+            (v - fine).abs() < 0.02,
+            "{vmin}..{vmax} by {step}: {v} vs {fine}"
+        );
+    }
+    // An end just below the limit: not limited, and said so with the end that was swept.
+    let below = format!("{:.2}", fine - 0.01);
+    let md = halfcar_ok(&[
+        "ride-limit",
+        "--roughness",
+        "5",
+        "--vmin",
+        "10",
+        "--vmax",
+        &below,
+        "--step",
+        "1",
+    ]);
+    assert!(
+        md.contains(&format!("> {below} (not ride-limited)")),
+        "{md}"
+    );
+}

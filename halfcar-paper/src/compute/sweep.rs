@@ -117,14 +117,15 @@ pub fn exceeds(a: f64, b: f64) -> bool {
 }
 
 /// The speeds of the sweep: `from`, `from + step`, ... up to `to` (km/h), each computed, not
-/// accumulated.
+/// accumulated, and `to` itself when the last whole step falls short of it
+/// ([`halfcar_core::grid::inclusive`]).
 ///
 /// ```
 /// assert_eq!(halfcar_paper::sweep::speeds(1.0, 120.0, 1.0).len(), 120);
+/// assert_eq!(halfcar_paper::sweep::speeds(30.0, 100.0, 30.0), [30.0, 60.0, 90.0, 100.0]);
 /// ```
 pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
-    let n = count(from, to, step) as usize;
-    (0..n).map(|k| from + k as f64 * step).collect()
+    halfcar_core::grid::inclusive(from, to, step)
 }
 
 /// How many speeds [`speeds`] gives (as a float, so a huge count can be refused before it is
@@ -134,9 +135,10 @@ pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
 /// use halfcar_paper::sweep::count;
 /// assert_eq!(count(1.0, 120.0, 1.0), 120.0);
 /// assert_eq!(count(0.1, 0.3, 0.1), 3.0);
+/// assert_eq!(count(30.0, 100.0, 30.0), 4.0);
 /// ```
 pub fn count(from: f64, to: f64, step: f64) -> f64 {
-    ((to - from) / step + 1e-9).floor() + 1.0
+    halfcar_core::grid::count(from, to, step)
 }
 
 /// The RK4 steps of one sweep run (the `t_end` of [`peaks`] over `dt`): the unit of the sweep's
