@@ -244,16 +244,38 @@ pub fn seed(text: &str) -> Result<u64, String> {
     })
 }
 
-/// Parses a finite number of metres (either sign).
-pub fn finite_m(text: &str) -> Result<f64, String> {
+/// The farthest a seat may be from the centre of gravity, m: far beyond any hull, and near
+/// enough that the seat's acceleration (`seat · θ''`) and its square stay finite for any
+/// finite response.
+pub const MAX_SEAT: f64 = 1e3;
+
+/// Parses a seat position in m ahead of the centre of gravity (either sign): finite and within
+/// [`MAX_SEAT`] of it.
+///
+/// ```
+/// use halfcar_cli::commands::flags::seat;
+/// assert_eq!(seat("-1.5"), Ok(-1.5));
+/// assert_eq!(
+///     seat("1e160").unwrap_err(),
+///     "1e160: allowed is a seat position in m, from -1000 to 1000 (ahead of the CG)"
+/// );
+/// ```
+pub fn seat(text: &str) -> Result<f64, String> {
+    let what = format!(
+        "a seat position in m, from -{0} to {0} (ahead of the CG)",
+        halfcar_core::error::Num(MAX_SEAT)
+    );
     let v: f64 = text
         .trim()
         .parse()
-        .map_err(|_| format!("`{text}` is not a number; allowed is a finite position in m"))?;
-    if v.is_finite() {
+        .map_err(|_| format!("`{text}` is not a number; allowed is {what}"))?;
+    if v.abs() <= MAX_SEAT {
         Ok(v)
     } else {
-        Err(format!("{v}: allowed is a finite position in m"))
+        Err(format!(
+            "{}: allowed is {what}",
+            halfcar_core::error::Num(v)
+        ))
     }
 }
 

@@ -16,8 +16,7 @@ use serde::Serialize;
 
 use super::flags::ReportArgs;
 use super::flags::{
-    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, finite_m, length, road, seconds, seed,
-    speed_kmh,
+    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, length, road, seat, seconds, seed, speed_kmh,
 };
 use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
@@ -67,7 +66,7 @@ pub struct Args {
     #[arg(long, value_name = "N", value_parser = seed)]
     pub seed: Option<u64>,
     /// Seat position, m ahead of the centre of gravity (negative: behind).
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = seat, allow_hyphen_values = true)]
     pub seat: f64,
     /// Output step in s (and the RK4 step), <= 0.002 s: the weightings reach 80 Hz.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]

@@ -12,7 +12,7 @@ use halfcar_modal::{RideLimit, RideLimitOptions, Roughness, ride_limits};
 use serde::Serialize;
 
 use super::flags::ReportArgs;
-use super::flags::{finite_m, positive};
+use super::flags::{positive, seat};
 use super::write_report;
 use crate::error::{CliError, CliResult};
 use crate::output::write_file;
@@ -47,7 +47,8 @@ pub struct Args {
     /// The vehicle and its model kind (`--vehicle`, `--model`).
     #[command(flatten)]
     pub vehicle: VehicleArgs,
-    /// Terrain RMS roughness values, cm, comma-separated (each > 0), as --measure defines them.
+    /// Terrain RMS roughness values, cm, comma-separated (each 1e-6 to 1e4), as --measure
+    /// defines them.
     #[arg(
         long,
         value_name = "CM,CM,..",
@@ -60,11 +61,12 @@ pub struct Args {
     /// nmin..nmax, the ISO 8608 profile's own RMS).
     #[arg(long, value_parser = crate::error::OneOf::<Measure>::new(), default_value = "detrended")]
     pub measure: Measure,
-    /// Detrending baseline of --measure detrended, m: the length of the moving average removed.
+    /// Detrending baseline of --measure detrended, m: the length of the moving average removed
+    /// (at least the band's shortest wavelength, 1/--nmax).
     #[arg(long, value_name = "M", default_value_t = halfcar_core::road::DETREND_BASELINE, value_parser = positive, allow_hyphen_values = true)]
     pub baseline: f64,
     /// Seat position, m ahead of the centre of gravity.
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = seat, allow_hyphen_values = true)]
     pub seat: f64,
     /// Absorbed-power limit, W.
     #[arg(long, value_name = "W", default_value = "6", value_parser = positive, allow_hyphen_values = true)]
@@ -141,9 +143,22 @@ pub fn run(args: Args) -> CliResult {
         &args.vehicle.inputs(),
     )?;
     let roughness = parse_list("--roughness", &args.roughness)?;
-    if let Some(r) = roughness.iter().find(|r| **r <= 0.0) {
+    if let Some(r) = roughness.iter().find(|r| !ROUGHNESS_CM.contains(*r)) {
         return Err(CliError::input(format!(
-            "--roughness: {r}: allowed is RMS heights in cm, each > 0"
+            "--roughness: {}: allowed is RMS heights in cm, each from {} to {}",
+            Num(*r),
+            Num(*ROUGHNESS_CM.start()),
+            Num(*ROUGHNESS_CM.end())
+        )));
+    }
+    // A moving average shorter than the band's shortest wavelength follows the terrain: what it
+    // leaves is almost nothing, and a roughness scaled up to it is noise (inf below ~1e-100 m).
+    let shortest = 1.0 / args.nmax;
+    if args.measure == Measure::Detrended && args.baseline < shortest {
+        return Err(CliError::input(format!(
+            "--baseline {}: allowed is at least the band's shortest wavelength, 1/--nmax = {} m (a shorter moving average removes the roughness it measures)",
+            Num(args.baseline),
+            Num(shortest)
         )));
     }
     if args.vmax <= args.vmin {
@@ -178,6 +193,11 @@ pub fn run(args: Args) -> CliResult {
         write_file(&d.join("ride-limit.svg"), doc.as_bytes())
     })
 }
+
+/// The roughness values `--roughness` takes, cm: 10 nm to 100 m of RMS height, beyond any
+/// terrain either way, and narrow enough that their squares (the PSD level, the absorbed power)
+/// neither overflow nor underflow.
+const ROUGHNESS_CM: std::ops::RangeInclusive<f64> = 1e-6..=1e4;
 
 fn sweep<M: LinearModel>(
     model: &M,

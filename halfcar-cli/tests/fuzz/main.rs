@@ -236,6 +236,14 @@ const NUMBERS: &[&str] = &[
     "1,2",
     "5e-324",
     "1.7976931348623157e308",
+    // Magnitudes whose squares or products overflow or underflow, though each is finite.
+    "1e160",
+    "-1e160",
+    "1e-160",
+    "1e100",
+    "1e-100",
+    "1e20",
+    "99999999999999999999",
     "3.",
     ".5",
     "+4",
@@ -429,6 +437,8 @@ const COMMANDS: &[Cmd] = &[
             ),
             flag("--seat", &["0", "1.5"], true),
             flag("--limit", &["6", "0.5"], true),
+            flag("--measure", &["detrended", "band", "!x"], false),
+            flag("--baseline", &["10", "2", "!0.01"], true),
             flag("--w", &["2", "3"], true),
             flag("--nmin", &["0.011", "0.1"], true),
             flag("--nmax", &["10", "1"], true),
@@ -448,17 +458,17 @@ const COMMANDS: &[Cmd] = &[
             flag(
                 "--dt",
                 &["1e-3", "2e-3", "0.01", "!0.05", "!0", "!-1", "!nan", "!x"],
-                false,
+                true,
             ),
             flag(
                 "--sweep-max",
                 &["60", "120", "20", "!0", "!-5", "!nan", "!x", "!1e300"],
-                false,
+                true,
             ),
             flag(
                 "--sweep-step",
                 &["30", "60", "100", "!0", "!-5", "!nan", "!x", "!1e-300"],
-                false,
+                true,
             ),
             flag("--no-png", &[], false),
         ],
@@ -494,7 +504,7 @@ const COMMANDS: &[Cmd] = &[
             flag(
                 "--points",
                 &["2", "50", "!0", "!1", "!100001", "!x", "!-3"],
-                false,
+                true,
             ),
             flag("--format", &["csv", "json", "!"], false),
             flag("--output", OUTPUTS, false),
@@ -532,20 +542,13 @@ const COMMANDS: &[Cmd] = &[
                 false,
             ),
             flag("--symmetric", &[], false),
+            flag("--seat", &["0", "1.2"], true),
             flag("--max-travel", &["0.05", "0.001"], true),
             flag("--max-tyre-force", &["20000", "1"], true),
             flag("--max-accel", &["5", "0.01"], true),
-            flag(
-                "--starts",
-                &["1", "2", "!0", "!-1", "!x", "!1000000"],
-                false,
-            ),
-            flag("--seed", &["1", "!x", "!-1"], false),
-            flag(
-                "--max-iterations",
-                &["3", "1", "!0", "!x", "!100000"],
-                false,
-            ),
+            flag("--starts", &["1", "2", "!0", "!-1", "!x", "!1000000"], true),
+            flag("--seed", &["1", "!x", "!-1"], true),
+            flag("--max-iterations", &["3", "1", "!0", "!x", "!100000"], true),
             flag("--t-end", &["1", "2"], true),
             flag("--dt", &["2e-3", "1e-3"], true),
             flag("--format", &["md", "json", "!"], false),
@@ -734,6 +737,29 @@ fn check(run: Runner, dir: &Path, args: &[String], files: &str) {
         eprintln!("reproduce in a folder holding:\n{files}");
     }
     assert_clean(args, &o);
+    assert_finite(args, &o);
+}
+
+/// A run that succeeds prints no number that is not one: no `inf` or `NaN` in a table or a
+/// CSV row (docs/errors.md: never inf or null with exit 0; a value out of range is refused, a
+/// run whose numbers stop being finite fails with exit 1).
+fn assert_finite(args: &[String], o: &Outcome) {
+    if o.code != Some(0) || args.iter().any(|a| a == "--help" || a == "-h") {
+        return;
+    }
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let bad = stdout
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+        .find(|w| {
+            matches!(
+                w.trim_start_matches('-'),
+                "inf" | "NaN" | "nan" | "infinity"
+            )
+        });
+    assert!(
+        bad.is_none(),
+        "exit 0 with a non-finite number ({bad:?}): halfcar {args:?}\n{stdout}"
+    );
 }
 
 /// Argument lists from the grammar of every command.

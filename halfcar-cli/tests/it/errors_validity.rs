@@ -63,6 +63,15 @@ const CASES: &[Case] = &[
         message: "halfcar: --road: road nmin = 0.011: allowed range is >= 1/length = 0.02 cycle/m, the longest wavelength a road of length = 50 m holds (raise length to 90.91 m or more, or nmin)",
     },
     Case {
+        id: "iso-band-beyond-any-terrain",
+        class: "random-road band whose variance overflows (wavelengths beyond 1000 km or under 1 µm)",
+        args: &["ride", "--road", "iso8608:C,nmax=1e300"],
+        files: &[],
+        shown: "",
+        code: 2,
+        message: "halfcar: invalid value 'iso8608:C,nmax=1e300' for '--road <SPEC>': road nmax = 1e300: allowed range is at most 1e6 cycle/m (see --help)",
+    },
+    Case {
         id: "undamped-random",
         class: "undamped vehicle on a random road: the spectral integral diverges",
         args: &["ride", "--vehicle", "undamped.toml", "--length", "1000"],

@@ -152,3 +152,36 @@ fn bad_ride_input_is_one_line_exit_2() {
         assert_refused(args, needle);
     }
 }
+
+/// A seat at either end of the range `--seat` takes (1000 m ahead of or behind the CG) still
+/// gives a finite report with a verdict: nothing null but the times of events that did not
+/// happen (`*_at`).
+#[test]
+fn a_seat_at_the_end_of_its_range_gives_a_finite_report_and_a_verdict() {
+    fn nulls(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
+        match v {
+            serde_json::Value::Null if !path.ends_with("_at") => out.push(path.to_string()),
+            serde_json::Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    nulls(x, &format!("{path}[{i}]"), out);
+                }
+            }
+            serde_json::Value::Object(o) => {
+                for (k, x) in o {
+                    nulls(x, &format!("{path}.{k}"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    for seat in ["1000", "-1000", "0"] {
+        let text = halfcar_ok(&[
+            "ride", "--seat", seat, "--length", "300", "--format", "json",
+        ]);
+        let r: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let mut found = Vec::new();
+        nulls(&r, "", &mut found);
+        assert!(found.is_empty(), "--seat {seat}: null at {found:?}");
+        assert!(!r["verdict"].as_str().unwrap().is_empty(), "--seat {seat}");
+    }
+}

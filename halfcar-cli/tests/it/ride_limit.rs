@@ -160,3 +160,57 @@ fn the_sweep_includes_its_end_whatever_the_step() {
         "{md}"
     );
 }
+
+/// At the ends of the ranges the flags take (roughness 1e-6 and 1e4 cm, the band 1e-6..1e6
+/// cycle/m, w up to 10, the shortest baseline) every figure is a finite number, and scales as it
+/// must: the band RMS in proportion to the roughness, Gd(n0) with its square.
+#[test]
+fn every_figure_stays_finite_and_scales_at_the_ends_of_the_ranges() {
+    for extra in [
+        &["--baseline", "0.1"][..],
+        &[
+            "--measure",
+            "band",
+            "--nmin",
+            "1e-6",
+            "--nmax",
+            "1e6",
+            "--w",
+            "10",
+        ],
+        &[
+            "--measure",
+            "band",
+            "--nmin",
+            "1e-6",
+            "--nmax",
+            "1e6",
+            "--w",
+            "0.01",
+        ],
+        &["--nmin", "1e-6", "--nmax", "1e6", "--baseline", "1e-6"],
+    ] {
+        let at = |r: &str| {
+            report(&[&["--roughness", r, "--vmax", "30", "--step", "10"], extra].concat())
+        };
+        let (small, one, large) = (at("1e-6"), at("1"), at("1e4"));
+        for (r, rep) in [(1e-6, &small), (1.0, &one), (1e4, &large)] {
+            let band = first(rep, "band_rms_cm");
+            let gd = first(rep, "gd_n0");
+            assert!(band.is_finite() && band > 0.0, "{extra:?} {r}: {band}");
+            assert!(gd.is_finite() && gd > 0.0, "{extra:?} {r}: {gd}");
+            assert!(
+                (band / r / first(&one, "band_rms_cm") - 1.0).abs() < 1e-12,
+                "{extra:?}: band RMS not proportional at {r}"
+            );
+            assert!(
+                (gd / (r * r) / first(&one, "gd_n0") - 1.0).abs() < 1e-12,
+                "{extra:?}: Gd(n0) not quadratic at {r}"
+            );
+            for p in rep["power_per_m2"].as_array().unwrap() {
+                let p = p.as_f64().unwrap_or(f64::NAN);
+                assert!(p.is_finite() && p > 0.0, "{extra:?} {r}: power {p}");
+            }
+        }
+    }
+}

@@ -107,6 +107,16 @@ pub struct RoadPsd {
 /// (0.1 m, about a tyre's contact length).
 pub const DEFAULT_BAND: (f64, f64) = (0.011, 10.0);
 
+/// The band a PSD may span, cycle/m: wavelengths from 1000 km down to 1 µm
+/// ([`RoadPsd::validated`]).
+///
+/// ```
+/// use halfcar_core::road::{BAND_LIMITS, RoadPsd};
+/// assert!(RoadPsd::with_rms(0.01, 2.0, BAND_LIMITS.0, BAND_LIMITS.1).is_ok());
+/// assert!(RoadPsd::with_rms(0.01, 2.0, 1e-300, 10.0).is_err());
+/// ```
+pub const BAND_LIMITS: (f64, f64) = (1e-6, 1e6);
+
 impl RoadPsd {
     /// Class `class`, w = 2, on [`DEFAULT_BAND`].
     pub fn class(class: RoadClass) -> Self {
@@ -143,15 +153,26 @@ impl RoadPsd {
         })
     }
 
-    /// Checks every field: `gd_n0` > 0, `w` finite, `0 < n_min < n_max`.
+    /// Checks every field: `gd_n0` > 0, `0 < w <= 10`, `n_min < n_max` within [`BAND_LIMITS`].
     pub fn validated(self) -> Result<Self, RoadError> {
         positive("gd", self.gd_n0, "m^3")?;
         // Measured terrain has w from about 1.5 to 3.5 (ISO 8608: 2); far outside, the band's
         // variance over- or underflows and the road is silently flat or infinite.
         in_range("w", self.w, 0.0, 10.0, "0 < w <= 10 (ISO 8608: 2)")?;
-        positive("nmin", self.n_min, "cycle/m")?;
+        // Wavelengths of 1000 km to 1 µm: beyond any terrain, and narrow enough that the band's
+        // variance, `(n/n0)^(1-w)` at either end for w up to 10, stays finite (at nmin = 1e-300
+        // it was inf, and every figure of a report null).
+        let (lo, hi) = BAND_LIMITS;
+        let allowed = format!("{} to {} cycle/m", Num(lo), Num(hi));
+        if !(self.n_min >= lo && self.n_min <= hi) {
+            return Err(OutOfRange::new("nmin", self.n_min, allowed).into());
+        }
         let allowed = format!("finite and > nmin = {} cycle/m", self.n_min);
         above("nmax", self.n_max, self.n_min, allowed)?;
+        if self.n_max > hi {
+            let allowed = format!("at most {} cycle/m", Num(hi));
+            return Err(OutOfRange::new("nmax", self.n_max, allowed).into());
+        }
         Ok(self)
     }
 

@@ -40,7 +40,9 @@ pub use csv_profile::{parse_csv, read_csv};
 pub use detrend::{DETREND_BASELINE, detrended_rms};
 pub use error::RoadError;
 pub use excitation::Excitation;
-pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
+pub use iso8608::{
+    BAND_LIMITS, DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd,
+};
 pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
 pub use place::At;
 pub use ramp::{Ramp, RampBuilder};

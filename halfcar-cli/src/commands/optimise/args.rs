@@ -5,7 +5,7 @@ use halfcar_core::road::RoadSpec;
 use halfcar_modal::optimise::{Objective, OptimiseRoad, Output, Over, Settings};
 
 use crate::commands::flags::ReportArgs;
-use crate::commands::flags::{boxed_road, objective, over, seconds, speed_kmh};
+use crate::commands::flags::{boxed_road, objective, over, seat, seconds, speed_kmh};
 use crate::error::{CliError, CliResult};
 use crate::vehicle::{VehicleArgs, parse_list};
 
@@ -96,6 +96,7 @@ pub struct Args {
         long,
         value_name = "M",
         default_value = "0",
+        value_parser = seat,
         allow_hyphen_values = true
     )]
     pub seat: f64,
