@@ -305,7 +305,10 @@ fn road_and_rms_flags_are_refused_where_they_mean_nothing() {
             "--points 100000: allowed is 2 to 200",
         ),
         (&["--over", "median"][..], "worst or mean"),
-        (&["--seat", "inf"][..], "--seat = inf"),
+        (
+            &["--seat", "inf"][..],
+            "'--seat <M>': inf: allowed is a seat position in m",
+        ),
     ] {
         assert_refused(&rms_args(extra), needle);
     }
