@@ -72,9 +72,18 @@ where
                     output::print(&text)
                 };
             }
-            // One line: clap's own text, without its usage block.
+            // One line: clap's own text, without its usage block; a first line that ends in a
+            // colon introduces a list (the missing arguments), which is kept, on the same line.
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
+            let mut lines = text.lines();
+            let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+            if first.ends_with(':') {
+                let listed: Vec<&str> = lines
+                    .take_while(|l| !l.trim().is_empty())
+                    .map(str::trim)
+                    .collect();
+                first = format!("{first} {}", listed.join(", "));
+            }
             return Err(CliError::input(format!(
                 "{} (see --help)",
                 first.trim_start_matches("error: ")

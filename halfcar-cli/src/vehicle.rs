@@ -202,6 +202,11 @@ fn toml_message(e: &toml::de::Error, text: &str) -> String {
         .message()
         .trim()
         .replace("expected f64", "expected a number")
+        // serde's name for an integer past 64 bits is its own business, not the user's.
+        .replace(
+            " as i128, expected a number",
+            " beyond 64-bit integers, expected a number (write it as a float: 1e20)",
+        )
         .replace("expected a sequence", "expected a list of numbers");
     // Without the input, toml renders the key path of the value at fault on a line of its own.
     let mut bare = e.clone();

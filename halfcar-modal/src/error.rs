@@ -50,7 +50,8 @@ pub enum ModalError {
     Road(#[from] RoadError),
     /// The dynamic stiffness `K - ω²M + iωC` was singular (undamped resonance hit exactly).
     #[error(
-        "the dynamic stiffness is singular at f = {f_hz} Hz (an undamped resonance on the grid): move the grid or add damping"
+        "the dynamic stiffness is singular at f = {} Hz (an undamped resonance on the grid): move the grid or add damping",
+        halfcar_core::error::Num(*f_hz)
     )]
     Singular {
         /// Frequency, Hz.

@@ -8,11 +8,15 @@
 
 use core::f64::consts::PI;
 
-use halfcar_core::check::{above, count_in, positive};
+use halfcar_core::check::{OutOfRange, above, count_in, positive};
+use halfcar_core::error::Num;
 use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::Complex;
 
 use crate::error::ModalError;
+
+/// The highest frequency a response is computed at, Hz ([`FrfOptions::validate`]).
+pub const MAX_FRF_HZ: f64 = 1e9;
 
 /// Grid and speed of a frequency response.
 ///
@@ -57,8 +61,15 @@ impl FrfOptions {
     pub fn validate(&self) -> Result<(), ModalError> {
         positive("speed", self.speed, "m/s")?;
         positive("f_min_hz", self.f_min_hz, "Hz")?;
-        let allowed = format!("finite and > f_min_hz ({} Hz)", self.f_min_hz);
+        let allowed = format!("finite and > f_min_hz ({} Hz)", Num(self.f_min_hz));
         above("f_max_hz", self.f_max_hz, self.f_min_hz, allowed)?;
+        // Ride dynamics end below 1 kHz (a random road of nmax = 1e6 cycle/m at 1000 m/s reaches
+        // 1e9 Hz); far above, ω⁴ M² overflows in the solve and the
+        // grid point would be reported as a resonance it is not.
+        if self.f_max_hz > MAX_FRF_HZ {
+            let allowed = format!("at most {} Hz", Num(MAX_FRF_HZ));
+            return Err(OutOfRange::new("f_max_hz", self.f_max_hz, allowed).into());
+        }
         count_in("points", self.points, 2, 100_000)?;
         Ok(())
     }

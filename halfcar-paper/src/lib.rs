@@ -22,7 +22,7 @@ mod error;
 pub mod judge;
 mod progress;
 
-use halfcar_core::kmh;
+use halfcar_core::{SimError, kmh};
 use rayon::prelude::*;
 
 pub use compute::cases::{self, CaseRun, CaseRuns};
@@ -81,6 +81,13 @@ impl Settings {
                 allowed: "finite and > 0 s",
             });
         }
+        // Every model the reproduction runs, checked here at once: checked by each run, the
+        // limit quoted was that of whichever failed first (0.034 s, 0.032 s or 0.0100 s for
+        // one and the same bound, the re-damped 4x4's).
+        let limit = rk4_limit();
+        if self.dt > limit {
+            return Err(SimError::StepAboveStabilityLimit { dt: self.dt, limit }.into());
+        }
         for (field, speeds) in [
             ("sweep_speeds", &self.sweep_speeds),
             ("limit_speeds", &self.limit_speeds),
@@ -109,6 +116,30 @@ impl Settings {
             })
             .sum()
     }
+}
+
+/// The largest RK4 step every model of the reproduction takes stably, s: the smallest limit of
+/// the three layouts and the two re-damped ones.
+///
+/// ```
+/// let limit = halfcar_paper::rk4_limit();
+/// assert!(limit > 0.009 && limit < 0.011, "{limit}");
+/// let s = halfcar_paper::Settings { dt: 0.03, ..Default::default() };
+/// assert!(s.validate().unwrap_err().to_string().contains(&format!("{}", halfcar_core::error::Num::sig(limit, 5))));
+/// ```
+pub fn rk4_limit() -> f64 {
+    use halfcar_core::{LinearModel, Paper4x4, Paper6x6, Paper8x8};
+    let (car8, car4) = damping::redamped();
+    [
+        Paper4x4::paper().matrices(),
+        Paper6x6::paper().matrices(),
+        Paper8x8::paper().matrices(),
+        car8.matrices(),
+        car4.matrices(),
+    ]
+    .iter()
+    .map(|m| m.rk4_stability_limit())
+    .fold(f64::INFINITY, f64::min)
 }
 
 /// Everything the report shows.

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use halfcar_core::error::Num;
 use halfcar_core::{Method, SimOptions};
 use halfcar_fmi::Fmu;
 
@@ -59,10 +60,14 @@ pub struct Args {
     // the CLI's one-line errors drop.
     #[arg(long, short, value_name = "NAME.fmu")]
     pub output: Option<PathBuf>,
-    /// Largest Co-Simulation substep in s (RK4; must be below the model's RK4 stability limit).
+    /// Largest Co-Simulation substep in s (RK4; at least 1e-9 s and below the model's RK4
+    /// stability limit).
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
 }
+
+/// The smallest Co-Simulation substep `--dt` takes, s.
+const MIN_SUBSTEP: f64 = 1e-9;
 
 /// Where the FMI library is: `$HALFCAR_FMI_LIB` if set, else beside the running executable.
 /// Missing: an input error that says which command builds it.
@@ -106,10 +111,21 @@ pub fn run(args: Args) -> CliResult {
     })?;
     let loaded = args.vehicle.load()?;
     check_apart(&args.vehicle.inputs(), &[("--output", output)], None)?;
-    // The same check `simulate --dt` makes: a substep the RK4 cannot take stably is refused.
+    // An FMU has no t-end: the bound on the work is per host step, and below 1e-9 s a host
+    // step of 1 ms is a million substeps or more.
+    if args.dt < MIN_SUBSTEP {
+        return Err(CliError::input(format!(
+            "--dt = {}: allowed range is a substep of {} s or more (an FMU host step of 1 ms would take {} substeps)",
+            Num(args.dt),
+            Num(MIN_SUBSTEP),
+            Num((1e-3 / args.dt).ceil())
+        )));
+    }
+    // The same check `simulate --dt` makes: a substep the RK4 cannot take stably is refused
+    // (over one substep: the FMU's run has no t-end of its own to quote).
     let check = SimOptions {
         dt: args.dt,
-        t_end: args.dt.max(1.0),
+        t_end: args.dt,
         method: Method::Rk4,
         ..Default::default()
     };

@@ -163,8 +163,20 @@ pub fn run(args: Args) -> CliResult {
             let t_end = o.length / v;
             let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
             if t_end < settle + 10.0 {
+                // The length is --length's when it was typed, else the road spec's.
+                let named = if args.length.is_some() {
+                    "--length"
+                } else {
+                    "--road length"
+                };
+                // One decimal reads best; a settling time of a hundred digits does not.
+                let settle_text = if settle < 1e6 {
+                    format!("{settle:.1}")
+                } else {
+                    Num::sig(settle, 4).to_string()
+                };
                 return Err(CliError::input(format!(
-                    "--length {} m: allowed is a road long enough for 10 s of record after {settle:.1} s of settling at {} km/h, i.e. >= {} m",
+                    "{named} {} m: allowed is a road long enough for 10 s of record after {settle_text} s of settling at {} km/h, i.e. >= {} m",
                     Num(o.length),
                     Num(args.speed),
                     Num::sig((settle + 10.0) * v, 6)

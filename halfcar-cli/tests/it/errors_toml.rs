@@ -89,6 +89,15 @@ const CASES: &[Case] = &[
         message: "halfcar: --vehicle duplicate-key.toml:8: duplicate key `mb`: allowed is each field once",
     },
     Case {
+        id: "integer-beyond-64-bits",
+        class: "an integer too large for TOML's 64 bits",
+        args: &["simulate", "--vehicle", "big.toml", "--t-end", "0.1"],
+        files: &[("big.toml", b"axles = [2.38, -2.38]\nmb = 99999999999999999999\niy = 57499.2\nkb = 200000.0\ncb = 28000.0\nkw = 1250000.0\nmw = 190.0\n")],
+        shown: "mb = 99999999999999999999",
+        code: 2,
+        message: "halfcar: --vehicle big.toml:2: mb: invalid type: integer `99999999999999999999` beyond 64-bit integers, expected a number (write it as a float: 1e20)",
+    },
+    Case {
         id: "syntax",
         class: "not TOML",
         args: &["simulate", "--vehicle", "syntax.toml", "--t-end", "0.1"],

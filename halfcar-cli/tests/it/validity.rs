@@ -93,3 +93,45 @@ fn ride_reports_its_warnings() {
         "{w:?}"
     );
 }
+
+/// The RK4 warning writes its eigenvalue as a complex number that reads back (`-73.68+46.93i`:
+/// the sign of the imaginary part was lost), and its modulus is the frequency the warning gives.
+#[test]
+fn the_rk4_warning_writes_its_eigenvalue_with_both_signs() {
+    for (vehicle, dt) in [("8x8", "0.03"), ("4x4", "0.03"), ("6x6", "0.025")] {
+        let (_, err) = stderr_of(&[
+            "simulate",
+            "--vehicle",
+            vehicle,
+            "--dt",
+            dt,
+            "--t-end",
+            "0.1",
+            "--format",
+            "summary",
+        ]);
+        let hz: f64 = err
+            .split("the mode at ")
+            .nth(1)
+            .and_then(|s| s.split(" Hz").next())
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| panic!("{vehicle}: {err}"));
+        let z = err
+            .split("(eigenvalue ")
+            .nth(1)
+            .and_then(|s| s.split(" 1/s)").next())
+            .unwrap_or_else(|| panic!("{vehicle}: {err}"));
+        let cut = z[1..]
+            .find(['+', '-'])
+            .map(|i| i + 1)
+            .expect("a sign before the imaginary part");
+        let re: f64 = z[..cut].parse().unwrap();
+        let im: f64 = z[cut..].trim_end_matches('i').parse().unwrap();
+        assert!(re < 0.0 && im > 0.0, "{vehicle}: {z}");
+        let modulus = re.hypot(im) / (2.0 * std::f64::consts::PI);
+        assert!(
+            (modulus / hz - 1.0).abs() < 1e-3,
+            "{vehicle}: {z} is {modulus} Hz, warning says {hz}"
+        );
+    }
+}

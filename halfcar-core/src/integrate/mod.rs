@@ -137,7 +137,7 @@ impl SimOptions {
         positive("t_end", self.t_end, "s")?;
         positive("dt", self.dt, "s")?;
         if self.dt > self.t_end {
-            let allowed = format!("<= t_end = {} s", self.t_end);
+            let allowed = format!("<= t_end = {} s", Num(self.t_end));
             return Err(OutOfRange::new("dt", self.dt, allowed).into());
         }
         if self.t_end / self.dt > MAX_STEPS {

@@ -122,13 +122,15 @@ pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptio
                         |a, b| if b.1 > a.1 { b } else { a },
                     );
                 out.push(format!(
-                    "dt = {} s is {:.0} % of the RK4 stability limit {} s: the mode at {} Hz (eigenvalue {} {:+}i 1/s) is stepped with a relative error of {} per step (lower --dt, or use --method dopri5 or exact)",
+                    "dt = {} s is {:.0} % of the RK4 stability limit {} s: the mode at {} Hz (eigenvalue {}{}{}i 1/s) is stepped with a relative error of {} per step (lower --dt, or use --method dopri5 or exact)",
                     Num(opts.dt),
                     100.0 * opts.dt / limit,
                     Num::sig(limit, 4),
                     Num::sig(lambda.norm() / (2.0 * core::f64::consts::PI), 4),
                     Num::sig(lambda.re, 4),
-                    Num::sig(lambda.im, 4),
+                    // Num ignores `{:+}`: the sign of the imaginary part written out.
+                    if lambda.im < 0.0 { "-" } else { "+" },
+                    Num::sig(lambda.im.abs(), 4),
                     Num::sig(err, 2)
                 ));
             }

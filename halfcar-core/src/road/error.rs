@@ -101,7 +101,8 @@ pub enum RoadError {
     },
     /// A random road with no roughness, or more than one (class, `gd`, `rms`).
     #[error(
-        "road iso8608 roughness = {given}: allowed range is exactly one of a class letter A to H, gd=M3 or rms=M"
+        "road iso8608 with {given} roughness value{}: allowed is exactly one of a class letter A to H, gd=M3 or rms=M",
+        if *given == 1 { "" } else { "s" }
     )]
     Roughness {
         /// How many of the three were given.

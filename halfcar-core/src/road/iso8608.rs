@@ -279,6 +279,12 @@ impl Iso8608Road {
         let length = positive("length", options.length, "m")?;
         let dx = positive("dx", options.dx, "m")?;
         non_negative("lead", options.lead_in, "m")?;
+        // A fade-in as long as the road leaves none of it at the roughness asked for (lead=1e100
+        // gave a road identically 0, still called class C).
+        if options.lead_in >= length {
+            let allowed = format!("< length = {} m, the road faded in", Num(length));
+            return Err(OutOfRange::new("lead", options.lead_in, allowed).into());
+        }
         // Compared as f64: length / dx can be far past usize (length=1e300 or dx=1e-300).
         let intervals = (length / dx).ceil();
         if intervals.is_nan() || intervals >= MAX_SAMPLES as f64 {

@@ -36,15 +36,8 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
     PaperSpeed::ALL
         .par_iter()
         .map(|&speed| {
-            let cb = Paper8x8::paper().params().cb[0];
-            let mut car8 = Paper8x8::paper();
-            let cb8 = cb * 2.0 / 4.0;
-            car8.set_damping([cb8; 4])
-                .expect("positive damping, one per axle");
-            let mut car4 = Paper4x4::paper();
-            let cb4 = cb * 4.0 / 2.0;
-            car4.set_damping([cb4; 2])
-                .expect("positive damping, one per axle");
+            let (car8, car4) = redamped();
+            let (cb8, cb4) = (car8.params().cb[0], car4.params().cb[0]);
             Ok(DampingPoint {
                 speed,
                 cb_8x8: cb8,
@@ -64,6 +57,20 @@ pub fn equal_total_damping(dt: f64) -> Result<Vec<DampingPoint>, SimError> {
             })
         })
         .collect()
+}
+
+/// The 8x8 with the 4x4's total damping and the 4x4 with the 8x8's (Table 1's C_b · 2/4 and
+/// · 4/2 per axle): the models of [`equal_total_damping`], which `Settings::validate` checks
+/// the step against too.
+pub(crate) fn redamped() -> (Paper8x8, Paper4x4) {
+    let cb = Paper8x8::paper().params().cb[0];
+    let mut car8 = Paper8x8::paper();
+    car8.set_damping([cb * 2.0 / 4.0; 4])
+        .expect("positive damping, one per axle");
+    let mut car4 = Paper4x4::paper();
+    car4.set_damping([cb * 4.0 / 2.0; 2])
+        .expect("positive damping, one per axle");
+    (car8, car4)
 }
 
 fn peak_bounce<M: LinearModel>(
