@@ -334,6 +334,26 @@ impl Iso8608Road {
         let samples = intervals as usize + 1;
         let n = samples.next_power_of_two().max(16);
         let period = n as f64 * dx;
+        // The profile is a sum of harmonics k / period: a band between two of them holds none,
+        // and the road would be identically 0 and still called rough (nmin = 1, nmax = 1.0001
+        // over 300 m gave a_w = 0 beside a prediction of 1.55 m/s²).
+        let first = (psd.n_min * period).ceil().max(1.0);
+        let last = (psd.n_max * period).floor().min((n / 2 - 1) as f64);
+        if first > last {
+            return Err(OutOfRange::new(
+                "nmax",
+                psd.n_max,
+                format!(
+                    "a band nmin..nmax = {}..{} cycle/m holding at least one harmonic of the generated record, which are 1/{} m = {} cycle/m apart (raise length to {} m or more, or widen the band)",
+                    Num(psd.n_min),
+                    Num(psd.n_max),
+                    Num(period),
+                    Num::sig(1.0 / period, 4),
+                    Num::sig(1.0 / (psd.n_max - psd.n_min), 4)
+                ),
+            )
+            .into());
+        }
         let mut rng = crate::rng::SplitMix64::new(options.seed);
         let mut spectrum = vec![Complex::new(0.0, 0.0); n];
         for (k, slot) in spectrum.iter_mut().enumerate().take(n / 2).skip(1) {

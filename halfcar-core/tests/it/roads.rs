@@ -397,3 +397,64 @@ fn pieces_called_flat_are_level() {
         );
     }
 }
+
+/// A band that falls between the harmonics of the record (k / period, period = the FFT length
+/// times dx) is refused rather than generated as a road identically 0; a band holding one is a
+/// road that is not flat; and the length the refusal asks for does hold one.
+#[test]
+fn a_band_with_no_harmonic_is_refused_and_the_length_it_asks_for_holds_one() {
+    let mut state = 7u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut refused, mut built) = (0, 0);
+    for _ in 0..60 {
+        let length = 100.0 + 400.0 * next();
+        let n_min = 0.05 + 2.0 * next();
+        let n_max = n_min * (1.0 + 1e-3 * next());
+        let psd = RoadPsd::with_rms(0.01, 2.0, n_min, n_max).unwrap();
+        let options = ProfileOptions {
+            length,
+            lead_in: 0.0,
+            ..ProfileOptions::default()
+        };
+        // Independently: the harmonics k / period, k = 1 .. n/2 - 1, inside the band.
+        let n = ((length / options.dx).ceil() as usize + 1).next_power_of_two();
+        let period = n as f64 * options.dx;
+        let inside = (1..n / 2).any(|k| {
+            let f = k as f64 / period;
+            f >= n_min && f <= n_max
+        });
+        match Iso8608Road::generate(psd, options) {
+            Ok(road) => {
+                assert!(inside, "{n_min}..{n_max} over {length} m has no harmonic");
+                let peak = (0..2000)
+                    .map(|i| road.height(length * i as f64 / 2000.0).abs())
+                    .fold(0.0, f64::max);
+                assert!(peak > 0.0, "{n_min}..{n_max} over {length} m is flat");
+                built += 1;
+            }
+            Err(e) => {
+                assert!(!inside, "{n_min}..{n_max} over {length} m refused: {e}");
+                let text = e.to_string();
+                assert!(text.contains("holding at least one harmonic"), "{text}");
+                let asked: f64 = text
+                    .split("raise length to ")
+                    .nth(1)
+                    .and_then(|s| s.split(" m").next())
+                    .and_then(|s| s.parse().ok())
+                    .unwrap();
+                let longer = ProfileOptions {
+                    length: asked,
+                    ..options
+                };
+                assert!(Iso8608Road::generate(psd, longer).is_ok(), "{text}");
+                refused += 1;
+            }
+        }
+    }
+    assert!(refused > 5 && built > 5, "{refused} refused, {built} built");
+}
