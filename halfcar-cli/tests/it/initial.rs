@@ -89,3 +89,49 @@ fn the_paper_step_is_the_same_from_either_start() {
     let zero = halfcar_ok(&[&args[..], &["--initial", "zero"]].concat());
     assert_eq!(eq, zero);
 }
+
+/// A feature that starts under a wheel at t = 0 is met at t = 0: the run starts at rest on the
+/// road just before it, and gives the peaks of the same feature met 1e-8 m later (a step at
+/// `t=0` started on top of it: 0.0210 rad of peak pitch against 0.0301).
+#[test]
+fn a_feature_under_a_wheel_at_t_0_is_met_then() {
+    let peaks = |road: &str, method: &str| -> Vec<f64> {
+        let out = halfcar_ok(&[
+            "simulate", "--road", road, "--method", method, "--t-end", "3", "--format", "json",
+        ]);
+        let m = metrics(&out);
+        ["bounce", "pitch", "zw1", "zw4"]
+            .iter()
+            .map(|c| {
+                figure(&m, c)["max"].as_f64().unwrap() - figure(&m, c)["min"].as_f64().unwrap()
+            })
+            .collect()
+    };
+    // The 8x8's front wheel is at x = 0 and its rear one at x = -4.76 at t = 0.
+    for (at_start, just_after) in [
+        ("step:t=0", "step:x=1e-8"),
+        ("step:x=0,h=-0.05", "step:x=1e-8,h=-0.05"),
+        ("step:x=-4.76", "step:x=-4.75999999"),
+        (
+            "pothole:x=0,depth=0.1,length=0.5",
+            "pothole:x=1e-8,depth=0.1,length=0.5",
+        ),
+        ("bump:x=0,h=0.1,length=0.5", "bump:x=1e-8,h=0.1,length=0.5"),
+    ] {
+        let methods: &[&str] = if at_start.starts_with("bump") {
+            &["rk4", "dopri5"]
+        } else {
+            &["rk4", "dopri5", "exact"]
+        };
+        for method in methods {
+            let (a, b) = (peaks(at_start, method), peaks(just_after, method));
+            for (x, y) in a.iter().zip(&b) {
+                assert!(
+                    (x - y).abs() <= 1e-5 * y.abs().max(1e-6),
+                    "{at_start} vs {just_after} ({method}): {a:?} vs {b:?}"
+                );
+            }
+            assert!(a[1] > 1e-3, "{at_start} ({method}): no pitch swing {a:?}");
+        }
+    }
+}

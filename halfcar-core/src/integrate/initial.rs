@@ -38,18 +38,21 @@ impl Initial {
 }
 
 /// Road height (m) under each wheel of `model` at t = 0 at `speed` (m/s): wheel `i` is then at
-/// `x = -(l_1 - l_i)` on the road, so it sees `z_r1(-τ_i)`. Right-continuous, as the integrators
-/// take the road just after t = 0.
+/// `x = -(l_1 - l_i)` on the road, so it sees `z_r1(-τ_i)`. Left-continuous: the road just
+/// before t = 0, so that a feature starting under a wheel at t = 0 is met at t = 0 (a step at
+/// `t=0` is climbed, as at `t=1e-9`), not stood on from the start.
 ///
 /// ```
 /// use halfcar_core::{integrate::road_at_start, road::Step, Paper4x4};
 /// let passed = Step::builder().height(0.1).at_distance(-1.0).unwrap(); // a step 1 m behind the front wheel
 /// assert_eq!(road_at_start(&Paper4x4::paper(), &passed, 10.0), [0.1, 0.0]);
+/// let here = Step::builder().height(0.1).at_distance(0.0).unwrap(); // under the front wheel
+/// assert_eq!(road_at_start(&Paper4x4::paper(), &here, 10.0), [0.0, 0.0]);
 /// ```
 pub fn road_at_start<M: Model, R: Road + ?Sized>(model: &M, road: &R, speed: f64) -> Vec<f64> {
     let exc = Excitation::new(road, speed, model.positions());
     (0..model.axles())
-        .map(|i| road.height(exc.wheel_x(i, 0.0)))
+        .map(|i| road.height(exc.wheel_x(i, 0.0).next_down()))
         .collect()
 }
 
