@@ -159,7 +159,7 @@ pub fn write_atomic(
             finish(result, &path.display().to_string())
         }
         Target::Shared(real) => {
-            let mut tmp = staged(&real, write, path)?;
+            let (mut tmp, _registered) = staged(&real, write, path)?;
             let result = (|| {
                 let mut file = OpenOptions::new().write(true).truncate(true).open(&real)?;
                 tmp.as_file_mut().rewind()?;
@@ -169,7 +169,7 @@ pub fn write_atomic(
             result.map_err(fail)
         }
         Target::Replace { path: real, mode } => {
-            let tmp = staged(&real, write, path)?;
+            let (tmp, _registered) = staged(&real, write, path)?;
             fs::set_permissions(tmp.path(), fs::Permissions::from_mode(mode)).map_err(fail)?;
             tmp.persist(&real).map_err(|e| fail(e.error))?;
             Ok(())
@@ -178,12 +178,13 @@ pub fn write_atomic(
 }
 
 /// The complete new contents in a temporary beside `real` (fsynced), or the error that stopped
-/// them; the temporary is removed on every error path (its destructor).
+/// them; the temporary is removed on every error path (its destructor), and by the signal
+/// handler while its [`interrupt::Registration`] lives (a second signal).
 fn staged(
     real: &Path,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
     shown: &Path,
-) -> CliResult<tempfile::NamedTempFile> {
+) -> CliResult<(tempfile::NamedTempFile, interrupt::Registration)> {
     let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", shown.display()));
     let dir = match real.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
@@ -194,6 +195,7 @@ fn staged(
         .prefix(".halfcar-")
         .tempfile_in(dir)
         .map_err(fail)?;
+    let registered = interrupt::Registration::new(tmp.path());
     let result = {
         let mut buf = io::BufWriter::new(Guarded(tmp.as_file_mut()));
         write(&mut buf).and_then(|()| buf.flush())
@@ -202,5 +204,5 @@ fn staged(
     tmp.as_file().sync_all().map_err(fail)?;
     // A signal during the fsync: the new file is complete, but the user asked to stop.
     interrupt::check()?;
-    Ok(tmp)
+    Ok((tmp, registered))
 }

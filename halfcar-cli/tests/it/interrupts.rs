@@ -169,3 +169,31 @@ fn sigint_while_a_report_folder_fills_removes_the_staging_folder() {
     }
     assert!(caught >= 1, "no signal landed while the folder was filled");
 }
+
+/// A signal given twice (`timeout -s INT`, a supervisor signalling the process group, a user
+/// pressing Ctrl-C again) takes the exit-at-once path; the temporary beside the output is
+/// removed there too, whichever of SIGINT and SIGTERM come, and the old file stays as it was.
+#[test]
+fn a_second_signal_ends_the_run_at_once_and_leaves_no_temporary() {
+    for (first, second) in [
+        (libc::SIGINT, libc::SIGINT),
+        (libc::SIGTERM, libc::SIGTERM),
+        (libc::SIGINT, libc::SIGTERM),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path();
+        fs::write(d.join("run.csv"), "old\n").unwrap();
+        let mut child = start(d, &["simulate", "--t-end", "1e6", "-o", "run.csv"]);
+        assert!(
+            wait_for_debris(&mut child, d, Duration::from_secs(20)),
+            "no temporary appeared"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+        signal(&child, first);
+        signal(&child, second);
+        let (code, err) = finish(child);
+        assert_eq!(code, Some(130), "{err}");
+        assert_eq!(fs::read_to_string(d.join("run.csv")).unwrap(), "old\n");
+        assert!(debris(d).is_empty(), "left behind: {:?}", debris(d));
+    }
+}
