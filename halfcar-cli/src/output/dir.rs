@@ -94,7 +94,7 @@ impl<'a> OutDir<'a> {
         let fail =
             |e: io::Error| CliError::Io(format!("cannot write {}: {e}", self.path.display()));
         let parent = dir.parent().unwrap_or(Path::new("/"));
-        fs::create_dir_all(parent).map_err(fail)?;
+        let made = super::MadeDirs::create(parent).map_err(fail)?;
         let mode = fs::metadata(&dir)
             .map(|m| m.permissions().mode() & 0o7777)
             .unwrap_or(0o777 & !umask());
@@ -137,6 +137,7 @@ impl<'a> OutDir<'a> {
             let _ = fs::remove_dir_all(&staged);
             return Err(fail(e));
         }
+        made.keep();
         if let Some(old) = aside {
             fs::remove_dir_all(&old).map_err(fail)?;
         }

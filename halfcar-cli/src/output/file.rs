@@ -169,11 +169,21 @@ pub fn write_atomic(
             result.map_err(fail)
         }
         Target::Replace { path: real, mode } => {
+            let made = super::MadeDirs::create(parent_of(&real)).map_err(fail)?;
             let (tmp, _registered) = staged(&real, write, path)?;
             fs::set_permissions(tmp.path(), fs::Permissions::from_mode(mode)).map_err(fail)?;
             tmp.persist(&real).map_err(|e| fail(e.error))?;
+            made.keep();
             Ok(())
         }
+    }
+}
+
+/// The folder `real` is in (`.` for a bare name).
+fn parent_of(real: &Path) -> &Path {
+    match real.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
     }
 }
 
@@ -186,11 +196,7 @@ fn staged(
     shown: &Path,
 ) -> CliResult<(tempfile::NamedTempFile, interrupt::Registration)> {
     let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", shown.display()));
-    let dir = match real.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    fs::create_dir_all(dir).map_err(fail)?;
+    let dir = parent_of(real);
     let mut tmp = tempfile::Builder::new()
         .prefix(".halfcar-")
         .tempfile_in(dir)

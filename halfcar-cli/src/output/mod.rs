@@ -172,3 +172,45 @@ fn umask() -> u32 {
         })
         .unwrap_or(0o022)
 }
+
+/// The folders made for an output that did not exist (`-o new/a/b/out.csv`): removed again,
+/// deepest first and each only if still empty, unless [`MadeDirs::keep`] says the output is in
+/// place, so a run that fails or is interrupted leaves no empty folders behind.
+pub(crate) struct MadeDirs(Vec<std::path::PathBuf>);
+
+impl MadeDirs {
+    /// Makes `dir` and whatever of its ancestors is missing.
+    pub(crate) fn create(dir: &Path) -> io::Result<MadeDirs> {
+        let mut missing = Vec::new();
+        let mut d = dir;
+        while !d.as_os_str().is_empty() && std::fs::symlink_metadata(d).is_err() {
+            missing.push(d.to_path_buf());
+            match d.parent() {
+                Some(p) => d = p,
+                None => break,
+            }
+        }
+        let mut made = MadeDirs(Vec::new());
+        for m in missing.into_iter().rev() {
+            match std::fs::create_dir(&m) {
+                Ok(()) => made.0.push(m),
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {}
+                Err(e) => return Err(e),
+            }
+        }
+        Ok(made)
+    }
+
+    /// The output is in place: its folders stay.
+    pub(crate) fn keep(mut self) {
+        self.0.clear();
+    }
+}
+
+impl Drop for MadeDirs {
+    fn drop(&mut self) {
+        for d in self.0.iter().rev() {
+            let _ = std::fs::remove_dir(d);
+        }
+    }
+}

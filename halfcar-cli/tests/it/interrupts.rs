@@ -197,3 +197,76 @@ fn a_second_signal_ends_the_run_at_once_and_leaves_no_temporary() {
         assert!(debris(d).is_empty(), "left behind: {:?}", debris(d));
     }
 }
+
+/// The folders made for an output that did not exist are removed again when the run does not
+/// put the output in place (it fails, or is interrupted), and kept when it does; a folder that
+/// existed before stays in every case.
+#[test]
+fn folders_made_for_an_output_are_removed_when_the_run_fails() {
+    use crate::support::halfcar_ok;
+    for args in [
+        &[
+            "simulate",
+            "--road",
+            "step:h=1e303",
+            "-o",
+            "new/a/b/out.csv",
+        ][..],
+        &[
+            "simulate",
+            "--road",
+            "step:h=1e303",
+            "--plot",
+            "new/a/p.svg",
+        ][..],
+        &["ride", "--road", "step:h=1e303", "--out", "new/a/rep"][..],
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path();
+        fs::create_dir(d.join("old")).unwrap();
+        let out = Command::new(halfcar_bin())
+            .args(args)
+            .current_dir(d)
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(!d.join("new").exists(), "{args:?} left its folders");
+        assert!(d.join("old").is_dir());
+    }
+    // Interrupted while writing: the same.
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let mut child = start(d, &["simulate", "--t-end", "1e6", "-o", "new/a/b/run.csv"]);
+    let t0 = Instant::now();
+    while !d.join("new/a/b").is_dir() || debris(&d.join("new/a/b")).is_empty() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(20),
+            "no temporary appeared"
+        );
+        assert!(child.try_wait().unwrap().is_none(), "the run ended");
+        std::thread::sleep(Duration::from_millis(1));
+    }
+    signal(&child, libc::SIGINT);
+    let (code, err) = finish(child);
+    assert_eq!(code, Some(130), "{err}");
+    assert!(
+        !d.join("new").exists(),
+        "the interrupted run left its folders"
+    );
+    // A run that succeeds keeps them.
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    halfcar_ok(&[
+        "simulate",
+        "--t-end",
+        "0.1",
+        "-o",
+        &format!("{d}/new/a/b/out.csv"),
+    ]);
+    assert!(dir.path().join("new/a/b/out.csv").is_file());
+}
