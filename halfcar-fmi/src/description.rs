@@ -23,13 +23,25 @@ const UNITS: [(&str, [i32; 4]); 11] = [
     ("N.s/m", [1, 0, -1, 0]),
 ];
 
-/// `s` with the five XML special characters escaped, for attribute values.
+/// `s` with the five XML special characters escaped, for attribute values; tab, newline and
+/// carriage return as character references (a parser would turn them into spaces), and the
+/// characters XML 1.0 cannot hold at all (the other controls, U+FFFE, U+FFFF) as U+FFFD, so
+/// the document is well-formed whatever the name.
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-        .replace('\'', "&apos;")
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push_str(&format!("&#{};", u32::from(c))),
+            c if c < ' ' || c == '\u{fffe}' || c == '\u{ffff}' => out.push('\u{fffd}'),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// Unit and description of a state or of its derivative.

@@ -303,3 +303,30 @@ fn declared_dependencies_are_the_equations() {
         }
     }
 }
+
+/// Whatever the vehicle's name (XML's five special characters, tab, newline, the controls XML
+/// 1.0 cannot hold, U+FFFF, text outside the BMP), the modelDescription is well-formed and gives
+/// the name back: exactly, or with each character XML cannot hold as U+FFFD.
+#[test]
+fn any_vehicle_name_gives_a_well_formed_model_description() {
+    let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+    for (name, back) in [
+        ("a&b<c>\"d'e", "a&b<c>\"d'e"),
+        ("tab\there, line\nthere\r", "tab\there, line\nthere\r"),
+        (
+            "bell\u{7}nul\u{0}esc\u{1b}",
+            "bell\u{fffd}nul\u{fffd}esc\u{fffd}",
+        ),
+        ("\u{ffff}\u{fffe}ok", "\u{fffd}\u{fffd}ok"),
+        ("8x8 🚚 Straße", "8x8 🚚 Straße"),
+    ] {
+        let xml = model_description(&Vehicle::new(name, &car, 1e-3), "halfcar");
+        let doc = roxmltree::Document::parse(&xml)
+            .unwrap_or_else(|e| panic!("{name:?}: not well-formed: {e}"));
+        assert_eq!(
+            doc.root_element().attribute("modelName"),
+            Some(back),
+            "{name:?}"
+        );
+    }
+}

@@ -110,6 +110,14 @@ pub fn run(args: Args) -> CliResult {
         )
     })?;
     let loaded = args.vehicle.load()?;
+    // The name becomes the FMU's modelName: escaped, it is well-formed XML whatever it holds,
+    // but a control character there is a mistake in the file, not a name a tool can show.
+    if loaded.label.chars().any(char::is_control) {
+        return Err(CliError::input(format!(
+            "--vehicle: name {:?}: allowed is a name without control characters (it becomes the FMU's modelName)",
+            loaded.label
+        )));
+    }
     check_apart(&args.vehicle.inputs(), &[("--output", output)], None)?;
     // An FMU has no t-end: the bound on the work is per host step, and below 1e-9 s a host
     // step of 1 ms is a million substeps or more.

@@ -898,7 +898,17 @@ fn vehicle_file(g: &mut Gen) -> String {
     if g.chance(0.3) {
         lines.push(format!(
             "name = {}",
-            g.pick(&["\"fuzz\"", "3", "\"\"", "[1]"])
+            g.pick(&[
+                "\"fuzz\"",
+                "3",
+                "\"\"",
+                "[1]",
+                // Control characters and XML's specials in a name: every output must hold them.
+                "\"a\\u0007b\"",
+                "\"tab\\there\\nline\"",
+                "\"<&>\\u001b[31m\"",
+                "\"\\u0000\"",
+            ])
         ));
     }
     let fields: [(&str, f64); 6] = [

@@ -446,6 +446,20 @@ const CASES: &[Case] = &[
         2,
         "halfcar: --f-max = 1e80: allowed range is at most 1e9 Hz",
     ),
+    Case {
+        files: &[(
+            "bell.toml",
+            b"name = \"apc\\u0007\"\naxles = [2.38, -2.38]\nmb = 11000.0\niy = 57499.2\nkb = 200000.0\ncb = 28000.0\nkw = 1250000.0\nmw = 190.0\n",
+        )],
+        shown: "halfcar fmu --vehicle bell.toml -o a.fmu (name = \"apc\\u0007\")",
+        ..case(
+            "fmu-name-control",
+            "fmu: a vehicle name holding a control character",
+            &["fmu", "--vehicle", "bell.toml", "-o", "a.fmu"],
+            2,
+            "halfcar: --vehicle: name \"apc\\u{7}\": allowed is a name without control characters (it becomes the FMU's modelName)",
+        )
+    },
     case(
         "fmu-dt-tiny",
         "fmu: a substep so small a host step never ends",
