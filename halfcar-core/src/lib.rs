@@ -76,6 +76,7 @@ pub use halfcar_equations as equations;
 pub mod error;
 mod fixed;
 mod forces;
+pub mod grid;
 pub mod integrate;
 mod lanes;
 mod limits;

@@ -16,8 +16,7 @@ use serde::Serialize;
 
 use super::flags::ReportArgs;
 use super::flags::{
-    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, finite_m, length, road, seconds, seed,
-    speed_kmh,
+    InitialArg, MethodArg, ROAD_HELP, ROAD_SHORT_HELP, length, road, seat, seconds, seed, speed_kmh,
 };
 use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
@@ -67,7 +66,7 @@ pub struct Args {
     #[arg(long, value_name = "N", value_parser = seed)]
     pub seed: Option<u64>,
     /// Seat position, m ahead of the centre of gravity (negative: behind).
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = seat, allow_hyphen_values = true)]
     pub seat: f64,
     /// Output step in s (and the RK4 step), <= 0.002 s: the weightings reach 80 Hz.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
@@ -164,8 +163,20 @@ pub fn run(args: Args) -> CliResult {
             let t_end = o.length / v;
             let settle = (o.lead_in + wheelbase) / v + SETTLE_EXTRA;
             if t_end < settle + 10.0 {
+                // The length is --length's when it was typed, else the road spec's.
+                let named = if args.length.is_some() {
+                    "--length"
+                } else {
+                    "--road length"
+                };
+                // One decimal reads best; a settling time of a hundred digits does not.
+                let settle_text = if settle < 1e6 {
+                    format!("{settle:.1}")
+                } else {
+                    Num::sig(settle, 4).to_string()
+                };
                 return Err(CliError::input(format!(
-                    "--length {} m: allowed is a road long enough for 10 s of record after {settle:.1} s of settling at {} km/h, i.e. >= {} m",
+                    "{named} {} m: allowed is a road long enough for 10 s of record after {settle_text} s of settling at {} km/h, i.e. >= {} m",
                     Num(o.length),
                     Num(args.speed),
                     Num::sig((settle + 10.0) * v, 6)

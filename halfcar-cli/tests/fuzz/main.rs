@@ -236,6 +236,14 @@ const NUMBERS: &[&str] = &[
     "1,2",
     "5e-324",
     "1.7976931348623157e308",
+    // Magnitudes whose squares or products overflow or underflow, though each is finite.
+    "1e160",
+    "-1e160",
+    "1e-160",
+    "1e100",
+    "1e-100",
+    "1e20",
+    "99999999999999999999",
     "3.",
     ".5",
     "+4",
@@ -435,6 +443,8 @@ const COMMANDS: &[Cmd] = &[
             ),
             flag("--seat", &["0", "1.5"], true),
             flag("--limit", &["6", "0.5"], true),
+            flag("--measure", &["detrended", "band", "!x"], false),
+            flag("--baseline", &["10", "2", "!0.01"], true),
             flag("--w", &["2", "3"], true),
             flag("--nmin", &["0.011", "0.1"], true),
             flag("--nmax", &["10", "1"], true),
@@ -454,17 +464,17 @@ const COMMANDS: &[Cmd] = &[
             flag(
                 "--dt",
                 &["1e-3", "2e-3", "0.01", "!0.05", "!0", "!-1", "!nan", "!x"],
-                false,
+                true,
             ),
             flag(
                 "--sweep-max",
                 &["60", "120", "20", "!0", "!-5", "!nan", "!x", "!1e300"],
-                false,
+                true,
             ),
             flag(
                 "--sweep-step",
                 &["30", "60", "100", "!0", "!-5", "!nan", "!x", "!1e-300"],
-                false,
+                true,
             ),
             flag("--no-png", &[], false),
         ],
@@ -500,7 +510,7 @@ const COMMANDS: &[Cmd] = &[
             flag(
                 "--points",
                 &["2", "50", "!0", "!1", "!100001", "!x", "!-3"],
-                false,
+                true,
             ),
             flag("--format", &["csv", "json", "!"], false),
             flag("--output", OUTPUTS, false),
@@ -538,20 +548,13 @@ const COMMANDS: &[Cmd] = &[
                 false,
             ),
             flag("--symmetric", &[], false),
+            flag("--seat", &["0", "1.2"], true),
             flag("--max-travel", &["0.05", "0.001"], true),
             flag("--max-tyre-force", &["20000", "1"], true),
             flag("--max-accel", &["5", "0.01"], true),
-            flag(
-                "--starts",
-                &["1", "2", "!0", "!-1", "!x", "!1000000"],
-                false,
-            ),
-            flag("--seed", &["1", "!x", "!-1"], false),
-            flag(
-                "--max-iterations",
-                &["3", "1", "!0", "!x", "!100000"],
-                false,
-            ),
+            flag("--starts", &["1", "2", "!0", "!-1", "!x", "!1000000"], true),
+            flag("--seed", &["1", "!x", "!-1"], true),
+            flag("--max-iterations", &["3", "1", "!0", "!x", "!100000"], true),
             flag("--t-end", &["1", "2"], true),
             flag("--dt", &["2e-3", "1e-3"], true),
             flag("--format", &["md", "json", "!"], false),
@@ -609,6 +612,8 @@ fn generated_with(g: &mut Gen, benign: bool) -> Vec<String> {
             .collect();
         let value = if !hostile {
             g.pick(&good).to_string()
+        } else if f.name == "--road" && g.chance(0.3) {
+            repeated_road_key(g, &good)
         } else if f.numeric && g.chance(0.4) {
             g.pick(NUMBERS).to_string()
         } else if g.chance(0.05) {
@@ -632,6 +637,32 @@ fn generated_with(g: &mut Gen, benign: bool) -> Vec<String> {
         }
     }
     args
+}
+
+/// A road of `good` with one of its keys given again (same value or another, next to it or
+/// at the end), or with the other position key (`x=` beside `t=`): refused, never the last one
+/// taken silently.
+fn repeated_road_key(g: &mut Gen, good: &[&str]) -> String {
+    let with_keys: Vec<&str> = good.iter().copied().filter(|r| r.contains('=')).collect();
+    let road = *g.pick(&with_keys);
+    let (kind, rest) = road.split_once(':').unwrap();
+    let mut pairs: Vec<String> = rest.split(',').map(str::to_string).collect();
+    let keyed: Vec<usize> = (0..pairs.len())
+        .filter(|&i| pairs[i].contains('='))
+        .collect();
+    let i = *g.pick(&keyed);
+    let (key, value) = pairs[i].split_once('=').unwrap();
+    let (key, value) = (key.to_string(), value.to_string());
+    let extra = match g.below(4) {
+        0 => format!("{key}={value}"),
+        1 => format!("{key}={}", g.pick(NUMBERS)),
+        2 => format!(" {key} = {value} "),
+        _ if kind != "iso8608" => format!("{}=1", if key == "x" { "t" } else { "x" }),
+        _ => format!("{key}={value}"),
+    };
+    let at = if g.chance(0.5) { i + 1 } else { pairs.len() };
+    pairs.insert(at, extra);
+    format!("{kind}:{}", pairs.join(","))
 }
 
 /// The list with one to three random edits: an argument dropped, doubled, swapped, truncated,
@@ -712,6 +743,29 @@ fn check(run: Runner, dir: &Path, args: &[String], files: &str) {
         eprintln!("reproduce in a folder holding:\n{files}");
     }
     assert_clean(args, &o);
+    assert_finite(args, &o);
+}
+
+/// A run that succeeds prints no number that is not one: no `inf` or `NaN` in a table or a
+/// CSV row (docs/errors.md: never inf or null with exit 0; a value out of range is refused, a
+/// run whose numbers stop being finite fails with exit 1).
+fn assert_finite(args: &[String], o: &Outcome) {
+    if o.code != Some(0) || args.iter().any(|a| a == "--help" || a == "-h") {
+        return;
+    }
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let bad = stdout
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+        .find(|w| {
+            matches!(
+                w.trim_start_matches('-'),
+                "inf" | "NaN" | "nan" | "infinity"
+            )
+        });
+    assert!(
+        bad.is_none(),
+        "exit 0 with a non-finite number ({bad:?}): halfcar {args:?}\n{stdout}"
+    );
 }
 
 /// Argument lists from the grammar of every command.
@@ -850,7 +904,17 @@ fn vehicle_file(g: &mut Gen) -> String {
     if g.chance(0.3) {
         lines.push(format!(
             "name = {}",
-            g.pick(&["\"fuzz\"", "3", "\"\"", "[1]"])
+            g.pick(&[
+                "\"fuzz\"",
+                "3",
+                "\"\"",
+                "[1]",
+                // Control characters and XML's specials in a name: every output must hold them.
+                "\"a\\u0007b\"",
+                "\"tab\\there\\nline\"",
+                "\"<&>\\u001b[31m\"",
+                "\"\\u0000\"",
+            ])
         ));
     }
     let fields: [(&str, f64); 6] = [

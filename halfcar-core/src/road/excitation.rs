@@ -100,6 +100,28 @@ impl<'r, R: Road + ?Sized> Excitation<'r, R> {
         z
     }
 
+    /// Heights (m) under each wheel just before its place at time `t` (s), one ulp of road
+    /// behind it: the left limit where a wheel stands on a breakpoint.
+    ///
+    /// ```
+    /// use halfcar_core::road::{Excitation, Step};
+    /// let step = Step::builder().height(0.1).at_distance(0.0).unwrap();
+    /// let e = Excitation::new(&step, 10.0, &[2.0, -2.0]);
+    /// assert_eq!(e.heights_before(0.0), [0.0, 0.0]); // the front wheel stands at the foot
+    /// assert_eq!(e.heights_at(0.0), [0.1, 0.0]);
+    /// ```
+    pub fn heights_before(&self, t: f64) -> Vec<f64> {
+        // Each wheel's own x, exactly: 0 - (-x) is x.
+        let lags: Vec<f64> = (0..self.wheels())
+            .map(|i| -self.wheel_x(i, t).next_down())
+            .collect();
+        let mut pieces = vec![0; self.wheels()];
+        self.road.pieces_behind(0.0, &lags, &mut pieces);
+        let mut z = vec![0.0; self.wheels()];
+        self.road.piece_heights_behind(0.0, &lags, &pieces, &mut z);
+        z
+    }
+
     /// Heights (m) under each wheel at time `t` (s), each by the formula of its piece in `pieces`.
     #[inline]
     pub fn heights(&self, t: f64, pieces: &[usize], out: &mut [f64]) {

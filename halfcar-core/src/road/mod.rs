@@ -50,7 +50,9 @@ pub use envelope::{ENVELOPE_MAX_POINTS, ENVELOPE_SAGITTA, Envelope};
 pub use error::RoadError;
 pub use excitation::Excitation;
 pub use halfround::{HalfRound, HalfRoundBuilder};
-pub use iso8608::{DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd};
+pub use iso8608::{
+    BAND_LIMITS, DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd,
+};
 pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
 pub use place::At;
 pub use ramp::{Ramp, RampBuilder};

@@ -5,8 +5,8 @@ use halfcar_core::Contact;
 use crate::rel::assert_rel;
 use halfcar_core::ride::welch;
 use halfcar_core::road::{
-    CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadPsd, RoadSpec,
-    parse_csv,
+    CosineBump, Iso8608Road, N0, Pothole, ProfileOptions, Road, RoadClass, RoadError, RoadPsd,
+    RoadSpec, parse_csv,
 };
 use halfcar_core::{Channel, Method, RuntimeModel, SimOptions, record};
 
@@ -161,6 +161,90 @@ fn bad_road_specs_name_what_is_wrong() {
     for (spec, needle) in cases {
         let e = spec.parse::<RoadSpec>().unwrap_err().to_string();
         assert!(e.contains(needle), "{spec}: {e}");
+    }
+}
+
+#[test]
+fn a_road_key_given_twice_is_refused_for_every_kind_and_key() {
+    // Every key of every kind, twice (same value or not): the last one must not win silently.
+    let keys: [(&str, &[&str]); 6] = [
+        ("step", &["h", "t", "x"]),
+        ("ramp", &["h", "length", "t", "x"]),
+        ("half-sine", &["h", "length", "t", "x"]),
+        ("cosine", &["h", "length", "t", "x"]),
+        ("pothole", &["depth", "length", "edge", "t", "x"]),
+        (
+            "iso8608:C",
+            &["seed", "w", "length", "dx", "nmin", "nmax", "lead"],
+        ),
+    ];
+    for (kind, keys) in keys {
+        let name = kind.split(':').next().unwrap();
+        for key in keys {
+            let v = match *key {
+                "nmin" => "0.05",
+                "edge" => "0.1",
+                _ => "1",
+            };
+            for (a, b) in [(v, v), (v, "2")] {
+                let sep = if kind.contains(':') { "," } else { ":" };
+                let spec = format!("{kind}{sep}{key}={a}, {key} ={b}");
+                let e = spec.parse::<RoadSpec>().unwrap_err();
+                assert_eq!(
+                    e,
+                    RoadError::RepeatedKey {
+                        kind: name.into(),
+                        key: (*key).into()
+                    },
+                    "{spec}"
+                );
+                assert_eq!(
+                    e.to_string(),
+                    format!(
+                        "road parameter `{key}` of {name} given twice: allowed is each key once"
+                    )
+                );
+                // Once is fine.
+                let once = format!("{kind}{sep}{key}={a}");
+                assert!(once.parse::<RoadSpec>().is_ok(), "{once}");
+            }
+        }
+    }
+    // Roughness given twice, by the same key or by two of them.
+    for spec in ["iso8608:gd=1e-4,gd=2e-4", "iso8608:rms=0.01,rms=0.01"] {
+        assert!(matches!(
+            spec.parse::<RoadSpec>(),
+            Err(RoadError::RepeatedKey { .. })
+        ));
+    }
+}
+
+#[test]
+fn an_obstacle_placed_by_distance_and_by_time_is_refused() {
+    for kind in ["step", "ramp", "bump", "cosine", "pothole"] {
+        for (first, second) in [("x", "t"), ("t", "x")] {
+            let spec = format!("{kind}:{first}=5,h=0.1,{second}=2").replace(
+                "h=0.1",
+                if kind == "pothole" {
+                    "depth=0.1"
+                } else {
+                    "h=0.1"
+                },
+            );
+            let e = spec.parse::<RoadSpec>().unwrap_err();
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "road parameters `{first}` and `{second}` of {kind}: allowed is one position, x=M or t=S"
+                ),
+                "{spec}"
+            );
+        }
+        // Either alone places the obstacle where it says: x directly, t at speed · t.
+        let by_x: RoadSpec = format!("{kind}:x=5").parse().unwrap();
+        let by_t: RoadSpec = format!("{kind}:t=0.5").parse().unwrap();
+        assert_eq!(by_x.build(10.0).unwrap().breakpoints()[0], 5.0);
+        assert_eq!(by_t.build(10.0).unwrap().breakpoints()[0], 5.0);
     }
 }
 
@@ -380,4 +464,65 @@ fn tyres_meet_the_envelope_and_the_outputs_show_the_road() {
         check.worst.1
     );
     assert!(check.climbed_early, "the roller climbs before the edge");
+}
+
+/// A band that falls between the harmonics of the record (k / period, period = the FFT length
+/// times dx) is refused rather than generated as a road identically 0; a band holding one is a
+/// road that is not flat; and the length the refusal asks for does hold one.
+#[test]
+fn a_band_with_no_harmonic_is_refused_and_the_length_it_asks_for_holds_one() {
+    let mut state = 7u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut refused, mut built) = (0, 0);
+    for _ in 0..60 {
+        let length = 100.0 + 400.0 * next();
+        let n_min = 0.05 + 2.0 * next();
+        let n_max = n_min * (1.0 + 1e-3 * next());
+        let psd = RoadPsd::with_rms(0.01, 2.0, n_min, n_max).unwrap();
+        let options = ProfileOptions {
+            length,
+            lead_in: 0.0,
+            ..ProfileOptions::default()
+        };
+        // Independently: the harmonics k / period, k = 1 .. n/2 - 1, inside the band.
+        let n = ((length / options.dx).ceil() as usize + 1).next_power_of_two();
+        let period = n as f64 * options.dx;
+        let inside = (1..n / 2).any(|k| {
+            let f = k as f64 / period;
+            f >= n_min && f <= n_max
+        });
+        match Iso8608Road::generate(psd, options) {
+            Ok(road) => {
+                assert!(inside, "{n_min}..{n_max} over {length} m has no harmonic");
+                let peak = (0..2000)
+                    .map(|i| road.height(length * i as f64 / 2000.0).abs())
+                    .fold(0.0, f64::max);
+                assert!(peak > 0.0, "{n_min}..{n_max} over {length} m is flat");
+                built += 1;
+            }
+            Err(e) => {
+                assert!(!inside, "{n_min}..{n_max} over {length} m refused: {e}");
+                let text = e.to_string();
+                assert!(text.contains("holding at least one harmonic"), "{text}");
+                let asked: f64 = text
+                    .split("raise length to ")
+                    .nth(1)
+                    .and_then(|s| s.split(" m").next())
+                    .and_then(|s| s.parse().ok())
+                    .unwrap();
+                let longer = ProfileOptions {
+                    length: asked,
+                    ..options
+                };
+                assert!(Iso8608Road::generate(psd, longer).is_ok(), "{text}");
+                refused += 1;
+            }
+        }
+    }
+    assert!(refused > 5 && built > 5, "{refused} refused, {built} built");
 }
