@@ -106,6 +106,22 @@ impl Response {
     pub fn rows(&self) -> impl ExactSizeIterator<Item = Vec<f64>> + '_ {
         (0..self.len()).map(|k| self.row(k))
     }
+
+    /// The columns themselves, in column order, each with its name: for a caller that hands
+    /// the history on (to numpy, say) without copying it.
+    ///
+    /// ```
+    /// use halfcar_core::{Paper4x4, SimOptions, record, road::Step};
+    /// let opts = SimOptions { speed: 10.0, t_end: 1.0, ..SimOptions::default() };
+    /// let r = record(&Paper4x4::paper(), &Step::builder().height(0.1).at_distance(1.0).unwrap(), &opts).unwrap();
+    /// let bounce = r.column("bounce").unwrap().to_vec();
+    /// let columns = r.into_columns();
+    /// assert_eq!(columns[0].0, "t");
+    /// assert_eq!(columns[1], ("bounce".to_string(), bounce));
+    /// ```
+    pub fn into_columns(self) -> Vec<(String, Vec<f64>)> {
+        self.names.into_iter().zip(self.columns).collect()
+    }
 }
 
 /// As a map from each channel's name to its values over time, in column order:
