@@ -249,7 +249,15 @@ fn run_model<M: LinearModel>(
                     w.write_all(text.as_bytes())
                 })
             } else {
-                let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
+                let mut json = json(
+                    model,
+                    label,
+                    args.speed,
+                    opts,
+                    road,
+                    &metrics,
+                    response.as_ref(),
+                );
                 json["warnings"] = warnings.into();
                 emit(args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
@@ -382,10 +390,25 @@ fn summary(header: &str, m: &Metrics) -> String {
     s
 }
 
-fn json<M: LinearModel>(
+/// The document `--format json` prints, with the samples of `response` (an empty map without
+/// one) and no `warnings` (the caller adds them): `speed_kmh` is the speed as given, in km/h.
+/// `halfcar-py`'s `Run.to_dict()` is this document.
+///
+/// ```
+/// use halfcar_core::{Metrics, Paper4x4, SimOptions, road::Step, simulate};
+/// let car = Paper4x4::paper();
+/// let opts = SimOptions { speed: 10.0, t_end: 1.0, ..SimOptions::default() };
+/// let road = Step::builder().height(0.1).at_distance(1.0).unwrap();
+/// let mut metrics = Metrics::default();
+/// simulate(&car, &road, &opts, &mut metrics).unwrap();
+/// let doc = halfcar_cli::commands::simulate::json(&car, "4x4", 36.0, &opts, &road, &metrics, None);
+/// assert_eq!(doc["speed_kmh"], 36.0);
+/// assert_eq!(doc["metrics"][0]["name"], "bounce");
+/// ```
+pub fn json<M: LinearModel>(
     model: &M,
     label: &str,
-    args: &Args,
+    speed_kmh: f64,
     opts: &SimOptions,
     road: &dyn Road,
     metrics: &Metrics,
@@ -400,7 +423,7 @@ fn json<M: LinearModel>(
         "vehicle": label,
         "axles": model.positions(),
         "params": model.params(),
-        "speed_kmh": args.speed,
+        "speed_kmh": speed_kmh,
         "road": road.name(),
         "method": opts.method.name(),
         "dt": opts.dt,
