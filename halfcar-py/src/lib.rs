@@ -38,7 +38,16 @@ fn _rust_simulate_seconds(
 ) -> PyResult<Vec<f64>> {
     let vehicle = vehicle::PyVehicle::from_arg(vehicle)?;
     let spec = run::road_spec(road)?;
-    let opts = run::options(speed_kmh, t_end, dt, method, 1e-9, 1e-12, "equilibrium")?;
+    let opts = run::options(
+        speed_kmh,
+        t_end,
+        dt,
+        method,
+        1e-9,
+        1e-12,
+        "equilibrium",
+        "unilateral",
+    )?;
     py.detach(|| {
         errors::cli(|| {
             let mut times = Vec::with_capacity(repeat);

@@ -5,7 +5,7 @@ use halfcar_cli::CliError;
 use halfcar_cli::commands::flags;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
-    LinearModel, Method, Metrics, Response, SimOptions, channels, kmh, with_vehicle,
+    AxleEvents, LinearModel, Method, Metrics, Response, SimOptions, channels, kmh, with_vehicle,
 };
 use numpy::PyArray1;
 use pyo3::exceptions::{PyKeyError, PyValueError};
@@ -48,6 +48,7 @@ pub fn options(
     rtol: f64,
     atol: f64,
     initial: &str,
+    contact: &str,
 ) -> PyResult<SimOptions> {
     let speed = checked("speed_kmh", speed_kmh, flags::speed_kmh)?;
     let method = match choice("method", method, &["rk4", "dopri5", "exact"])? {
@@ -59,6 +60,10 @@ pub fn options(
         "zero" => halfcar_core::integrate::Initial::Zero,
         _ => halfcar_core::integrate::Initial::Equilibrium,
     };
+    let contact = match choice("contact", contact, &["unilateral", "linear"])? {
+        "linear" => halfcar_core::Contact::Linear,
+        _ => halfcar_core::Contact::Unilateral,
+    };
     Ok(SimOptions {
         speed: kmh(speed),
         t_end: checked("t_end", t_end, flags::seconds)?,
@@ -67,6 +72,7 @@ pub fn options(
         rtol: checked("rtol", rtol, flags::tolerance)?,
         atol: checked("atol", atol, flags::tolerance)?,
         initial,
+        contact,
     })
 }
 
@@ -99,12 +105,20 @@ pub fn record<M: LinearModel>(
     )?;
     let warnings = halfcar_core::integrate::warnings(model, road, opts);
     let mut metrics = Metrics::default();
+    let mut events = AxleEvents::new(model, opts.dt);
+    events.contact = opts.contact;
     let mut response = Response::new(model.axles());
-    halfcar_core::simulate(model, road, opts, &mut (&mut metrics, &mut response))?;
+    halfcar_core::simulate(
+        model,
+        road,
+        opts,
+        &mut ((&mut metrics, &mut events), &mut response),
+    )?;
     metrics.check_finite()?;
-    let mut doc =
-        halfcar_cli::commands::simulate::json(model, label, speed_kmh, opts, road, &metrics, None);
-    doc["warnings"] = warnings.into();
+    use halfcar_cli::commands::simulate as cli;
+    let mut doc = cli::json(model, label, speed_kmh, opts, road, &metrics, None);
+    let after = cli::tension_warnings(&events);
+    cli::finish_json(&mut doc, model, opts, &events, warnings, after);
     Ok(Recorded {
         doc,
         columns: response.into_columns(),
@@ -112,9 +126,10 @@ pub fn record<M: LinearModel>(
 }
 
 /// Simulates `vehicle` crossing `road` at a constant speed, from static equilibrium: the CLI's
-/// `halfcar simulate`, kept in memory.
+/// `halfcar simulate`, kept in memory. `contact`: `"unilateral"` (a tyre pushes but never
+/// pulls: a wheel may leave the ground) or `"linear"` (the textbook tyre spring).
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, road="step", speed_kmh=40.0, t_end=10.0, dt=1e-3, method="rk4", *, rtol=1e-9, atol=1e-12, initial="equilibrium"))]
+#[pyo3(signature = (vehicle=None, road="step", speed_kmh=40.0, t_end=10.0, dt=1e-3, method="rk4", *, contact="unilateral", rtol=1e-9, atol=1e-12, initial="equilibrium"))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
@@ -124,13 +139,14 @@ pub fn simulate(
     t_end: f64,
     dt: f64,
     method: &str,
+    contact: &str,
     rtol: f64,
     atol: f64,
     initial: &str,
 ) -> PyResult<Run> {
     let vehicle = PyVehicle::from_opt(vehicle)?;
     let spec = road_spec(road)?;
-    let opts = options(speed_kmh, t_end, dt, method, rtol, atol, initial)?;
+    let opts = options(speed_kmh, t_end, dt, method, rtol, atol, initial, contact)?;
     let recorded = py.detach(|| {
         errors::cli(|| {
             let road = spec.build(opts.speed)?;

@@ -53,7 +53,7 @@ fn run_all<M: LaneModel + Sync>(
 /// Returns a `Sweep` whose arrays have one entry per run, vehicle-major (every speed of the
 /// first vehicle, then of the second, ...).
 #[pyfunction]
-#[pyo3(signature = (vehicle=None, speeds_kmh=None, road="step", t_end=10.0, dt=1e-3, *, initial="equilibrium"))]
+#[pyo3(signature = (vehicle=None, speeds_kmh=None, road="step", t_end=10.0, dt=1e-3, *, contact="unilateral", initial="equilibrium"))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep(
     py: Python<'_>,
@@ -62,6 +62,7 @@ pub fn sweep(
     road: &str,
     t_end: f64,
     dt: f64,
+    contact: &str,
     initial: &str,
 ) -> PyResult<Sweep> {
     let vehicles: Vec<PyVehicle> = match vehicle.map(|v| v.cast::<PyList>()) {
@@ -86,7 +87,16 @@ pub fn sweep(
         checked("speeds_kmh", s, halfcar_cli::commands::flags::speed_kmh)?;
     }
     let spec = road_spec(road)?;
-    let opts = options(speeds_kmh[0], t_end, dt, "rk4", 1e-9, 1e-12, initial)?;
+    let opts = options(
+        speeds_kmh[0],
+        t_end,
+        dt,
+        "rk4",
+        1e-9,
+        1e-12,
+        initial,
+        contact,
+    )?;
     let speeds: Vec<f64> = speeds_kmh.iter().map(|&s| halfcar_core::kmh(s)).collect();
     let peaks = py.detach(|| {
         errors::cli(|| {

@@ -83,25 +83,94 @@ fn compact(values: &[f64]) -> String {
     }
 }
 
-/// `current` with the values given (`None`: kept) for an `n`-axle vehicle.
-// `..current`: whatever else `Params` holds (the nonlinear values of issue 28) keeps its value.
-#[allow(clippy::needless_update)]
-fn given(
-    current: Params,
-    n: usize,
-    mb: Option<f64>,
-    iy: Option<f64>,
-    [kb, cb, kw, mw]: [Option<&Bound<'_, PyAny>>; 4],
-) -> PyResult<Params> {
-    Ok(Params {
-        mb: mb.unwrap_or(current.mb),
-        iy: iy.unwrap_or(current.iy),
-        kb: per_axle("kb", kb, n, &current.kb)?,
-        cb: per_axle("cb", cb, n, &current.cb)?,
-        kw: per_axle("kw", kw, n, &current.kw)?,
-        mw: per_axle("mw", mw, n, &current.mw)?,
-        ..current
+/// The keywords of a vehicle's values besides `axles` and `name`, SI units: the hull's two
+/// numbers, then the per-axle ones (a number for every axle or a list of one per axle), the
+/// nonlinear elements of `halfcar_core::Nonlinear` last (absent: the linear element).
+pub const VALUES: &[&str] = &[
+    "mb",
+    "iy",
+    "kb",
+    "cb",
+    "kw",
+    "mw",
+    "cb_rebound",
+    "bump_gap",
+    "bump_k",
+    "rebound_gap",
+    "rebound_k",
+    "tyre_radius",
+];
+
+/// The optional per-axle lists of `Nonlinear`, by keyword.
+fn nonlinear_mut<'a>(
+    n: &'a mut halfcar_core::Nonlinear,
+    key: &str,
+) -> Option<&'a mut Option<Vec<f64>>> {
+    Some(match key {
+        "cb_rebound" => &mut n.cb_rebound,
+        "bump_gap" => &mut n.bump_gap,
+        "bump_k" => &mut n.bump_k,
+        "rebound_gap" => &mut n.rebound_gap,
+        "rebound_k" => &mut n.rebound_k,
+        "tyre_radius" => &mut n.tyre_radius,
+        _ => return None,
     })
+}
+
+/// The optional per-axle lists of `Nonlinear`, with their keywords, in [`VALUES`] order.
+fn nonlinear_lists(n: &halfcar_core::Nonlinear) -> [(&'static str, &Option<Vec<f64>>); 6] {
+    [
+        ("cb_rebound", &n.cb_rebound),
+        ("bump_gap", &n.bump_gap),
+        ("bump_k", &n.bump_k),
+        ("rebound_gap", &n.rebound_gap),
+        ("rebound_k", &n.rebound_k),
+        ("tyre_radius", &n.tyre_radius),
+    ]
+}
+
+/// `current` with the values given in `values` (keywords of [`VALUES`]; `None` keeps a value)
+/// for an `n`-axle vehicle.
+fn given(mut current: Params, n: usize, values: Option<&Bound<'_, PyDict>>) -> PyResult<Params> {
+    let Some(values) = values else {
+        return Ok(current);
+    };
+    for (k, v) in values.iter() {
+        let key: String = k.extract()?;
+        if v.is_none() {
+            continue;
+        }
+        let list = |default: &[f64]| per_axle(&key, Some(&v), n, default);
+        match key.as_str() {
+            "mb" => current.mb = v.extract()?,
+            "iy" => current.iy = v.extract()?,
+            "kb" => current.kb = list(&current.kb)?,
+            "cb" => current.cb = list(&current.cb)?,
+            "kw" => current.kw = list(&current.kw)?,
+            "mw" => current.mw = list(&current.mw)?,
+            other => {
+                let values = list(&[])?;
+                let Some(slot) = nonlinear_mut(&mut current.nonlinear, other) else {
+                    return Err(PyTypeError::new_err(format!(
+                        "Vehicle: unexpected keyword argument '{other}' (allowed: axles, name, {})",
+                        VALUES.join(", ")
+                    )));
+                };
+                *slot = Some(values);
+            }
+        }
+    }
+    Ok(current)
+}
+
+/// The parameters of `current` for `n` axles: its own when the count is the same, Table 1's
+/// otherwise (a new layout of another count).
+fn for_axles(current: Params, n: usize) -> Params {
+    if current.axles() == n {
+        current
+    } else {
+        Params::paper(n)
+    }
 }
 
 impl PyVehicle {
@@ -210,8 +279,14 @@ impl PyVehicle {
     pub fn toml(&self) -> String {
         let p = self.params();
         let name = serde_json::to_string(&self.label).unwrap_or_else(|_| "\"vehicle\"".into());
+        let mut nonlinear = String::new();
+        for (key, values) in nonlinear_lists(&p.nonlinear) {
+            if let Some(v) = values {
+                nonlinear.push_str(&format!("{key} = {}\n", toml_list(v)));
+            }
+        }
         format!(
-            "name = {name}\naxles = {}\nmb = {}\niy = {}\nkb = {}\ncb = {}\nkw = {}\nmw = {}\n",
+            "name = {name}\naxles = {}\nmb = {}\niy = {}\nkb = {}\ncb = {}\nkw = {}\nmw = {}\n{nonlinear}",
             toml_list(self.inner.positions()),
             toml_number(p.mb),
             toml_number(p.iy),
@@ -236,6 +311,9 @@ impl PyVehicle {
         d.set_item("cb", p.cb)?;
         d.set_item("kw", p.kw)?;
         d.set_item("mw", p.mw)?;
+        for (key, values) in nonlinear_lists(&p.nonlinear) {
+            d.set_item(key, values.clone())?;
+        }
         Ok(d)
     }
 }
@@ -251,24 +329,20 @@ impl PyVehicle {
     ///     mb: hull mass, kg.  iy: hull pitch inertia, kg·m².
     ///     kb: suspension stiffness, N/m.  cb: suspension damping, N·s/m.
     ///     kw: tyre stiffness, N/m.  mw: wheel (unsprung) mass, kg.
+    ///     cb_rebound: rebound damping, N·s/m (`cb` then acts in compression only).
+    ///     bump_gap, rebound_gap: travel from static before a stop touches, m.
+    ///     bump_k, rebound_k: stop stiffness, N/m.  tyre_radius: rolling-disc tyre, m.
     ///     name: the label reports give the vehicle.
     ///
     /// Raises:
     ///     ValueError: a value out of its range (the message names the field and the range).
     #[new]
-    #[pyo3(signature = (axles=None, *, mb=None, iy=None, kb=None, cb=None, kw=None, mw=None, name=None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (axles=None, *, name=None, **values))]
     fn py_new(
         axles: Option<Vec<f64>>,
-        mb: Option<f64>,
-        iy: Option<f64>,
-        kb: Option<&Bound<'_, PyAny>>,
-        cb: Option<&Bound<'_, PyAny>>,
-        kw: Option<&Bound<'_, PyAny>>,
-        mw: Option<&Bound<'_, PyAny>>,
         name: Option<String>,
+        values: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let base = PyVehicle::from_preset("8x8", "generated")?;
         let base = match &axles {
             // Any layout given is a runtime model, as `--axles` gives.
             Some(_) => PyVehicle {
@@ -276,16 +350,11 @@ impl PyVehicle {
                 inner: CoreVehicle::Runtime(PaperLayout::EightByEight.runtime()),
                 preset: None,
             },
-            None => base,
+            None => PyVehicle::from_preset("8x8", "generated")?,
         };
         let positions = axles.unwrap_or_else(|| base.inner.positions().to_vec());
         let n = positions.len();
-        let current = if n == base.inner.axles() {
-            base.params()
-        } else {
-            Params::paper(n)
-        };
-        let params = given(current, n, mb, iy, [kb, cb, kw, mw])?;
+        let params = given(for_axles(base.params(), n), n, values)?;
         base.with(positions, params, name.unwrap_or_default())
     }
 
@@ -305,28 +374,16 @@ impl PyVehicle {
 
     /// A copy with some values changed (same keywords as the constructor); a preset stays a
     /// generated model when its axles are kept.
-    #[pyo3(signature = (*, axles=None, mb=None, iy=None, kb=None, cb=None, kw=None, mw=None, name=None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (*, axles=None, name=None, **values))]
     fn replace(
         &self,
         axles: Option<Vec<f64>>,
-        mb: Option<f64>,
-        iy: Option<f64>,
-        kb: Option<&Bound<'_, PyAny>>,
-        cb: Option<&Bound<'_, PyAny>>,
-        kw: Option<&Bound<'_, PyAny>>,
-        mw: Option<&Bound<'_, PyAny>>,
         name: Option<String>,
+        values: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let positions = axles.unwrap_or_else(|| self.inner.positions().to_vec());
         let n = positions.len();
-        let current = self.params();
-        let current = if n == current.axles() {
-            current
-        } else {
-            Params::paper(n)
-        };
-        let params = given(current, n, mb, iy, [kb, cb, kw, mw])?;
+        let params = given(for_axles(self.params(), n), n, values)?;
         let label = match (&name, self.preset) {
             (Some(n), _) => n.clone(),
             (None, Some(_)) => String::new(),
@@ -395,6 +452,42 @@ impl PyVehicle {
         self.params().mw
     }
 
+    /// Rebound damping per axle, N·s/m (None: `cb` in both directions).
+    #[getter]
+    fn cb_rebound(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.cb_rebound
+    }
+
+    /// Compression from static before the bump stop touches, m per axle (None: no stop).
+    #[getter]
+    fn bump_gap(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.bump_gap
+    }
+
+    /// Bump-stop stiffness, N/m per axle (None: no stop).
+    #[getter]
+    fn bump_k(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.bump_k
+    }
+
+    /// Extension from static before the rebound stop touches, m per axle (None: no stop).
+    #[getter]
+    fn rebound_gap(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.rebound_gap
+    }
+
+    /// Rebound-stop stiffness, N/m per axle (None: no stop).
+    #[getter]
+    fn rebound_k(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.rebound_k
+    }
+
+    /// Tyre radius, m per axle (None: point contact).
+    #[getter]
+    fn tyre_radius(&self) -> Option<Vec<f64>> {
+        self.params().nonlinear.tyre_radius
+    }
+
     /// Every parameter as a dict (`axles`, `mb`, `iy`, `kb`, `cb`, `kw`, `mw`; SI units).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         self.state(py)
@@ -413,8 +506,14 @@ impl PyVehicle {
 
     fn __repr__(&self) -> String {
         let p = self.params();
+        let mut nonlinear = String::new();
+        for (key, values) in nonlinear_lists(&p.nonlinear) {
+            if let Some(v) = values {
+                nonlinear.push_str(&format!(", {key}={}", compact(v)));
+            }
+        }
         format!(
-            "Vehicle(name={}, model={}, axles={}, mb={:?}, iy={:?}, kb={}, cb={}, kw={}, mw={})",
+            "Vehicle(name={}, model={}, axles={}, mb={:?}, iy={:?}, kb={}, cb={}, kw={}, mw={}{nonlinear})",
             PyStringRepr(&self.label),
             PyStringRepr(model_kind(&self.inner)),
             toml_list(self.inner.positions()),
@@ -438,14 +537,17 @@ impl PyVehicle {
         let model: String = get("model")?.extract()?;
         let preset: Option<String> = get("preset")?.extract()?;
         let positions: Vec<f64> = get("axles")?.extract()?;
-        let params = Params {
-            mb: get("mb")?.extract()?,
-            iy: get("iy")?.extract()?,
-            kb: get("kb")?.extract()?,
-            cb: get("cb")?.extract()?,
-            kw: get("kw")?.extract()?,
-            mw: get("mw")?.extract()?,
-        };
+        let values = PyDict::new(state.py());
+        for key in VALUES {
+            if let Some(v) = state.get_item(key)? {
+                values.set_item(key, v)?;
+            }
+        }
+        let params = given(
+            Params::paper(positions.len()),
+            positions.len(),
+            Some(&values),
+        )?;
         let label: String = get("name")?.extract()?;
         let layout = PaperLayout::ALL
             .into_iter()
