@@ -3,6 +3,7 @@
 SI units everywhere (m, rad, s, kg, N, N/m, N·s/m) except speeds, which are km/h and named
 ``*_kmh``, as in the CLI. Bad input raises ``ValueError`` with the CLI's message (flags spelt as
 these keywords); a run that fails raises ``RuntimeError``. The GIL is released while Rust runs.
+A ``vehicle`` argument is a ``Vehicle``, a preset name or a .toml path; None is the 8x8.
 """
 
 from os import PathLike
@@ -36,10 +37,19 @@ class Vehicle:
         cb: Optional[PerAxle] = None,
         kw: Optional[PerAxle] = None,
         mw: Optional[PerAxle] = None,
+        cb_rebound: Optional[PerAxle] = None,
+        bump_gap: Optional[PerAxle] = None,
+        bump_k: Optional[PerAxle] = None,
+        rebound_gap: Optional[PerAxle] = None,
+        rebound_k: Optional[PerAxle] = None,
+        tyre_radius: Optional[PerAxle] = None,
         name: Optional[str] = None,
     ) -> None:
         """axles in m; mb hull mass, kg; iy hull pitch inertia, kg·m²; kb suspension stiffness,
-        N/m; cb suspension damping, N·s/m; kw tyre stiffness, N/m; mw wheel mass, kg."""
+        N/m; cb suspension damping, N·s/m; kw tyre stiffness, N/m; mw wheel mass, kg. The
+        nonlinear elements (absent: the paper's linear ones): cb_rebound rebound damping, N·s/m
+        (cb then acts in compression); bump_gap, rebound_gap travel from static before a stop
+        touches, m; bump_k, rebound_k stop stiffness, N/m; tyre_radius a rolling-disc tyre, m."""
     @classmethod
     def preset(cls, name: str, model: str = "generated") -> "Vehicle":
         """The Table 1 preset ``"4x4"``, ``"6x6"`` or ``"8x8"``; ``model="runtime"`` gives the
@@ -57,6 +67,12 @@ class Vehicle:
         cb: Optional[PerAxle] = None,
         kw: Optional[PerAxle] = None,
         mw: Optional[PerAxle] = None,
+        cb_rebound: Optional[PerAxle] = None,
+        bump_gap: Optional[PerAxle] = None,
+        bump_k: Optional[PerAxle] = None,
+        rebound_gap: Optional[PerAxle] = None,
+        rebound_k: Optional[PerAxle] = None,
+        tyre_radius: Optional[PerAxle] = None,
         name: Optional[str] = None,
     ) -> "Vehicle":
         """A copy with some values changed; a preset stays generated when its axles are kept."""
@@ -88,6 +104,24 @@ class Vehicle:
     @property
     def mw(self) -> List[float]:
         """Wheel (unsprung) mass per axle, kg."""
+    @property
+    def cb_rebound(self) -> Optional[List[float]]:
+        """Rebound damping per axle, N·s/m (None: cb both ways)."""
+    @property
+    def bump_gap(self) -> Optional[List[float]]:
+        """Compression before the bump stop, m per axle (None: no stop)."""
+    @property
+    def bump_k(self) -> Optional[List[float]]:
+        """Bump-stop stiffness, N/m per axle."""
+    @property
+    def rebound_gap(self) -> Optional[List[float]]:
+        """Extension before the rebound stop, m per axle (None: no stop)."""
+    @property
+    def rebound_k(self) -> Optional[List[float]]:
+        """Rebound-stop stiffness, N/m per axle."""
+    @property
+    def tyre_radius(self) -> Optional[List[float]]:
+        """Tyre radius, m per axle (None: point contact)."""
     def to_dict(self) -> Dict[str, Any]: ...
     def to_toml(self) -> str:
         """The text of a vehicle file that reads back to the same numbers."""
@@ -158,39 +192,42 @@ class Report:
         damped_frequencies_hz, damping_ratios; and every JSON key."""
 
 def simulate(
-    vehicle: VehicleLike = "8x8",
+    vehicle: Optional[VehicleLike] = None,
     road: str = "step",
     speed_kmh: float = 40.0,
     t_end: float = 10.0,
     dt: float = 1e-3,
     method: str = "rk4",
     *,
+    contact: str = "unilateral",
     rtol: float = 1e-9,
     atol: float = 1e-12,
     initial: str = "equilibrium",
 ) -> Run:
     """``halfcar simulate``: the vehicle over ``road`` (the CLI's spec: step, ramp, bump,
     cosine, pothole, iso8608:..., csv:PATH) at ``speed_kmh`` km/h for ``t_end`` s, output
-    every ``dt`` s, by ``method`` rk4, dopri5 (rtol, atol) or exact; from ``initial``
-    equilibrium or zero."""
+    every ``dt`` s, by ``method`` rk4, dopri5 (rtol, atol) or exact; tyre ``contact``
+    unilateral (a wheel may leave the ground) or linear; from ``initial`` equilibrium or zero.
+    ``vehicle`` None is the 8x8 of Table 1."""
 
 def sweep(
-    vehicle: Union[VehicleLike, Sequence[VehicleLike]] = "8x8",
+    vehicle: Union[None, VehicleLike, Sequence[VehicleLike]] = None,
     speeds_kmh: Optional[Sequence[float]] = None,
     road: str = "step",
     t_end: float = 10.0,
     dt: float = 1e-3,
     *,
+    contact: str = "unilateral",
     initial: str = "equilibrium",
 ) -> Sweep:
     """Peak bounce and |pitch| of each vehicle at each speed (km/h), by RK4 in SIMD lanes on
     every core (core's ``batch::par_sweep``)."""
 
-def modes(vehicle: VehicleLike = "8x8") -> Report:
+def modes(vehicle: Optional[VehicleLike] = None) -> Report:
     """``halfcar modes``: undamped and damped modes, shapes, notes."""
 
 def frf(
-    vehicle: VehicleLike = "8x8",
+    vehicle: Optional[VehicleLike] = None,
     *,
     speed_kmh: Optional[float] = None,
     f_min: Optional[float] = None,
@@ -201,7 +238,7 @@ def frf(
     CLI defaults: 40 km/h, 0.1..50 Hz, 400 points."""
 
 def ride(
-    vehicle: VehicleLike = "8x8",
+    vehicle: Optional[VehicleLike] = None,
     *,
     road: Optional[str] = None,
     speed_kmh: Optional[float] = None,
@@ -216,7 +253,7 @@ def ride(
     the CG, dt s). CLI defaults: iso8608:C at 60 km/h."""
 
 def ride_limit(
-    vehicle: VehicleLike = "8x8",
+    vehicle: Optional[VehicleLike] = None,
     *,
     roughness: Optional[Sequence[float]] = None,
     measure: Optional[str] = None,
@@ -234,7 +271,7 @@ def ride_limit(
     roughness (m)."""
 
 def optimise(
-    vehicle: VehicleLike = "8x8",
+    vehicle: Optional[VehicleLike] = None,
     *,
     speed_kmh: Optional[float] = None,
     speeds_kmh: Optional[Sequence[float]] = None,

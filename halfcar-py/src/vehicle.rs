@@ -526,7 +526,7 @@ impl PyVehicle {
         )
     }
 
-    /// Rebuilds a vehicle from [`Vehicle.__reduce__`]'s data.
+    /// Rebuilds a vehicle from the data `__reduce__` gives.
     #[classmethod]
     fn _restore(_cls: &Bound<'_, PyType>, state: &Bound<'_, PyDict>) -> PyResult<Self> {
         let get = |k: &str| -> PyResult<Bound<'_, PyAny>> {

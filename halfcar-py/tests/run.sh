@@ -16,7 +16,7 @@ python="$venv/bin/python"
 [ -x "$python" ] || python3 -m venv "$venv"
 pip=("$python" -m pip --disable-pip-version-check --quiet)
 "${pip[@]}" install pytest numpy "dask[distributed]"
-"${pip[@]}" install pandas || echo "pandas could not be installed: its tests are skipped"
+"${pip[@]}" install pandas matplotlib || echo "pandas or matplotlib could not be installed: their tests are skipped"
 MATURIN_PEP517_ARGS="--profile ${HALFCAR_PY_PROFILE:-dev}" \
   "${pip[@]}" install --no-deps --force-reinstall "$root/halfcar-py"
 outside="$(mktemp -d)"

@@ -112,3 +112,40 @@ def test_to_pandas():
 def test_the_json_of_a_run_is_json():
     run = halfcar.simulate("4x4", t_end=0.5)
     json.dumps(run.to_dict())
+
+
+def test_nonlinear_vehicle_and_contact_equal_the_cli(cli, tmp_path):
+    v = halfcar.Vehicle.preset("8x8").replace(cb_rebound=42e3, bump_gap=0.05, bump_k=2e6,
+                                              name="stops")
+    assert v.cb_rebound == [42e3] * 4 and v.bump_gap == [0.05] * 4 and v.rebound_k is None
+    assert "bump_k=2000000.0" in repr(v)
+    path = tmp_path / "stops.toml"
+    path.write_text(v.to_toml())
+    assert halfcar.Vehicle.from_toml(path).bump_k == v.bump_k
+    road = "bump:h=0.2,length=0.5"
+    for contact in ("unilateral", "linear"):
+        run = halfcar.simulate(v, road=road, speed_kmh=60.0, t_end=2.0, contact=contact)
+        oracle = cli("simulate", "--vehicle", str(path), "--road", road, "--speed", "60",
+                     "--t-end", "2", "--contact", contact)
+        # The file gives the runtime model, the preset the generated one: one formula, so the
+        # same numbers up to the order of the sums.
+        assert run.to_dict()["contact"] == oracle["contact"] == contact
+        assert np.max(np.abs(run["bounce"] - np.array(oracle["samples"]["bounce"]))) < 1e-12
+    runtime = halfcar.Vehicle.from_toml(path)
+    run = halfcar.simulate(runtime, road=road, speed_kmh=60.0, t_end=2.0)
+    oracle = cli("simulate", "--vehicle", str(path), "--road", road, "--speed", "60",
+                 "--t-end", "2")
+    assert run.to_dict() == oracle
+
+
+def test_unilateral_contact_lifts_the_wheels_the_linear_tyre_pulls():
+    road = "bump:h=0.2,length=0.5"
+    lifted = halfcar.simulate("8x8", road=road, speed_kmh=60.0, t_end=2.0)
+    pulled = halfcar.simulate("8x8", road=road, speed_kmh=60.0, t_end=2.0, contact="linear")
+    load = lifted.to_dict()["events"][0]["static_load"]
+    # A tyre never pulls: the force change is floored at minus the static load.
+    assert lifted["ftyre1"].min() >= -load - 1e-6
+    assert pulled["ftyre1"].min() < -load
+    assert any("tension" in w for w in pulled.warnings)
+    with pytest.raises(ValueError, match="contact"):
+        halfcar.simulate("8x8", contact="sticky")

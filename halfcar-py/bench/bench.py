@@ -1,0 +1,42 @@
+"""Python against Rust, in one process: a 10 s 8x8 `simulate` (RK4, dt = 1 ms, every sample
+into numpy) and the 64-run `sweep` of halfcar-bench's `batch` benchmark (8 speeds x 8 damping
+sets, 2 s at dt = 1e-4), each against the same Rust call timed inside the module
+(`_rust_simulate_seconds`, `_rust_sweep_seconds`). Medians of several runs; install a release
+build first (HALFCAR_PY_PROFILE=release halfcar-py/tests/run.sh, or pip install ./halfcar-py).
+
+    python bench.py [REPEAT]
+"""
+
+import statistics
+import sys
+import timeit
+
+import halfcar
+
+
+def median_seconds(stmt, repeat):
+    return statistics.median(timeit.repeat(stmt, number=1, repeat=repeat))
+
+
+def main(repeat=15):
+    repeat = int(repeat)
+    halfcar.simulate("8x8", t_end=1.0)  # warm up
+    py = median_seconds(lambda: halfcar.simulate("8x8", road="step", speed_kmh=40.0,
+                                                 t_end=10.0, dt=1e-3, method="rk4"), repeat)
+    rust = statistics.median(halfcar._rust_simulate_seconds(
+        "8x8", "step", 40.0, 10.0, 1e-3, "rk4", repeat))
+    print(f"simulate 8x8 10 s rk4: python {py * 1e3:.2f} ms, rust {rust * 1e3:.2f} ms, "
+          f"ratio {py / rust:.3f} (target <= 1.1)")
+
+    cars = [halfcar.Vehicle.preset("8x8").replace(cb=14e3 + 4e3 * d) for d in range(8)]
+    speeds = [10.0 + 10.0 * s for s in range(8)]
+    # Vehicle-major in Python, speed-major in the benchmark: the same 64 runs, batched by four.
+    py = median_seconds(lambda: halfcar.sweep(cars, speeds_kmh=speeds, road="step", t_end=2.0,
+                                              dt=1e-4), repeat)
+    rust = statistics.median(halfcar._rust_sweep_seconds(repeat))
+    print(f"sweep 64 runs: python {py * 1e3:.1f} ms, rust par_sweep {rust * 1e3:.1f} ms, "
+          f"ratio {py / rust:.3f} (target within 1.1)")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
