@@ -106,9 +106,10 @@ fn _rust_sweep_seconds(py: Python<'_>, repeat: usize) -> PyResult<Vec<f64>> {
     })
 }
 
-/// The module.
-#[pymodule]
-fn halfcar(m: &Bound<'_, PyModule>) -> PyResult<()> {
+/// The module, `halfcar` to Python (the crate's own name would clash with the CLI's binary
+/// in `cargo doc`'s output).
+#[pymodule(name = "halfcar")]
+fn halfcar_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<vehicle::PyVehicle>()?;
     m.add_class::<run::Run>()?;

@@ -149,3 +149,27 @@ def test_unilateral_contact_lifts_the_wheels_the_linear_tyre_pulls():
     assert any("tension" in w for w in pulled.warnings)
     with pytest.raises(ValueError, match="contact"):
         halfcar.simulate("8x8", contact="sticky")
+
+
+def test_the_gil_is_released_while_rust_runs():
+    import threading
+    import time
+
+    done = threading.Event()
+    span = []
+
+    def work():
+        start = time.perf_counter()
+        halfcar.simulate("8x8", t_end=30.0)
+        span.append(time.perf_counter() - start)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    last, gap = time.perf_counter(), 0.0
+    worker.start()
+    while not done.is_set():
+        now = time.perf_counter()
+        gap, last = max(gap, now - last), now
+    worker.join()
+    # Holding the GIL, the run would stop this loop for all of its duration.
+    assert gap < 0.5 * span[0], (gap, span[0])
