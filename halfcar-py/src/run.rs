@@ -3,6 +3,7 @@
 
 use halfcar_cli::CliError;
 use halfcar_cli::commands::flags;
+use halfcar_core::response::Beside;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
     AxleEvents, LinearModel, Method, Metrics, Response, SimOptions, channels, kmh, with_vehicle,
@@ -112,7 +113,7 @@ pub fn record<M: LinearModel>(
         model,
         road,
         opts,
-        &mut ((&mut metrics, &mut events), &mut response),
+        &mut (Beside(&mut metrics, &mut events), &mut response),
     )?;
     metrics.check_finite()?;
     use halfcar_cli::commands::simulate as cli;
