@@ -28,9 +28,7 @@ fn run_all<M: LaneModel + Sync>(
     roads: &[Box<dyn Road>],
     opts: &SimOptions,
 ) -> Result<Vec<Peaks>, halfcar_core::SimError> {
-    for m in models {
-        opts.validate(*m)?;
-    }
+    // Each lane is validated by `simulate_lanes` (the same checks and messages as simulate's).
     let scenarios: Vec<Scenario<'_, M, dyn Road>> = models
         .iter()
         .flat_map(|m| {
