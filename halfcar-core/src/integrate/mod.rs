@@ -174,7 +174,10 @@ impl SimOptions {
             return Err(SimError::ExactNonlinear { element });
         }
         if model.contact() == Contact::Unilateral
-            && let Some(i) = model.tyre_floor().iter().position(|f| f.is_nan() || *f >= 0.0)
+            && let Some(i) = model
+                .tyre_floor()
+                .iter()
+                .position(|f| f.is_nan() || *f >= 0.0)
         {
             return Err(SimError::UnloadedContact {
                 axle: i + 1,
