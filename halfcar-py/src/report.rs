@@ -202,7 +202,7 @@ impl Report {
 }
 
 /// `value` as Python objects, every list of numbers a float64 numpy array.
-fn to_python<'py>(py: Python<'py>, value: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+pub fn to_python<'py>(py: Python<'py>, value: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
     use serde_json::Value as V;
     Ok(match value {
         V::Null => py.None().into_bound(py),

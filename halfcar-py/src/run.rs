@@ -14,6 +14,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyType};
 
 use crate::errors::{self, invalid};
+use crate::report::to_python;
 use crate::vehicle::PyVehicle;
 
 /// A number through one of the CLI's value parsers (the same range, the same refusal).
@@ -154,7 +155,7 @@ pub fn simulate(
             with_vehicle!(&vehicle.inner, m => record(m, &vehicle.label, speed_kmh, road.as_ref(), &opts))
         })
     })?;
-    Run::from_recorded(py, recorded)
+    Ok(Run::from_recorded(py, recorded))
 }
 
 /// One run: every output sample as a float64 numpy array per column (`run["bounce"]`,
@@ -165,16 +166,14 @@ pub fn simulate(
 /// wheel), bounce_accel (m/s²), pitch_accel (rad/s²).
 #[pyclass(module = "halfcar", name = "Run", frozen)]
 pub struct Run {
-    /// The document without samples, as text (what pickles).
-    doc: String,
+    /// The document without samples (its text is what pickles).
+    doc: serde_json::Value,
     names: Vec<String>,
     arrays: Vec<Py<PyArray1<f64>>>,
-    metrics: Py<PyDict>,
-    warnings: Vec<String>,
 }
 
 impl Run {
-    fn from_recorded(py: Python<'_>, recorded: Recorded) -> PyResult<Run> {
+    fn from_recorded(py: Python<'_>, recorded: Recorded) -> Run {
         let mut names = Vec::with_capacity(recorded.columns.len());
         let mut arrays = Vec::with_capacity(recorded.columns.len());
         for (name, column) in recorded.columns {
@@ -182,40 +181,11 @@ impl Run {
             // Moves the Vec's buffer into numpy: no copy.
             arrays.push(PyArray1::from_vec(py, column).unbind());
         }
-        Run::new(py, recorded.doc.to_string(), names, arrays)
-    }
-
-    fn new(
-        py: Python<'_>,
-        doc: String,
-        names: Vec<String>,
-        arrays: Vec<Py<PyArray1<f64>>>,
-    ) -> PyResult<Run> {
-        let parsed: serde_json::Value = serde_json::from_str(&doc)
-            .map_err(|e| PyValueError::new_err(format!("run document: {e}")))?;
-        let warnings = parsed["warnings"]
-            .as_array()
-            .map(|w| {
-                w.iter()
-                    .filter_map(|s| s.as_str().map(String::from))
-                    .collect()
-            })
-            .unwrap_or_default();
-        let metrics = PyDict::new(py);
-        let json = py.import("json")?;
-        if let Some(list) = parsed["metrics"].as_array() {
-            for m in list {
-                let name = m["name"].as_str().unwrap_or_default();
-                metrics.set_item(name, json.call_method1("loads", (m.to_string(),))?)?;
-            }
-        }
-        Ok(Run {
-            doc,
+        Run {
+            doc: recorded.doc,
             names,
             arrays,
-            metrics: metrics.unbind(),
-            warnings,
-        })
+        }
     }
 }
 
@@ -252,19 +222,31 @@ impl Run {
     /// The summary per channel: `{"bounce": {"max", "t_max", "min", "t_min", "rms", "last",
     /// "unit", "name"}, ...}` (peaks refined between samples; times in s).
     #[getter]
-    fn metrics<'py>(&self, py: Python<'py>) -> Bound<'py, PyDict> {
-        self.metrics.bind(py).clone()
+    fn metrics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        // Built when asked: a run that is only read for its arrays pays nothing for it.
+        let metrics = PyDict::new(py);
+        for m in self.doc["metrics"].as_array().into_iter().flatten() {
+            metrics.set_item(m["name"].as_str().unwrap_or_default(), to_python(py, m)?)?;
+        }
+        Ok(metrics)
     }
 
     /// What the run allows but warns about (e.g. an RK4 step near its stability limit).
     #[getter]
     fn warnings(&self) -> Vec<String> {
-        self.warnings.clone()
+        self.doc["warnings"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|w| w.as_str().map(String::from))
+            .collect()
     }
 
     /// The CLI's `halfcar simulate --format json` document of this run (samples as lists).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let doc = py.import("json")?.call_method1("loads", (&self.doc,))?;
+        let doc = py
+            .import("json")?
+            .call_method1("loads", (self.doc.to_string(),))?;
         let samples = PyDict::new(py);
         for (name, array) in self.names.iter().zip(&self.arrays) {
             samples.set_item(name, array.bind(py).call_method0("tolist")?)?;
@@ -289,7 +271,7 @@ impl Run {
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {
-        let doc: serde_json::Value = serde_json::from_str(&self.doc).unwrap_or_default();
+        let doc = &self.doc;
         format!(
             "Run(vehicle={}, speed_kmh={}, road={}, method={}, dt={}, t_end={}, samples={}, warnings={})",
             doc["vehicle"],
@@ -299,7 +281,7 @@ impl Run {
             doc["dt"],
             doc["t_end"],
             self.__len__(py),
-            self.warnings.len()
+            doc["warnings"].as_array().map_or(0, Vec::len)
         )
     }
 
@@ -307,12 +289,13 @@ impl Run {
     #[classmethod]
     fn _restore(
         _cls: &Bound<'_, PyType>,
-        py: Python<'_>,
         doc: String,
         names: Vec<String>,
         arrays: Vec<Py<PyArray1<f64>>>,
     ) -> PyResult<Run> {
-        Run::new(py, doc, names, arrays)
+        let doc = serde_json::from_str(&doc)
+            .map_err(|e| PyValueError::new_err(format!("run document: {e}")))?;
+        Ok(Run { doc, names, arrays })
     }
 
     #[allow(clippy::type_complexity)]
@@ -323,6 +306,6 @@ impl Run {
         let run = slf.get();
         let restore = slf.get_type().getattr("_restore")?;
         let arrays = PyList::new(py, run.arrays.iter().map(|a| a.bind(py)))?;
-        Ok((restore, (run.doc.clone(), run.names.clone(), arrays)))
+        Ok((restore, (run.doc.to_string(), run.names.clone(), arrays)))
     }
 }
