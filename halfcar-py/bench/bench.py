@@ -37,7 +37,7 @@ def main(repeat=31):
 
     cars = [halfcar.Vehicle.preset("8x8").replace(cb=14e3 + 4e3 * d) for d in range(8)]
     speeds = [10.0 + 10.0 * s for s in range(8)]
-    # Vehicle-major in Python, speed-major in the benchmark: the same 64 runs, batched by four.
+    # Damper-major, as the Rust reference builds them: the same 64 runs in the same batches.
     py = timeit.repeat(lambda: halfcar.sweep(cars, speeds_kmh=speeds, road="step", t_end=2.0,
                                              dt=1e-4), number=1, repeat=repeat)
     rust = halfcar._rust_sweep_seconds(repeat)

@@ -64,16 +64,18 @@ fn _rust_simulate_seconds(
 }
 
 /// Seconds per call of `batch::par_sweep` over the benchmark's 64 runs (the 8x8 at 10..80 km/h
-/// x damping 14..42 kN·s/m, step 0.1 m at 1 s, 2 s at dt = 1e-4: `halfcar-bench`'s `batch`),
-/// `repeat` times; the scenarios are built before the clock starts.
+/// x damping 14..42 kN·s/m, step 0.1 m at 1 s, 2 s at dt = 1e-4: `halfcar-bench`'s `batch`,
+/// there speed-major), `repeat` times; the scenarios are built before the clock starts.
 #[pyfunction]
 fn _rust_sweep_seconds(py: Python<'_>, repeat: usize) -> PyResult<Vec<f64>> {
     py.detach(|| {
         errors::cli(|| {
             let mut runs = Vec::new();
-            for s in 0..8 {
-                let speed = (10.0 + 10.0 * s as f64) / 3.6;
-                for d in 0..8 {
+            // Damper-major, as `halfcar.sweep(cars, speeds_kmh=...)` orders them: the same 64
+            // scenarios in the same batches of four, so the time compared is the same work.
+            for d in 0..8 {
+                for s in 0..8 {
+                    let speed = (10.0 + 10.0 * s as f64) / 3.6;
                     let mut car = Paper8x8::paper();
                     car.set_damping([14_000.0 + 4_000.0 * d as f64; 4])
                         .map_err(|e| halfcar_cli::CliError::input(e.to_string()))?;
