@@ -266,14 +266,16 @@ fn run_model<M: LinearModel>(
                     w.write_all(text.as_bytes())
                 })
             } else {
-                let mut json = json(model, label, args, opts, road, &metrics, response.as_ref());
-                let mut warnings = warnings.clone();
-                warnings.extend(after);
-                json["warnings"] = warnings.into();
-                if elements || events.any() || opts.contact != Contact::Unilateral {
-                    json["contact"] = opts.contact.name().into();
-                    json["events"] = serde_json::to_value(&events.axles).unwrap_or_default();
-                }
+                let mut json = json(
+                    model,
+                    label,
+                    args.speed,
+                    opts,
+                    road,
+                    &metrics,
+                    response.as_ref(),
+                );
+                finish_json(&mut json, model, opts, &events, warnings.clone(), after);
                 emit(args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
@@ -387,9 +389,40 @@ impl Observer for CsvRows<'_> {
     }
 }
 
+/// Completes [`json`]'s document once the run is over: `warnings` (those known `before` the
+/// run, then those it raised, `after`), and `contact` and `events` where there is something to
+/// say (the vehicle has nonlinear elements, a wheel lifted, or the contact is not the default).
+///
+/// ```
+/// use halfcar_core::{AxleEvents, Paper4x4, SimOptions};
+/// let car = Paper4x4::paper();
+/// let opts = SimOptions::default();
+/// let mut doc = serde_json::json!({});
+/// let events = AxleEvents::new(&car, opts.dt);
+/// halfcar_cli::commands::simulate::finish_json(&mut doc, &car, &opts, &events, vec!["w".into()], vec![]);
+/// assert_eq!(doc["warnings"], serde_json::json!(["w"]));
+/// assert!(doc.get("events").is_none());
+/// ```
+pub fn finish_json<M: LinearModel>(
+    json: &mut serde_json::Value,
+    model: &M,
+    opts: &SimOptions,
+    events: &AxleEvents,
+    mut before: Vec<String>,
+    after: Vec<String>,
+) {
+    before.extend(after);
+    json["warnings"] = before.into();
+    let elements = !model.params().nonlinear.is_none();
+    if elements || events.any() || opts.contact != Contact::Unilateral {
+        json["contact"] = opts.contact.name().into();
+        json["events"] = serde_json::to_value(&events.axles).unwrap_or_default();
+    }
+}
+
 /// Under linear contact, a sentence per axle whose tyre pulled: that answer is not the
 /// vehicle's.
-fn tension_warnings(events: &AxleEvents) -> Vec<String> {
+pub fn tension_warnings(events: &AxleEvents) -> Vec<String> {
     if events.contact != Contact::Linear {
         return Vec::new();
     }
@@ -478,10 +511,25 @@ fn summary(header: &str, m: &Metrics) -> String {
     s
 }
 
-fn json<M: LinearModel>(
+/// The document `--format json` prints, with the samples of `response` (an empty map without
+/// one) and no `warnings` (the caller adds them): `speed_kmh` is the speed as given, in km/h.
+/// `halfcar-py`'s `Run.to_dict()` is this document.
+///
+/// ```
+/// use halfcar_core::{Metrics, Paper4x4, SimOptions, road::Step, simulate};
+/// let car = Paper4x4::paper();
+/// let opts = SimOptions { speed: 10.0, t_end: 1.0, ..SimOptions::default() };
+/// let road = Step::builder().height(0.1).at_distance(1.0).unwrap();
+/// let mut metrics = Metrics::default();
+/// simulate(&car, &road, &opts, &mut metrics).unwrap();
+/// let doc = halfcar_cli::commands::simulate::json(&car, "4x4", 36.0, &opts, &road, &metrics, None);
+/// assert_eq!(doc["speed_kmh"], 36.0);
+/// assert_eq!(doc["metrics"][0]["name"], "bounce");
+/// ```
+pub fn json<M: LinearModel>(
     model: &M,
     label: &str,
-    args: &Args,
+    speed_kmh: f64,
     opts: &SimOptions,
     road: &dyn Road,
     metrics: &Metrics,
@@ -496,7 +544,7 @@ fn json<M: LinearModel>(
         "vehicle": label,
         "axles": model.positions(),
         "params": model.params(),
-        "speed_kmh": args.speed,
+        "speed_kmh": speed_kmh,
         "road": road.name(),
         "method": opts.method.name(),
         "dt": opts.dt,
