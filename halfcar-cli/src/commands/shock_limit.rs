@@ -15,7 +15,7 @@ use halfcar_core::units::report_kmh;
 use halfcar_core::{LinearModel, Method, SimOptions, kmh, with_vehicle};
 use serde::Serialize;
 
-use super::flags::{ContactArg, MethodArg, ReportArgs, finite_m, positive, seconds, tolerance};
+use super::flags::{ContactArg, MethodArg, ReportArgs, positive, seat, seconds, tolerance};
 use super::write_report;
 use crate::error::{CliError, CliResult, OneOf, flag_message};
 use crate::output::write_file;
@@ -76,7 +76,7 @@ pub struct ShockArgs {
     #[arg(long, value_name = "M,M,..", allow_hyphen_values = true)]
     pub heights: Option<String>,
     /// Seat position, m ahead of the centre of gravity (negative: behind).
-    #[arg(long, value_name = "M", default_value = "0", value_parser = finite_m, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", default_value = "0", value_parser = seat, allow_hyphen_values = true)]
     pub seat: f64,
     /// Limit of the peak filtered seat acceleration, g.
     #[arg(long, value_name = "G", default_value_t = SHOCK_LIMIT_G, value_parser = positive, allow_hyphen_values = true)]

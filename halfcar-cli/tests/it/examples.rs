@@ -22,7 +22,7 @@ const COMMANDS: &[&str] = &[
 
 /// Commands whose example the README's Commands section does not have yet (the README is the
 /// docs' to write): checked everywhere but there. Empty this once it has them.
-const NOT_IN_README_YET: &[&str] = &["shock-limit", "speed-table"];
+const NOT_IN_README_YET: &[&str] = &[];
 
 /// Runs `lines` two at a time (the examples take 0.1 to 1.5 s each) and checks each.
 fn run_all(lines: &[String]) {

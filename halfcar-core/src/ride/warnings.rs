@@ -157,8 +157,8 @@ mod tests {
         assert_eq!(
             text,
             [
-                "wheel 1 left the ground (71 samples from t = 3.359 s; lowest load -40 % of static): the linear model, whose tyre can pull, is invalid there",
-                "wheel 3 left the ground (2 samples from t = 3.359 s; lowest load -40 % of static): the linear model, whose tyre can pull, is invalid there",
+                "wheel 1 left the ground (71 samples from t = 3.359 s; lowest load -40 % of static): the run follows its flight (unilateral contact), the linear model and its frequency-domain figures, whose tyre can pull, do not hold there",
+                "wheel 3 left the ground (2 samples from t = 3.359 s; lowest load -40 % of static): the run follows its flight (unilateral contact), the linear model and its frequency-domain figures, whose tyre can pull, do not hold there",
                 "crest factor 9.5 > 9: ISO 2631-1 asks for VDV or MTVV rather than a_w",
             ]
         );
