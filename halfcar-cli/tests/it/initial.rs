@@ -96,8 +96,20 @@ fn the_paper_step_is_the_same_from_either_start() {
 #[test]
 fn a_feature_under_a_wheel_at_t_0_is_met_then() {
     let peaks = |road: &str, method: &str| -> Vec<f64> {
+        // Linear contact: a 5 cm drop lifts the front wheel, which exact cannot follow; what is
+        // checked is when the feature is met, the same under either law.
         let out = halfcar_ok(&[
-            "simulate", "--road", road, "--method", method, "--t-end", "3", "--format", "json",
+            "simulate",
+            "--road",
+            road,
+            "--method",
+            method,
+            "--t-end",
+            "3",
+            "--format",
+            "json",
+            "--contact",
+            "linear",
         ]);
         let m = metrics(&out);
         ["bounce", "pitch", "zw1", "zw4"]

@@ -71,6 +71,12 @@ impl<R: Road + ?Sized> Road for Tyres<'_, R> {
         self.effective
             .piece_heights_behind(front, lags, pieces, out)
     }
+    fn piece_circle(&self, piece: usize) -> Option<[f64; 3]> {
+        self.effective.piece_circle(piece)
+    }
+    fn wheel_breakpoints(&self, wheel: usize) -> &[f64] {
+        self.effective.wheel_breakpoints(wheel)
+    }
     fn profile_height(&self, x: f64) -> Option<f64> {
         Some(self.road.height(x))
     }
