@@ -34,6 +34,10 @@ pub struct AxleEvents {
     static_load: Vec<f64>,
     #[cfg_attr(feature = "serde", serde(skip))]
     stops: Vec<[(f64, f64); 2]>,
+    /// Some axle has a stop: without one the per-sample pass skips them (it runs on every
+    /// sample of every run of the CLI, beside the metrics).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    any_stop: bool,
 }
 
 /// What one axle did.
@@ -74,12 +78,16 @@ impl AxleEvents {
     pub fn new<M: Model>(model: &M, dt: f64) -> Self {
         let p = model.params();
         let static_load = static_loads(model.positions(), &p, GRAVITY);
-        let stops = (0..p.axles())
+        let stops: Vec<[(f64, f64); 2]> = (0..p.axles())
             .map(|i| {
                 let e = p.nonlinear.axle(i, p.cb[i]);
                 [(e.bump_gap, e.bump_k), (e.rebound_gap, e.rebound_k)]
             })
             .collect();
+        let any_stop = stops
+            .iter()
+            .flatten()
+            .any(|&(gap, k)| k > 0.0 && gap.is_finite());
         AxleEvents {
             contact: model.contact(),
             axles: static_load
@@ -94,6 +102,7 @@ impl AxleEvents {
             dt,
             static_load,
             stops,
+            any_stop,
         }
     }
 
@@ -105,6 +114,9 @@ impl AxleEvents {
     }
 
     fn stops(&mut self, s: &Sample<'_>) {
+        if !self.any_stop {
+            return;
+        }
         for (i, event) in self.axles.iter_mut().enumerate() {
             let defl = s.deflection(i);
             let [bump, rebound] = self.stops[i];
@@ -130,12 +142,19 @@ impl AxleEvents {
 }
 
 impl Observer for AxleEvents {
+    #[inline]
     fn observe(&mut self, s: &Sample<'_>) {
-        for (i, event) in self.axles.iter_mut().enumerate() {
-            let tyre = s.tyre_stiffness[i] * (s.envelope[i] - s.wheel(i));
-            if tyre <= -self.static_load[i] {
-                event.lift_off_at.get_or_insert(s.t);
-                event.airborne_s += self.dt;
+        let n = self.axles.len();
+        let (kw, ze, zw) = (&s.tyre_stiffness[..n], &s.envelope[..n], &s.state[2..2 + n]);
+        let loads = &self.static_load[..n];
+        // One test over every axle first: a wheel in the air is rare.
+        let lifted = (0..n).fold(false, |any, i| any | (kw[i] * (ze[i] - zw[i]) <= -loads[i]));
+        if lifted {
+            for (i, event) in self.axles.iter_mut().enumerate() {
+                if kw[i] * (ze[i] - zw[i]) <= -loads[i] {
+                    event.lift_off_at.get_or_insert(s.t);
+                    event.airborne_s += self.dt;
+                }
             }
         }
         self.stops(s);
