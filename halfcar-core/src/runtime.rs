@@ -31,6 +31,8 @@ pub struct RuntimeModel {
     static_load: Vec<f64>,
     tyre_floor: Vec<f64>,
     contact: Contact,
+    /// No axle has a stop or rebound damping of its own: the linear suspension forces.
+    plain: bool,
 }
 
 impl RuntimeModel {
@@ -44,6 +46,7 @@ impl RuntimeModel {
             static_load: Vec::new(),
             tyre_floor: Vec::new(),
             contact: Contact::Unilateral,
+            plain: true,
             positions,
             params: Params::paper(0),
         };
@@ -108,6 +111,7 @@ impl Model for RuntimeModel {
                 }
             })
             .collect();
+        self.plain = params.nonlinear.suspension_is_linear();
         self.static_load = static_loads(&self.positions, params, GRAVITY);
         self.set_contact(self.contact);
         Ok(())
@@ -151,7 +155,7 @@ impl Model for RuntimeModel {
             inv_mw: &self.inv_mw,
             elements: &self.elements,
             tyre_floor: &self.tyre_floor,
-            plain: p.nonlinear.suspension_is_linear(),
+            plain: self.plain,
             mb: p.mb,
             iy: p.iy,
         };
@@ -288,9 +292,7 @@ impl LaneModel for RuntimeModel {
                 })
                 .collect(),
             tyre_floor: per_axle(|m| &m.tyre_floor),
-            plain: models
-                .iter()
-                .all(|m| m.params.nonlinear.suspension_is_linear()),
+            plain: models.iter().all(|m| m.plain),
             mb: Lanes(models.map(|m| m.params.mb)),
             iy: Lanes(models.map(|m| m.params.iy)),
         }
