@@ -15,12 +15,11 @@
 //! road formulas, checked equal to the library's roads).
 //!
 //! - On the Table 1 8x8 and an 8x8 with rebound damping and both stops on every axle, generated
-//!   and runtime, over a 0.2 m half-sine bump, the paper's 0.1 m step and a 0.1 m pothole with
-//!   vertical walls at 60 km/h (40 and 90 km/h in the slow tier): RK4 at dt = 1e-4 within
-//!   1e-4 of each channel's peak, Dopri5 at rtol 1e-10 within 1e-6, `zr` the road to the bit,
-//!   generated = runtime; the wheels lift and the stops are met where the reference says
-//!   (`AxleEvents`), and the model without its elements is far off. (A half-round obstacle
-//!   joins these when the road module has one.)
+//!   and runtime, over a 0.2 m half-sine bump, a 0.254 m half-round, the paper's 0.1 m step
+//!   and a 0.1 m pothole with vertical walls at 60 km/h (40 and 90 km/h in the slow tier): RK4
+//!   at dt = 1e-4 within 1e-4 of each channel's peak, Dopri5 at rtol 1e-10 within 1e-6, `zr`
+//!   the road to the bit, generated = runtime; the wheels lift and the stops are met where the
+//!   reference says (`AxleEvents`), and the model without its elements is far off.
 //! - Closed forms: in the air the mass centre falls at exactly g; a flying wheel feels `F - P`;
 //!   a stop adds `k e` past its gap; each damping acts in its own direction; linear contact
 //!   is `A x + B z`; the exact method refuses what it cannot solve.
@@ -30,7 +29,7 @@
 //!   engages the response superposes (and scales, with rebound damping of its own).
 
 use halfcar_core::batch::{Scenario, simulate_lanes};
-use halfcar_core::road::{HalfSineBump, Pothole, Road, Step};
+use halfcar_core::road::{HalfRound, HalfSineBump, Pothole, Road, Step};
 use halfcar_core::{
     AxleEvents, Channel, Contact, LinearModel, Method, Metrics, Model, Nonlinear, Observer,
     Paper8x8, Params, Response, RuntimeModel, Sample, SimError, SimOptions, record, simulate,
@@ -214,6 +213,9 @@ enum Profile {
     Step { x0: f64, h: f64 },
     /// `-depth` on `[x0, x0 + len)`: vertical walls.
     Pit { x0: f64, len: f64, depth: f64 },
+    /// `sqrt(h² - (s - h)²)`, `s = x - x0`, on `[x0, x0 + 2h]`: a semicircle of radius `h` on
+    /// flat ground, with vertical tangents at its feet.
+    HalfRound { x0: f64, h: f64 },
 }
 
 impl Profile {
@@ -222,6 +224,7 @@ impl Profile {
         match *self {
             Profile::Bump { x0, len, .. } | Profile::Pit { x0, len, .. } => vec![x0, x0 + len],
             Profile::Step { x0, .. } => vec![x0],
+            Profile::HalfRound { x0, h } => vec![x0, x0 + 2.0 * h],
         }
     }
 
@@ -250,12 +253,22 @@ impl Profile {
                     0.0
                 }
             }
+            Profile::HalfRound { x0, h } => {
+                if (x0..x0 + 2.0 * h).contains(&at) {
+                    // h² - (s - h)² written as s (2h - s), the same number without the
+                    // cancellation at the feet; a stage a rounding past a foot stands on 0.
+                    let s = x - x0;
+                    (s * (2.0 * h - s)).max(0.0).sqrt()
+                } else {
+                    0.0
+                }
+            }
         }
     }
 
     /// Whether it is linear between its knots (what the exact method needs).
     fn is_piecewise_linear(&self) -> bool {
-        !matches!(self, Profile::Bump { .. })
+        !matches!(self, Profile::Bump { .. } | Profile::HalfRound { .. })
     }
 
     /// The library's road of the same shape.
@@ -277,6 +290,9 @@ impl Profile {
                     .at_distance(x0)
                     .unwrap(),
             ),
+            Profile::HalfRound { x0, h } => {
+                Box::new(HalfRound::builder().height(h).at_distance(x0).unwrap())
+            }
         }
     }
 }
@@ -450,6 +466,11 @@ fn bump() -> Profile {
 
 fn step() -> Profile {
     Profile::Step { x0: X0, h: 0.1 }
+}
+
+/// The shock-limit issue's 10-inch obstacle.
+fn half_round() -> Profile {
+    Profile::HalfRound { x0: X0, h: 0.254 }
 }
 
 fn pit() -> Profile {
@@ -792,6 +813,16 @@ fn table1_8x8_over_a_pothole_with_vertical_walls_flies_over_it() {
 }
 
 #[test]
+fn table1_8x8_over_a_10_inch_half_round_lifts_its_wheels() {
+    case(&Params::paper(4), half_round(), V60, LIFTS);
+}
+
+#[test]
+fn every_element_8x8_over_a_10_inch_half_round_meets_all_its_elements() {
+    case(&every_element(), half_round(), V60, EVERYTHING);
+}
+
+#[test]
 fn every_element_8x8_over_a_20cm_bump_meets_all_its_elements() {
     case(&every_element(), bump(), V60, EVERYTHING);
 }
@@ -815,14 +846,16 @@ fn every_element_8x8_over_a_pothole_hangs_its_wheels_on_the_rebound_stops() {
     case(&every_element(), pit(), V60, hangs);
 }
 
-/// The reference itself: halving its step changes no channel by more than 1e-9 of its peak, so
-/// its own error is far below the tolerances it judges.
+/// The reference itself: halving its step changes no channel by more than 1e-9 of its peak
+/// (5e-8 on the half-round), so its own error is far below the tolerances it judges. The
+/// half-round's slope is infinite at its feet: there `z ~ sqrt(s)` and RK4's error falls only
+/// as `h^1.5`, 1.3e-8 of the bounce's peak at 1 µs, still 75 times below Dopri5's 1e-6.
 #[test]
-#[ignore = "slow: 12 reference runs"]
+#[ignore = "slow: 16 reference runs"]
 fn the_reference_converges() {
     for p in [Params::paper(4), every_element()] {
         let car = Car::new(&L8, &p, Contact::Unilateral);
-        for road in [bump(), step(), pit()] {
+        for road in [bump(), half_round(), step(), pit()] {
             let fine = reference(&car, &road, V60, DT, 12_000, H / 2.0);
             let coarse = reference(&car, &road, V60, DT, 12_000, H);
             for ((c, a), (_, b)) in fine.columns.iter().zip(&coarse.columns) {
@@ -831,8 +864,12 @@ fn the_reference_converges() {
                     .iter()
                     .zip(b)
                     .fold(0.0f64, |m, (u, v)| m.max((u - v).abs()));
+                let bound = match road {
+                    Profile::HalfRound { .. } => 5e-8,
+                    _ => 1e-9,
+                };
                 assert!(
-                    diff <= 1e-9 * peak,
+                    diff <= bound * peak,
                     "{road:?}: {c:?} by {diff:e} of {peak:e}"
                 );
             }
@@ -843,12 +880,12 @@ fn the_reference_converges() {
 /// The comparisons at other speeds: slower, where the wheels stay longer on the obstacles, and
 /// faster, where they fly further.
 #[test]
-#[ignore = "slow: 12 reference runs"]
+#[ignore = "slow: 16 reference runs"]
 fn the_model_is_its_definitions_at_40_and_90_kmh() {
     for kmh in [40.0, 90.0] {
         for p in [Params::paper(4), every_element()] {
             let car = Car::new(&L8, &p, Contact::Unilateral);
-            for road in [bump(), step(), pit()] {
+            for road in [bump(), half_round(), step(), pit()] {
                 let want = reference(&car, &road, kmh / 3.6, DT, 12_000, H);
                 let a = acted(&car, &want);
                 let expect = Acts {
