@@ -279,7 +279,10 @@ fn definition(
                 [<T as ::core::default::Default>::default(); #axles]
             }
 
-            #[inline]
+            // Always: the nonlinear branch makes the body big enough that LLVM stops inlining
+            // it into the integrators' stage loop, and the call costs the linear 8x8's long
+            // run 37 % more instructions per step (callgrind: 1026 against 749).
+            #[inline(always)]
             fn derivative(&self, #x: &[#f64_; #states], #zr: &[#f64_; #axles], #dx: &mut [#f64_; #states]) {
                 <Self as #private::LaneModel>::lane_derivative::<#f64_>(self.params.coefficients(), #x, #zr, #dx)
             }
