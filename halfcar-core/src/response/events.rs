@@ -113,10 +113,9 @@ impl AxleEvents {
             .any(|a| a.lift_off_at.is_some() || a.bump_stop.is_some() || a.rebound_stop.is_some())
     }
 
+    /// Out of line: the callers test `any_stop` first, and the call is not paid without stops.
+    #[inline(never)]
     fn stops(&mut self, s: &Sample<'_>) {
-        if !self.any_stop {
-            return;
-        }
         for (i, event) in self.axles.iter_mut().enumerate() {
             let defl = s.deflection(i);
             let [bump, rebound] = self.stops[i];
@@ -147,8 +146,15 @@ impl Observer for AxleEvents {
         let n = self.axles.len();
         let (kw, ze, zw) = (&s.tyre_stiffness[..n], &s.envelope[..n], &s.state[2..2 + n]);
         let loads = &self.static_load[..n];
-        // One test over every axle first: a wheel in the air is rare.
-        let lifted = (0..n).fold(false, |any, i| any | (kw[i] * (ze[i] - zw[i]) <= -loads[i]));
+        // One branch-free test over every axle first, which the compiler vectorises over the
+        // zipped slices (an indexed fold was 26 instructions a sample on the 8x8): a wheel in
+        // the air is rare, and this runs on every sample of every CLI run.
+        let lifted = kw
+            .iter()
+            .zip(ze)
+            .zip(zw)
+            .zip(loads)
+            .fold(false, |any, (((k, e), w), p)| any | (k * (e - w) <= -p));
         if lifted {
             for (i, event) in self.axles.iter_mut().enumerate() {
                 if kw[i] * (ze[i] - zw[i]) <= -loads[i] {
@@ -157,11 +163,15 @@ impl Observer for AxleEvents {
                 }
             }
         }
-        self.stops(s);
+        if self.any_stop {
+            self.stops(s);
+        }
     }
 
     fn observe_between(&mut self, s: &Sample<'_>) {
-        self.stops(s);
+        if self.any_stop {
+            self.stops(s);
+        }
     }
 }
 
