@@ -3,6 +3,7 @@
 //! binary (one link), one module per concern.
 
 mod alloc_free;
+mod definitions;
 mod equilibrium;
 mod integrate;
 mod layout_gen;
