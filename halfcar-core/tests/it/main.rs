@@ -22,4 +22,5 @@ mod rel;
 mod ride;
 mod road_builders;
 mod roads;
+mod shock_limit;
 mod validity;
