@@ -268,7 +268,7 @@ def ride_limit(
     step_kmh: Optional[float] = None,
 ) -> Report:
     """``halfcar ride-limit``: speed at the absorbed-power limit (W, default 6) per RMS
-    roughness (m)."""
+    roughness (m; the report's ``roughness_cm`` is the CLI's cm)."""
 
 def optimise(
     vehicle: Optional[VehicleLike] = None,

@@ -418,8 +418,9 @@ pub fn ride(
 
 /// The speed at which the absorbed power reaches a limit, per terrain roughness (the CLI's
 /// `halfcar ride-limit`, NRMM's 6 W ride limit). Keywords (the CLI's defaults when None):
-/// roughness (m RMS, a list), measure ("detrended" or "band"), baseline (m), seat (m), limit
-/// (W, 6), w (2), nmin, nmax (cycle/m), vmin_kmh (1), vmax_kmh (150), step_kmh (1).
+/// roughness (m RMS, a list; the CLI's --roughness is in cm), measure ("detrended" or "band"),
+/// baseline (m), seat (m), limit (W, 6), w (2), nmin, nmax (cycle/m), vmin_kmh (1), vmax_kmh
+/// (150), step_kmh (1).
 #[pyfunction]
 #[pyo3(signature = (vehicle=None, **kwargs))]
 pub fn ride_limit(
@@ -427,6 +428,7 @@ pub fn ride_limit(
     vehicle: Option<&Bound<'_, PyAny>>,
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Report> {
+    let kwargs = roughness_in_cm(kwargs)?;
     report(
         py,
         "ride-limit",
@@ -444,8 +446,44 @@ pub fn ride_limit(
             "vmax_kmh",
             "step_kmh",
         ],
-        kwargs,
+        kwargs.as_ref(),
     )
+}
+
+/// The keywords with `roughness` (m, a number or a list) as the CLI's `--roughness` takes it, in
+/// cm. The value goes as text, rounded to 15 significant digits, so that 0.03 m is `3` cm and
+/// not `3.0000000000000004`.
+fn roughness_in_cm<'py>(
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Option<Bound<'py, PyDict>>> {
+    let Some(kwargs) = kwargs else {
+        return Ok(None);
+    };
+    let kwargs = kwargs.copy()?;
+    let Some(value) = kwargs.get_item("roughness")? else {
+        return Ok(Some(kwargs));
+    };
+    if value.is_none() {
+        return Ok(Some(kwargs));
+    }
+    let cm = |v: &Bound<'_, PyAny>| -> PyResult<String> {
+        let m: f64 = v.extract().map_err(|_| {
+            PyTypeError::new_err("roughness: allowed is a number or a list of numbers (m RMS)")
+        })?;
+        Ok(format!(
+            "{:?}",
+            halfcar_core::error::Num::sig(100.0 * m, 15).0
+        ))
+    };
+    let items: Vec<String> = if let Ok(list) = value.cast::<PyList>() {
+        list.iter().map(|v| cm(&v)).collect::<PyResult<_>>()?
+    } else if let Ok(tuple) = value.cast::<pyo3::types::PyTuple>() {
+        tuple.iter().map(|v| cm(&v)).collect::<PyResult<_>>()?
+    } else {
+        vec![cm(&value)?]
+    };
+    kwargs.set_item("roughness", items.join(","))?;
+    Ok(Some(kwargs))
 }
 
 /// Damping optimisation (the CLI's `halfcar optimise`): on a step or a random road, with

@@ -51,6 +51,16 @@ def test_ride_equals_the_cli(cli):
     assert r.to_dict() == oracle
 
 
+def test_ride_limit_takes_roughness_in_m(cli):
+    # 0.03 m is 3 cm to the CLI, not 3.0000000000000004.
+    r = halfcar.ride_limit("8x8", roughness=[0.01, 0.03], vmax_kmh=60.0)
+    oracle = cli("ride-limit", "--vehicle", "8x8", "--roughness", "1,3", "--vmax", "60")
+    assert r.to_dict() == oracle
+    assert halfcar.ride_limit("8x8", roughness=0.03, vmax_kmh=60.0).limits[0]["roughness_cm"] == 3.0
+    with pytest.raises(TypeError, match="roughness"):
+        halfcar.ride_limit("8x8", roughness=["rough"])
+
+
 def test_optimise_equals_the_cli(cli):
     r = halfcar.optimise("4x4", speed_kmh=40.0, t_end=3.0, starts=1, max_iterations=5)
     oracle = cli("optimise", "--vehicle", "4x4", "--speed", "40", "--t-end", "3", "--starts", "1",
