@@ -177,8 +177,9 @@ class Sweep:
     def to_pandas(self) -> Any: ...
 
 class Report:
-    """A report of the CLI (modes, frf, ride, ride-limit, optimise): ``to_dict()`` is its
-    ``--format json`` output; every key is an attribute, lists of numbers as numpy arrays."""
+    """A report of the CLI (modes, frf, ride, ride-limit, shock-limit, speed-table, optimise):
+    ``to_dict()`` is its ``--format json`` output; every key is an attribute, lists of numbers
+    as numpy arrays."""
 
     @property
     def kind(self) -> str: ...
@@ -189,7 +190,8 @@ class Report:
     def __getattr__(self, name: str) -> Any:
         """For modes: natural_frequencies_hz (undamped, ascending, Hz), shapes (one row per
         undamped mode: bounce m, pitch rad, wheels m), damped_natural_frequencies_hz,
-        damped_frequencies_hz, damping_ratios; and every JSON key."""
+        damped_frequencies_hz, damping_ratios. For shock-limit: heights_m, limit_speeds_kmh
+        (NaN where the limit is not reached). And every JSON key."""
 
 def simulate(
     vehicle: Optional[VehicleLike] = None,
@@ -269,6 +271,49 @@ def ride_limit(
 ) -> Report:
     """``halfcar ride-limit``: speed at the absorbed-power limit (W, default 6) per RMS
     roughness (m; the report's ``roughness_cm`` is the CLI's cm)."""
+
+def shock_limit(
+    vehicle: Optional[VehicleLike] = None,
+    *,
+    heights: Optional[Sequence[float]] = None,
+    seat: Optional[float] = None,
+    limit_g: Optional[float] = None,
+    cutoff_hz: Optional[float] = None,
+    vmin_kmh: Optional[float] = None,
+    vmax_kmh: Optional[float] = None,
+    step_kmh: Optional[float] = None,
+    method: Optional[str] = None,
+    dt: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    contact: Optional[str] = None,
+) -> Report:
+    """``halfcar shock-limit``: per half-round height (m), the first speed (km/h) at which the
+    seat's vertical acceleration, low-passed at cutoff_hz (30), peaks at limit_g (2.5 g);
+    seat m ahead of the CG. CLI defaults: heights 2..30 in, grid 5..100 km/h every 5, rk4 at
+    1e-3 s, unilateral contact."""
+
+def speed_table(
+    vehicle: Optional[VehicleLike] = None,
+    *,
+    roughness: Optional[Sequence[float]] = None,
+    limit_w: Optional[float] = None,
+    heights: Optional[Sequence[float]] = None,
+    seat: Optional[float] = None,
+    limit_g: Optional[float] = None,
+    cutoff_hz: Optional[float] = None,
+    vmin_kmh: Optional[float] = None,
+    vmax_kmh: Optional[float] = None,
+    step_kmh: Optional[float] = None,
+    method: Optional[str] = None,
+    dt: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: Optional[float] = None,
+    contact: Optional[str] = None,
+) -> Report:
+    """``halfcar speed-table``: NRMM's two curves for one vehicle, ``ride`` (ride-limited speed
+    per RMS roughness, m) and ``shock`` (shock-limited speed per obstacle height, m), with one
+    seat and speed range."""
 
 def optimise(
     vehicle: Optional[VehicleLike] = None,

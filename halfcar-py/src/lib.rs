@@ -1,9 +1,10 @@
 //! The Python module `halfcar` (PyO3, abi3 for CPython >= 3.9), built by maturin:
 //! `pip install ./halfcar-py`. It mirrors the CLI: `Vehicle`, `simulate` (a `Run` of numpy
 //! arrays, moved out of Rust without a copy), `sweep` (core's `batch::par_sweep`), and the
-//! report commands (`modes`, `frf`, `ride`, `ride_limit`, `optimise`, `fmu`), which run the
-//! CLI's own code in this process and return its JSON. Bad input raises `ValueError` with the
-//! CLI's message, a failed run `RuntimeError`; the GIL is released while Rust works.
+//! report commands (`modes`, `frf`, `ride`, `ride_limit`, `shock_limit`, `speed_table`,
+//! `optimise`, `fmu`), which run the CLI's own code in this process and return its JSON. Bad
+//! input raises `ValueError` with the CLI's message, a failed run `RuntimeError`; the GIL is
+//! released while Rust works.
 //!
 //! The Python API is documented in `halfcar.pyi` and README.md beside this crate; its tests are
 //! `tests/run.sh` (pytest in a virtual environment of its own).
@@ -123,6 +124,8 @@ fn halfcar_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(report::frf, m)?)?;
     m.add_function(wrap_pyfunction!(report::ride, m)?)?;
     m.add_function(wrap_pyfunction!(report::ride_limit, m)?)?;
+    m.add_function(wrap_pyfunction!(report::shock_limit, m)?)?;
+    m.add_function(wrap_pyfunction!(report::speed_table, m)?)?;
     m.add_function(wrap_pyfunction!(report::optimise, m)?)?;
     m.add_function(wrap_pyfunction!(report::fmu, m)?)?;
     m.add_function(wrap_pyfunction!(report::cli, m)?)?;

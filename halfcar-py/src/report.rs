@@ -1,7 +1,8 @@
-//! The CLI's report commands (`modes`, `frf`, `ride`, `ride-limit`, `optimise`, `fmu`) from
-//! Python: the keywords become the command's flags, the command runs inside this process
-//! (`halfcar_cli::run_captured`, with the GIL released) and its `--format json` report becomes a
-//! `Report`, whose `to_dict()` is that JSON and whose lists of numbers are numpy arrays.
+//! The CLI's report commands (`modes`, `frf`, `ride`, `ride-limit`, `shock-limit`,
+//! `speed-table`, `optimise`, `fmu`) from Python: the keywords become the command's flags, the
+//! command runs inside this process (`halfcar_cli::run_captured`, with the GIL released) and its
+//! `--format json` report becomes a `Report`, whose `to_dict()` is that JSON and whose lists of
+//! numbers are numpy arrays.
 
 use halfcar_cli::CliError;
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
@@ -150,7 +151,8 @@ struct Derived {
     field: &'static str,
 }
 
-/// The arrays a report of each kind offers beside its JSON keys.
+/// The arrays a report of each kind offers beside its JSON keys (NaN where an item's field is
+/// `null`: a shock-limited speed not reached).
 fn derived(kind: &str) -> &'static [Derived] {
     match kind {
         "modes" => &[
@@ -173,6 +175,18 @@ fn derived(kind: &str) -> &'static [Derived] {
                 name: "damping_ratios",
                 list: "damped",
                 field: "damping_ratio",
+            },
+        ],
+        "shock-limit" => &[
+            Derived {
+                name: "heights_m",
+                list: "limits",
+                field: "height_m",
+            },
+            Derived {
+                name: "limit_speeds_kmh",
+                list: "limits",
+                field: "speed_kmh",
             },
         ],
         _ => &[],
@@ -236,7 +250,8 @@ pub fn to_python<'py>(py: Python<'py>, value: &serde_json::Value) -> PyResult<Bo
 
 #[pymethods]
 impl Report {
-    /// The command that made the report: `modes`, `frf`, `ride`, `ride-limit` or `optimise`.
+    /// The command that made the report: `modes`, `frf`, `ride`, `ride-limit`, `shock-limit`,
+    /// `speed-table` or `optimise`.
     #[getter]
     fn kind(&self) -> &str {
         &self.kind
@@ -278,7 +293,12 @@ impl Report {
         if let Some(d) = derived(&self.kind).iter().find(|d| d.name == name) {
             let xs: Vec<f64> = self.value[d.list]
                 .as_array()
-                .map(|items| items.iter().filter_map(|i| i[d.field].as_f64()).collect())
+                .map(|items| {
+                    items
+                        .iter()
+                        .map(|i| i[d.field].as_f64().unwrap_or(f64::NAN))
+                        .collect()
+                })
                 .unwrap_or_default();
             return Ok(numpy::PyArray1::from_vec(py, xs).into_any());
         }
@@ -448,6 +468,55 @@ pub fn ride_limit(
         ],
         kwargs.as_ref(),
     )
+}
+
+/// The shock-limited speed per obstacle height (the CLI's `halfcar shock-limit`, NRMM's 2.5 g
+/// at the seat, low-passed at 30 Hz, over half-rounds). Keywords (the CLI's defaults when None):
+/// heights (m, a list; the 2..30 in set), seat (m ahead of the CG, 0), limit_g (2.5),
+/// cutoff_hz (30), vmin_kmh (5), vmax_kmh (100), step_kmh (5), method ("rk4"), dt (s, 1e-3),
+/// rtol (1e-9), atol (1e-12), contact ("unilateral"). Beside the JSON: `heights_m` and
+/// `limit_speeds_kmh` (NaN where the limit is not reached).
+#[pyfunction]
+#[pyo3(signature = (vehicle=None, **kwargs))]
+pub fn shock_limit(
+    py: Python<'_>,
+    vehicle: Option<&Bound<'_, PyAny>>,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Report> {
+    report(py, "shock-limit", vehicle, SHOCK_KEYWORDS, kwargs)
+}
+
+/// The keywords of `shock-limit`'s search (the CLI's `ShockArgs`), `speed-table`'s too.
+const SHOCK_KEYWORDS: &[&str] = &[
+    "heights",
+    "seat",
+    "limit_g",
+    "cutoff_hz",
+    "vmin_kmh",
+    "vmax_kmh",
+    "step_kmh",
+    "method",
+    "dt",
+    "rtol",
+    "atol",
+    "contact",
+];
+
+/// The speed table of a vehicle (the CLI's `halfcar speed-table`, NRMM's VEHDYN curves): the
+/// ride-limited speed per roughness (`ride`, as `ride_limit` reports it) and the shock-limited
+/// speed per obstacle height (`shock`, as `shock_limit` reports it), with one seat and speed
+/// range. Keywords: roughness (m RMS, a list; the CLI's --roughness is in cm), limit_w (W, 6),
+/// and those of `shock_limit`.
+#[pyfunction]
+#[pyo3(signature = (vehicle=None, **kwargs))]
+pub fn speed_table(
+    py: Python<'_>,
+    vehicle: Option<&Bound<'_, PyAny>>,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Report> {
+    let kwargs = roughness_in_cm(kwargs)?;
+    let allowed = [&["roughness", "limit_w"][..], SHOCK_KEYWORDS].concat();
+    report(py, "speed-table", vehicle, &allowed, kwargs.as_ref())
 }
 
 /// The keywords with `roughness` (m, a number or a list) as the CLI's `--roughness` takes it, in
