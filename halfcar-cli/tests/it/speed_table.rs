@@ -89,3 +89,31 @@ fn the_folder_holds_every_format_and_the_figure() {
     let svg = std::fs::read_to_string(out.join("speed-table.svg")).unwrap();
     assert_eq!(svg.matches("class=\"plot-area\"").count(), 2, "two panels");
 }
+
+/// `docs/gallery.md` shows the speed table of the 8x8 under its figure: its rows are the
+/// command's own, row for row, so the page cannot drift from what the command prints.
+#[test]
+fn the_gallerys_table_is_the_commands() {
+    let md = halfcar_ok(&["speed-table", "--vehicle", "8x8", "--seat", "1.2"]);
+    let rows = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| l.starts_with('|'))
+            .map(str::to_string)
+            .collect()
+    };
+    let gallery =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/gallery.md"))
+            .unwrap();
+    let section = gallery
+        .split("\n## ")
+        .find(|s| s.starts_with("`speed-table --out`"))
+        .expect("the gallery's speed-table section");
+    assert!(section.contains("`halfcar speed-table --vehicle 8x8 --seat 1.2 --out speed-table`"));
+    let want = rows(&md);
+    assert_eq!(
+        want.len(),
+        2 * 2 + 7 + 15,
+        "two headers, 7 roughnesses, 15 heights"
+    );
+    assert_eq!(rows(section), want);
+}
