@@ -3,6 +3,7 @@
 //! binary (one link), one module per concern.
 
 mod alloc_free;
+mod definitions;
 mod equilibrium;
 mod integrate;
 mod layout_gen;
@@ -21,4 +22,5 @@ mod rel;
 mod ride;
 mod road_builders;
 mod roads;
+mod shock_limit;
 mod validity;
