@@ -97,6 +97,8 @@ memory=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
     timed $h simulate --vehicle 8x8 --speed 40 --t-end 1000 --dt 1e-4 --method rk4 --format summary
   done
   bench rk4
+  bench nonlinear
+  bench shock_limit
   bench methods
   stamp "methods, 100 s through the CLI"
   for v in 4x4 6x6 8x8; do for m in rk4 dopri5 exact; do
