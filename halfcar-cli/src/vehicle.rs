@@ -33,8 +33,8 @@ pub struct Loaded {
 pub fn load(vehicle: Option<&str>, axles: Option<&str>, kind: ModelKind) -> CliResult<Loaded> {
     let loaded = load_unchecked(vehicle, axles, kind)?;
     halfcar_core::integrate::check_model(&loaded.vehicle).map_err(|e| match vehicle {
-        Some(v) if axles.is_none() => CliError::input(format!("--vehicle {v}: {e}")),
-        _ => CliError::input(format!("--axles: {e}")),
+        Some(v) if axles.is_none() => CliError::from(e).within(format_args!("--vehicle {v}")),
+        _ => CliError::from(e).within("--axles"),
     })?;
     Ok(loaded)
 }
@@ -52,7 +52,7 @@ fn load_unchecked(
             let positions = parse_list("--axles", list)?;
             let label = format!("{}-axle [{list}]", positions.len());
             let model = RuntimeModel::paper(&positions)
-                .map_err(|e| CliError::input(format!("--axles: {e}")))?;
+                .map_err(|e| CliError::Layout(e).within("--axles"))?;
             Ok(Loaded {
                 label,
                 vehicle: Vehicle::Runtime(model),
@@ -210,7 +210,7 @@ pub fn load_file(path: &Path) -> CliResult<Loaded> {
             }) => field,
             _ => "axles",
         };
-        CliError::input(format!("--vehicle {}: {e}", at(span_of(field))))
+        CliError::Layout(e).within(format_args!("--vehicle {}", at(span_of(field))))
     })?;
     Ok(Loaded {
         label: file.name.unwrap_or_else(|| {

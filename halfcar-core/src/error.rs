@@ -5,7 +5,9 @@
 
 use thiserror::Error;
 
-use crate::check::OutOfRange;
+use std::fmt;
+
+use crate::check::{FieldNames, Fields, OutOfRange, Refusal};
 pub use crate::num::Num;
 
 /// A parameter set that is not physical.
@@ -92,12 +94,7 @@ pub enum SimError {
     #[error(transparent)]
     InvalidOption(#[from] OutOfRange),
     /// An RK4 step past the stability limit of the model: the numbers would grow without bound.
-    #[error(
-        "dt = {} s is above the RK4 stability limit of this model, {} s (from its fastest eigenvalue): allowed is dt <= {} s",
-        Num(*dt),
-        Num::sig(*limit, 5),
-        Num::sig(*limit, 5)
-    )]
+    #[error("{}", self.named_by(&Fields))]
     StepAboveStabilityLimit {
         /// The step asked for, s.
         dt: f64,
@@ -105,9 +102,7 @@ pub enum SimError {
         limit: f64,
     },
     /// The exact method needs a road that is linear between breakpoints.
-    #[error(
-        "method exact needs a piecewise-linear road (step, ramp, sampled); road `{road}` is not: use rk4 or dopri5"
-    )]
+    #[error("{}", self.named_by(&Fields))]
     NotPiecewiseLinear {
         /// The road's name.
         road: String,
@@ -122,9 +117,7 @@ pub enum SimError {
         why: &'static str,
     },
     /// The exact method was asked for a vehicle with a nonlinear element it cannot solve.
-    #[error(
-        "method exact solves the linear model, and this vehicle has {element}: allowed are methods rk4 and dopri5 for it"
-    )]
+    #[error("{}", self.named_by(&Fields))]
     ExactNonlinear {
         /// The element (`a bump stop on axle 2`, `rebound damping`, ...).
         element: String,
@@ -226,4 +219,34 @@ pub enum SimError {
         /// The value.
         value: f64,
     },
+}
+
+/// The messages that name a [`SimOptions`](crate::SimOptions) field (`dt`, `method`) name it as
+/// `names` does; the rest are the same for every front end.
+impl Refusal for SimError {
+    fn describe(&self, f: &mut fmt::Formatter<'_>, names: &dyn FieldNames) -> fmt::Result {
+        match self {
+            SimError::InvalidOption(r) => r.describe(f, names),
+            SimError::StepAboveStabilityLimit { dt, limit } => write!(
+                f,
+                "{} = {} s is above the RK4 stability limit of this model, {} s (from its fastest eigenvalue): allowed is {} <= {} s",
+                names.at_fault("dt"),
+                Num(*dt),
+                Num::sig(*limit, 5),
+                names.quoted("dt"),
+                Num::sig(*limit, 5)
+            ),
+            SimError::NotPiecewiseLinear { road } => write!(
+                f,
+                "{} exact needs a piecewise-linear road (step, ramp, sampled); road `{road}` is not: use rk4 or dopri5",
+                names.at_fault("method")
+            ),
+            SimError::ExactNonlinear { element } => write!(
+                f,
+                "{} exact solves the linear model, and this vehicle has {element}: allowed are methods rk4 and dopri5 for it",
+                names.at_fault("method")
+            ),
+            other => fmt::Display::fmt(other, f),
+        }
+    }
 }

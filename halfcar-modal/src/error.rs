@@ -1,6 +1,8 @@
 //! Typed errors of modal analysis and frequency response.
 
-use halfcar_core::check::OutOfRange;
+use core::fmt;
+
+use halfcar_core::check::{FieldNames, OutOfRange, Refusal};
 use halfcar_core::road::RoadError;
 use thiserror::Error;
 
@@ -72,4 +74,14 @@ pub enum ModalError {
         /// The band, Hz.
         band: (f64, f64),
     },
+}
+
+/// Options are named as `names` does; the other messages are the same for every front end.
+impl Refusal for ModalError {
+    fn describe(&self, f: &mut fmt::Formatter<'_>, names: &dyn FieldNames) -> fmt::Result {
+        match self {
+            ModalError::InvalidOption(r) => r.describe(f, names),
+            other => fmt::Display::fmt(other, f),
+        }
+    }
 }

@@ -8,7 +8,7 @@
 
 use core::f64::consts::PI;
 
-use halfcar_core::check::{OutOfRange, above, count_in, positive};
+use halfcar_core::check::{Allowed, OutOfRange, above, count_in, positive};
 use halfcar_core::error::Num;
 use halfcar_core::{LinearModel, SystemMatrices};
 use nalgebra::Complex;
@@ -61,7 +61,9 @@ impl FrfOptions {
     pub fn validate(&self) -> Result<(), ModalError> {
         positive("speed", self.speed, "m/s")?;
         positive("f_min_hz", self.f_min_hz, "Hz")?;
-        let allowed = format!("finite and > f_min_hz ({} Hz)", Num(self.f_min_hz));
+        let allowed = Allowed::from("finite and > ")
+            .value_of("f_min_hz")
+            .then(format!(" ({} Hz)", Num(self.f_min_hz)));
         above("f_max_hz", self.f_max_hz, self.f_min_hz, allowed)?;
         // Ride dynamics end below 1 kHz (a random road of nmax = 1e6 cycle/m at 1000 m/s reaches
         // 1e9 Hz); far above, ω⁴ M² overflows in the solve and the

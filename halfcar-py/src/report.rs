@@ -72,7 +72,7 @@ fn vehicle_args(v: &PyVehicle, dir: &std::path::Path) -> Result<Vec<String>, Cli
     }
     let path = dir.join("vehicle.toml");
     std::fs::write(&path, v.toml())
-        .map_err(|e| CliError::Io(format!("cannot write {}: {e}", path.display())))?;
+        .map_err(|e| CliError::io(format!("cannot write {}", path.display()), e))?;
     Ok(vec![
         "--vehicle".into(),
         path.to_string_lossy().into_owned(),
@@ -113,7 +113,7 @@ pub fn run_cli(
     py.detach(move || {
         errors::cli(|| {
             let dir = tempfile::tempdir()
-                .map_err(|e| CliError::Io(format!("cannot make a temporary folder: {e}")))?;
+                .map_err(|e| CliError::io("cannot make a temporary folder", e))?;
             let mut args = vec!["halfcar".to_string(), command];
             args.extend(vehicle_args(&vehicle, dir.path())?);
             args.extend(flags);
@@ -124,7 +124,7 @@ pub fn run_cli(
             let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
             match run.code {
                 0 => String::from_utf8(run.stdout)
-                    .map_err(|e| CliError::Io(format!("the report is not UTF-8: {e}"))),
+                    .map_err(|e| CliError::Failed(format!("the report is not UTF-8: {e}"))),
                 code => {
                     let line = stderr
                         .lines()

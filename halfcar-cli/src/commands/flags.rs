@@ -133,10 +133,7 @@ impl ReportFormat {
     ) -> CliResult<String> {
         Ok(match self {
             ReportFormat::Md => markdown(),
-            ReportFormat::Json => {
-                serde_json::to_string_pretty(report).map_err(|e| CliError::Io(e.to_string()))?
-                    + "\n"
-            }
+            ReportFormat::Json => serde_json::to_string_pretty(report)? + "\n",
         })
     }
 

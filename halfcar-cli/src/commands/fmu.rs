@@ -91,7 +91,7 @@ pub fn library() -> CliResult<PathBuf> {
         )));
     }
     let exe = std::env::current_exe()
-        .map_err(|e| CliError::Io(format!("cannot find the halfcar executable: {e}")))?;
+        .map_err(|e| CliError::io("cannot find the halfcar executable", e))?;
     let dir = exe.parent().unwrap_or(Path::new("."));
     let candidate = dir.join(LIBRARY);
     if candidate.is_file() {

@@ -122,10 +122,10 @@ pub fn run(args: Args) -> CliResult {
     if let Some(path) = &args.file.plot {
         let title = format!("{}, {} km/h", loaded.label, args.speed);
         let doc = svg(&bode(&title, &frf, &modes), 900)
-            .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+            .map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
         if plot_format(path)? == "png" {
             let png = crate::plot::svg_to_png(&doc, 2.0)
-                .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+                .map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
             write_file(path, &png)?;
         } else {
             write_file(path, doc.as_bytes())?;

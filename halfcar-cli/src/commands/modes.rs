@@ -80,7 +80,7 @@ pub fn run(args: Args) -> CliResult {
                 k + 1,
                 &ShapePlotOptions::default(),
             )
-            .map_err(|e| CliError::Io(format!("cannot draw {}: {e}", name(k))))?;
+            .map_err(|e| CliError::Failed(format!("cannot draw {}: {e}", name(k))))?;
             write_file(&d.join(name(k)), svg.as_bytes())?;
         }
         Ok(())

@@ -152,7 +152,7 @@ pub fn run(args: Args) -> CliResult {
         (RoadError::OutOfRange(r), Some(len))
             if spec.psd().is_some() && (r.field == "nmin" || r.field == "length") =>
         {
-            CliError::input(format!("--length {} m: {e}", Num(len)))
+            CliError::Road(e.clone()).within(format_args!("--length {} m", Num(len)))
         }
         _ => e.into(),
     })?;
@@ -264,12 +264,7 @@ fn run_model<M: LinearModel>(
     )?;
     // The frequency domain first: a vehicle it refuses (an undamped mode inside the band) is
     // refused before a simulation of minutes whose numbers would then be thrown away.
-    let modal = |e: halfcar_modal::ModalError| match e {
-        halfcar_modal::ModalError::Undamped { .. } => {
-            CliError::input(format!("random response: {e}"))
-        }
-        _ => CliError::Failed(format!("random response: {e}")),
-    };
+    let modal = |e: halfcar_modal::ModalError| CliError::Modal(e).within("random response");
     let prediction = match spec.psd() {
         Some(psd) => Some(
             random_response(
@@ -534,7 +529,8 @@ fn write_plots(
     prediction: Option<&RandomResponse>,
 ) -> CliResult {
     let draw = |panels: &[Panel], name: &str| -> CliResult {
-        let doc = svg(panels, 900).map_err(|e| CliError::Io(format!("cannot draw {name}: {e}")))?;
+        let doc =
+            svg(panels, 900).map_err(|e| CliError::Failed(format!("cannot draw {name}: {e}")))?;
         write_file(&dir.join(name), doc.as_bytes())
     };
     let dt = rec.dt();

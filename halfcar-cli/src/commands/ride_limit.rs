@@ -146,7 +146,7 @@ pub fn run(args: Args) -> CliResult {
     let text = args.report.format.render(&report, || markdown(&report))?;
     write_report(out, args.report.format, &text, |d| {
         let doc = svg(&plot(&report), 900)
-            .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
+            .map_err(|e| CliError::Failed(format!("cannot draw ride-limit.svg: {e}")))?;
         write_file(&d.join("ride-limit.svg"), doc.as_bytes())
     })
 }
@@ -194,7 +194,7 @@ pub fn compute(loaded: &Loaded, args: &Args) -> CliResult<LimitReport> {
     )?;
     // The band and waviness are flags here, not parts of a --road spec.
     let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| match e {
-        halfcar_core::road::RoadError::OutOfRange(r) => CliError::input(format!("--{r}")),
+        halfcar_core::road::RoadError::OutOfRange(r) => CliError::Setting(r),
         e => e.into(),
     })?;
     sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, args)
@@ -226,7 +226,7 @@ fn sweep<M: LinearModel>(
         points: 1500,
     };
     let found = ride_limits(model, unit, roughness, &options)
-        .map_err(|e| CliError::Failed(format!("random response: {e}")))?;
+        .map_err(|e| CliError::Modal(e).within("random response"))?;
     Ok(LimitReport {
         vehicle: label.to_string(),
         seat: args.seat,

@@ -7,8 +7,8 @@ use std::ops::ControlFlow;
 
 use halfcar_core::error::Num;
 use halfcar_core::ride::{
-    Bound, CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockError, ShockLimit,
-    ShockOptions, max_obstacle_height, shock_limits, speed_grid,
+    Bound, CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockLimit, ShockOptions,
+    max_obstacle_height, shock_limits, speed_grid,
 };
 use halfcar_core::road::{HalfRound, Road, RoadError};
 use halfcar_core::units::report_kmh;
@@ -17,7 +17,7 @@ use serde::Serialize;
 
 use super::flags::{ContactArg, MethodArg, ReportArgs, positive, seat, seconds, tolerance};
 use super::write_report;
-use crate::error::{CliError, CliResult, OneOf, flag_message};
+use crate::error::{CliError, CliResult, OneOf};
 use crate::output::write_file;
 use crate::plot::{Panel, Series, svg};
 use crate::progress::{advance, bar};
@@ -221,7 +221,7 @@ pub fn run(args: Args) -> CliResult {
         .render(&report, || markdown(&report, to_folder))?;
     write_report(out, args.report.format, &text, |d| {
         let doc = svg(&[plot(&report)], 900)
-            .map_err(|e| CliError::Io(format!("cannot draw shock-limit.svg: {e}")))?;
+            .map_err(|e| CliError::Failed(format!("cannot draw shock-limit.svg: {e}")))?;
         write_file(&d.join("shock-limit.svg"), doc.as_bytes())
     })
 }
@@ -353,17 +353,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
             ControlFlow::Continue(())
         }
     };
-    let found =
-        shock_limits(model, &heights, obstacle, &options, &progress).map_err(|e| match e {
-            ShockError::Stopped => CliError::Interrupted,
-            ShockError::InvalidOption(r) => CliError::Input(flag_message(&r)),
-            ShockError::Filter(f) => {
-                CliError::input(format!("--{}", crate::error::flags_in(&f.to_string())))
-            }
-            ShockError::Road(r) => r.into(),
-            ShockError::Sim(s) => s.into(),
-            e => CliError::Failed(e.to_string()),
-        })?;
+    let found = shock_limits(model, &heights, obstacle, &options, &progress)?;
     bar.finish_and_clear();
     let p = model.params();
     let seat_accel_per_kn = model

@@ -297,10 +297,10 @@ fn run_model<M: LinearModel>(
             Panel::new("Pitch against time", "t (s)", "pitch θ (rad)").with(curve(Channel::Pitch)),
         ];
         let doc =
-            svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+            svg(&panels, 900).map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
         if plot_format(path)? == "png" {
             let png = svg_to_png(&doc, 1.0)
-                .map_err(|e| CliError::Io(format!("cannot draw --plot: {e}")))?;
+                .map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
             write_file(path, &png)?;
         } else {
             write_file(path, doc.as_bytes())?;

@@ -148,9 +148,7 @@ pub fn run(args: Args) -> CliResult {
         ride,
         shock,
     };
-    let json = || -> CliResult<String> {
-        Ok(serde_json::to_string_pretty(&table).map_err(|e| CliError::Io(e.to_string()))? + "\n")
-    };
+    let json = || -> CliResult<String> { Ok(serde_json::to_string_pretty(&table)? + "\n") };
     match out {
         None => {
             let text = match args.format {
@@ -165,7 +163,7 @@ pub fn run(args: Args) -> CliResult {
             write_file(&d.join("report.json"), json()?.as_bytes())?;
             write_file(&d.join("speed-table.csv"), csv(&table).as_bytes())?;
             let doc = svg(&plot(&table), 900)
-                .map_err(|e| CliError::Io(format!("cannot draw speed-table.svg: {e}")))?;
+                .map_err(|e| CliError::Failed(format!("cannot draw speed-table.svg: {e}")))?;
             write_file(&d.join("speed-table.svg"), doc.as_bytes())
         }),
     }

@@ -53,7 +53,7 @@ impl<'a> OutDir<'a> {
         let real = resolve(self.path);
         let here = std::env::current_dir()
             .and_then(fs::canonicalize)
-            .map_err(|e| CliError::Io(format!("cannot write {shown}: current folder: {e}")))?;
+            .map_err(|e| CliError::io(format!("cannot write {shown}: current folder"), e))?;
         if here.starts_with(&real) {
             return Err(CliError::input(format!(
                 "--out {shown}: it is the current folder or one above it, which would be replaced: allowed is a folder elsewhere (e.g. --out report)"
@@ -65,7 +65,7 @@ impl<'a> OutDir<'a> {
             ))),
             Ok(_) => {
                 let foreign = foreign_entries(&real)
-                    .map_err(|e| CliError::Io(format!("cannot write {shown}: {e}")))?;
+                    .map_err(|e| CliError::io(format!("cannot write {shown}"), e))?;
                 if foreign.is_empty() || self.force {
                     return Ok(real);
                 }
@@ -81,7 +81,7 @@ impl<'a> OutDir<'a> {
                 )))
             }
             Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(real),
-            Err(e) => Err(CliError::Io(format!("cannot write {shown}: {e}"))),
+            Err(e) => Err(CliError::io(format!("cannot write {shown}"), e)),
         }
     }
 
@@ -91,8 +91,7 @@ impl<'a> OutDir<'a> {
     /// was; a complete one leaves the new folder, with its [`MARKER`].
     pub fn replace(&self, fill: impl FnOnce(&Path) -> CliResult) -> CliResult {
         let dir = self.check()?;
-        let fail =
-            |e: io::Error| CliError::Io(format!("cannot write {}: {e}", self.path.display()));
+        let fail = |e: io::Error| CliError::io(format!("cannot write {}", self.path.display()), e);
         let parent = dir.parent().unwrap_or(Path::new("/"));
         let made = super::MadeDirs::create(parent).map_err(fail)?;
         let mode = fs::metadata(&dir)

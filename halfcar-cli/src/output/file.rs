@@ -141,7 +141,7 @@ pub fn write_atomic(
             "cannot write {shown}: allowed is a file name"
         )));
     }
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {shown}: {e}"));
+    let fail = |e: io::Error| CliError::io(format!("cannot write {shown}"), e);
     let target = match target(path) {
         Err(e) if e.kind() == io::ErrorKind::IsADirectory => {
             return Err(CliError::input(format!(
@@ -195,7 +195,7 @@ fn staged(
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
     shown: &Path,
 ) -> CliResult<(tempfile::NamedTempFile, interrupt::Registration)> {
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", shown.display()));
+    let fail = |e: io::Error| CliError::io(format!("cannot write {}", shown.display()), e);
     let dir = parent_of(real);
     let mut tmp = tempfile::Builder::new()
         .prefix(".halfcar-")

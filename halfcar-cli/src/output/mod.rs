@@ -117,7 +117,7 @@ pub fn finish(result: io::Result<()>, what: &str) -> CliResult {
     match result {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Err(CliError::ClosedPipe),
-        Err(e) => Err(CliError::Io(format!("cannot write {what}: {e}"))),
+        Err(e) => Err(CliError::io(format!("cannot write {what}"), e)),
     }
 }
 

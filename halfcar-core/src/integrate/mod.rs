@@ -19,7 +19,7 @@ pub use validity::{
     warnings,
 };
 
-use crate::check::{OutOfRange, in_range, positive};
+use crate::check::{Allowed, OutOfRange, in_range, positive};
 use crate::error::{Num, SimError};
 use crate::matrices::SystemMatrices;
 use crate::model::{LinearModel, Model, state_names};
@@ -146,15 +146,21 @@ impl SimOptions {
         positive("t_end", self.t_end, "s")?;
         positive("dt", self.dt, "s")?;
         if self.dt > self.t_end {
-            let allowed = format!("<= t_end = {} s", Num(self.t_end));
+            let allowed = Allowed::from("<= ")
+                .value_of("t_end")
+                .then(format!(" = {} s", Num(self.t_end)));
             return Err(OutOfRange::new("dt", self.dt, allowed).into());
         }
         if self.t_end / self.dt > MAX_STEPS {
-            let allowed = format!(
-                "t_end / dt <= {MAX_STEPS:e} steps, i.e. dt >= {} s for t_end = {} s",
-                Num(self.t_end / MAX_STEPS),
-                Num(self.t_end)
-            );
+            let allowed = Allowed::default()
+                .value_of("t_end")
+                .then(" / ")
+                .value_of("dt")
+                .then(format!(" <= {MAX_STEPS:e} steps, i.e. "))
+                .value_of("dt")
+                .then(format!(" >= {} s for ", Num(self.t_end / MAX_STEPS)))
+                .value_of("t_end")
+                .then(format!(" = {} s", Num(self.t_end)));
             return Err(OutOfRange::new("dt", self.dt, allowed).into());
         }
         if self.method == Method::Dopri5 {

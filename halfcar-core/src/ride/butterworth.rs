@@ -11,12 +11,13 @@
 //! farthest from the unit circle first.
 
 use core::f64::consts::PI;
+use core::fmt;
 
 use nalgebra::Complex;
 use thiserror::Error;
 
 use super::filter::{Biquad, Section};
-use crate::check::{OutOfRange, positive};
+use crate::check::{FieldNames, Fields, OutOfRange, Refusal, positive};
 use crate::error::Num;
 
 /// The order of [`Butterworth`].
@@ -30,12 +31,7 @@ pub enum FilterError {
     #[error(transparent)]
     InvalidOption(#[from] OutOfRange),
     /// A cut-off at or above the Nyquist frequency of the sampling: no digital low-pass has it.
-    #[error(
-        "cutoff_hz = {}: allowed range is below the Nyquist frequency 1/(2·dt) = {} Hz (dt = {} s)",
-        Num(*cutoff_hz),
-        Num(*nyquist_hz),
-        Num(*dt)
-    )]
+    #[error("{}", self.named_by(&Fields))]
     AboveNyquist {
         /// The cut-off asked for, Hz.
         cutoff_hz: f64,
@@ -44,6 +40,28 @@ pub enum FilterError {
         /// The sampling step, s.
         dt: f64,
     },
+}
+
+impl Refusal for FilterError {
+    fn describe(&self, f: &mut fmt::Formatter<'_>, names: &dyn FieldNames) -> fmt::Result {
+        match self {
+            FilterError::InvalidOption(r) => r.describe(f, names),
+            FilterError::AboveNyquist {
+                cutoff_hz,
+                nyquist_hz,
+                dt,
+            } => write!(
+                f,
+                "{} = {}: allowed range is below the Nyquist frequency 1/(2·{}) = {} Hz ({} = {} s)",
+                names.at_fault("cutoff_hz"),
+                Num(*cutoff_hz),
+                names.quoted("dt"),
+                Num(*nyquist_hz),
+                names.quoted("dt"),
+                Num(*dt)
+            ),
+        }
+    }
 }
 
 /// A 4th-order Butterworth low-pass for signals sampled every `dt` s, with its state.

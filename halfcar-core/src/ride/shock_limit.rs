@@ -8,6 +8,7 @@
 //! lanes are not used, as they offer RK4 only and split each lane's steps at the other lanes'
 //! breakpoints, which a speed sweep over one obstacle has at different times.
 
+use core::fmt;
 use core::ops::ControlFlow;
 
 use thiserror::Error;
@@ -15,7 +16,7 @@ use thiserror::Error;
 use super::FilterError;
 use super::crossing::{Bound, bisections, first_crossing};
 use super::shock::{ShockMeter, ShockPeak};
-use crate::check::{OutOfRange, positive};
+use crate::check::{FieldNames, OutOfRange, Refusal, positive};
 use crate::error::{Num, SimError};
 use crate::integrate::SimOptions;
 use crate::model::LinearModel;
@@ -62,6 +63,17 @@ pub enum ShockError {
     /// The caller's progress callback asked to stop.
     #[error("stopped")]
     Stopped,
+}
+
+impl Refusal for ShockError {
+    fn describe(&self, f: &mut fmt::Formatter<'_>, names: &dyn FieldNames) -> fmt::Result {
+        match self {
+            ShockError::InvalidOption(r) => r.describe(f, names),
+            ShockError::Filter(e) => e.describe(f, names),
+            ShockError::Sim(e) => e.describe(f, names),
+            other => fmt::Display::fmt(other, f),
+        }
+    }
 }
 
 /// What the search runs and what counts as reaching the limit.

@@ -1,6 +1,8 @@
 //! Typed errors of the damping optimisation.
 
-use halfcar_core::check::OutOfRange;
+use core::fmt;
+
+use halfcar_core::check::{Allowed, FieldNames, Fields, OutOfRange, Refusal};
 use halfcar_core::road::RoadError;
 use halfcar_core::sensitivity::GroupError;
 use halfcar_core::{LayoutError, SimError};
@@ -27,16 +29,16 @@ pub enum OptimiseError {
     #[error(transparent)]
     OutOfRange(#[from] OutOfRange),
     /// A setting that is not a number (an objective, groups, a method) and is not allowed,
-    /// named as its [`Settings`](super::Settings) field. Other settings that `allowed` names
-    /// are in backticks (`` `symmetric` ``).
-    #[error("{field} = {value}: allowed is {allowed}")]
+    /// named as its [`Settings`](super::Settings) field, as are the other settings `allowed`
+    /// names (in backticks: `` `symmetric` ``).
+    #[error("{}", self.named_by(&Fields))]
     InvalidSetting {
         /// Setting name (`objective`, `groups`, `symmetric`, `method`, `over`, ...).
         field: &'static str,
         /// The value as given.
         value: String,
         /// What is allowed, with its unit.
-        allowed: String,
+        allowed: Allowed,
     },
     /// The damping groups do not partition the axles.
     #[error(transparent)]
@@ -67,4 +69,27 @@ pub enum OptimiseError {
     /// The progress callback of [`optimise_until`](super::optimise_until) asked to stop.
     #[error("stopped by its caller")]
     Stopped,
+}
+
+/// Settings are named as `names` does, in this error's own messages and in those of the
+/// simulations and frequency responses it carries.
+impl Refusal for OptimiseError {
+    fn describe(&self, f: &mut fmt::Formatter<'_>, names: &dyn FieldNames) -> fmt::Result {
+        match self {
+            OptimiseError::OutOfRange(r) => r.describe(f, names),
+            OptimiseError::InvalidSetting {
+                field,
+                value,
+                allowed,
+            } => write!(
+                f,
+                "{} = {value}: allowed is {}",
+                names.at_fault(field),
+                allowed.named_by(names)
+            ),
+            OptimiseError::Sim(e) => e.describe(f, names),
+            OptimiseError::Modal(e) => e.describe(f, names),
+            other => fmt::Display::fmt(other, f),
+        }
+    }
 }

@@ -60,7 +60,7 @@ pub use verify::{AGREE_SIGMAS, Verified, VerifiedTerm};
 
 use std::ops::ControlFlow;
 
-use halfcar_core::check::OutOfRange;
+use halfcar_core::check::{Allowed, OutOfRange};
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{LinearModel, Metrics, SimError, simulate};
 
@@ -467,16 +467,20 @@ fn check_stability<M: LinearModel>(problem: &Problem, model: &M) -> Result<(), O
     for (u, bound, value) in [(0.0, "c_min", s.c_min), (1.0, "c_max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
-        s.sim_options(problem.speeds[0]).validate(&m).map_err(|e| match e {
-            SimError::StepAboveStabilityLimit { dt, limit } => {
-                let allowed = format!(
-                    "<= {} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m",
-                    halfcar_core::error::Num::sig(limit, 5)
-                );
-                OptimiseError::OutOfRange(OutOfRange::new("dt", dt, allowed))
-            }
-            e => e.into(),
-        })?;
+        s.sim_options(problem.speeds[0])
+            .validate(&m)
+            .map_err(|e| match e {
+                SimError::StepAboveStabilityLimit { dt, limit } => {
+                    let allowed = Allowed::from(format!(
+                        "<= {} s, the RK4 stability limit with the optimised dampers at ",
+                        halfcar_core::error::Num::sig(limit, 5)
+                    ))
+                    .value_of(bound)
+                    .then(format!(" = {value} N·s/m"));
+                    OptimiseError::OutOfRange(OutOfRange::new("dt", dt, allowed))
+                }
+                e => e.into(),
+            })?;
     }
     Ok(())
 }

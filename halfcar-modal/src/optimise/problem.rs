@@ -3,7 +3,9 @@
 use core::fmt;
 use core::str::FromStr;
 
-use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_negative, positive};
+use halfcar_core::check::{
+    Allowed, OutOfRange, above, count_in, finite, in_range, non_negative, positive,
+};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
 use halfcar_core::{LinearModel, Method, SimOptions};
@@ -186,7 +188,7 @@ impl Objective {
         let bad = |allowed: &str| OptimiseError::InvalidSetting {
             field: "objective",
             value: self.to_string(),
-            allowed: allowed.into(),
+            allowed: allowed.to_string().into(),
         };
         if self.terms.is_empty() {
             return Err(bad(&format!("at least one of {OBJECTIVE_NAMES}")));
@@ -238,7 +240,7 @@ impl FromStr for Objective {
         let bad = |allowed: &str| OptimiseError::InvalidSetting {
             field: "objective",
             value: s.into(),
-            allowed: allowed.into(),
+            allowed: allowed.to_string().into(),
         };
         let mut terms = Vec::new();
         for part in s.split(',') {
@@ -260,8 +262,10 @@ impl FromStr for Objective {
         }
         let o = Objective { terms };
         o.check().map_err(|e| match e {
-            OptimiseError::InvalidSetting { allowed, .. } if allowed.starts_with("peaks") => {
-                bad(&allowed)
+            OptimiseError::InvalidSetting { allowed, .. }
+                if allowed.to_string().starts_with("peaks") =>
+            {
+                bad(&allowed.to_string())
             }
             _ => bad("each of bounce, pitch, accel at most once, weights finite and > 0"),
         })?;
@@ -616,7 +620,9 @@ impl Settings {
         non_negative("c_min", s.c_min, "N·s/m")?;
         finite("c_max", s.c_max, "N·s/m")?;
         if s.c_min >= s.c_max {
-            let allowed = format!("< c_max = {} N·s/m", s.c_max);
+            let allowed = Allowed::from("< ")
+                .value_of("c_max")
+                .then(format!(" = {} N·s/m", s.c_max));
             return Err(OutOfRange::new("c_min", s.c_min, allowed).into());
         }
         self.objective.check()?;
@@ -653,15 +659,22 @@ impl Settings {
                 );
                 if is_rms_limit != rms {
                     let allowed = if rms {
-                        "not with an RMS objective (its limits: `max_travel_rms`, `max_tyre_load_rms`, `max_tyre_load_ratio`)"
+                        Allowed::from("not with an RMS objective (its limits: ")
+                            .setting("max_travel_rms")
+                            .then(", ")
+                            .setting("max_tyre_load_rms")
+                            .then(", ")
+                            .setting("max_tyre_load_ratio")
+                            .then(")")
                     } else {
                         "only with an RMS objective on a random road (bounce_rms, accel_wk_rms, ...)"
+                            .into()
                     };
                     // Not a range: the setting conflicts with the objective, whatever its value.
                     return Err(OptimiseError::InvalidSetting {
                         field: limit.field(),
                         value: Num(v).to_string(),
-                        allowed: allowed.into(),
+                        allowed,
                     });
                 }
                 // A ratio's unit "1" would read as a number after "> 0".
@@ -699,11 +712,11 @@ impl Settings {
     /// profile, RMS values on a random road.
     fn check_road(&self) -> Result<(), OptimiseError> {
         let s = self;
-        let bad = |field: &'static str, value: String, allowed: &str| {
+        let bad = |field: &'static str, value: String, allowed: Allowed| {
             Err(OptimiseError::InvalidSetting {
                 field,
                 value,
-                allowed: allowed.into(),
+                allowed,
             })
         };
         let rms = s.objective.is_rms();
@@ -712,14 +725,16 @@ impl Settings {
                 return bad(
                     "objective",
                     s.objective.to_string(),
-                    "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms) on a random road: peaks need an obstacle or profile road",
+                    "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms) on a random road: peaks need an obstacle or profile road".into(),
                 );
             }
             (OptimiseRoad::PaperStep | OptimiseRoad::Deterministic(_), true) => {
                 return bad(
                     "objective",
                     s.objective.to_string(),
-                    "a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (`road_input` iso8608:CLASS)",
+                    Allowed::from("a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (")
+                        .setting("road_input")
+                        .then(" iso8608:CLASS)"),
                 );
             }
             _ => {}
@@ -728,7 +743,7 @@ impl Settings {
             return bad(
                 "over",
                 "mean".into(),
-                "worst for peak objectives (mean is for RMS objectives on a random road)",
+                "worst for peak objectives (mean is for RMS objectives on a random road)".into(),
             );
         }
         if !s.seat.is_finite() {
@@ -739,14 +754,20 @@ impl Settings {
             return Ok(());
         }
         if s.road_input != OptimiseRoad::PaperStep {
-            above("t_end", s.t_end, s.dt, "finite and > dt")?;
+            above(
+                "t_end",
+                s.t_end,
+                s.dt,
+                Allowed::from("finite and > ").value_of("dt"),
+            )?;
             return Ok(());
         }
         non_negative("step_time", s.step_time, "s")?;
-        let allowed = format!(
-            "finite and past the step at {} s by more than dt",
+        let allowed = Allowed::from(format!(
+            "finite and past the step at {} s by more than ",
             s.step_time
-        );
+        ))
+        .value_of("dt");
         above("t_end", s.t_end, s.step_time + s.dt, allowed)?;
         if !(s.step_height.is_finite() && s.step_height != 0.0) {
             let allowed = "finite and non-zero m";
@@ -761,7 +782,11 @@ impl Settings {
             (Some(_), true) => Err(OptimiseError::InvalidSetting {
                 field: "symmetric",
                 value: "true".into(),
-                allowed: "either `groups` or `symmetric`, not both".into(),
+                allowed: Allowed::from("either ")
+                    .setting("groups")
+                    .then(" or ")
+                    .setting("symmetric")
+                    .then(", not both"),
             }),
             (Some(labels), false) => {
                 let shown = || {
@@ -775,7 +800,7 @@ impl Settings {
                     return Err(OptimiseError::InvalidSetting {
                         field: "groups",
                         value: shown(),
-                        allowed: format!("one label per axle ({n}); 0 keeps an axle fixed"),
+                        allowed: format!("one label per axle ({n}); 0 keeps an axle fixed").into(),
                     });
                 }
                 let mut order: Vec<usize> = Vec::new();

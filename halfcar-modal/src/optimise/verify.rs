@@ -118,7 +118,8 @@ pub(crate) fn verify<M: LinearModel>(
                 allowed: format!(
                     "a random road long enough for {MIN_RECORD} s of record after {settle:.1} s of settling at {v_kmh} km/h (>= {:.0} m), to verify the optimum on",
                     (settle + MIN_RECORD) * v
-                ),
+                )
+                .into(),
             });
         }
         let mut opts = s.sim_options(v);

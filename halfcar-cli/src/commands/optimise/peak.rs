@@ -144,5 +144,5 @@ fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResul
         panel(Channel::Pitch, "Hull pitch"),
         panel(Channel::BounceAccel, "Hull vertical acceleration"),
     ];
-    svg(&panels, 900).map_err(|e| CliError::Io(format!("cannot draw response.svg: {e}")))
+    svg(&panels, 900).map_err(|e| CliError::Failed(format!("cannot draw response.svg: {e}")))
 }

@@ -143,7 +143,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         p.x_scale = Scale::Log;
         p.y_scale = Scale::Log;
     }
-    svg(&[seat, tyre], 900).map_err(|e| CliError::Io(format!("cannot draw psd.svg: {e}")))
+    svg(&[seat, tyre], 900).map_err(|e| CliError::Failed(format!("cannot draw psd.svg: {e}")))
 }
 
 /// Most points a --front takes.
@@ -283,7 +283,7 @@ fn front_svg(f: &Front) -> CliResult<String> {
         name: "the vehicle's damping".into(),
         points: vec![point(&f.vehicle)],
     });
-    svg(&[panel], 900).map_err(|e| CliError::Io(format!("cannot draw front.svg: {e}")))
+    svg(&[panel], 900).map_err(|e| CliError::Failed(format!("cannot draw front.svg: {e}")))
 }
 
 #[cfg(test)]

@@ -13,25 +13,7 @@ use crate::plot::{Panel, Scale, Series, svg};
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
 /// failure is not (exit 1).
 pub(crate) fn optimise_error(e: OptimiseError) -> CliError {
-    match e {
-        OptimiseError::OutOfRange(r) => CliError::Input(crate::error::flag_message(&r)),
-        OptimiseError::InvalidSetting {
-            field,
-            value,
-            allowed,
-        } => CliError::Input(format!(
-            "--{} = {value}: allowed is {}",
-            crate::error::flag_of(field),
-            crate::error::flags_in(&allowed)
-        )),
-        OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
-        OptimiseError::Sim(s) => s.into(),
-        OptimiseError::Road(r) => r.into(),
-        OptimiseError::Modal(m) => m.into(),
-        OptimiseError::Qp { .. } => CliError::Failed(e.to_string()),
-        OptimiseError::Stopped => CliError::Interrupted,
-        _ => CliError::Failed(e.to_string()),
-    }
+    e.into()
 }
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
@@ -100,7 +82,7 @@ pub(crate) fn history_chart(
         })
         .with(Series::new("trust radius", &it, &radius));
     bottom.y_scale = Scale::Log;
-    svg(&[top, bottom], 900).map_err(|e| CliError::Io(format!("cannot draw history.svg: {e}")))
+    svg(&[top, bottom], 900).map_err(|e| CliError::Failed(format!("cannot draw history.svg: {e}")))
 }
 
 /// Runs `optimise` with [`show_progress`] on a [`spinner`] as its progress callback, and clears

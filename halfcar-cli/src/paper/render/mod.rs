@@ -22,7 +22,7 @@ pub fn write_into(r: &Reproduction, dir: &Path, png: bool) -> CliResult {
     let write = |name: &str, bytes: &[u8]| {
         interrupt::check()?;
         std::fs::write(dir.join(name), bytes)
-            .map_err(|e| CliError::Io(format!("cannot write {name}: {e}")))
+            .map_err(|e| CliError::io(format!("cannot write {name}"), e))
     };
     let figures = figures::all(r);
     let rendered: Vec<(String, String, Option<Vec<u8>>)> = figures
