@@ -13,8 +13,6 @@ pub(super) struct Accumulators {
     pub figures: Figures,
     /// `figures.sum_sq` with a passing block's squares, as [`block::passes`] writes it.
     next_sum_sq: Vec<f64>,
-    /// Every block taken row by row: what a passing block must give to the bit (tests).
-    pub rows_only: bool,
 }
 
 /// One array per figure, channel `i` at index `i` (time excluded).
@@ -55,48 +53,45 @@ impl Accumulators {
                 inv_scale: vec![1.0; len],
             },
             next_sum_sq: vec![0.0; len],
-            rows_only: false,
         }
     }
 
-    /// Starts over for samples of `n` axles, still `rows_only` if it was.
+    /// Starts over for samples of `n` axles.
     pub fn start(&mut self, n: usize) {
-        *self = Accumulators {
-            rows_only: self.rows_only,
-            ..Accumulators::new(n)
-        };
+        *self = Accumulators::new(n);
     }
 
     /// Takes sample `s` of `n` axles; `on_grid` samples count for the RMS, the others for peaks
-    /// only. Inlined where the caller knows `n` as a constant, so that the row is written
-    /// without a check or a call.
+    /// only. A full block is taken at once where it passes its test if `BLOCKS`, else row by
+    /// row (the reference the blocks must give to the bit). Inlined where the caller knows `n`
+    /// as a constant, so that the row is written without a check or a call.
     #[inline(always)]
-    pub fn take(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
+    pub fn take<const BLOCKS: bool>(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
         scan::write(&mut self.block.push(s.t, on_grid, n)[1..], s, n);
         if self.block.full() {
-            self.close(n);
+            self.close::<BLOCKS>(n);
         }
     }
 
     /// Takes the rows of the full block. Once a block, so a call: the sample's path stays
     /// small enough to be inlined into the integrator's loop.
     #[inline(never)]
-    fn close(&mut self, n: usize) {
+    fn close<const BLOCKS: bool>(&mut self, n: usize) {
         // The common layouts with their sizes as constants, so that the passes are unrolled.
         match n {
-            2 => self.close_sized::<2>(n),
-            3 => self.close_sized::<3>(n),
-            4 => self.close_sized::<4>(n),
-            n => self.close_sized::<0>(n),
+            2 => self.close_sized::<2, BLOCKS>(n),
+            3 => self.close_sized::<3, BLOCKS>(n),
+            4 => self.close_sized::<4, BLOCKS>(n),
+            n => self.close_sized::<0, BLOCKS>(n),
         }
     }
 
     /// [`Accumulators::close`] for `n` axles (`N` if not 0): all rows at once where the block
-    /// passes, else row by row.
+    /// passes (and `BLOCKS`), else row by row.
     #[inline(always)]
-    fn close_sized<const N: usize>(&mut self, n: usize) {
+    fn close_sized<const N: usize, const BLOCKS: bool>(&mut self, n: usize) {
         let f = &self.figures;
-        let pass = !self.rows_only
+        let pass = BLOCKS
             && block::passes::<N>(
                 &self.block,
                 n,

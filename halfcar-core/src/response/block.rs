@@ -34,9 +34,29 @@ pub(super) struct Block {
     filled: usize,
     /// Bit `r` set: row `r` is off the output grid.
     off_grid: u64,
-    /// Whether the CPU has AVX (and [`passes`] runs in its registers): only ever set from
-    /// the CPU's answer (the tests turn it off, to run the pairs too).
-    avx: bool,
+    /// The registers [`passes`] runs in.
+    lanes: Lanes,
+}
+
+/// The registers [`passes`] runs in: pairs on every CPU, AVX where the CPU has it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Lanes {
+    #[default]
+    Pairs,
+    /// Made only by [`Lanes::of_cpu`], where the CPU has AVX.
+    #[cfg(target_arch = "x86_64")]
+    Avx,
+}
+
+impl Lanes {
+    /// The widest registers this CPU has.
+    fn of_cpu() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        if avx() {
+            return Lanes::Avx;
+        }
+        Lanes::Pairs
+    }
 }
 
 impl Block {
@@ -51,10 +71,7 @@ impl Block {
             width,
             filled: 0,
             off_grid: 0,
-            #[cfg(target_arch = "x86_64")]
-            avx: avx(),
-            #[cfg(not(target_arch = "x86_64"))]
-            avx: false,
+            lanes: Lanes::of_cpu(),
         }
     }
 
@@ -127,15 +144,21 @@ pub(super) struct Bounds<'a> {
 /// channels to an operation, and operations of three operands (no copies).
 #[inline(always)]
 pub(super) fn passes<const N: usize>(block: &Block, n: usize, b: Bounds<'_>) -> bool {
+    passes_in_lanes::<N>(block, n, b, block.lanes)
+}
+
+/// [`passes`] in the registers `lanes`, which the tests choose to run every kind the CPU has.
+#[inline(always)]
+fn passes_in_lanes<const N: usize>(block: &Block, n: usize, b: Bounds<'_>, lanes: Lanes) -> bool {
     if block.off_grid != 0 {
         return false;
     }
-    #[cfg(target_arch = "x86_64")]
-    if block.avx {
-        // SAFETY: `block.avx` is set only where the CPU has AVX.
-        return unsafe { passes_avx::<N>(block, n, b) };
+    match lanes {
+        // SAFETY: a `Lanes::Avx` is made only where the CPU has AVX.
+        #[cfg(target_arch = "x86_64")]
+        Lanes::Avx => unsafe { passes_avx::<N>(block, n, b) },
+        Lanes::Pairs => passes_in::<Pair>(block, if N == 0 { n } else { N }, b),
     }
-    passes_in::<Pair>(block, if N == 0 { n } else { N }, b)
 }
 
 /// [`passes`] in AVX registers.
@@ -274,7 +297,7 @@ mod tests {
             row[1..].fill(0.5);
             row[1 + at] = if k == r { x } else { base };
         }
-        let pass = both_passes(&mut block, max, min).0;
+        let pass = both_passes(&block, max, min).0;
         let mut any = false;
         for k in 1..=BLOCK {
             let t = row_test(block.row(k), block.row(k - 1), len, max, min);
@@ -286,13 +309,11 @@ mod tests {
 
     /// [`passes`] of a full one-axle block against `max`, `min`, scales 0.5 and sums 1, and
     /// the sums it wrote: the same in pairs and in AVX registers (where the CPU has them).
-    fn both_passes(block: &mut Block, max: &[f64], min: &[f64]) -> (bool, Vec<f64>) {
+    fn both_passes(block: &Block, max: &[f64], min: &[f64]) -> (bool, Vec<f64>) {
         let len = max.len();
         let (inv, sums) = (vec![0.5; len], vec![1.0; len]);
         let mut found = Vec::new();
-        // The CPU's answer last, so that the block keeps it.
-        for avx in [false, block.avx] {
-            block.avx = avx;
+        for lanes in [Lanes::Pairs, Lanes::of_cpu()] {
             let mut next = vec![0.0; len];
             let b = Bounds {
                 max,
@@ -301,7 +322,7 @@ mod tests {
                 sum_sq: &sums,
                 next_sum_sq: &mut next,
             };
-            found.push((passes::<1>(block, 1, b), next));
+            found.push((passes_in_lanes::<1>(block, 1, b, lanes), next));
         }
         assert!(found[0] == found[1], "pairs and AVX registers differ");
         found.swap_remove(0)
@@ -358,7 +379,7 @@ mod tests {
         assert!(block.full());
         // Row 0's rates are 0, of the sign of 0.5.
         let (max, min) = (vec![1.0; len], vec![0.0; len]);
-        let (pass, next) = both_passes(&mut block, &max, &min);
+        let (pass, next) = both_passes(&block, &max, &min);
         assert!(pass);
         // 1 + BLOCK (0.5 · 0.5)², exactly.
         assert_eq!(next, vec![1.0 + BLOCK as f64 / 16.0; len]);
@@ -369,6 +390,6 @@ mod tests {
             block.push(k as f64, k != 3, 1)[1..].fill(0.5);
         }
         assert!(!block.on_grid(3) && block.on_grid(4));
-        assert!(!both_passes(&mut block, &max, &min).0);
+        assert!(!both_passes(&block, &max, &min).0);
     }
 }

@@ -135,22 +135,24 @@ impl Metrics {
 }
 
 impl Metrics {
-    /// Takes sample `s` into the accumulators; `on_grid` samples count for the RMS too.
+    /// Takes sample `s` into the accumulators; `on_grid` samples count for the RMS too. Full
+    /// blocks of samples are taken at once where they pass their test if `BLOCKS`, else row by
+    /// row: the reference the tests compare the blocks to.
     #[inline]
-    fn take(&mut self, s: &Sample<'_>, on_grid: bool) {
+    fn take<const BLOCKS: bool>(&mut self, s: &Sample<'_>, on_grid: bool) {
         // The common layouts with their sizes as constants: a long run spends as long here as
         // in its integration, and loops of known length are unrolled (no remainder, no calls).
         match s.axles() {
-            2 => self.take_sized(s, 2, on_grid),
-            3 => self.take_sized(s, 3, on_grid),
-            4 => self.take_sized(s, 4, on_grid),
-            n => self.take_sized(s, n, on_grid),
+            2 => self.take_sized::<BLOCKS>(s, 2, on_grid),
+            3 => self.take_sized::<BLOCKS>(s, 3, on_grid),
+            4 => self.take_sized::<BLOCKS>(s, 4, on_grid),
+            n => self.take_sized::<BLOCKS>(s, n, on_grid),
         }
     }
 
     /// [`Metrics::take`] of an `n`-axle sample.
     #[inline(always)]
-    fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
+    fn take_sized<const BLOCKS: bool>(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
         if self.acc.figures.max.is_empty() {
             let all = channels(n);
             self.acc.start(n);
@@ -168,21 +170,21 @@ impl Metrics {
                 })
                 .collect();
         }
-        self.acc.take(s, n, on_grid);
+        self.acc.take::<BLOCKS>(s, n, on_grid);
     }
 }
 
 impl Observer for Metrics {
     #[inline]
     fn observe(&mut self, s: &Sample<'_>) {
-        self.take(s, true);
+        self.take::<true>(s, true);
         self.samples += 1;
     }
 
     /// Peaks between output times (breakpoints, short curved features); the RMS, `samples`
     /// and the final value stay the output grid's.
     fn observe_between(&mut self, s: &Sample<'_>) {
-        self.take(s, false);
+        self.take::<true>(s, false);
     }
 
     fn finish(&mut self) {
@@ -246,6 +248,25 @@ mod tests {
         }
     }
 
+    /// [`Metrics`] that take every block row by row, not at once where it passes.
+    #[derive(Default)]
+    struct ByRows(Metrics);
+
+    impl Observer for ByRows {
+        fn observe(&mut self, s: &Sample<'_>) {
+            self.0.take::<false>(s, true);
+            self.0.samples += 1;
+        }
+
+        fn observe_between(&mut self, s: &Sample<'_>) {
+            self.0.take::<false>(s, false);
+        }
+
+        fn finish(&mut self) {
+            self.0.finish();
+        }
+    }
+
     /// Blocks that pass give what taking every sample row by row gives, to the bit: over
     /// steps (new extremes, then a long settled tail), a random road (record highs now and
     /// then, turning rates throughout), a short bump between output times (samples off the
@@ -276,11 +297,10 @@ mod tests {
                     ..SimOptions::default()
                 };
                 let mut fast = Metrics::default();
-                let mut rows = Metrics::default();
-                rows.acc.rows_only = true;
+                let mut by_rows = ByRows::default();
                 simulate(&car, road, &opts, &mut fast).unwrap();
-                simulate(&car, road, &opts, &mut rows).unwrap();
-                assert!(rows.acc.rows_only, "kept through the first sample");
+                simulate(&car, road, &opts, &mut by_rows).unwrap();
+                let rows = by_rows.0;
                 let bits = |m: &Metrics| -> Vec<[u64; 6]> {
                     m.channels
                         .iter()
