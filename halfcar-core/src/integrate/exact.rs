@@ -18,16 +18,16 @@ struct Transition {
     gamma1: DMatrix<f64>,
 }
 
-#[cfg(test)]
-thread_local! {
-    /// Transitions built on this thread: what the test of the whole-step rule counts.
-    static BUILT: core::cell::Cell<usize> = const { core::cell::Cell::new(0) };
+/// What a run did that its output does not show.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Work {
+    /// Transitions built (matrix exponentials): one for the output step, one for each part of
+    /// a step that a breakpoint cuts.
+    pub transitions: usize,
 }
 
 impl Transition {
     fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Self {
-        #[cfg(test)]
-        BUILT.with(|c| c.set(c.get() + 1));
         let (n, m) = (a.nrows(), b.ncols());
         let mut big = DMatrix::zeros(n + 2 * m, n + 2 * m);
         big.view_mut((0, 0), (n, n)).copy_from(&(a * h));
@@ -45,10 +45,11 @@ impl Transition {
 pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
     d: &mut Drive<'_, M, R>,
     observer: &mut O,
-) -> Result<(), Stop> {
+) -> Result<Work, Stop> {
     let model = d.model;
     let (a, b) = model.matrices().state_space();
     let full = Transition::new(&a, &b, d.opts.dt);
+    let mut work = Work { transitions: 1 };
     let mut x = d.initial();
     let mut rate = model.zero_state();
     let wheels = model.axles();
@@ -94,6 +95,7 @@ pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
                 &full
             } else {
                 local = Transition::new(&a, &b, h);
+                work.transitions += 1;
                 &local
             };
             for (j, (sj, &xj)) in shifted.iter_mut().zip(x.as_ref()).enumerate() {
@@ -111,14 +113,15 @@ pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
             s = e;
         }
     }
-    d.emit_at(d.time(steps), &x, &mut rate, observer)
+    d.emit_at(d.time(steps), &x, &mut rate, observer)?;
+    Ok(work)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::BUILT;
+    use super::{Drive, run};
     use crate::road::Step;
-    use crate::{Channel, Method, Metrics, Paper4x4, SimOptions, simulate};
+    use crate::{Channel, Method, Metrics, Observer, Paper4x4, SimOptions};
 
     /// Over 1000 s, where `(k+1)·dt - k·dt` is 1e-11 dt away from dt, the whole steps share one
     /// transition: one for dt, and one for each part of a step a wheel's breakpoint cuts.
@@ -133,10 +136,11 @@ mod tests {
             method: Method::Exact,
             ..SimOptions::default()
         };
-        let before = BUILT.with(|c| c.get());
+        opts.validate(&car).unwrap();
         let mut m = Metrics::default();
-        simulate(&car, &step, &opts, &mut m).unwrap();
-        let built = BUILT.with(|c| c.get()) - before;
+        let work = run(&mut Drive::new(&car, &step, &opts), &mut m).unwrap();
+        m.finish();
+        let built = work.transitions;
         // Two wheels, each cutting one step in two where it meets the step.
         assert!(built <= 1 + 2 * 2, "{built} transitions for 100 000 steps");
         assert!((m.channel(Channel::Bounce).unwrap().last - 0.1).abs() < 1e-9);

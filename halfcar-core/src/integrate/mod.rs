@@ -292,7 +292,7 @@ pub fn simulate<M: LinearModel, R: Road + ?Sized, O: Observer>(
     // The linear solution holds while every tyre pushes: a wheel that would leave the ground
     // ends the run with an error, never with the linear model's answer.
     drive.refuse_tension(opts.contact == Contact::Unilateral);
-    stop::outcome(exact::run(&mut drive, observer))?;
+    stop::outcome(exact::run(&mut drive, observer).map(drop))?;
     observer.finish();
     Ok(())
 }
