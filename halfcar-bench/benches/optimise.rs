@@ -15,9 +15,9 @@ use halfcar_modal::optimise::{Settings, optimise};
 fn settings() -> Settings {
     Settings {
         speeds: vec![
-            halfcar_core::kmh(10.0),
-            halfcar_core::kmh(40.0),
-            halfcar_core::kmh(60.0),
+            halfcar_core::from_kmh(10.0),
+            halfcar_core::from_kmh(40.0),
+            halfcar_core::from_kmh(60.0),
         ],
         ..Default::default()
     }

@@ -19,7 +19,7 @@ fn settings() -> Settings {
         road_input: OptimiseRoad::from_spec("iso8608:C".parse().expect("a road spec")),
         objective: "accel_wk_rms".parse().expect("an objective"),
         max_travel_rms: Some(0.015),
-        speeds: vec![halfcar_core::kmh(60.0)],
+        speeds: vec![halfcar_core::from_kmh(60.0)],
         ..Default::default()
     }
 }

@@ -14,7 +14,7 @@ use halfcar_core::ride::{
     speed_grid,
 };
 use halfcar_core::road::HalfRound;
-use halfcar_core::{Nonlinear, Paper8x8, Params, SimOptions, kmh};
+use halfcar_core::{Nonlinear, Paper8x8, Params, SimOptions, from_kmh};
 
 /// Table 1's 8x8 with rebound damping 1.5 x cb, bump and rebound stops 8 cm from static at
 /// 1 MN/m, and 0.55 m tyres, on unilateral contact (the default of `SimOptions`).
@@ -37,8 +37,11 @@ fn table(c: &mut Criterion) {
         seat: 1.2,
         limit_g: SHOCK_LIMIT_G,
         cutoff_hz: SHOCK_CUTOFF_HZ,
-        speeds: speed_grid(5.0, 100.0, 5.0).into_iter().map(kmh).collect(),
-        resolution: kmh(0.1),
+        speeds: speed_grid(5.0, 100.0, 5.0)
+            .into_iter()
+            .map(from_kmh)
+            .collect(),
+        resolution: from_kmh(0.1),
         settle: SHOCK_SETTLE,
         sim: SimOptions::default(),
     };

@@ -5,7 +5,7 @@
 
 use halfcar_core::batch::{Scenario, sweep};
 use halfcar_core::road::Step;
-use halfcar_core::{Paper6x6, SimOptions, kmh};
+use halfcar_core::{Paper6x6, SimOptions, from_kmh};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let car = Paper6x6::paper();
@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Every lane meets the 0.1 m step with its front wheel at t = 1 s.
     let roads: Vec<Step> = speeds_kmh
         .iter()
-        .map(|&v| Step::builder().height(0.1).at_time(1.0, kmh(v)))
+        .map(|&v| Step::builder().height(0.1).at_time(1.0, from_kmh(v)))
         .collect::<Result<_, _>>()?;
     let runs: Vec<Scenario<'_, Paper6x6, Step>> = speeds_kmh
         .iter()
@@ -21,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|(&v, road)| Scenario {
             model: &car,
             road,
-            speed: kmh(v),
+            speed: from_kmh(v),
         })
         .collect();
     let opts = SimOptions {

@@ -47,11 +47,11 @@ impl PaperSpeed {
     /// The speed, m/s, as the library takes it.
     ///
     /// ```
-    /// use halfcar_core::{cases::PaperSpeed, kmh};
-    /// assert_eq!(PaperSpeed::Kmh40.speed(), kmh(40.0));
+    /// use halfcar_core::{cases::PaperSpeed, from_kmh};
+    /// assert_eq!(PaperSpeed::Kmh40.speed(), from_kmh(40.0));
     /// ```
     pub const fn speed(self) -> f64 {
-        crate::kmh(self.kmh())
+        crate::from_kmh(self.kmh())
     }
 }
 
@@ -69,9 +69,9 @@ impl Case {
     /// One of the paper's nine cases.
     ///
     /// ```
-    /// use halfcar_core::{PaperLayout, cases::{Case, PaperSpeed}, kmh, units::report_kmh};
+    /// use halfcar_core::{PaperLayout, cases::{Case, PaperSpeed}, from_kmh, units::report_kmh};
     /// let c = Case::paper(PaperLayout::SixBySix, PaperSpeed::Kmh60);
-    /// assert_eq!((c.layout.name(), c.speed), ("6x6", kmh(60.0)));
+    /// assert_eq!((c.layout.name(), c.speed), ("6x6", from_kmh(60.0)));
     /// assert_eq!(report_kmh(c.speed), 60.0); // as the paper names it
     /// ```
     pub const fn paper(layout: PaperLayout, speed: PaperSpeed) -> Case {
@@ -114,10 +114,10 @@ impl Case {
 /// The nine cases of Figures 1-6: each layout at each speed, layout by layout.
 ///
 /// ```
-/// use halfcar_core::{PaperLayout, kmh};
+/// use halfcar_core::{PaperLayout, from_kmh};
 /// let cases = halfcar_core::cases::paper_cases();
 /// assert_eq!(cases.len(), 9);
-/// assert_eq!((cases[0].layout, cases[0].speed), (PaperLayout::FourByFour, kmh(10.0)));
+/// assert_eq!((cases[0].layout, cases[0].speed), (PaperLayout::FourByFour, from_kmh(10.0)));
 /// ```
 pub fn paper_cases() -> Vec<Case> {
     PaperLayout::ALL

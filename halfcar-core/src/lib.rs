@@ -20,7 +20,7 @@
 //!    when the choice is made at run time. All implement [`Model`] (and [`LinearModel`]).
 //! 2. **A road.** The profiles of [`road`] (a step, bumps, ramps, potholes, ISO 8608 random
 //!    roads, sampled profiles), or your own [`road::Road`].
-//! 3. **A run.** [`simulate`] with [`SimOptions`] (speed in m/s: [`kmh`] converts) hands every
+//! 3. **A run.** [`simulate`] with [`SimOptions`] (speed in m/s: [`from_kmh`] converts) hands every
 //!    output sample to an [`Observer`]: [`Metrics`] keeps peaks, their times, RMS and final
 //!    values without storing the history; [`Response`] (what [`record`] returns) keeps every
 //!    sample, one slice per [`Channel`]; or write your own on [`Sample`].
@@ -35,7 +35,7 @@
 //! ```
 //! use halfcar_core::{halfcar, record, road::Step, simulate, Channel, Metrics, SimOptions};
 //! let car = halfcar!(axles: [2.38, 0.79, -0.79, -2.38]);
-//! let v = halfcar_core::kmh(40.0); // m/s: every speed of the library
+//! let v = halfcar_core::from_kmh(40.0); // m/s: every speed of the library
 //! // 0.1 m high, met by the front wheel at 1 s
 //! let step = Step::builder().height(0.1).at_time(1.0, v).unwrap();
 //! let opts = SimOptions { speed: v, ..Default::default() };
@@ -110,7 +110,7 @@ pub use response::{
     Sample, StopContact, UnknownChannel, channels,
 };
 pub use runtime::RuntimeModel;
-pub use units::kmh;
+pub use units::from_kmh;
 
 /// Generates a half-car model for one axle layout, with its equations of motion unrolled.
 ///

@@ -113,10 +113,10 @@ pub enum GroupError {
 ///
 /// ```
 /// use halfcar_core::sensitivity::Sensitivity;
-/// use halfcar_core::{integrate::simulate_explicit, kmh, Observer, RuntimeModel, Sample, SimOptions, road::Step};
+/// use halfcar_core::{integrate::simulate_explicit, from_kmh, Observer, RuntimeModel, Sample, SimOptions, road::Step};
 /// let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
 /// let sens = Sensitivity::per_axle(car); // one parameter per axle
-/// let v = kmh(40.0);
+/// let v = from_kmh(40.0);
 /// struct Last(f64, f64);
 /// impl Observer for Last {
 ///     fn observe(&mut self, s: &Sample<'_>) {
@@ -401,7 +401,7 @@ mod tests {
     use super::*;
     use crate::integrate::simulate_explicit;
     use crate::road::Step;
-    use crate::{LinearModel, Method, Observer, RuntimeModel, SimError, SimOptions, kmh};
+    use crate::{LinearModel, Method, Observer, RuntimeModel, SimError, SimOptions, from_kmh};
 
     /// Keeps every sample's state and rate.
     struct Keep(Vec<Vec<f64>>, Vec<Vec<f64>>);
@@ -450,7 +450,7 @@ mod tests {
     fn state_block_is_the_base_response() {
         let car = RuntimeModel::paper(&[2.38, 0.0, -2.38]).unwrap();
         let opts = SimOptions {
-            speed: kmh(40.0),
+            speed: from_kmh(40.0),
             t_end: 3.0,
             ..Default::default()
         };
@@ -467,7 +467,7 @@ mod tests {
         let positions = [2.38, 0.79, -0.79, -2.38];
         let car = RuntimeModel::paper(&positions).unwrap();
         let opts = SimOptions {
-            speed: kmh(60.0),
+            speed: from_kmh(60.0),
             t_end: 3.0,
             dt: 2e-3,
             method: Method::Dopri5,

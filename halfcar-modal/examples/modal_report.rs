@@ -9,7 +9,7 @@
 //! notes, residuals; the markdown tables are the CLI's), then the frequency response at 40 km/h
 //! at the undamped bounce and pitch frequencies.
 
-use halfcar_core::{LinearModel, Paper4x4, Paper6x6, Paper8x8, kmh};
+use halfcar_core::{LinearModel, Paper4x4, Paper6x6, Paper8x8, from_kmh};
 use halfcar_modal::{FrfOptions, ModalAnalysis, ModalReport, ModeKind, frequency_response_at};
 
 fn report<M: LinearModel>(
@@ -22,7 +22,7 @@ fn report<M: LinearModel>(
     assert_eq!(report.equations, equations, "one renderer for every model");
     println!("{}", serde_json::to_string_pretty(&report)?);
 
-    let speed = kmh(40.0);
+    let speed = from_kmh(40.0);
     println!("\n## Frequency response at 40 km/h\n");
     for kind in [ModeKind::Bounce, ModeKind::Pitch] {
         let Some(mode) = analysis.undamped.iter().find(|m| m.kind == kind) else {

@@ -10,7 +10,7 @@
 
 use std::time::Instant;
 
-use halfcar_core::{Vehicle, kmh, with_vehicle};
+use halfcar_core::{Vehicle, from_kmh, with_vehicle};
 use halfcar_modal::optimise::{Settings, optimise_with_progress};
 
 fn main() {
@@ -25,11 +25,11 @@ fn main() {
         .iter()
         .skip(1)
         .filter_map(|s| s.parse().ok())
-        .map(kmh)
+        .map(from_kmh)
         .collect();
     let settings = Settings {
         speeds: if speeds.is_empty() {
-            vec![kmh(40.0)]
+            vec![from_kmh(40.0)]
         } else {
             speeds
         },

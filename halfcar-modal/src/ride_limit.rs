@@ -52,12 +52,12 @@ impl RideLimitOptions {
     /// in m/s.
     ///
     /// ```
-    /// use halfcar_core::kmh;
+    /// use halfcar_core::from_kmh;
     /// use halfcar_modal::RideLimitOptions;
     /// assert_eq!(RideLimitOptions::speeds(1.0, 2.0, 0.5), [1.0, 1.5, 2.0]);
     /// assert_eq!(RideLimitOptions::speeds(12.0, 13.0, 100.0), [12.0, 13.0]);
-    /// let m_s: Vec<f64> = RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(kmh).collect();
-    /// assert_eq!(m_s[1], kmh(10.0));
+    /// let m_s: Vec<f64> = RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(from_kmh).collect();
+    /// assert_eq!(m_s[1], from_kmh(10.0));
     /// ```
     pub fn speeds(from: f64, to: f64, step: f64) -> Vec<f64> {
         halfcar_core::grid::inclusive(from, to, step)
@@ -106,14 +106,14 @@ pub struct RideLimits {
 /// per roughness; the band and waviness stay).
 ///
 /// ```
-/// use halfcar_core::{Paper8x8, kmh, road::RoadPsd};
+/// use halfcar_core::{Paper8x8, from_kmh, road::RoadPsd};
 /// use halfcar_modal::{RideLimitOptions, Roughness, ride_limits};
 /// let unit = RoadPsd::with_rms(1.0, 2.0, 0.011, 10.0).unwrap();
 /// let options = RideLimitOptions {
 ///     seat: 0.0,
 ///     limit_w: 6.0,
 ///     measure: Roughness::Band,
-///     speeds: RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(kmh).collect(),
+///     speeds: RideLimitOptions::speeds(5.0, 150.0, 5.0).into_iter().map(from_kmh).collect(),
 ///     points: 600,
 /// };
 /// let r = ride_limits(&Paper8x8::paper(), &unit, &[5.0, 10.0], &options).unwrap();
@@ -207,7 +207,7 @@ fn below_again(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use halfcar_core::kmh;
+    use halfcar_core::from_kmh;
 
     #[test]
     fn runs_below_the_limit_after_the_crossing_are_closed_at_the_sweep_end() {
@@ -229,14 +229,14 @@ mod tests {
             measure: Roughness::Detrended { baseline: 10.0 },
             speeds: RideLimitOptions::speeds(2.0, 120.0, 2.0)
                 .into_iter()
-                .map(kmh)
+                .map(from_kmh)
                 .collect(),
             points: 400,
         };
         let detrended = ride_limits(&car, &unit, &[3.0], &options).unwrap();
         let l = &detrended.limits[0];
         let v = l.speed.expect("3 cm limits the 4x4 below 120 km/h");
-        assert!(!l.below_sweep && v > kmh(2.0));
+        assert!(!l.below_sweep && v > from_kmh(2.0));
         let at = random_response(
             &car,
             &RoadPsd {

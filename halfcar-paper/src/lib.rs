@@ -22,7 +22,7 @@ mod error;
 pub mod judge;
 mod progress;
 
-use halfcar_core::{SimError, kmh};
+use halfcar_core::{SimError, from_kmh};
 use rayon::prelude::*;
 
 pub use compute::cases::{self, CaseRun, CaseRuns};
@@ -55,9 +55,9 @@ impl Default for Settings {
             dt: 1e-3,
             sweep_speeds: sweep::speeds(1.0, 120.0, 1.0)
                 .into_iter()
-                .map(kmh)
+                .map(from_kmh)
                 .collect(),
-            limit_speeds: [240.0, 480.0, 1200.0, 12_000.0].map(kmh).to_vec(),
+            limit_speeds: [240.0, 480.0, 1200.0, 12_000.0].map(from_kmh).to_vec(),
         }
     }
 }

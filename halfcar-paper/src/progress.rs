@@ -4,7 +4,7 @@
 ///
 /// ```
 /// use std::sync::atomic::{AtomicU64, Ordering};
-/// use halfcar_core::kmh;
+/// use halfcar_core::from_kmh;
 /// use halfcar_paper::{Progress, Settings, compute_with};
 /// struct Count(AtomicU64);
 /// impl Progress for Count {
@@ -12,7 +12,7 @@
 ///         self.0.fetch_add(work, Ordering::Relaxed);
 ///     }
 /// }
-/// let settings = Settings { sweep_speeds: vec![kmh(40.0), kmh(80.0)], ..Settings::default() };
+/// let settings = Settings { sweep_speeds: vec![from_kmh(40.0), from_kmh(80.0)], ..Settings::default() };
 /// let count = Count(AtomicU64::new(0));
 /// compute_with(&settings, &count).unwrap();
 /// assert_eq!(count.0.into_inner(), settings.sweep_work());

@@ -6,7 +6,8 @@ use halfcar_cli::commands::flags;
 use halfcar_core::response::Beside;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
-    AxleEvents, LinearModel, Method, Metrics, Response, SimOptions, channels, kmh, with_vehicle,
+    AxleEvents, LinearModel, Method, Metrics, Response, SimOptions, channels, from_kmh,
+    with_vehicle,
 };
 use numpy::PyArray1;
 use pyo3::exceptions::{PyKeyError, PyValueError};
@@ -67,7 +68,7 @@ pub fn options(
         _ => halfcar_core::Contact::Unilateral,
     };
     Ok(SimOptions {
-        speed: kmh(speed),
+        speed: from_kmh(speed),
         t_end: checked("t_end", t_end, flags::seconds)?,
         dt: checked("dt", dt, flags::seconds)?,
         method,

@@ -95,7 +95,10 @@ pub fn sweep(
         initial,
         contact,
     )?;
-    let speeds: Vec<f64> = speeds_kmh.iter().map(|&s| halfcar_core::kmh(s)).collect();
+    let speeds: Vec<f64> = speeds_kmh
+        .iter()
+        .map(|&s| halfcar_core::from_kmh(s))
+        .collect();
     let peaks = py.detach(|| {
         errors::cli(|| {
             let roads = speeds

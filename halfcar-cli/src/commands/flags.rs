@@ -222,7 +222,7 @@ pub fn finite_positive_shown(
 pub fn speed_kmh(text: &str) -> Result<f64, String> {
     let what = "a speed in km/h, finite and > 0";
     let v = finite_positive(text, what)?;
-    if halfcar_core::kmh(v) == 0.0 {
+    if halfcar_core::from_kmh(v) == 0.0 {
         return Err(format!(
             "{}: allowed is {what} and at least {} (this one is 0 m/s in f64)",
             halfcar_core::error::Num(v),

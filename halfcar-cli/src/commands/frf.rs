@@ -2,7 +2,7 @@
 
 use std::io::{self, Write};
 
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
 use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
@@ -93,7 +93,7 @@ pub fn run(args: Args) -> CliResult {
     outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     crate::output::check_apart(&args.vehicle.inputs(), &outputs, None)?;
     let options = FrfOptions {
-        speed: kmh(args.speed),
+        speed: from_kmh(args.speed),
         f_min_hz: args.f_min,
         f_max_hz: args.f_max,
         points: args.points,

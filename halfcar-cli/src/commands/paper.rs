@@ -84,7 +84,7 @@ pub fn run(args: Args) -> CliResult {
         dt: args.dt,
         sweep_speeds: sweep::speeds(args.sweep_step, args.sweep_max, args.sweep_step)
             .into_iter()
-            .map(halfcar_core::kmh)
+            .map(halfcar_core::from_kmh)
             .collect(),
         ..Settings::default()
     };

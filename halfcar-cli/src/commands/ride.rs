@@ -10,7 +10,7 @@ use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
 use halfcar_core::road::{Road, RoadError, RoadSpec};
-use halfcar_core::{LinearModel, SimOptions, kmh, simulate};
+use halfcar_core::{LinearModel, SimOptions, from_kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
@@ -139,7 +139,7 @@ pub fn run(args: Args) -> CliResult {
         args.report.force,
         &inputs,
     )?;
-    let v = kmh(args.speed);
+    let v = from_kmh(args.speed);
     let mut spec = args.road.clone();
     if let Some(seed) = args.seed {
         spec = spec.with_seed(seed);

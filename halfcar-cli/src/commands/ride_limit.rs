@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use halfcar_core::error::Num;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::{RideLimit, RideLimitOptions, Roughness, ride_limits};
 use serde::Serialize;
 
@@ -222,7 +222,7 @@ fn sweep<M: LinearModel>(
                 baseline: args.baseline,
             },
         },
-        speeds: sweep_kmh.iter().copied().map(kmh).collect(),
+        speeds: sweep_kmh.iter().copied().map(from_kmh).collect(),
         points: 1500,
     };
     let found = ride_limits(model, unit, roughness, &options)

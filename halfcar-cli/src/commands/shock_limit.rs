@@ -12,7 +12,7 @@ use halfcar_core::ride::{
 };
 use halfcar_core::road::{HalfRound, Road, RoadError};
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, Method, SimOptions, kmh, with_vehicle};
+use halfcar_core::{LinearModel, Method, SimOptions, from_kmh, with_vehicle};
 use serde::Serialize;
 
 use super::flags::{ContactArg, MethodArg, ReportArgs, positive, seat, seconds, tolerance};
@@ -318,8 +318,8 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
         seat: a.seat,
         limit_g: a.limit_g,
         cutoff_hz: a.cutoff_hz,
-        speeds: grid.iter().copied().map(kmh).collect(),
-        resolution: kmh(RESOLUTION_KMH),
+        speeds: grid.iter().copied().map(from_kmh).collect(),
+        resolution: from_kmh(RESOLUTION_KMH),
         settle: SHOCK_SETTLE,
         sim: SimOptions {
             method,
@@ -335,7 +335,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
     let lowest = heights.iter().copied().fold(f64::INFINITY, f64::min);
     let probe = obstacle(lowest)?;
     let fastest = SimOptions {
-        speed: kmh(a.vmax),
+        speed: from_kmh(a.vmax),
         t_end: 1.0_f64.max(a.dt),
         ..options.sim
     };

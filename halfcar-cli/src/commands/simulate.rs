@@ -7,7 +7,7 @@ use halfcar_core::response::Beside;
 use halfcar_core::road::{Road, RoadSpec};
 use halfcar_core::{
     AxleEvents, Channel, Contact, LinearModel, Method, Metrics, Observer, Response, Sample,
-    SimOptions, channels, kmh, simulate, with_vehicle,
+    SimOptions, channels, from_kmh, simulate, with_vehicle,
 };
 
 use super::check_kept;
@@ -143,7 +143,7 @@ pub fn run(args: Args) -> CliResult {
     outputs.extend(args.file.plot.as_deref().map(|p| ("--plot", p)));
     check_apart(&inputs, &outputs, None)?;
     let opts = SimOptions {
-        speed: kmh(args.speed),
+        speed: from_kmh(args.speed),
         t_end: args.t_end,
         dt: args.dt,
         method: args.method.into(),

@@ -110,7 +110,9 @@ mod progress_tests {
     /// sweep takes (the paper's sweep: 1 to 120 km/h, 360 runs).
     #[test]
     fn the_sweep_estimate_settles_by_a_tenth_of_the_work() {
-        let speeds: Vec<f64> = (1..=120).map(|v| halfcar_core::kmh(f64::from(v))).collect();
+        let speeds: Vec<f64> = (1..=120)
+            .map(|v| halfcar_core::from_kmh(f64::from(v)))
+            .collect();
         let dt = 1e-3;
         let total: u64 = PaperLayout::ALL
             .iter()

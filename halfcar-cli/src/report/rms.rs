@@ -15,7 +15,7 @@ use halfcar_modal::optimise::{AGREE_SIGMAS, RmsReport};
 ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
 ///     objective: "travel_rms".parse().unwrap(),
 ///     max_tyre_load_ratio: Some(0.2),
-///     speeds: vec![halfcar_core::kmh(60.0)],
+///     speeds: vec![halfcar_core::from_kmh(60.0)],
 ///     starts: 1,
 ///     ..Default::default()
 /// };

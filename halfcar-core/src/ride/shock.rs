@@ -24,13 +24,13 @@ pub struct ShockPeak {
 ///
 /// ```
 /// use halfcar_core::ride::ShockMeter;
-/// use halfcar_core::{simulate, kmh, Paper8x8, SimOptions, road::HalfSineBump};
+/// use halfcar_core::{simulate, from_kmh, Paper8x8, SimOptions, road::HalfSineBump};
 /// let bump = HalfSineBump::builder().height(0.1).length(0.2).at_distance(1.0).unwrap();
-/// let opts = SimOptions { speed: kmh(30.0), t_end: 3.0, ..SimOptions::default() };
+/// let opts = SimOptions { speed: from_kmh(30.0), t_end: 3.0, ..SimOptions::default() };
 /// let mut meter = ShockMeter::new(1.2, 30.0, opts.dt).unwrap();
 /// simulate(&Paper8x8::paper(), &bump, &opts, &mut meter).unwrap();
 /// let peak = meter.peak();
-/// assert!(peak.peak_g > 0.1 && peak.t.unwrap() > 1.0 / kmh(30.0));
+/// assert!(peak.peak_g > 0.1 && peak.t.unwrap() > 1.0 / from_kmh(30.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShockMeter {
@@ -81,14 +81,14 @@ mod tests {
     #[test]
     fn the_peak_is_the_largest_filtered_seat_acceleration() {
         use crate::road::HalfSineBump;
-        use crate::{Channel, Paper4x4, SimOptions, kmh, record, simulate};
+        use crate::{Channel, Paper4x4, SimOptions, from_kmh, record, simulate};
         let bump = HalfSineBump::builder()
             .height(0.05)
             .length(0.3)
             .at_distance(2.0)
             .unwrap();
         let opts = SimOptions {
-            speed: kmh(40.0),
+            speed: from_kmh(40.0),
             t_end: 2.0,
             ..SimOptions::default()
         };

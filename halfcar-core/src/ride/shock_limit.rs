@@ -151,13 +151,13 @@ pub struct ShockLimit {
 ///
 /// ```
 /// use halfcar_core::ride::{ShockOptions, shock_run, speed_grid};
-/// use halfcar_core::{kmh, Paper8x8, SimOptions, road::HalfSineBump};
+/// use halfcar_core::{from_kmh, Paper8x8, SimOptions, road::HalfSineBump};
 /// let bump = HalfSineBump::builder().height(0.1).length(0.2).at_distance(1.0).unwrap();
 /// let options = ShockOptions {
-///     seat: 1.2, limit_g: 2.5, cutoff_hz: 30.0, speeds: vec![], resolution: kmh(0.1),
+///     seat: 1.2, limit_g: 2.5, cutoff_hz: 30.0, speeds: vec![], resolution: from_kmh(0.1),
 ///     settle: 2.0, sim: SimOptions::default(),
 /// };
-/// let run = shock_run(&Paper8x8::paper(), &bump, kmh(30.0), &options).unwrap();
+/// let run = shock_run(&Paper8x8::paper(), &bump, from_kmh(30.0), &options).unwrap();
 /// assert_eq!(run.met_at.len(), 4);
 /// assert!(run.axle.is_some() && run.peak.peak_g > 0.0);
 /// ```
@@ -199,11 +199,11 @@ pub fn shock_run<M: LinearModel, R: Road + ?Sized>(
 /// ```
 /// use core::ops::ControlFlow;
 /// use halfcar_core::ride::{Bound, ShockOptions, shock_limits, speed_grid};
-/// use halfcar_core::{kmh, Paper8x8, SimOptions, road::HalfSineBump};
+/// use halfcar_core::{from_kmh, Paper8x8, SimOptions, road::HalfSineBump};
 /// let options = ShockOptions {
 ///     seat: 1.2, limit_g: 1.5, cutoff_hz: 30.0,
-///     speeds: speed_grid(10.0, 60.0, 10.0).into_iter().map(kmh).collect(),
-///     resolution: kmh(0.1), settle: 1.0, sim: SimOptions::default(),
+///     speeds: speed_grid(10.0, 60.0, 10.0).into_iter().map(from_kmh).collect(),
+///     resolution: from_kmh(0.1), settle: 1.0, sim: SimOptions::default(),
 /// };
 /// let bump = |h: f64| HalfSineBump::builder().height(h).length(2.0 * h).at_distance(1.0);
 /// let found = shock_limits(&Paper8x8::paper(), &[0.1, 0.2], bump, &options, &|_| ControlFlow::Continue(())).unwrap();
@@ -211,7 +211,7 @@ pub fn shock_run<M: LinearModel, R: Road + ?Sized>(
 /// assert_eq!((found[0].bound, found[0].speed, found[0].peak_g.len()), (Bound::AboveVmax, None, 6));
 /// assert_eq!((found[1].bound, found[1].speeds.len()), (Bound::Reached, 2));
 /// let v = found[1].speed.unwrap();
-/// assert!(kmh(10.0) < v && v < kmh(20.0) && found[1].run.peak.peak_g >= 1.5);
+/// assert!(from_kmh(10.0) < v && v < from_kmh(20.0) && found[1].run.peak.peak_g >= 1.5);
 /// ```
 pub fn shock_limits<M, R, F>(
     model: &M,

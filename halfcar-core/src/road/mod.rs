@@ -19,8 +19,8 @@
 //! for tyres of different sizes).
 //!
 //! ```
-//! use halfcar_core::{kmh, road::{HalfSineBump, Road, RoadSpec}};
-//! let v = kmh(40.0);
+//! use halfcar_core::{from_kmh, road::{HalfSineBump, Road, RoadSpec}};
+//! let v = from_kmh(40.0);
 //! let bump = HalfSineBump::builder().height(0.08).length(1.5).at_time(1.0, v).unwrap();
 //! let spec: RoadSpec = "bump:h=0.08,length=1.5,t=1".parse().unwrap();
 //! assert_eq!(spec.build(v).unwrap().name(), bump.name());

@@ -10,9 +10,9 @@ use crate::error::Num;
 /// Built by [`Step::builder`], placed by distance or by the time the front wheel meets it:
 ///
 /// ```
-/// use halfcar_core::{kmh, road::{Road, Step}};
+/// use halfcar_core::{from_kmh, road::{Road, Step}};
 /// // The paper's input: h = 0.1 m met by the front wheel at t = 1 s, here at 40 km/h.
-/// let v = kmh(40.0);
+/// let v = from_kmh(40.0);
 /// let s = Step::builder().height(0.1).at_time(1.0, v).unwrap();
 /// assert_eq!(s.breakpoints(), &[v]);
 /// assert_eq!(s.height(v), 0.1);

@@ -5,7 +5,7 @@ use halfcar_core::cases::{Case, paper_cases};
 use halfcar_core::road::{HalfSineBump, Ramp, Road, Sampled};
 use halfcar_core::{
     Channel, LinearModel, Method, Model, PaperLayout, Response, RuntimeModel, SimOptions, Vehicle,
-    kmh, record, with_vehicle,
+    from_kmh, record, with_vehicle,
 };
 
 fn runtime(case: &Case) -> RuntimeModel {
@@ -51,7 +51,7 @@ fn rk4_at_1ms_matches_the_exact_solution_on_the_paper_cases() {
 fn rk4_error_falls_sixteenfold_when_the_step_halves() {
     let case = Case {
         layout: PaperLayout::EightByEight,
-        speed: kmh(40.0),
+        speed: from_kmh(40.0),
     };
     let car = runtime(&case);
     // Errors at the common output times of both steps (every 8 ms).
@@ -128,7 +128,7 @@ fn after_the_step_the_vehicle_rests_on_it() {
 fn the_response_is_linear_in_the_step_height() {
     let case = Case {
         layout: PaperLayout::SixBySix,
-        speed: kmh(40.0),
+        speed: from_kmh(40.0),
     };
     let car = runtime(&case);
     // A 0.25 m drop lifts the wheels, and unilateral contact is not linear once one lifts: the
@@ -154,11 +154,11 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
     for speed_kmh in [10.0, 40.0, 60.0] {
         let c4 = Case {
             layout: PaperLayout::FourByFour,
-            speed: kmh(speed_kmh),
+            speed: from_kmh(speed_kmh),
         };
         let c6 = Case {
             layout: PaperLayout::SixBySix,
-            speed: kmh(speed_kmh),
+            speed: from_kmh(speed_kmh),
         };
         let p4 = record(&runtime(&c4), &c4.road(), &c4.options(Method::Rk4, 1e-3)).unwrap();
         let p6 = record(&runtime(&c6), &c6.road(), &c6.options(Method::Rk4, 1e-3)).unwrap();
@@ -173,7 +173,7 @@ fn the_pitch_of_the_4x4_and_the_6x6_is_the_same() {
 fn output_times_are_computed_on_the_grid() {
     let case = Case {
         layout: PaperLayout::FourByFour,
-        speed: kmh(60.0),
+        speed: from_kmh(60.0),
     };
     let mut opts = case.options(Method::Rk4, 1e-3);
     opts.t_end = 3.0;
@@ -190,7 +190,7 @@ fn each_wheel_meets_the_step_its_delay_after_the_front_wheel() {
     // Road under wheel i at t is z_r1(t - (l1 - li)/v): read it back from the zr columns.
     let case = Case {
         layout: PaperLayout::EightByEight,
-        speed: kmh(10.0),
+        speed: from_kmh(10.0),
     };
     let r = record(
         &runtime(&case),
@@ -288,7 +288,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         &car,
         &Case {
             layout: PaperLayout::FourByFour,
-            speed: kmh(40.0),
+            speed: from_kmh(40.0),
         }
         .road(),
         &opts,
@@ -309,7 +309,7 @@ fn a_step_above_the_stability_limit_is_refused_with_the_limit() {
         &car,
         &Case {
             layout: PaperLayout::FourByFour,
-            speed: kmh(40.0),
+            speed: from_kmh(40.0),
         }
         .road(),
         &opts,

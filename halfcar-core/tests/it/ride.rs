@@ -7,7 +7,7 @@ use halfcar_core::ride::{
     exposure, static_loads,
 };
 use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
-use halfcar_core::{Model, Params, RuntimeModel, SimOptions, kmh, simulate};
+use halfcar_core::{Model, Params, RuntimeModel, SimOptions, from_kmh, simulate};
 
 /// Nominal 1/3-octave centre frequencies of ISO 2631-1:1997 Table 3, 0.1 to 400 Hz (Hz).
 const NOMINAL: [f64; 37] = [
@@ -187,7 +187,7 @@ fn lift_off_is_detected_on_a_very_rough_road() {
         )
         .unwrap();
         let mut rec = RideRecorder::new(0.0, 3.0, loads.clone());
-        let v = kmh(60.0);
+        let v = from_kmh(60.0);
         simulate(
             &car,
             &road,

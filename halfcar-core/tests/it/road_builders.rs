@@ -2,7 +2,7 @@
 //! the same placement by time or distance, and the same refusals, with the messages the specs
 //! give.
 
-use halfcar_core::kmh;
+use halfcar_core::from_kmh;
 use halfcar_core::road::{
     At, CosineBump, HalfRound, HalfSineBump, Pothole, Ramp, Road, RoadError, RoadSpec, Step,
 };
@@ -27,7 +27,7 @@ fn assert_same_road(a: &dyn Road, b: &dyn Road) {
 /// Each builder with no setters is the spec of its kind with no keys, at any speed.
 #[test]
 fn each_builder_defaults_to_its_spec() {
-    for v in [kmh(10.0), kmh(40.0), 31.7] {
+    for v in [from_kmh(10.0), from_kmh(40.0), 31.7] {
         let spec = |text: &str| text.parse::<RoadSpec>().unwrap().build(v).unwrap();
         assert_same_road(&Step::builder().at_time(1.0, v).unwrap(), &*spec("step"));
         assert_same_road(&Ramp::builder().at_time(1.0, v).unwrap(), &*spec("ramp"));
@@ -62,7 +62,7 @@ fn each_builder_defaults_to_its_spec() {
 /// Every setter is the spec key of the same name, and both placements agree with the spec's.
 #[test]
 fn setters_and_placements_are_the_spec_keys() {
-    let v = kmh(47.5);
+    let v = from_kmh(47.5);
     let spec = |text: &str| text.parse::<RoadSpec>().unwrap().build(v).unwrap();
     let bump = HalfSineBump::builder().height(0.08).length(1.5);
     assert_same_road(
@@ -107,7 +107,12 @@ fn setters_and_placements_are_the_spec_keys() {
 /// `at_time(t, v)` is `at_distance(v t)` for every kind, and `at` is either.
 #[test]
 fn at_time_is_at_distance_of_speed_times_time() {
-    for (t, v) in [(1.0, kmh(40.0)), (2.5, kmh(60.0)), (-0.3, 7.0), (0.0, 13.9)] {
+    for (t, v) in [
+        (1.0, from_kmh(40.0)),
+        (2.5, from_kmh(60.0)),
+        (-0.3, 7.0),
+        (0.0, 13.9),
+    ] {
         let x = v * t;
         let step = Step::builder().height(0.07);
         assert_eq!(step.at_time(t, v), step.at_distance(x));

@@ -37,7 +37,7 @@ pub struct FrontPoint {
 /// ```
 /// use halfcar_core::Paper4x4;
 /// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
-/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::kmh(60.0)], ..Default::default() };
+/// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::from_kmh(60.0)], ..Default::default() };
 /// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 5).unwrap();
 /// assert!(f.front.windows(2).all(|w| w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]));
 /// ```

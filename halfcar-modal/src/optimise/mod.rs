@@ -166,7 +166,7 @@ pub fn optimise_until<M: LinearModel>(
 /// let s = Settings {
 ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
 ///     objective: "accel_wk_rms".parse().unwrap(),
-///     speeds: vec![halfcar_core::kmh(60.0)],
+///     speeds: vec![halfcar_core::from_kmh(60.0)],
 ///     starts: 2,
 ///     ..Default::default()
 /// };

@@ -348,7 +348,7 @@ impl FromStr for Over {
 }
 
 /// Everything an optimisation run needs besides the model, in SI units (speeds in m/s:
-/// [`kmh`](halfcar_core::kmh) converts).
+/// [`from_kmh`](halfcar_core::from_kmh) converts).
 ///
 /// The road is [`Settings::road`]: the paper's step by default (`step_height` m, met by the
 /// front wheel at `step_time` s), any obstacle or profile, or an ISO 8608 random road for the RMS
@@ -356,7 +356,7 @@ impl FromStr for Over {
 ///
 /// ```
 /// use halfcar_modal::optimise::Settings;
-/// let s = Settings { speeds: vec![halfcar_core::kmh(10.0), halfcar_core::kmh(40.0), halfcar_core::kmh(60.0)], max_travel: Some(0.08), ..Default::default() };
+/// let s = Settings { speeds: vec![halfcar_core::from_kmh(10.0), halfcar_core::from_kmh(40.0), halfcar_core::from_kmh(60.0)], max_travel: Some(0.08), ..Default::default() };
 /// assert_eq!((s.c_min, s.c_max, s.dt, s.t_end), (5000.0, 80_000.0, 1e-3, 10.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -428,7 +428,7 @@ impl Default for Settings {
             groups: None,
             symmetric: false,
             objective: Objective::default(),
-            speeds: vec![halfcar_core::kmh(40.0)],
+            speeds: vec![halfcar_core::from_kmh(40.0)],
             dt: 1e-3,
             t_end: 10.0,
             method: Method::Rk4,
@@ -901,7 +901,7 @@ mod tests {
             ),
             (
                 Settings {
-                    speeds: vec![halfcar_core::kmh(40.0), halfcar_core::kmh(0.0)],
+                    speeds: vec![halfcar_core::from_kmh(40.0), halfcar_core::from_kmh(0.0)],
                     ..Default::default()
                 },
                 "speeds",

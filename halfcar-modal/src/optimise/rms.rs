@@ -309,7 +309,7 @@ mod tests {
         let s = Settings {
             road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()),
             objective: objective.parse().unwrap(),
-            speeds: vec![halfcar_core::kmh(60.0), halfcar_core::kmh(90.0)],
+            speeds: vec![halfcar_core::from_kmh(60.0), halfcar_core::from_kmh(90.0)],
             seat: 1.1,
             max_travel_rms: Some(0.02),
             max_tyre_load_ratio: Some(0.3),

@@ -47,7 +47,7 @@ pub struct VerifiedTerm {
 /// let s = Settings {
 ///     road_input: OptimiseRoad::from_spec("iso8608:D,length=600".parse().unwrap()),
 ///     objective: "bounce_rms".parse().unwrap(),
-///     speeds: vec![halfcar_core::kmh(40.0)],
+///     speeds: vec![halfcar_core::from_kmh(40.0)],
 ///     starts: 1,
 ///     ..Default::default()
 /// };

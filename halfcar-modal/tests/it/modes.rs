@@ -16,7 +16,7 @@
 use std::f64::consts::PI;
 
 use halfcar_core::{
-    AxleParams, LinearModel, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, kmh,
+    AxleParams, LinearModel, Paper4x4, Paper6x6, Paper8x8, Params, RuntimeModel, from_kmh,
 };
 use halfcar_modal::{
     FrfOptions, ModalAnalysis, ModeKind, damped_modes, frequency_response, frequency_response_at,
@@ -134,7 +134,7 @@ fn frequency_response_of_a_symmetric_two_axle_vehicle_is_the_quarter_cars_with_d
     let p = Params::paper(2);
     let axle = p.axle(0);
     let car = RuntimeModel::paper(&[a, -a]).unwrap();
-    let v = kmh(40.0);
+    let v = from_kmh(40.0);
     let frf = frequency_response(
         &car,
         &FrfOptions {
@@ -170,7 +170,7 @@ fn frequency_response_of_a_symmetric_two_axle_vehicle_is_the_quarter_cars_with_d
 fn at_zero_frequency_the_hull_follows_the_road() {
     for layout in [&L4X4[..], &L6X6, &L8X8] {
         let car = RuntimeModel::paper(layout).unwrap();
-        for speed in [kmh(10.0), kmh(40.0), kmh(60.0)] {
+        for speed in [from_kmh(10.0), from_kmh(40.0), from_kmh(60.0)] {
             let frf = frequency_response_at(&car.matrices(), layout, speed, &[0.0, 1e-6]).unwrap();
             assert!((frf.bounce[0] - Complex::from(1.0)).norm() < 1e-12);
             assert!(frf.pitch[0].norm() < 1e-12);
@@ -194,7 +194,7 @@ fn a_lightly_damped_peak_lies_at_the_damped_frequency() {
     );
     let car = RuntimeModel::new(L8X8.to_vec(), p).unwrap();
     let options = FrfOptions {
-        speed: kmh(40.0),
+        speed: from_kmh(40.0),
         ..Default::default()
     };
     let frf = frequency_response(&car, &options).unwrap();

@@ -12,7 +12,7 @@
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{
     Channel, LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample,
-    SimOptions, integrate::simulate_explicit, kmh, road::Step, simulate,
+    SimOptions, from_kmh, integrate::simulate_explicit, road::Step, simulate,
 };
 use halfcar_modal::optimise::{Objective, Output, Report, Settings, optimise};
 
@@ -54,7 +54,7 @@ fn outputs(positions: &[f64], kw: &[f64], x: &[f64], dx: &[f64]) -> Vec<f64> {
 /// so the only error is the differences' own, O(h²) (h = 1 N·s/m on ~3e4) and rounding.
 fn check_gradients<M: LinearModel>(base: M, groups: Vec<Vec<usize>>, speed_kmh: f64) {
     let opts = SimOptions {
-        speed: kmh(speed_kmh),
+        speed: from_kmh(speed_kmh),
         t_end: 3.0,
         ..Default::default()
     };
@@ -119,7 +119,7 @@ fn sensitivities_match_central_differences_on_generated_and_runtime_models() {
     check_gradients(six.clone(), vec![vec![0, 2], vec![1]], 10.0);
     // And that zero is exact: no pitch at all from the centre damper.
     let opts = SimOptions {
-        speed: kmh(10.0),
+        speed: from_kmh(10.0),
         t_end: 3.0,
         ..Default::default()
     };
@@ -148,12 +148,12 @@ fn short() -> Settings {
 #[test]
 fn optimum_of_the_4x4_at_40_kmh_beats_a_dense_grid_and_the_start() {
     let settings = Settings {
-        speeds: vec![halfcar_core::kmh(40.0)],
+        speeds: vec![halfcar_core::from_kmh(40.0)],
         ..short()
     };
     let report = optimise(&Paper4x4::paper(), &settings).unwrap();
     let opts = SimOptions {
-        speed: kmh(40.0),
+        speed: from_kmh(40.0),
         t_end: settings.t_end,
         dt: settings.dt,
         ..Default::default()
@@ -212,7 +212,7 @@ fn true_peaks(damping: &[f64], settings: &Settings, speed_kmh: f64) -> (f64, f64
     let mut car = Paper4x4::paper();
     Model::set_damping(&mut car, damping).unwrap();
     let opts = SimOptions {
-        speed: kmh(speed_kmh),
+        speed: from_kmh(speed_kmh),
         t_end: settings.t_end,
         dt: settings.dt,
         ..Default::default()
@@ -287,7 +287,7 @@ fn an_impossible_travel_limit_is_reported_infeasible_at_the_best_point() {
 fn tied_groups_multiple_speeds_and_the_json_contract() {
     let settings = Settings {
         groups: Some(vec![1, 1, 2, 2]),
-        speeds: vec![halfcar_core::kmh(10.0), halfcar_core::kmh(60.0)],
+        speeds: vec![halfcar_core::from_kmh(10.0), halfcar_core::from_kmh(60.0)],
         starts: 2,
         max_tyre_force: Some(2e5),
         ..short()
@@ -378,7 +378,7 @@ fn the_reference_is_the_vehicle_as_given_even_outside_the_box() {
     };
     let r = optimise(&Paper4x4::paper(), &settings).unwrap();
     let opts = SimOptions {
-        speed: kmh(40.0),
+        speed: from_kmh(40.0),
         t_end: settings.t_end,
         dt: settings.dt,
         ..Default::default()

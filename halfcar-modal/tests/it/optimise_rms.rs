@@ -34,7 +34,7 @@ fn grid_min<const N: usize>(axes: &[[f64; N]; 2], f: impl Fn([f64; 2]) -> Option
 fn class_c() -> Settings {
     Settings {
         road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
-        speeds: vec![halfcar_core::kmh(60.0)],
+        speeds: vec![halfcar_core::from_kmh(60.0)],
         ..Default::default()
     }
 }
@@ -206,7 +206,7 @@ fn the_mean_over_speeds_beats_a_brute_force_grid_where_the_largest_wheel_switche
     let s = Settings {
         objective: "accel_wk_rms=1,tyre_load_rms=1e-4".parse().unwrap(),
         over: halfcar_modal::optimise::Over::Mean,
-        speeds: speeds.map(halfcar_core::kmh).to_vec(),
+        speeds: speeds.map(halfcar_core::from_kmh).to_vec(),
         ..class_c()
     };
     let r = optimise_rms(&Paper4x4::paper(), &s).unwrap();

@@ -3,7 +3,7 @@
 
 use halfcar_core::ride::{GRAVITY, RideRecorder, ride_limited_speed, static_loads};
 use halfcar_core::road::{Iso8608Road, ProfileOptions, RoadClass, RoadPsd};
-use halfcar_core::{Model, RuntimeModel, SimOptions, Vehicle, kmh, simulate, with_vehicle};
+use halfcar_core::{Model, RuntimeModel, SimOptions, Vehicle, from_kmh, simulate, with_vehicle};
 use halfcar_modal::{RandomOptions, random_response};
 
 /// The frequency-domain random response (|H(f)|² G(f), H with each wheel's delay) against a
@@ -14,7 +14,7 @@ use halfcar_modal::{RandomOptions, random_response};
 #[test]
 fn random_response_agrees_with_a_long_simulation() {
     let vehicle = Vehicle::preset("8x8").unwrap();
-    let v = kmh(60.0);
+    let v = from_kmh(60.0);
     let seat = 1.2;
     let psd = RoadPsd::class(RoadClass::C);
     let road = Iso8608Road::generate(
@@ -130,7 +130,7 @@ fn ride_limited_speed_falls_with_roughness() {
             &car,
             &unit,
             &RandomOptions {
-                speed: kmh(v_kmh),
+                speed: from_kmh(v_kmh),
                 seat: 0.0,
                 points: 800,
             },

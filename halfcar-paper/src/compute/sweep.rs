@@ -259,7 +259,7 @@ impl Observer for Peaks {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use halfcar_core::kmh;
+    use halfcar_core::from_kmh;
 
     fn series(speeds: Vec<f64>) -> SweepSeries {
         SweepSeries {
@@ -267,7 +267,7 @@ mod tests {
             points: speeds
                 .into_iter()
                 .map(|speed_kmh| SweepPoint {
-                    speed: kmh(speed_kmh),
+                    speed: from_kmh(speed_kmh),
                     max_bounce: 0.0,
                     max_abs_pitch: 0.0,
                     t_max_abs_pitch: 0.0,
@@ -283,7 +283,7 @@ mod tests {
     fn points_are_written_in_the_kmh_they_were_asked_at() {
         let s = series(speeds(0.1, 20.0, 0.1));
         assert_eq!(speeds(0.1, 20.0, 0.1)[2], 0.30000000000000004);
-        assert_eq!(s.points[2].speed, kmh(0.30000000000000004));
+        assert_eq!(s.points[2].speed, from_kmh(0.30000000000000004));
         assert_eq!(s.points[2].speed_kmh(), 0.3);
         let json = serde_json::to_value(s.points[2]).unwrap();
         assert_eq!(json["speed_kmh"], 0.3);
@@ -292,7 +292,7 @@ mod tests {
     #[test]
     fn speeds_off_by_rounding_are_found() {
         let s = series(speeds(0.1, 120.0, 0.1));
-        assert!(s.at(kmh(60.0)).is_some() && s.at(kmh(120.0)).is_some());
-        assert!(series(speeds(7.0, 120.0, 7.0)).at(kmh(60.0)).is_none());
+        assert!(s.at(from_kmh(60.0)).is_some() && s.at(from_kmh(120.0)).is_some());
+        assert!(series(speeds(7.0, 120.0, 7.0)).at(from_kmh(60.0)).is_none());
     }
 }

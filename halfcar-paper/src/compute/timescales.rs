@@ -92,7 +92,7 @@ fn of_model<M: LinearModel>(
     let db = damped_hull(|e| e.bounce);
     let case = Case {
         layout: vehicle,
-        speed: halfcar_core::kmh(FRONT_ONLY_SPEED_KMH),
+        speed: halfcar_core::from_kmh(FRONT_ONLY_SPEED_KMH),
     };
     let mut opts = case.options(Method::Rk4, dt);
     opts.t_end = halfcar_core::cases::PAPER_STEP_TIME + FRONT_ONLY_WINDOW;

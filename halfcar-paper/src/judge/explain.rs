@@ -13,7 +13,7 @@ use crate::compute::timescales::Timescales;
 fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
     let peak = s.pitch_peak();
     let (_, hi) = s.pitch_plateau_kmh();
-    let rear_delay = |v: f64| (t.front_axle - t.first_rear_axle) / halfcar_core::kmh(v);
+    let rear_delay = |v: f64| (t.front_axle - t.first_rear_axle) / halfcar_core::from_kmh(v);
     format!(
         "{v}: the largest peak |pitch|, {p:.5} rad, is reached {where_}. The front wheel's step \
          alone swings the nose up to {fp:.5} rad, {tp:.3} s after it ({ratio:.2} of the undamped \
@@ -42,8 +42,8 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
             )
         },
         cut = t.cut_speed_kmh,
-        tau = t.delay(halfcar_core::kmh(hi)),
-        tau_t = t.delay(halfcar_core::kmh(hi)) / t.pitch_period,
+        tau = t.delay(halfcar_core::from_kmh(hi)),
+        tau_t = t.delay(halfcar_core::from_kmh(hi)) / t.pitch_period,
         half = t.half_period_speed_kmh,
     )
 }

@@ -1,7 +1,7 @@
 //! Claims on the pitch against speed: largest at 40 km/h of the paper's three speeds; rising then
 //! falling over the sweep; vanishing as the speed grows without bound.
 
-use halfcar_core::{PaperLayout, kmh};
+use halfcar_core::{PaperLayout, from_kmh};
 use serde_json::{Map, Value, json};
 
 use super::claim::Claim;
@@ -224,8 +224,8 @@ pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSer
                 "sweep_peak_speed_kmh": peak.speed_kmh(),
                 "falls_from_kmh": flat_to,
                 "sweep_peak_max_abs_pitch": peak.max_abs_pitch,
-                "max_abs_pitch_at_60": s.at(kmh(60.0)).map(|q| q.max_abs_pitch),
-                "max_abs_pitch_at_120": s.at(kmh(120.0)).map(|q| q.max_abs_pitch),
+                "max_abs_pitch_at_60": s.at(from_kmh(60.0)).map(|q| q.max_abs_pitch),
+                "max_abs_pitch_at_120": s.at(from_kmh(120.0)).map(|q| q.max_abs_pitch),
                 "far": far_points,
                 "rises_above_peak_speed": rises,
             }),
@@ -261,7 +261,7 @@ mod tests {
 
     fn point(speed_kmh: f64, max_abs_pitch: f64) -> SweepPoint {
         SweepPoint {
-            speed: kmh(speed_kmh),
+            speed: from_kmh(speed_kmh),
             max_bounce: 0.0,
             max_abs_pitch,
             t_max_abs_pitch: 0.0,

@@ -1,6 +1,6 @@
 //! The flags of `halfcar optimise` and the library settings they become.
 
-use halfcar_core::kmh;
+use halfcar_core::from_kmh;
 use halfcar_core::road::RoadSpec;
 use halfcar_modal::optimise::{Objective, OptimiseRoad, Output, Over, Settings};
 
@@ -219,7 +219,7 @@ impl Args {
             max_travel_rms: self.max_travel_rms,
             max_tyre_load_rms: self.max_tyre_load_rms,
             max_tyre_load_ratio: self.max_tyre_load_ratio,
-            speeds: speeds.into_iter().map(kmh).collect(),
+            speeds: speeds.into_iter().map(from_kmh).collect(),
             dt: self.dt,
             t_end: self.t_end,
             max_travel: self.max_travel,
@@ -261,7 +261,7 @@ mod tests {
             "1,1,2,2",
         ])
         .unwrap();
-        assert_eq!(s.speeds, [10.0, 40.0, 60.0].map(kmh));
+        assert_eq!(s.speeds, [10.0, 40.0, 60.0].map(from_kmh));
         assert_eq!(s.groups, Some(vec![1, 1, 2, 2]));
         let s = parse(&[
             "--speed",
@@ -274,10 +274,10 @@ mod tests {
         .unwrap();
         assert_eq!(
             (s.speeds.clone(), s.max_travel),
-            (vec![kmh(60.0)], Some(0.08))
+            (vec![from_kmh(60.0)], Some(0.08))
         );
         assert_eq!(s.objective.to_string(), "bounce=1,pitch=10");
-        assert_eq!(parse(&[]).unwrap().speeds, vec![kmh(40.0)]);
+        assert_eq!(parse(&[]).unwrap().speeds, vec![from_kmh(40.0)]);
     }
 
     #[test]

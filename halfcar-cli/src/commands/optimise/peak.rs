@@ -3,7 +3,7 @@
 use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
 
-use halfcar_core::{Channel, LinearModel, Response, kmh, record};
+use halfcar_core::{Channel, LinearModel, Response, from_kmh, record};
 use halfcar_modal::optimise::{Report, Settings, optimise_until};
 
 use super::args::Args;
@@ -110,7 +110,7 @@ fn response_svg<M: LinearModel>(model: &M, s: &Settings, r: &Report) -> CliResul
         .per_speed
         .iter()
         .max_by(|a, b| a.peak.total_cmp(&b.peak))
-        .map_or(kmh(40.0), |p| p.speed);
+        .map_or(from_kmh(40.0), |p| p.speed);
     let run = |cb: &[f64]| -> CliResult<Response> {
         let mut m = model.clone();
         m.set_damping(cb)

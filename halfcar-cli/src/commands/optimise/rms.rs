@@ -3,7 +3,7 @@
 
 use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::optimise::{
     Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
@@ -96,7 +96,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         .per_speed
         .iter()
         .max_by(|a, b| a.value.total_cmp(&b.value))
-        .map_or(kmh(60.0), |p| p.speed);
+        .map_or(from_kmh(60.0), |p| p.speed);
     let psd = s
         .road_input
         .psd()
@@ -298,7 +298,7 @@ mod tests {
     fn a_front_point_off_its_record_is_named() {
         let settings = Settings {
             road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()),
-            speeds: vec![halfcar_core::kmh(60.0)],
+            speeds: vec![halfcar_core::from_kmh(60.0)],
             starts: 1,
             ..Default::default()
         };

@@ -195,7 +195,7 @@ fn sweep(s: &mut String, r: &Reproduction) {
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
         let (_, hi) = sw.pitch_plateau_kmh();
         let at = sw
-            .at(halfcar_core::kmh(hi))
+            .at(halfcar_core::from_kmh(hi))
             .expect("the plateau is on the sweep");
         let mut cells = timescale_cells(t, sw);
         // After where the pitch is largest: the wheelbase delay at its top speed, and over T.
