@@ -15,7 +15,7 @@
 //! fails exactly when one of its rows would.
 
 use super::scan::widths;
-use super::wide::{Pair, Signs, Step, Wide, by_lanes};
+use super::wide::{LaneOp, Pair, Signs, Wide, by_lanes};
 #[cfg(target_arch = "x86_64")]
 use super::wide::{Quad, avx};
 
@@ -213,9 +213,9 @@ struct Values<'a, 'b> {
     next_sum_sq: &'b mut [f64],
 }
 
-impl Step for Values<'_, '_> {
+impl LaneOp for Values<'_, '_> {
     #[inline(always)]
-    fn step<T: Wide>(&mut self, j: usize) -> T {
+    fn apply<T: Wide>(&mut self, j: usize) -> T {
         let (hi, lo, inv) = (
             T::load(self.max, j),
             T::load(self.min, j),
@@ -242,9 +242,9 @@ struct Rates<'a> {
     at: usize,
 }
 
-impl Step for Rates<'_> {
+impl LaneOp for Rates<'_> {
     #[inline(always)]
-    fn step<T: Wide>(&mut self, j: usize) -> T {
+    fn apply<T: Wide>(&mut self, j: usize) -> T {
         let mut before = T::load(self.rows, self.at + j);
         let mut signs = T::zero();
         for row in self.rows[self.width..].chunks_exact(self.width) {
@@ -258,7 +258,13 @@ impl Step for Rates<'_> {
 
 /// The test of one row, as the block's applies it to every row: whether some value may be a
 /// new extreme, and whether some rate may have changed sign since the row before.
-pub(super) fn row_test(row: &[f64], before: &[f64], len: usize, max: &[f64], min: &[f64]) -> Test {
+pub(super) fn row_test(
+    row: &[f64],
+    before: &[f64],
+    len: usize,
+    max: &[f64],
+    min: &[f64],
+) -> RowTest {
     let sign = |x: f64| x.is_sign_negative();
     let values = &row[1..1 + len];
     let outside = values
@@ -269,11 +275,11 @@ pub(super) fn row_test(row: &[f64], before: &[f64], len: usize, max: &[f64], min
         });
     let rates = row[1 + len..].iter().zip(&before[1 + len..]);
     let turning = rates.fold(false, |any, (&d, &p)| any | sign(d.xor(p)));
-    Test { outside, turning }
+    RowTest { outside, turning }
 }
 
 /// What [`row_test`] found.
-pub(super) struct Test {
+pub(super) struct RowTest {
     /// Some value may be a new extreme.
     pub outside: bool,
     /// Some rate may have changed sign.

@@ -4,7 +4,7 @@
 //! channels and for one alike; [`Sample`]'s accessors and rows use the same.
 
 use super::Sample;
-use super::wide::{Pair, Signs, Step, Wide, by_lanes};
+use super::wide::{LaneOp, Pair, Signs, Wide, by_lanes};
 
 /// Channels in a row, from the first value: bounce, pitch and the wheels, the deflections, the
 /// tyre forces, the road, the two accelerations (the channel order); then the rates of the
@@ -103,9 +103,9 @@ struct Store<'s, G> {
     group: &'s G,
 }
 
-impl<G: Group> Step for Store<'_, G> {
+impl<G: Group> LaneOp for Store<'_, G> {
     #[inline(always)]
-    fn step<T: Wide>(&mut self, j: usize) -> T {
+    fn apply<T: Wide>(&mut self, j: usize) -> T {
         self.group.at::<T>(j).store(self.row, self.at + j);
         T::zero()
     }

@@ -228,25 +228,25 @@ impl<W: Wide> Signs<W> {
 
 /// What a pass does for entry `j` of a group of channels, `T::LANES` entries at once: it
 /// returns its test, whose sign bits are or-ed together.
-pub(super) trait Step {
-    fn step<T: Wide>(&mut self, j: usize) -> T;
+pub(super) trait LaneOp {
+    fn apply<T: Wide>(&mut self, j: usize) -> T;
 }
 
-/// Entries `0..len` by `step`: `W::LANES` at a time, then a pair, then one, as they fit; their
+/// Entries `0..len` by `op`: `W::LANES` at a time, then a pair, then one, as they fit; their
 /// tests or-ed into `signs`.
 #[inline(always)]
-pub(super) fn by_lanes<W: Wide>(len: usize, signs: &mut Signs<W>, step: &mut impl Step) {
+pub(super) fn by_lanes<W: Wide>(len: usize, signs: &mut Signs<W>, op: &mut impl LaneOp) {
     let mut j = 0;
     while j + W::LANES <= len {
-        signs.wide = signs.wide.or(step.step::<W>(j));
+        signs.wide = signs.wide.or(op.apply::<W>(j));
         j += W::LANES;
     }
     while j + Pair::LANES <= len {
-        signs.pair = signs.pair.or(step.step::<Pair>(j));
+        signs.pair = signs.pair.or(op.apply::<Pair>(j));
         j += Pair::LANES;
     }
     if j < len {
-        signs.one = signs.one.or(step.step::<f64>(j));
+        signs.one = signs.one.or(op.apply::<f64>(j));
     }
 }
 
