@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use halfcar_core::Paper8x8;
-use halfcar_modal::optimise::{OptimiseRoad, Output, Settings, optimise_rms, pareto_front};
+use halfcar_modal::optimise::{Figure, OptimiseRoad, Settings, optimise_rms, pareto_front};
 
 fn settings() -> Settings {
     Settings {
@@ -59,7 +59,7 @@ fn eight_by_eight(c: &mut Criterion) {
             pareto_front(
                 black_box(&car),
                 black_box(&front),
-                [Output::AccelWkRms, Output::TyreLoadRms],
+                [Figure::AccelWkRms, Figure::TyreLoadRms],
                 21,
             )
             .expect("valid settings")

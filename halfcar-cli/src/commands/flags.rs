@@ -10,7 +10,7 @@
 use std::path::PathBuf;
 
 use halfcar_core::road::RoadSpec;
-use halfcar_modal::optimise::{Objective, Over};
+use halfcar_modal::optimise::{AcrossSpeeds, Objective};
 
 use crate::error::{CliError, CliResult, OneOf};
 
@@ -329,8 +329,8 @@ pub fn boxed_road(text: &str) -> Result<Box<RoadSpec>, String> {
 }
 
 /// Parses how the speeds combine (`--over`).
-pub fn over(text: &str) -> Result<Over, String> {
-    text.parse::<Over>().map_err(|e| {
+pub fn over(text: &str) -> Result<AcrossSpeeds, String> {
+    text.parse::<AcrossSpeeds>().map_err(|e| {
         let msg = e.to_string();
         msg.strip_prefix("over = ").unwrap_or(&msg).to_string()
     })

@@ -9,9 +9,9 @@ use halfcar_modal::optimise::{Front, FrontPoint};
 ///
 /// ```
 /// use halfcar_core::Paper4x4;
-/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
+/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Figure, Settings};
 /// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::from_kmh(60.0)], starts: 1, ..Default::default() };
-/// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 3).unwrap();
+/// let f = pareto_front(&Paper4x4::paper(), &s, [Figure::AccelWkRms, Figure::TyreLoadRms], 3).unwrap();
 /// let md = halfcar_cli::report::front::markdown(&f, "4x4");
 /// assert!(md.starts_with("# Pareto front: 4x4\n"));
 /// assert_eq!(md.lines().filter(|l| l.starts_with("| ")).count(), 2 + f.front.len());
@@ -70,9 +70,9 @@ pub fn markdown(front: &Front, label: &str) -> String {
 ///
 /// ```
 /// use halfcar_core::Paper4x4;
-/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
+/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Figure, Settings};
 /// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::from_kmh(60.0)], starts: 1, ..Default::default() };
-/// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 3).unwrap();
+/// let f = pareto_front(&Paper4x4::paper(), &s, [Figure::AccelWkRms, Figure::TyreLoadRms], 3).unwrap();
 /// let csv = halfcar_cli::report::front::csv(&f);
 /// assert!(csv.starts_with("c1_ns_per_m,c2_ns_per_m,accel_wk_rms_m_per_s2,tyre_load_rms_N,"));
 /// assert_eq!(csv.lines().count(), 1 + f.front.len());

@@ -11,7 +11,7 @@
 //!
 //! Obstacles ([`Step`], [`Ramp`], [`HalfSineBump`], [`CosineBump`], [`HalfRound`], [`Pothole`])
 //! are made by a builder with named setters, whose defaults are those of a [`RoadSpec`] of the
-//! same kind, and placed as a spec's `x=` or `t=` places them ([`At`]): `at_distance(x)` in m of front-wheel
+//! same kind, and placed as a spec's `x=` or `t=` places them ([`Placement`]): `at_distance(x)` in m of front-wheel
 //! travel, or `at_time(t, speed)`, where the front wheel meets it at `t` s at `speed` m/s.
 //!
 //! A tyre that is not a point is an [`Envelope`]: the road a rigid roller of the tyre's radius
@@ -54,7 +54,7 @@ pub use iso8608::{
     BAND_LIMITS, DEFAULT_BAND, Iso8608Road, MAX_SAMPLES, N0, ProfileOptions, RoadClass, RoadPsd,
 };
 pub use obstacles::{CosineBump, CosineBumpBuilder, Pothole, PotholeBuilder};
-pub use place::At;
+pub use place::Placement;
 pub use ramp::{Ramp, RampBuilder};
 pub use sampled::Sampled;
 pub use spec::{ROAD_KINDS, RoadSpec};

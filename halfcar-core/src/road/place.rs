@@ -9,14 +9,14 @@ use crate::error::Num;
 /// Where the front wheel meets a road feature, as a road spec's `x=` or `t=` gives it.
 ///
 /// ```
-/// use halfcar_core::road::At;
-/// assert_eq!(At::Time(1.0).distance(10.0), Ok(10.0)); // met at t = 1 s at 10 m/s
-/// assert_eq!(At::Distance(30.0).distance(10.0), Ok(30.0)); // any speed
-/// assert!(At::Time(1e308).distance(10.0).is_err()); // speed·t overflows
-/// assert!(At::Time(1.0).distance(0.0).is_err()); // no speed, no place in time
+/// use halfcar_core::road::Placement;
+/// assert_eq!(Placement::Time(1.0).distance(10.0), Ok(10.0)); // met at t = 1 s at 10 m/s
+/// assert_eq!(Placement::Distance(30.0).distance(10.0), Ok(30.0)); // any speed
+/// assert!(Placement::Time(1e308).distance(10.0).is_err()); // speed·t overflows
+/// assert!(Placement::Time(1.0).distance(0.0).is_err()); // no speed, no place in time
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum At {
+pub enum Placement {
     /// At `x` m of front-wheel travel from the start.
     Distance(f64),
     /// Met by the front wheel at `t` s: `x = speed · t` (the paper's "met at t = 1 s", at any
@@ -24,16 +24,16 @@ pub enum At {
     Time(f64),
 }
 
-impl At {
+impl Placement {
     /// The start, m of front-wheel travel, for a vehicle at `speed` m/s (read only by
-    /// [`At::Time`]).
+    /// [`Placement::Time`]).
     ///
     /// Refuses a non-finite `x` or `t`, a `t` at a speed that is not finite and > 0, and a `t`
     /// whose `speed · t` is not finite, as the road spec's `x` or `t`.
     pub fn distance(self, speed: f64) -> Result<f64, RoadError> {
         match self {
-            At::Distance(x) => Ok(finite("x", x, "m")?),
-            At::Time(t) => {
+            Placement::Distance(x) => Ok(finite("x", x, "m")?),
+            Placement::Time(t) => {
                 let t = finite("t", t, "s")?;
                 // A time places nothing at a speed of 0 (every time would be the start) or at a
                 // negative or non-finite one: refused rather than put at a wrong distance.
@@ -60,20 +60,20 @@ macro_rules! placed {
         impl $builder {
             /// The feature starting at `x` m of front-wheel travel (finite).
             pub fn at_distance(self, x: f64) -> Result<$road, $crate::road::RoadError> {
-                self.at($crate::road::At::Distance(x), 0.0)
+                self.at($crate::road::Placement::Distance(x), 0.0)
             }
 
             /// The feature met by the front wheel at `t` s by a vehicle at `speed` m/s: the
             /// same road as `at_distance(speed * t)`, placed as a spec's `t=` places it.
             pub fn at_time(self, t: f64, speed: f64) -> Result<$road, $crate::road::RoadError> {
-                self.at($crate::road::At::Time(t), speed)
+                self.at($crate::road::Placement::Time(t), speed)
             }
 
             /// The feature placed by `at` for a vehicle at `speed` m/s (which only
-            /// [`At::Time`](crate::road::At::Time) reads).
+            /// [`Placement::Time`](crate::road::Placement::Time) reads).
             pub fn at(
                 self,
-                at: $crate::road::At,
+                at: $crate::road::Placement,
                 speed: f64,
             ) -> Result<$road, $crate::road::RoadError> {
                 // The shape first, so that a bad height or length is reported before a bad

@@ -6,9 +6,9 @@
 use std::path::PathBuf;
 
 use super::{
-    At, CosineBump, CosineBumpBuilder, HalfRound, HalfRoundBuilder, HalfSineBump,
-    HalfSineBumpBuilder, Iso8608Road, Pothole, PotholeBuilder, ProfileOptions, Ramp, RampBuilder,
-    Road, RoadClass, RoadError, RoadPsd, Sampled, Step, StepBuilder, read_csv,
+    CosineBump, CosineBumpBuilder, HalfRound, HalfRoundBuilder, HalfSineBump, HalfSineBumpBuilder,
+    Iso8608Road, Placement, Pothole, PotholeBuilder, ProfileOptions, Ramp, RampBuilder, Road,
+    RoadClass, RoadError, RoadPsd, Sampled, Step, StepBuilder, read_csv,
 };
 use crate::check::{non_negative, positive};
 
@@ -50,7 +50,7 @@ pub struct RoadSpec {
 
 #[derive(Clone, Debug, PartialEq)]
 enum Kind {
-    Feature(Feature, At),
+    Feature(Feature, Placement),
     Iso8608(RoadPsd, ProfileOptions),
     Csv(PathBuf, Sampled),
 }
@@ -68,7 +68,7 @@ enum Feature {
 }
 
 /// Where an obstacle of a spec without `x=` or `t=` is: met by the front wheel at 1 s.
-const DEFAULT_AT: At = At::Time(1.0);
+const DEFAULT_PLACEMENT: Placement = Placement::Time(1.0);
 
 impl Feature {
     /// Sets `key` to `v`; `false` when this kind has no such key.
@@ -110,7 +110,7 @@ impl Feature {
         }
     }
 
-    fn place(self, at: At, speed: f64) -> Result<Box<dyn Road>, RoadError> {
+    fn place(self, at: Placement, speed: f64) -> Result<Box<dyn Road>, RoadError> {
         Ok(match self {
             Feature::Step(b) => Box::new(b.at(at, speed)?),
             Feature::Ramp(b) => Box::new(b.at(at, speed)?),
@@ -195,7 +195,7 @@ impl core::str::FromStr for RoadSpec {
             }
             other => return Err(RoadError::UnknownKind { kind: other.into() }),
         };
-        let mut at = DEFAULT_AT;
+        let mut at = DEFAULT_PLACEMENT;
         let mut seen = Keys::new(kind);
         let mut position: Option<&str> = None;
         for pair in rest.split(',').filter(|p| !p.trim().is_empty()) {
@@ -211,8 +211,8 @@ impl core::str::FromStr for RoadSpec {
                 });
             }
             match key {
-                "x" => (at, position) = (At::Distance(v), Some("x")),
-                "t" => (at, position) = (At::Time(v), Some("t")),
+                "x" => (at, position) = (Placement::Distance(v), Some("x")),
+                "t" => (at, position) = (Placement::Time(v), Some("t")),
                 _ if feature.set(key, v) => {}
                 other => {
                     return Err(RoadError::UnknownParameter {
@@ -308,7 +308,7 @@ impl RoadSpec {
     /// The paper's input: a 0.1 m step met by the front wheel at t = 1 s.
     pub fn paper() -> Self {
         RoadSpec {
-            kind: Kind::Feature(Feature::Step(Step::builder()), DEFAULT_AT),
+            kind: Kind::Feature(Feature::Step(Step::builder()), DEFAULT_PLACEMENT),
         }
     }
 

@@ -4,7 +4,7 @@
 
 use halfcar_core::from_kmh;
 use halfcar_core::road::{
-    At, CosineBump, HalfRound, HalfSineBump, Pothole, Ramp, Road, RoadError, RoadSpec, Step,
+    CosineBump, HalfRound, HalfSineBump, Placement, Pothole, Ramp, Road, RoadError, RoadSpec, Step,
 };
 
 /// Two roads are the same if their breakpoints are and their heights agree bit for bit on a
@@ -116,12 +116,12 @@ fn at_time_is_at_distance_of_speed_times_time() {
         let x = v * t;
         let step = Step::builder().height(0.07);
         assert_eq!(step.at_time(t, v), step.at_distance(x));
-        assert_eq!(step.at(At::Time(t), v), step.at_distance(x));
+        assert_eq!(step.at(Placement::Time(t), v), step.at_distance(x));
         let ramp = Ramp::builder().height(0.1).length(3.0);
         assert_eq!(ramp.at_time(t, v), ramp.at_distance(x));
         let bump = HalfSineBump::builder().height(0.08).length(1.5);
         assert_eq!(bump.at_time(t, v), bump.at_distance(x));
-        assert_eq!(bump.at(At::Distance(x), 1e300), bump.at_distance(x)); // speed unread
+        assert_eq!(bump.at(Placement::Distance(x), 1e300), bump.at_distance(x)); // speed unread
         let cosine = CosineBump::builder().length(2.0);
         assert_eq!(cosine.at_time(t, v), cosine.at_distance(x));
         let pothole = Pothole::builder().depth(0.2).length(1.0).edge(0.1);

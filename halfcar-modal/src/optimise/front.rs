@@ -9,7 +9,7 @@ use std::sync::{Mutex, mpsc};
 use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
 
-use super::problem::{Objective, Output, Problem};
+use super::problem::{Figure, Objective, Problem};
 use super::verify::{self, Verified};
 use super::{OptimiseError, Settings, rms, rms_runs};
 
@@ -36,9 +36,9 @@ pub struct FrontPoint {
 ///
 /// ```
 /// use halfcar_core::Paper4x4;
-/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Output, Settings};
+/// use halfcar_modal::optimise::{pareto_front, OptimiseRoad, Figure, Settings};
 /// let s = Settings { road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()), speeds: vec![halfcar_core::from_kmh(60.0)], ..Default::default() };
-/// let f = pareto_front(&Paper4x4::paper(), &s, [Output::AccelWkRms, Output::TyreLoadRms], 5).unwrap();
+/// let f = pareto_front(&Paper4x4::paper(), &s, [Figure::AccelWkRms, Figure::TyreLoadRms], 5).unwrap();
 /// assert!(f.front.windows(2).all(|w| w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -76,7 +76,7 @@ const END_HEADROOM: f64 = 1e-3;
 pub fn pareto_front<M: LinearModel>(
     model: &M,
     settings: &Settings,
-    pair: [Output; 2],
+    pair: [Figure; 2],
     points: usize,
 ) -> Result<Front, OptimiseError> {
     if !(pair[0].is_rms() && pair[1].is_rms() && pair[0] != pair[1]) {
@@ -89,7 +89,7 @@ pub fn pareto_front<M: LinearModel>(
     if points < 2 {
         return Err(OutOfRange::new("points", points as f64, "at least 2").into());
     }
-    let single = |o: Output| Settings {
+    let single = |o: Figure| Settings {
         objective: Objective::single(o),
         ..settings.clone()
     };
@@ -214,7 +214,7 @@ pub fn pareto_front<M: LinearModel>(
 fn two_valued<M: LinearModel>(
     model: &M,
     settings: &Settings,
-    pair: [Output; 2],
+    pair: [Figure; 2],
 ) -> Result<(Problem, rms::RmsSetup), OptimiseError> {
     let s = Settings {
         objective: Objective::single(pair[0]),

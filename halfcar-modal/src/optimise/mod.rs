@@ -47,7 +47,7 @@ mod verify;
 pub use error::OptimiseError;
 pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{
-    MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Output, Over, Settings, Term,
+    AcrossSpeeds, Figure, MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Settings, Term,
 };
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
@@ -220,7 +220,7 @@ pub(crate) type RmsRuns = (Problem, rms::RmsSetup, Vec<StartRun>, usize, usize);
 pub(crate) fn rms_runs<M: LinearModel>(
     model: &M,
     settings: &Settings,
-    bound: Option<(Output, f64)>,
+    bound: Option<(Figure, f64)>,
     starts: Option<Vec<Vec<f64>>>,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<RmsRuns, OptimiseError> {
@@ -294,8 +294,8 @@ fn build_rms_report<M: LinearModel>(
         per_start: start_summaries(problem, runs),
         unit: s.objective.unit().into(),
         over: match s.over {
-            Over::Worst => "worst".into(),
-            Over::Mean => "mean".into(),
+            AcrossSpeeds::Worst => "worst".into(),
+            AcrossSpeeds::Mean => "mean".into(),
         },
         road: match &s.road_input {
             OptimiseRoad::Random(spec) => spec

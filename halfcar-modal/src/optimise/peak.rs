@@ -7,12 +7,12 @@ use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{Model, Observer, Sample};
 
 use super::OptimiseError;
-use super::problem::{Limit, Output, Problem};
+use super::problem::{Figure, Limit, Problem};
 
 /// A sampled quantity of the response.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Quantity {
-    Output(Output),
+    Figure(Figure),
     /// Suspension deflection of an axle (0-based), m.
     Travel(usize),
     /// Tyre force change of a wheel (0-based), N.
@@ -23,10 +23,10 @@ impl Quantity {
     #[inline]
     fn of(self, s: &Sample<'_>) -> f64 {
         match self {
-            Quantity::Output(Output::Bounce) => s.bounce(),
-            Quantity::Output(Output::Pitch) => s.pitch(),
-            Quantity::Output(Output::Accel) => s.bounce_accel(),
-            Quantity::Output(o) => unreachable!("{} is an RMS output: never sampled", o.name()),
+            Quantity::Figure(Figure::Bounce) => s.bounce(),
+            Quantity::Figure(Figure::Pitch) => s.pitch(),
+            Quantity::Figure(Figure::Accel) => s.bounce_accel(),
+            Quantity::Figure(o) => unreachable!("{} is an RMS output: never sampled", o.name()),
             Quantity::Travel(i) => s.deflection(i),
             Quantity::TyreForce(i) => s.tyre_force(i),
         }
@@ -37,10 +37,10 @@ impl Quantity {
     #[inline]
     fn rate_of(self, s: &Sample<'_>) -> Option<f64> {
         match self {
-            Quantity::Output(Output::Bounce) => Some(s.rate[0]),
-            Quantity::Output(Output::Pitch) => Some(s.rate[1]),
+            Quantity::Figure(Figure::Bounce) => Some(s.rate[0]),
+            Quantity::Figure(Figure::Pitch) => Some(s.rate[1]),
             Quantity::Travel(i) => Some(s.rate[0] + s.positions[i] * s.rate[1] - s.rate[2 + i]),
-            Quantity::Output(_) | Quantity::TyreForce(_) => None,
+            Quantity::Figure(_) | Quantity::TyreForce(_) => None,
         }
     }
 }
@@ -61,7 +61,7 @@ impl Layout {
         let mut terms = Vec::new();
         for t in &problem.settings.objective.terms {
             terms.push((quantities.len(), t.weight));
-            quantities.push(Quantity::Output(t.output));
+            quantities.push(Quantity::Figure(t.output));
         }
         let mut limits = Vec::new();
         for (limit, _) in &problem.limits {
@@ -69,7 +69,7 @@ impl Layout {
             match limit {
                 Limit::Travel => quantities.extend((0..axles).map(Quantity::Travel)),
                 Limit::TyreForce => quantities.extend((0..axles).map(Quantity::TyreForce)),
-                Limit::Accel => quantities.push(Quantity::Output(Output::Accel)),
+                Limit::Accel => quantities.push(Quantity::Figure(Figure::Accel)),
                 // Evaluated in the frequency domain (`rms`), not sampled.
                 Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio | Limit::Bound(_) => {}
             }

@@ -25,16 +25,16 @@ pub const MAX_STARTS: usize = 1000;
 /// The most QP iterations a start takes.
 pub const MAX_ITERATIONS: usize = 10_000;
 
-/// A hull output whose peak the objective minimises.
+/// A figure (a peak or an RMS value of a hull or wheel quantity) that an objective minimises.
 ///
 /// ```
-/// use halfcar_modal::optimise::Output;
-/// assert_eq!((Output::Accel.name(), Output::Accel.unit()), ("accel", "m/s^2"));
+/// use halfcar_modal::optimise::Figure;
+/// assert_eq!((Figure::Accel.name(), Figure::Accel.unit()), ("accel", "m/s^2"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum Output {
+pub enum Figure {
     /// Hull bounce at the centre of gravity, m.
     Bounce,
     /// Hull pitch, rad.
@@ -56,64 +56,64 @@ pub enum Output {
 }
 
 /// Every output with its CLI name, peaks first.
-const OUTPUTS: [Output; 9] = [
-    Output::Bounce,
-    Output::Pitch,
-    Output::Accel,
-    Output::BounceRms,
-    Output::PitchRms,
-    Output::AccelRms,
-    Output::AccelWkRms,
-    Output::TyreLoadRms,
-    Output::TravelRms,
+const FIGURES: [Figure; 9] = [
+    Figure::Bounce,
+    Figure::Pitch,
+    Figure::Accel,
+    Figure::BounceRms,
+    Figure::PitchRms,
+    Figure::AccelRms,
+    Figure::AccelWkRms,
+    Figure::TyreLoadRms,
+    Figure::TravelRms,
 ];
 
-impl Output {
+impl Figure {
     /// The name the CLI uses: `bounce`, `pitch`, `accel`, `bounce_rms`, `pitch_rms`,
     /// `accel_rms`, `accel_wk_rms`, `tyre_load_rms`, `travel_rms`.
     pub fn name(self) -> &'static str {
         match self {
-            Output::Bounce => "bounce",
-            Output::Pitch => "pitch",
-            Output::Accel => "accel",
-            Output::BounceRms => "bounce_rms",
-            Output::PitchRms => "pitch_rms",
-            Output::AccelRms => "accel_rms",
-            Output::AccelWkRms => "accel_wk_rms",
-            Output::TyreLoadRms => "tyre_load_rms",
-            Output::TravelRms => "travel_rms",
+            Figure::Bounce => "bounce",
+            Figure::Pitch => "pitch",
+            Figure::Accel => "accel",
+            Figure::BounceRms => "bounce_rms",
+            Figure::PitchRms => "pitch_rms",
+            Figure::AccelRms => "accel_rms",
+            Figure::AccelWkRms => "accel_wk_rms",
+            Figure::TyreLoadRms => "tyre_load_rms",
+            Figure::TravelRms => "travel_rms",
         }
     }
 
     /// SI unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Output::Bounce | Output::BounceRms | Output::TravelRms => "m",
-            Output::Pitch | Output::PitchRms => "rad",
-            Output::Accel | Output::AccelRms | Output::AccelWkRms => "m/s^2",
-            Output::TyreLoadRms => "N",
+            Figure::Bounce | Figure::BounceRms | Figure::TravelRms => "m",
+            Figure::Pitch | Figure::PitchRms => "rad",
+            Figure::Accel | Figure::AccelRms | Figure::AccelWkRms => "m/s^2",
+            Figure::TyreLoadRms => "N",
         }
     }
 
     /// Whether it is an RMS on a random road (else a peak on an obstacle or profile road).
     ///
     /// ```
-    /// use halfcar_modal::optimise::Output;
-    /// assert!(Output::AccelWkRms.is_rms() && !Output::Accel.is_rms());
+    /// use halfcar_modal::optimise::Figure;
+    /// assert!(Figure::AccelWkRms.is_rms() && !Figure::Accel.is_rms());
     /// ```
     pub fn is_rms(self) -> bool {
-        !matches!(self, Output::Bounce | Output::Pitch | Output::Accel)
+        !matches!(self, Figure::Bounce | Figure::Pitch | Figure::Accel)
     }
 
-    /// The output named `name` (as [`Output::name`] spells it).
+    /// The output named `name` (as [`Figure::name`] spells it).
     ///
     /// ```
-    /// use halfcar_modal::optimise::Output;
-    /// assert_eq!(Output::from_name("tyre_load_rms"), Some(Output::TyreLoadRms));
-    /// assert_eq!(Output::from_name("roll"), None);
+    /// use halfcar_modal::optimise::Figure;
+    /// assert_eq!(Figure::from_name("tyre_load_rms"), Some(Figure::TyreLoadRms));
+    /// assert_eq!(Figure::from_name("roll"), None);
     /// ```
-    pub fn from_name(name: &str) -> Option<Output> {
-        OUTPUTS.into_iter().find(|o| o.name() == name)
+    pub fn from_name(name: &str) -> Option<Figure> {
+        FIGURES.into_iter().find(|o| o.name() == name)
     }
 }
 
@@ -125,7 +125,7 @@ const OBJECTIVE_NAMES: &str = "bounce, pitch, accel (peaks), bounce_rms, pitch_r
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Term {
     /// The output.
-    pub output: Output,
+    pub output: Figure,
     /// Its weight (> 0), in 1/(unit of the output) if outputs of several units are mixed.
     pub weight: f64,
 }
@@ -135,9 +135,9 @@ pub struct Term {
 /// Parsed from the CLI's spelling: `bounce`, or `bounce=1,pitch=10` (a name alone weighs 1).
 ///
 /// ```
-/// use halfcar_modal::optimise::{Objective, Output};
+/// use halfcar_modal::optimise::{Objective, Figure};
 /// let o: Objective = "bounce=1,pitch=10".parse().unwrap();
-/// assert_eq!(o.terms[1].output, Output::Pitch);
+/// assert_eq!(o.terms[1].output, Figure::Pitch);
 /// assert_eq!(o.terms[1].weight, 10.0);
 /// assert_eq!(o.to_string(), "bounce=1,pitch=10");
 /// assert!("bounce,bounce=2".parse::<Objective>().is_err());
@@ -153,10 +153,10 @@ impl Objective {
     /// The peak of one output, weight 1.
     ///
     /// ```
-    /// use halfcar_modal::optimise::{Objective, Output};
-    /// assert_eq!(Objective::single(Output::Accel).to_string(), "accel");
+    /// use halfcar_modal::optimise::{Objective, Figure};
+    /// assert_eq!(Objective::single(Figure::Accel).to_string(), "accel");
     /// ```
-    pub fn single(output: Output) -> Self {
+    pub fn single(output: Figure) -> Self {
         Objective {
             terms: vec![Term {
                 output,
@@ -212,7 +212,7 @@ impl Objective {
 
 impl Default for Objective {
     fn default() -> Self {
-        Objective::single(Output::Bounce)
+        Objective::single(Figure::Bounce)
     }
 }
 
@@ -253,7 +253,7 @@ impl FromStr for Objective {
                 ),
                 None => (part.trim(), 1.0),
             };
-            let Some(output) = Output::from_name(name) else {
+            let Some(output) = Figure::from_name(name) else {
                 return Err(bad(&format!(
                     "{OBJECTIVE_NAMES}, or a list like bounce=1,pitch=10"
                 )));
@@ -313,17 +313,17 @@ impl OptimiseRoad {
     }
 }
 
-/// Over which speeds an objective counts.
+/// Which speeds an objective counts, across the speeds it is evaluated at.
 ///
 /// ```
-/// use halfcar_modal::optimise::Over;
-/// assert_eq!("mean".parse::<Over>().unwrap(), Over::Mean);
-/// assert!("median".parse::<Over>().is_err());
+/// use halfcar_modal::optimise::AcrossSpeeds;
+/// assert_eq!("mean".parse::<AcrossSpeeds>().unwrap(), AcrossSpeeds::Mean);
+/// assert!("median".parse::<AcrossSpeeds>().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-pub enum Over {
+pub enum AcrossSpeeds {
     /// The worst speed.
     #[default]
     Worst,
@@ -331,13 +331,13 @@ pub enum Over {
     Mean,
 }
 
-impl FromStr for Over {
+impl FromStr for AcrossSpeeds {
     type Err = OptimiseError;
 
     fn from_str(s: &str) -> Result<Self, OptimiseError> {
         match s {
-            "worst" => Ok(Over::Worst),
-            "mean" => Ok(Over::Mean),
+            "worst" => Ok(AcrossSpeeds::Worst),
+            "mean" => Ok(AcrossSpeeds::Mean),
             _ => Err(OptimiseError::InvalidSetting {
                 field: "over",
                 value: s.into(),
@@ -396,7 +396,7 @@ pub struct Settings {
     #[cfg_attr(feature = "serde", serde(skip))]
     pub road_input: OptimiseRoad,
     /// Worst case or mean over the speeds (the mean for RMS objectives only).
-    pub over: Over,
+    pub over: AcrossSpeeds,
     /// Seat position for `accel_wk_rms`, m ahead of the centre of gravity.
     pub seat: f64,
     /// Bound on the RMS suspension deflection of every axle on a random road, m.
@@ -438,7 +438,7 @@ impl Default for Settings {
             max_tyre_force: None,
             max_accel: None,
             road_input: OptimiseRoad::PaperStep,
-            over: Over::Worst,
+            over: AcrossSpeeds::Worst,
             seat: 0.0,
             max_travel_rms: None,
             max_tyre_load_rms: None,
@@ -463,7 +463,7 @@ pub(crate) enum Limit {
     TyreLoadRms,
     TyreLoadRatio,
     /// An RMS output bounded (a Pareto front's second objective).
-    Bound(Output),
+    Bound(Figure),
 }
 
 impl Limit {
@@ -540,8 +540,8 @@ impl Problem {
     /// of the `S` speeds of a mean.
     pub fn epigraph_weights(&self) -> Vec<f64> {
         match self.settings.over {
-            Over::Worst => vec![1.0],
-            Over::Mean => vec![1.0 / self.speeds.len() as f64; self.speeds.len()],
+            AcrossSpeeds::Worst => vec![1.0],
+            AcrossSpeeds::Mean => vec![1.0 / self.speeds.len() as f64; self.speeds.len()],
         }
     }
 
@@ -739,7 +739,7 @@ impl Settings {
             }
             _ => {}
         }
-        if !rms && s.over == Over::Mean {
+        if !rms && s.over == AcrossSpeeds::Mean {
             return bad(
                 "over",
                 "mean".into(),

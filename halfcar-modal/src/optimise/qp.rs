@@ -13,7 +13,7 @@
 //! `B` is a positive definite (quasi-Newton) model of the curvature of the Lagrangian, at least
 //! `μ I`: with `B = μ I` this is the proximal epigraph QP `min s + (μ/2)‖Δu‖²`.
 //!
-//! A mean over speeds of each speed's largest piece (`Over::Mean`) has one epigraph variable per
+//! A mean over speeds of each speed's largest piece (`AcrossSpeeds::Mean`) has one epigraph variable per
 //! speed, `min Σ_s s_s / S + ρ σ + ...` with each row bounded by its own speed's `s_s`: exact
 //! where the largest piece of a speed switches, where one linearised piece per speed is not.
 //!

@@ -13,7 +13,7 @@ use halfcar_core::ride::{GRAVITY, static_loads};
 
 use super::OptimiseError;
 use super::peak::{Evaluation, Piece, Smooth};
-use super::problem::{Limit, Output, Over, Problem};
+use super::problem::{AcrossSpeeds, Figure, Limit, Problem};
 use super::spectrum::{Prepared, Request, mean_squares};
 use crate::RandomOptions;
 use crate::frf::Solver;
@@ -23,7 +23,28 @@ use crate::random::{Band, Channel, wk_gain};
 pub const RMS_POINTS: usize = 4000;
 
 /// A channel an RMS value reads, Wk-weighted or not.
-type Read = (Channel, bool);
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ChannelRead {
+    channel: Channel,
+    /// Through the ISO 2631-1 Wk weighting (`accel_wk_rms`).
+    wk_weighted: bool,
+}
+
+impl ChannelRead {
+    fn plain(channel: Channel) -> Self {
+        ChannelRead {
+            channel,
+            wk_weighted: false,
+        }
+    }
+
+    fn wk_weighted(channel: Channel) -> Self {
+        ChannelRead {
+            channel,
+            wk_weighted: true,
+        }
+    }
+}
 
 /// The bands of every speed, and what every evaluation reuses.
 #[derive(Clone, Debug)]
@@ -34,7 +55,7 @@ pub(crate) struct RmsSetup {
     /// `|Wk|²` on each band's grid (empty without `accel_wk_rms`).
     wk: Vec<Vec<f64>>,
     /// Every channel the objective and the limits read, each once.
-    reads: Vec<Read>,
+    reads: Vec<ChannelRead>,
     /// Static tyre load per wheel, N.
     pub static_load: Vec<f64>,
 }
@@ -43,27 +64,29 @@ pub(crate) struct RmsSetup {
 type Valued = (f64, Vec<f64>);
 
 /// The channels of an RMS output (one, or one per wheel).
-fn reads_of(o: Output, axles: usize) -> Vec<Read> {
+fn reads_of(o: Figure, axles: usize) -> Vec<ChannelRead> {
     match o {
-        Output::BounceRms => vec![(Channel::Bounce, false)],
-        Output::PitchRms => vec![(Channel::Pitch, false)],
-        Output::AccelRms => vec![(Channel::AccelCg, false)],
-        Output::AccelWkRms => vec![(Channel::AccelSeat, true)],
-        Output::TyreLoadRms => (0..axles).map(|i| (Channel::TyreForce(i), false)).collect(),
-        Output::TravelRms => (0..axles)
-            .map(|i| (Channel::Deflection(i), false))
+        Figure::BounceRms => vec![ChannelRead::plain(Channel::Bounce)],
+        Figure::PitchRms => vec![ChannelRead::plain(Channel::Pitch)],
+        Figure::AccelRms => vec![ChannelRead::plain(Channel::AccelCg)],
+        Figure::AccelWkRms => vec![ChannelRead::wk_weighted(Channel::AccelSeat)],
+        Figure::TyreLoadRms => (0..axles)
+            .map(|i| ChannelRead::plain(Channel::TyreForce(i)))
             .collect(),
-        Output::Bounce | Output::Pitch | Output::Accel => {
+        Figure::TravelRms => (0..axles)
+            .map(|i| ChannelRead::plain(Channel::Deflection(i)))
+            .collect(),
+        Figure::Bounce | Figure::Pitch | Figure::Accel => {
             unreachable!("resolve keeps peaks off random roads")
         }
     }
 }
 
 /// The channels of a limit (one per wheel, or those of a bounded output).
-fn limit_reads(limit: Limit, axles: usize) -> Vec<Read> {
+fn limit_reads(limit: Limit, axles: usize) -> Vec<ChannelRead> {
     match limit {
-        Limit::TravelRms => reads_of(Output::TravelRms, axles),
-        Limit::TyreLoadRms | Limit::TyreLoadRatio => reads_of(Output::TyreLoadRms, axles),
+        Limit::TravelRms => reads_of(Figure::TravelRms, axles),
+        Limit::TyreLoadRms | Limit::TyreLoadRatio => reads_of(Figure::TyreLoadRms, axles),
         Limit::Bound(o) => reads_of(o, axles),
         Limit::Travel | Limit::TyreForce | Limit::Accel => {
             unreachable!("resolve keeps peak limits off RMS objectives")
@@ -93,7 +116,7 @@ impl RmsSetup {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let axles = model.axles();
-        let mut reads: Vec<Read> = Vec::new();
+        let mut reads: Vec<ChannelRead> = Vec::new();
         let wanted = s
             .objective
             .terms
@@ -110,7 +133,7 @@ impl RmsSetup {
                 reads.push(r);
             }
         }
-        let wk = if reads.iter().any(|r| r.1) {
+        let wk = if reads.iter().any(|r| r.wk_weighted) {
             bands.iter().map(|b| wk_gain(&b.f_hz)).collect()
         } else {
             Vec::new()
@@ -157,7 +180,7 @@ struct AtSpeed {
 /// objective's terms and the limits read them.
 fn at_speed(problem: &Problem, setup: &RmsSetup, values: &[(f64, Vec<f64>)]) -> AtSpeed {
     let axles = setup.static_load.len();
-    let read = |r: Read| {
+    let read = |r: ChannelRead| {
         let q = setup
             .reads
             .iter()
@@ -165,7 +188,7 @@ fn at_speed(problem: &Problem, setup: &RmsSetup, values: &[(f64, Vec<f64>)]) -> 
             .expect("setup reads every channel");
         root(values[q].clone())
     };
-    let output = |o: Output| reads_of(o, axles).into_iter().map(read).collect::<Vec<_>>();
+    let output = |o: Figure| reads_of(o, axles).into_iter().map(read).collect::<Vec<_>>();
     let terms = problem
         .settings
         .objective
@@ -177,7 +200,7 @@ fn at_speed(problem: &Problem, setup: &RmsSetup, values: &[(f64, Vec<f64>)]) -> 
         .limits
         .iter()
         .map(|&(limit, _)| match limit {
-            Limit::TyreLoadRatio => output(Output::TyreLoadRms)
+            Limit::TyreLoadRatio => output(Figure::TyreLoadRms)
                 .into_iter()
                 .zip(&setup.static_load)
                 .map(|((v, g), &p)| (v / p, g.iter().map(|d| d / p).collect()))
@@ -241,7 +264,7 @@ pub(crate) fn evaluate_rms<M: LinearModel>(
         let requests: Vec<Request<'_>> = setup
             .reads
             .iter()
-            .map(|&(c, weighted)| (c, weighted.then(|| setup.wk[k].as_slice())))
+            .map(|r| (r.channel, r.wk_weighted.then(|| setup.wk[k].as_slice())))
             .collect();
         let values = mean_squares(
             band,
@@ -265,7 +288,7 @@ pub(crate) fn evaluate_rms<M: LinearModel>(
         .map(|ps| ps.iter().map(|p| p.value).fold(0.0, f64::max))
         .collect();
     let (objective, pieces) = match problem.settings.over {
-        Over::Worst => (
+        AcrossSpeeds::Worst => (
             per_speed.iter().copied().fold(0.0, f64::max),
             objective_pieces
                 .into_iter()
@@ -274,7 +297,7 @@ pub(crate) fn evaluate_rms<M: LinearModel>(
                 .collect(),
         ),
         // Each speed's pieces bound its own epigraph variable; the QP minimises their mean.
-        Over::Mean => (
+        AcrossSpeeds::Mean => (
             per_speed.iter().sum::<f64>() / per_speed.len() as f64,
             objective_pieces
                 .into_iter()

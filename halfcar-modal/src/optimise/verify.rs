@@ -7,7 +7,7 @@ use halfcar_core::ride::RideRecorder;
 use halfcar_core::road::Road;
 use halfcar_core::{LinearModel, simulate};
 
-use super::problem::{OptimiseRoad, Output, Over, Problem};
+use super::problem::{AcrossSpeeds, Figure, OptimiseRoad, Problem};
 use super::rms::RmsSetup;
 use super::{OptimiseError, Settings};
 use crate::frf::frequency_response_at;
@@ -91,7 +91,7 @@ pub(crate) fn verify<M: LinearModel>(
     model: &M,
     cb: &[f64],
     roads: &Roads,
-    also: Option<Output>,
+    also: Option<Figure>,
 ) -> Result<Verified, OptimiseError> {
     let s = &problem.settings;
     let OptimiseRoad::Random(spec) = &s.road_input else {
@@ -139,32 +139,32 @@ pub(crate) fn verify<M: LinearModel>(
             spread_of(band, &band.psd(&frf, c), gain, metrics.duration)
         };
         // (frequency domain, relative 1σ, record) of an output.
-        let measure = |output: Output| {
+        let measure = |output: Figure| {
             let axles = 0..positions.len();
             match output {
-                Output::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
-                Output::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
-                Output::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
-                Output::AccelWkRms => with(fd(Channel::AccelSeat, Some(&wk)), metrics.seat_wk.a_w),
-                Output::TyreLoadRms => worst(axles.map(|i| {
+                Figure::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
+                Figure::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
+                Figure::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
+                Figure::AccelWkRms => with(fd(Channel::AccelSeat, Some(&wk)), metrics.seat_wk.a_w),
+                Figure::TyreLoadRms => worst(axles.map(|i| {
                     let a = &metrics.axles[i];
                     with(
                         fd(Channel::TyreForce(i), None),
                         a.load_ratio_rms * a.static_load,
                     )
                 })),
-                Output::TravelRms => worst(axles.map(|i| {
+                Figure::TravelRms => worst(axles.map(|i| {
                     with(
                         fd(Channel::Deflection(i), None),
                         metrics.axles[i].deflection_rms,
                     )
                 })),
-                Output::Bounce | Output::Pitch | Output::Accel => {
+                Figure::Bounce | Figure::Pitch | Figure::Accel => {
                     unreachable!("peaks are not verified on random roads")
                 }
             }
         };
-        let term = |output: Output| {
+        let term = |output: Figure| {
             let (f, rel, td) = measure(output);
             let t = VerifiedTerm {
                 name: output.name().into(),
@@ -192,12 +192,12 @@ pub(crate) fn verify<M: LinearModel>(
     }
     terms.append(&mut also_terms);
     let (frequency_domain, time_domain, spread) = match s.over {
-        Over::Worst => per_speed
+        AcrossSpeeds::Worst => per_speed
             .iter()
             .copied()
             .max_by(|a, b| a.0.total_cmp(&b.0))
             .expect("at least one speed"),
-        Over::Mean => {
+        AcrossSpeeds::Mean => {
             let n = per_speed.len() as f64;
             let sum = |f: &dyn Fn(&(f64, f64, f64)) -> f64| per_speed.iter().map(f).sum::<f64>();
             (

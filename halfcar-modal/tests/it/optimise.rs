@@ -14,7 +14,7 @@ use halfcar_core::{
     Channel, LinearModel, Metrics, Model, Observer, Paper4x4, Paper8x8, RuntimeModel, Sample,
     SimOptions, from_kmh, integrate::simulate_explicit, road::Step, simulate,
 };
-use halfcar_modal::optimise::{Objective, Output, Report, Settings, optimise};
+use halfcar_modal::optimise::{Figure, Objective, Report, Settings, optimise};
 
 /// Every sample's state and rate.
 struct Keep(Vec<Vec<f64>>, Vec<Vec<f64>>);
@@ -236,7 +236,7 @@ fn active_constraints_hold_at_the_returned_point() {
     // Least acceleration wants soft dampers, which lets the suspension travel further: a travel
     // limit below the nominal damping's 78 mm binds.
     let settings = Settings {
-        objective: Objective::single(Output::Accel),
+        objective: Objective::single(Figure::Accel),
         max_travel: Some(0.07),
         ..short()
     };

@@ -4,7 +4,7 @@
 use halfcar_core::Paper4x4;
 use halfcar_core::road::{RoadClass, RoadPsd};
 use halfcar_modal::optimise::{
-    OptimiseRoad, Output, Settings, optimise, optimise_rms, pareto_front,
+    Figure, OptimiseRoad, Settings, optimise, optimise_rms, pareto_front,
 };
 use halfcar_modal::{RandomOptions, random_response};
 
@@ -131,7 +131,7 @@ fn peaks_and_rms_values_keep_to_their_roads() {
 fn the_front_of_the_4x4_is_non_dominated_and_ends_at_the_single_optima() {
     let car = Paper4x4::paper();
     let s = class_c();
-    let f = pareto_front(&car, &s, [Output::AccelWkRms, Output::TyreLoadRms], 7).unwrap();
+    let f = pareto_front(&car, &s, [Figure::AccelWkRms, Figure::TyreLoadRms], 7).unwrap();
     assert!(f.front.len() >= 5, "{} points", f.front.len());
     for w in f.front.windows(2) {
         assert!(w[0].values[0] < w[1].values[0] && w[0].values[1] > w[1].values[1]);
@@ -205,7 +205,7 @@ fn the_mean_over_speeds_beats_a_brute_force_grid_where_the_largest_wheel_switche
     let speeds = [40.0, 90.0];
     let s = Settings {
         objective: "accel_wk_rms=1,tyre_load_rms=1e-4".parse().unwrap(),
-        over: halfcar_modal::optimise::Over::Mean,
+        over: halfcar_modal::optimise::AcrossSpeeds::Mean,
         speeds: speeds.map(halfcar_core::from_kmh).to_vec(),
         ..class_c()
     };

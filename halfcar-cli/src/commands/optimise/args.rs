@@ -2,7 +2,7 @@
 
 use halfcar_core::from_kmh;
 use halfcar_core::road::RoadSpec;
-use halfcar_modal::optimise::{Objective, OptimiseRoad, Output, Over, Settings};
+use halfcar_modal::optimise::{AcrossSpeeds, Figure, Objective, OptimiseRoad, Settings};
 
 use crate::commands::flags::ReportArgs;
 use crate::commands::flags::{boxed_road, objective, over, seat, seconds, speed_kmh};
@@ -88,9 +88,9 @@ pub struct Args {
     /// accel_wk_rms on a random road].
     #[arg(long, value_name = "SPEC", value_parser = objective)]
     pub objective: Option<Objective>,
-    /// Over several --speeds: the worst case, or the mean (RMS objectives only).
+    /// AcrossSpeeds several --speeds: the worst case, or the mean (RMS objectives only).
     #[arg(long, value_name = "HOW", default_value = "worst", value_parser = over)]
-    pub over: Over,
+    pub over: AcrossSpeeds,
     /// Seat position for accel_wk_rms, m ahead of the centre of gravity.
     #[arg(
         long,
@@ -204,7 +204,7 @@ impl Args {
         };
         let objective = match (&self.objective, road_input.psd()) {
             (Some(o), _) => o.clone(),
-            (None, Some(_)) => Objective::single(Output::AccelWkRms),
+            (None, Some(_)) => Objective::single(Figure::AccelWkRms),
             (None, None) => Objective::default(),
         };
         Ok(Settings {

@@ -5,7 +5,7 @@ use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
 use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::optimise::{
-    Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
+    Figure, Front, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
 use halfcar_modal::{RandomOptions, random_response};
 
@@ -160,9 +160,9 @@ pub(super) fn run_front(
 ) -> CliResult {
     let names: Vec<&str> = pair.split(',').map(str::trim).collect();
     let allowed = "two different RMS objectives, e.g. accel_wk_rms,tyre_load_rms (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms)";
-    let outputs: Vec<Output> = names
+    let outputs: Vec<Figure> = names
         .iter()
-        .filter_map(|n| Output::from_name(n))
+        .filter_map(|n| Figure::from_name(n))
         .filter(|o| o.is_rms())
         .collect();
     if names.len() != 2 || outputs.len() != 2 || outputs[0] == outputs[1] {
@@ -302,7 +302,7 @@ mod tests {
             starts: 1,
             ..Default::default()
         };
-        let pair = [Output::AccelWkRms, Output::TyreLoadRms];
+        let pair = [Figure::AccelWkRms, Figure::TyreLoadRms];
         let mut front = pareto_front(&Paper4x4::paper(), &settings, pair, 3).unwrap();
         assert_eq!(front_disagreements(&front), Vec::<String>::new());
         let v = front.front[1].verified.as_mut().unwrap();
