@@ -50,8 +50,26 @@ enum Command {
     Fmu(commands::fmu::Args),
 }
 
-/// Runs the command line `args` (the first item is the program name).
+/// Runs the command line `args` (the first item is the program name) with the process's
+/// stdout and stderr.
 pub fn run<I, T>(args: I) -> CliResult
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    output::Console::process(|con| run_with(args, con))
+}
+
+/// Runs the command line `args` (the first item is the program name), writing what is not a
+/// named file to `con`.
+///
+/// ```
+/// let (mut out, mut err) = (Vec::new(), Vec::new());
+/// let mut con = halfcar_cli::output::Console::new(&mut out, &mut err, false);
+/// let result = halfcar_cli::run_with(["halfcar", "modes", "--vehicle", "4x4"], &mut con);
+/// assert!(result.is_ok() && String::from_utf8(out).unwrap().contains("Hz"));
+/// ```
+pub fn run_with<I, T>(args: I, con: &mut output::Console<'_>) -> CliResult
 where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
@@ -68,10 +86,10 @@ where
             ) {
                 let text = e.render().to_string();
                 return if e.use_stderr() {
-                    output::say(&text);
+                    output::say(con, &text);
                     Err(CliError::input("a subcommand is needed (see --help)"))
                 } else {
-                    output::print(&text)
+                    output::print(con, &text)
                 };
             }
             // One line: clap's own text, without its usage block; a first line that ends in a
@@ -93,16 +111,16 @@ where
         }
     };
     match cli.command {
-        Command::Simulate(args) => commands::simulate::run(args),
-        Command::Ride(args) => commands::ride::run(args),
-        Command::RideLimit(args) => commands::ride_limit::run(args),
-        Command::ShockLimit(args) => commands::shock_limit::run(args),
-        Command::SpeedTable(args) => commands::speed_table::run(args),
-        Command::Paper(args) => commands::paper::run(args),
-        Command::Modes(args) => commands::modes::run(args),
-        Command::Frf(args) => commands::frf::run(args),
-        Command::Optimise(args) => commands::optimise::run(args),
-        Command::Fmu(args) => commands::fmu::run(args),
+        Command::Simulate(args) => commands::simulate::run(con, args),
+        Command::Ride(args) => commands::ride::run(con, args),
+        Command::RideLimit(args) => commands::ride_limit::run(con, args),
+        Command::ShockLimit(args) => commands::shock_limit::run(con, args),
+        Command::SpeedTable(args) => commands::speed_table::run(con, args),
+        Command::Paper(args) => commands::paper::run(con, args),
+        Command::Modes(args) => commands::modes::run(con, args),
+        Command::Frf(args) => commands::frf::run(con, args),
+        Command::Optimise(args) => commands::optimise::run(con, args),
+        Command::Fmu(args) => commands::fmu::run(con, args),
     }
 }
 
@@ -124,11 +142,11 @@ pub fn exit_code(result: &CliResult) -> i32 {
 
 /// Reports a failed run as the binary does: one line on stderr, `halfcar: {error}` (nothing for
 /// a closed stdout, where the reader has what it wanted).
-fn report(result: &CliResult) {
+fn report(result: &CliResult, con: &mut output::Console<'_>) {
     match result {
         Ok(()) | Err(CliError::ClosedPipe) => {}
         // Not eprintln!: a closed stderr must not turn a refusal into a panic.
-        Err(e) => output::say(&format!("halfcar: {e}\n")),
+        Err(e) => output::say(con, &format!("halfcar: {e}\n")),
     }
 }
 
@@ -145,8 +163,7 @@ pub struct Captured {
 }
 
 /// Runs the command line `args` (the first item is the program name) as the binary does, but
-/// inside this process with its stdout and stderr held in memory on this thread
-/// ([`output::capture`]). Output files are written as ever, and relative paths in `args` are
+/// inside this process with its stdout and stderr written to memory ([`run_with`]). Output files are written as ever, and relative paths in `args` are
 /// taken from the process's current folder. SIGINT and SIGTERM are the caller's own.
 ///
 /// ```
@@ -163,15 +180,14 @@ where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
 {
-    let (code, streams) = output::capture::streams(|| {
-        let result = run(args);
-        report(&result);
-        exit_code(&result)
-    });
+    let (mut stdout, mut stderr) = (Vec::new(), Vec::new());
+    let mut con = output::Console::new(&mut stdout, &mut stderr, false);
+    let result = run_with(args, &mut con);
+    report(&result, &mut con);
     Captured {
-        code,
-        stdout: streams.stdout,
-        stderr: streams.stderr,
+        code: exit_code(&result),
+        stdout,
+        stderr,
     }
 }
 
@@ -179,9 +195,12 @@ where
 /// arguments, reports a failure in one line on stderr and exits with its code ([`exit_code`]).
 pub fn main() {
     output::interrupt::install();
-    let result = run(std::env::args_os());
-    report(&result);
-    std::process::exit(exit_code(&result));
+    let code = output::Console::process(|con| {
+        let result = run_with(std::env::args_os(), con);
+        report(&result, con);
+        exit_code(&result)
+    });
+    std::process::exit(code);
 }
 
 #[cfg(test)]

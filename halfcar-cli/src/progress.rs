@@ -1,13 +1,14 @@
 //! Progress bars for long runs: on stderr, and silent when stderr is not a terminal (CI, pipes).
 
+use crate::output::Console;
 use halfcar_core::{Observer, Sample};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// A bar of `len` units with a message, hidden when stderr is not a terminal. Its time estimate
 /// appears only once a tenth of the work is done (see [`advance`]): before that the rate is
 /// mostly start-up and the estimate is far off.
-pub fn bar(len: u64, message: &str) -> ProgressBar {
-    if !crate::output::stderr_is_terminal() {
+pub fn bar(con: &Console<'_>, len: u64, message: &str) -> ProgressBar {
+    if !con.terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(len);

@@ -9,7 +9,7 @@ use halfcar_fmi::Fmu;
 
 use super::flags::seconds;
 use crate::error::{CliError, CliResult};
-use crate::output::{check_apart, emit};
+use crate::output::{Console, check_apart, emit};
 use crate::vehicle::VehicleArgs;
 
 /// File name of the FMI library every FMU of this command runs (the `halfcar-fmi-runtime`
@@ -111,7 +111,7 @@ pub fn library() -> CliResult<PathBuf> {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let output = args.output.as_deref().ok_or_else(|| {
         CliError::input(
             "fmu: --output NAME.fmu is needed: allowed is the FMU file to write (`-`: stdout)",
@@ -158,5 +158,5 @@ pub fn run(args: Args) -> CliResult {
     let library = std::fs::read(&path)
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))?;
     let fmu = Fmu::new(&loaded.label, &loaded.vehicle, args.dt, IDENTIFIER, library);
-    emit(Some(output), |w| fmu.write(w))
+    emit(con, Some(output), |w| fmu.write(w))
 }

@@ -7,7 +7,7 @@ use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_
 
 use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{defer_closed_pipe, emit, write_file};
+use crate::output::{Console, defer_closed_pipe, emit, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::VehicleArgs;
 
@@ -75,10 +75,10 @@ pub enum Format {
 const PLOT_HELP: &str = "Also draw a Bode magnitude plot (bounce, pitch, hull acceleration; log-log, natural frequencies marked) into this SVG (or PNG) file";
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
-        crate::output::warn(&note);
+        crate::output::warn(con, &note);
     }
     if let Some(p) = &args.file.plot {
         plot_format(p)?;
@@ -108,10 +108,10 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let (frf, modes, positions) = compute(&loaded.vehicle, &options)?;
     let written = match args.format {
-        Format::Csv => emit(args.file.output.as_deref(), |w| write_csv(w, &frf)),
+        Format::Csv => emit(con, args.file.output.as_deref(), |w| write_csv(w, &frf)),
         Format::Json => {
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
-            emit(args.file.output.as_deref(), |w| {
+            emit(con, args.file.output.as_deref(), |w| {
                 serde_json::to_writer_pretty(&mut *w, &json)?;
                 writeln!(w)
             })
@@ -126,9 +126,9 @@ pub fn run(args: Args) -> CliResult {
         if plot_format(path)? == "png" {
             let png = crate::plot::svg_to_png(&doc, 2.0)
                 .map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
-            write_file(path, &png)?;
+            write_file(con, path, &png)?;
         } else {
-            write_file(path, doc.as_bytes())?;
+            write_file(con, path, doc.as_bytes())?;
         }
     }
     written.finish()

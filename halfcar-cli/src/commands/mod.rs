@@ -16,7 +16,7 @@ pub mod speed_table;
 use std::path::Path;
 
 use crate::error::{CliError, CliResult};
-use crate::output::{OutDir, emit, write_file};
+use crate::output::{Console, OutDir, emit, write_file};
 
 pub use flags::ReportFormat;
 
@@ -24,16 +24,17 @@ pub use flags::ReportFormat;
 /// folder `out` (replaced as a whole, see [`OutDir::replace`]) and then whatever `extras` writes
 /// into it.
 pub fn write_report(
+    con: &mut Console<'_>,
     out: Option<OutDir<'_>>,
     format: ReportFormat,
     text: &str,
-    extras: impl FnOnce(&Path) -> CliResult,
+    extras: impl FnOnce(&mut Console<'_>, &Path) -> CliResult,
 ) -> CliResult {
     match out {
-        None => emit(None, |w| w.write_all(text.as_bytes())),
+        None => emit(con, None, |w| w.write_all(text.as_bytes())),
         Some(dir) => dir.replace(|d| {
-            write_file(&d.join(format.file_name()), text.as_bytes())?;
-            extras(d)
+            write_file(con, &d.join(format.file_name()), text.as_bytes())?;
+            extras(con, d)
         }),
     }
 }

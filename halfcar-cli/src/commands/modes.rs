@@ -5,7 +5,7 @@ use halfcar_modal::{ModalAnalysis, ModalReport};
 use super::flags::ReportArgs;
 use super::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::shape::{ShapePlotOptions, mode_shape_svg};
 use crate::vehicle::VehicleArgs;
 
@@ -49,7 +49,7 @@ pub struct Args {
 const OUT_HELP: &str = "Write the report and the mode-shape SVGs into this folder instead of printing the report. The folder is replaced as a whole, and only if halfcar wrote it (its .halfcar-output file) or it is empty, unless --force";
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.report.out.as_deref(),
@@ -60,7 +60,7 @@ pub fn run(args: Args) -> CliResult {
     let analysis = ModalAnalysis::of(&loaded.vehicle)?;
     let mut report = ModalReport::new(&loaded.label, &analysis);
     if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
-        crate::output::warn(&note);
+        crate::output::warn(con, &note);
         report.notes.push(note);
     }
     let name = |k: usize| format!("mode-{}.svg", k + 1);
@@ -72,7 +72,7 @@ pub fn run(args: Args) -> CliResult {
         .report
         .format
         .render(&report, || crate::report::modes::markdown(&report, &images))?;
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         for (k, mode) in analysis.undamped.iter().enumerate() {
             let svg = mode_shape_svg(
                 &analysis.positions,
@@ -81,7 +81,7 @@ pub fn run(args: Args) -> CliResult {
                 &ShapePlotOptions::default(),
             )
             .map_err(|e| CliError::Failed(format!("cannot draw {}: {e}", name(k))))?;
-            write_file(&d.join(name(k)), svg.as_bytes())?;
+            write_file(con, &d.join(name(k)), svg.as_bytes())?;
         }
         Ok(())
     })

@@ -7,7 +7,7 @@ use halfcar_paper::{Settings, sweep};
 
 use super::flags::{seconds, speed_kmh};
 use crate::error::{CliError, CliResult};
-use crate::output::{OutDir, print};
+use crate::output::{Console, OutDir, print};
 use crate::paper;
 
 /// Reproduce de Carvalho et al. (CNMAC 2017): its nine cases, Figures 1-6, its claims judged
@@ -60,7 +60,7 @@ pub struct Args {
 const MAX_SWEEP_POINTS: usize = 10_000;
 
 /// Runs the command; prints where the report is and the verdicts, one line each.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     if args.sweep_max < args.sweep_step {
         return Err(CliError::input(format!(
             "--sweep-max {}: allowed is >= --sweep-step {}",
@@ -88,7 +88,7 @@ pub fn run(args: Args) -> CliResult {
             .collect(),
         ..Settings::default()
     };
-    let r = paper::run(out, &settings, !args.no_png)?;
+    let r = paper::run(con, out, &settings, !args.no_png)?;
     let mut text = format!("wrote {}\n", args.out.join("index.html").display());
     for c in &r.claims {
         text.push_str(&format!(
@@ -97,5 +97,5 @@ pub fn run(args: Args) -> CliResult {
             c.id
         ));
     }
-    print(&text)
+    print(con, &text)
 }

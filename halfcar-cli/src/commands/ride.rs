@@ -20,7 +20,7 @@ use super::flags::{
 };
 use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
@@ -129,7 +129,7 @@ pub struct Prediction {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
@@ -223,6 +223,7 @@ pub fn run(args: Args) -> CliResult {
         )));
     }
     let report = run_model(
+        con,
         &loaded.vehicle,
         &loaded.label,
         road.as_ref(),
@@ -233,18 +234,23 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let (report, rec, prediction) = report;
     for w in &report.warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
     let text = args.report.format.render(&report, || markdown(&report))?;
     crate::output::interrupt::check()?;
-    write_report(out, args.report.format, &text, |d| {
-        write_plots(d, &report, &rec, prediction.as_ref())
+    write_report(con, out, args.report.format, &text, |con, d| {
+        write_plots(con, d, &report, &rec, prediction.as_ref())
     })
 }
 
 type Outcome = (RideReport, RideRecorder, Option<RandomResponse>);
 
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the run's own inputs, and the console its progress bar is drawn on"
+)]
 fn run_model<M: LinearModel>(
+    con: &mut Console<'_>,
     model: &M,
     label: &str,
     road: &dyn Road,
@@ -282,7 +288,7 @@ fn run_model<M: LinearModel>(
     };
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
-    let progress = bar(opts.steps() as u64 + 1, "ride");
+    let progress = bar(con, opts.steps() as u64 + 1, "ride");
     let mut events = halfcar_core::AxleEvents::new(model, opts.dt);
     simulate(
         model,
@@ -523,15 +529,16 @@ fn markdown(r: &RideReport) -> String {
 }
 
 fn write_plots(
+    con: &mut Console<'_>,
     dir: &Path,
     r: &RideReport,
     rec: &RideRecorder,
     prediction: Option<&RandomResponse>,
 ) -> CliResult {
-    let draw = |panels: &[Panel], name: &str| -> CliResult {
+    let mut draw = |panels: &[Panel], name: &str| -> CliResult {
         let doc =
             svg(panels, 900).map_err(|e| CliError::Failed(format!("cannot draw {name}: {e}")))?;
-        write_file(&dir.join(name), doc.as_bytes())
+        write_file(con, &dir.join(name), doc.as_bytes())
     };
     let dt = rec.dt();
     let title = format!(
@@ -581,7 +588,7 @@ fn write_plots(
         .with(crate::plot::decimate("Wk-weighted", &rec.t, &weighted));
     accel.markers.push((m.settle, "metrics from here".into()));
     draw(&[accel], "accel.svg")?;
-    crate::output::write_atomic(&dir.join("ride.csv"), |w| {
+    crate::output::write_atomic(con, &dir.join("ride.csv"), |w| {
         writeln!(w, "t,accel_seat,accel_seat_wk")?;
         for ((t, a), aw) in rec.t.iter().zip(&rec.accel_seat).zip(&weighted) {
             writeln!(w, "{},{},{}", Num(*t), Num(*a + 0.0), Num(*aw + 0.0))?;

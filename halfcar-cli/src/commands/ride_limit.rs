@@ -15,7 +15,7 @@ use super::flags::ReportArgs;
 use super::flags::{positive, seat};
 use super::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Series, svg};
 use crate::vehicle::{Loaded, VehicleArgs, parse_list};
 
@@ -134,7 +134,7 @@ pub struct LimitReport {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.report.out.as_deref(),
@@ -144,10 +144,10 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let report = compute(&loaded, &args)?;
     let text = args.report.format.render(&report, || markdown(&report))?;
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let doc = svg(&plot(&report), 900)
             .map_err(|e| CliError::Failed(format!("cannot draw ride-limit.svg: {e}")))?;
-        write_file(&d.join("ride-limit.svg"), doc.as_bytes())
+        write_file(con, &d.join("ride-limit.svg"), doc.as_bytes())
     })
 }
 

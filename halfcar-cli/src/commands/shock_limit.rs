@@ -18,7 +18,7 @@ use serde::Serialize;
 use super::flags::{ContactArg, MethodArg, ReportArgs, positive, seat, seconds, tolerance};
 use super::write_report;
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Series, svg};
 use crate::progress::{advance, bar};
 use crate::vehicle::{VehicleArgs, parse_list};
@@ -202,7 +202,7 @@ pub struct PeakRow {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.report.out.as_deref(),
@@ -211,18 +211,18 @@ pub fn run(args: Args) -> CliResult {
         &args.vehicle.inputs(),
     )?;
     let to_folder = out.is_some();
-    let report = with_vehicle!(&loaded.vehicle, m => compute(m, &loaded.label, &args.shock))?;
+    let report = with_vehicle!(&loaded.vehicle, m => compute(con, m, &loaded.label, &args.shock))?;
     for w in &report.warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
     let text = args
         .report
         .format
         .render(&report, || markdown(&report, to_folder))?;
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let doc = svg(&[plot(&report)], 900)
             .map_err(|e| CliError::Failed(format!("cannot draw shock-limit.svg: {e}")))?;
-        write_file(&d.join("shock-limit.svg"), doc.as_bytes())
+        write_file(con, &d.join("shock-limit.svg"), doc.as_bytes())
     })
 }
 
@@ -276,7 +276,12 @@ pub fn obstacle(h: f64) -> Result<HalfRound, RoadError> {
 pub const OBSTACLE_WORDS: &str = "half-round (a semicircle of radius h on flat ground, Chrono's halfround_*in.crg), met by the front wheel 3 m from the start";
 
 /// The search and its report, for `shock-limit` and `speed-table`.
-pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResult<ShockReport> {
+pub fn compute<M: LinearModel>(
+    con: &mut Console<'_>,
+    model: &M,
+    label: &str,
+    a: &ShockArgs,
+) -> CliResult<ShockReport> {
     let mut warnings = Vec::new();
     let max = max_obstacle_height(model.positions());
     let heights = heights(a.heights.as_deref(), max, &mut warnings)?;
@@ -344,7 +349,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
         return Err(halfcar_core::SimError::NotPiecewiseLinear { road: probe.name() }.into());
     }
     warnings.extend(halfcar_core::integrate::warnings(model, &probe, &fastest));
-    let bar = bar(options.work(heights.len()), "shock-limit");
+    let bar = bar(con, options.work(heights.len()), "shock-limit");
     let progress = |n: u64| {
         advance(&bar, n);
         if crate::output::interrupt::interrupted() {

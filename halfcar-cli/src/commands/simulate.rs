@@ -16,7 +16,9 @@ use super::flags::{
     seconds, speed_kmh, tolerance,
 };
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file};
+use crate::output::{
+    Console, Deferred, check_apart, defer_closed_pipe, emit, interrupt, write_file,
+};
 use crate::plot::decimate;
 use crate::plot::{Panel, svg, svg_to_png};
 use crate::progress::{Counting, bar};
@@ -124,7 +126,7 @@ pub enum Format {
 const PLOT_HELP: &str = "Also draw bounce and pitch against time into this SVG (or PNG) file (`-`: SVG on stdout, with --output FILE)";
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     if let Some(p) = &args.file.plot {
         plot_format(p)?;
@@ -153,10 +155,11 @@ pub fn run(args: Args) -> CliResult {
         contact: args.contact.into(),
     };
     let road = args.road.build(opts.speed)?;
-    with_vehicle!(&loaded.vehicle, m => run_model(m, &loaded.label, road.as_ref(), &opts, &args))
+    with_vehicle!(&loaded.vehicle, m => run_model(con, m, &loaded.label, road.as_ref(), &opts, &args))
 }
 
 fn run_model<M: LinearModel>(
+    con: &mut Console<'_>,
     model: &M,
     label: &str,
     road: &dyn Road,
@@ -184,9 +187,9 @@ fn run_model<M: LinearModel>(
     // Allowed but inaccurate: said on stderr (and in the JSON), never silently.
     let warnings = halfcar_core::integrate::warnings(model, road, opts);
     for w in &warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
-    let progress = bar(steps, "simulate");
+    let progress = bar(con, steps, "simulate");
     let mut metrics = Metrics::default();
     let mut events = AxleEvents::new(model, opts.dt);
     events.contact = opts.contact;
@@ -208,7 +211,7 @@ fn run_model<M: LinearModel>(
             // A failed run must not leave a file: the writer gets an error, so nothing is renamed
             // into place, and the run's own error is what the user sees.
             let mut failed = None;
-            let written = emit(args.file.output.as_deref(), |w| {
+            let written = emit(con, args.file.output.as_deref(), |w| {
                 let enveloped = model.params().nonlinear.tyre_radius.is_some();
                 let mut csv = CsvRows::new(w, model.axles(), enveloped)?;
                 let rows = Beside(&mut csv, &mut events);
@@ -229,7 +232,7 @@ fn run_model<M: LinearModel>(
                 return Err(e.into());
             }
             for w in tension_warnings(&events) {
-                crate::output::warn(&w);
+                crate::output::warn(con, &w);
             }
             // The run went on for the plot (a pair of observers is done only when both are), so
             // the plot is complete: drawn, then the closed pipe reported.
@@ -254,7 +257,7 @@ fn run_model<M: LinearModel>(
             metrics.check_finite()?;
             let after = tension_warnings(&events);
             for w in &after {
-                crate::output::warn(w);
+                crate::output::warn(con, w);
             }
             let elements = !model.params().nonlinear.is_none();
             let written = if args.format == Format::Summary {
@@ -262,7 +265,7 @@ fn run_model<M: LinearModel>(
                 if elements || events.any() {
                     text.push_str(&events_table(&events));
                 }
-                emit(args.file.output.as_deref(), |w| {
+                emit(con, args.file.output.as_deref(), |w| {
                     w.write_all(text.as_bytes())
                 })
             } else {
@@ -276,7 +279,7 @@ fn run_model<M: LinearModel>(
                     response.as_ref(),
                 );
                 finish_json(&mut json, model, opts, &events, warnings.clone(), after);
-                emit(args.file.output.as_deref(), |w| {
+                emit(con, args.file.output.as_deref(), |w| {
                     serde_json::to_writer_pretty(&mut *w, &json)?;
                     writeln!(w)
                 })
@@ -301,9 +304,9 @@ fn run_model<M: LinearModel>(
         if plot_format(path)? == "png" {
             let png = svg_to_png(&doc, 1.0)
                 .map_err(|e| CliError::Failed(format!("cannot draw --plot: {e}")))?;
-            write_file(path, &png)?;
+            write_file(con, path, &png)?;
         } else {
-            write_file(path, doc.as_bytes())?;
+            write_file(con, path, doc.as_bytes())?;
         }
     }
     closed.finish()

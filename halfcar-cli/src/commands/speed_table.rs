@@ -15,7 +15,7 @@ use serde::Serialize;
 use super::ride_limit::{self, LimitReport};
 use super::shock_limit::{self, ShockArgs, ShockReport};
 use crate::error::{CliError, CliResult, OneOf};
-use crate::output::{emit, write_file};
+use crate::output::{Console, emit, write_file};
 use crate::plot::svg;
 use crate::vehicle::VehicleArgs;
 
@@ -107,7 +107,7 @@ struct RideOnly {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.out.as_deref(),
@@ -137,10 +137,11 @@ pub fn run(args: Args) -> CliResult {
         .args;
     ride_flags.vehicle = args.vehicle.clone();
     // The shock half checks the speed range first: its message names the flags of this command.
-    let shock = with_vehicle!(&loaded.vehicle, m => shock_limit::compute(m, &loaded.label, s))?;
+    let shock =
+        with_vehicle!(&loaded.vehicle, m => shock_limit::compute(con, m, &loaded.label, s))?;
     let ride = ride_limit::compute(&loaded, &ride_flags)?;
     for w in &shock.warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
     let table = SpeedTable {
         vehicle: loaded.label.clone(),
@@ -156,15 +157,15 @@ pub fn run(args: Args) -> CliResult {
                 TableFormat::Json => json()?,
                 TableFormat::Csv => csv(&table),
             };
-            emit(None, |w| w.write_all(text.as_bytes()))
+            emit(con, None, |w| w.write_all(text.as_bytes()))
         }
         Some(dir) => dir.replace(|d| {
-            write_file(&d.join("report.md"), markdown(&table, true).as_bytes())?;
-            write_file(&d.join("report.json"), json()?.as_bytes())?;
-            write_file(&d.join("speed-table.csv"), csv(&table).as_bytes())?;
+            write_file(con, &d.join("report.md"), markdown(&table, true).as_bytes())?;
+            write_file(con, &d.join("report.json"), json()?.as_bytes())?;
+            write_file(con, &d.join("speed-table.csv"), csv(&table).as_bytes())?;
             let doc = svg(&plot(&table), 900)
                 .map_err(|e| CliError::Failed(format!("cannot draw speed-table.svg: {e}")))?;
-            write_file(&d.join("speed-table.svg"), doc.as_bytes())
+            write_file(con, &d.join("speed-table.svg"), doc.as_bytes())
         }),
     }
 }

@@ -132,6 +132,7 @@ impl<W: Write> Write for Guarded<W> {
 /// Whatever fails (the run, the disk, a signal) leaves a regular file as it was and removes the
 /// temporary.
 pub fn write_atomic(
+    con: &mut super::Console<'_>,
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> CliResult {
@@ -151,7 +152,7 @@ pub fn write_atomic(
         other => other.map_err(fail)?,
     };
     match target {
-        Target::Stdout => super::write_stdout(write),
+        Target::Stdout => con.write_stdout(write),
         Target::InPlace(p) => {
             let file = OpenOptions::new().write(true).open(&p).map_err(fail)?;
             let mut out = io::BufWriter::new(Guarded(file));

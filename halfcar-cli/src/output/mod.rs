@@ -13,7 +13,7 @@
 //!   outputs follow (`--plot`), the closed pipe waits until they are written
 //!   ([`defer_closed_pipe`]).
 
-pub mod capture;
+pub mod console;
 pub mod dir;
 pub mod file;
 pub mod interrupt;
@@ -24,6 +24,7 @@ use std::path::Path;
 
 use crate::error::{CliError, CliResult};
 
+pub use console::Console;
 pub use dir::{MARKER, OutDir};
 pub use file::{Target, write_atomic};
 pub use paths::check_apart;
@@ -56,56 +57,36 @@ pub fn csv_numbers<W: Write>(
 }
 
 /// Writes `bytes` to `path` (see [`write_atomic`]).
-pub fn write_file(path: &Path, bytes: &[u8]) -> CliResult {
-    write_atomic(path, |w| w.write_all(bytes))
+pub fn write_file(con: &mut Console<'_>, path: &Path, bytes: &[u8]) -> CliResult {
+    write_atomic(con, path, |w| w.write_all(bytes))
 }
 
 /// Sends output to `path` (see [`write_atomic`]), or to stdout when there is none.
 pub fn emit(
+    con: &mut Console<'_>,
     path: Option<&Path>,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> CliResult {
     match path {
-        Some(p) => write_atomic(p, write),
-        None => write_stdout(write),
+        Some(p) => write_atomic(con, p, write),
+        None => con.write_stdout(write),
     }
 }
 
 /// Prints `text` on stdout.
-pub fn print(text: &str) -> CliResult {
-    write_stdout(|w| w.write_all(text.as_bytes()))
-}
-
-/// Writes to stdout through one buffer, flushed at the end.
-fn write_stdout(write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> CliResult {
-    if capture::active() {
-        return finish(capture::stdout(write), "to stdout");
-    }
-    let stdout = io::stdout();
-    let mut out = io::BufWriter::new(file::Guarded(stdout.lock()));
-    let result = write(&mut out).and_then(|()| out.flush());
-    finish(result, "to stdout")
+pub fn print(con: &mut Console<'_>, text: &str) -> CliResult {
+    con.write_stdout(|w| w.write_all(text.as_bytes()))
 }
 
 /// Says `text` on stderr as one line, `halfcar: warning: text`: the run goes on and its result
 /// stands. A closed stderr loses the line silently (not `eprintln!`, which would panic).
-pub fn warn(text: impl std::fmt::Display) {
-    say(&format!("halfcar: warning: {text}\n"));
+pub fn warn(con: &mut Console<'_>, text: impl std::fmt::Display) {
+    say(con, &format!("halfcar: warning: {text}\n"));
 }
 
-/// Writes `text` to stderr as it is (or to the capture, see [`capture`]); a closed stderr
-/// loses it silently.
-pub fn say(text: &str) {
-    if !capture::stderr(text) {
-        let _ = io::stderr().write_all(text.as_bytes());
-    }
-}
-
-/// Whether a person may be watching stderr: progress bars are drawn only then (never into a
-/// pipe, a file or a [`capture`]).
-pub fn stderr_is_terminal() -> bool {
-    use std::io::IsTerminal;
-    !capture::active() && io::stderr().is_terminal()
+/// Writes `text` to stderr as it is; a closed stderr loses it silently.
+pub fn say(con: &mut Console<'_>, text: &str) {
+    con.write_stderr(text);
 }
 
 /// The one place a write's outcome becomes the command's: a signal is

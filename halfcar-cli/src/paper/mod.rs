@@ -10,7 +10,7 @@ use halfcar_paper::{PaperError, Progress, Reproduction, Settings, cases};
 use indicatif::ProgressBar;
 
 use crate::error::{CliError, CliResult};
-use crate::output::{OutDir, interrupt};
+use crate::output::{Console, OutDir, interrupt};
 
 pub use render::write_into;
 
@@ -49,11 +49,15 @@ fn cli_error(e: PaperError) -> CliError {
 
 /// Computes the reproduction, with a progress bar for the sweep when `progress` (shown only
 /// when stderr is a terminal), and stops at SIGINT or SIGTERM.
-pub fn compute(settings: &Settings, progress: bool) -> CliResult<Reproduction> {
+pub fn compute(
+    con: &mut Console<'_>,
+    settings: &Settings,
+    progress: bool,
+) -> CliResult<Reproduction> {
     settings.validate().map_err(cli_error)?;
     check_memory(settings)?;
     let bar = if progress {
-        crate::progress::bar(settings.sweep_work(), "paper: speed sweep (RK4 steps)")
+        crate::progress::bar(con, settings.sweep_work(), "paper: speed sweep (RK4 steps)")
     } else {
         ProgressBar::hidden()
     };
@@ -65,8 +69,13 @@ pub fn compute(settings: &Settings, progress: bool) -> CliResult<Reproduction> {
 
 /// Computes the reproduction and writes it to `out` (PNGs beside the SVGs when `png`), replacing
 /// any folder there only once the new one is complete (see [`OutDir::replace`]).
-pub fn run(out: OutDir<'_>, settings: &Settings, png: bool) -> CliResult<Reproduction> {
-    let r = compute(settings, true)?;
+pub fn run(
+    con: &mut Console<'_>,
+    out: OutDir<'_>,
+    settings: &Settings,
+    png: bool,
+) -> CliResult<Reproduction> {
+    let r = compute(con, settings, true)?;
     out.replace(|dir| write_into(&r, dir, png))?;
     Ok(r)
 }

@@ -11,13 +11,14 @@ mod shared;
 pub use args::Args;
 
 use crate::error::CliResult;
+use crate::output::Console;
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     if let Some(note) = crate::vehicle::linearised_note(&loaded.vehicle) {
         // The time-domain check of the optimum runs the full model.
-        crate::output::warn(format!("the optimiser's objectives: {note}"));
+        crate::output::warn(con, format!("the optimiser's objectives: {note}"));
     }
     let mut inputs = args.vehicle.inputs();
     if let Some(r) = &args.road {
@@ -31,10 +32,10 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let settings = args.settings()?;
     if let Some(pair) = &args.front {
-        return rms::run_front(&args, &loaded, out, &settings, pair);
+        return rms::run_front(con, &args, &loaded, out, &settings, pair);
     }
     if settings.objective.is_rms() {
-        return rms::run(&args, &loaded, out, &settings);
+        return rms::run(con, &args, &loaded, out, &settings);
     }
-    peak::run(&args, &loaded, out, &settings)
+    peak::run(con, &args, &loaded, out, &settings)
 }

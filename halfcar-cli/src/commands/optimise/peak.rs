@@ -10,20 +10,21 @@ use super::args::Args;
 use super::shared::{history_chart, optimise_error, with_progress};
 use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::OutDir;
 use crate::output::write_file;
+use crate::output::{Console, OutDir};
 use crate::plot::{Panel, Series, svg};
 use crate::vehicle::Loaded;
 
 /// Runs a peak optimisation: the report, and exit 1 if a constraint cannot be met.
 pub(crate) fn run(
+    con: &mut Console<'_>,
     args: &Args,
     loaded: &Loaded,
     out: Option<OutDir<'_>>,
     settings: &Settings,
 ) -> CliResult {
     check_memory(settings, loaded.vehicle.positions().len())?;
-    let result = with_progress("peak", settings.objective.unit(), |show| {
+    let result = with_progress(con, "peak", settings.objective.unit(), |show| {
         optimise_until(&loaded.vehicle, settings, show)
     });
     let report = result.map_err(optimise_error)?;
@@ -42,10 +43,10 @@ pub(crate) fn run(
         )),
         None => None,
     };
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let (history, response) = figures.as_ref().expect("drawn when there is a folder");
-        write_file(&d.join("history.svg"), history.as_bytes())?;
-        write_file(&d.join("response.svg"), response.as_bytes())
+        write_file(con, &d.join("history.svg"), history.as_bytes())?;
+        write_file(con, &d.join("response.svg"), response.as_bytes())
     })?;
     if report.feasible {
         Ok(())

@@ -13,19 +13,20 @@ use super::args::Args;
 use super::shared::{history_chart, optimise_error, with_progress};
 use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::{OutDir, write_file};
+use crate::output::{Console, OutDir, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::Loaded;
 
 /// Runs an RMS optimisation: the report, and exit 1 if a constraint cannot be met or the
 /// time-domain check disagrees with the frequency domain.
 pub(super) fn run(
+    con: &mut Console<'_>,
     args: &Args,
     loaded: &Loaded,
     out: Option<OutDir<'_>>,
     settings: &Settings,
 ) -> CliResult {
-    let result = with_progress("RMS", settings.objective.unit(), |show| {
+    let result = with_progress(con, "RMS", settings.objective.unit(), |show| {
         optimise_rms_until(&loaded.vehicle, settings, show)
     });
     let report = result.map_err(optimise_error)?;
@@ -49,10 +50,10 @@ pub(super) fn run(
         )),
         None => None,
     };
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let (history, psd) = figures.as_ref().expect("drawn when there is a folder");
-        write_file(&d.join("history.svg"), history.as_bytes())?;
-        write_file(&d.join("psd.svg"), psd.as_bytes())
+        write_file(con, &d.join("history.svg"), history.as_bytes())?;
+        write_file(con, &d.join("psd.svg"), psd.as_bytes())
     })?;
     let mut failures: Vec<String> = report
         .constraints
@@ -152,6 +153,7 @@ const MAX_POINTS: usize = 200;
 /// Runs `--front A,B`: the Pareto front, as JSON or markdown, with front.csv and front.svg
 /// under --out.
 pub(super) fn run_front(
+    con: &mut Console<'_>,
     args: &Args,
     loaded: &Loaded,
     out: Option<OutDir<'_>>,
@@ -200,12 +202,14 @@ pub(super) fn run_front(
         Some(_) => Some(front_svg(&front)?),
         None => None,
     };
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         write_file(
+            con,
             &d.join("front.csv"),
             crate::report::front::csv(&front).as_bytes(),
         )?;
         write_file(
+            con,
             &d.join("front.svg"),
             figure.as_ref().expect("drawn with a folder").as_bytes(),
         )

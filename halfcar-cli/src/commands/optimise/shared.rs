@@ -8,6 +8,7 @@ use halfcar_modal::optimise::{HistoryEntry, OptimiseError, Progress};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::error::{CliError, CliResult};
+use crate::output::Console;
 use crate::plot::{Panel, Scale, Series, svg};
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
@@ -18,8 +19,8 @@ pub(crate) fn optimise_error(e: OptimiseError) -> CliError {
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
-fn spinner(what: &str, unit: &str) -> ProgressBar {
-    if !crate::output::stderr_is_terminal() {
+fn spinner(con: &Console<'_>, what: &str, unit: &str) -> ProgressBar {
+    if !con.terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new_spinner();
@@ -88,11 +89,12 @@ pub(crate) fn history_chart(
 /// Runs `optimise` with [`show_progress`] on a [`spinner`] as its progress callback, and clears
 /// the spinner after: what every optimisation of the command does around its run.
 pub(crate) fn with_progress<T>(
+    con: &Console<'_>,
     what: &str,
     unit: &str,
     optimise: impl FnOnce(&mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send)) -> T,
 ) -> T {
-    let bar = spinner(what, unit);
+    let bar = spinner(con, what, unit);
     let mut show = show_progress(&bar, what, unit);
     let result = optimise(&mut show);
     bar.finish_and_clear();
