@@ -12,14 +12,14 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use halfcar_core::Paper8x8;
-use halfcar_modal::optimise::{OptimiseRoad, Output, Settings, optimise_rms, pareto_front};
+use halfcar_modal::optimise::{Figure, OptimiseRoad, Settings, optimise_rms, pareto_front};
 
 fn settings() -> Settings {
     Settings {
         road_input: OptimiseRoad::from_spec("iso8608:C".parse().expect("a road spec")),
         objective: "accel_wk_rms".parse().expect("an objective"),
         max_travel_rms: Some(0.015),
-        speeds: vec![halfcar_core::kmh(60.0)],
+        speeds: vec![halfcar_core::from_kmh(60.0)],
         ..Default::default()
     }
 }
@@ -59,7 +59,7 @@ fn eight_by_eight(c: &mut Criterion) {
             pareto_front(
                 black_box(&car),
                 black_box(&front),
-                [Output::AccelWkRms, Output::TyreLoadRms],
+                [Figure::AccelWkRms, Figure::TyreLoadRms],
                 21,
             )
             .expect("valid settings")

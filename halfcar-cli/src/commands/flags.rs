@@ -10,7 +10,7 @@
 use std::path::PathBuf;
 
 use halfcar_core::road::RoadSpec;
-use halfcar_modal::optimise::{Objective, Over};
+use halfcar_modal::optimise::{AcrossSpeeds, Objective};
 
 use crate::error::{CliError, CliResult, OneOf};
 
@@ -133,10 +133,7 @@ impl ReportFormat {
     ) -> CliResult<String> {
         Ok(match self {
             ReportFormat::Md => markdown(),
-            ReportFormat::Json => {
-                serde_json::to_string_pretty(report).map_err(|e| CliError::Io(e.to_string()))?
-                    + "\n"
-            }
+            ReportFormat::Json => serde_json::to_string_pretty(report)? + "\n",
         })
     }
 
@@ -225,7 +222,7 @@ pub fn finite_positive_shown(
 pub fn speed_kmh(text: &str) -> Result<f64, String> {
     let what = "a speed in km/h, finite and > 0";
     let v = finite_positive(text, what)?;
-    if halfcar_core::kmh(v) == 0.0 {
+    if halfcar_core::from_kmh(v) == 0.0 {
         return Err(format!(
             "{}: allowed is {what} and at least {} (this one is 0 m/s in f64)",
             halfcar_core::error::Num(v),
@@ -332,8 +329,8 @@ pub fn boxed_road(text: &str) -> Result<Box<RoadSpec>, String> {
 }
 
 /// Parses how the speeds combine (`--over`).
-pub fn over(text: &str) -> Result<Over, String> {
-    text.parse::<Over>().map_err(|e| {
+pub fn over(text: &str) -> Result<AcrossSpeeds, String> {
+    text.parse::<AcrossSpeeds>().map_err(|e| {
         let msg = e.to_string();
         msg.strip_prefix("over = ").unwrap_or(&msg).to_string()
     })

@@ -10,7 +10,7 @@ use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
 use halfcar_core::road::{Road, RoadError, RoadSpec};
-use halfcar_core::{LinearModel, SimOptions, kmh, simulate};
+use halfcar_core::{LinearModel, SimOptions, from_kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
@@ -20,7 +20,7 @@ use super::flags::{
 };
 use super::{check_kept, write_report};
 use crate::error::{CliError, CliResult};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::progress::{Counting, bar};
 use crate::vehicle::VehicleArgs;
@@ -129,7 +129,7 @@ pub struct Prediction {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let mut inputs = args.vehicle.inputs();
     inputs.extend(args.road.csv_path().map(|p| ("--road", p)));
@@ -139,7 +139,7 @@ pub fn run(args: Args) -> CliResult {
         args.report.force,
         &inputs,
     )?;
-    let v = kmh(args.speed);
+    let v = from_kmh(args.speed);
     let mut spec = args.road.clone();
     if let Some(seed) = args.seed {
         spec = spec.with_seed(seed);
@@ -152,7 +152,7 @@ pub fn run(args: Args) -> CliResult {
         (RoadError::OutOfRange(r), Some(len))
             if spec.psd().is_some() && (r.field == "nmin" || r.field == "length") =>
         {
-            CliError::input(format!("--length {} m: {e}", Num(len)))
+            CliError::Road(e.clone()).within(format_args!("--length {} m", Num(len)))
         }
         _ => e.into(),
     })?;
@@ -223,6 +223,7 @@ pub fn run(args: Args) -> CliResult {
         )));
     }
     let report = run_model(
+        con,
         &loaded.vehicle,
         &loaded.label,
         road.as_ref(),
@@ -233,18 +234,23 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let (report, rec, prediction) = report;
     for w in &report.warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
     let text = args.report.format.render(&report, || markdown(&report))?;
     crate::output::interrupt::check()?;
-    write_report(out, args.report.format, &text, |d| {
-        write_plots(d, &report, &rec, prediction.as_ref())
+    write_report(con, out, args.report.format, &text, |con, d| {
+        write_plots(con, d, &report, &rec, prediction.as_ref())
     })
 }
 
 type Outcome = (RideReport, RideRecorder, Option<RandomResponse>);
 
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the run's own inputs, and the console its progress bar is drawn on"
+)]
 fn run_model<M: LinearModel>(
+    con: &mut Console<'_>,
     model: &M,
     label: &str,
     road: &dyn Road,
@@ -264,12 +270,7 @@ fn run_model<M: LinearModel>(
     )?;
     // The frequency domain first: a vehicle it refuses (an undamped mode inside the band) is
     // refused before a simulation of minutes whose numbers would then be thrown away.
-    let modal = |e: halfcar_modal::ModalError| match e {
-        halfcar_modal::ModalError::Undamped { .. } => {
-            CliError::input(format!("random response: {e}"))
-        }
-        _ => CliError::Failed(format!("random response: {e}")),
-    };
+    let modal = |e: halfcar_modal::ModalError| CliError::Modal(e).within("random response");
     let prediction = match spec.psd() {
         Some(psd) => Some(
             random_response(
@@ -287,7 +288,7 @@ fn run_model<M: LinearModel>(
     };
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
-    let progress = bar(opts.steps() as u64 + 1, "ride");
+    let progress = bar(con, opts.steps() as u64 + 1, "ride");
     let mut events = halfcar_core::AxleEvents::new(model, opts.dt);
     simulate(
         model,
@@ -528,14 +529,16 @@ fn markdown(r: &RideReport) -> String {
 }
 
 fn write_plots(
+    con: &mut Console<'_>,
     dir: &Path,
     r: &RideReport,
     rec: &RideRecorder,
     prediction: Option<&RandomResponse>,
 ) -> CliResult {
-    let draw = |panels: &[Panel], name: &str| -> CliResult {
-        let doc = svg(panels, 900).map_err(|e| CliError::Io(format!("cannot draw {name}: {e}")))?;
-        write_file(&dir.join(name), doc.as_bytes())
+    let mut draw = |panels: &[Panel], name: &str| -> CliResult {
+        let doc =
+            svg(panels, 900).map_err(|e| CliError::Failed(format!("cannot draw {name}: {e}")))?;
+        write_file(con, &dir.join(name), doc.as_bytes())
     };
     let dt = rec.dt();
     let title = format!(
@@ -585,7 +588,7 @@ fn write_plots(
         .with(crate::plot::decimate("Wk-weighted", &rec.t, &weighted));
     accel.markers.push((m.settle, "metrics from here".into()));
     draw(&[accel], "accel.svg")?;
-    crate::output::write_atomic(&dir.join("ride.csv"), |w| {
+    crate::output::write_atomic(con, &dir.join("ride.csv"), |w| {
         writeln!(w, "t,accel_seat,accel_seat_wk")?;
         for ((t, a), aw) in rec.t.iter().zip(&rec.accel_seat).zip(&weighted) {
             writeln!(w, "{},{},{}", Num(*t), Num(*a + 0.0), Num(*aw + 0.0))?;

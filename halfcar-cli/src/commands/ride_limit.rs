@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use halfcar_core::error::Num;
 use halfcar_core::road::{DEFAULT_BAND, RoadPsd};
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::{RideLimit, RideLimitOptions, Roughness, ride_limits};
 use serde::Serialize;
 
@@ -15,7 +15,7 @@ use super::flags::ReportArgs;
 use super::flags::{positive, seat};
 use super::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::write_file;
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Series, svg};
 use crate::vehicle::{Loaded, VehicleArgs, parse_list};
 
@@ -134,7 +134,7 @@ pub struct LimitReport {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.report.out.as_deref(),
@@ -144,10 +144,10 @@ pub fn run(args: Args) -> CliResult {
     )?;
     let report = compute(&loaded, &args)?;
     let text = args.report.format.render(&report, || markdown(&report))?;
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let doc = svg(&plot(&report), 900)
-            .map_err(|e| CliError::Io(format!("cannot draw ride-limit.svg: {e}")))?;
-        write_file(&d.join("ride-limit.svg"), doc.as_bytes())
+            .map_err(|e| CliError::Failed(format!("cannot draw ride-limit.svg: {e}")))?;
+        write_file(con, &d.join("ride-limit.svg"), doc.as_bytes())
     })
 }
 
@@ -194,7 +194,7 @@ pub fn compute(loaded: &Loaded, args: &Args) -> CliResult<LimitReport> {
     )?;
     // The band and waviness are flags here, not parts of a --road spec.
     let unit = RoadPsd::with_rms(1.0, args.w, args.nmin, args.nmax).map_err(|e| match e {
-        halfcar_core::road::RoadError::OutOfRange(r) => CliError::input(format!("--{r}")),
+        halfcar_core::road::RoadError::OutOfRange(r) => CliError::Setting(r),
         e => e.into(),
     })?;
     sweep(&loaded.vehicle, &loaded.label, &unit, &roughness, args)
@@ -222,11 +222,11 @@ fn sweep<M: LinearModel>(
                 baseline: args.baseline,
             },
         },
-        speeds: sweep_kmh.iter().copied().map(kmh).collect(),
+        speeds: sweep_kmh.iter().copied().map(from_kmh).collect(),
         points: 1500,
     };
     let found = ride_limits(model, unit, roughness, &options)
-        .map_err(|e| CliError::Failed(format!("random response: {e}")))?;
+        .map_err(|e| CliError::Modal(e).within("random response"))?;
     Ok(LimitReport {
         vehicle: label.to_string(),
         seat: args.seat,

@@ -7,18 +7,18 @@ use std::ops::ControlFlow;
 
 use halfcar_core::error::Num;
 use halfcar_core::ride::{
-    Bound, CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockError, ShockLimit,
-    ShockOptions, max_obstacle_height, shock_limits, speed_grid,
+    Bound, CRG_HEIGHTS, SHOCK_CUTOFF_HZ, SHOCK_LIMIT_G, SHOCK_SETTLE, ShockLimit, ShockOptions,
+    max_obstacle_height, shock_limits, speed_grid,
 };
 use halfcar_core::road::{HalfRound, Road, RoadError};
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, Method, SimOptions, kmh, with_vehicle};
+use halfcar_core::{LinearModel, Method, SimOptions, from_kmh, with_vehicle};
 use serde::Serialize;
 
 use super::flags::{ContactArg, MethodArg, ReportArgs, positive, seat, seconds, tolerance};
 use super::write_report;
-use crate::error::{CliError, CliResult, OneOf, flag_message};
-use crate::output::write_file;
+use crate::error::{CliError, CliResult, OneOf};
+use crate::output::{Console, write_file};
 use crate::plot::{Panel, Series, svg};
 use crate::progress::{advance, bar};
 use crate::vehicle::{VehicleArgs, parse_list};
@@ -202,7 +202,7 @@ pub struct PeakRow {
 }
 
 /// Runs the command.
-pub fn run(args: Args) -> CliResult {
+pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
     let loaded = args.vehicle.load()?;
     let out = super::out_dir(
         args.report.out.as_deref(),
@@ -211,18 +211,18 @@ pub fn run(args: Args) -> CliResult {
         &args.vehicle.inputs(),
     )?;
     let to_folder = out.is_some();
-    let report = with_vehicle!(&loaded.vehicle, m => compute(m, &loaded.label, &args.shock))?;
+    let report = with_vehicle!(&loaded.vehicle, m => compute(con, m, &loaded.label, &args.shock))?;
     for w in &report.warnings {
-        crate::output::warn(w);
+        crate::output::warn(con, w);
     }
     let text = args
         .report
         .format
         .render(&report, || markdown(&report, to_folder))?;
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let doc = svg(&[plot(&report)], 900)
-            .map_err(|e| CliError::Io(format!("cannot draw shock-limit.svg: {e}")))?;
-        write_file(&d.join("shock-limit.svg"), doc.as_bytes())
+            .map_err(|e| CliError::Failed(format!("cannot draw shock-limit.svg: {e}")))?;
+        write_file(con, &d.join("shock-limit.svg"), doc.as_bytes())
     })
 }
 
@@ -276,7 +276,12 @@ pub fn obstacle(h: f64) -> Result<HalfRound, RoadError> {
 pub const OBSTACLE_WORDS: &str = "half-round (a semicircle of radius h on flat ground, Chrono's halfround_*in.crg), met by the front wheel 3 m from the start";
 
 /// The search and its report, for `shock-limit` and `speed-table`.
-pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResult<ShockReport> {
+pub fn compute<M: LinearModel>(
+    con: &mut Console<'_>,
+    model: &M,
+    label: &str,
+    a: &ShockArgs,
+) -> CliResult<ShockReport> {
     let mut warnings = Vec::new();
     let max = max_obstacle_height(model.positions());
     let heights = heights(a.heights.as_deref(), max, &mut warnings)?;
@@ -318,8 +323,8 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
         seat: a.seat,
         limit_g: a.limit_g,
         cutoff_hz: a.cutoff_hz,
-        speeds: grid.iter().copied().map(kmh).collect(),
-        resolution: kmh(RESOLUTION_KMH),
+        speeds: grid.iter().copied().map(from_kmh).collect(),
+        resolution: from_kmh(RESOLUTION_KMH),
         settle: SHOCK_SETTLE,
         sim: SimOptions {
             method,
@@ -335,7 +340,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
     let lowest = heights.iter().copied().fold(f64::INFINITY, f64::min);
     let probe = obstacle(lowest)?;
     let fastest = SimOptions {
-        speed: kmh(a.vmax),
+        speed: from_kmh(a.vmax),
         t_end: 1.0_f64.max(a.dt),
         ..options.sim
     };
@@ -344,7 +349,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
         return Err(halfcar_core::SimError::NotPiecewiseLinear { road: probe.name() }.into());
     }
     warnings.extend(halfcar_core::integrate::warnings(model, &probe, &fastest));
-    let bar = bar(options.work(heights.len()), "shock-limit");
+    let bar = bar(con, options.work(heights.len()), "shock-limit");
     let progress = |n: u64| {
         advance(&bar, n);
         if crate::output::interrupt::interrupted() {
@@ -353,17 +358,7 @@ pub fn compute<M: LinearModel>(model: &M, label: &str, a: &ShockArgs) -> CliResu
             ControlFlow::Continue(())
         }
     };
-    let found =
-        shock_limits(model, &heights, obstacle, &options, &progress).map_err(|e| match e {
-            ShockError::Stopped => CliError::Interrupted,
-            ShockError::InvalidOption(r) => CliError::Input(flag_message(&r)),
-            ShockError::Filter(f) => {
-                CliError::input(format!("--{}", crate::error::flags_in(&f.to_string())))
-            }
-            ShockError::Road(r) => r.into(),
-            ShockError::Sim(s) => s.into(),
-            e => CliError::Failed(e.to_string()),
-        })?;
+    let found = shock_limits(model, &heights, obstacle, &options, &progress)?;
     bar.finish_and_clear();
     let p = model.params();
     let seat_accel_per_kn = model

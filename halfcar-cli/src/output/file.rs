@@ -132,6 +132,7 @@ impl<W: Write> Write for Guarded<W> {
 /// Whatever fails (the run, the disk, a signal) leaves a regular file as it was and removes the
 /// temporary.
 pub fn write_atomic(
+    con: &mut super::Console<'_>,
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> CliResult {
@@ -141,7 +142,7 @@ pub fn write_atomic(
             "cannot write {shown}: allowed is a file name"
         )));
     }
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {shown}: {e}"));
+    let fail = |e: io::Error| CliError::io(format!("cannot write {shown}"), e);
     let target = match target(path) {
         Err(e) if e.kind() == io::ErrorKind::IsADirectory => {
             return Err(CliError::input(format!(
@@ -151,7 +152,7 @@ pub fn write_atomic(
         other => other.map_err(fail)?,
     };
     match target {
-        Target::Stdout => super::write_stdout(write),
+        Target::Stdout => con.write_stdout(write),
         Target::InPlace(p) => {
             let file = OpenOptions::new().write(true).open(&p).map_err(fail)?;
             let mut out = io::BufWriter::new(Guarded(file));
@@ -195,7 +196,7 @@ fn staged(
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
     shown: &Path,
 ) -> CliResult<(tempfile::NamedTempFile, interrupt::Registration)> {
-    let fail = |e: io::Error| CliError::Io(format!("cannot write {}: {e}", shown.display()));
+    let fail = |e: io::Error| CliError::io(format!("cannot write {}", shown.display()), e);
     let dir = parent_of(real);
     let mut tmp = tempfile::Builder::new()
         .prefix(".halfcar-")

@@ -47,7 +47,7 @@ mod verify;
 pub use error::OptimiseError;
 pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{
-    MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Output, Over, Settings, Term,
+    AcrossSpeeds, Figure, MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Settings, Term,
 };
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
@@ -60,7 +60,7 @@ pub use verify::{AGREE_SIGMAS, Verified, VerifiedTerm};
 
 use std::ops::ControlFlow;
 
-use halfcar_core::check::OutOfRange;
+use halfcar_core::check::{Allowed, OutOfRange};
 use halfcar_core::sensitivity::Sensitivity;
 use halfcar_core::{LinearModel, Metrics, SimError, simulate};
 
@@ -166,7 +166,7 @@ pub fn optimise_until<M: LinearModel>(
 /// let s = Settings {
 ///     road_input: OptimiseRoad::from_spec("iso8608:C,length=600".parse().unwrap()),
 ///     objective: "accel_wk_rms".parse().unwrap(),
-///     speeds: vec![halfcar_core::kmh(60.0)],
+///     speeds: vec![halfcar_core::from_kmh(60.0)],
 ///     starts: 2,
 ///     ..Default::default()
 /// };
@@ -220,7 +220,7 @@ pub(crate) type RmsRuns = (Problem, rms::RmsSetup, Vec<StartRun>, usize, usize);
 pub(crate) fn rms_runs<M: LinearModel>(
     model: &M,
     settings: &Settings,
-    bound: Option<(Output, f64)>,
+    bound: Option<(Figure, f64)>,
     starts: Option<Vec<Vec<f64>>>,
     progress: &mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send),
 ) -> Result<RmsRuns, OptimiseError> {
@@ -294,8 +294,8 @@ fn build_rms_report<M: LinearModel>(
         per_start: start_summaries(problem, runs),
         unit: s.objective.unit().into(),
         over: match s.over {
-            Over::Worst => "worst".into(),
-            Over::Mean => "mean".into(),
+            AcrossSpeeds::Worst => "worst".into(),
+            AcrossSpeeds::Mean => "mean".into(),
         },
         road: match &s.road_input {
             OptimiseRoad::Random(spec) => spec
@@ -467,16 +467,20 @@ fn check_stability<M: LinearModel>(problem: &Problem, model: &M) -> Result<(), O
     for (u, bound, value) in [(0.0, "c_min", s.c_min), (1.0, "c_max", s.c_max)] {
         let mut m = model.clone();
         m.set_damping(&problem.damping(&vec![u; problem.groups.len()]))?;
-        s.sim_options(problem.speeds[0]).validate(&m).map_err(|e| match e {
-            SimError::StepAboveStabilityLimit { dt, limit } => {
-                let allowed = format!(
-                    "<= {} s, the RK4 stability limit with the optimised dampers at {bound} = {value} N·s/m",
-                    halfcar_core::error::Num::sig(limit, 5)
-                );
-                OptimiseError::OutOfRange(OutOfRange::new("dt", dt, allowed))
-            }
-            e => e.into(),
-        })?;
+        s.sim_options(problem.speeds[0])
+            .validate(&m)
+            .map_err(|e| match e {
+                SimError::StepAboveStabilityLimit { dt, limit } => {
+                    let allowed = Allowed::from(format!(
+                        "<= {} s, the RK4 stability limit with the optimised dampers at ",
+                        halfcar_core::error::Num::sig(limit, 5)
+                    ))
+                    .value_of(bound)
+                    .then(format!(" = {value} N·s/m"));
+                    OptimiseError::OutOfRange(OutOfRange::new("dt", dt, allowed))
+                }
+                e => e.into(),
+            })?;
     }
     Ok(())
 }

@@ -3,7 +3,9 @@
 use core::fmt;
 use core::str::FromStr;
 
-use halfcar_core::check::{OutOfRange, above, count_in, finite, in_range, non_negative, positive};
+use halfcar_core::check::{
+    Allowed, OutOfRange, above, count_in, finite, in_range, non_negative, positive,
+};
 use halfcar_core::error::Num;
 use halfcar_core::road::{Road, RoadError, RoadPsd, RoadSpec, Step};
 use halfcar_core::{LinearModel, Method, SimOptions};
@@ -23,16 +25,16 @@ pub const MAX_STARTS: usize = 1000;
 /// The most QP iterations a start takes.
 pub const MAX_ITERATIONS: usize = 10_000;
 
-/// A hull output whose peak the objective minimises.
+/// A figure (a peak or an RMS value of a hull or wheel quantity) that an objective minimises.
 ///
 /// ```
-/// use halfcar_modal::optimise::Output;
-/// assert_eq!((Output::Accel.name(), Output::Accel.unit()), ("accel", "m/s^2"));
+/// use halfcar_modal::optimise::Figure;
+/// assert_eq!((Figure::Accel.name(), Figure::Accel.unit()), ("accel", "m/s^2"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-pub enum Output {
+pub enum Figure {
     /// Hull bounce at the centre of gravity, m.
     Bounce,
     /// Hull pitch, rad.
@@ -54,64 +56,64 @@ pub enum Output {
 }
 
 /// Every output with its CLI name, peaks first.
-const OUTPUTS: [Output; 9] = [
-    Output::Bounce,
-    Output::Pitch,
-    Output::Accel,
-    Output::BounceRms,
-    Output::PitchRms,
-    Output::AccelRms,
-    Output::AccelWkRms,
-    Output::TyreLoadRms,
-    Output::TravelRms,
+const FIGURES: [Figure; 9] = [
+    Figure::Bounce,
+    Figure::Pitch,
+    Figure::Accel,
+    Figure::BounceRms,
+    Figure::PitchRms,
+    Figure::AccelRms,
+    Figure::AccelWkRms,
+    Figure::TyreLoadRms,
+    Figure::TravelRms,
 ];
 
-impl Output {
+impl Figure {
     /// The name the CLI uses: `bounce`, `pitch`, `accel`, `bounce_rms`, `pitch_rms`,
     /// `accel_rms`, `accel_wk_rms`, `tyre_load_rms`, `travel_rms`.
     pub fn name(self) -> &'static str {
         match self {
-            Output::Bounce => "bounce",
-            Output::Pitch => "pitch",
-            Output::Accel => "accel",
-            Output::BounceRms => "bounce_rms",
-            Output::PitchRms => "pitch_rms",
-            Output::AccelRms => "accel_rms",
-            Output::AccelWkRms => "accel_wk_rms",
-            Output::TyreLoadRms => "tyre_load_rms",
-            Output::TravelRms => "travel_rms",
+            Figure::Bounce => "bounce",
+            Figure::Pitch => "pitch",
+            Figure::Accel => "accel",
+            Figure::BounceRms => "bounce_rms",
+            Figure::PitchRms => "pitch_rms",
+            Figure::AccelRms => "accel_rms",
+            Figure::AccelWkRms => "accel_wk_rms",
+            Figure::TyreLoadRms => "tyre_load_rms",
+            Figure::TravelRms => "travel_rms",
         }
     }
 
     /// SI unit.
     pub fn unit(self) -> &'static str {
         match self {
-            Output::Bounce | Output::BounceRms | Output::TravelRms => "m",
-            Output::Pitch | Output::PitchRms => "rad",
-            Output::Accel | Output::AccelRms | Output::AccelWkRms => "m/s^2",
-            Output::TyreLoadRms => "N",
+            Figure::Bounce | Figure::BounceRms | Figure::TravelRms => "m",
+            Figure::Pitch | Figure::PitchRms => "rad",
+            Figure::Accel | Figure::AccelRms | Figure::AccelWkRms => "m/s^2",
+            Figure::TyreLoadRms => "N",
         }
     }
 
     /// Whether it is an RMS on a random road (else a peak on an obstacle or profile road).
     ///
     /// ```
-    /// use halfcar_modal::optimise::Output;
-    /// assert!(Output::AccelWkRms.is_rms() && !Output::Accel.is_rms());
+    /// use halfcar_modal::optimise::Figure;
+    /// assert!(Figure::AccelWkRms.is_rms() && !Figure::Accel.is_rms());
     /// ```
     pub fn is_rms(self) -> bool {
-        !matches!(self, Output::Bounce | Output::Pitch | Output::Accel)
+        !matches!(self, Figure::Bounce | Figure::Pitch | Figure::Accel)
     }
 
-    /// The output named `name` (as [`Output::name`] spells it).
+    /// The output named `name` (as [`Figure::name`] spells it).
     ///
     /// ```
-    /// use halfcar_modal::optimise::Output;
-    /// assert_eq!(Output::from_name("tyre_load_rms"), Some(Output::TyreLoadRms));
-    /// assert_eq!(Output::from_name("roll"), None);
+    /// use halfcar_modal::optimise::Figure;
+    /// assert_eq!(Figure::from_name("tyre_load_rms"), Some(Figure::TyreLoadRms));
+    /// assert_eq!(Figure::from_name("roll"), None);
     /// ```
-    pub fn from_name(name: &str) -> Option<Output> {
-        OUTPUTS.into_iter().find(|o| o.name() == name)
+    pub fn from_name(name: &str) -> Option<Figure> {
+        FIGURES.into_iter().find(|o| o.name() == name)
     }
 }
 
@@ -123,7 +125,7 @@ const OBJECTIVE_NAMES: &str = "bounce, pitch, accel (peaks), bounce_rms, pitch_r
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Term {
     /// The output.
-    pub output: Output,
+    pub output: Figure,
     /// Its weight (> 0), in 1/(unit of the output) if outputs of several units are mixed.
     pub weight: f64,
 }
@@ -133,9 +135,9 @@ pub struct Term {
 /// Parsed from the CLI's spelling: `bounce`, or `bounce=1,pitch=10` (a name alone weighs 1).
 ///
 /// ```
-/// use halfcar_modal::optimise::{Objective, Output};
+/// use halfcar_modal::optimise::{Objective, Figure};
 /// let o: Objective = "bounce=1,pitch=10".parse().unwrap();
-/// assert_eq!(o.terms[1].output, Output::Pitch);
+/// assert_eq!(o.terms[1].output, Figure::Pitch);
 /// assert_eq!(o.terms[1].weight, 10.0);
 /// assert_eq!(o.to_string(), "bounce=1,pitch=10");
 /// assert!("bounce,bounce=2".parse::<Objective>().is_err());
@@ -151,10 +153,10 @@ impl Objective {
     /// The peak of one output, weight 1.
     ///
     /// ```
-    /// use halfcar_modal::optimise::{Objective, Output};
-    /// assert_eq!(Objective::single(Output::Accel).to_string(), "accel");
+    /// use halfcar_modal::optimise::{Objective, Figure};
+    /// assert_eq!(Objective::single(Figure::Accel).to_string(), "accel");
     /// ```
-    pub fn single(output: Output) -> Self {
+    pub fn single(output: Figure) -> Self {
         Objective {
             terms: vec![Term {
                 output,
@@ -186,7 +188,7 @@ impl Objective {
         let bad = |allowed: &str| OptimiseError::InvalidSetting {
             field: "objective",
             value: self.to_string(),
-            allowed: allowed.into(),
+            allowed: allowed.to_string().into(),
         };
         if self.terms.is_empty() {
             return Err(bad(&format!("at least one of {OBJECTIVE_NAMES}")));
@@ -210,7 +212,7 @@ impl Objective {
 
 impl Default for Objective {
     fn default() -> Self {
-        Objective::single(Output::Bounce)
+        Objective::single(Figure::Bounce)
     }
 }
 
@@ -238,7 +240,7 @@ impl FromStr for Objective {
         let bad = |allowed: &str| OptimiseError::InvalidSetting {
             field: "objective",
             value: s.into(),
-            allowed: allowed.into(),
+            allowed: allowed.to_string().into(),
         };
         let mut terms = Vec::new();
         for part in s.split(',') {
@@ -251,7 +253,7 @@ impl FromStr for Objective {
                 ),
                 None => (part.trim(), 1.0),
             };
-            let Some(output) = Output::from_name(name) else {
+            let Some(output) = Figure::from_name(name) else {
                 return Err(bad(&format!(
                     "{OBJECTIVE_NAMES}, or a list like bounce=1,pitch=10"
                 )));
@@ -260,8 +262,10 @@ impl FromStr for Objective {
         }
         let o = Objective { terms };
         o.check().map_err(|e| match e {
-            OptimiseError::InvalidSetting { allowed, .. } if allowed.starts_with("peaks") => {
-                bad(&allowed)
+            OptimiseError::InvalidSetting { allowed, .. }
+                if allowed.to_string().starts_with("peaks") =>
+            {
+                bad(&allowed.to_string())
             }
             _ => bad("each of bounce, pitch, accel at most once, weights finite and > 0"),
         })?;
@@ -309,17 +313,17 @@ impl OptimiseRoad {
     }
 }
 
-/// Over which speeds an objective counts.
+/// Which speeds an objective counts, across the speeds it is evaluated at.
 ///
 /// ```
-/// use halfcar_modal::optimise::Over;
-/// assert_eq!("mean".parse::<Over>().unwrap(), Over::Mean);
-/// assert!("median".parse::<Over>().is_err());
+/// use halfcar_modal::optimise::AcrossSpeeds;
+/// assert_eq!("mean".parse::<AcrossSpeeds>().unwrap(), AcrossSpeeds::Mean);
+/// assert!("median".parse::<AcrossSpeeds>().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-pub enum Over {
+pub enum AcrossSpeeds {
     /// The worst speed.
     #[default]
     Worst,
@@ -327,13 +331,13 @@ pub enum Over {
     Mean,
 }
 
-impl FromStr for Over {
+impl FromStr for AcrossSpeeds {
     type Err = OptimiseError;
 
     fn from_str(s: &str) -> Result<Self, OptimiseError> {
         match s {
-            "worst" => Ok(Over::Worst),
-            "mean" => Ok(Over::Mean),
+            "worst" => Ok(AcrossSpeeds::Worst),
+            "mean" => Ok(AcrossSpeeds::Mean),
             _ => Err(OptimiseError::InvalidSetting {
                 field: "over",
                 value: s.into(),
@@ -344,7 +348,7 @@ impl FromStr for Over {
 }
 
 /// Everything an optimisation run needs besides the model, in SI units (speeds in m/s:
-/// [`kmh`](halfcar_core::kmh) converts).
+/// [`from_kmh`](halfcar_core::from_kmh) converts).
 ///
 /// The road is [`Settings::road`]: the paper's step by default (`step_height` m, met by the
 /// front wheel at `step_time` s), any obstacle or profile, or an ISO 8608 random road for the RMS
@@ -352,7 +356,7 @@ impl FromStr for Over {
 ///
 /// ```
 /// use halfcar_modal::optimise::Settings;
-/// let s = Settings { speeds: vec![halfcar_core::kmh(10.0), halfcar_core::kmh(40.0), halfcar_core::kmh(60.0)], max_travel: Some(0.08), ..Default::default() };
+/// let s = Settings { speeds: vec![halfcar_core::from_kmh(10.0), halfcar_core::from_kmh(40.0), halfcar_core::from_kmh(60.0)], max_travel: Some(0.08), ..Default::default() };
 /// assert_eq!((s.c_min, s.c_max, s.dt, s.t_end), (5000.0, 80_000.0, 1e-3, 10.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -392,7 +396,7 @@ pub struct Settings {
     #[cfg_attr(feature = "serde", serde(skip))]
     pub road_input: OptimiseRoad,
     /// Worst case or mean over the speeds (the mean for RMS objectives only).
-    pub over: Over,
+    pub over: AcrossSpeeds,
     /// Seat position for `accel_wk_rms`, m ahead of the centre of gravity.
     pub seat: f64,
     /// Bound on the RMS suspension deflection of every axle on a random road, m.
@@ -424,7 +428,7 @@ impl Default for Settings {
             groups: None,
             symmetric: false,
             objective: Objective::default(),
-            speeds: vec![halfcar_core::kmh(40.0)],
+            speeds: vec![halfcar_core::from_kmh(40.0)],
             dt: 1e-3,
             t_end: 10.0,
             method: Method::Rk4,
@@ -434,7 +438,7 @@ impl Default for Settings {
             max_tyre_force: None,
             max_accel: None,
             road_input: OptimiseRoad::PaperStep,
-            over: Over::Worst,
+            over: AcrossSpeeds::Worst,
             seat: 0.0,
             max_travel_rms: None,
             max_tyre_load_rms: None,
@@ -459,7 +463,7 @@ pub(crate) enum Limit {
     TyreLoadRms,
     TyreLoadRatio,
     /// An RMS output bounded (a Pareto front's second objective).
-    Bound(Output),
+    Bound(Figure),
 }
 
 impl Limit {
@@ -536,8 +540,8 @@ impl Problem {
     /// of the `S` speeds of a mean.
     pub fn epigraph_weights(&self) -> Vec<f64> {
         match self.settings.over {
-            Over::Worst => vec![1.0],
-            Over::Mean => vec![1.0 / self.speeds.len() as f64; self.speeds.len()],
+            AcrossSpeeds::Worst => vec![1.0],
+            AcrossSpeeds::Mean => vec![1.0 / self.speeds.len() as f64; self.speeds.len()],
         }
     }
 
@@ -616,7 +620,9 @@ impl Settings {
         non_negative("c_min", s.c_min, "N·s/m")?;
         finite("c_max", s.c_max, "N·s/m")?;
         if s.c_min >= s.c_max {
-            let allowed = format!("< c_max = {} N·s/m", s.c_max);
+            let allowed = Allowed::from("< ")
+                .value_of("c_max")
+                .then(format!(" = {} N·s/m", s.c_max));
             return Err(OutOfRange::new("c_min", s.c_min, allowed).into());
         }
         self.objective.check()?;
@@ -653,15 +659,22 @@ impl Settings {
                 );
                 if is_rms_limit != rms {
                     let allowed = if rms {
-                        "not with an RMS objective (its limits: `max_travel_rms`, `max_tyre_load_rms`, `max_tyre_load_ratio`)"
+                        Allowed::from("not with an RMS objective (its limits: ")
+                            .setting("max_travel_rms")
+                            .then(", ")
+                            .setting("max_tyre_load_rms")
+                            .then(", ")
+                            .setting("max_tyre_load_ratio")
+                            .then(")")
                     } else {
                         "only with an RMS objective on a random road (bounce_rms, accel_wk_rms, ...)"
+                            .into()
                     };
                     // Not a range: the setting conflicts with the objective, whatever its value.
                     return Err(OptimiseError::InvalidSetting {
                         field: limit.field(),
                         value: Num(v).to_string(),
-                        allowed: allowed.into(),
+                        allowed,
                     });
                 }
                 // A ratio's unit "1" would read as a number after "> 0".
@@ -699,11 +712,11 @@ impl Settings {
     /// profile, RMS values on a random road.
     fn check_road(&self) -> Result<(), OptimiseError> {
         let s = self;
-        let bad = |field: &'static str, value: String, allowed: &str| {
+        let bad = |field: &'static str, value: String, allowed: Allowed| {
             Err(OptimiseError::InvalidSetting {
                 field,
                 value,
-                allowed: allowed.into(),
+                allowed,
             })
         };
         let rms = s.objective.is_rms();
@@ -712,23 +725,25 @@ impl Settings {
                 return bad(
                     "objective",
                     s.objective.to_string(),
-                    "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms) on a random road: peaks need an obstacle or profile road",
+                    "an RMS objective (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms) on a random road: peaks need an obstacle or profile road".into(),
                 );
             }
             (OptimiseRoad::PaperStep | OptimiseRoad::Deterministic(_), true) => {
                 return bad(
                     "objective",
                     s.objective.to_string(),
-                    "a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (`road_input` iso8608:CLASS)",
+                    Allowed::from("a peak (bounce, pitch, accel) on an obstacle or profile road: the _rms objectives need a random road (")
+                        .setting("road_input")
+                        .then(" iso8608:CLASS)"),
                 );
             }
             _ => {}
         }
-        if !rms && s.over == Over::Mean {
+        if !rms && s.over == AcrossSpeeds::Mean {
             return bad(
                 "over",
                 "mean".into(),
-                "worst for peak objectives (mean is for RMS objectives on a random road)",
+                "worst for peak objectives (mean is for RMS objectives on a random road)".into(),
             );
         }
         if !s.seat.is_finite() {
@@ -739,14 +754,20 @@ impl Settings {
             return Ok(());
         }
         if s.road_input != OptimiseRoad::PaperStep {
-            above("t_end", s.t_end, s.dt, "finite and > dt")?;
+            above(
+                "t_end",
+                s.t_end,
+                s.dt,
+                Allowed::from("finite and > ").value_of("dt"),
+            )?;
             return Ok(());
         }
         non_negative("step_time", s.step_time, "s")?;
-        let allowed = format!(
-            "finite and past the step at {} s by more than dt",
+        let allowed = Allowed::from(format!(
+            "finite and past the step at {} s by more than ",
             s.step_time
-        );
+        ))
+        .value_of("dt");
         above("t_end", s.t_end, s.step_time + s.dt, allowed)?;
         if !(s.step_height.is_finite() && s.step_height != 0.0) {
             let allowed = "finite and non-zero m";
@@ -761,7 +782,11 @@ impl Settings {
             (Some(_), true) => Err(OptimiseError::InvalidSetting {
                 field: "symmetric",
                 value: "true".into(),
-                allowed: "either `groups` or `symmetric`, not both".into(),
+                allowed: Allowed::from("either ")
+                    .setting("groups")
+                    .then(" or ")
+                    .setting("symmetric")
+                    .then(", not both"),
             }),
             (Some(labels), false) => {
                 let shown = || {
@@ -775,7 +800,7 @@ impl Settings {
                     return Err(OptimiseError::InvalidSetting {
                         field: "groups",
                         value: shown(),
-                        allowed: format!("one label per axle ({n}); 0 keeps an axle fixed"),
+                        allowed: format!("one label per axle ({n}); 0 keeps an axle fixed").into(),
                     });
                 }
                 let mut order: Vec<usize> = Vec::new();
@@ -876,7 +901,7 @@ mod tests {
             ),
             (
                 Settings {
-                    speeds: vec![halfcar_core::kmh(40.0), halfcar_core::kmh(0.0)],
+                    speeds: vec![halfcar_core::from_kmh(40.0), halfcar_core::from_kmh(0.0)],
                     ..Default::default()
                 },
                 "speeds",

@@ -3,9 +3,9 @@
 
 use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{LinearModel, from_kmh};
 use halfcar_modal::optimise::{
-    Front, Output, RmsReport, Settings, optimise_rms_until, pareto_front,
+    Figure, Front, RmsReport, Settings, optimise_rms_until, pareto_front,
 };
 use halfcar_modal::{RandomOptions, random_response};
 
@@ -13,19 +13,20 @@ use super::args::Args;
 use super::shared::{history_chart, optimise_error, with_progress};
 use crate::commands::write_report;
 use crate::error::{CliError, CliResult};
-use crate::output::{OutDir, write_file};
+use crate::output::{Console, OutDir, write_file};
 use crate::plot::{Panel, Scale, Series, svg};
 use crate::vehicle::Loaded;
 
 /// Runs an RMS optimisation: the report, and exit 1 if a constraint cannot be met or the
 /// time-domain check disagrees with the frequency domain.
 pub(super) fn run(
+    con: &mut Console<'_>,
     args: &Args,
     loaded: &Loaded,
     out: Option<OutDir<'_>>,
     settings: &Settings,
 ) -> CliResult {
-    let result = with_progress("RMS", settings.objective.unit(), |show| {
+    let result = with_progress(con, "RMS", settings.objective.unit(), |show| {
         optimise_rms_until(&loaded.vehicle, settings, show)
     });
     let report = result.map_err(optimise_error)?;
@@ -49,10 +50,10 @@ pub(super) fn run(
         )),
         None => None,
     };
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         let (history, psd) = figures.as_ref().expect("drawn when there is a folder");
-        write_file(&d.join("history.svg"), history.as_bytes())?;
-        write_file(&d.join("psd.svg"), psd.as_bytes())
+        write_file(con, &d.join("history.svg"), history.as_bytes())?;
+        write_file(con, &d.join("psd.svg"), psd.as_bytes())
     })?;
     let mut failures: Vec<String> = report
         .constraints
@@ -96,7 +97,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         .per_speed
         .iter()
         .max_by(|a, b| a.value.total_cmp(&b.value))
-        .map_or(kmh(60.0), |p| p.speed);
+        .map_or(from_kmh(60.0), |p| p.speed);
     let psd = s
         .road_input
         .psd()
@@ -143,7 +144,7 @@ fn psd_svg<M: LinearModel>(model: &M, s: &Settings, r: &RmsReport) -> CliResult<
         p.x_scale = Scale::Log;
         p.y_scale = Scale::Log;
     }
-    svg(&[seat, tyre], 900).map_err(|e| CliError::Io(format!("cannot draw psd.svg: {e}")))
+    svg(&[seat, tyre], 900).map_err(|e| CliError::Failed(format!("cannot draw psd.svg: {e}")))
 }
 
 /// Most points a --front takes.
@@ -152,6 +153,7 @@ const MAX_POINTS: usize = 200;
 /// Runs `--front A,B`: the Pareto front, as JSON or markdown, with front.csv and front.svg
 /// under --out.
 pub(super) fn run_front(
+    con: &mut Console<'_>,
     args: &Args,
     loaded: &Loaded,
     out: Option<OutDir<'_>>,
@@ -160,9 +162,9 @@ pub(super) fn run_front(
 ) -> CliResult {
     let names: Vec<&str> = pair.split(',').map(str::trim).collect();
     let allowed = "two different RMS objectives, e.g. accel_wk_rms,tyre_load_rms (bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms)";
-    let outputs: Vec<Output> = names
+    let outputs: Vec<Figure> = names
         .iter()
-        .filter_map(|n| Output::from_name(n))
+        .filter_map(|n| Figure::from_name(n))
         .filter(|o| o.is_rms())
         .collect();
     if names.len() != 2 || outputs.len() != 2 || outputs[0] == outputs[1] {
@@ -200,12 +202,14 @@ pub(super) fn run_front(
         Some(_) => Some(front_svg(&front)?),
         None => None,
     };
-    write_report(out, args.report.format, &text, |d| {
+    write_report(con, out, args.report.format, &text, |con, d| {
         write_file(
+            con,
             &d.join("front.csv"),
             crate::report::front::csv(&front).as_bytes(),
         )?;
         write_file(
+            con,
             &d.join("front.svg"),
             figure.as_ref().expect("drawn with a folder").as_bytes(),
         )
@@ -283,7 +287,7 @@ fn front_svg(f: &Front) -> CliResult<String> {
         name: "the vehicle's damping".into(),
         points: vec![point(&f.vehicle)],
     });
-    svg(&[panel], 900).map_err(|e| CliError::Io(format!("cannot draw front.svg: {e}")))
+    svg(&[panel], 900).map_err(|e| CliError::Failed(format!("cannot draw front.svg: {e}")))
 }
 
 #[cfg(test)]
@@ -298,11 +302,11 @@ mod tests {
     fn a_front_point_off_its_record_is_named() {
         let settings = Settings {
             road_input: OptimiseRoad::from_spec("iso8608:C".parse().unwrap()),
-            speeds: vec![halfcar_core::kmh(60.0)],
+            speeds: vec![halfcar_core::from_kmh(60.0)],
             starts: 1,
             ..Default::default()
         };
-        let pair = [Output::AccelWkRms, Output::TyreLoadRms];
+        let pair = [Figure::AccelWkRms, Figure::TyreLoadRms];
         let mut front = pareto_front(&Paper4x4::paper(), &settings, pair, 3).unwrap();
         assert_eq!(front_disagreements(&front), Vec::<String>::new());
         let v = front.front[1].verified.as_mut().unwrap();

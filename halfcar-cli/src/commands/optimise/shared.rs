@@ -8,36 +8,19 @@ use halfcar_modal::optimise::{HistoryEntry, OptimiseError, Progress};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::error::{CliError, CliResult};
+use crate::output::Console;
 use crate::plot::{Panel, Scale, Series, svg};
 
 /// How an optimisation failure reaches the user: settings are theirs to fix (exit 2), a solver
 /// failure is not (exit 1).
 pub(crate) fn optimise_error(e: OptimiseError) -> CliError {
-    match e {
-        OptimiseError::OutOfRange(r) => CliError::Input(crate::error::flag_message(&r)),
-        OptimiseError::InvalidSetting {
-            field,
-            value,
-            allowed,
-        } => CliError::Input(format!(
-            "--{} = {value}: allowed is {}",
-            crate::error::flag_of(field),
-            crate::error::flags_in(&allowed)
-        )),
-        OptimiseError::Groups(_) | OptimiseError::Layout(_) => CliError::Input(e.to_string()),
-        OptimiseError::Sim(s) => s.into(),
-        OptimiseError::Road(r) => r.into(),
-        OptimiseError::Modal(m) => m.into(),
-        OptimiseError::Qp { .. } => CliError::Failed(e.to_string()),
-        OptimiseError::Stopped => CliError::Interrupted,
-        _ => CliError::Failed(e.to_string()),
-    }
+    e.into()
 }
 
 /// A spinner on stderr showing start, iteration, peak and trust radius; hidden when stderr is
 /// not a terminal.
-fn spinner(what: &str, unit: &str) -> ProgressBar {
-    if !crate::output::stderr_is_terminal() {
+fn spinner(con: &Console<'_>, what: &str, unit: &str) -> ProgressBar {
+    if !con.terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new_spinner();
@@ -100,17 +83,18 @@ pub(crate) fn history_chart(
         })
         .with(Series::new("trust radius", &it, &radius));
     bottom.y_scale = Scale::Log;
-    svg(&[top, bottom], 900).map_err(|e| CliError::Io(format!("cannot draw history.svg: {e}")))
+    svg(&[top, bottom], 900).map_err(|e| CliError::Failed(format!("cannot draw history.svg: {e}")))
 }
 
 /// Runs `optimise` with [`show_progress`] on a [`spinner`] as its progress callback, and clears
 /// the spinner after: what every optimisation of the command does around its run.
 pub(crate) fn with_progress<T>(
+    con: &Console<'_>,
     what: &str,
     unit: &str,
     optimise: impl FnOnce(&mut (dyn FnMut(&Progress) -> ControlFlow<()> + Send)) -> T,
 ) -> T {
-    let bar = spinner(what, unit);
+    let bar = spinner(con, what, unit);
     let mut show = show_progress(&bar, what, unit);
     let result = optimise(&mut show);
     bar.finish_and_clear();
