@@ -38,6 +38,24 @@ impl Response {
         }
     }
 
+    /// An empty record for an `axles`-axle model with room for `samples` samples in every
+    /// column: a run that knows its length (`steps + 1`) keeps no more than it records (a
+    /// column grown by doubling holds up to twice its samples).
+    ///
+    /// ```
+    /// use halfcar_core::{Channel, Response};
+    /// let r = Response::with_capacity(2, 1000);
+    /// assert!(r.is_empty());
+    /// assert_eq!(r.names().len(), Channel::count(2));
+    /// ```
+    pub fn with_capacity(axles: usize, samples: usize) -> Self {
+        let mut r = Response::new(axles);
+        for c in &mut r.columns {
+            c.reserve_exact(samples);
+        }
+        r
+    }
+
     /// Number of axles of the recorded model (0 before the first sample of a
     /// [`Response::default`]).
     pub fn axles(&self) -> usize {
