@@ -190,7 +190,9 @@ fn run_model<M: LinearModel>(
     let mut metrics = Metrics::default();
     let mut events = AxleEvents::new(model, opts.dt);
     events.contact = opts.contact;
-    let mut response = keep.then(|| Response::new(model.axles()));
+    // Room for every sample up front (the cap above bounds it): grown by doubling, the columns
+    // would hold up to twice what they keep.
+    let mut response = keep.then(|| Response::with_capacity(model.axles(), steps as usize));
     let header = || {
         format!(
             "{label}, {} km/h, {}, {} dt = {} s, t = 0..{} s, from {}",
@@ -266,19 +268,17 @@ fn run_model<M: LinearModel>(
                     w.write_all(text.as_bytes())
                 })
             } else {
-                let mut json = json(
-                    model,
-                    label,
-                    args.speed,
-                    opts,
-                    road,
-                    &metrics,
-                    response.as_ref(),
-                );
+                // The samples are written from the record itself, into the place `json` keeps
+                // for them (its empty map).
+                let mut json = json(model, label, args.speed, opts, road, &metrics, None);
                 finish_json(&mut json, model, opts, &events, warnings.clone(), after);
-                emit(args.file.output.as_deref(), |w| {
-                    serde_json::to_writer_pretty(&mut *w, &json)?;
-                    writeln!(w)
+                let samples = response.as_ref().map(ByName::new);
+                emit(args.file.output.as_deref(), |w| match &samples {
+                    Some(samples) => crate::output::write_json_with(w, &json, "samples", samples),
+                    None => {
+                        serde_json::to_writer_pretty(&mut *w, &json)?;
+                        writeln!(w)
+                    }
                 })
             };
             // The run is over: the plot, if any, is drawn before the closed pipe is reported.
@@ -386,6 +386,34 @@ impl Observer for CsvRows<'_> {
     /// would go nowhere.
     fn done(&self) -> bool {
         self.error.is_some() || self.non_finite.is_some()
+    }
+}
+
+/// The columns of a record as [`json`] writes its `samples`: a map from each channel's name to
+/// its values, in name order (that of a `serde_json` map, as it always was), borrowed.
+struct ByName<'a>(Vec<(&'a str, &'a [f64])>);
+
+impl<'a> ByName<'a> {
+    fn new(r: &'a Response) -> Self {
+        let mut columns: Vec<(&str, &[f64])> = r
+            .names()
+            .iter()
+            .zip(r.channels())
+            .map(|(name, c)| (name.as_str(), r.channel(c).unwrap_or_default()))
+            .collect();
+        columns.sort_by(|a, b| a.0.cmp(b.0));
+        ByName(columns)
+    }
+}
+
+impl serde::Serialize for ByName<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (name, values) in &self.0 {
+            map.serialize_entry(name, values)?;
+        }
+        map.end()
     }
 }
 

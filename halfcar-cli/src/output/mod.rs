@@ -55,6 +55,55 @@ pub fn csv_numbers<W: Write>(
     out.write_record(None::<&[u8]>)
 }
 
+/// Writes the JSON object `doc` as `serde_json::to_writer_pretty` writes it, and a newline,
+/// with `value` serialized straight into `w` in place of `doc`'s entry `key` (which holds a
+/// placeholder, so that the entries keep their order): the bulk of a document (every sample)
+/// is written from where it is kept, never copied into a `serde_json::Value` first, which
+/// takes four times its bytes and more. The text is the same byte for byte as that of `doc`
+/// with `value` put in at `key`.
+///
+/// ```
+/// let doc = serde_json::json!({"a": 1, "samples": null, "z": "end"});
+/// let big = vec![0.5, -0.0, f64::NAN];
+/// let mut out = Vec::new();
+/// halfcar_cli::output::write_json_with(&mut out, &doc, "samples", &big).unwrap();
+/// let mut whole = doc.clone();
+/// whole["samples"] = serde_json::to_value(&big).unwrap();
+/// assert_eq!(out, format!("{}\n", serde_json::to_string_pretty(&whole).unwrap()).into_bytes());
+/// ```
+pub fn write_json_with<T: serde::Serialize + ?Sized>(
+    w: &mut dyn Write,
+    doc: &serde_json::Value,
+    key: &str,
+    value: &T,
+) -> io::Result<()> {
+    struct Spliced<'a, T: ?Sized> {
+        doc: &'a serde_json::Value,
+        key: &'a str,
+        value: &'a T,
+    }
+    impl<T: serde::Serialize + ?Sized> serde::Serialize for Spliced<'_, T> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            use serde::ser::SerializeMap;
+            let Some(entries) = self.doc.as_object() else {
+                return self.doc.serialize(s);
+            };
+            // As `Value::Object` serializes itself: its length, then its entries in order.
+            let mut map = s.serialize_map(Some(entries.len()))?;
+            for (k, v) in entries {
+                if k == self.key {
+                    map.serialize_entry(k, self.value)?;
+                } else {
+                    map.serialize_entry(k, v)?;
+                }
+            }
+            map.end()
+        }
+    }
+    serde_json::to_writer_pretty(&mut *w, &Spliced { doc, key, value })?;
+    writeln!(w)
+}
+
 /// Writes `bytes` to `path` (see [`write_atomic`]).
 pub fn write_file(path: &Path, bytes: &[u8]) -> CliResult {
     write_atomic(path, |w| w.write_all(bytes))
