@@ -177,19 +177,29 @@ impl Frf {
     }
 
     /// One row per frequency matching [`Frf::header`]: Hz, then magnitude and phase (degrees,
-    /// wrapped to (-180, 180]) of each channel.
-    pub fn rows(&self) -> Vec<Vec<f64>> {
+    /// wrapped to (-180, 180]) of each channel. Each row is made as it is asked for, so that a
+    /// table of every row (as large as the response itself) is never held beside it.
+    ///
+    /// ```
+    /// # use halfcar_core::RuntimeModel;
+    /// # use halfcar_modal::{frequency_response, FrfOptions};
+    /// let frf = frequency_response(&RuntimeModel::paper(&[2.38, -2.38]).unwrap(), &FrfOptions::default()).unwrap();
+    /// let rows: Vec<Vec<f64>> = frf.rows().collect();
+    /// assert_eq!(rows.len(), frf.f_hz.len());
+    /// assert_eq!(rows[7].len(), frf.header().len());
+    /// assert_eq!((rows[7][0], rows[7][1]), (frf.f_hz[7], frf.bounce[7].norm()));
+    /// ```
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = Vec<f64>> + '_ {
         let channels = self.channels();
-        (0..self.f_hz.len())
-            .map(|k| {
-                let mut row = vec![self.f_hz[k]];
-                for c in &channels {
-                    row.push(c.values[k].norm());
-                    row.push(phase_deg(c.values[k]));
-                }
-                row
-            })
-            .collect()
+        (0..self.f_hz.len()).map(move |k| {
+            let mut row = Vec::with_capacity(1 + 2 * channels.len());
+            row.push(self.f_hz[k]);
+            for c in &channels {
+                row.push(c.values[k].norm());
+                row.push(phase_deg(c.values[k]));
+            }
+            row
+        })
     }
 
     /// Index of the largest magnitude of `values` (a channel's values).
