@@ -3,7 +3,9 @@
 use std::io::{self, Write};
 
 use halfcar_core::{LinearModel, kmh};
-use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
+use halfcar_modal::{
+    Frf, FrfChannel, FrfOptions, UndampedMode, frequency_response, undamped_modes,
+};
 
 use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
@@ -110,10 +112,12 @@ pub fn run(args: Args) -> CliResult {
     let written = match args.format {
         Format::Csv => emit(args.file.output.as_deref(), |w| write_csv(w, &frf)),
         Format::Json => {
+            // The channels are written from the response itself, into the place `json` keeps
+            // for them.
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
+            let channels = Channels(frf.channels());
             emit(args.file.output.as_deref(), |w| {
-                serde_json::to_writer_pretty(&mut *w, &json)?;
-                writeln!(w)
+                crate::output::write_json_with(w, &json, "channels", &channels)
             })
         }
     };
@@ -167,18 +171,6 @@ fn json(
     frf: &Frf,
     modes: &[UndampedMode],
 ) -> serde_json::Value {
-    let channels: Vec<serde_json::Value> = frf
-        .channels()
-        .iter()
-        .map(|c| {
-            serde_json::json!({
-                "name": c.name,
-                "unit": c.unit,
-                "magnitude": c.values.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-                "phase_deg": c.values.iter().map(|&z| halfcar_modal::phase_deg(z)).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
     let natural: Vec<serde_json::Value> = modes
         .iter()
         .map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "kind": m.kind.to_string()}))
@@ -192,8 +184,44 @@ fn json(
         "phase_unit": "deg",
         "natural_frequencies": natural,
         "f_hz": frf.f_hz,
-        "channels": channels,
+        // A place for [`Channels`], which `run` writes there.
+        "channels": [],
     })
+}
+
+/// The channels of a response as the JSON lists them: each an object of its `magnitude` and
+/// `phase_deg` at every frequency, its `name` and `unit` (in that order: a `serde_json` map's,
+/// as it always was), computed as they are written.
+struct Channels<'a>(Vec<FrfChannel<'a>>);
+
+impl serde::Serialize for Channels<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{SerializeMap, SerializeSeq};
+        struct Each<F>(F);
+        impl<F: Fn() -> I, I: ExactSizeIterator<Item = f64>> serde::Serialize for Each<F> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                s.collect_seq((self.0)())
+            }
+        }
+        struct One<'a>(&'a FrfChannel<'a>);
+        impl serde::Serialize for One<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                let values = self.0.values;
+                let mut map = s.serialize_map(Some(4))?;
+                map.serialize_entry("magnitude", &Each(|| values.iter().map(|z| z.norm())))?;
+                map.serialize_entry("name", &self.0.name)?;
+                let phase = || values.iter().map(|&z| halfcar_modal::phase_deg(z));
+                map.serialize_entry("phase_deg", &Each(phase))?;
+                map.serialize_entry("unit", self.0.unit)?;
+                map.end()
+            }
+        }
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for c in &self.0 {
+            seq.serialize_element(&One(c))?;
+        }
+        seq.end()
+    }
 }
 
 /// Markers at the natural frequencies inside the grid. Modes within 2 % of each other share one
