@@ -254,11 +254,12 @@ fn run_model<M: LinearModel>(
     args: &Args,
 ) -> CliResult<Outcome> {
     opts.validate(model)?;
-    // The record keeps six channels of every sample from `settle` on.
+    // The record keeps six channels of every sample from `settle` on, and its metrics make a
+    // frequency-weighted copy of one at a time (a seventh).
     let kept = ((opts.t_end - settle).max(0.0) / opts.dt).ceil() as u64 + 1;
     check_kept(
         kept,
-        6,
+        7,
         "ride",
         "raise --dt, shorten --length or the road, or raise --speed",
     )?;

@@ -91,7 +91,7 @@ pub struct Args {
     pub file: OutputArgs,
 }
 
-pub use super::MAX_KEPT_VALUES;
+pub use super::MAX_KEPT_BYTES;
 
 /// Checks that `path` can name an output file: not empty, not a folder (`-` is stdout).
 pub(crate) fn writable_file(flag: &str, path: &std::path::Path) -> CliResult {

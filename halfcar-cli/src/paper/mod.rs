@@ -71,7 +71,7 @@ pub fn run(out: OutDir<'_>, settings: &Settings, png: bool) -> CliResult<Reprodu
     Ok(r)
 }
 
-/// Refuses settings whose nine cases would not fit in [`crate::commands::MAX_KEPT_VALUES`]:
+/// Refuses settings whose nine cases would not fit in [`crate::commands::MAX_KEPT_BYTES`]:
 /// each keeps every RK4 sample of every channel, and the exact run every
 /// [`cases::EXACT_STRIDE`]-th (the sweep keeps only peaks).
 fn check_memory(settings: &Settings) -> CliResult {

@@ -79,7 +79,7 @@ const CASES: &[Case] = &[
         "paper: a step so fine that the nine cases do not fit in memory",
         &["paper", "--dt", "1e-7"],
         2,
-        "halfcar: paper keeps every sample of its nine cases in memory (every channel, at --dt 1e-7 s) = 1.683e10 values: allowed is at most 5e7 values (raise --dt)",
+        "halfcar: paper keeps every sample of its nine cases in memory (every channel, at --dt 1e-7 s): 1.683e10 values x 8 bytes = 135 GB: allowed is at most 400 MB (raise --dt)",
     ),
     Case {
         files: &[
@@ -126,7 +126,7 @@ const CASES: &[Case] = &[
         "optimise: a run whose sensitivities do not fit in memory",
         &["optimise", "--t-end", "1e7", "--starts", "1"],
         2,
-        "halfcar: optimise keeps every sample's response and sensitivities in memory: 10000000001 samples x 10 values (quantities 1, x5 with their derivatives, x1 speeds, x2 evaluations held at once) = 1.000e11 values: allowed is at most 5e7 values (raise --dt, lower --t-end, or give fewer --speeds or constraints)",
+        "halfcar: optimise keeps every sample's response and sensitivities in memory: 10000000001 samples x 10 values (quantities 1, x5 with their derivatives, x1 speeds, x2 evaluations held at once): 1.000e11 values x 8 bytes = 800 GB: allowed is at most 400 MB (raise --dt, lower --t-end, or give fewer --speeds or constraints)",
     ),
     case(
         "paper-out-file",
@@ -402,7 +402,7 @@ const CASES: &[Case] = &[
         "ride: record longer than memory holds",
         &["ride", "--length", "3e5", "--speed", "1"],
         2,
-        "halfcar: ride keeps every sample in memory: 1079944865 samples x 6 channels = 6.480e9 values: allowed is at most 5e7 values (raise --dt, shorten --length or the road, or raise --speed)",
+        "halfcar: ride keeps every sample in memory: 1079944865 samples x 7 channels x 8 bytes = 60.5 GB: allowed is at most 400 MB (raise --dt, shorten --length or the road, or raise --speed)",
     ),
     case(
         "ride-seed",

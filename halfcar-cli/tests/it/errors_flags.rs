@@ -109,7 +109,7 @@ const CASES: &[Case] = &[
             "simulate", "--t-end", "1000", "--dt", "1e-5", "--format", "json",
         ],
         2,
-        "halfcar: --format json keeps every sample in memory: 100000001 samples x 21 channels = 2.100e9 values: allowed is at most 5e7 values (raise --dt, lower --t-end, or use --format csv or summary)",
+        "halfcar: --format json keeps every sample in memory: 100000001 samples x 21 channels x 8 bytes = 16.8 GB: allowed is at most 400 MB (raise --dt, lower --t-end, or use --format csv or summary)",
     ),
     case(
         "method-unknown",

@@ -337,7 +337,7 @@ fn a_reader_that_stops_early_ends_the_run_quietly() {
         &["simulate", "--t-end", "10000", "--method", "dopri5"],
         short,
     );
-    // JSON holds every sample before writing (at most 5e7 values), so the run cannot be made
+    // JSON holds every sample before writing (at most 400 MB of them), so the run cannot be made
     // much longer than its writing: this one only checks the status and the silence.
     closes_quietly(
         &["simulate", "--t-end", "50", "--format", "json"],

@@ -72,7 +72,7 @@ pub(crate) fn run(
 }
 
 /// Refuses an optimisation whose sampled responses and sensitivities would not fit in
-/// [`crate::commands::MAX_KEPT_VALUES`]: every evaluation keeps, per speed, each recorded quantity (the
+/// [`crate::commands::MAX_KEPT_BYTES`]: every evaluation keeps, per speed, each recorded quantity (the
 /// objective's terms, one per axle for a travel or tyre-force limit, one for an acceleration
 /// limit) and its derivative by each free damping value (at most one per axle) at every sample;
 /// each worker thread (one per core, at most one per start) holds two evaluations, the current
