@@ -6,10 +6,12 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::Drive;
+use super::SimOptions;
+use super::drive::Stretches;
 use super::stop::Stop;
-use crate::model::LinearModel;
+use crate::model::{LinearModel, Model};
 use crate::response::Observer;
-use crate::road::Road;
+use crate::road::{Excitation, Road};
 
 /// The transition matrices of one step length.
 struct Transition {
@@ -40,6 +42,57 @@ impl Transition {
             gamma1: e.view((0, n + m), (n, m)).into_owned(),
         }
     }
+}
+
+/// How many transitions the exact method builds over the run of `opts` (each a matrix
+/// exponential of order states + 2 x wheels, by far its dearest part): one for the output step
+/// `dt`, and one for each part of a step that a wheel's breakpoint cuts. A random road has a
+/// breakpoint every `dx` (0.02 m) under every wheel, so this is what an estimate of an exact
+/// run's time starts from. Counted from the breakpoint times alone, as the run walks them,
+/// without stepping.
+///
+/// ```
+/// use halfcar_core::integrate::exact_transitions;
+/// use halfcar_core::{Method, Paper4x4, SimOptions, road::Step};
+/// let car = Paper4x4::paper();
+/// let opts = SimOptions { speed: 10.0, t_end: 10.0, method: Method::Exact, ..SimOptions::default() };
+/// // Off the grid, the step cuts one step under each of the two wheels in two.
+/// let step = Step::builder().height(0.1).at_distance(10.00005).unwrap();
+/// assert_eq!(exact_transitions(&car, &step, &opts), 1 + 2 * 2);
+/// ```
+pub fn transitions<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptions) -> u64 {
+    let exc = Excitation::new(road, opts.speed, model.positions());
+    let (steps, dt) = (opts.steps(), opts.dt);
+    let time = |k: usize| k as f64 * dt;
+    // As `Drive::new` takes them.
+    let times = exc.breakpoint_times(0.0, time(steps) + dt);
+    // The steps a breakpoint may fall in (the one before too: `t / dt` rounds), in order.
+    let mut cut: Vec<usize> = times
+        .iter()
+        .flat_map(|t| {
+            let k = (t / dt).floor().min(steps as f64) as usize;
+            [k.saturating_sub(1), k]
+        })
+        .filter(|&k| k < steps)
+        .collect();
+    cut.dedup();
+    let mut stretches = Stretches::new(times, dt);
+    let mut built = 1;
+    for k in cut {
+        let (t0, t1) = (time(k), time(k + 1));
+        let mut s = t0;
+        loop {
+            let e = stretches.end(s, t1);
+            if !(s == t0 && e == t1) {
+                built += 1;
+            }
+            if e == t1 {
+                break;
+            }
+            s = e;
+        }
+    }
+    built
 }
 
 pub(crate) fn run<M: LinearModel, R: Road + ?Sized, O: Observer>(
@@ -140,5 +193,67 @@ mod tests {
         // Two wheels, each cutting one step in two where it meets the step.
         assert!(built <= 1 + 2 * 2, "{built} transitions for 100 000 steps");
         assert!((m.channel(Channel::Bounce).unwrap().last - 0.1).abs() < 1e-9);
+    }
+
+    /// The count an estimate of the run's time starts from is the count the run builds: on a
+    /// step on and off the grid, a bump, a random road whose breakpoints fall under several
+    /// wheels at once and one whose do not, and a road with no breakpoint inside the run.
+    #[test]
+    fn transitions_are_counted_before_the_run_as_it_builds_them() {
+        use crate::RuntimeModel;
+        use crate::road::{Road, RoadSpec};
+        let car = Paper4x4::paper();
+        let spread = RuntimeModel::paper(&[2.4, 1.013, -0.377, -2.4]).unwrap();
+        let opts = |t_end: f64, dt: f64| SimOptions {
+            speed: 40.0 / 3.6,
+            t_end,
+            dt,
+            method: Method::Exact,
+            ..SimOptions::default()
+        };
+        let random = |spec: &str| {
+            let spec: RoadSpec = spec.parse().unwrap();
+            spec.build(40.0 / 3.6).unwrap()
+        };
+        let on_grid = Step::builder().height(0.1).at_distance(10.0).unwrap();
+        let off_grid = Step::builder().height(0.1).at_distance(10.0037).unwrap();
+        let roads: Vec<(&str, Box<dyn Road>)> = vec![
+            ("step on the grid", Box::new(on_grid)),
+            ("step off the grid", Box::new(off_grid)),
+            (
+                "pothole",
+                random("pothole:depth=0.05,length=0.7,edge=0.013,x=3"),
+            ),
+            ("iso8608", random("iso8608:C,length=100")),
+            (
+                "iso8608 coarse",
+                random("iso8608:C,length=100,dx=0.37,nmax=1"),
+            ),
+        ];
+        let mut any_cut = false;
+        for (name, road) in &roads {
+            for (model, label) in [(&car as &dyn Counted, "4x4"), (&spread, "spread")] {
+                for o in [opts(2.0, 1e-3), opts(1.5, 3e-3), opts(0.1, 1e-3)] {
+                    let (predicted, built) = model.count(road.as_ref(), &o);
+                    assert_eq!(predicted, built as u64, "{name}, {label}, dt {}", o.dt);
+                    any_cut |= built > 1;
+                }
+            }
+        }
+        assert!(any_cut);
+    }
+
+    /// A model as a trait object, for the test above.
+    trait Counted {
+        fn count(&self, road: &dyn crate::road::Road, opts: &SimOptions) -> (u64, usize);
+    }
+
+    impl<M: crate::LinearModel> Counted for M {
+        fn count(&self, road: &dyn crate::road::Road, opts: &SimOptions) -> (u64, usize) {
+            let predicted = super::transitions(self, road, opts);
+            let before = BUILT.with(|c| c.get());
+            simulate(self, road, opts, &mut Metrics::default()).unwrap();
+            (predicted, BUILT.with(|c| c.get()) - before)
+        }
     }
 }

@@ -7,6 +7,7 @@ pub(crate) mod drive;
 mod erased;
 pub use drive::SUBSTEPS;
 mod exact;
+pub use exact::transitions as exact_transitions;
 mod initial;
 pub(crate) mod rk4;
 pub(crate) mod stop;
