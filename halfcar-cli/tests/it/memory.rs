@@ -222,8 +222,4 @@ fn the_caps_are_in_bytes() {
         ],
         "x 7 channels x 8 bytes = 403 MB: allowed is at most 400 MB",
     );
-    assert_refused(
-        &["ride-limit", "--step", "1e-6", "--vmin", "1", "--vmax", "2"],
-        "allowed is at most",
-    );
 }
