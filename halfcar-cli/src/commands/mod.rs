@@ -124,3 +124,102 @@ fn size(bytes: f64) -> String {
         format!("{} GB", Num::sig(bytes / 1e9, 3))
     }
 }
+
+/// A run estimated to take longer than this (s) is said so before it starts.
+pub const LONG_RUN_S: f64 = 60.0;
+
+/// CPU seconds per step and axle of an RK4 step with its sample kept in the metrics (the
+/// runtime model on one core: 64 axles over 100 s took 0.21 s of CPU, the 8x8 over 1000 s 0.14
+/// s; `docs/performance.md`, "Peak memory and run time").
+const STEP_S_PER_AXLE: f64 = 3e-8;
+
+/// CPU seconds per number written as CSV or JSON text (64 axles over 100 s as CSV, 2.6e7
+/// numbers: 4.6 s).
+const WRITTEN_S_PER_VALUE: f64 = 1.8e-7;
+
+/// CPU seconds per `n³` of one matrix exponential of order `n` (64 axles, exact, over 1 s of
+/// an ISO 8608 road: 889 exponentials of order 260 in 14 to 17.5 s of CPU).
+const EXPONENTIAL_S_PER_N3: f64 = 1e-9;
+
+/// What a run of `model` over `road` with `opts` will cost, in CPU seconds on one core, from
+/// its axles, method and steps: the steps (each in proportion to the axles, and to the channels
+/// when every sample is `written` as text), and for the exact method its matrix exponentials
+/// ([`halfcar_core::integrate::exact_transitions`] of them, each of order states + 2 x wheels,
+/// in proportion to its cube), which dominate on a road with many breakpoints. The figure and
+/// what it counts, for a message. An estimate to within a factor of about 2 (the machine, its
+/// load, dopri5's own step count): enough to tell seconds from minutes.
+///
+/// ```
+/// use halfcar_core::{Method, Paper4x4, SimOptions, road::Step};
+/// let opts = SimOptions { method: Method::Exact, ..SimOptions::default() };
+/// let step = Step::builder().height(0.1).at_distance(1.0).unwrap();
+/// let (s, how) = halfcar_cli::commands::run_cost(&Paper4x4::paper(), &step, &opts, true);
+/// assert!(s < 1.0, "{s} s: {how}");
+/// assert!(how.contains("matrix exponentials of order 12"), "{how}");
+/// ```
+pub fn run_cost<M: halfcar_core::LinearModel>(
+    model: &M,
+    road: &dyn halfcar_core::road::Road,
+    opts: &halfcar_core::SimOptions,
+    written: bool,
+) -> (f64, String) {
+    use halfcar_core::Method;
+    let steps = opts.steps() as f64 + 1.0;
+    let axles = model.axles();
+    let mut stepping = steps * axles as f64 * STEP_S_PER_AXLE;
+    let mut how = format!("{} steps of {axles} axles", format_args!("{steps:.0}"));
+    if written {
+        let channels = halfcar_core::channels(axles).len();
+        stepping += steps * channels as f64 * WRITTEN_S_PER_VALUE;
+        how.push_str(&format!(", {channels} numbers of each written"));
+    }
+    if opts.method != Method::Exact {
+        return (stepping, how);
+    }
+    let transitions = halfcar_core::integrate::exact_transitions(model, road, opts);
+    let order = halfcar_core::states(axles) + 2 * axles;
+    let exponentials = transitions as f64 * (order as f64).powi(3) * EXPONENTIAL_S_PER_N3;
+    (
+        stepping + exponentials,
+        format!(
+            "{transitions} matrix exponentials of order {order}, one for each part of a step a wheel's breakpoint cuts, and {how}"
+        ),
+    )
+}
+
+/// The warning, said before the run starts, that a run of `model` over `road` with `opts`
+/// (every sample `written` as text, or not) will take minutes ([`run_cost`] above
+/// [`LONG_RUN_S`]), ending with what to change (`shorter`: the command's flag for a shorter
+/// run); `None` for a shorter one.
+///
+/// ```
+/// use halfcar_core::{Paper4x4, SimOptions, road::Step};
+/// let step = Step::builder().height(0.1).at_distance(1.0).unwrap();
+/// let car = Paper4x4::paper();
+/// assert!(halfcar_cli::commands::warn_long_run(&car, &step, &SimOptions::default(), true, "lower --t-end").is_none());
+/// let long = SimOptions { t_end: 1e6, ..SimOptions::default() };
+/// let w = halfcar_cli::commands::warn_long_run(&car, &step, &long, true, "lower --t-end").unwrap();
+/// assert!(w.ends_with("(raise --dt or lower --t-end)"), "{w}");
+/// assert!(w.starts_with("this run will take about "), "{w}");
+/// ```
+pub fn warn_long_run<M: halfcar_core::LinearModel>(
+    model: &M,
+    road: &dyn halfcar_core::road::Road,
+    opts: &halfcar_core::SimOptions,
+    written: bool,
+    shorter: &str,
+) -> Option<String> {
+    let (s, how) = run_cost(model, road, opts, written);
+    if s <= LONG_RUN_S {
+        return None;
+    }
+    let instead = if opts.method == halfcar_core::Method::Exact {
+        format!("use --method rk4 or dopri5, or {shorter}")
+    } else {
+        format!("raise --dt or {shorter}")
+    };
+    let minutes = halfcar_core::error::Num::sig(s / 60.0, 2);
+    Some(format!(
+        "this run will take about {minutes} min of one core ({how}; Ctrl-C stops it) ({instead})"
+    ))
+}

@@ -288,6 +288,10 @@ fn run_model<M: LinearModel>(
     };
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
+    // Allowed but long: said before it starts.
+    if let Some(w) = super::warn_long_run(model, road, opts, false, "shorten --length") {
+        crate::output::warn(w);
+    }
     let progress = bar(opts.steps() as u64 + 1, "ride");
     let mut events = halfcar_core::AxleEvents::new(model, opts.dt);
     simulate(

@@ -186,6 +186,16 @@ fn run_model<M: LinearModel>(
     for w in &warnings {
         crate::output::warn(w);
     }
+    // Allowed but long: said before it starts, on stderr only (the numbers do not depend on it).
+    if let Some(w) = super::warn_long_run(
+        model,
+        road,
+        opts,
+        args.format != Format::Summary,
+        "lower --t-end",
+    ) {
+        crate::output::warn(w);
+    }
     let progress = bar(steps, "simulate");
     let mut metrics = Metrics::default();
     let mut events = AxleEvents::new(model, opts.dt);

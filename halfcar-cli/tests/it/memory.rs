@@ -223,3 +223,89 @@ fn the_caps_are_in_bytes() {
         "x 7 channels x 8 bytes = 403 MB: allowed is at most 400 MB",
     );
 }
+
+/// A run that will take minutes is said so before it starts, with the estimate and what to
+/// change: the exact method's matrix exponentials (64 axles on a random road: each of order
+/// 260, several for every step a breakpoint cuts) and long fixed-step runs alike. The runs are
+/// stopped once the warning is out.
+#[test]
+fn a_run_of_minutes_is_said_before_it_starts() {
+    use std::io::{BufRead, BufReader};
+    let axles = axles64();
+    let warned = |args: &[&str]| -> String {
+        let mut child = std::process::Command::new(crate::support::halfcar_bin())
+            .args(args)
+            .current_dir(crate::support::workspace_root())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("halfcar runs");
+        let mut line = String::new();
+        let mut err = BufReader::new(child.stderr.take().unwrap());
+        let mut found = None;
+        while err.read_line(&mut line).unwrap() > 0 {
+            if line.contains("will take") {
+                found = Some(line.clone());
+                break;
+            }
+            line.clear();
+        }
+        let _ = child.kill();
+        let _ = child.wait();
+        found.unwrap_or_else(|| panic!("{args:?}: no warning"))
+    };
+    let w = warned(&[
+        "simulate",
+        &axles,
+        "--method",
+        "exact",
+        "--road",
+        "iso8608:C",
+        "--t-end",
+        "10",
+        "--format",
+        "summary",
+    ]);
+    assert!(w.contains("matrix exponentials of order 260"), "{w}");
+    assert!(w.contains("use --method rk4 or dopri5"), "{w}");
+    let w = warned(&[
+        "simulate", &axles, "--t-end", "1e5", "--dt", "1e-3", "--format", "summary",
+    ]);
+    assert!(
+        w.contains("100000001 steps of 64 axles") && w.contains("raise --dt"),
+        "{w}"
+    );
+    let w = warned(&[
+        "ride",
+        &axles,
+        "--method",
+        "exact",
+        "--road",
+        "iso8608:C",
+        "--length",
+        "300",
+    ]);
+    assert!(
+        w.contains("matrix exponentials") && w.contains("or shorten --length)"),
+        "{w}"
+    );
+    // A short run, exact or not, says nothing of the kind.
+    for args in [
+        &[
+            "simulate",
+            "--method",
+            "exact",
+            "--road",
+            "iso8608:C",
+            "--t-end",
+            "2",
+            "--format",
+            "summary",
+        ][..],
+        &["simulate", &axles, "--t-end", "1", "--format", "summary"][..],
+    ] {
+        let (code, _, err, _) = peak(args);
+        assert_eq!(code, 0, "{err}");
+        assert!(!err.contains("will take"), "{args:?}: {err}");
+    }
+}
