@@ -63,6 +63,10 @@ fn axles64() -> String {
 
 /// Runs `halfcar args...` with its stdout into a file (read back) and returns its exit status,
 /// stdout, stderr and peak resident set size in bytes (the kernel's, from `wait4`).
+#[allow(
+    clippy::zombie_processes,
+    reason = "the child is reaped by wait4, which also gives its peak memory"
+)]
 fn peak(args: &[&str]) -> (i32, Vec<u8>, String, u64) {
     use std::os::unix::process::ExitStatusExt;
     let dir = tempfile::tempdir().unwrap();
