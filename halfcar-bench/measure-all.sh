@@ -10,6 +10,11 @@
 # `halfcar-bench/measure-all.sh --doc LOG` writes that section from an existing log and
 # measures nothing.
 #
+# Peak memory (`halfcar-bench/memory.sh`) is measured at the end of the sweep into its own log,
+# `memory-<date>-<time>.txt`, and written into the section "Peak memory and run time" (between
+# the `memory` markers); `measure-all.sh --memory [OUT_DIR]` measures only that (a minute or two
+# after the release build), and `measure-all.sh --memory-doc LOG` writes it from a log.
+#
 # Run it on a quiet machine: everything is built first, then timed; the timings take about 15
 # minutes on 2 cores (the first build of the native benches and of the compile probe's
 # dependencies as long again). The native (AVX2) tables are built with `-C target-cpu=native`
@@ -17,9 +22,10 @@
 set -euo pipefail
 doc=docs/performance.md
 
-# Replaces the lines between the markers of $doc with the log $1 in a text block.
+# Replaces the lines between the markers of section $2 (default measure-all) of $doc with the
+# log $1 in a text block.
 write_doc() {
-  local log=$1
+  local log=$1 section=${2-measure-all}
   if ! [ -f "$doc" ]; then
     echo "measure-all.sh: run from the workspace root (no $doc here)" >&2
     exit 2
@@ -28,36 +34,44 @@ write_doc() {
     echo "measure-all.sh: log \`$log\`: no such file" >&2
     exit 2
   fi
-  if [ "$(grep -c -e '^<!-- measure-all: begin -->$' -e '^<!-- measure-all: end -->$' "$doc")" != 2 ]; then
-    echo "measure-all.sh: $doc must hold one '<!-- measure-all: begin -->' and one '<!-- measure-all: end -->' line" >&2
+  local begin="<!-- $section: begin -->" end="<!-- $section: end -->"
+  if [ "$(grep -c -x -F -e "$begin" -e "$end" "$doc")" != 2 ]; then
+    echo "measure-all.sh: $doc must hold one '$begin' and one '$end' line" >&2
     exit 2
   fi
   local tmp
   tmp=$(mktemp "$doc.XXXXXX")
   trap 'rm -f -- "$tmp"' EXIT
-  awk -v logfile="$log" '
-    $0 == "<!-- measure-all: begin -->" {
+  awk -v logfile="$log" -v begin="$begin" -v end="$end" '
+    $0 == begin {
       print; print ""; print "```text"
       while ((getline line < logfile) > 0) print line
       print "```"; print ""
       skip = 1; next
     }
-    $0 == "<!-- measure-all: end -->" { skip = 0 }
+    $0 == end { skip = 0 }
     !skip { print }
   ' "$doc" > "$tmp"
   chmod --reference="$doc" "$tmp"
   mv "$tmp" "$doc"
   trap - EXIT
-  echo "measure-all.sh: wrote the latest sweep into $doc"
+  echo "measure-all.sh: wrote the $section section into $doc"
 }
 
-if [ "${1-}" = --doc ]; then
-  if [ $# -ne 2 ]; then
-    echo "measure-all.sh: --doc takes one argument, the log to write into $doc" >&2
-    exit 2
+for flag in --doc --memory-doc; do
+  if [ "${1-}" = $flag ]; then
+    if [ $# -ne 2 ]; then
+      echo "measure-all.sh: $flag takes one argument, the log to write into $doc" >&2
+      exit 2
+    fi
+    if [ $flag = --doc ]; then write_doc "$2"; else write_doc "$2" memory; fi
+    exit 0
   fi
-  write_doc "$2"
-  exit 0
+done
+memory_only=
+if [ "${1-}" = --memory ]; then
+  memory_only=1
+  shift
 fi
 if ! [ -f "$doc" ]; then
   echo "measure-all.sh: run from the workspace root (no $doc here)" >&2
@@ -65,10 +79,35 @@ if ! [ -f "$doc" ]; then
 fi
 out=${1:-target/measure-all}
 mkdir -p "$out"
-log="$out/timings-$(date +%Y%m%d-%H%M%S).txt"
-if [ -e "$log" ] || [ -L "$log" ]; then
-  echo "measure-all.sh: $log exists; not writing over it" >&2
-  exit 2
+when=$(date +%Y%m%d-%H%M%S)
+log="$out/timings-$when.txt"
+memory_log="$out/memory-$when.txt"
+for f in "$log" "$memory_log"; do
+  if [ -e "$f" ] || [ -L "$f" ]; then
+    echo "measure-all.sh: $f exists; not writing over it" >&2
+    exit 2
+  fi
+done
+h=target/release/halfcar
+# The date, the commit measured and the machine: the head of each log.
+machine() {
+  local commit cpu memory
+  commit=$(git rev-parse --short=12 HEAD)
+  git diff --quiet HEAD || commit="$commit with uncommitted changes"
+  cpu=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
+  memory=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
+  echo "== $1 $(date '+%Y-%m-%d %H:%M:%S %Z'), commit $commit"
+  echo "== machine: $cpu, $(nproc) cores, $memory; load $(cut -d' ' -f1-3 /proc/loadavg)"
+}
+# Peak memory into its log and its section of $doc.
+memory() {
+  { machine memory.sh; halfcar-bench/memory.sh "$h"; } 2>&1 | tee "$memory_log"
+  write_doc "$memory_log" memory
+}
+if [ -n "$memory_only" ]; then
+  cargo build --release -p halfcar-cli --locked
+  memory
+  exit 0
 fi
 # Absolute: criterion runs a bench from its package's folder and writes under the target dir.
 native=(env RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR="$PWD/target/native")
@@ -76,18 +115,12 @@ cargo build --release -p halfcar-cli --locked
 cargo bench -p halfcar-bench --locked --no-run
 "${native[@]}" cargo bench -p halfcar-bench --locked --bench rk4 --bench batch --no-run
 (cd halfcar-bench/compile-probe && cargo build --release --quiet && cargo build --release --quiet --features ten)
-h=target/release/halfcar
 stamp() { echo "== $* $(date +%H:%M:%S) load $(cut -d' ' -f1-3 /proc/loadavg)"; }
 timed() { /usr/bin/time -f "%e s wall %U s user" "$@" > /dev/null; }
 bench() { stamp "$1"; cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
 native_bench() { stamp "$1, native"; "${native[@]}" cargo bench -q -p halfcar-bench --locked --bench "$1" -- --noplot 2>&1 | grep -E 'time:|^[a-z]'; }
-commit=$(git rev-parse --short=12 HEAD)
-git diff --quiet HEAD || commit="$commit with uncommitted changes"
-cpu=$(grep -m1 '^model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
-memory=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
 {
-  echo "== measure-all.sh $(date '+%Y-%m-%d %H:%M:%S %Z'), commit $commit"
-  echo "== machine: $cpu, $(nproc) cores, $memory; load $(cut -d' ' -f1-3 /proc/loadavg)"
+  machine measure-all.sh
   bench long_run
   bench long_run
   stamp "the long run against C, alternating"
@@ -124,3 +157,4 @@ memory=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
   stamp done
 } 2>&1 | tee "$log"
 write_doc "$log"
+memory
