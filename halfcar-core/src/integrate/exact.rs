@@ -209,6 +209,9 @@ mod tests {
             t_end,
             dt,
             method: Method::Exact,
+            // The pothole lifts a wheel, which the exact method refuses under unilateral
+            // contact; the count is the same either way.
+            contact: crate::Contact::Linear,
             ..SimOptions::default()
         };
         let random = |spec: &str| {
