@@ -405,6 +405,13 @@ const CASES: &[Case] = &[
         "halfcar: ride keeps every sample in memory: 1079944865 samples x 7 channels x 8 bytes = 60.5 GB: allowed is at most 400 MB (raise --dt, shorten --length or the road, or raise --speed)",
     ),
     case(
+        "ride-kept-with-its-copy",
+        "ride: record under the memory cap but not with the weighted copy its metrics make",
+        &["ride", "--road", "step", "--length", "80000", "--speed", "40"],
+        2,
+        "halfcar: ride keeps every sample in memory: 7200001 samples x 7 channels x 8 bytes = 403 MB: allowed is at most 400 MB (raise --dt, shorten --length or the road, or raise --speed)",
+    ),
+    case(
         "ride-seed",
         "ride: seed past u64",
         &["ride", "--seed", "18446744073709551616"],
