@@ -207,19 +207,20 @@ fn ride_stays_within_the_seven_channels_it_counts() {
     assert!(per < 10.0, "{per} bytes per counted value");
 }
 
-/// Every check is in bytes: a run under the old cap in values but over its bytes is refused, and
-/// each names what it counted and the flags to change.
+/// Every check is in bytes of what is kept at the peak, and names what it counted and the flags
+/// to change.
 #[test]
 fn the_caps_are_in_bytes() {
-    // 190 001 samples x 261 channels = 4.96e7 values (under the old 5e7) = 397 MB: allowed; at
-    // 192 s it is 401 MB.
+    // 190 001 samples x 261 channels = 4.96e7 numbers = 397 MB: allowed (and measured by
+    // `halfcar-bench/memory.sh`); at 192 s it is 401 MB.
     let axles = axles64();
     let err = assert_refused(
         &["simulate", &axles, "--t-end", "192", "--format", "json"],
         "192001 samples x 261 channels x 8 bytes = 401 MB: allowed is at most 400 MB",
     );
     assert!(err.contains("--format csv"), "{err}");
-    // ride counts seven channels a sample: 7.2e6 samples of 7 are 403 MB.
+    // ride counts seven channels a sample: 7.2e6 samples of 7 are 403 MB (of the six it keeps,
+    // 4.3e7 numbers, which the cap in values let through).
     assert_refused(
         &[
             "ride", "--road", "step", "--length", "80000", "--speed", "40",
