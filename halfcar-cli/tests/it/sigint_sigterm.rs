@@ -76,7 +76,16 @@ fn interrupted_csv(sig: libc::c_int) {
     signal(&child, sig);
     let (code, err) = finish(child);
     assert_eq!(code, Some(130), "{err}");
-    assert_eq!(err, "halfcar: interrupted\n");
+    // Hours of output are said so before they start (the warning of a long run), and nothing
+    // else is.
+    assert_eq!(
+        crate::support::not_warnings(err.as_bytes()),
+        "halfcar: interrupted\n"
+    );
+    assert!(
+        err.lines().count() == 1 || err.contains("will take about"),
+        "{err}"
+    );
     assert_eq!(fs::read_to_string(d.join("run.csv")).unwrap(), "old\n");
     assert!(debris(d).is_empty(), "left behind: {:?}", debris(d));
 }
