@@ -260,11 +260,12 @@ fn run_model<M: LinearModel>(
     args: &Args,
 ) -> CliResult<Outcome> {
     opts.validate(model)?;
-    // The record keeps six channels of every sample from `settle` on.
+    // The record keeps six channels of every sample from `settle` on, and its metrics make a
+    // frequency-weighted copy of one at a time (a seventh).
     let kept = ((opts.t_end - settle).max(0.0) / opts.dt).ceil() as u64 + 1;
     check_kept(
         kept,
-        6,
+        7,
         "ride",
         "raise --dt, shorten --length or the road, or raise --speed",
     )?;
@@ -288,6 +289,10 @@ fn run_model<M: LinearModel>(
     };
     let loads = static_loads(model.positions(), &model.params(), GRAVITY);
     let mut rec = RideRecorder::new(args.seat, settle, loads);
+    // Allowed but long: said before it starts.
+    if let Some(w) = super::warn_long_run(model, road, opts, false, "shorten --length") {
+        crate::output::warn(con, w);
+    }
     let progress = bar(con, opts.steps() as u64 + 1, "ride");
     let mut events = halfcar_core::AxleEvents::new(model, opts.dt);
     simulate(
