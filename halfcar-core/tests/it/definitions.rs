@@ -144,6 +144,57 @@ impl Car {
     }
 }
 
+/// The references' classical RK4 step over plain vectors, with its scratch: the road is read
+/// at the stage times `t`, `t + h/2` and `t + h` through `road_at`.
+pub(crate) struct Rk4 {
+    z: Vec<f64>,
+    k: [Vec<f64>; 4],
+    y: Vec<f64>,
+}
+
+impl Rk4 {
+    pub(crate) fn new(car: &Car) -> Rk4 {
+        let states = 2 * (car.n() + 2);
+        Rk4 {
+            z: vec![0.0; car.n()],
+            k: std::array::from_fn(|_| vec![0.0; states]),
+            y: vec![0.0; states],
+        }
+    }
+
+    /// Advances `x` from `t` by `h`.
+    pub(crate) fn step(
+        &mut self,
+        car: &Car,
+        x: &mut [f64],
+        t: f64,
+        h: f64,
+        road_at: &impl Fn(f64, &mut [f64]),
+    ) {
+        let Rk4 { z, k, y } = self;
+        let [k1, k2, k3, k4] = k;
+        road_at(t, z);
+        car.derivative(x, z, k1);
+        road_at(t + 0.5 * h, z);
+        for s in 0..x.len() {
+            y[s] = x[s] + 0.5 * h * k1[s];
+        }
+        car.derivative(y, z, k2);
+        for s in 0..x.len() {
+            y[s] = x[s] + 0.5 * h * k2[s];
+        }
+        car.derivative(y, z, k3);
+        road_at(t + h, z);
+        for s in 0..x.len() {
+            y[s] = x[s] + h * k3[s];
+        }
+        car.derivative(y, z, k4);
+        for s in 0..x.len() {
+            x[s] += h / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
+        }
+    }
+}
+
 /// `a x = b` by Gaussian elimination with partial pivoting.
 fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
     let n = b.len();

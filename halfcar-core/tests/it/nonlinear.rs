@@ -36,7 +36,7 @@ use halfcar_core::{
 };
 use proptest::prelude::*;
 
-use crate::definitions::{Car, G};
+use crate::definitions::{Car, G, Rk4};
 use crate::properties::{Combo, Feature, config, feature, layout, params, span};
 
 /// Axle positions of the Table 1 8x8, m.
@@ -184,9 +184,7 @@ fn reference(car: &Car, road: &Profile, speed: f64, dt: f64, steps: usize, h: f6
         .map(|&c| (c, Vec::with_capacity(steps + 1)))
         .collect();
     let mut x = vec![0.0; 2 * (n + 2)];
-    let mut z = vec![0.0; n];
-    let (mut k1, mut k2, mut k3, mut k4, mut y) =
-        (x.clone(), x.clone(), x.clone(), x.clone(), x.clone());
+    let mut rk4 = Rk4::new(car);
     let keep = |t: f64, x: &[f64], columns: &mut Vec<(Channel, Vec<f64>)>| {
         let zr: Vec<f64> = (0..n)
             .map(|i| {
@@ -230,26 +228,7 @@ fn reference(car: &Car, road: &Profile, speed: f64, dt: f64, steps: usize, h: f6
                 }
             };
             for j in 0..m {
-                let t = a + j as f64 * hs;
-                road_at(t, &mut z);
-                car.derivative(&x, &z, &mut k1);
-                road_at(t + 0.5 * hs, &mut z);
-                for s in 0..x.len() {
-                    y[s] = x[s] + 0.5 * hs * k1[s];
-                }
-                car.derivative(&y, &z, &mut k2);
-                for s in 0..x.len() {
-                    y[s] = x[s] + 0.5 * hs * k2[s];
-                }
-                car.derivative(&y, &z, &mut k3);
-                road_at(t + hs, &mut z);
-                for s in 0..x.len() {
-                    y[s] = x[s] + hs * k3[s];
-                }
-                car.derivative(&y, &z, &mut k4);
-                for s in 0..x.len() {
-                    x[s] += hs / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
-                }
+                rk4.step(car, &mut x, a + j as f64 * hs, hs, &road_at);
             }
             a = b;
         }

@@ -33,7 +33,7 @@ use halfcar_core::ride::{ShockOptions, shock_limits};
 use halfcar_core::road::HalfRound;
 use halfcar_core::{Contact, Method, Nonlinear, Paper8x8, Params, SimOptions};
 
-use crate::definitions::{Car, G};
+use crate::definitions::{Car, G, Rk4};
 
 /// Axle positions of the 8x8, m.
 const L8: [f64; 4] = [2.38, 0.79, -0.79, -2.38];
@@ -341,9 +341,8 @@ fn reference_peak(car: &Car, road: &Envelope, h: f64, v: f64, substeps: usize) -
     };
     let mut filter = Lowpass::new(CUTOFF_HZ, DT);
     let mut x = vec![0.0; 2 * (n + 2)];
-    let mut z = vec![0.0; n];
-    let (mut k1, mut k2, mut k3, mut k4, mut y) =
-        (x.clone(), x.clone(), x.clone(), x.clone(), x.clone());
+    let (mut z, mut k1) = (vec![0.0; n], x.clone());
+    let mut rk4 = Rk4::new(car);
     let mut peak = 0.0f64;
     for k in 0..=samples {
         let t0 = k as f64 * DT;
@@ -354,26 +353,7 @@ fn reference_peak(car: &Car, road: &Envelope, h: f64, v: f64, substeps: usize) -
             break;
         }
         for j in 0..substeps {
-            let t = t0 + j as f64 * hs;
-            road_at(t, &mut z);
-            car.derivative(&x, &z, &mut k1);
-            road_at(t + 0.5 * hs, &mut z);
-            for s in 0..x.len() {
-                y[s] = x[s] + 0.5 * hs * k1[s];
-            }
-            car.derivative(&y, &z, &mut k2);
-            for s in 0..x.len() {
-                y[s] = x[s] + 0.5 * hs * k2[s];
-            }
-            car.derivative(&y, &z, &mut k3);
-            road_at(t + hs, &mut z);
-            for s in 0..x.len() {
-                y[s] = x[s] + hs * k3[s];
-            }
-            car.derivative(&y, &z, &mut k4);
-            for s in 0..x.len() {
-                x[s] += hs / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
-            }
+            rk4.step(car, &mut x, t0 + j as f64 * hs, hs, &road_at);
         }
     }
     peak
