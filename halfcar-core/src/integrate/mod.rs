@@ -15,8 +15,8 @@ mod validity;
 
 pub use initial::{Initial, equilibrium, initial_state, road_at_start};
 pub use validity::{
-    MIN_FEATURE_STEPS, MIN_PITCH_RATIO, RK4_WARN_FRACTION, check_statics, pitch_conditioning,
-    warnings,
+    MIN_FEATURE_STEPS, MIN_PITCH_RATIO, RK4_WARN_FRACTION, Rk4Warning, check_statics,
+    pitch_conditioning, rk4_warning, warnings,
 };
 
 use crate::check::{OutOfRange, in_range, positive};

@@ -92,10 +92,86 @@ pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
     Ok(())
 }
 
+/// An RK4 step above [`RK4_WARN_FRACTION`] of the model's stability limit: allowed, but the
+/// mode that limits it is stepped with the error given. `Display` gives the sentence without
+/// advice (each command adds what its own flags can do about it, as [`warnings`] adds
+/// `simulate`'s).
+///
+/// ```
+/// use halfcar_core::{integrate::rk4_warning, Paper4x4};
+/// let car = Paper4x4::paper();
+/// assert!(rk4_warning(&car, 1e-3).is_none());
+/// let w = rk4_warning(&car, 0.03).unwrap();
+/// assert!(w.dt / w.limit > 0.5 && w.dt / w.limit < 1.0);
+/// assert!(w.to_string().starts_with("dt = 0.03 s is 88 % of the RK4 stability limit 0.03396 s"), "{w}");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rk4Warning {
+    /// The step, s.
+    pub dt: f64,
+    /// The model's RK4 stability limit, s.
+    pub limit: f64,
+    /// The eigenvalue stepped with the largest error, 1/s (imaginary part >= 0).
+    pub eigenvalue: Complex<f64>,
+    /// Its relative error per step, `|R(λ dt) e^(-λ dt) - 1|`.
+    pub error: f64,
+}
+
+impl core::fmt::Display for Rk4Warning {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let lambda = self.eigenvalue;
+        write!(
+            f,
+            "dt = {} s is {:.0} % of the RK4 stability limit {} s: the mode at {} Hz (eigenvalue {}{}{}i 1/s) is stepped with a relative error of {} per step",
+            Num(self.dt),
+            100.0 * self.dt / self.limit,
+            Num::sig(self.limit, 4),
+            Num::sig(lambda.norm() / (2.0 * core::f64::consts::PI), 4),
+            Num::sig(lambda.re, 4),
+            // Num ignores `{:+}`: the sign of the imaginary part written out.
+            if lambda.im < 0.0 { "-" } else { "+" },
+            Num::sig(lambda.im.abs(), 4),
+            Num::sig(self.error, 2)
+        )
+    }
+}
+
+/// The [`Rk4Warning`] of an RK4 run of `model` at step `dt` (s), if the step is above
+/// [`RK4_WARN_FRACTION`] of its stability limit: the one test every command that integrates by
+/// RK4 makes (through [`warnings`] or directly), so all of them warn alike.
+pub fn rk4_warning<M: Model>(model: &M, dt: f64) -> Option<Rk4Warning> {
+    let m = super::vehicle_matrices(model);
+    // The norm bound settles the usual step without eigenvalues.
+    if dt <= RK4_WARN_FRACTION * m.rk4_stability_bound() {
+        return None;
+    }
+    let limit = m.rk4_stability_limit();
+    if dt <= RK4_WARN_FRACTION * limit {
+        return None;
+    }
+    let (eigenvalue, error) = m
+        .eigenvalues()?
+        .iter()
+        .filter(|l| l.im >= 0.0)
+        .map(|&l| (l, rk4_step_error(l * dt)))
+        .fold(
+            (Complex::new(0.0, 0.0), 0.0),
+            |a, b| {
+                if b.1 > a.1 { b } else { a }
+            },
+        );
+    Some(Rk4Warning {
+        dt,
+        limit,
+        eigenvalue,
+        error,
+    })
+}
+
 /// Warnings about a run that the model can do but whose numbers lose accuracy, one sentence
-/// each: an RK4 step above [`RK4_WARN_FRACTION`] of the stability limit (with the error per
-/// step of the mode that limits it), and a road feature shorter than [`MIN_FEATURE_STEPS`]
-/// output steps of travel. Empty for the paper's cases.
+/// each: an RK4 step above [`RK4_WARN_FRACTION`] of the stability limit (the [`Rk4Warning`],
+/// with `simulate`'s advice), and a road feature shorter than [`MIN_FEATURE_STEPS`] output
+/// steps of travel. Empty for the paper's cases.
 ///
 /// ```
 /// use halfcar_core::{integrate::warnings, road::CosineBump, Paper4x4, SimOptions};
@@ -106,35 +182,10 @@ pub fn check_statics(positions: &[f64], p: &Params) -> Result<(), SimError> {
 /// ```
 pub fn warnings<M: Model, R: Road + ?Sized>(model: &M, road: &R, opts: &SimOptions) -> Vec<String> {
     let mut out = Vec::new();
-    if opts.method == Method::Rk4 {
-        let m = super::vehicle_matrices(model);
-        if opts.dt > RK4_WARN_FRACTION * m.rk4_stability_bound() {
-            let limit = m.rk4_stability_limit();
-            if opts.dt > RK4_WARN_FRACTION * limit
-                && let Some(e) = m.eigenvalues()
-            {
-                let (lambda, err) = e
-                    .iter()
-                    .filter(|l| l.im >= 0.0)
-                    .map(|&l| (l, rk4_step_error(l * opts.dt)))
-                    .fold(
-                        (Complex::new(0.0, 0.0), 0.0),
-                        |a, b| if b.1 > a.1 { b } else { a },
-                    );
-                out.push(format!(
-                    "dt = {} s is {:.0} % of the RK4 stability limit {} s: the mode at {} Hz (eigenvalue {}{}{}i 1/s) is stepped with a relative error of {} per step (lower --dt, or use --method dopri5 or exact)",
-                    Num(opts.dt),
-                    100.0 * opts.dt / limit,
-                    Num::sig(limit, 4),
-                    Num::sig(lambda.norm() / (2.0 * core::f64::consts::PI), 4),
-                    Num::sig(lambda.re, 4),
-                    // Num ignores `{:+}`: the sign of the imaginary part written out.
-                    if lambda.im < 0.0 { "-" } else { "+" },
-                    Num::sig(lambda.im.abs(), 4),
-                    Num::sig(err, 2)
-                ));
-            }
-        }
+    if opts.method == Method::Rk4
+        && let Some(w) = rk4_warning(model, opts.dt)
+    {
+        out.push(format!("{w} (lower --dt, or use --method dopri5 or exact)"));
     }
     if let Some((what, length)) = road.shortest_feature() {
         let travel = opts.speed * opts.dt;
