@@ -27,6 +27,7 @@ use rayon::prelude::*;
 
 pub use compute::cases::{self, CaseRun, CaseRuns};
 pub use compute::damping::{self, DampingPoint};
+pub use compute::resolution::{self, Resolution};
 pub use compute::sweep::{self, SweepPoint, SweepSeries};
 pub use compute::timescales::{self, Timescales};
 pub use error::PaperError;
@@ -157,6 +158,8 @@ pub struct Reproduction {
     pub timescales: Vec<Timescales>,
     /// The equal-total-damping check of the paper's explanation of the bounce result.
     pub damping: Vec<DampingPoint>,
+    /// The integration error of the runs, which every verdict's tolerance is.
+    pub resolution: Resolution,
     /// The paper's claims, judged.
     pub claims: Vec<Claim>,
 }
@@ -197,7 +200,8 @@ pub fn compute_with(
     }
     let (cases, sweep, limit, timescales) = (cases?, sweep?, limit?, timescales?);
     let damping = damping::equal_total_damping(settings.dt)?;
-    let claims = judge::judge(&cases, &sweep, &limit, &timescales, &damping);
+    let resolution = Resolution::of_cases(&cases);
+    let claims = judge::judge(&cases, &sweep, &limit, &timescales, &damping, &resolution);
     Ok(Reproduction {
         settings: settings.clone(),
         cases,
@@ -205,6 +209,7 @@ pub fn compute_with(
         limit,
         timescales,
         damping,
+        resolution,
         claims,
     })
 }

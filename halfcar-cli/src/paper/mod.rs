@@ -6,7 +6,7 @@
 pub mod render;
 
 use halfcar_core::error::Num;
-use halfcar_paper::{PaperError, Progress, Reproduction, Settings, cases};
+use halfcar_paper::{PaperError, Progress, Reproduction, Settings};
 use indicatif::ProgressBar;
 
 use crate::error::{CliError, CliResult};
@@ -72,15 +72,15 @@ pub fn run(out: OutDir<'_>, settings: &Settings, png: bool) -> CliResult<Reprodu
 }
 
 /// Refuses settings whose nine cases would not fit in [`crate::commands::MAX_KEPT_VALUES`]:
-/// each keeps every RK4 sample of every channel, and the exact run every
-/// [`cases::EXACT_STRIDE`]-th (the sweep keeps only peaks).
+/// each keeps every RK4 sample of every channel (the exact run is compared as it comes, the
+/// sweep keeps only peaks).
 fn check_memory(settings: &Settings) -> CliResult {
     let values: f64 = halfcar_core::cases::paper_cases()
         .iter()
         .map(|c| {
             let samples = c.options(halfcar_core::Method::Rk4, settings.dt).steps() as f64 + 1.0;
             let channels = halfcar_core::channels(c.layout.axles()).len() as f64;
-            samples * channels * (1.0 + 1.0 / cases::EXACT_STRIDE as f64)
+            samples * channels
         })
         .sum();
     crate::commands::check_values(

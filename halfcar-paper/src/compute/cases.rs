@@ -1,21 +1,19 @@
 //! The paper's nine cases (Figures 1-6): each Table 1 layout at 10, 40 and 60 km/h over the 0.1 m
 //! step, by RK4 as in the paper and by the exact (matrix-exponential) solution beside it.
 //!
-//! The exact solution is exact at any output step (its steps are split where a wheel meets the
-//! step), so it runs at [`EXACT_STRIDE`] RK4 steps and is compared at every `EXACT_STRIDE`-th RK4
-//! sample: the same check for a tenth of the cost (halfcar-core's exact integrator builds a fresh
-//! transition matrix for any step whose floating-point length differs from `dt` in the last bit,
-//! which on a decimal `dt` is most steps).
+//! The exact solution runs on the RK4 run's output grid and is compared with it at every sample,
+//! as it comes (nothing of it is kept): its largest difference is the run's integration error,
+//! which [`crate::Resolution`] turns into the tolerance of every verdict. Compared at every tenth
+//! sample only, as it once was, the error was underestimated up to 38 times at dt = 9.9 ms (the
+//! error peaks within a wheel-hop period of the step).
 
 use halfcar_core::cases::{Case, PaperSpeed, paper_cases};
 use halfcar_core::{
-    Channel, LinearModel, Method, Metrics, PaperLayout, Response, SimError, simulate,
+    Channel, LinearModel, Method, Metrics, Observer, PaperLayout, Response, Sample, SimError,
+    simulate,
 };
 use rayon::prelude::*;
 use serde::Serialize;
-
-/// RK4 samples per exact sample: the exact run's output step is `EXACT_STRIDE · dt`.
-pub const EXACT_STRIDE: usize = 10;
 
 /// Peaks of one case, SI units, from the RK4 run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -70,9 +68,9 @@ pub struct CaseRun {
     pub pitch: Vec<f64>,
     /// Peaks of the RK4 run.
     pub metrics: CaseMetrics,
-    /// max of |RK4 - exact| bounce over every [`EXACT_STRIDE`]-th sample, m.
+    /// max of |RK4 - exact| bounce over every sample, m.
     pub rk4_exact_bounce: f64,
-    /// max of |RK4 - exact| pitch over every [`EXACT_STRIDE`]-th sample, rad.
+    /// max of |RK4 - exact| pitch over every sample, rad.
     pub rk4_exact_pitch: f64,
     /// Number of samples compared with the exact solution.
     pub exact_samples: usize,
@@ -145,48 +143,69 @@ pub fn run_case(case: Case, dt: f64) -> Result<CaseRun, SimError> {
 
 fn run_model<M: LinearModel>(model: &M, case: Case, dt: f64) -> Result<CaseRun, SimError> {
     let road = case.road();
-    let (rk4, exact) = rayon::join(
-        || -> Result<_, SimError> {
-            let mut metrics = Metrics::default();
-            let mut response = Response::new(model.axles());
-            let opts = case.options(Method::Rk4, dt);
-            simulate(model, &road, &opts, &mut (&mut metrics, &mut response))?;
-            Ok((metrics, response))
-        },
-        || {
-            let opts = case.options(Method::Exact, dt * EXACT_STRIDE as f64);
-            halfcar_core::record(model, &road, &opts)
-        },
-    );
-    let ((metrics, rk4), exact) = (rk4?, exact?);
+    let mut metrics = Metrics::default();
+    let mut rk4 = Response::new(model.axles());
+    simulate(
+        model,
+        &road,
+        &case.options(Method::Rk4, dt),
+        &mut (&mut metrics, &mut rk4),
+    )?;
     fn column(r: &Response, c: Channel) -> &[f64] {
         r.channel(c)
             .expect("time, bounce and pitch are channels of every run")
     }
-    debug_assert!(
-        column(&rk4, Channel::Time)
-            .iter()
-            .step_by(EXACT_STRIDE)
-            .zip(column(&exact, Channel::Time))
-            .all(|(a, b)| (a - b).abs() <= 1e-9 * dt),
-        "the exact samples fall on every EXACT_STRIDE-th RK4 sample"
-    );
-    let max_diff = |c: Channel| {
-        column(&rk4, c)
-            .iter()
-            .step_by(EXACT_STRIDE)
-            .zip(column(&exact, c))
-            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+    let mut exact = AgainstRk4 {
+        t: column(&rk4, Channel::Time),
+        bounce: column(&rk4, Channel::Bounce),
+        pitch: column(&rk4, Channel::Pitch),
+        dt,
+        k: 0,
+        max_bounce: 0.0,
+        max_pitch: 0.0,
     };
+    simulate(model, &road, &case.options(Method::Exact, dt), &mut exact)?;
+    let (rk4_exact_bounce, rk4_exact_pitch, exact_samples) =
+        (exact.max_bounce, exact.max_pitch, exact.k);
     Ok(CaseRun {
         positions: model.positions().to_vec(),
         t: column(&rk4, Channel::Time).to_vec(),
         bounce: column(&rk4, Channel::Bounce).to_vec(),
         pitch: column(&rk4, Channel::Pitch).to_vec(),
         metrics: CaseMetrics::from_metrics(&metrics),
-        rk4_exact_bounce: max_diff(Channel::Bounce),
-        rk4_exact_pitch: max_diff(Channel::Pitch),
-        exact_samples: exact.len(),
+        rk4_exact_bounce,
+        rk4_exact_pitch,
+        exact_samples,
         case,
     })
+}
+
+/// The exact run's samples against the RK4 run's, as they come: the largest differences.
+struct AgainstRk4<'a> {
+    t: &'a [f64],
+    bounce: &'a [f64],
+    pitch: &'a [f64],
+    dt: f64,
+    /// Samples seen.
+    k: usize,
+    max_bounce: f64,
+    max_pitch: f64,
+}
+
+impl Observer for AgainstRk4<'_> {
+    fn observe(&mut self, s: &Sample<'_>) {
+        let k = self.k;
+        self.k += 1;
+        let (Some(&t), Some(&b), Some(&p)) = (self.t.get(k), self.bounce.get(k), self.pitch.get(k))
+        else {
+            debug_assert!(false, "the exact run has no more samples than the RK4 run");
+            return;
+        };
+        debug_assert!(
+            (t - s.t).abs() <= 1e-9 * self.dt,
+            "the exact run samples the RK4 run's grid"
+        );
+        self.max_bounce = self.max_bounce.max((b - s.bounce()).abs());
+        self.max_pitch = self.max_pitch.max((p - s.pitch()).abs());
+    }
 }

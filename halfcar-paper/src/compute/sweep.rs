@@ -9,6 +9,7 @@ use halfcar_core::{LinearModel, Method, Observer, PaperLayout, Sample, SimError,
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::resolution::{Resolution, exceeds_by};
 use crate::error::PaperError;
 use crate::progress::Progress;
 
@@ -69,13 +70,14 @@ impl SweepSeries {
     }
 
     /// The lowest and highest speed (km/h) at which `max_abs_pitch` is the largest to within
-    /// [`TIE`]: where the peak is flat, both ends of the flat.
-    pub fn pitch_plateau_kmh(&self) -> (f64, f64) {
+    /// the integration error `resolution` (and a [`TIE`]): where the peak is flat, both ends of
+    /// the flat.
+    pub fn pitch_plateau_kmh(&self, resolution: &Resolution) -> (f64, f64) {
         let largest = self.pitch_peak().max_abs_pitch;
         let on: Vec<f64> = self
             .points
             .iter()
-            .filter(|p| !exceeds(largest, p.max_abs_pitch))
+            .filter(|p| !resolution.pitch_exceeds(largest, p.max_abs_pitch))
             .map(SweepPoint::speed_kmh)
             .collect();
         (on[0], on[on.len() - 1])
@@ -83,8 +85,8 @@ impl SweepSeries {
 
     /// Where the largest peak |pitch| is, in km/h: `40`, or `1-40` where it is flat (see
     /// [`SweepSeries::pitch_plateau_kmh`]).
-    pub fn plateau_label(&self) -> String {
-        let (lo, hi) = self.pitch_plateau_kmh();
+    pub fn plateau_label(&self, resolution: &Resolution) -> String {
+        let (lo, hi) = self.pitch_plateau_kmh(resolution);
         if lo == hi {
             format!("{hi}")
         } else {
@@ -101,11 +103,13 @@ impl SweepSeries {
     }
 }
 
-/// Relative difference below which two peaks count as equal: RK4 runs that agree up to the
-/// moment of a peak give it to rounding (about 1e-15), so anything under 1e-9 is a tie.
+/// Relative difference below which two peaks count as equal however exact the runs: RK4 runs
+/// that agree up to the moment of a peak give it to rounding (about 1e-15), so anything under
+/// 1e-9 is a tie. Peaks of runs with an integration error are compared through
+/// [`Resolution`], which widens the tie to that error.
 pub const TIE: f64 = 1e-9;
 
-/// Whether `a` is larger than `b` by more than a [`TIE`].
+/// Whether `a` is larger than `b` by more than a [`TIE`] (exact runs: see [`Resolution`]).
 ///
 /// ```
 /// use halfcar_paper::sweep::exceeds;
@@ -113,7 +117,7 @@ pub const TIE: f64 = 1e-9;
 /// assert!(!exceeds(1.0 + 1e-15, 1.0) && !exceeds(1.0, 1.0 + 1e-15));
 /// ```
 pub fn exceeds(a: f64, b: f64) -> bool {
-    a - b > TIE * a.abs().max(b.abs())
+    exceeds_by(a, b, 0.0)
 }
 
 /// The speeds of the sweep: `from`, `from + step`, ... up to `to` (km/h), each computed, not

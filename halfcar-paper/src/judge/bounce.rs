@@ -9,12 +9,14 @@ use super::numbers::{at_speeds, series, table};
 use super::words::{layouts, list, ranges, step_of};
 use crate::compute::cases::{CaseRun, CaseRuns};
 use crate::compute::damping::DampingPoint;
-use crate::compute::sweep::{SweepSeries, exceeds};
+use crate::compute::resolution::Resolution;
+use crate::compute::sweep::SweepSeries;
 
 pub(crate) fn rises_with_speed(
     cases: &CaseRuns,
     sweep: &[SweepSeries; 3],
     limit: &[SweepSeries; 3],
+    r: &Resolution,
 ) -> Claim {
     let bounce = |c: &CaseRun| c.metrics.max_bounce;
     let (mut pass, mut fail, mut failures) = (Vec::new(), Vec::new(), Vec::new());
@@ -24,7 +26,7 @@ pub(crate) fn rises_with_speed(
     let mut falls_text = Vec::new();
     for v in PaperLayout::ALL {
         let [b10, b40, b60] = at_speeds(cases, v, bounce);
-        if exceeds(b40, b10) && exceeds(b60, b40) {
+        if r.bounce_exceeds(b40, b10) && r.bounce_exceeds(b60, b40) {
             pass.push(v);
         } else {
             fail.push(v);
@@ -36,7 +38,7 @@ pub(crate) fn rises_with_speed(
         let falls: Vec<f64> = s
             .points
             .windows(2)
-            .filter(|w| exceeds(w[0].max_bounce, w[1].max_bounce))
+            .filter(|w| r.bounce_exceeds(w[0].max_bounce, w[1].max_bounce))
             .map(|w| w[1].speed_kmh())
             .collect();
         if !falls.is_empty() {
@@ -89,12 +91,12 @@ pub(crate) fn rises_with_speed(
     }
 }
 
-pub(crate) fn more_axles_less_bounce(cases: &CaseRuns) -> Claim {
+pub(crate) fn more_axles_less_bounce(cases: &CaseRuns, r: &Resolution) -> Claim {
     let mut failures = Vec::new();
     for speed in PaperSpeed::ALL {
         let s = speed.kmh();
         let b = PaperLayout::ALL.map(|v| cases.get(v, speed).metrics.max_bounce);
-        if !(exceeds(b[0], b[1]) && exceeds(b[1], b[2])) {
+        if !(r.bounce_exceeds(b[0], b[1]) && r.bounce_exceeds(b[1], b[2])) {
             failures.push(format!(
                 "{s} km/h: 4x4 {:.4}, 6x6 {:.4}, 8x8 {:.4} m",
                 b[0], b[1], b[2]
@@ -118,7 +120,11 @@ pub(crate) fn more_axles_less_bounce(cases: &CaseRuns) -> Claim {
     }
 }
 
-pub(crate) fn dampers_explain_less_bounce(cases: &CaseRuns, damping: &[DampingPoint]) -> Claim {
+pub(crate) fn dampers_explain_less_bounce(
+    cases: &CaseRuns,
+    damping: &[DampingPoint],
+    r: &Resolution,
+) -> Claim {
     let (mut kept, mut lost) = (Vec::new(), Vec::new());
     let mut rows = Vec::new();
     for d in damping {
@@ -131,7 +137,7 @@ pub(crate) fn dampers_explain_less_bounce(cases: &CaseRuns, damping: &[DampingPo
             .metrics
             .max_bounce;
         // The explanation holds where the 8x8's advantage goes with its extra damping.
-        if exceeds(b4, d.max_bounce_8x8_with_4x4_total) {
+        if r.bounce_exceeds(b4, d.max_bounce_8x8_with_4x4_total) {
             kept.push(format!(
                 "{} km/h: 4x4 {b4:.5} m, 8x8 with the 4x4's total damping {:.5} m",
                 d.speed.kmh(),

@@ -7,12 +7,13 @@
 //! earlier, until at `v → ∞` all wheels rise together and the pitch vanishes like the delay.
 
 use super::words::where_largest;
+use crate::compute::resolution::Resolution;
 use crate::compute::sweep::SweepSeries;
 use crate::compute::timescales::Timescales;
 
-fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
+fn layout_paragraph(s: &SweepSeries, t: &Timescales, r: &Resolution) -> String {
     let peak = s.pitch_peak();
-    let (_, hi) = s.pitch_plateau_kmh();
+    let (_, hi) = s.pitch_plateau_kmh(r);
     let rear_delay = |v: f64| (t.front_axle - t.first_rear_axle) / halfcar_core::kmh(v);
     format!(
         "{v}: the largest peak |pitch|, {p:.5} rad, is reached {where_}. The front wheel's step \
@@ -24,7 +25,7 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
          thumb τ = T/2 would put the peak at {half:.1} km/h.",
         v = s.vehicle,
         p = peak.max_abs_pitch,
-        where_ = where_largest(s),
+        where_ = where_largest(s, r),
         fp = t.front_swing_peak,
         tp = t.front_swing_time,
         ratio = t.front_swing_time / t.pitch_period,
@@ -49,8 +50,13 @@ fn layout_paragraph(s: &SweepSeries, t: &Timescales) -> String {
 }
 
 /// The explanation as paragraphs of plain text: the mechanism, then one paragraph per layout of
-/// `sweep` with its `timescales` (the same order).
-pub fn pitch_peak(sweep: &[SweepSeries], timescales: &[Timescales]) -> Vec<String> {
+/// `sweep` with its `timescales` (the same order), speeds whose peaks differ by less than
+/// `resolution` taken as one.
+pub fn pitch_peak(
+    sweep: &[SweepSeries],
+    timescales: &[Timescales],
+    resolution: &Resolution,
+) -> Vec<String> {
     let mut out = vec![
         "The front wheel's step lifts the nose, and that \
          swing peaks a fixed time t_p after the step. A wheel behind the centre of gravity \
@@ -66,7 +72,7 @@ pub fn pitch_peak(sweep: &[SweepSeries], timescales: &[Timescales]) -> Vec<Strin
             .to_string(),
     ];
     for (s, t) in sweep.iter().zip(timescales) {
-        out.push(layout_paragraph(s, t));
+        out.push(layout_paragraph(s, t, resolution));
     }
     out
 }

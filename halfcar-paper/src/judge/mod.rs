@@ -20,31 +20,35 @@ pub mod words;
 
 use crate::compute::cases::CaseRuns;
 use crate::compute::damping::DampingPoint;
+use crate::compute::resolution::Resolution;
 use crate::compute::sweep::SweepSeries;
 use crate::compute::timescales::Timescales;
 
 pub use claim::Claim;
 pub use climbs::local_maxima;
-pub use pitch_layout::PITCH_IDENTITY_TOLERANCE;
+pub use pitch_layout::PITCH_IDENTITY_ROUNDING;
 pub use pitch_speed::VANISHED_FRACTION;
 
-/// Judges every claim.
+/// Judges every claim, two numbers counting as different only beyond `resolution`, the runs'
+/// integration error.
 pub fn judge(
     cases: &CaseRuns,
     sweep: &[SweepSeries; 3],
     limit: &[SweepSeries; 3],
     timescales: &[Timescales],
     damping: &[DampingPoint],
+    resolution: &Resolution,
 ) -> Vec<Claim> {
+    let r = resolution;
     vec![
-        bounce::rises_with_speed(cases, sweep, limit),
-        pitch_speed::peak_at_40(cases, sweep),
-        pitch_speed::rises_then_falls(sweep),
-        pitch_speed::vanishes_at_high_speed(sweep, limit),
-        bounce::more_axles_less_bounce(cases),
-        bounce::dampers_explain_less_bounce(cases, damping),
-        pitch_layout::more_axles_less_pitch_4x4_vs_8x8(cases),
-        pitch_layout::pitch_4x4_equals_6x6(cases),
+        bounce::rises_with_speed(cases, sweep, limit, r),
+        pitch_speed::peak_at_40(cases, sweep, r),
+        pitch_speed::rises_then_falls(sweep, r),
+        pitch_speed::vanishes_at_high_speed(sweep, limit, r),
+        bounce::more_axles_less_bounce(cases, r),
+        bounce::dampers_explain_less_bounce(cases, damping, r),
+        pitch_layout::more_axles_less_pitch_4x4_vs_8x8(cases, r),
+        pitch_layout::pitch_4x4_equals_6x6(cases, r),
         climbs::wheel_climbs_visible(cases, timescales),
     ]
 }

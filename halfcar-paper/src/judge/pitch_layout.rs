@@ -9,12 +9,14 @@ use super::claim::Claim;
 use super::numbers::{max_diff, table};
 use super::words::list;
 use crate::compute::cases::CaseRuns;
-use crate::compute::sweep::exceeds;
+use crate::compute::resolution::Resolution;
 
-/// Tolerance of the 4x4/6x6 pitch identity, rad: rounding only.
-pub const PITCH_IDENTITY_TOLERANCE: f64 = 1e-12;
+/// The rounding part of the tolerance of the 4x4/6x6 pitch identity, rad: what is left when the
+/// runs are exact. The rest is the runs' integration error ([`Resolution::pitch`], twice: each
+/// run's own).
+pub const PITCH_IDENTITY_ROUNDING: f64 = 1e-12;
 
-pub(crate) fn more_axles_less_pitch_4x4_vs_8x8(cases: &CaseRuns) -> Claim {
+pub(crate) fn more_axles_less_pitch_4x4_vs_8x8(cases: &CaseRuns, r: &Resolution) -> Claim {
     let mut failures = Vec::new();
     for speed in PaperSpeed::ALL {
         let s = speed.kmh();
@@ -28,7 +30,7 @@ pub(crate) fn more_axles_less_pitch_4x4_vs_8x8(cases: &CaseRuns) -> Claim {
                 .metrics
                 .max_abs_pitch,
         );
-        if !exceeds(p4, p8) {
+        if !r.pitch_exceeds(p4, p8) {
             failures.push(format!("{s} km/h: 4x4 {p4:.5}, 8x8 {p8:.5} rad"));
         }
     }
@@ -48,7 +50,10 @@ pub(crate) fn more_axles_less_pitch_4x4_vs_8x8(cases: &CaseRuns) -> Claim {
     }
 }
 
-pub(crate) fn pitch_4x4_equals_6x6(cases: &CaseRuns) -> Claim {
+/// The model's identity is exact (l_2 = 0: the centre axle has no moment arm); the two RK4 runs
+/// are not the same computation (the 6x6's steps are split where its centre wheel meets the
+/// step), so each is within its integration error of the exact pitch, and the two within both.
+pub(crate) fn pitch_4x4_equals_6x6(cases: &CaseRuns, r: &Resolution) -> Claim {
     let mut by_speed = Map::new();
     let mut worst = 0.0f64;
     for speed in PaperSpeed::ALL {
@@ -65,7 +70,8 @@ pub(crate) fn pitch_4x4_equals_6x6(cases: &CaseRuns) -> Claim {
             }),
         );
     }
-    let holds = worst <= PITCH_IDENTITY_TOLERANCE;
+    let tolerance = PITCH_IDENTITY_ROUNDING + 2.0 * r.pitch;
+    let holds = worst <= tolerance;
     Claim {
         id: "pitch-4x4-equals-6x6",
         claim: "The pitch of the 4x4 and the 6x6 is the same at each velocity: the central axle \
@@ -74,17 +80,25 @@ pub(crate) fn pitch_4x4_equals_6x6(cases: &CaseRuns) -> Claim {
         holds,
         finding: if holds {
             format!(
-                "Yes, to rounding: the largest difference in pitch over the three speeds is \
-                 {worst:.1e} rad. With l_2 = 0 the centre axle's force has no moment, and with the \
-                 outer axles at ±2.38 m and equal parameters the pitch equations do not see the \
-                 bounce at all, so the identity is exact in the model while the bounce differs."
+                "Yes, equal to within the integration error: the largest difference in pitch \
+                 over the three speeds is {worst:.1e} rad, within the RK4 runs' own error against \
+                 the exact solution ({:.1e} rad each). With l_2 = 0 the centre axle's force has no \
+                 moment, and with the outer axles at ±2.38 m and equal parameters the pitch \
+                 equations do not see the bounce at all, so the identity is exact in the model \
+                 while the bounce differs.",
+                r.pitch
             )
         } else {
-            format!("No: the pitch differs by up to {worst:.3e} rad.")
+            format!(
+                "No: the pitch differs by up to {worst:.3e} rad, beyond the runs' integration \
+                 error ({:.1e} rad each).",
+                r.pitch
+            )
         },
         numbers: json!({
             "max_abs_diff_pitch": worst,
-            "tolerance": PITCH_IDENTITY_TOLERANCE,
+            "integration_error_pitch": r.pitch,
+            "tolerance": tolerance,
             "by_speed": Value::Object(by_speed),
         }),
     }

@@ -8,27 +8,28 @@ use super::claim::Claim;
 use super::numbers::{at_speeds, series, table};
 use super::words::{layouts, list, ranges, step_of, where_largest};
 use crate::compute::cases::{CaseRun, CaseRuns};
-use crate::compute::sweep::{SweepSeries, exceeds};
+use crate::compute::resolution::Resolution;
+use crate::compute::sweep::SweepSeries;
 
 /// Fraction of the sweep's largest |pitch| below which the pitch counts as vanished at the
 /// highest limit speed.
 pub const VANISHED_FRACTION: f64 = 0.02;
 
-pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
+pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3], r: &Resolution) -> Claim {
     let pitch = |c: &CaseRun| c.metrics.max_abs_pitch;
     let (mut pass, mut fail, mut failures) = (Vec::new(), Vec::new(), Vec::new());
     let mut peaks = Map::new();
     let mut where_ = Vec::new();
     for v in PaperLayout::ALL {
         let [p10, p40, p60] = at_speeds(cases, v, pitch);
-        if exceeds(p40, p10) && exceeds(p40, p60) {
+        if r.pitch_exceeds(p40, p10) && r.pitch_exceeds(p40, p60) {
             pass.push(v);
         } else {
             fail.push(v);
             let why = |p: f64, at: f64| {
-                if exceeds(p, p40) {
+                if r.pitch_exceeds(p, p40) {
                     format!("{at} km/h is higher ({p:.5} rad)")
-                } else if !exceeds(p40, p) {
+                } else if !r.pitch_exceeds(p40, p) {
                     format!(
                         "{at} km/h ties with it ({p:.5} rad, {:.1e} apart)",
                         (p40 - p).abs()
@@ -44,9 +45,9 @@ pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
             ));
         }
         let s = series(sweep, v);
-        let (lo, hi) = s.pitch_plateau_kmh();
+        let (lo, hi) = s.pitch_plateau_kmh(r);
         let peak = s.pitch_peak();
-        where_.push(format!("{v} {}", where_largest(s)));
+        where_.push(format!("{v} {}", where_largest(s, r)));
         peaks.insert(
             v.to_string(),
             json!({"speed_kmh": peak.speed_kmh(), "flat_from_kmh": lo, "flat_to_kmh": hi,
@@ -84,28 +85,28 @@ pub(crate) fn peak_at_40(cases: &CaseRuns, sweep: &[SweepSeries; 3]) -> Claim {
     }
 }
 
-pub(crate) fn rises_then_falls(sweep: &[SweepSeries]) -> Claim {
+pub(crate) fn rises_then_falls(sweep: &[SweepSeries], r: &Resolution) -> Claim {
     let (mut pass, mut fail, mut notes) = (Vec::new(), Vec::new(), Vec::new());
     let mut numbers = Map::new();
     for s in sweep {
         let p: Vec<f64> = s.points.iter().map(|q| q.max_abs_pitch).collect();
         let peak = s.pitch_peak();
-        let (lo, hi) = s.pitch_plateau_kmh();
+        let (lo, hi) = s.pitch_plateau_kmh(r);
         let k_hi = s
             .points
             .iter()
             .position(|q| q.speed_kmh() == hi)
             .expect("the plateau is on the sweep");
         let falls_before: Vec<f64> = (1..p.len())
-            .filter(|&j| s.points[j].speed_kmh() <= lo && exceeds(p[j - 1], p[j]))
+            .filter(|&j| s.points[j].speed_kmh() <= lo && r.pitch_exceeds(p[j - 1], p[j]))
             .map(|j| s.points[j].speed_kmh())
             .collect();
         let rises_after: Vec<f64> = (k_hi + 1..p.len())
-            .filter(|&j| exceeds(p[j], p[j - 1]))
+            .filter(|&j| r.pitch_exceeds(p[j], p[j - 1]))
             .map(|j| s.points[j].speed_kmh())
             .collect();
-        let rises = exceeds(peak.max_abs_pitch, p[0]);
-        let falls = exceeds(peak.max_abs_pitch, p[p.len() - 1]) && rises_after.is_empty();
+        let rises = r.pitch_exceeds(peak.max_abs_pitch, p[0]);
+        let falls = r.pitch_exceeds(peak.max_abs_pitch, p[p.len() - 1]) && rises_after.is_empty();
         let step = step_of(s);
         if rises && falls {
             pass.push(s.vehicle);
@@ -175,12 +176,16 @@ pub(crate) fn rises_then_falls(sweep: &[SweepSeries]) -> Claim {
     }
 }
 
-pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSeries; 3]) -> Claim {
+pub(crate) fn vanishes_at_high_speed(
+    sweep: &[SweepSeries; 3],
+    limit: &[SweepSeries; 3],
+    r: &Resolution,
+) -> Claim {
     let mut failures = Vec::new();
     let mut numbers = Map::new();
     for s in sweep {
         let peak = s.pitch_peak();
-        let (_, flat_to) = s.pitch_plateau_kmh();
+        let (_, flat_to) = s.pitch_plateau_kmh(r);
         let far = series(limit, s.vehicle);
         // The fixed far speeds may lie inside the sweep (`--sweep-max 300` runs to 300 km/h,
         // past the first far speed, 240): only those above its last speed continue it.
@@ -193,7 +198,7 @@ pub(crate) fn vanishes_at_high_speed(sweep: &[SweepSeries; 3], limit: &[SweepSer
             .collect();
         let rises: Vec<f64> = tail
             .windows(2)
-            .filter(|w| exceeds(w[1].max_abs_pitch, w[0].max_abs_pitch))
+            .filter(|w| r.pitch_exceeds(w[1].max_abs_pitch, w[0].max_abs_pitch))
             .map(|w| w[1].speed_kmh())
             .collect();
         let last = tail.last().expect("the peak is in the tail");
@@ -286,6 +291,7 @@ mod tests {
         let c = vanishes_at_high_speed(
             &falling(&sweep),
             &falling(&[240.0, 480.0, 1200.0, 12_000.0]),
+            &Resolution::EXACT,
         );
         assert!(c.holds, "{}", c.finding);
         assert_eq!(

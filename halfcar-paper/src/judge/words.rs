@@ -3,6 +3,7 @@
 
 use halfcar_core::PaperLayout;
 
+use crate::compute::resolution::Resolution;
 use crate::compute::sweep::SweepSeries;
 
 /// `speeds` (ascending, km/h) as runs of consecutive sweep speeds: `2-9, 13 km/h`.
@@ -63,9 +64,10 @@ pub(crate) fn step_of(s: &SweepSeries) -> f64 {
     }
 }
 
-/// Where the largest peak |pitch| of `s` is: `at 27 km/h` or `at every speed from 1 to 40 km/h`.
-pub fn where_largest(s: &SweepSeries) -> String {
-    let (lo, hi) = s.pitch_plateau_kmh();
+/// Where the largest peak |pitch| of `s` is, to within `resolution`: `at 27 km/h` or `at every
+/// speed from 1 to 40 km/h`.
+pub fn where_largest(s: &SweepSeries, resolution: &Resolution) -> String {
+    let (lo, hi) = s.pitch_plateau_kmh(resolution);
     if lo == hi {
         format!("at {lo} km/h")
     } else {

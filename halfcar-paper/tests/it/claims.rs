@@ -74,7 +74,7 @@ fn more_axles_less_bounce_at_each_speed() {
 fn the_pitch_vanishes_like_one_over_speed() {
     let r = paper();
     for (s, far) in r.sweep.iter().zip(&r.limit) {
-        let (_, flat_to) = s.pitch_plateau_kmh();
+        let (_, flat_to) = s.pitch_plateau_kmh(&r.resolution);
         let tail: Vec<f64> = s
             .points
             .iter()
@@ -143,7 +143,7 @@ fn claims_the_model_does_not_bear_out_fail_for_the_reason_found() {
 fn the_pitch_peak_sits_where_the_first_rear_wheel_meets_the_step_as_the_front_swing_peaks() {
     let r = paper();
     for (s, t) in r.sweep.iter().zip(&r.timescales) {
-        let (lo, hi) = s.pitch_plateau_kmh();
+        let (lo, hi) = s.pitch_plateau_kmh(&r.resolution);
         // The flat top ends within 2 km/h below the speed at which the first wheel behind the
         // centre of gravity arrives just as the front wheel's swing peaks.
         assert!(
@@ -177,7 +177,7 @@ fn rk4_matches_the_exact_solution_and_the_sweep_matches_the_cases() {
             "{:?}",
             c.case
         );
-        assert_eq!(c.exact_samples, 1001);
+        assert_eq!(c.exact_samples, 10_001);
         assert_eq!((c.t.len(), c.t[c.t.len() - 1]), (10_001, 10.0));
         let s = &r.sweep[c.case.layout.index()];
         assert_eq!(s.vehicle, c.case.layout);

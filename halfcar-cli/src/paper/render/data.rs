@@ -5,7 +5,6 @@ use std::fmt::Write;
 
 use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
-use halfcar_paper::cases::EXACT_STRIDE;
 use halfcar_paper::{CaseRun, Claim, Reproduction};
 use serde_json::{Value, json};
 
@@ -48,7 +47,8 @@ pub fn summary_json(r: &Reproduction) -> Value {
             "t_end": 10.0,
             "road": "step of 0.1 m met by the front wheel at t = 1 s",
             "checked_against": "exact (matrix exponential, first-order hold)",
-            "exact_compared_every": r.settings.dt * EXACT_STRIDE as f64,
+            "exact_compared_every": r.settings.dt,
+            "integration_error": r.resolution,
         },
         "timescales": r.timescales,
     })

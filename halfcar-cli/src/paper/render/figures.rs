@@ -118,7 +118,7 @@ fn sweep_figure(r: &Reproduction) -> Figure {
     // Where the pitch peak is largest: one marker per distinct speed, naming the layouts.
     let mut marks: Vec<(f64, bool, Vec<&str>)> = Vec::new();
     for s in &r.sweep {
-        let (lo, hi) = s.pitch_plateau_kmh();
+        let (lo, hi) = s.pitch_plateau_kmh(&r.resolution);
         match marks.iter_mut().find(|m| m.0 == hi) {
             Some(m) => m.2.push(s.vehicle.name()),
             None => marks.push((hi, lo < hi, vec![s.vehicle.name()])),

@@ -4,7 +4,6 @@
 use std::fmt::Write;
 
 use halfcar_paper::Reproduction;
-use halfcar_paper::cases::EXACT_STRIDE;
 use halfcar_paper::judge::explain;
 
 use super::figures::Figure;
@@ -69,18 +68,11 @@ pub fn page(r: &Reproduction, figures: &[(&Figure, &str)], png: bool) -> String 
         s,
         "<p>Integration: classic RK4 as in the paper, dt = {} s, t = 0..10 s, steps split where a \
          wheel meets the step; the exact (matrix-exponential) solution runs beside every case, and \
-         the largest RK4-exact difference over the nine cases, compared every {} s, is {:.1e} m in \
-         bounce and {:.1e} rad in pitch.</p>",
-        r.settings.dt,
-        r.settings.dt * EXACT_STRIDE as f64,
-        r.cases
-            .iter()
-            .map(|c| c.rk4_exact_bounce)
-            .fold(0.0, f64::max),
-        r.cases
-            .iter()
-            .map(|c| c.rk4_exact_pitch)
-            .fold(0.0, f64::max)
+         the largest RK4-exact difference over the nine cases, compared at every sample, is \
+         {:.1e} m in bounce and {:.1e} rad in pitch. That is the integration error: every \
+         verdict below counts two numbers as different only beyond it (twice it, one for each \
+         run), and an identity holds to within it.</p>",
+        r.settings.dt, r.resolution.bounce, r.resolution.pitch
     );
     s.push_str("<h2 id=\"claims\">The paper's claims</h2>\n");
     claims(&mut s, r);
@@ -182,7 +174,7 @@ fn row(s: &mut String, first: &str, cells: &[String]) {
 
 fn sweep(s: &mut String, r: &Reproduction) {
     s.push_str("<h3>Why the pitch peaks where it does</h3>\n");
-    for p in explain::pitch_peak(&r.sweep, &r.timescales) {
+    for p in explain::pitch_peak(&r.sweep, &r.timescales, &r.resolution) {
         let _ = writeln!(s, "<p>{}</p>", escape(&p));
     }
     s.push_str(
@@ -193,11 +185,11 @@ fn sweep(s: &mut String, r: &Reproduction) {
          the first rear wheel arrives at t_p (km/h)</th></tr>\n",
     );
     for (t, sw) in r.timescales.iter().zip(&r.sweep) {
-        let (_, hi) = sw.pitch_plateau_kmh();
+        let (_, hi) = sw.pitch_plateau_kmh(&r.resolution);
         let at = sw
             .at(halfcar_core::kmh(hi))
             .expect("the plateau is on the sweep");
-        let mut cells = timescale_cells(t, sw);
+        let mut cells = timescale_cells(t, sw, &r.resolution);
         // After where the pitch is largest: the wheelbase delay at its top speed, and over T.
         cells.splice(
             8..8,

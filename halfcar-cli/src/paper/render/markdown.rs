@@ -63,11 +63,11 @@ pub fn summary(r: &Reproduction) -> String {
             s,
             "| {} | {} |",
             t.vehicle,
-            timescale_cells(t, sw).join(" | ")
+            timescale_cells(t, sw, &r.resolution).join(" | ")
         );
     }
     s.push_str("\n## Why the pitch peaks where it does\n\n");
-    for p in explain::pitch_peak(&r.sweep, &r.timescales) {
+    for p in explain::pitch_peak(&r.sweep, &r.timescales, &r.resolution) {
         s.push_str(&p);
         s.push_str("\n\n");
     }

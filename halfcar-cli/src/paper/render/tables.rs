@@ -3,7 +3,7 @@
 
 use halfcar_core::error::Num;
 use halfcar_core::units::report_kmh;
-use halfcar_paper::{CaseRun, SweepSeries, Timescales};
+use halfcar_paper::{CaseRun, Resolution, SweepSeries, Timescales};
 
 /// One case's cells, as in `summary.md` and `index.html`: speed (km/h), then its peaks and the
 /// RK4-exact differences (the vehicle, and in Markdown its axle count, go before them).
@@ -25,8 +25,9 @@ pub fn case_cells(c: &CaseRun) -> Vec<String> {
 
 /// One layout's time scales as cells, as in `summary.md` and `index.html`: wheelbase, pitch and
 /// bounce modes, the τ = T/2 speed, where the pitch is largest, the front swing time t_p and the
-/// speed where the first rear wheel arrives at t_p (the vehicle goes before them).
-pub fn timescale_cells(t: &Timescales, sw: &SweepSeries) -> Vec<String> {
+/// speed where the first rear wheel arrives at t_p (the vehicle goes before them). Peaks within
+/// `r` of the largest count as the largest.
+pub fn timescale_cells(t: &Timescales, sw: &SweepSeries, r: &Resolution) -> Vec<String> {
     vec![
         format!("{:.2}", t.wheelbase),
         format!("{:.3}", t.pitch_frequency_hz),
@@ -35,7 +36,7 @@ pub fn timescale_cells(t: &Timescales, sw: &SweepSeries) -> Vec<String> {
         format!("{:.3}", t.bounce_frequency_hz),
         format!("{:.3}", t.bounce_damping_ratio),
         format!("{:.1}", t.half_period_speed_kmh),
-        sw.plateau_label(),
+        sw.plateau_label(r),
         format!("{:.3}", t.front_swing_time),
         format!("{:.1}", t.cut_speed_kmh),
     ]
