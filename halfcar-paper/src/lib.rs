@@ -143,6 +143,38 @@ pub fn rk4_limit() -> f64 {
     .fold(f64::INFINITY, f64::min)
 }
 
+/// `simulate`'s RK4 accuracy warning ([`halfcar_core::integrate::rk4_warning`]) for each model
+/// of the reproduction that `dt` steps above half its stability limit, named: the three layouts
+/// and the two re-damped ones. Empty at the paper's 1 ms.
+///
+/// ```
+/// assert!(halfcar_paper::rk4_warnings(1e-3).is_empty());
+/// let w = halfcar_paper::rk4_warnings(0.0099);
+/// assert_eq!(w.len(), 1, "{w:?}");
+/// assert!(w[0].starts_with("the 4x4 with the 8x8's total damping: dt = 0.0099 s is 99 % of the RK4 stability limit"), "{}", w[0]);
+/// ```
+pub fn rk4_warnings(dt: f64) -> Vec<String> {
+    use halfcar_core::integrate::rk4_warning;
+    use halfcar_core::{Paper4x4, Paper6x6, Paper8x8};
+    let (car8, car4) = damping::redamped();
+    [
+        ("the 4x4", rk4_warning(&Paper4x4::paper(), dt)),
+        ("the 6x6", rk4_warning(&Paper6x6::paper(), dt)),
+        ("the 8x8", rk4_warning(&Paper8x8::paper(), dt)),
+        (
+            "the 8x8 with the 4x4's total damping",
+            rk4_warning(&car8, dt),
+        ),
+        (
+            "the 4x4 with the 8x8's total damping",
+            rk4_warning(&car4, dt),
+        ),
+    ]
+    .into_iter()
+    .filter_map(|(name, w)| w.map(|w| format!("{name}: {w} (lower --dt)")))
+    .collect()
+}
+
 /// Everything the report shows.
 #[derive(Clone, Debug)]
 pub struct Reproduction {

@@ -146,6 +146,10 @@ pub fn run(args: Args) -> CliResult {
         ..Default::default()
     };
     check.validate(&loaded.vehicle)?;
+    // Allowed but inaccurate: said as `simulate` says it (the host's step is not ours to lower).
+    if let Some(w) = halfcar_core::integrate::rk4_warning(&loaded.vehicle, args.dt) {
+        crate::output::warn(format!("{w} (lower --dt)"));
+    }
     halfcar_fmi::check_exportable(&loaded.vehicle).map_err(|e| {
         // Only a vehicle file can give a tyre radius: name it.
         let at = args

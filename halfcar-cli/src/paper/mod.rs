@@ -48,10 +48,14 @@ fn cli_error(e: PaperError) -> CliError {
 }
 
 /// Computes the reproduction, with a progress bar for the sweep when `progress` (shown only
-/// when stderr is a terminal), and stops at SIGINT or SIGTERM.
+/// when stderr is a terminal), and stops at SIGINT or SIGTERM. A step above half the RK4
+/// stability limit of one of its models is said on stderr first, as `simulate` says it.
 pub fn compute(settings: &Settings, progress: bool) -> CliResult<Reproduction> {
     settings.validate().map_err(cli_error)?;
     check_memory(settings)?;
+    for w in halfcar_paper::rk4_warnings(settings.dt) {
+        crate::output::warn(w);
+    }
     let bar = if progress {
         crate::progress::bar(settings.sweep_work(), "paper: speed sweep (RK4 steps)")
     } else {

@@ -30,6 +30,7 @@
 //! ```
 
 mod bfgs;
+mod checks;
 mod error;
 mod front;
 mod multistart;
@@ -44,6 +45,7 @@ mod spectrum;
 mod trust;
 mod verify;
 
+pub use checks::rk4_warnings;
 pub use error::OptimiseError;
 pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{

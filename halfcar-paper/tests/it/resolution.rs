@@ -104,3 +104,17 @@ fn the_widened_tolerance_still_separates_the_layouts() {
         assert!(tolerance < 1e-2 * apart, "{s}: {tolerance} vs {apart}");
     }
 }
+
+/// The paper's RK4 warning is `simulate`'s, for each of its models above half its limit: at
+/// 9.9 ms only the re-damped 4x4 (the smallest limit), at 1 ms none.
+#[test]
+fn a_step_near_a_models_limit_is_warned_of_as_simulate_warns() {
+    assert!(halfcar_paper::rk4_warnings(1e-3).is_empty());
+    let w = halfcar_paper::rk4_warnings(9.9e-3);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].starts_with("the 4x4 with the 8x8's total damping: dt = 0.0099 s is 99 % of the RK4 stability limit 0.009975 s"),
+        "{}",
+        w[0]
+    );
+}

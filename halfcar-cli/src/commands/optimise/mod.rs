@@ -30,6 +30,12 @@ pub fn run(args: Args) -> CliResult {
         &inputs,
     )?;
     let settings = args.settings()?;
+    // The same RK4 warnings as `simulate`'s, at each end of the damping box.
+    let warnings = halfcar_modal::optimise::rk4_warnings(&loaded.vehicle, &settings)
+        .map_err(shared::optimise_error)?;
+    for w in warnings {
+        crate::output::warn(w);
+    }
     if let Some(pair) = &args.front {
         return rms::run_front(&args, &loaded, out, &settings, pair);
     }
