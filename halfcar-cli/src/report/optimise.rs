@@ -29,9 +29,10 @@ pub fn markdown(report: &Report, label: &str) -> String {
         .collect();
     let _ = writeln!(
         md,
-        "Objective: peak `{}` ({u}), worst case over {} km/h, after the paper's step; damping in [{}, {}] N·s/m; {} ({}, dt = {} s, T = {} s).\n",
+        "Objective: peak `{}` ({u}), worst case over {} km/h, after {}; damping in [{}, {}] N·s/m; {} ({}, dt = {} s, T = {} s).\n",
         report.objective,
         speeds.join(", "),
+        report.road,
         report.c_min,
         report.c_max,
         groups_text(&report.groups),

@@ -420,3 +420,107 @@ fn the_front_is_feasible_non_dominated_and_spans_the_two_optima() {
             .any(|n| n.text().map(str::trim) == Some("the vehicle's damping"))
     );
 }
+
+/// A road the run ends before is refused for every kind of obstacle, placed by time or by
+/// distance, before the optimiser runs: its response is 0 (the report said "Peak 0 -> 0" with
+/// exit 0). The same roads within the run are optimised, and the report names the road driven
+/// (it said "after the paper's step" whatever the road), in markdown and as the JSON's `road`.
+#[test]
+fn a_road_the_run_does_not_reach_is_refused_and_the_one_driven_is_named() {
+    let args = |extra: &[&'static str]| {
+        let mut a = vec!["optimise", "--vehicle", "4x4", "--dt", "2e-3"];
+        a.extend_from_slice(extra);
+        a
+    };
+    for road in [
+        "step:t=3",
+        "ramp:h=0.05,length=2,t=3",
+        "bump:h=0.05,length=1,x=40",
+        "cosine:h=0.05,length=1,t=3",
+        "halfround:h=0.05,t=3",
+        "pothole:depth=0.05,length=0.5,x=40",
+    ] {
+        let refused = assert_refused(
+            &args(&["--road", road, "--t-end", "2.5"]),
+            "--t-end = 2.5: allowed is past ",
+        );
+        assert!(refused.contains("nothing to optimise"), "{road}: {refused}");
+        let out = halfcar(&args(&[
+            "--road",
+            road,
+            "--t-end",
+            "4.5",
+            "--starts",
+            "1",
+            "--max-iterations",
+            "1",
+            "--format",
+            "json",
+        ]));
+        assert!(
+            out.status.success(),
+            "{road}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let kind = road.split(':').next().unwrap();
+        let named = v["road"].as_str().unwrap();
+        assert!(named.starts_with(kind), "{road}: {named}");
+        assert!(v["initial_peak"].as_f64().unwrap() > 0.0, "{road}");
+        let md = halfcar_ok(&args(&[
+            "--road",
+            road,
+            "--t-end",
+            "4.5",
+            "--starts",
+            "1",
+            "--max-iterations",
+            "1",
+        ]));
+        assert!(md.contains(&format!("after {named};")), "{road}: {md}");
+        assert!(!md.contains("paper's step"), "{road}: {md}");
+    }
+    // The paper's step keeps its words.
+    let md = halfcar_ok(&args(&[
+        "--t-end",
+        "4",
+        "--starts",
+        "1",
+        "--max-iterations",
+        "1",
+    ]));
+    assert!(md.contains("after the paper's step;"), "{md}");
+}
+
+/// Limits missed by orders of magnitude (the QP's elastic rows then overflow clarabel, which
+/// said "PrimalInfeasible", exit 1, nothing written) give the infeasible report like a limit
+/// missed by a little: the report on stdout, `feasible` false, the constraint named with the
+/// value reached, exit 1. Tried for each peak limit at 1e-3 to 1e-11 of its reach.
+#[test]
+fn a_limit_out_of_reach_gives_the_infeasible_report() {
+    for (flag, limit) in [
+        ("--max-tyre-force", "1e-3"),
+        ("--max-tyre-force", "10"),
+        ("--max-travel", "1e-8"),
+        ("--max-travel", "1e-5"),
+        ("--max-accel", "1e-10"),
+        ("--max-accel", "1e-3"),
+    ] {
+        let out = cli(&[flag, limit, "--starts", "1", "--format", "json"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{flag} {limit}: {err}");
+        assert!(
+            err.contains(&format!("halfcar: infeasible: {flag} ")) && err.contains("cannot be met"),
+            "{flag} {limit}: {err}"
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["feasible"], false, "{flag} {limit}");
+        let c = &v["constraints"][0];
+        assert_eq!(c["holds"], false, "{flag} {limit}");
+        let (value, bound) = (c["value"].as_f64().unwrap(), c["limit"].as_f64().unwrap());
+        assert!(
+            value.is_finite() && value > 100.0 * bound,
+            "{flag} {limit}: {c}"
+        );
+    }
+}

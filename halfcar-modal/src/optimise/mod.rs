@@ -49,7 +49,8 @@ pub use checks::rk4_warnings;
 pub use error::OptimiseError;
 pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{
-    MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Output, Over, Settings, Term,
+    MAX_ITERATIONS, MAX_STARTS, MAX_WEIGHT, MIN_WEIGHT, Objective, OptimiseRoad, Output, Over,
+    Settings, Term,
 };
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
@@ -142,6 +143,7 @@ pub fn optimise_until<M: LinearModel>(
     }
     let mut problem = settings.resolve(model)?;
     check_stability(&problem, model)?;
+    checks::check_response(&problem, model)?;
     let sens = Sensitivity::new(model.clone(), problem.groups.clone())?;
     let layout = Layout::new(&problem, model.axles());
     let (points, workers) = plan_starts(&mut problem);
@@ -573,6 +575,7 @@ fn build_report<M: LinearModel>(
         },
         objective: s.objective.to_string(),
         unit: s.objective.unit().into(),
+        road: checks::road_text(problem)?,
         positions: model.positions().to_vec(),
         groups: problem
             .groups

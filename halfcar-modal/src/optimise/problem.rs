@@ -118,6 +118,15 @@ impl Output {
 /// The names the objective accepts, for messages.
 const OBJECTIVE_NAMES: &str = "bounce, pitch, accel (peaks), bounce_rms, pitch_rms, accel_rms, accel_wk_rms, tyre_load_rms, travel_rms (RMS on a random road)";
 
+/// The smallest weight of an objective's term.
+pub const MIN_WEIGHT: f64 = 1e-12;
+/// The largest weight of an objective's term. A weight converts its output's unit (1/m, 1/rad,
+/// s²/m, 1/N); past `MAX_WEIGHT / MIN_WEIGHT` apart one term is below the other's rounding, and
+/// at 1e308 the weighted peak overflows (clarabel then reports the QP dual infeasible).
+pub const MAX_WEIGHT: f64 = 1e12;
+
+const WEIGHT_RANGE: &str = "weights from 1e-12 to 1e12 (a weight converts its output's unit; further apart, one term is lost in the other's rounding)";
+
 /// One weighted output of the objective.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -195,6 +204,9 @@ impl Objective {
             if !(t.weight.is_finite() && t.weight > 0.0) {
                 return Err(bad("weights finite and > 0"));
             }
+            if !(MIN_WEIGHT..=MAX_WEIGHT).contains(&t.weight) {
+                return Err(bad(WEIGHT_RANGE));
+            }
             if self.terms[..k].iter().any(|u| u.output == t.output) {
                 return Err(bad("each output at most once"));
             }
@@ -260,7 +272,9 @@ impl FromStr for Objective {
         }
         let o = Objective { terms };
         o.check().map_err(|e| match e {
-            OptimiseError::InvalidSetting { allowed, .. } if allowed.starts_with("peaks") => {
+            OptimiseError::InvalidSetting { allowed, .. }
+                if allowed.starts_with("peaks") || allowed == WEIGHT_RANGE =>
+            {
                 bad(&allowed)
             }
             _ => bad("each of bounce, pitch, accel at most once, weights finite and > 0"),

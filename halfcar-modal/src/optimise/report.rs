@@ -38,6 +38,9 @@ pub struct Report {
     pub objective: String,
     /// Unit of `peak`.
     pub unit: String,
+    /// The road the peaks are of: `the paper's step`, or the road's name (at each speed where
+    /// the name differs, e.g. an obstacle placed by time).
+    pub road: String,
     /// Axle positions, m from the centre of gravity, front positive.
     pub positions: Vec<f64>,
     /// The axles (1-based) sharing each optimised value.

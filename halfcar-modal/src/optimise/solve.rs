@@ -177,7 +177,7 @@ pub(crate) fn run_start(
         let limit_rows = current.limit_rows(layout, &limits, target, width, ACTIVE_FRACTION);
         let lo: Vec<f64> = current.u.iter().map(|&u| -tr.radius.min(u)).collect();
         let hi: Vec<f64> = current.u.iter().map(|&u| tr.radius.min(1.0 - u)).collect();
-        let step = solve(&Subproblem {
+        let step = match solve(&Subproblem {
             objective: &objective,
             weights: &weights,
             limits: &limit_rows,
@@ -185,12 +185,25 @@ pub(crate) fn run_start(
             hi: &hi,
             hessian: hessian.matrix(),
             rho,
-        })
-        .map_err(|status| OptimiseError::Qp {
-            start,
-            iteration: it,
-            status,
-        })?;
+        }) {
+            Ok(step) => step,
+            // A limit missed by orders of magnitude (a tyre force of 1e-3 N against 125 kN)
+            // makes the elastic rows too large for clarabel, which then calls the QP
+            // infeasible: the point reached is the answer, reported as infeasible.
+            Err(status) if violation(problem, &current, target) > 0.0 => {
+                stop_reason = format!(
+                    "constraints out of reach (the QP of iteration {it} could not be solved: clarabel status {status})"
+                );
+                break;
+            }
+            Err(status) => {
+                return Err(OptimiseError::Qp {
+                    start,
+                    iteration: it,
+                    status,
+                });
+            }
+        };
         let phi = merit(&current, rho);
         // The model at the current point: its lobes' interpolated peaks, a hair above the
         // sampled ones; the prediction is the model's own decrease.

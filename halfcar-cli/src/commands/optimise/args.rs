@@ -28,7 +28,7 @@ use crate::vehicle::{VehicleArgs, parse_list};
 /// report.json) with DIR/history.svg (peak, step and trust radius per iteration) and
 /// DIR/response.svg (bounce, pitch and acceleration before and after, at the worst speed).
 ///
-/// JSON keys: damping[] (N·s/m, one per axle), peak, initial_peak, iterations, stop_reason,
+/// JSON keys: damping[] (N·s/m, one per axle), road, peak, initial_peak, iterations, stop_reason,
 /// per_speed[].{speed_kmh, peak}, history[].{iteration, peak, step}, constraints[].{name,
 /// limit, value, holds}; then feasible, infeasible[], initial_damping[], reduction_pct,
 /// tradeoff[], starts, per_start[] and the settings.
@@ -161,9 +161,10 @@ pub struct Args {
     /// Iteration cap per start (1 to 10000).
     #[arg(long, default_value = "50")]
     pub max_iterations: usize,
-    /// End time in s.
-    #[arg(long, value_name = "S", default_value = "10", value_parser = seconds, allow_hyphen_values = true)]
-    pub t_end: f64,
+    /// End time in s [default: 10]. Obstacle roads only: on a random road the record lasts the
+    /// road's length over each speed (set length= in --road), so --t-end is refused there.
+    #[arg(long, value_name = "S", value_parser = seconds, allow_hyphen_values = true)]
+    pub t_end: Option<f64>,
     /// Output step (and RK4 step) in s.
     #[arg(long, value_name = "S", default_value = "1e-3", value_parser = seconds, allow_hyphen_values = true)]
     pub dt: f64,
@@ -171,6 +172,9 @@ pub struct Args {
     #[command(flatten)]
     pub report: ReportArgs,
 }
+
+/// `--t-end` when not given, s.
+const DEFAULT_T_END: f64 = 10.0;
 
 impl Args {
     /// The optimiser's settings from the flags.
@@ -202,6 +206,12 @@ impl Args {
             None => OptimiseRoad::PaperStep,
             Some(spec) => OptimiseRoad::from_spec((**spec).clone()),
         };
+        if let (Some(t), Some(_)) = (self.t_end, road_input.psd()) {
+            return Err(CliError::input(format!(
+                "--t-end = {}: allowed is no --t-end on a random road (its record lasts the road's length over each speed: set length= in --road)",
+                halfcar_core::error::Num(t)
+            )));
+        }
         let objective = match (&self.objective, road_input.psd()) {
             (Some(o), _) => o.clone(),
             (None, Some(_)) => Objective::single(Output::AccelWkRms),
@@ -221,7 +231,7 @@ impl Args {
             max_tyre_load_ratio: self.max_tyre_load_ratio,
             speeds: speeds.into_iter().map(kmh).collect(),
             dt: self.dt,
-            t_end: self.t_end,
+            t_end: self.t_end.unwrap_or(DEFAULT_T_END),
             max_travel: self.max_travel,
             max_tyre_force: self.max_tyre_force,
             max_accel: self.max_accel,
