@@ -16,6 +16,11 @@ pub const RESIDUAL_WARNING: f64 = 1e-9;
 /// "still" in that mode: road input under it cannot excite the mode.
 pub const STILL_WHEEL: f64 = 1e-8;
 
+/// How far (relative) damping may move the hull's highest and the wheels' lowest natural
+/// frequency before the notes stop reading the undamped gap between them as an isolation band:
+/// Table 1's dampers move them by 4 to 10 %, Cb = 1e5 N·s/m on the 4x4 by 140 %.
+pub const DAMPED_SHIFT: f64 = 0.25;
+
 /// Undamped and damped modes of one model, with its layout and parameters.
 ///
 /// ```
@@ -226,10 +231,7 @@ impl ModalAnalysis {
         let hull_max = hull.map(|m| m.frequency_hz).fold(f64::NAN, f64::max);
         let hop_min = hop.map(|m| m.frequency_hz).fold(f64::NAN, f64::min);
         if hull_max.is_finite() && hop_min.is_finite() {
-            notes.push(format!(
-                "Hull modes end at {hull_max:.3} Hz and wheel hop starts at {hop_min:.3} Hz (ratio {:.1}): road content between them is isolated from the hull.",
-                hop_min / hull_max
-            ));
+            notes.push(self.isolation_note(hull_max, hop_min));
         }
         if self.damped.real.is_empty() {
             notes.push("No real eigenvalues: every mode oscillates (none is overdamped).".into());
@@ -240,6 +242,50 @@ impl ModalAnalysis {
             ));
         }
         notes
+    }
+
+    /// The band between the hull modes (up to `hull_max` Hz, undamped) and wheel hop (from
+    /// `hop_min` Hz): isolated from the hull where the damped modes keep those frequencies
+    /// (within [`DAMPED_SHIFT`]), said with the damped table's `f_n` where damping moves them or
+    /// stops the wheels oscillating (heavy dampers tie the wheels to the hull: the hull then
+    /// rides on the tyres, 2.24 Hz for the 4x4 with Cb = 1e5 N·s/m, inside the undamped gap).
+    fn isolation_note(&self, hull_max: f64, hop_min: f64) -> String {
+        let share = |m: &crate::DampedMode| m.energy.bounce + m.energy.pitch;
+        let f = |m: &crate::DampedMode| m.natural_frequency_hz;
+        let pairs = &self.damped.pairs;
+        let damped_hull = pairs
+            .iter()
+            .filter(|m| share(m) >= 0.5)
+            .map(f)
+            .fold(f64::NAN, f64::max);
+        let damped_hop = pairs
+            .iter()
+            .filter(|m| share(m) < 0.5)
+            .map(f)
+            .fold(f64::NAN, f64::min);
+        let kept = |damped: f64, undamped: f64| (damped / undamped - 1.0).abs() <= DAMPED_SHIFT;
+        if kept(damped_hull, hull_max) && kept(damped_hop, hop_min) {
+            return format!(
+                "Hull modes end at {hull_max:.3} Hz and wheel hop starts at {hop_min:.3} Hz (ratio {:.1}): road content between them is isolated from the hull.",
+                hop_min / hull_max
+            );
+        }
+        let hull = if damped_hull.is_finite() {
+            format!("the hull modes reach {damped_hull:.3} Hz (f_n, damped table)")
+        } else {
+            "no hull mode oscillates".to_string()
+        };
+        let wheels = if damped_hop.is_finite() {
+            format!("wheel hop starts at {damped_hop:.3} Hz")
+        } else {
+            format!(
+                "no wheel mode oscillates ({} real eigenvalues: the wheels' motion is overdamped)",
+                self.damped.real.len()
+            )
+        };
+        format!(
+            "Undamped, hull modes end at {hull_max:.3} Hz and wheel hop starts at {hop_min:.3} Hz, but the dampers move them: {hull} and {wheels}, so the undamped gap is not a band where road content is isolated from the hull."
+        )
     }
 
     /// `mass` diagonal over `[Zb, θ, Zw..]`.

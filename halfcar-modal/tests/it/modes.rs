@@ -352,3 +352,92 @@ fn the_json_report_keeps_the_contract() {
 }
 
 // ---- `halfcar modes` and `halfcar frf`, end to end through the binary ----
+
+/// The notes' isolation sentence is built from the numbers of the tables it sits beside, for
+/// light, Table 1, heavy and overdamping dampers on the 4x4 and the 8x8: every frequency it
+/// names is an undamped `f` or a damped `f_n`, and it calls the gap between hull and wheel hop
+/// isolated only where the frequency response agrees (hull bounce below the road's between
+/// them), never where heavy dampers put the hull's resonance inside that gap (Cb = 1e5 N·s/m:
+/// "isolated" beside a damped bounce at 2.24 Hz and a gain of 1.37 at 2.15 Hz).
+#[test]
+fn the_isolation_note_agrees_with_the_tables_and_the_response() {
+    let fast = kmh(10_000.0); // every wheel in phase: the bounce response of the vehicle itself
+    for layout in [&L4X4[..], &L8X8] {
+        for cb in [3e3, 2.8e4, 6e4, 1e5, 3e5, 1e6] {
+            let p = Params::uniform(
+                layout.len(),
+                11_000.0,
+                57_499.2,
+                AxleParams {
+                    cb,
+                    ..AxleParams::paper()
+                },
+            );
+            let car = RuntimeModel::new(layout.to_vec(), p).unwrap();
+            let a = ModalAnalysis::of(&car).unwrap();
+            let notes = a.notes();
+            let note = notes
+                .iter()
+                .find(|n| n.contains("isolated from the hull"))
+                .unwrap_or_else(|| panic!("cb = {cb}: {notes:?}"));
+            let shown: Vec<String> = undamped_modes(&car)
+                .unwrap()
+                .iter()
+                .map(|m| format!("{:.3}", m.frequency_hz))
+                .chain(
+                    damped_modes(&car)
+                        .unwrap()
+                        .pairs
+                        .iter()
+                        .map(|m| format!("{:.3}", m.natural_frequency_hz)),
+                )
+                .collect();
+            let named: Vec<&str> = note
+                .split(" Hz")
+                .filter_map(|s| s.rsplit(' ').next())
+                .filter(|s| s.parse::<f64>().is_ok())
+                .collect();
+            assert!(named.len() >= 2, "{note}");
+            for f in &named {
+                assert!(
+                    shown.iter().any(|s| s == f),
+                    "cb = {cb}: {f} Hz of {note} in {shown:?}"
+                );
+            }
+            let hz = |s: &str| s.parse::<f64>().unwrap();
+            let gain = |f: f64| {
+                frequency_response_at(&car.matrices(), layout, fast, &[f])
+                    .unwrap()
+                    .bounce[0]
+                    .norm()
+            };
+            if note.starts_with("Hull modes end at") {
+                let middle = (hz(named[0]) * hz(named[1])).sqrt();
+                assert!(
+                    gain(middle) < 0.5,
+                    "cb = {cb}: {note}: gain {} at {middle} Hz",
+                    gain(middle)
+                );
+                assert!(cb <= 2.8e4, "cb = {cb}: {note}");
+            } else {
+                assert!(
+                    note.contains("is not a band where road content is isolated"),
+                    "{note}"
+                );
+                // The damped hull resonance the note names sits inside the undamped gap, and
+                // road content there reaches the hull amplified.
+                let resonance = hz(named[2]);
+                assert!(
+                    resonance > hz(named[0]) && resonance < hz(named[1]),
+                    "{note}"
+                );
+                assert!(
+                    gain(resonance) > 1.0,
+                    "cb = {cb}: {note}: gain {}",
+                    gain(resonance)
+                );
+                assert!(cb >= 6e4, "cb = {cb}: {note}");
+            }
+        }
+    }
+}
