@@ -49,6 +49,25 @@ impl Num {
         let text = format!("{:.*e}", digits.max(1) - 1, value);
         Num(text.parse().unwrap_or(value))
     }
+
+    /// `value` with `decimals` decimals, as a report's column or sentence reads best (`1.000 s`,
+    /// `-40 %`), below [`Num::PLAIN_MAX`] in magnitude; beyond, [`Num::sig`] to 4 digits
+    /// (`{:.0}` of 1e300 is three hundred digits).
+    ///
+    /// ```
+    /// use halfcar_core::error::Num;
+    /// assert_eq!(Num::fixed(1.0, 3), "1.000");
+    /// assert_eq!(Num::fixed(-40.4, 0), "-40");
+    /// assert_eq!(Num::fixed(-4.2e12, 0), "-4.2e12");
+    /// assert_eq!(Num::fixed(f64::INFINITY, 1), "inf");
+    /// ```
+    pub fn fixed(value: f64, decimals: usize) -> String {
+        if value.abs() < Num::PLAIN_MAX {
+            format!("{value:.decimals$}")
+        } else {
+            Num::sig(value, 4).to_string()
+        }
+    }
 }
 
 impl fmt::Display for Num {

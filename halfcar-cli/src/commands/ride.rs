@@ -170,11 +170,7 @@ pub fn run(args: Args) -> CliResult {
                     "--road length"
                 };
                 // One decimal reads best; a settling time of a hundred digits does not.
-                let settle_text = if settle < 1e6 {
-                    format!("{settle:.1}")
-                } else {
-                    Num::sig(settle, 4).to_string()
-                };
+                let settle_text = Num::fixed(settle, 1);
                 return Err(CliError::input(format!(
                     "{named} {} m: allowed is a road long enough for 10 s of record after {settle_text} s of settling at {} km/h, i.e. >= {} m",
                     Num(o.length),

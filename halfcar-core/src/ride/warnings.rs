@@ -5,6 +5,7 @@
 use std::fmt;
 
 use super::record::RideMetrics;
+use crate::num::Num;
 
 /// ISO 2631-1 §6.2.1: above this crest factor (peak over RMS of the weighted acceleration) the
 /// basic evaluation, `a_w`, underestimates occasional shocks; VDV or MTVV should be used.
@@ -44,13 +45,14 @@ impl fmt::Display for RideWarning {
                 min_load_ratio,
             } => write!(
                 f,
-                "wheel {axle} left the ground ({samples} samples from t = {:.3} s; lowest load {:.0} % of static): the run follows its flight (unilateral contact), the linear model and its frequency-domain figures, whose tyre can pull, do not hold there",
-                from_t.unwrap_or(0.0),
-                100.0 * min_load_ratio
+                "wheel {axle} left the ground ({samples} samples from t = {} s; lowest load {} % of static): the run follows its flight (unilateral contact), the linear model and its frequency-domain figures, whose tyre can pull, do not hold there",
+                Num::fixed(from_t.unwrap_or(0.0), 3),
+                Num::fixed(100.0 * min_load_ratio, 0)
             ),
             RideWarning::CrestFactor { crest } => write!(
                 f,
-                "crest factor {crest:.1} > {CREST_FACTOR_LIMIT}: ISO 2631-1 asks for VDV or MTVV rather than a_w"
+                "crest factor {} > {CREST_FACTOR_LIMIT}: ISO 2631-1 asks for VDV or MTVV rather than a_w",
+                Num::fixed(*crest, 1)
             ),
         }
     }
@@ -162,6 +164,43 @@ mod tests {
                 "crest factor 9.5 > 9: ISO 2631-1 asks for VDV or MTVV rather than a_w",
             ]
         );
+    }
+
+    /// A tyre pulling far below its static load (a linear tyre under a tiny load, a late
+    /// lift-off of a long record) is written short, as every figure halfcar writes: `{:.0}` of
+    /// -4e12 % spelled out thirteen digits, of 1e300 three hundred.
+    #[test]
+    fn huge_figures_are_written_short() {
+        for (ratio, t, crest, shown) in [
+            (-4e10, 3.359, 9.5, ["3.359", "-4e12", "9.5"]),
+            (-1e298, 1e300, 1e200, ["1e300", "-1e300", "1e200"]),
+            (-0.4, 2e6, 12.25, ["2e6", "-40", "12.2"]),
+        ] {
+            let mut a = axle(1, 5);
+            a.min_load_ratio = ratio;
+            a.lift_off_at = Some(t);
+            let text: Vec<String> = metrics(crest, vec![a])
+                .warnings()
+                .iter()
+                .map(ToString::to_string)
+                .collect();
+            assert!(
+                text[0].contains(&format!("from t = {} s;", shown[0])),
+                "{}",
+                text[0]
+            );
+            assert!(
+                text[0].contains(&format!("lowest load {} % of static", shown[1])),
+                "{}",
+                text[0]
+            );
+            assert!(
+                text[1].starts_with(&format!("crest factor {} > 9", shown[2])),
+                "{}",
+                text[1]
+            );
+            assert!(text.iter().all(|t| t.len() < 260), "{text:?}");
+        }
     }
 
     #[test]
