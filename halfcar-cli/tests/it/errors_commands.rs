@@ -448,6 +448,21 @@ const CASES: &[Case] = &[
         "halfcar: --t-end = 2: allowed is past 2.7 s by more than dt, when the road (bump(h=0.05 m, length=1 m, x=30 m)) reaches the front wheel at 40 km/h: until then the vehicle does not move and there is nothing to optimise",
     ),
     case(
+        "optimise-rms-ratio-out-of-reach",
+        "optimise: a tyre-load ratio limit out of reach on a random road: the infeasible report as for peaks, a ratio without a unit (exit 1)",
+        &[
+            "optimise",
+            "--road",
+            "iso8608:C,length=600",
+            "--max-tyre-load-ratio",
+            "1e-12",
+            "--starts",
+            "1",
+        ],
+        1,
+        "halfcar: infeasible: --max-tyre-load-ratio 1e-12 (the best point found reaches 0.1391) cannot be met; the report gives the best point found",
+    ),
+    case(
         "optimise-t-end-on-a-random-road",
         "optimise: --t-end on a random road, whose record is the road's length",
         &["optimise", "--road", "iso8608:C", "--t-end", "5"],

@@ -59,12 +59,17 @@ pub(super) fn run(
         .iter()
         .filter(|c| !c.holds)
         .map(|c| {
+            // A ratio's unit, "1", would read as a second number.
+            let unit = if c.unit == "1" {
+                String::new()
+            } else {
+                format!(" {}", c.unit)
+            };
             format!(
-                "--{} {} {unit} cannot be met (the best point found reaches {} {unit})",
+                "infeasible: --{} {}{unit} (the best point found reaches {}{unit}) cannot be met",
                 c.name,
                 Num(c.limit),
                 Num::sig(c.value, 4),
-                unit = c.unit
             )
         })
         .collect();
