@@ -6,7 +6,7 @@
 pub mod render;
 
 use halfcar_core::error::Num;
-use halfcar_paper::{PaperError, Progress, Reproduction, Settings, cases};
+use halfcar_paper::{PaperError, Progress, Reproduction, Settings};
 use indicatif::ProgressBar;
 
 use crate::error::{CliError, CliResult};
@@ -48,7 +48,8 @@ fn cli_error(e: PaperError) -> CliError {
 }
 
 /// Computes the reproduction, with a progress bar for the sweep when `progress` (shown only
-/// when stderr is a terminal), and stops at SIGINT or SIGTERM.
+/// when stderr is a terminal), and stops at SIGINT or SIGTERM. A step above half the RK4
+/// stability limit of one of its models is said on stderr first, as `simulate` says it.
 pub fn compute(
     con: &mut Console<'_>,
     settings: &Settings,
@@ -56,6 +57,9 @@ pub fn compute(
 ) -> CliResult<Reproduction> {
     settings.validate().map_err(cli_error)?;
     check_memory(settings)?;
+    for w in halfcar_paper::rk4_warnings(settings.dt) {
+        crate::output::warn(con, w);
+    }
     let bar = if progress {
         crate::progress::bar(con, settings.sweep_work(), "paper: speed sweep (RK4 steps)")
     } else {
@@ -81,15 +85,15 @@ pub fn run(
 }
 
 /// Refuses settings whose nine cases would not fit in [`crate::commands::MAX_KEPT_BYTES`]:
-/// each keeps every RK4 sample of every channel, and the exact run every
-/// [`cases::EXACT_STRIDE`]-th (the sweep keeps only peaks).
+/// each keeps every RK4 sample of every channel (the exact run is compared as it comes, the
+/// sweep keeps only peaks).
 fn check_memory(settings: &Settings) -> CliResult {
     let values: f64 = halfcar_core::cases::paper_cases()
         .iter()
         .map(|c| {
             let samples = c.options(halfcar_core::Method::Rk4, settings.dt).steps() as f64 + 1.0;
             let channels = halfcar_core::channels(c.layout.axles()).len() as f64;
-            samples * channels * (1.0 + 1.0 / cases::EXACT_STRIDE as f64)
+            samples * channels
         })
         .sum();
     crate::commands::check_values(

@@ -30,6 +30,7 @@
 //! ```
 
 mod bfgs;
+mod checks;
 mod error;
 mod front;
 mod multistart;
@@ -44,10 +45,12 @@ mod spectrum;
 mod trust;
 mod verify;
 
+pub use checks::rk4_warnings;
 pub use error::OptimiseError;
 pub use front::{Front, FrontPoint, pareto_front};
 pub use problem::{
-    AcrossSpeeds, Figure, MAX_ITERATIONS, MAX_STARTS, Objective, OptimiseRoad, Settings, Term,
+    AcrossSpeeds, Figure, MAX_ITERATIONS, MAX_STARTS, MAX_WEIGHT, MIN_WEIGHT, Objective,
+    OptimiseRoad, Settings, Term,
 };
 pub use report::{
     ConstraintCheck, HistoryEntry, Report, SpeedPeak, StartSummary, StartsSummary, Tradeoff,
@@ -140,6 +143,7 @@ pub fn optimise_until<M: LinearModel>(
     }
     let mut problem = settings.resolve(model)?;
     check_stability(&problem, model)?;
+    checks::check_response(&problem, model)?;
     let sens = Sensitivity::new(model.clone(), problem.groups.clone())?;
     let layout = Layout::new(&problem, model.axles());
     let (points, workers) = plan_starts(&mut problem);
@@ -575,6 +579,7 @@ fn build_report<M: LinearModel>(
         },
         objective: s.objective.to_string(),
         unit: s.objective.unit().into(),
+        road: checks::road_text(problem)?,
         positions: model.positions().to_vec(),
         groups: problem
             .groups

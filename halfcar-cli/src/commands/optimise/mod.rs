@@ -31,6 +31,12 @@ pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
         &inputs,
     )?;
     let settings = args.settings()?;
+    // The same RK4 warnings as `simulate`'s, at each end of the damping box.
+    let warnings = halfcar_modal::optimise::rk4_warnings(&loaded.vehicle, &settings)
+        .map_err(shared::optimise_error)?;
+    for w in warnings {
+        crate::output::warn(con, w);
+    }
     if let Some(pair) = &args.front {
         return rms::run_front(con, &args, &loaded, out, &settings, pair);
     }
