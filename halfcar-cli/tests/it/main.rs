@@ -12,6 +12,7 @@ mod errors_toml;
 mod errors_validity;
 mod examples;
 mod fmu;
+mod golden;
 mod initial;
 mod memory;
 mod modes;
