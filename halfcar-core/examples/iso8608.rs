@@ -22,10 +22,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mut m = Metrics::default();
     simulate(&Paper8x8::paper(), &road, &opts, &mut m)?;
-    for name in ["bounce", "pitch", "bounce_accel", "defl1", "ftyre1"] {
-        let c = m.get(name).ok_or("no such channel")?;
+    for channel in [
+        Channel::Bounce,
+        Channel::Pitch,
+        Channel::BounceAccel,
+        Channel::Deflection(0),
+        Channel::TyreForce(0),
+    ] {
+        let c = m.channel(channel).ok_or("no such channel")?;
         println!(
-            "{name:<13} rms {:>10.4e} {:<8} peak {:>10.4e}",
+            "{:<13} rms {:>10.4e} {:<8} peak {:>10.4e}",
+            channel.name(),
             c.rms,
             c.unit,
             c.max_abs()

@@ -498,7 +498,7 @@ fn summary(header: &str, m: &Metrics) -> String {
     for c in &m.channels {
         s.push_str(&format!(
             "{:<14} {:<8} {:>13} {:>9.4} {:>13} {:>9.4} {:>13} {:>13}\n",
-            c.name,
+            c.channel.name(),
             c.unit,
             sig(c.max),
             c.t_max,

@@ -1,12 +1,13 @@
 use super::accumulate::Accumulators;
-use super::{Channel, Observer, Sample, channels};
+use super::{Channel, Observer, Sample};
 
 /// Running statistics of one channel.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChannelMetrics {
-    /// Channel name.
-    pub name: String,
+    /// The channel (written as its name, under `name`).
+    #[cfg_attr(feature = "serde", serde(rename = "name"))]
+    pub channel: Channel,
     /// Unit.
     pub unit: &'static str,
     /// Largest value (signed); refined between samples for the channels whose rate the state
@@ -71,7 +72,7 @@ impl ChannelMetrics {
 #[derive(Clone, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Metrics {
-    /// One entry per channel (time excluded), in [`channels`] order.
+    /// One entry per channel (time excluded), in [`Channel::all`] order.
     pub channels: Vec<ChannelMetrics>,
     /// Number of samples seen.
     pub samples: usize,
@@ -100,12 +101,6 @@ impl Metrics {
         self.channels.get(j)
     }
 
-    /// [`Metrics::channel`] by name (`bounce`, `ftyre2`: the CSV header's), for names a user
-    /// typed; `None` for a name that is no channel of this run (or `t`).
-    pub fn get(&self, name: &str) -> Option<&ChannelMetrics> {
-        self.channel(name.parse().ok()?)
-    }
-
     /// Checks that every figure is finite: an output channel can overflow where the state does
     /// not (a tyre force `Kw (z_r - Zw)` on a road of 1e300 m), and an `inf` is no answer.
     ///
@@ -123,7 +118,7 @@ impl Metrics {
             ] {
                 if !value.is_finite() {
                     return Err(crate::SimError::NonFiniteOutput {
-                        channel: c.name.clone(),
+                        channel: c.channel.name(),
                         figure,
                         value,
                     });
@@ -152,13 +147,12 @@ impl Metrics {
     #[inline(always)]
     fn take_sized(&mut self, s: &Sample<'_>, n: usize, on_grid: bool) {
         if self.acc.figures.max.is_empty() {
-            let all = channels(n);
             self.acc.start(n);
-            self.channels = all[1..]
-                .iter()
-                .map(|c| ChannelMetrics {
-                    name: c.name.clone(),
-                    unit: c.unit,
+            self.channels = Channel::all(n)
+                .skip(1)
+                .map(|channel| ChannelMetrics {
+                    channel,
+                    unit: channel.unit(),
                     max: f64::NEG_INFINITY,
                     t_max: 0.0,
                     min: f64::INFINITY,
@@ -206,10 +200,11 @@ mod tests {
     use crate::road::HalfSineBump;
     use crate::{Response, RuntimeModel, SimOptions, simulate};
 
-    fn refined(name: &str) -> bool {
-        ["bounce", "pitch", "zw", "defl"]
-            .iter()
-            .any(|p| name.starts_with(p) && !name.ends_with("accel"))
+    fn refined(c: Channel) -> bool {
+        matches!(
+            c,
+            Channel::Bounce | Channel::Pitch | Channel::Wheel(_) | Channel::Deflection(_)
+        )
     }
 
     /// max |y''| over the samples, from second differences (times 2 for the stretch between).
@@ -325,7 +320,7 @@ mod tests {
         let t = r.channel(Channel::Time).unwrap();
         assert_eq!(m.samples, t.len());
         for c in &m.channels {
-            let v = r.column(&c.name).unwrap();
+            let v = r.channel(c.channel).unwrap();
             let first = |better: fn(f64, f64) -> bool| {
                 let mut k = 0;
                 for (i, &x) in v.iter().enumerate() {
@@ -336,7 +331,7 @@ mod tests {
                 k
             };
             let (hi, lo) = (first(|a, b| a > b), first(|a, b| a < b));
-            if refined(&c.name) {
+            if refined(c.channel) {
                 // Refined: at or beyond the sampled extreme, by at most max|y''| dt² / 8,
                 // and within a step of its sample.
                 let curv = second_difference_bound(v, opts.dt);
@@ -344,21 +339,21 @@ mod tests {
                 assert!(
                     c.max >= v[hi] && c.max - v[hi] <= slack,
                     "{}: {} vs {}",
-                    c.name,
+                    c.channel,
                     c.max,
                     v[hi]
                 );
                 assert!(
                     c.min <= v[lo] && v[lo] - c.min <= slack,
                     "{}: {} vs {}",
-                    c.name,
+                    c.channel,
                     c.min,
                     v[lo]
                 );
                 assert!(
                     (c.t_max - t[hi]).abs() <= opts.dt && (c.t_min - t[lo]).abs() <= opts.dt,
                     "{}",
-                    c.name
+                    c.channel
                 );
             } else {
                 // The states between samples (here the bump's ends, where the tyre force turns)
@@ -368,17 +363,21 @@ mod tests {
                     .windows(2)
                     .map(|w| (w[1] - w[0]).abs())
                     .fold(0.0, f64::max);
-                assert!(c.max >= v[hi] && c.max - v[hi] <= step, "{}", c.name);
-                assert!(c.min <= v[lo] && v[lo] - c.min <= step, "{}", c.name);
+                assert!(c.max >= v[hi] && c.max - v[hi] <= step, "{}", c.channel);
+                assert!(c.min <= v[lo] && v[lo] - c.min <= step, "{}", c.channel);
                 assert!(
                     (c.t_max - t[hi]).abs() <= opts.dt && (c.t_min - t[lo]).abs() <= opts.dt,
                     "{}",
-                    c.name
+                    c.channel
                 );
             }
             let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
-            assert!((c.rms - rms).abs() <= 1e-12 * rms.max(1e-300), "{}", c.name);
-            assert_eq!(c.last, *v.last().unwrap(), "{}", c.name);
+            assert!(
+                (c.rms - rms).abs() <= 1e-12 * rms.max(1e-300),
+                "{}",
+                c.channel
+            );
+            assert_eq!(c.last, *v.last().unwrap(), "{}", c.channel);
         }
     }
 }

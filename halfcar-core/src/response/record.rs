@@ -248,15 +248,14 @@ mod tests {
         assert_eq!(m.channel(Channel::Time), None);
         for c in Channel::all(3).skip(1) {
             let figures = m.channel(c).unwrap();
-            assert_eq!(figures.name, c.name());
+            assert_eq!(figures.channel, c);
             assert_eq!(figures.unit, c.unit());
             assert_eq!(Some(&figures.last), r.channel(c).unwrap().last(), "{c}");
-            assert_eq!(m.get(&c.name()), Some(figures));
         }
         for make in PER_AXLE {
             assert_eq!(m.channel(make(3)), None);
         }
-        assert_eq!(m.get("Bounce"), None);
+        assert_eq!(m.channel(Channel::SeatAccel), None);
         assert_eq!(crate::Metrics::default().channel(Channel::Bounce), None);
     }
 

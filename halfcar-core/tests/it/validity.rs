@@ -237,14 +237,14 @@ fn rms_scales_with_the_road_from_1e_minus_194_to_1e300() {
             assert!(
                 (ratio - 1.0).abs() < 1e-9,
                 "{} at {h}: {} vs {}",
-                a.name,
+                a.channel,
                 b.rms,
                 h * a.rms
             );
             assert!(
                 (b.max / (h * a.max) - 1.0).abs() < 1e-9 || a.max == 0.0,
                 "{} at {h}: {:e} vs {:e}",
-                a.name,
+                a.channel,
                 b.max,
                 h * a.max
             );
@@ -377,7 +377,7 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
             // peak later, away from the bump, where they are sampled at the output step and
             // are within max|y''| dt²/8 (about 2e-4 of their range here).
             let range = f.max - f.min;
-            let share = if c.name.ends_with("accel") {
+            let share = if matches!(c.channel, Channel::BounceAccel | Channel::PitchAccel) {
                 1e-3
             } else {
                 2e-5
@@ -386,7 +386,7 @@ fn a_bump_shorter_than_one_output_step_is_not_missed() {
             assert!(
                 (c.max - f.max).abs() <= tol && (c.min - f.min).abs() <= tol,
                 "{method:?} {}: max {} vs {}, min {} vs {}",
-                c.name,
+                c.channel,
                 c.max,
                 f.max,
                 c.min,

@@ -62,7 +62,7 @@ use std::ops::ControlFlow;
 
 use halfcar_core::check::OutOfRange;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{LinearModel, Metrics, SimError, simulate};
+use halfcar_core::{Channel, ChannelMetrics, LinearModel, Metrics, SimError, simulate};
 
 use multistart::{best, start_points};
 use peak::{Evaluation, Layout, evaluate_damping};
@@ -494,18 +494,24 @@ fn peaks<M: LinearModel>(
     m.set_damping(cb)?;
     let mut metrics = Metrics::default();
     simulate(&m, &*s.road(speed)?, &s.sim_options(speed), &mut metrics)?;
-    let peak = |name: &str| metrics.get(name).map(|c| c.max_abs()).unwrap_or(0.0);
-    let worst = |prefix: &str| {
-        (1..=model.axles())
-            .map(|i| peak(&format!("{prefix}{i}")))
+    // Every channel asked for is one of the run's: the hull's, and one per axle of the model.
+    let peak = |c: Channel| {
+        metrics
+            .channel(c)
+            .map(ChannelMetrics::max_abs)
+            .expect("a finished run has figures for the hull and every axle")
+    };
+    let worst = |per_axle: fn(usize) -> Channel| {
+        (0..model.axles())
+            .map(|i| peak(per_axle(i)))
             .fold(0.0, f64::max)
     };
     Ok([
-        peak("bounce"),
-        peak("pitch"),
-        peak("bounce_accel"),
-        worst("defl"),
-        worst("ftyre"),
+        peak(Channel::Bounce),
+        peak(Channel::Pitch),
+        peak(Channel::BounceAccel),
+        worst(Channel::Deflection),
+        worst(Channel::TyreForce),
     ])
 }
 

@@ -219,14 +219,14 @@ fn true_peaks(damping: &[f64], settings: &Settings, speed_kmh: f64) -> (f64, f64
     };
     let mut m = Metrics::default();
     simulate(&car, &step_at(opts.speed), &opts, &mut m).unwrap();
-    let worst = |prefix: &str| {
-        (1..=2)
-            .map(|i| m.get(&format!("{prefix}{i}")).unwrap().max_abs())
+    let worst = |per_axle: fn(usize) -> Channel| {
+        (0..2)
+            .map(|i| m.channel(per_axle(i)).unwrap().max_abs())
             .fold(0.0, f64::max)
     };
     (
-        worst("defl"),
-        worst("ftyre"),
+        worst(Channel::Deflection),
+        worst(Channel::TyreForce),
         m.channel(Channel::BounceAccel).unwrap().max_abs(),
     )
 }

@@ -38,11 +38,15 @@ pub struct CaseMetrics {
 
 impl CaseMetrics {
     fn from_metrics(m: &Metrics) -> Self {
-        let get = |name: &str| {
-            m.get(name)
-                .expect("bounce, pitch and bounce_accel are channels")
+        let get = |c: Channel| {
+            m.channel(c)
+                .expect("a finished run has figures for the hull's channels")
         };
-        let (b, p, a) = (get("bounce"), get("pitch"), get("bounce_accel"));
+        let (b, p, a) = (
+            get(Channel::Bounce),
+            get(Channel::Pitch),
+            get(Channel::BounceAccel),
+        );
         CaseMetrics {
             max_bounce: b.max,
             t_max_bounce: b.t_max,
