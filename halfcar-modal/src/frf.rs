@@ -10,7 +10,7 @@ use core::f64::consts::PI;
 
 use halfcar_core::check::{OutOfRange, above, count_in, positive};
 use halfcar_core::error::Num;
-use halfcar_core::{LinearModel, SystemMatrices};
+use halfcar_core::{Channel, LinearModel, SystemMatrices};
 use nalgebra::Complex;
 
 use crate::error::ModalError;
@@ -118,60 +118,72 @@ pub struct Frf {
     pub tyre_force: Vec<Vec<Complex<f64>>>,
 }
 
-/// One output of a [`Frf`], with its name (as in CSV headers) and unit.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FrfChannel<'a> {
-    /// `bounce`, `pitch`, `hull_accel`, `defl_<i>` or `tyre_force_<i>` (axles 1-based).
-    pub name: String,
-    /// Unit of the magnitude: `m/m`, `rad/m`, `(m/s^2)/m` or `N/m`.
-    pub unit: &'static str,
-    /// The complex values.
-    pub values: &'a [Complex<f64>],
-}
-
 impl Frf {
-    /// Every output, bounce and pitch first, then acceleration, deflections and tyre forces.
-    pub fn channels(&self) -> Vec<FrfChannel<'_>> {
-        let mut out = vec![
-            FrfChannel {
-                name: "bounce".into(),
-                unit: "m/m",
-                values: &self.bounce,
-            },
-            FrfChannel {
-                name: "pitch".into(),
-                unit: "rad/m",
-                values: &self.pitch,
-            },
-            FrfChannel {
-                name: "hull_accel".into(),
-                unit: "(m/s^2)/m",
-                values: &self.acceleration,
-            },
+    /// Every output with its values, bounce and pitch first, then the hull's acceleration, the
+    /// deflections and the tyre forces: the columns of the CSV, named by their [`Channel`].
+    ///
+    /// ```
+    /// # use halfcar_core::{Channel, RuntimeModel};
+    /// # use halfcar_modal::{frequency_response, FrfOptions};
+    /// let frf = frequency_response(&RuntimeModel::paper(&[2.38, -2.38]).unwrap(), &FrfOptions::default()).unwrap();
+    /// let names: Vec<String> = frf.channels().map(|(c, _)| c.name()).collect();
+    /// assert_eq!(names, ["bounce", "pitch", "bounce_accel", "defl1", "defl2", "ftyre1", "ftyre2"]);
+    /// ```
+    pub fn channels(&self) -> impl Iterator<Item = (Channel, &[Complex<f64>])> + '_ {
+        let hull = [
+            (Channel::Bounce, self.bounce.as_slice()),
+            (Channel::Pitch, &self.pitch),
+            (Channel::BounceAccel, &self.acceleration),
         ];
-        for (i, d) in self.deflection.iter().enumerate() {
-            out.push(FrfChannel {
-                name: format!("defl_{}", i + 1),
-                unit: "m/m",
-                values: d,
-            });
+        let deflections = self.deflection.iter().enumerate();
+        let tyres = self.tyre_force.iter().enumerate();
+        hull.into_iter()
+            .chain(deflections.map(|(i, d)| (Channel::Deflection(i), d.as_slice())))
+            .chain(tyres.map(|(i, f)| (Channel::TyreForce(i), f.as_slice())))
+    }
+
+    /// The values of `channel`; `None` for a channel a frequency response does not have (time,
+    /// the wheels, the road, the seat) and for an axle beyond the vehicle's.
+    ///
+    /// ```
+    /// # use halfcar_core::{Channel, RuntimeModel};
+    /// # use halfcar_modal::{frequency_response, FrfOptions};
+    /// let frf = frequency_response(&RuntimeModel::paper(&[2.38, -2.38]).unwrap(), &FrfOptions::default()).unwrap();
+    /// assert_eq!(frf.values(Channel::TyreForce(1)), Some(frf.tyre_force[1].as_slice()));
+    /// assert_eq!(frf.values(Channel::TyreForce(2)), None);
+    /// assert_eq!(frf.values(Channel::Time), None);
+    /// ```
+    pub fn values(&self, channel: Channel) -> Option<&[Complex<f64>]> {
+        match channel {
+            Channel::Bounce => Some(&self.bounce),
+            Channel::Pitch => Some(&self.pitch),
+            Channel::BounceAccel => Some(&self.acceleration),
+            Channel::Deflection(i) => self.deflection.get(i).map(Vec::as_slice),
+            Channel::TyreForce(i) => self.tyre_force.get(i).map(Vec::as_slice),
+            _ => None,
         }
-        for (i, f) in self.tyre_force.iter().enumerate() {
-            out.push(FrfChannel {
-                name: format!("tyre_force_{}", i + 1),
-                unit: "N/m",
-                values: f,
-            });
+    }
+
+    /// The unit of `channel`'s magnitude, per m of road: `m/m`, `rad/m`, `(m/s^2)/m`, `N/m`.
+    ///
+    /// ```
+    /// use halfcar_core::Channel;
+    /// assert_eq!(halfcar_modal::Frf::unit(Channel::BounceAccel), "(m/s^2)/m");
+    /// assert_eq!(halfcar_modal::Frf::unit(Channel::TyreForce(0)), "N/m");
+    /// ```
+    pub fn unit(channel: Channel) -> String {
+        match channel.unit() {
+            u if u.contains('/') => format!("({u})/m"),
+            u => format!("{u}/m"),
         }
-        out
     }
 
     /// CSV header: `f_hz`, then `<channel>_mag`, `<channel>_phase` for each channel.
     pub fn header(&self) -> Vec<String> {
         let mut h = vec!["f_hz".to_string()];
-        for c in self.channels() {
-            h.push(format!("{}_mag", c.name));
-            h.push(format!("{}_phase", c.name));
+        for (c, _) in self.channels() {
+            h.push(format!("{c}_mag"));
+            h.push(format!("{c}_phase"));
         }
         h
     }
@@ -179,13 +191,12 @@ impl Frf {
     /// One row per frequency matching [`Frf::header`]: Hz, then magnitude and phase (degrees,
     /// wrapped to (-180, 180]) of each channel.
     pub fn rows(&self) -> Vec<Vec<f64>> {
-        let channels = self.channels();
         (0..self.f_hz.len())
             .map(|k| {
                 let mut row = vec![self.f_hz[k]];
-                for c in &channels {
-                    row.push(c.values[k].norm());
-                    row.push(phase_deg(c.values[k]));
+                for (_, values) in self.channels() {
+                    row.push(values[k].norm());
+                    row.push(phase_deg(values[k]));
                 }
                 row
             })

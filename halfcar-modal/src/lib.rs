@@ -51,7 +51,7 @@ pub mod ride_limit;
 pub use analysis::{ModalAnalysis, RESIDUAL_WARNING};
 pub use damped::{ComplexShape, DampedMode, DampedModes, RealMode, damped_modes, damped_modes_of};
 pub use error::ModalError;
-pub use frf::{Frf, FrfChannel, FrfOptions, frequency_response, frequency_response_at, phase_deg};
+pub use frf::{Frf, FrfOptions, frequency_response, frequency_response_at, phase_deg};
 pub use kind::{EnergyFractions, ModeKind, WheelPhase};
 pub use modes::{ModeShape, UndampedMode, undamped_modes, undamped_modes_of};
 /// The complex numbers of [`Frf`] and [`ComplexShape`] (nalgebra's, i.e. `num_complex::Complex`).

@@ -2,7 +2,7 @@
 
 use std::io::{self, Write};
 
-use halfcar_core::{LinearModel, kmh};
+use halfcar_core::{Channel, LinearModel, kmh};
 use halfcar_modal::{Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
 use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
@@ -20,11 +20,12 @@ use crate::vehicle::VehicleArgs;
 ///
 /// CSV columns: f_hz (Hz), then CHANNEL_mag and CHANNEL_phase for each channel, phase in
 /// degrees in (-180, 180], relative to the road under the front wheel:
-///   bounce      hull bounce at the CG, m/m
-///   pitch       hull pitch (nose up +), rad/m
-///   hull_accel  hull vertical acceleration at the CG, (m/s^2)/m
-///   defl_i      suspension deflection Zb + l_i θ - Zw_i of axle i, m/m
-///   tyre_force_i  dynamic tyre force Kw_i (z_ri - Zw_i) of axle i (more load +), N/m
+///   bounce        hull bounce at the CG, m/m
+///   pitch         hull pitch (nose up +), rad/m
+///   bounce_accel  hull vertical acceleration at the CG, (m/s^2)/m
+///   defl<i>       suspension deflection Zb + l_i θ - Zw_i of axle i, m/m
+///   ftyre<i>      dynamic tyre force Kw_i (z_ri - Zw_i) of axle i (more load +), N/m
+/// (the names of `halfcar simulate`'s columns)
 ///
 /// Examples:
 ///   halfcar frf --vehicle 8x8 --speed 40 > frf.csv
@@ -169,13 +170,12 @@ fn json(
 ) -> serde_json::Value {
     let channels: Vec<serde_json::Value> = frf
         .channels()
-        .iter()
-        .map(|c| {
+        .map(|(c, values)| {
             serde_json::json!({
-                "name": c.name,
-                "unit": c.unit,
-                "magnitude": c.values.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-                "phase_deg": c.values.iter().map(|&z| halfcar_modal::phase_deg(z)).collect::<Vec<_>>(),
+                "name": c,
+                "unit": Frf::unit(c),
+                "magnitude": values.iter().map(|z| z.norm()).collect::<Vec<_>>(),
+                "phase_deg": values.iter().map(|&z| halfcar_modal::phase_deg(z)).collect::<Vec<_>>(),
             })
         })
         .collect();
@@ -235,36 +235,27 @@ fn magnitudes(values: &[halfcar_modal::Complex<f64>]) -> Vec<f64> {
 
 fn bode(title: &str, frf: &Frf, modes: &[UndampedMode]) -> Vec<Panel> {
     let marks = markers(frf, modes);
-    let panel = |name: &str, what: &str, unit: &str, mags: Vec<f64>| {
+    let panel = |channel: Channel, what: &str, values: &[halfcar_modal::Complex<f64>]| {
+        let name = channel.name();
+        let unit = Frf::unit(channel);
         let mut p = Panel::new(
             format!("{what}: {title}"),
             "f (Hz)",
             format!("|{name}| ({unit})"),
         )
-        .with(Series::new(name, &frf.f_hz, &mags));
+        .with(Series::new(&name, &frf.f_hz, &magnitudes(values)));
         p.x_scale = Scale::Log;
         p.y_scale = Scale::Log;
         p.markers = marks.clone();
         p
     };
     vec![
+        panel(Channel::Bounce, "Bounce transmissibility", &frf.bounce),
+        panel(Channel::Pitch, "Pitch per road height", &frf.pitch),
         panel(
-            "bounce",
-            "Bounce transmissibility",
-            "m/m",
-            magnitudes(&frf.bounce),
-        ),
-        panel(
-            "pitch",
-            "Pitch per road height",
-            "rad/m",
-            magnitudes(&frf.pitch),
-        ),
-        panel(
-            "hull_accel",
+            Channel::BounceAccel,
             "Hull acceleration per road height",
-            "(m/s^2)/m",
-            magnitudes(&frf.acceleration),
+            &frf.acceleration,
         ),
     ]
 }
