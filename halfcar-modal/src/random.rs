@@ -11,12 +11,12 @@
 
 use core::f64::consts::PI;
 
-use halfcar_core::LinearModel;
 use halfcar_core::check::{OutOfRange, count_in, positive};
 use halfcar_core::ride::{
     GRAVITY, PITCH_FACTOR, WE, WK, absorbed_power_of_psd, static_loads, trapezoid,
 };
 use halfcar_core::road::RoadPsd;
+use halfcar_core::{Channel, LinearModel};
 
 use crate::error::ModalError;
 use nalgebra::Complex;
@@ -181,6 +181,31 @@ fn resonances(
 }
 
 impl RandomResponse {
+    /// The PSD of `channel` (its unit² per Hz); `None` for a channel a random response does not
+    /// have (time, the wheels, the road) and for an axle beyond the vehicle's.
+    ///
+    /// ```
+    /// # use halfcar_core::{Channel, RuntimeModel, road::{RoadClass, RoadPsd}};
+    /// # use halfcar_modal::{random_response, RandomOptions};
+    /// # let car = RuntimeModel::paper(&[2.38, -2.38]).unwrap();
+    /// let r = random_response(&car, &RoadPsd::class(RoadClass::C), &RandomOptions::default()).unwrap();
+    /// assert_eq!(r.psd(Channel::SeatAccel), Some(r.accel_seat.as_slice()));
+    /// assert_eq!(r.psd(Channel::Deflection(1)), Some(r.deflection[1].as_slice()));
+    /// assert_eq!(r.psd(Channel::Wheel(0)), None);
+    /// ```
+    pub fn psd(&self, channel: Channel) -> Option<&[f64]> {
+        match channel {
+            Channel::Bounce => Some(&self.bounce),
+            Channel::Pitch => Some(&self.pitch),
+            Channel::BounceAccel => Some(&self.accel_cg),
+            Channel::SeatAccel => Some(&self.accel_seat),
+            Channel::PitchAccel => Some(&self.pitch_accel),
+            Channel::Deflection(i) => self.deflection.get(i).map(Vec::as_slice),
+            Channel::TyreForce(i) => self.tyre_force.get(i).map(Vec::as_slice),
+            Channel::Time | Channel::Wheel(_) | Channel::Road(_) => None,
+        }
+    }
+
     /// Mean square of a PSD on this response's grid.
     pub fn mean_square(&self, psd: &[f64]) -> f64 {
         trapezoid(&self.f_hz, psd)
@@ -261,10 +286,11 @@ impl Band {
         (self.f_hz[0], self.f_hz[self.f_hz.len() - 1])
     }
 
-    /// The PSD of `channel` (its unit² per Hz) on this band.
-    pub fn psd(&self, frf: &Frf, channel: Channel) -> Vec<f64> {
+    /// The PSD of `channel` (its unit² per Hz) on this band; `None` for a channel `frf` has
+    /// no value of ([`response_at`]).
+    pub fn psd(&self, frf: &Frf, channel: Channel) -> Option<Vec<f64>> {
         (0..self.f_hz.len())
-            .map(|k| channel.at(frf, k, self.seat).norm_sqr() * self.g[k])
+            .map(|k| Some(response_at(channel, frf, k, self.seat)?.norm_sqr() * self.g[k]))
             .collect()
     }
 }
@@ -274,62 +300,50 @@ pub(crate) fn wk_gain(f_hz: &[f64]) -> Vec<f64> {
     f_hz.iter().map(|&f| WK.magnitude(f).powi(2)).collect()
 }
 
-/// One output of a frequency response, as the random response integrates it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Channel {
-    Bounce,
-    Pitch,
-    /// Vertical acceleration at the centre of gravity.
-    AccelCg,
-    /// Vertical acceleration at the seat.
-    AccelSeat,
-    PitchAccel,
-    /// Suspension deflection of an axle (0-based).
-    Deflection(usize),
-    /// Tyre force of a wheel (0-based).
-    TyreForce(usize),
+/// The complex value of `channel` at grid point `k` of `frf`, the seat `seat` m ahead of the
+/// CG; `None` for the channels a frequency response has no value of (time, the wheels, the
+/// road).
+#[inline]
+pub(crate) fn response_at(
+    channel: Channel,
+    frf: &Frf,
+    k: usize,
+    seat: f64,
+) -> Option<Complex<f64>> {
+    let w2 = || (2.0 * PI * frf.f_hz[k]).powi(2);
+    match channel {
+        Channel::SeatAccel => Some((frf.bounce[k] + frf.pitch[k] * seat) * w2()),
+        Channel::PitchAccel => Some(frf.pitch[k] * w2()),
+        c => frf.values(c).map(|v| v[k]),
+    }
 }
 
-impl Channel {
-    /// Its complex value at grid point `k` of `frf`, the seat `seat` m ahead of the CG.
-    #[inline]
-    pub fn at(self, frf: &Frf, k: usize, seat: f64) -> Complex<f64> {
-        let w2 = || (2.0 * PI * frf.f_hz[k]).powi(2);
-        match self {
-            Channel::Bounce => frf.bounce[k],
-            Channel::Pitch => frf.pitch[k],
-            Channel::AccelCg => frf.acceleration[k],
-            Channel::AccelSeat => (frf.bounce[k] + frf.pitch[k] * seat) * w2(),
-            Channel::PitchAccel => frf.pitch[k] * w2(),
-            Channel::Deflection(i) => frf.deflection[i][k],
-            Channel::TyreForce(i) => frf.tyre_force[i][k],
-        }
-    }
-
-    /// Its complex value in the response `x` that `solver` gave at `w` rad/s, the road under the
-    /// wheels `road` (none for a derivative by the damping: the road does not move with it), the
-    /// seat `seat` m ahead of the CG: the same numbers as [`Channel::at`] reads from a [`Frf`].
-    #[inline]
-    pub fn of_state(
-        self,
-        x: &[Complex<f64>],
-        road: Option<&[Complex<f64>]>,
-        w: f64,
-        solver: &Solver,
-        seat: f64,
-    ) -> Complex<f64> {
-        match self {
-            Channel::Bounce => x[0],
-            Channel::Pitch => x[1],
-            Channel::AccelCg => acceleration(x, w),
-            Channel::AccelSeat => (x[0] + x[1] * seat) * w.powi(2),
-            Channel::PitchAccel => x[1] * w.powi(2),
-            Channel::Deflection(i) => deflection(x, solver.positions[i], i),
-            Channel::TyreForce(i) => {
-                let z = road.map_or(Complex::from(0.0), |d| d[i]);
-                tyre_force(x, z, solver.kw[i], i)
-            }
-        }
+/// The complex value of `channel` in the response `x` that `solver` gave at `w` rad/s, the road
+/// under the wheels `road` (none for a derivative by the damping: the road does not move with
+/// it), the seat `seat` m ahead of the CG: the same numbers as [`response_at`] reads from a
+/// [`Frf`], and the wheels' and the road's too. Time has none: the RMS objectives
+/// (`reads_of`) never ask for it.
+#[inline]
+pub(crate) fn state_response(
+    channel: Channel,
+    x: &[Complex<f64>],
+    road: Option<&[Complex<f64>]>,
+    w: f64,
+    solver: &Solver,
+    seat: f64,
+) -> Complex<f64> {
+    let road_at = |i: usize| road.map_or(Complex::from(0.0), |d| d[i]);
+    match channel {
+        Channel::Bounce => x[0],
+        Channel::Pitch => x[1],
+        Channel::Wheel(i) => x[2 + i],
+        Channel::BounceAccel => acceleration(x, w),
+        Channel::SeatAccel => (x[0] + x[1] * seat) * w.powi(2),
+        Channel::PitchAccel => x[1] * w.powi(2),
+        Channel::Deflection(i) => deflection(x, solver.positions[i], i),
+        Channel::TyreForce(i) => tyre_force(x, road_at(i), solver.kw[i], i),
+        Channel::Road(i) => road_at(i),
+        Channel::Time => unreachable!("time is no response of a frequency sweep"),
     }
 }
 
@@ -343,12 +357,15 @@ pub fn random_response(
     let (lo, hi) = band.limits();
     let warnings = resonances(model, lo, hi, options.points)?;
     let frf = frequency_response_at(&model.matrices(), model.positions(), band.speed, &band.f_hz)?;
-    let psd_of = |c: Channel| band.psd(&frf, c);
+    let psd_of = |c: Channel| {
+        band.psd(&frf, c)
+            .expect("a frequency response has the hull's channels and every axle's")
+    };
     let f_hz = &band.f_hz;
     let bounce = psd_of(Channel::Bounce);
     let pitch = psd_of(Channel::Pitch);
-    let accel_cg = psd_of(Channel::AccelCg);
-    let accel_seat = psd_of(Channel::AccelSeat);
+    let accel_cg = psd_of(Channel::BounceAccel);
+    let accel_seat = psd_of(Channel::SeatAccel);
     let pitch_accel = psd_of(Channel::PitchAccel);
     let axles = model.axles();
     let deflection: Vec<Vec<f64>> = (0..axles).map(|i| psd_of(Channel::Deflection(i))).collect();

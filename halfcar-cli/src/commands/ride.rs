@@ -10,7 +10,7 @@ use halfcar_core::ride::{
     GRAVITY, RideMetrics, RideRecorder, WK, comfort_verdict, static_loads, welch,
 };
 use halfcar_core::road::{Road, RoadError, RoadSpec};
-use halfcar_core::{LinearModel, SimOptions, kmh, simulate};
+use halfcar_core::{Channel, LinearModel, SimOptions, kmh, simulate};
 use halfcar_modal::{RandomOptions, RandomResponse, random_response};
 use serde::Serialize;
 
@@ -125,7 +125,7 @@ pub struct Prediction {
     /// The RMS values.
     pub rms: halfcar_modal::RandomRms,
     /// Relative 1 σ spread of a record as long as the simulation's, per metric of `rms` that has one.
-    pub spread: Vec<(String, f64)>,
+    pub spread: Vec<(Channel, f64)>,
 }
 
 /// Runs the command.
@@ -304,16 +304,20 @@ fn run_model<M: LinearModel>(
     warnings.extend(metrics.warnings().iter().map(ToString::to_string));
     let frequency_domain = prediction.as_ref().map(|p| {
         let t = metrics.duration;
-        let mut spread = vec![
-            ("bounce".to_string(), p.rms_spread(&p.bounce, t)),
-            ("pitch".to_string(), p.rms_spread(&p.pitch, t)),
-            ("accel_cg".to_string(), p.rms_spread(&p.accel_cg, t)),
-            ("accel_seat".to_string(), p.rms_spread(&p.accel_seat, t)),
-            ("pitch_accel".to_string(), p.rms_spread(&p.pitch_accel, t)),
+        let hull = [
+            (Channel::Bounce, &p.bounce),
+            (Channel::Pitch, &p.pitch),
+            (Channel::BounceAccel, &p.accel_cg),
+            (Channel::SeatAccel, &p.accel_seat),
+            (Channel::PitchAccel, &p.pitch_accel),
         ];
+        let mut spread: Vec<(Channel, f64)> = hull
+            .into_iter()
+            .map(|(c, psd)| (c, p.rms_spread(psd, t)))
+            .collect();
         for i in 0..p.deflection.len() {
-            spread.push((format!("defl{}", i + 1), p.rms_spread(&p.deflection[i], t)));
-            spread.push((format!("ftyre{}", i + 1), p.rms_spread(&p.tyre_force[i], t)));
+            spread.push((Channel::Deflection(i), p.rms_spread(&p.deflection[i], t)));
+            spread.push((Channel::TyreForce(i), p.rms_spread(&p.tyre_force[i], t)));
         }
         Prediction {
             rms: p.rms.clone(),
@@ -378,8 +382,8 @@ fn markdown(r: &RideReport) -> String {
         let _ = writeln!(s, "**Warning:** {w}\n");
     }
     let fd = r.frequency_domain.as_ref();
-    let spread = |name: &str| {
-        fd.and_then(|p| p.spread.iter().find(|(n, _)| n == name))
+    let spread = |channel: Channel| {
+        fd.and_then(|p| p.spread.iter().find(|&&(c, _)| c == channel))
             .map(|(_, v)| format!("±{:.1} %", 100.0 * v))
             .unwrap_or_default()
     };
@@ -400,35 +404,35 @@ fn markdown(r: &RideReport) -> String {
         "m",
         m.bounce_rms,
         pred(&|p| p.bounce),
-        spread("bounce"),
+        spread(Channel::Bounce),
     );
     row(
         "pitch RMS",
         "rad",
         m.pitch_rms,
         pred(&|p| p.pitch),
-        spread("pitch"),
+        spread(Channel::Pitch),
     );
     row(
         "acceleration RMS at CG",
         "m/s²",
         m.accel_cg_rms,
         pred(&|p| p.accel_cg),
-        spread("accel_cg"),
+        spread(Channel::BounceAccel),
     );
     row(
         "acceleration RMS at seat",
         "m/s²",
         m.accel_seat_rms,
         pred(&|p| p.accel_seat),
-        spread("accel_seat"),
+        spread(Channel::SeatAccel),
     );
     row(
         "pitch acceleration RMS",
         "rad/s²",
         m.pitch_accel_rms,
         pred(&|p| p.pitch_accel),
-        spread("pitch_accel"),
+        spread(Channel::PitchAccel),
     );
     row(
         "a_w (Wk) at CG",

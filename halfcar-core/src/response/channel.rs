@@ -48,6 +48,11 @@ pub enum Channel {
     BounceAccel,
     /// Hull pitch acceleration, rad/s².
     PitchAccel,
+    /// Hull vertical acceleration at the seat, m/s²: `Zb'' + x θ''` with the seat `x` m ahead
+    /// of the centre of gravity, where an analysis takes a seat (`halfcar ride --seat`). Not a
+    /// column of a run ([`Channel::index`] is `None`): the seat is the analysis's, not the
+    /// model's.
+    SeatAccel,
 }
 
 /// How a channel is written: its name (for a per-axle channel, the prefix of its names), unit
@@ -87,6 +92,16 @@ const PER_AXLE: [(OfAxle, Spelling); 4] = [
     ),
     (Channel::Road, spelt("zr", "m", "road height under wheel")),
 ];
+
+/// The channels no run has a column for (they depend on a point an analysis chooses).
+const BEYOND: [(Channel, Spelling); 1] = [(
+    Channel::SeatAccel,
+    spelt(
+        "seat_accel",
+        "m/s^2",
+        "hull vertical acceleration at the seat",
+    ),
+)];
 
 /// The channels of the hull and time: the first three columns and the last two.
 const HEAD: [(Channel, Spelling); 3] = [
@@ -162,7 +177,7 @@ impl Channel {
     }
 
     /// The column of this channel in an `axles`-axle run, or `None` for an axle at or beyond
-    /// `axles`. The inverse of [`Channel::at`].
+    /// `axles` and for [`Channel::SeatAccel`]. The inverse of [`Channel::at`].
     pub fn index(self, axles: usize) -> Option<usize> {
         if let Some(j) = HEAD.iter().position(|&(c, _)| c == self) {
             return Some(j);
@@ -224,14 +239,19 @@ impl Channel {
         }
     }
 
-    /// Its entry of [`PER_AXLE`], [`HEAD`] or [`TAIL`].
+    /// Its entry of [`PER_AXLE`], [`HEAD`], [`TAIL`] or [`BEYOND`].
     fn spelling(self) -> Spelling {
         if let Some((kind, _)) = self.per_axle() {
             return PER_AXLE[kind].1;
         }
-        match HEAD.iter().chain(&TAIL).find(|&&(c, _)| c == self) {
+        match HEAD
+            .iter()
+            .chain(&TAIL)
+            .chain(&BEYOND)
+            .find(|&&(c, _)| c == self)
+        {
             Some(&(_, spelling)) => spelling,
-            None => unreachable!("a channel is either per axle or in HEAD or TAIL"),
+            None => unreachable!("a channel is either per axle or in HEAD, TAIL or BEYOND"),
         }
     }
 }
@@ -269,7 +289,8 @@ impl FromStr for Channel {
     /// ```
     fn from_str(name: &str) -> Result<Self, Self::Err> {
         let unknown = || UnknownChannel { name: name.into() };
-        if let Some(&(c, _)) = HEAD.iter().chain(&TAIL).find(|(_, s)| s.name == name) {
+        let mut whole = HEAD.iter().chain(&TAIL).chain(&BEYOND);
+        if let Some(&(c, _)) = whole.find(|(_, s)| s.name == name) {
             return Ok(c);
         }
         for (make, spelling) in PER_AXLE {
@@ -336,6 +357,7 @@ mod tests {
             names.sort();
             names.dedup();
             assert_eq!(names.len(), all.len(), "names are distinct for {n} axles");
+            assert!(!names.contains(&Channel::SeatAccel.name()));
             for make in [
                 Channel::Wheel,
                 Channel::Deflection,
@@ -345,6 +367,14 @@ mod tests {
                 assert_eq!(make(n).index(n), None, "axle {n} of {n}");
             }
         }
+    }
+
+    #[test]
+    fn the_seat_is_a_channel_but_no_column() {
+        let seat = Channel::SeatAccel;
+        assert_eq!((seat.name().as_str(), seat.unit()), ("seat_accel", "m/s^2"));
+        assert_eq!("seat_accel".parse(), Ok(seat));
+        assert_eq!((seat.index(4), seat.axle()), (None, None));
     }
 
     #[test]

@@ -7,9 +7,9 @@
 //! largest tyre load, the largest travel) and the worst speed are maxima of smooth pieces: each
 //! piece becomes a row of the epigraph QP, as a peak's lobes do.
 
-use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::{GRAVITY, static_loads};
+use halfcar_core::{Channel, LinearModel};
 
 use super::OptimiseError;
 use super::peak::{Evaluation, Piece, Smooth};
@@ -17,7 +17,7 @@ use super::problem::{Limit, Output, Over, Problem};
 use super::spectrum::{Prepared, Request, mean_squares};
 use crate::RandomOptions;
 use crate::frf::Solver;
-use crate::random::{Band, Channel, wk_gain};
+use crate::random::{Band, wk_gain};
 
 /// Grid points of the band: those of `halfcar ride`'s random response.
 pub const RMS_POINTS: usize = 4000;
@@ -47,8 +47,8 @@ fn reads_of(o: Output, axles: usize) -> Vec<Read> {
     match o {
         Output::BounceRms => vec![(Channel::Bounce, false)],
         Output::PitchRms => vec![(Channel::Pitch, false)],
-        Output::AccelRms => vec![(Channel::AccelCg, false)],
-        Output::AccelWkRms => vec![(Channel::AccelSeat, true)],
+        Output::AccelRms => vec![(Channel::BounceAccel, false)],
+        Output::AccelWkRms => vec![(Channel::SeatAccel, true)],
         Output::TyreLoadRms => (0..axles).map(|i| (Channel::TyreForce(i), false)).collect(),
         Output::TravelRms => (0..axles)
             .map(|i| (Channel::Deflection(i), false))

@@ -10,11 +10,12 @@
 
 use core::f64::consts::PI;
 
+use halfcar_core::Channel;
 use nalgebra::Complex;
 
 use crate::error::ModalError;
 use crate::frf::Solver;
-use crate::random::{Band, Channel};
+use crate::random::{Band, state_response};
 
 /// The road side of a band: `d_i(f)` under each wheel and the forcing `B d(f)`, per frequency.
 #[derive(Clone, Debug)]
@@ -93,10 +94,17 @@ pub(crate) fn mean_squares(
         }
         for (q, &(channel, gain)) in requests.iter().enumerate() {
             let weigh = |p: f64| gain.map_or(p, |wk| p * wk[k]);
-            let h = channel.of_state(&x, Some(road), w, solver, band.seat);
+            let h = state_response(channel, &x, Some(road), w, solver, band.seat);
             y1[q] = weigh(h.norm_sqr() * band.g[k]);
             for g in 0..ng {
-                let dh = channel.of_state(&cols[g * n..(g + 1) * n], None, w, solver, band.seat);
+                let dh = state_response(
+                    channel,
+                    &cols[g * n..(g + 1) * n],
+                    None,
+                    w,
+                    solver,
+                    band.seat,
+                );
                 d1[q * ng + g] = weigh(2.0 * (h.conj() * dh).re * band.g[k]);
             }
         }

@@ -5,13 +5,13 @@
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::RideRecorder;
 use halfcar_core::road::Road;
-use halfcar_core::{LinearModel, simulate};
+use halfcar_core::{Channel, LinearModel, simulate};
 
 use super::problem::{OptimiseRoad, Output, Over, Problem};
 use super::rms::RmsSetup;
 use super::{OptimiseError, Settings};
 use crate::frf::frequency_response_at;
-use crate::random::{Band, Channel, rms_spread, wk_gain};
+use crate::random::{Band, rms_spread, wk_gain};
 
 /// Seconds after the rear wheel leaves the road's fade-in before the record starts (as `ride`).
 pub const SETTLE_EXTRA: f64 = 2.0;
@@ -135,7 +135,9 @@ pub(crate) fn verify<M: LinearModel>(
         let wk = wk_gain(&band.f_hz);
         // (rms, relative 1σ) of a channel, as `ride` takes the spread of a record that long.
         let fd = |c: Channel, gain: Option<&[f64]>| {
-            spread_of(band, &band.psd(&frf, c), gain, metrics.duration)
+            let psd = band.psd(&frf, c);
+            let psd = psd.expect("a frequency response has the hull's channels and every axle's");
+            spread_of(band, &psd, gain, metrics.duration)
         };
         // (frequency domain, relative 1σ, record) of an output.
         let measure = |output: Output| {
@@ -143,8 +145,8 @@ pub(crate) fn verify<M: LinearModel>(
             match output {
                 Output::BounceRms => with(fd(Channel::Bounce, None), metrics.bounce_rms),
                 Output::PitchRms => with(fd(Channel::Pitch, None), metrics.pitch_rms),
-                Output::AccelRms => with(fd(Channel::AccelCg, None), metrics.accel_cg_rms),
-                Output::AccelWkRms => with(fd(Channel::AccelSeat, Some(&wk)), metrics.seat_wk.a_w),
+                Output::AccelRms => with(fd(Channel::BounceAccel, None), metrics.accel_cg_rms),
+                Output::AccelWkRms => with(fd(Channel::SeatAccel, Some(&wk)), metrics.seat_wk.a_w),
                 Output::TyreLoadRms => worst(axles.map(|i| {
                     let a = &metrics.axles[i];
                     with(
