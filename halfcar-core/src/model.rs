@@ -17,6 +17,7 @@
 use core::fmt::Debug;
 use core::ops::Mul;
 
+use crate::Channel;
 use crate::error::{LayoutError, ParamError};
 use crate::lanes::{Lane, Lanes};
 use crate::matrices::SystemMatrices;
@@ -222,10 +223,12 @@ pub fn check_layout(positions: &[f64]) -> Result<(), LayoutError> {
 /// assert_eq!(halfcar_core::state_names(2), ["bounce", "pitch", "zw1", "zw2", "bounce_rate", "pitch_rate", "vw1", "vw2"]);
 /// ```
 pub fn state_names(axles: usize) -> Vec<String> {
-    let mut names = vec!["bounce".to_string(), "pitch".to_string()];
-    names.extend((1..=axles).map(|i| format!("zw{i}")));
-    names.push("bounce_rate".into());
-    names.push("pitch_rate".into());
+    // The displacements are output channels and keep their names; the rates are `<name>_rate`
+    // for the hull and `vw<i>` for the wheels.
+    let mut names = vec![Channel::Bounce.name(), Channel::Pitch.name()];
+    names.extend((0..axles).map(|i| Channel::Wheel(i).name()));
+    names.push(format!("{}_rate", Channel::Bounce));
+    names.push(format!("{}_rate", Channel::Pitch));
     names.extend((1..=axles).map(|i| format!("vw{i}")));
     names
 }

@@ -12,7 +12,7 @@
 //! read and written through `fmi2GetInteger`/`fmi2SetInteger`). A vehicle without nonlinear
 //! elements has the table of the linear model, so its Real variables keep their indices.
 
-use halfcar_core::{Params, state_names, states};
+use halfcar_core::{Channel, Params, state_names, states};
 
 /// One variable of the FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -230,13 +230,13 @@ impl Layout {
         let states = state_names(axles);
         layout.names = (0..layout.len() as u32)
             .map(|vr| match layout.var(vr).expect("vr within the table") {
-                Var::Road(i) => format!("zr{}", i + 1),
+                Var::Road(i) => Channel::Road(i).name(),
                 Var::State(k) => states[k].clone(),
                 Var::Derivative(k) => format!("der({})", states[k]),
-                Var::Deflection(i) => format!("defl{}", i + 1),
-                Var::TyreForce(i) => format!("ftyre{}", i + 1),
-                Var::BounceAccel => "bounce_accel".into(),
-                Var::PitchAccel => "pitch_accel".into(),
+                Var::Deflection(i) => Channel::Deflection(i).name(),
+                Var::TyreForce(i) => Channel::TyreForce(i).name(),
+                Var::BounceAccel => Channel::BounceAccel.name(),
+                Var::PitchAccel => Channel::PitchAccel.name(),
                 Var::Param(p) => match p {
                     Param::Mb => "mb".into(),
                     Param::Iy => "iy".into(),
