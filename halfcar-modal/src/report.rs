@@ -11,7 +11,7 @@
 
 use crate::analysis::ModalAnalysis;
 use crate::damped::ComplexShape;
-use crate::kind::EnergyFractions;
+use crate::kind::{EnergyFractions, ModeKind};
 use crate::modes::ModeShape;
 
 /// One undamped mode as reported.
@@ -20,8 +20,8 @@ use crate::modes::ModeShape;
 pub struct UndampedEntry {
     /// Natural frequency, Hz.
     pub frequency_hz: f64,
-    /// Kind, as displayed (`bounce`, `pitch`, `wheel-hop (...)`, `coupled (...)`).
-    pub kind: String,
+    /// Kind (written as displayed: `bounce`, `pitch`, `wheel-hop (...)`, `coupled (...)`).
+    pub kind: ModeKind,
     /// Mass-normalised shape.
     pub shape: ModeShape,
     /// Kinetic-energy shares.
@@ -40,8 +40,8 @@ pub struct DampedEntry {
     pub damped_frequency_hz: f64,
     /// `-Re λ/|λ|`.
     pub damping_ratio: f64,
-    /// Kind, as displayed.
-    pub kind: String,
+    /// Kind (written as displayed).
+    pub kind: ModeKind,
     /// `[Re λ, Im λ]`, 1/s.
     pub eigenvalue: [f64; 2],
     /// Amplitude and phase (degrees) per degree of freedom `[Zb, θ, Zw..]`.
@@ -101,7 +101,7 @@ impl ModalReport {
                 .iter()
                 .map(|m| UndampedEntry {
                     frequency_hz: m.frequency_hz,
-                    kind: m.kind.to_string(),
+                    kind: m.kind.clone(),
                     shape: m.shape.clone(),
                     energy: m.energy.clone(),
                     residual: m.residual,
@@ -115,7 +115,7 @@ impl ModalReport {
                     natural_frequency_hz: m.natural_frequency_hz,
                     damped_frequency_hz: m.damped_frequency_hz,
                     damping_ratio: m.damping_ratio,
-                    kind: m.kind.to_string(),
+                    kind: m.kind.clone(),
                     eigenvalue: m.eigenvalue,
                     shape: m.shape.clone(),
                     residual: m.residual,

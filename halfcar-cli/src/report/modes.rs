@@ -129,8 +129,8 @@ pub fn markdown(report: &ModalReport, shape_images: &[String]) -> String {
             let kind = report
                 .undamped
                 .get(k)
-                .map(|m| m.kind.as_str())
-                .unwrap_or("");
+                .map(|m| m.kind.to_string())
+                .unwrap_or_default();
             let _ = writeln!(s, "![mode {}: {kind}]({file})", k + 1);
         }
     }
