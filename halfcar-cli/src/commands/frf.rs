@@ -23,8 +23,8 @@ use crate::vehicle::VehicleArgs;
 ///   bounce        hull bounce at the CG, m/m
 ///   pitch         hull pitch (nose up +), rad/m
 ///   bounce_accel  hull vertical acceleration at the CG, (m/s^2)/m
-///   defl<i>       suspension deflection Zb + l_i θ - Zw_i of axle i, m/m
-///   ftyre<i>      dynamic tyre force Kw_i (z_ri - Zw_i) of axle i (more load +), N/m
+///   deflI         suspension deflection Zb + l_I θ - Zw_I of axle I (from 1), m/m
+///   ftyreI        dynamic tyre force Kw_I (z_rI - Zw_I) of axle I (more load +), N/m
 /// (the names of `halfcar simulate`'s columns)
 ///
 /// Examples:
