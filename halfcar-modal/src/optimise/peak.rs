@@ -4,51 +4,52 @@
 use halfcar_core::integrate::simulate_explicit;
 use halfcar_core::response::turning_point;
 use halfcar_core::sensitivity::Sensitivity;
-use halfcar_core::{Model, Observer, Sample};
+use halfcar_core::{Channel, Model, Observer, Sample};
 
 use super::OptimiseError;
 use super::problem::{Limit, Output, Problem};
 
-/// A sampled quantity of the response.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Quantity {
-    Output(Output),
-    /// Suspension deflection of an axle (0-based), m.
-    Travel(usize),
-    /// Tyre force change of a wheel (0-based), N.
-    TyreForce(usize),
+/// The channel a peak objective's output samples: the hull's bounce, pitch or vertical
+/// acceleration; `None` for an RMS output (the frequency domain's, never sampled).
+fn sampled(output: Output) -> Option<Channel> {
+    match output {
+        Output::Bounce => Some(Channel::Bounce),
+        Output::Pitch => Some(Channel::Pitch),
+        Output::Accel => Some(Channel::BounceAccel),
+        _ => None,
+    }
 }
 
-impl Quantity {
-    #[inline]
-    fn of(self, s: &Sample<'_>) -> f64 {
-        match self {
-            Quantity::Output(Output::Bounce) => s.bounce(),
-            Quantity::Output(Output::Pitch) => s.pitch(),
-            Quantity::Output(Output::Accel) => s.bounce_accel(),
-            Quantity::Output(o) => unreachable!("{} is an RMS output: never sampled", o.name()),
-            Quantity::Travel(i) => s.deflection(i),
-            Quantity::TyreForce(i) => s.tyre_force(i),
-        }
+/// The value of `channel` in sample `s`, for the channels a [`Layout`] records: the hull's
+/// bounce, pitch and acceleration and each axle's deflection and tyre force.
+#[inline]
+fn value_of(channel: Channel, s: &Sample<'_>) -> f64 {
+    match channel {
+        Channel::Bounce => s.bounce(),
+        Channel::Pitch => s.pitch(),
+        Channel::BounceAccel => s.bounce_accel(),
+        Channel::Deflection(i) => s.deflection(i),
+        Channel::TyreForce(i) => s.tyre_force(i),
+        c => unreachable!("{c} is no peak the optimiser records"),
     }
+}
 
-    /// Its rate, where the state gives it (what the peaks between samples are refined with, as
-    /// [`halfcar_core::Metrics`] refines them); `None` for the acceleration and tyre forces.
-    #[inline]
-    fn rate_of(self, s: &Sample<'_>) -> Option<f64> {
-        match self {
-            Quantity::Output(Output::Bounce) => Some(s.rate[0]),
-            Quantity::Output(Output::Pitch) => Some(s.rate[1]),
-            Quantity::Travel(i) => Some(s.rate[0] + s.positions[i] * s.rate[1] - s.rate[2 + i]),
-            Quantity::Output(_) | Quantity::TyreForce(_) => None,
-        }
+/// Its rate, where the state gives it (what the peaks between samples are refined with, as
+/// [`halfcar_core::Metrics`] refines them); `None` for the acceleration and tyre forces.
+#[inline]
+fn rate_of(channel: Channel, s: &Sample<'_>) -> Option<f64> {
+    match channel {
+        Channel::Bounce => Some(s.rate[0]),
+        Channel::Pitch => Some(s.rate[1]),
+        Channel::Deflection(i) => Some(s.rate[0] + s.positions[i] * s.rate[1] - s.rate[2 + i]),
+        _ => None,
     }
 }
 
 /// The quantities recorded at every evaluation, and what each one is for.
 #[derive(Clone, Debug)]
 pub(crate) struct Layout {
-    pub quantities: Vec<Quantity>,
+    pub quantities: Vec<Channel>,
     /// Per objective term: its quantity's index and weight.
     pub terms: Vec<(usize, f64)>,
     /// Per constraint: the indices of its quantities (one per axle, or the hull's one).
@@ -59,17 +60,20 @@ impl Layout {
     pub fn new(problem: &Problem, axles: usize) -> Self {
         let mut quantities = Vec::new();
         let mut terms = Vec::new();
+        // An RMS objective's terms are evaluated in the frequency domain (`rms`), not sampled.
         for t in &problem.settings.objective.terms {
-            terms.push((quantities.len(), t.weight));
-            quantities.push(Quantity::Output(t.output));
+            if let Some(channel) = sampled(t.output) {
+                terms.push((quantities.len(), t.weight));
+                quantities.push(channel);
+            }
         }
         let mut limits = Vec::new();
         for (limit, _) in &problem.limits {
             let first = quantities.len();
             match limit {
-                Limit::Travel => quantities.extend((0..axles).map(Quantity::Travel)),
-                Limit::TyreForce => quantities.extend((0..axles).map(Quantity::TyreForce)),
-                Limit::Accel => quantities.push(Quantity::Output(Output::Accel)),
+                Limit::Travel => quantities.extend((0..axles).map(Channel::Deflection)),
+                Limit::TyreForce => quantities.extend((0..axles).map(Channel::TyreForce)),
+                Limit::Accel => quantities.push(Channel::BounceAccel),
                 // Evaluated in the frequency domain (`rms`), not sampled.
                 Limit::TravelRms | Limit::TyreLoadRms | Limit::TyreLoadRatio | Limit::Bound(_) => {}
             }
@@ -126,7 +130,7 @@ impl Series {
 
 struct Recorder<'a, M: Model> {
     sens: &'a Sensitivity<M>,
-    quantities: &'a [Quantity],
+    quantities: &'a [Channel],
     series: Vec<Series>,
 }
 
@@ -134,15 +138,15 @@ impl<M: Model> Observer for Recorder<'_, M> {
     fn observe(&mut self, s: &Sample<'_>) {
         let m = self.sens.parameters();
         for (q, series) in self.quantities.iter().zip(&mut self.series) {
-            series.values.push(q.of(s));
-            if let Some(r) = q.rate_of(s) {
+            series.values.push(value_of(*q, s));
+            if let Some(r) = rate_of(*q, s) {
                 series.rates.push(r);
             }
         }
         for j in 0..m {
             let d = self.sens.derivative_sample(s, j);
             for (q, series) in self.quantities.iter().zip(&mut self.series) {
-                series.grads.push(q.of(&d));
+                series.grads.push(value_of(*q, &d));
             }
         }
     }
