@@ -2,10 +2,8 @@
 
 use std::io::{self, Write};
 
-use halfcar_core::{LinearModel, from_kmh};
-use halfcar_modal::{
-    Frf, FrfChannel, FrfOptions, UndampedMode, frequency_response, undamped_modes,
-};
+use halfcar_core::{Channel, LinearModel, from_kmh};
+use halfcar_modal::{Complex, Frf, FrfOptions, UndampedMode, frequency_response, undamped_modes};
 
 use super::flags::{OutputArgs, hertz, plot_format, points, speed_kmh};
 use crate::error::{CliError, CliResult, OneOf};
@@ -22,11 +20,12 @@ use crate::vehicle::VehicleArgs;
 ///
 /// CSV columns: f_hz (Hz), then CHANNEL_mag and CHANNEL_phase for each channel, phase in
 /// degrees in (-180, 180], relative to the road under the front wheel:
-///   bounce      hull bounce at the CG, m/m
-///   pitch       hull pitch (nose up +), rad/m
-///   hull_accel  hull vertical acceleration at the CG, (m/s^2)/m
-///   defl_i      suspension deflection Zb + l_i θ - Zw_i of axle i, m/m
-///   tyre_force_i  dynamic tyre force Kw_i (z_ri - Zw_i) of axle i (more load +), N/m
+///   bounce        hull bounce at the CG, m/m
+///   pitch         hull pitch (nose up +), rad/m
+///   bounce_accel  hull vertical acceleration at the CG, (m/s^2)/m
+///   deflI         suspension deflection Zb + l_I θ - Zw_I of axle I (from 1), m/m
+///   ftyreI        dynamic tyre force Kw_I (z_rI - Zw_I) of axle I (more load +), N/m
+/// (the names of `halfcar simulate`'s columns)
 ///
 /// Examples:
 ///   halfcar frf --vehicle 8x8 --speed 40 > frf.csv
@@ -115,7 +114,7 @@ pub fn run(con: &mut Console<'_>, args: Args) -> CliResult {
             // The channels are written from the response itself, into the place `json` keeps
             // for them.
             let json = json(&loaded.label, &positions, args.speed, &frf, &modes);
-            let channels = Channels(frf.channels());
+            let channels = Channels(frf.channels().collect());
             emit(con, args.file.output.as_deref(), |w| {
                 crate::output::write_json_with(w, &json, "channels", &channels)
             })
@@ -192,7 +191,7 @@ fn json(
 /// The channels of a response as the JSON lists them: each an object of its `magnitude` and
 /// `phase_deg` at every frequency, its `name` and `unit` (in that order: a `serde_json` map's,
 /// as it always was), computed as they are written.
-struct Channels<'a>(Vec<FrfChannel<'a>>);
+struct Channels<'a>(Vec<(Channel, &'a [Complex<f64>])>);
 
 impl serde::Serialize for Channels<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -203,22 +202,22 @@ impl serde::Serialize for Channels<'_> {
                 s.collect_seq((self.0)())
             }
         }
-        struct One<'a>(&'a FrfChannel<'a>);
+        struct One<'a>(Channel, &'a [Complex<f64>]);
         impl serde::Serialize for One<'_> {
             fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-                let values = self.0.values;
+                let values = self.1;
                 let mut map = s.serialize_map(Some(4))?;
                 map.serialize_entry("magnitude", &Each(|| values.iter().map(|z| z.norm())))?;
-                map.serialize_entry("name", &self.0.name)?;
+                map.serialize_entry("name", &self.0)?;
                 let phase = || values.iter().map(|&z| halfcar_modal::phase_deg(z));
                 map.serialize_entry("phase_deg", &Each(phase))?;
-                map.serialize_entry("unit", self.0.unit)?;
+                map.serialize_entry("unit", &Frf::unit(self.0))?;
                 map.end()
             }
         }
         let mut seq = s.serialize_seq(Some(self.0.len()))?;
-        for c in &self.0 {
-            seq.serialize_element(&One(c))?;
+        for &(c, values) in &self.0 {
+            seq.serialize_element(&One(c, values))?;
         }
         seq.end()
     }
@@ -263,36 +262,27 @@ fn magnitudes(values: &[halfcar_modal::Complex<f64>]) -> Vec<f64> {
 
 fn bode(title: &str, frf: &Frf, modes: &[UndampedMode]) -> Vec<Panel> {
     let marks = markers(frf, modes);
-    let panel = |name: &str, what: &str, unit: &str, mags: Vec<f64>| {
+    let panel = |channel: Channel, what: &str, values: &[halfcar_modal::Complex<f64>]| {
+        let name = channel.name();
+        let unit = Frf::unit(channel);
         let mut p = Panel::new(
             format!("{what}: {title}"),
             "f (Hz)",
             format!("|{name}| ({unit})"),
         )
-        .with(Series::new(name, &frf.f_hz, &mags));
+        .with(Series::new(&name, &frf.f_hz, &magnitudes(values)));
         p.x_scale = Scale::Log;
         p.y_scale = Scale::Log;
         p.markers = marks.clone();
         p
     };
     vec![
+        panel(Channel::Bounce, "Bounce transmissibility", &frf.bounce),
+        panel(Channel::Pitch, "Pitch per road height", &frf.pitch),
         panel(
-            "bounce",
-            "Bounce transmissibility",
-            "m/m",
-            magnitudes(&frf.bounce),
-        ),
-        panel(
-            "pitch",
-            "Pitch per road height",
-            "rad/m",
-            magnitudes(&frf.pitch),
-        ),
-        panel(
-            "hull_accel",
+            Channel::BounceAccel,
             "Hull acceleration per road height",
-            "(m/s^2)/m",
-            magnitudes(&frf.acceleration),
+            &frf.acceleration,
         ),
     ]
 }

@@ -7,9 +7,9 @@
 //! largest tyre load, the largest travel) and the worst speed are maxima of smooth pieces: each
 //! piece becomes a row of the epigraph QP, as a peak's lobes do.
 
-use halfcar_core::LinearModel;
 use halfcar_core::check::OutOfRange;
 use halfcar_core::ride::{GRAVITY, static_loads};
+use halfcar_core::{Channel, LinearModel};
 
 use super::OptimiseError;
 use super::peak::{Evaluation, Piece, Smooth};
@@ -17,7 +17,7 @@ use super::problem::{AcrossSpeeds, Figure, Limit, Problem};
 use super::spectrum::{Prepared, Request, mean_squares};
 use crate::RandomOptions;
 use crate::frf::Solver;
-use crate::random::{Band, Channel, wk_gain};
+use crate::random::{Band, wk_gain};
 
 /// Grid points of the band: those of `halfcar ride`'s random response.
 pub const RMS_POINTS: usize = 4000;
@@ -68,8 +68,8 @@ fn reads_of(o: Figure, axles: usize) -> Vec<ChannelRead> {
     match o {
         Figure::BounceRms => vec![ChannelRead::plain(Channel::Bounce)],
         Figure::PitchRms => vec![ChannelRead::plain(Channel::Pitch)],
-        Figure::AccelRms => vec![ChannelRead::plain(Channel::AccelCg)],
-        Figure::AccelWkRms => vec![ChannelRead::wk_weighted(Channel::AccelSeat)],
+        Figure::AccelRms => vec![ChannelRead::plain(Channel::BounceAccel)],
+        Figure::AccelWkRms => vec![ChannelRead::wk_weighted(Channel::SeatAccel)],
         Figure::TyreLoadRms => (0..axles)
             .map(|i| ChannelRead::plain(Channel::TyreForce(i)))
             .collect(),

@@ -88,7 +88,7 @@ pub struct Args {
     /// accel_wk_rms on a random road].
     #[arg(long, value_name = "SPEC", value_parser = objective)]
     pub objective: Option<Objective>,
-    /// AcrossSpeeds several --speeds: the worst case, or the mean (RMS objectives only).
+    /// Over several --speeds: the worst case, or the mean (RMS objectives only).
     #[arg(long, value_name = "HOW", default_value = "worst", value_parser = over)]
     pub over: AcrossSpeeds,
     /// Seat position for accel_wk_rms, m ahead of the centre of gravity.
