@@ -90,12 +90,6 @@ impl Response {
             .map(Vec::as_slice)
     }
 
-    /// [`Response::channel`] by name (`bounce`, `zw2`: the CSV header's), for names a user
-    /// typed; `None` for a name that is no channel of this run.
-    pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.channel(name.parse().ok()?)
-    }
-
     /// Writes sample `k`, one value per channel in column order, into `row`.
     ///
     /// # Panics
@@ -129,10 +123,10 @@ impl Response {
     /// the history on (to numpy, say) without copying it.
     ///
     /// ```
-    /// use halfcar_core::{Paper4x4, SimOptions, record, road::Step};
+    /// use halfcar_core::{Channel, Paper4x4, SimOptions, record, road::Step};
     /// let opts = SimOptions { speed: 10.0, t_end: 1.0, ..SimOptions::default() };
     /// let r = record(&Paper4x4::paper(), &Step::builder().height(0.1).at_distance(1.0).unwrap(), &opts).unwrap();
-    /// let bounce = r.column("bounce").unwrap().to_vec();
+    /// let bounce = r.channel(Channel::Bounce).unwrap().to_vec();
     /// let columns = r.into_columns();
     /// assert_eq!(columns[0].0, "t");
     /// assert_eq!(columns[1], ("bounce".to_string(), bounce));
@@ -236,7 +230,7 @@ mod tests {
                 let j = c.index(3).unwrap();
                 assert_eq!(r.channel(c).unwrap()[k], v, "{c} at {k}");
                 assert_eq!(row[j], v, "{c} at {k}");
-                assert_eq!(r.column(&c.name()).unwrap()[k], v, "{c} at {k}");
+                assert_eq!(c.name().parse::<Channel>(), Ok(c));
                 assert_eq!(r.names()[j], c.name());
             }
             seen = sample.len();
@@ -252,7 +246,6 @@ mod tests {
             assert_eq!(r.channel(make(3)), None);
         }
         assert_eq!(r.channel(Channel::Wheel(3)), None);
-        assert_eq!(r.column("Bounce"), None);
         assert!(r.channels().eq(Channel::all(3)));
     }
 

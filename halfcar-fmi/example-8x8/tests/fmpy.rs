@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 mod fmpy;
 
 use halfcar_core::road::Step;
-use halfcar_core::{Model, SimOptions, record};
+use halfcar_core::{Channel, Model, SimOptions, record};
 use halfcar_fmi::Fmu;
 use halfcar_fmi_8x8::Apc8x8;
 
@@ -83,7 +83,8 @@ fn exported_8x8_through_fmpy_is_cores_run() {
     ] {
         assert_eq!(rows.len(), 10_001, "{what}");
         for name in ["bounce", "pitch", "zw1", "zw4", "defl2", "defl3"] {
-            let want = run.column(name).expect("column");
+            let channel: Channel = name.parse().expect("a channel");
+            let want = run.channel(channel).expect("a channel of the 8x8");
             let k = 1 + check.names.iter().position(|n| n == name).expect("name");
             let worst = rows
                 .iter()
