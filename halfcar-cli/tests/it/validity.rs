@@ -16,16 +16,22 @@ fn stderr_of(args: &[&str]) -> (String, String) {
     )
 }
 
-#[test]
-fn a_step_near_the_rk4_limit_warns_on_stderr_and_in_the_json() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("stiff.toml");
+/// A 4x4 whose tyres are 100 times Table 1's (an RK4 limit of a few ms), written into `dir`:
+/// the path to pass as `--vehicle`.
+fn stiff_vehicle(dir: &std::path::Path) -> String {
+    let path = dir.join("stiff.toml");
     std::fs::write(
         &path,
         "axles = [2.38, -2.38]\nmb = 11000.0\niy = 57499.2\nkb = 200000.0\ncb = 28000.0\nkw = 1.25e8\nmw = 190.0\n",
     )
     .unwrap();
-    let vehicle = path.display().to_string();
+    path.display().to_string()
+}
+
+#[test]
+fn a_step_near_the_rk4_limit_warns_on_stderr_and_in_the_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let vehicle = stiff_vehicle(dir.path());
     // The limit of this vehicle is about 2.2 ms; 2 ms is 90 % of it.
     let (out, err) = stderr_of(&[
         "simulate",
@@ -152,13 +158,7 @@ fn rk4_sentence(stderr: &str) -> Option<&str> {
 #[test]
 fn every_integrating_command_warns_as_simulate_does() {
     let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("stiff.toml");
-    std::fs::write(
-        &path,
-        "axles = [2.38, -2.38]\nmb = 11000.0\niy = 57499.2\nkb = 200000.0\ncb = 28000.0\nkw = 1.25e8\nmw = 190.0\n",
-    )
-    .unwrap();
-    let vehicle = path.display().to_string();
+    let vehicle = stiff_vehicle(dir.path());
     let v = vehicle.as_str();
     let (_, err) = stderr_of(&[
         "simulate",
