@@ -317,17 +317,7 @@ pub unsafe fn fmi2GetReal<M: Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetReal";
-    unsafe {
-        with::<M>(c, F, |comp| {
-            let vr = slice(F, vr, nvr)?;
-            let value = slice_mut(F, value, nvr)?;
-            for (v, &r) in value.iter_mut().zip(vr) {
-                *v = comp.instance.get_real(r)?;
-            }
-            Ok(())
-        })
-    }
+    unsafe { get_each::<M, _>(c, "fmi2GetReal", vr, nvr, value, Instance::get_real) }
 }
 
 /// `fmi2SetReal`.
@@ -337,17 +327,7 @@ pub unsafe fn fmi2SetReal<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetReal";
-    unsafe {
-        with::<M>(c, F, |comp| {
-            let vr = slice(F, vr, nvr)?;
-            let value = slice(F, value, nvr)?;
-            for (&v, &r) in value.iter().zip(vr) {
-                comp.instance.set_real(r, v)?;
-            }
-            Ok(())
-        })
-    }
+    unsafe { set_each::<M, _>(c, "fmi2SetReal", vr, nvr, value, Instance::set_real) }
 }
 
 /// `fmi2GetInteger`: the one Integer (Enumeration) variable is `contact`.
@@ -357,17 +337,7 @@ pub unsafe fn fmi2GetInteger<M: Model>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    const F: &str = "fmi2GetInteger";
-    unsafe {
-        with::<M>(c, F, |comp| {
-            let vr = slice(F, vr, nvr)?;
-            let value = slice_mut(F, value, nvr)?;
-            for (v, &r) in value.iter_mut().zip(vr) {
-                *v = comp.instance.get_integer(r)?;
-            }
-            Ok(())
-        })
-    }
+    unsafe { get_each::<M, _>(c, "fmi2GetInteger", vr, nvr, value, Instance::get_integer) }
 }
 
 /// `fmi2SetInteger`.
@@ -377,13 +347,45 @@ pub unsafe fn fmi2SetInteger<M: Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetInteger";
+    unsafe { set_each::<M, _>(c, "fmi2SetInteger", vr, nvr, value, Instance::set_integer) }
+}
+
+/// `fmi2Get<Type>`: each of the `nvr` value references read into `value`.
+unsafe fn get_each<M: Model, T>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    get: fn(&Instance<M>, u32) -> Result<T, FmiError>,
+) -> fmi2Status {
     unsafe {
-        with::<M>(c, F, |comp| {
-            let vr = slice(F, vr, nvr)?;
-            let value = slice(F, value, nvr)?;
+        with::<M>(c, function, |comp| {
+            let vr = slice(function, vr, nvr)?;
+            let value = slice_mut(function, value, nvr)?;
+            for (v, &r) in value.iter_mut().zip(vr) {
+                *v = get(&comp.instance, r)?;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// `fmi2Set<Type>`: each of the `nvr` values written to its value reference.
+unsafe fn set_each<M: Model, T: Copy>(
+    c: fmi2Component,
+    function: &'static str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    set: fn(&mut Instance<M>, u32, T) -> Result<(), FmiError>,
+) -> fmi2Status {
+    unsafe {
+        with::<M>(c, function, |comp| {
+            let vr = slice(function, vr, nvr)?;
+            let value = slice(function, value, nvr)?;
             for (&v, &r) in value.iter().zip(vr) {
-                comp.instance.set_integer(r, v)?;
+                set(&mut comp.instance, r, v)?;
             }
             Ok(())
         })
