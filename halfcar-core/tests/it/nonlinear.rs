@@ -347,6 +347,22 @@ fn opts(method: Method, speed: f64) -> SimOptions {
     }
 }
 
+/// `ẋ` of the Table 1 layout with parameters `p` and with `q` at state `x` over road `z`, for
+/// the generated and for the runtime model: `(which, with p, with q)`.
+fn rates_of_both(
+    p: &Params,
+    q: &Params,
+    x: &[f64],
+    z: &[f64],
+) -> [(&'static str, Vec<f64>, Vec<f64>); 2] {
+    let generated = |p: &Params| rate_of(&Paper8x8::with_params(p).unwrap(), x, z);
+    let runtime = |p: &Params| rate_of(&RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(), x, z);
+    [
+        ("generated", generated(p), generated(q)),
+        ("runtime", runtime(p), runtime(q)),
+    ]
+}
+
 /// The model's `ẋ` at state `x` over road heights `z`.
 fn rate_of<M: Model>(m: &M, x: &[f64], z: &[f64]) -> Vec<f64> {
     let mut s = m.zero_state();
@@ -872,26 +888,7 @@ fn a_stop_adds_its_stiffness_past_its_gap_and_nothing_before() {
                 road[i] = x[2 + i];
                 let pushes = if bump { 1.0 } else { -1.0 };
                 let force = k * e.max(0.0); // pushing hull and wheel apart for a bump stop
-                for (what, with, plain) in [
-                    (
-                        "generated",
-                        rate_of(&Paper8x8::with_params(&p).unwrap(), &x, &road),
-                        rate_of(&Paper8x8::with_params(&bare).unwrap(), &x, &road),
-                    ),
-                    (
-                        "runtime",
-                        rate_of(
-                            &RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
-                            &x,
-                            &road,
-                        ),
-                        rate_of(
-                            &RuntimeModel::new(L8.to_vec(), bare.clone()).unwrap(),
-                            &x,
-                            &road,
-                        ),
-                    ),
-                ] {
+                for (what, with, plain) in rates_of_both(&p, &bare, &x, &road) {
                     let mut added = [0.0; 12];
                     added[n + 2] = pushes * force / car.mb;
                     added[n + 3] = pushes * car.l[i] * force / car.iy;
@@ -947,26 +944,7 @@ fn each_damping_works_only_in_its_own_direction() {
                 other.cb[i] *= 3.0;
             }
             let road = [0.0; 4];
-            for (what, got, again) in [
-                (
-                    "generated",
-                    rate_of(&Paper8x8::with_params(&p).unwrap(), &x, &road),
-                    rate_of(&Paper8x8::with_params(&other).unwrap(), &x, &road),
-                ),
-                (
-                    "runtime",
-                    rate_of(
-                        &RuntimeModel::new(L8.to_vec(), p.clone()).unwrap(),
-                        &x,
-                        &road,
-                    ),
-                    rate_of(
-                        &RuntimeModel::new(L8.to_vec(), other.clone()).unwrap(),
-                        &x,
-                        &road,
-                    ),
-                ),
-            ] {
+            for (what, got, again) in rates_of_both(&p, &other, &x, &road) {
                 let what = format!("{what}, axle {}, defl' = {rate}", i + 1);
                 same_rate(&what, &got, &want, 1e-14);
                 same_rate(
