@@ -194,31 +194,61 @@ impl Objective {
     }
 
     pub(crate) fn check(&self) -> Result<(), OptimiseError> {
-        let bad = |allowed: &str| OptimiseError::InvalidSetting {
-            field: "objective",
-            value: self.to_string(),
-            allowed: allowed.to_string().into(),
-        };
+        match self.flaw() {
+            None => Ok(()),
+            Some(flaw) => Err(OptimiseError::InvalidSetting {
+                field: "objective",
+                value: self.to_string(),
+                allowed: flaw.allowed().into(),
+            }),
+        }
+    }
+
+    /// What is wrong with the terms, the first thing found.
+    fn flaw(&self) -> Option<Flaw> {
         if self.terms.is_empty() {
-            return Err(bad(&format!("at least one of {OBJECTIVE_NAMES}")));
+            return Some(Flaw::Empty);
         }
         for (k, t) in self.terms.iter().enumerate() {
             if !(t.weight.is_finite() && t.weight > 0.0) {
-                return Err(bad("weights finite and > 0"));
+                return Some(Flaw::Weight);
             }
             if !(MIN_WEIGHT..=MAX_WEIGHT).contains(&t.weight) {
-                return Err(bad(WEIGHT_RANGE));
+                return Some(Flaw::WeightRange);
             }
             if self.terms[..k].iter().any(|u| u.output == t.output) {
-                return Err(bad("each output at most once"));
+                return Some(Flaw::Repeated);
             }
             if t.output.is_rms() != self.terms[0].output.is_rms() {
-                return Err(bad(
-                    "peaks (bounce, pitch, accel) or RMS values (the _rms names), not both",
-                ));
+                return Some(Flaw::Mixed);
             }
         }
-        Ok(())
+        None
+    }
+}
+
+/// Why an objective's terms are refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Flaw {
+    Empty,
+    Weight,
+    WeightRange,
+    Repeated,
+    Mixed,
+}
+
+impl Flaw {
+    /// The allowed range its refusal names.
+    fn allowed(self) -> String {
+        match self {
+            Flaw::Empty => format!("at least one of {OBJECTIVE_NAMES}"),
+            Flaw::Weight => "weights finite and > 0".into(),
+            Flaw::WeightRange => WEIGHT_RANGE.into(),
+            Flaw::Repeated => "each output at most once".into(),
+            Flaw::Mixed => {
+                "peaks (bounce, pitch, accel) or RMS values (the _rms names), not both".into()
+            }
+        }
     }
 }
 
@@ -273,16 +303,14 @@ impl FromStr for Objective {
             terms.push(Term { output, weight });
         }
         let o = Objective { terms };
-        o.check().map_err(|e| match e {
-            OptimiseError::InvalidSetting { allowed, .. }
-                if allowed.to_string().starts_with("peaks")
-                    || allowed.to_string() == WEIGHT_RANGE =>
-            {
-                bad(&allowed.to_string())
-            }
-            _ => bad("each of bounce, pitch, accel at most once, weights finite and > 0"),
-        })?;
-        Ok(o)
+        match o.flaw() {
+            None => Ok(o),
+            // The typed text's own words: a mix, or a weight out of range, named as such.
+            Some(flaw @ (Flaw::Mixed | Flaw::WeightRange)) => Err(bad(&flaw.allowed())),
+            Some(_) => Err(bad(
+                "each of bounce, pitch, accel at most once, weights finite and > 0",
+            )),
+        }
     }
 }
 
